@@ -1,0 +1,41 @@
+cmake_minimum_required(VERSION 3.25)
+project(flextune VERSION 0.1.0 LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+option(FLEXTUNE_BUILD_TESTS "Build the GoogleTest suite" ON)
+option(FLEXTUNE_BUILD_BENCHMARKS "Build the Google Benchmark programs" ON)
+
+# Dependencies: Debian's packages through their CMake packages, never vendored.
+find_package(Eigen3 3.4 REQUIRED NO_MODULE)
+find_package(SUNDIALS 6 REQUIRED)
+find_package(Boost 1.74 REQUIRED)  # Asio/Beast headers, used by the server
+find_package(nlohmann_json 3.10 REQUIRED)
+find_package(CLI11 2.1 REQUIRED)
+
+# Warnings as errors for the project's own code only.
+add_library(flextune_warnings INTERFACE)
+target_compile_options(flextune_warnings INTERFACE -Wall -Wextra -Wpedantic -Wshadow -Wconversion
+                       -Wno-sign-conversion
+                       -Wno-restrict  # GCC 12 false positive on std::string concatenation (GCC bug 105329)
+                       -Werror)
+
+add_subdirectory(core)
+#add_subdirectory(api)
+#add_subdirectory(cli)
+
+if(FLEXTUNE_BUILD_TESTS)
+  enable_testing()
+  find_package(GTest REQUIRED)
+  add_subdirectory(tests)
+endif()
+if(FLEXTUNE_BUILD_BENCHMARKS)
+  find_package(benchmark REQUIRED)
+  add_subdirectory(bench)
+endif()

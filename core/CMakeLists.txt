@@ -1,0 +1,25 @@
+# The simulation engine: no I/O, no JSON.
+add_library(flextune_core
+  src/algebraic_loop.cpp
+  src/controller.cpp
+  src/cvode_integrator.cpp
+  src/dynamics.cpp
+  src/errors.cpp
+  src/feedforward_pd_controller.cpp
+  src/gains.cpp
+  src/kinematics.cpp
+  src/mbc_controller.cpp
+  src/metrics.cpp
+  src/modal.cpp
+  src/plant.cpp
+  src/rigid_controller.cpp
+  src/robot.cpp
+  src/scenario.cpp
+  src/simulation.cpp
+  src/trajectory.cpp
+)
+target_include_directories(flextune_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+target_link_libraries(flextune_core
+  PUBLIC Eigen3::Eigen
+  PRIVATE SUNDIALS::cvode_shared SUNDIALS::nvecserial_shared SUNDIALS::sunmatrixdense_shared
+          SUNDIALS::sunlinsoldense_shared flextune_warnings)

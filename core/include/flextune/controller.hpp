@@ -1,0 +1,100 @@
+// The controller interface shared by the three laws. A controller is a
+// stateless object: its internal continuous state (MBC's spring-model
+// deflection estimate) lives in a vector owned by the simulation, so the same
+// object serves continuous-time integration (the state joins the CVODE
+// vector) and sampled control (the state is advanced exactly over each hold).
+#pragma once
+
+#include <memory>
+#include <span>
+#include <string>
+
+#include "flextune/dynamics.hpp"
+#include "flextune/robot.hpp"
+#include "flextune/trajectory.hpp"
+
+namespace flextune {
+
+/// Model errors in percent: the controller's parameter = true * (1 + e/100).
+struct ModelErrorPercent {
+  double inertia = 0;    ///< all masses and inertias (%)
+  double stiffness = 0;  ///< joint stiffness k (%)
+  double damping = 0;    ///< joint damping xi (%)
+  double friction = 0;   ///< dry and viscous friction Fs, Fv (%)
+};
+
+/// The controller's own model of the robot ("hat" quantities).
+struct ControllerModel {
+  InertialConstants inertia;
+  Vec2 stiffness = Vec2::Zero();        ///< k^ (N m/rad)
+  Vec2 damping = Vec2::Zero();          ///< xi^ (N m s/rad)
+  Vec2 dry_friction = Vec2::Zero();     ///< Fs^ (N m)
+  Vec2 viscous_friction = Vec2::Zero(); ///< Fv^ (N m s/rad)
+  /// > 0: the friction compensation uses tanh(v / scale) instead of sign(v) (rad/s).
+  double sign_velocity_scale = 0;
+};
+
+/// Builds the controller's model from the true robot and the errors.
+/// `coupling_com_distance_m` > 0 replaces Lc2 in the model's coupling terms.
+ControllerModel make_controller_model(const RobotModel& robot, const ModelErrorPercent& error,
+                                      double coupling_com_distance_m = 0.0);
+
+/// Per-joint PD gains: kp (1/s^2) and kd (1/s) for the computed-torque laws,
+/// Kp (N m/rad) and Kd (N m s/rad) for feedforward + PD.
+struct Gains {
+  Vec2 kp = Vec2::Zero();
+  Vec2 kd = Vec2::Zero();
+};
+
+/// What the controller sees: time and motor-side measurements only.
+struct Measurement {
+  double t_s = 0;
+  Vec2 q_rad = Vec2::Zero();
+  Vec2 dq_rad_per_s = Vec2::Zero();
+};
+
+struct ControlOutput {
+  Vec2 torque_N_m = Vec2::Zero();  ///< motor torque Gm (N m)
+  Vec2 link_estimate_rad = Vec2::Zero();  ///< the link angle the law believes (rad)
+  bool ok = true;  ///< false when an internal algebraic loop has no solution
+};
+
+enum class LawKind { mbc, rigid, feedforward_pd };
+
+const char* law_name(LawKind kind);
+
+class Controller {
+ public:
+  virtual ~Controller() = default;
+  [[nodiscard]] virtual LawKind kind() const = 0;
+
+  /// The dry-friction compensation Fs^ that the law adds as Fs^ sign(measured
+  /// dq) (N m); zero for laws that do not feed the measured speed's sign back.
+  /// With Jm = 0 and continuous timing, the simulation folds this term into
+  /// the plant's dead zone so the torque/speed loop stays solvable at rest.
+  [[nodiscard]] virtual Vec2 dry_friction_feedback() const { return Vec2::Zero(); }
+
+  /// Size of the internal continuous state (0 or 2).
+  [[nodiscard]] virtual int state_size() const { return 0; }
+  /// Internal state at rest, consistent with zero deflection.
+  virtual void initial_state(std::span<double> /*state*/) const {}
+
+  /// Torque from the measurement and internal state.
+  [[nodiscard]] virtual ControlOutput compute(const Measurement& m, std::span<const double> state) const = 0;
+
+  /// Continuous-time derivative of the internal state given the torque issued.
+  virtual void state_derivative(const Measurement& /*m*/, std::span<const double> /*state*/,
+                                const Vec2& /*torque*/, std::span<double> /*dstate*/) const {}
+
+  /// Advances the internal state exactly over a hold of `h_s` seconds with the
+  /// torque and measurement of the tick held constant (zero-order hold).
+  virtual void advance_state(const Measurement& /*m*/, std::span<double> /*state*/, const Vec2& /*torque*/,
+                             double /*h_s*/) const {}
+};
+
+/// `implicit_deflection_rate` selects MBC's implicit dd^/dt (continuous
+/// timing) or the previous-torque one (sampled timing); see mbc_controller.hpp.
+std::unique_ptr<Controller> make_controller(LawKind kind, const ControllerModel& model, const Gains& gains,
+                                            const QuinticMove& move, bool implicit_deflection_rate = true);
+
+}  // namespace flextune

@@ -1,0 +1,66 @@
+// SUNDIALS CVODE (BDF, Newton, dense direct linear solver) behind RAII
+// handles. The system is given as callbacks; the Jacobian is analytic when
+// the system provides one, CVODE's difference quotients otherwise.
+#pragma once
+
+#include <functional>
+#include <memory>
+#include <span>
+#include <string>
+
+namespace flextune {
+
+struct CvodeSettings {
+  double relative_tolerance = 1e-8;
+  double absolute_tolerance = 1e-10;
+  double max_step_s = 0;      ///< 0: none
+  long max_steps_per_call = 100000;
+};
+
+/// An ODE dy/dt = f(t, y). `rhs` returns 0 on success, > 0 for a recoverable
+/// failure (CVODE retries with a smaller step), < 0 to abort.
+struct OdeSystem {
+  int size = 0;
+  std::function<int(double t, std::span<const double> y, std::span<double> dydt)> rhs;
+  /// Optional analytic Jacobian, row-major n x n.
+  std::function<int(double t, std::span<const double> y, std::span<double> jacobian)> jacobian;
+};
+
+struct CvodeStats {
+  long steps = 0;
+  long rhs_evaluations = 0;
+  long jacobian_evaluations = 0;
+  long error_test_failures = 0;
+  long nonlinear_convergence_failures = 0;
+};
+
+class CvodeIntegrator {
+ public:
+  CvodeIntegrator(OdeSystem system, std::span<const double> y0, double t0, const CvodeSettings& settings);
+  ~CvodeIntegrator();
+  CvodeIntegrator(const CvodeIntegrator&) = delete;
+  CvodeIntegrator& operator=(const CvodeIntegrator&) = delete;
+
+  /// Integrates to `t_out` without stepping past `t_stop` (>= t_out).
+  /// Returns false and sets `error()` when CVODE fails.
+  bool advance(double t_out, double t_stop);
+
+  /// Restarts the BDF history from the current state (after a jump in the
+  /// right-hand side) or from a new state.
+  void reinitialise();
+  void reinitialise(std::span<const double> y);
+
+  [[nodiscard]] double time() const { return t_; }
+  [[nodiscard]] std::span<const double> state() const;
+  [[nodiscard]] const std::string& error() const { return error_; }
+  [[nodiscard]] CvodeStats stats() const;
+
+ private:
+  struct Handles;
+  std::unique_ptr<Handles> handles_;
+  OdeSystem system_;
+  double t_;
+  std::string error_;
+};
+
+}  // namespace flextune

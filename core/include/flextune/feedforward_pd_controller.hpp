@@ -1,0 +1,22 @@
+// Feedforward + PD (paper Fig. 14): the rigid inverse model on the desired
+// motion plus a joint PD on the motor angles,
+//   Gm = A^(qd) ddqd + c^(qd, dqd) + Fs^ sign(dqd) + Fv^ dqd + Kp (qd - q) + Kd (dqd - dq).
+#pragma once
+
+#include "flextune/controller.hpp"
+
+namespace flextune {
+
+class FeedforwardPdController final : public Controller {
+ public:
+  FeedforwardPdController(ControllerModel model, Gains gains, QuinticMove move);
+  [[nodiscard]] LawKind kind() const override { return LawKind::feedforward_pd; }
+  [[nodiscard]] ControlOutput compute(const Measurement& m, std::span<const double> state) const override;
+
+ private:
+  ControllerModel model_;
+  Gains gains_;
+  QuinticMove move_;
+};
+
+}  // namespace flextune

@@ -1,0 +1,65 @@
+// Per-law figures of merit (the columns of the paper's Table 4 and more),
+// accumulated sample by sample so a run need not store its series.
+#pragma once
+
+#include <optional>
+
+#include "flextune/types.hpp"
+
+namespace flextune {
+
+/// One recorded instant of a run.
+struct Sample {
+  double t_s = 0;
+  Vec2 qd = Vec2::Zero();          ///< desired angle (rad)
+  Vec2 q = Vec2::Zero();           ///< motor angle (rad)
+  Vec2 qe = Vec2::Zero();          ///< link angle (rad)
+  Vec2 qe_estimate = Vec2::Zero(); ///< link angle the law believes (rad)
+  Vec2 tip_desired = Vec2::Zero(); ///< FK(qd) (m)
+  Vec2 tip = Vec2::Zero();         ///< FK(qe) (m)
+  Vec2 torque = Vec2::Zero();      ///< applied motor torque (N m)
+
+  [[nodiscard]] Vec2 deflection() const { return q - qe; }
+  [[nodiscard]] Vec2 joint_error() const { return qd - qe; }
+  [[nodiscard]] Vec2 tip_error() const { return tip - tip_desired; }
+};
+
+struct LawMetrics {
+  double max_abs_ex_m = 0;            ///< max |x - xd| (m)
+  double max_abs_ey_m = 0;            ///< max |y - yd| (m)
+  double mean_tip_error_m = 0;        ///< mean |p - pd| (m)
+  double std_tip_error_m = 0;         ///< standard deviation of |p - pd| (m)
+  Vec2 mean_abs_joint_error_rad = Vec2::Zero();  ///< mean |qd - qe| per joint (rad)
+  Vec2 std_joint_error_rad = Vec2::Zero();       ///< std of |qd - qe| per joint (rad)
+  /// Time after which |p - pd| stays within the precision band; empty: never (s).
+  std::optional<double> time_to_precision_s;
+  double final_tip_error_m = 0;       ///< |p - pd| at the last sample (m)
+  Vec2 peak_deflection_rad = Vec2::Zero();  ///< max |q - qe| per joint (rad)
+  /// Time after which the tip stays within 5 % of the move's length of the goal; empty: never (s).
+  std::optional<double> settling_time_5pct_s;
+  long samples = 0;
+};
+
+class MetricsAccumulator {
+ public:
+  /// `goal_tip` and `move_length_m` define the 5 % band; `band_m` the precision band.
+  MetricsAccumulator(const Vec2& goal_tip_m, double move_length_m, double band_m);
+  void add(const Sample& s);
+  [[nodiscard]] LawMetrics finish() const;
+
+ private:
+  Vec2 goal_tip_;
+  double five_percent_band_m_;
+  double band_m_;
+  LawMetrics m_;
+  // Welford accumulators for the standard deviations.
+  double tip_mean_ = 0, tip_m2_ = 0;
+  Vec2 joint_mean_ = Vec2::Zero(), joint_m2_ = Vec2::Zero();
+  double last_outside_band_s_ = 0;
+  bool ever_outside_band_ = false, outside_band_now_ = false;
+  double last_outside_5pct_s_ = 0;
+  bool outside_5pct_now_ = false, ever_outside_5pct_ = false;
+  double first_t_ = 0;
+};
+
+}  // namespace flextune

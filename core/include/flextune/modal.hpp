@@ -1,0 +1,23 @@
+// Modal analysis of the linearised flexible-joint arm with the motors locked
+// (paper eq. 4): det(K - A(q2) w^2) = 0.
+#pragma once
+
+#include <array>
+
+#include "flextune/dynamics.hpp"
+
+namespace flextune {
+
+struct ModalResult {
+  std::array<double, 2> frequencies_Hz{};   ///< ascending natural frequencies (Hz)
+  std::array<Vec2, 2> mode_shapes;          ///< link-angle mode shapes, unit norm
+};
+
+/// Natural frequencies at configuration q2 for stiffnesses k (N m/rad).
+ModalResult natural_frequencies(const InertialConstants& inertia, const Vec2& stiffness, double q2_rad);
+
+/// Joint damping from a modal damping ratio: c = 2 zeta sqrt(k a) (N m s/rad),
+/// with `a` the diagonal inertia the joint sees (kg m^2).
+double damping_from_ratio(double zeta, double stiffness, double inertia);
+
+}  // namespace flextune

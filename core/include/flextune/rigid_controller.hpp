@@ -1,0 +1,25 @@
+// Rigid computed torque (paper Fig. 13): the MBC law applied to the motor
+// angles as if the joints were rigid,
+//   Gm = A^(q) (ddqd + kp (qd - q) + kd (dqd - dq)) + c^(q, dq) + Fs^ sign(dq) + Fv^ dq.
+#pragma once
+
+#include "flextune/controller.hpp"
+
+namespace flextune {
+
+class RigidController final : public Controller {
+ public:
+  RigidController(ControllerModel model, Gains gains, QuinticMove move);
+  [[nodiscard]] LawKind kind() const override { return LawKind::rigid; }
+  [[nodiscard]] Vec2 dry_friction_feedback() const override {
+    return model_.sign_velocity_scale > 0 ? Vec2::Zero() : model_.dry_friction;
+  }
+  [[nodiscard]] ControlOutput compute(const Measurement& m, std::span<const double> state) const override;
+
+ private:
+  ControllerModel model_;
+  Gains gains_;
+  QuinticMove move_;
+};
+
+}  // namespace flextune

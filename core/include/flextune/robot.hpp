@@ -1,0 +1,70 @@
+// The robot: immutable, validated parameters of the two-axis SCARA (paper
+// Table 2 and section 2.3). Runtime data (states) lives elsewhere, as in
+// MuJoCo's mjModel / mjData split.
+#pragma once
+
+#include <array>
+#include <string>
+#include <vector>
+
+#include "flextune/types.hpp"
+
+namespace flextune {
+
+/// Parameters of one axis. Every field is SI; the JSON names carry the unit.
+struct JointParameters {
+  double length_m = 0;                      ///< arm length L (m)
+  double mass_kg = 0;                       ///< link mass m (kg)
+  double com_distance_m = 0;                ///< joint centre to centre of mass, Lc (m)
+  double inertia_kg_m2 = 0;                 ///< link inertia about its centre of mass, I (kg m^2)
+  double dry_friction_N_m = 0;              ///< Coulomb friction Fs, motor side (N m)
+  double viscous_friction_N_m_s_per_rad = 0;  ///< viscous friction Fv, motor side (N m s/rad)
+  double stiffness_N_m_per_rad = 0;         ///< joint stiffness k (N m/rad)
+  double damping_N_m_s_per_rad = 0;         ///< joint damping xi (N m s/rad)
+  double max_velocity_rad_per_s = 0;        ///< trajectory velocity limit (rad/s)
+  double max_acceleration_rad_per_s2 = 0;   ///< trajectory acceleration limit (rad/s^2)
+};
+
+/// A measured mode set at one configuration (paper Table 1).
+struct MeasuredModes {
+  double q2_rad = 0;                       ///< configuration of joint 2 (rad)
+  std::array<double, 2> frequencies_Hz{};  ///< first and second natural frequency (Hz)
+  std::array<double, 2> damping_ratios{};  ///< modal damping ratio zeta (-), NaN when not measured
+};
+
+struct RobotParameters {
+  std::string id;    ///< short identifier, e.g. "scara-s600"
+  std::string name;  ///< human-readable name
+  std::array<JointParameters, kJoints> joints{};
+  std::vector<MeasuredModes> measured_modes;  ///< optional reference data
+};
+
+/// Validated, immutable robot. Construction checks every parameter and throws
+/// ValidationError naming the field, the value and the limit.
+class RobotModel {
+ public:
+  explicit RobotModel(RobotParameters parameters);
+
+  [[nodiscard]] const RobotParameters& parameters() const { return parameters_; }
+  [[nodiscard]] const JointParameters& joint(int i) const { return parameters_.joints[static_cast<size_t>(i)]; }
+
+  [[nodiscard]] Vec2 lengths_m() const { return {joint(0).length_m, joint(1).length_m}; }
+  [[nodiscard]] Vec2 stiffness() const { return {joint(0).stiffness_N_m_per_rad, joint(1).stiffness_N_m_per_rad}; }
+  [[nodiscard]] Vec2 damping() const { return {joint(0).damping_N_m_s_per_rad, joint(1).damping_N_m_s_per_rad}; }
+  [[nodiscard]] Vec2 dry_friction() const { return {joint(0).dry_friction_N_m, joint(1).dry_friction_N_m}; }
+  [[nodiscard]] Vec2 viscous_friction() const {
+    return {joint(0).viscous_friction_N_m_s_per_rad, joint(1).viscous_friction_N_m_s_per_rad};
+  }
+  [[nodiscard]] Vec2 max_velocity() const { return {joint(0).max_velocity_rad_per_s, joint(1).max_velocity_rad_per_s}; }
+  [[nodiscard]] Vec2 max_acceleration() const {
+    return {joint(0).max_acceleration_rad_per_s2, joint(1).max_acceleration_rad_per_s2};
+  }
+
+ private:
+  RobotParameters parameters_;
+};
+
+/// Checks a parameter set without constructing; `prefix` is prepended to field names.
+void validate_robot_parameters(const RobotParameters& parameters, const std::string& prefix = "robot");
+
+}  // namespace flextune

@@ -1,0 +1,127 @@
+// A scenario: robot, plant modelling choices, move, control timing,
+// measurement, the laws to compare with their gains and model errors, and the
+// integrator settings. Plain structs with documented defaults and units, as in
+// ruckig's InputParameter; `validate_scenario` checks every range and names
+// the field (using the JSON path of api/schemas/scenario.schema.json).
+#pragma once
+
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "flextune/controller.hpp"
+#include "flextune/kinematics.hpp"
+#include "flextune/plant.hpp"
+#include "flextune/robot.hpp"
+
+namespace flextune {
+
+enum class MoveSpace { joint, cartesian };
+
+/// Start and goal in joint space (rad) or in Cartesian space (m, with an
+/// elbow branch). Limits default to the robot's when not given (zero).
+struct MoveSettings {
+  MoveSpace space = MoveSpace::joint;
+  Vec2 start = Vec2::Zero();  ///< rad (joint) or m (cartesian)
+  Vec2 goal = Vec2::Zero();   ///< rad (joint) or m (cartesian)
+  Elbow elbow = Elbow::negative;
+  double start_time_s = 0;    ///< the move begins here (s)
+  double duration_s = 0;      ///< 0: the shortest the limits allow (s)
+  Vec2 max_velocity_rad_per_s = Vec2::Zero();      ///< 0: robot's limit
+  Vec2 max_acceleration_rad_per_s2 = Vec2::Zero(); ///< 0: robot's limit
+};
+
+enum class TimingMode { continuous, sampled };
+
+struct ControlTiming {
+  TimingMode mode = TimingMode::sampled;
+  double rate_Hz = 10000;   ///< control rate for sampled timing (Hz)
+  int delay_samples = 0;    ///< whole samples between measurement and torque
+};
+
+enum class VelocityMeasurement {
+  exact,                ///< the true motor speed at the tick
+  backward_difference,  ///< (q_k - q_{k-1}) / h of the (quantised) encoder angle; sampled only
+};
+
+struct MeasurementSettings {
+  double encoder_resolution_rad = 0;  ///< quantisation step of q; 0: none (rad)
+  VelocityMeasurement velocity = VelocityMeasurement::exact;
+};
+
+struct IntegratorSettings {
+  double relative_tolerance = 1e-8;
+  double absolute_tolerance = 1e-10;  ///< on every state (rad, rad/s)
+  double max_step_s = 0;              ///< 0: no limit (s)
+  bool reinit_at_ticks = false;       ///< restart the BDF history at every control tick
+  long max_steps = 2'000'000;         ///< total internal steps before the run is declared diverged
+};
+
+/// How MBC obtains the deflection rate dd^/dt (see mbc_controller.hpp).
+enum class MbcDeflectionRate {
+  automatic,        ///< implicit with continuous timing, previous_torque when sampled
+  implicit,         ///< from the torque being computed (algebraic loop)
+  previous_torque,  ///< from the torque issued at the previous tick (sampled only)
+};
+
+/// One law to run. Gains come from `tr5_s` (eq. 9 or eq. 10) unless `gains` is set.
+struct LawSettings {
+  LawKind kind = LawKind::mbc;
+  std::string label;                 ///< display name; defaults to the law's name
+  std::optional<double> tr5_s;       ///< response time at 5 % (s)
+  std::optional<Gains> gains;        ///< explicit gains (override tr5_s)
+  std::optional<double> a11_kg_m2;   ///< eq. 10 override
+  std::optional<double> c11_N_m_s;   ///< eq. 10 override
+  std::optional<ModelErrorPercent> model_error;  ///< overrides the scenario's
+  /// > 0: the controller's model uses this Lc in the coupling terms (m).
+  double model_coupling_com_distance_m = 0;
+  MbcDeflectionRate mbc_deflection_rate = MbcDeflectionRate::automatic;  ///< MBC only
+};
+
+struct Scenario {
+  std::string name;
+  std::string description;
+  RobotParameters robot;
+  PlantSettings plant;
+  MoveSettings move;
+  double duration_s = 2.0;            ///< simulated time (s)
+  ControlTiming timing;
+  MeasurementSettings measurement;
+  ModelErrorPercent model_error;      ///< shared by every law unless it overrides
+  std::vector<LawSettings> laws;
+  double precision_band_m = 1e-6;     ///< tip precision band (m)
+  double output_period_s = 1e-4;      ///< time-series and metrics sampling period (s)
+  double divergence_tip_error_m = 0.05;  ///< a tip error above this ends the run as diverged (m)
+  double wall_clock_budget_s = 0;     ///< 0: none; otherwise a run over budget ends as diverged (s)
+  IntegratorSettings integrator;
+};
+
+/// Limits enforced by validation; exposed for documentation and tests.
+struct ScenarioLimits {
+  static constexpr double kMaxDuration_s = 60.0;
+  static constexpr double kMinOutputPeriod_s = 1e-5;
+  static constexpr double kMaxSamples = 2e6;
+  static constexpr double kMinRate_Hz = 10.0;
+  static constexpr double kMaxRate_Hz = 1e6;
+  static constexpr int kMaxDelaySamples = 1000;
+  static constexpr double kMinErrorPercent = -90.0;
+  static constexpr double kMaxErrorPercent = 200.0;
+  static constexpr double kMinTr5_s = 1e-4;
+  static constexpr double kMaxTr5_s = 100.0;
+  static constexpr size_t kMaxLaws = 16;
+};
+
+/// Checks every range; throws ValidationError with every issue found.
+void validate_scenario(const Scenario& scenario);
+
+/// The joint-space move of a scenario (Cartesian goals through inverse
+/// kinematics); throws ValidationError when a point is out of reach.
+QuinticMove resolve_move(const Scenario& scenario, const RobotModel& robot);
+
+/// The gains a law will use (explicit, or from tr5 with eq. 9 / eq. 10).
+Gains resolve_gains(const LawSettings& law, const ControllerModel& model, const QuinticMove& move);
+
+/// The model errors a law will use.
+ModelErrorPercent resolve_model_error(const Scenario& scenario, const LawSettings& law);
+
+}  // namespace flextune

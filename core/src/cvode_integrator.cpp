@@ -1,0 +1,143 @@
+#include "flextune/cvode_integrator.hpp"
+
+#include <cvode/cvode.h>
+#include <nvector/nvector_serial.h>
+#include <sundials/sundials_context.h>
+#include <sunlinsol/sunlinsol_dense.h>
+#include <sunmatrix/sunmatrix_dense.h>
+
+#include <stdexcept>
+#include <utility>
+#include <vector>
+
+namespace flextune {
+
+// Every SUNDIALS object is owned here and freed in reverse order of creation.
+struct CvodeIntegrator::Handles {
+  SUNContext context = nullptr;
+  N_Vector y = nullptr;
+  SUNMatrix matrix = nullptr;
+  SUNLinearSolver solver = nullptr;
+  void* cvode = nullptr;
+  std::string last_message;
+
+  ~Handles() {
+    if (cvode) CVodeFree(&cvode);
+    if (solver) SUNLinSolFree(solver);
+    if (matrix) SUNMatDestroy(matrix);
+    if (y) N_VDestroy(y);
+    if (context) SUNContext_Free(&context);
+  }
+};
+
+namespace {
+
+int rhs_trampoline(sunrealtype t, N_Vector y, N_Vector ydot, void* user) {
+  auto* system = static_cast<OdeSystem*>(user);
+  const auto n = static_cast<size_t>(system->size);
+  try {
+    return system->rhs(t, {N_VGetArrayPointer(y), n}, {N_VGetArrayPointer(ydot), n});
+  } catch (...) {
+    return -1;  // never let an exception cross the C boundary
+  }
+}
+
+int jacobian_trampoline(sunrealtype t, N_Vector y, N_Vector /*fy*/, SUNMatrix jac, void* user, N_Vector,
+                        N_Vector, N_Vector) {
+  auto* system = static_cast<OdeSystem*>(user);
+  const int n = system->size;
+  thread_local std::vector<double> buffer;
+  buffer.assign(static_cast<size_t>(n * n), 0.0);
+  int status = 0;
+  try {
+    status = system->jacobian(t, {N_VGetArrayPointer(y), static_cast<size_t>(n)}, buffer);
+  } catch (...) {
+    return -1;
+  }
+  if (status != 0) return status;
+  for (int r = 0; r < n; ++r) {
+    for (int c = 0; c < n; ++c) SM_ELEMENT_D(jac, r, c) = buffer[static_cast<size_t>(r * n + c)];
+  }
+  return 0;
+}
+
+void silent_error_handler(int /*code*/, const char* /*module*/, const char* /*function*/, char* message,
+                          void* user) {
+  // CVODE would print to stderr; keep the message for the caller instead.
+  *static_cast<std::string*>(user) = message ? message : "";
+}
+
+void check(int flag, const char* what) {
+  if (flag < 0) throw std::runtime_error(std::string("CVODE set-up failed in ") + what);
+}
+
+}  // namespace
+
+CvodeIntegrator::CvodeIntegrator(OdeSystem system, std::span<const double> y0, double t0,
+                                 const CvodeSettings& settings)
+    : handles_(std::make_unique<Handles>()), system_(std::move(system)), t_(t0) {
+  const auto n = static_cast<sunindextype>(system_.size);
+  auto& h = *handles_;
+  check(SUNContext_Create(nullptr, &h.context), "SUNContext_Create");
+  h.y = N_VNew_Serial(n, h.context);
+  if (!h.y) throw std::runtime_error("CVODE: cannot allocate the state vector");
+  for (sunindextype i = 0; i < n; ++i) NV_Ith_S(h.y, i) = y0[static_cast<size_t>(i)];
+  h.cvode = CVodeCreate(CV_BDF, h.context);
+  if (!h.cvode) throw std::runtime_error("CVODE: CVodeCreate failed");
+  check(CVodeSetErrHandlerFn(h.cvode, silent_error_handler, &h.last_message), "CVodeSetErrHandlerFn");
+  check(CVodeInit(h.cvode, rhs_trampoline, t0, h.y), "CVodeInit");
+  check(CVodeSetUserData(h.cvode, &system_), "CVodeSetUserData");
+  check(CVodeSStolerances(h.cvode, settings.relative_tolerance, settings.absolute_tolerance), "CVodeSStolerances");
+  h.matrix = SUNDenseMatrix(n, n, h.context);
+  h.solver = SUNLinSol_Dense(h.y, h.matrix, h.context);
+  if (!h.matrix || !h.solver) throw std::runtime_error("CVODE: cannot allocate the dense linear solver");
+  check(CVodeSetLinearSolver(h.cvode, h.solver, h.matrix), "CVodeSetLinearSolver");
+  if (system_.jacobian) check(CVodeSetJacFn(h.cvode, jacobian_trampoline), "CVodeSetJacFn");
+  check(CVodeSetMaxNumSteps(h.cvode, settings.max_steps_per_call), "CVodeSetMaxNumSteps");
+  if (settings.max_step_s > 0) check(CVodeSetMaxStep(h.cvode, settings.max_step_s), "CVodeSetMaxStep");
+  // A diverging run makes many error-test failures; let CVODE report it rather than loop.
+  check(CVodeSetMaxErrTestFails(h.cvode, 20), "CVodeSetMaxErrTestFails");
+  check(CVodeSetMaxConvFails(h.cvode, 20), "CVodeSetMaxConvFails");
+}
+
+CvodeIntegrator::~CvodeIntegrator() = default;
+
+bool CvodeIntegrator::advance(double t_out, double t_stop) {
+  auto& h = *handles_;
+  if (CVodeSetStopTime(h.cvode, t_stop) < 0) {
+    error_ = "CVODE: stop time " + std::to_string(t_stop) + " is behind the integrator";
+    return false;
+  }
+  double t_reached = t_;
+  const int flag = CVode(h.cvode, t_out, h.y, &t_reached, CV_NORMAL);
+  t_ = t_reached;
+  if (flag < 0) {
+    error_ = std::string("CVODE: ") + CVodeGetReturnFlagName(flag) +
+             (h.last_message.empty() ? "" : " (" + h.last_message + ")");
+    return false;
+  }
+  return true;
+}
+
+void CvodeIntegrator::reinitialise() { check(CVodeReInit(handles_->cvode, t_, handles_->y), "CVodeReInit"); }
+
+void CvodeIntegrator::reinitialise(std::span<const double> y) {
+  for (size_t i = 0; i < y.size(); ++i) NV_Ith_S(handles_->y, static_cast<sunindextype>(i)) = y[i];
+  reinitialise();
+}
+
+std::span<const double> CvodeIntegrator::state() const {
+  return {N_VGetArrayPointer(handles_->y), static_cast<size_t>(system_.size)};
+}
+
+CvodeStats CvodeIntegrator::stats() const {
+  CvodeStats s;
+  CVodeGetNumSteps(handles_->cvode, &s.steps);
+  CVodeGetNumRhsEvals(handles_->cvode, &s.rhs_evaluations);
+  CVodeGetNumJacEvals(handles_->cvode, &s.jacobian_evaluations);
+  CVodeGetNumErrTestFails(handles_->cvode, &s.error_test_failures);
+  CVodeGetNumNonlinSolvConvFails(handles_->cvode, &s.nonlinear_convergence_failures);
+  return s;
+}
+
+}  // namespace flextune

@@ -1,0 +1,32 @@
+#include "flextune/gains.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+namespace flextune {
+
+Gains computed_torque_gains(double tr5_s) {
+  const double wd = 5.0 / tr5_s;  // desired natural frequency (rad/s)
+  return {Vec2::Constant(wd * wd), Vec2::Constant(2 * wd)};
+}
+
+FeedforwardGainInputs feedforward_gain_inputs(const InertialConstants& inertia, const QuinticMove& move,
+                                              int samples) {
+  FeedforwardGainInputs in;
+  const int n = std::max(samples, 2);
+  for (int i = 0; i < n; ++i) {
+    const double t = move.start_time_s() + move.duration_s() * i / (n - 1);
+    const JointReference r = move.at(t);
+    in.a11_kg_m2 = std::max(in.a11_kg_m2, mass_matrix(inertia, r.q_rad(1))(0, 0));
+    const double h = inertia.beta_kg_m2 * std::sin(r.q_rad(1));
+    in.c11_N_m_s = std::max(in.c11_N_m_s, std::abs(2 * h * r.dq_rad_per_s(1)));
+  }
+  return in;
+}
+
+Gains feedforward_gains(double tr5_s, const FeedforwardGainInputs& in, double zeta) {
+  const double wd = 5.0 / tr5_s;
+  return {Vec2::Constant(in.a11_kg_m2 * wd * wd), Vec2::Constant(2 * in.a11_kg_m2 * zeta * wd - in.c11_N_m_s)};
+}
+
+}  // namespace flextune

@@ -1,0 +1,23 @@
+#include "flextune/rigid_controller.hpp"
+
+#include <utility>
+
+namespace flextune {
+
+RigidController::RigidController(ControllerModel model, Gains gains, QuinticMove move)
+    : model_(std::move(model)), gains_(std::move(gains)), move_(std::move(move)) {}
+
+ControlOutput RigidController::compute(const Measurement& m, std::span<const double> /*state*/) const {
+  const JointReference r = move_.at(m.t_s);
+  const Vec2 u = r.ddq_rad_per_s2 + gains_.kp.cwiseProduct(r.q_rad - m.q_rad) +
+                 gains_.kd.cwiseProduct(r.dq_rad_per_s - m.dq_rad_per_s);
+  ControlOutput out;
+  out.torque_N_m = mass_matrix(model_.inertia, m.q_rad(1)) * u +
+                   coriolis_torque(model_.inertia, m.q_rad(1), m.dq_rad_per_s) +
+                   friction_torque(model_.dry_friction, model_.viscous_friction, m.dq_rad_per_s,
+                                   model_.sign_velocity_scale);
+  out.link_estimate_rad = m.q_rad;
+  return out;
+}
+
+}  // namespace flextune

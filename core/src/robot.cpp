@@ -1,0 +1,62 @@
+#include "flextune/robot.hpp"
+
+#include <cmath>
+#include <utility>
+
+#include "flextune/errors.hpp"
+
+namespace flextune {
+
+void validate_robot_parameters(const RobotParameters& parameters, const std::string& prefix) {
+  IssueCollector issues;
+  // Upper bounds keep the simulation meaningful and the integrator finite:
+  // they are far beyond any industrial SCARA, not tuning advice.
+  for (int i = 0; i < kJoints; ++i) {
+    const auto& j = parameters.joints[static_cast<size_t>(i)];
+    const std::string p = prefix + ".joints[" + std::to_string(i) + "].";
+    issues.check_range(p + "length_m", j.length_m, 0.0, 10.0, false, true);
+    issues.check_range(p + "mass_kg", j.mass_kg, 0.0, 1e4, false, true);
+    issues.check_range(p + "com_distance_m", j.com_distance_m, 0.0, 10.0, true, true);
+    issues.check_range(p + "inertia_kg_m2", j.inertia_kg_m2, 0.0, 1e4, true, true);
+    issues.check_range(p + "dry_friction_N_m", j.dry_friction_N_m, 0.0, 1e4, true, true);
+    issues.check_range(p + "viscous_friction_N_m_s_per_rad", j.viscous_friction_N_m_s_per_rad, 0.0, 1e5, true, true);
+    issues.check_range(p + "stiffness_N_m_per_rad", j.stiffness_N_m_per_rad, 0.0, 1e9, false, true);
+    issues.check_range(p + "damping_N_m_s_per_rad", j.damping_N_m_s_per_rad, 0.0, 1e7, false, true);
+    // The limits are given in degrees in JSON (the paper's units), so they are reported in degrees.
+    issues.check_range(p + "max_velocity_deg_per_s", j.max_velocity_rad_per_s / kDegToRad, 0.0, 1e5, false, true);
+    issues.check_range(p + "max_acceleration_deg_per_s2", j.max_acceleration_rad_per_s2 / kDegToRad, 0.0, 1e7, false,
+                       true);
+  }
+  // The link-side inertia matrix must be positive definite: a22 > 0 needs
+  // m2 Lc2^2 + I2 > 0, and det A > 0 then follows from m1 Lc1^2 + I1 > 0.
+  const auto& j1 = parameters.joints[0];
+  const auto& j2 = parameters.joints[1];
+  if (std::isfinite(j2.mass_kg) && std::isfinite(j2.com_distance_m) && std::isfinite(j2.inertia_kg_m2) &&
+      j2.mass_kg * j2.com_distance_m * j2.com_distance_m + j2.inertia_kg_m2 <= 0) {
+    issues.add(prefix + ".joints[1].inertia_kg_m2", j2.inertia_kg_m2,
+               "m2 Lc2^2 + I2 must be > 0 for a positive definite inertia matrix");
+  }
+  if (std::isfinite(j1.mass_kg) && std::isfinite(j1.com_distance_m) && std::isfinite(j1.inertia_kg_m2) &&
+      j1.mass_kg * j1.com_distance_m * j1.com_distance_m + j1.inertia_kg_m2 <= 0) {
+    issues.add(prefix + ".joints[0].inertia_kg_m2", j1.inertia_kg_m2,
+               "m1 Lc1^2 + I1 must be > 0 for a positive definite inertia matrix");
+  }
+  for (size_t m = 0; m < parameters.measured_modes.size(); ++m) {
+    const auto& mode = parameters.measured_modes[m];
+    const std::string p = prefix + ".measured_modes[" + std::to_string(m) + "].";
+    issues.check_range(p + "q2_deg", mode.q2_rad / kDegToRad, -360, 360);
+    for (size_t k = 0; k < 2; ++k) {
+      issues.check_positive(p + "frequencies_Hz[" + std::to_string(k) + "]", mode.frequencies_Hz[k]);
+      if (!std::isnan(mode.damping_ratios[k])) {
+        issues.check_range(p + "damping_ratios[" + std::to_string(k) + "]", mode.damping_ratios[k], 0.0, 1.0);
+      }
+    }
+  }
+  issues.throw_if_any();
+}
+
+RobotModel::RobotModel(RobotParameters parameters) : parameters_(std::move(parameters)) {
+  validate_robot_parameters(parameters_);
+}
+
+}  // namespace flextune

@@ -1,0 +1,161 @@
+#include "flextune/scenario.hpp"
+
+#include <cmath>
+#include <string>
+
+#include "flextune/errors.hpp"
+#include "flextune/gains.hpp"
+
+namespace flextune {
+namespace {
+
+std::string index_field(const std::string& base, int i) { return base + "[" + std::to_string(i) + "]"; }
+
+void check_errors(IssueCollector& issues, const std::string& p, const ModelErrorPercent& e) {
+  using L = ScenarioLimits;
+  issues.check_range(p + ".inertia", e.inertia, L::kMinErrorPercent, L::kMaxErrorPercent);
+  issues.check_range(p + ".stiffness", e.stiffness, L::kMinErrorPercent, L::kMaxErrorPercent);
+  issues.check_range(p + ".damping", e.damping, L::kMinErrorPercent, L::kMaxErrorPercent);
+  issues.check_range(p + ".friction", e.friction, L::kMinErrorPercent, L::kMaxErrorPercent);
+}
+
+}  // namespace
+
+void validate_scenario(const Scenario& s) {
+  using L = ScenarioLimits;
+  IssueCollector issues;
+  try {
+    validate_robot_parameters(s.robot, "robot");
+  } catch (const ValidationError& e) {
+    for (const auto& issue : e.issues()) issues.add(issue.field, issue.value, issue.limit);
+  }
+  const Vec2& jm = s.plant.motor_inertia_kg_m2;
+  for (int i = 0; i < 2; ++i) issues.check_range(index_field("plant.motor_inertia_kg_m2", i), jm(i), 0.0, 1e3);
+  if (jm.allFinite() && (jm(0) > 0) != (jm(1) > 0)) {
+    issues.add("plant.motor_inertia_kg_m2", format_number(jm(0)) + ", " + format_number(jm(1)),
+               "must be zero on both joints (reduced order) or positive on both (full order)");
+  }
+  issues.check_range("plant.dry_friction_velocity_scale_rad_per_s", s.plant.dry_friction_velocity_scale_rad_per_s,
+                     0.0, 1.0, false, true);
+
+  issues.check_range("duration_s", s.duration_s, 0.0, L::kMaxDuration_s, false, true);
+  for (int i = 0; i < 2; ++i) {
+    if (!std::isfinite(s.move.start(i))) issues.add(index_field("move.start", i), s.move.start(i), "must be a finite number");
+    if (!std::isfinite(s.move.goal(i))) issues.add(index_field("move.goal", i), s.move.goal(i), "must be a finite number");
+    issues.check_non_negative(index_field("move.max_velocity_rad_per_s", i), s.move.max_velocity_rad_per_s(i));
+    issues.check_non_negative(index_field("move.max_acceleration_rad_per_s2", i), s.move.max_acceleration_rad_per_s2(i));
+  }
+  if (std::isfinite(s.duration_s)) {
+    issues.check_range("move.start_time_s", s.move.start_time_s, 0.0, s.duration_s, true, false);
+  }
+  issues.check_range("move.duration_s", s.move.duration_s, 0.0, L::kMaxDuration_s);
+
+  if (s.timing.mode == TimingMode::sampled) {
+    issues.check_range("timing.rate_Hz", s.timing.rate_Hz, L::kMinRate_Hz, L::kMaxRate_Hz);
+    if (std::isfinite(s.timing.rate_Hz) && std::isfinite(s.duration_s) &&
+        s.duration_s * s.timing.rate_Hz > 2e7) {
+      issues.add("timing.rate_Hz", s.timing.rate_Hz,
+                 "duration_s * rate_Hz must be <= 2e7 control ticks (duration_s = " + format_number(s.duration_s) + ")");
+    }
+  }
+  if (s.timing.delay_samples < 0 || s.timing.delay_samples > L::kMaxDelaySamples) {
+    issues.add("timing.delay_samples", std::to_string(s.timing.delay_samples),
+               "must be in [0, " + std::to_string(L::kMaxDelaySamples) + "]");
+  }
+  if (s.timing.mode == TimingMode::continuous && s.timing.delay_samples != 0) {
+    issues.add("timing.delay_samples", std::to_string(s.timing.delay_samples),
+               "must be 0 with continuous timing (a delay is counted in samples)");
+  }
+  issues.check_range("measurement.encoder_resolution_rad", s.measurement.encoder_resolution_rad, 0.0, 0.1);
+  if (s.measurement.velocity == VelocityMeasurement::backward_difference && s.timing.mode != TimingMode::sampled) {
+    issues.add("measurement.velocity", "backward_difference", "needs timing.mode = sampled");
+  }
+  if (s.measurement.encoder_resolution_rad > 0 && s.timing.mode == TimingMode::continuous) {
+    issues.add("measurement.encoder_resolution_rad", s.measurement.encoder_resolution_rad,
+               "must be 0 with continuous timing (quantisation makes the right-hand side discontinuous)");
+  }
+  check_errors(issues, "model_error_percent", s.model_error);
+
+  if (s.laws.empty() || s.laws.size() > L::kMaxLaws) {
+    issues.add("laws", std::to_string(s.laws.size()) + " laws", "must hold 1 to " + std::to_string(L::kMaxLaws) + " laws");
+  }
+  for (size_t i = 0; i < s.laws.size() && i < L::kMaxLaws; ++i) {
+    const auto& law = s.laws[i];
+    const std::string p = "laws[" + std::to_string(i) + "]";
+    if (!law.tr5_s && !law.gains) issues.add(p, law_name(law.kind), "needs tr5_s or gains");
+    if (law.tr5_s) issues.check_range(p + ".tr5_s", *law.tr5_s, L::kMinTr5_s, L::kMaxTr5_s);
+    if (law.gains) {
+      for (int j = 0; j < 2; ++j) {
+        issues.check_range(index_field(p + ".gains.kp", j), law.gains->kp(j), 0.0, 1e12, false, true);
+        issues.check_range(index_field(p + ".gains.kd", j), law.gains->kd(j), 0.0, 1e9);
+      }
+    }
+    if (law.a11_kg_m2) issues.check_range(p + ".a11_kg_m2", *law.a11_kg_m2, 0.0, 1e6, false, true);
+    if (law.c11_N_m_s) issues.check_range(p + ".c11_N_m_s", *law.c11_N_m_s, 0.0, 1e6);
+    if (law.model_error) check_errors(issues, p + ".model_error_percent", *law.model_error);
+    if (law.mbc_deflection_rate == MbcDeflectionRate::previous_torque && s.timing.mode == TimingMode::continuous) {
+      issues.add(p + ".mbc_deflection_rate", "previous_torque", "needs timing.mode = sampled");
+    }
+    issues.check_range(p + ".model_coupling_com_distance_m", law.model_coupling_com_distance_m, 0.0, 10.0);
+  }
+  issues.check_range("precision_band_m", s.precision_band_m, 0.0, 1.0, false, true);
+  issues.check_range("output_period_s", s.output_period_s, L::kMinOutputPeriod_s, 1.0);
+  if (std::isfinite(s.output_period_s) && std::isfinite(s.duration_s) && s.output_period_s > 0 &&
+      s.duration_s / s.output_period_s > L::kMaxSamples) {
+    issues.add("output_period_s", s.output_period_s,
+               "gives more than " + format_number(L::kMaxSamples) + " samples over duration_s = " +
+                   format_number(s.duration_s));
+  }
+  issues.check_range("divergence_tip_error_m", s.divergence_tip_error_m, 0.0, 10.0, false, true);
+  issues.check_range("wall_clock_budget_s", s.wall_clock_budget_s, 0.0, 3600.0);
+  issues.check_range("integrator.relative_tolerance", s.integrator.relative_tolerance, 1e-14, 1e-2);
+  issues.check_range("integrator.absolute_tolerance", s.integrator.absolute_tolerance, 1e-16, 1e-2);
+  issues.check_range("integrator.max_step_s", s.integrator.max_step_s, 0.0, 1.0);
+  if (s.integrator.max_steps < 1 || s.integrator.max_steps > 100'000'000) {
+    issues.add("integrator.max_steps", std::to_string(s.integrator.max_steps), "must be in [1, 100000000]");
+  }
+  issues.throw_if_any();
+}
+
+QuinticMove resolve_move(const Scenario& s, const RobotModel& robot) {
+  Vec2 start = s.move.start, goal = s.move.goal;
+  if (s.move.space == MoveSpace::cartesian) {
+    IssueCollector issues;
+    auto solve = [&](const Vec2& tip, const char* field) {
+      const auto ik = inverse_kinematics(robot.lengths_m(), tip, s.move.elbow);
+      if (!ik.reachable) {
+        issues.add(std::string("move.") + field,
+                   "(" + format_number(tip(0)) + ", " + format_number(tip(1)) + ") m at distance " +
+                       format_number(ik.distance_m) + " m",
+                   "out of reach: the distance from the base must be in [" + format_number(ik.min_reach_m) + ", " +
+                       format_number(ik.max_reach_m) + "] m");
+      }
+      return ik.q_rad;
+    };
+    start = solve(s.move.start, "start");
+    goal = solve(s.move.goal, "goal");
+    issues.throw_if_any();
+  }
+  Vec2 vmax = robot.max_velocity(), amax = robot.max_acceleration();
+  for (int i = 0; i < 2; ++i) {
+    if (s.move.max_velocity_rad_per_s(i) > 0) vmax(i) = s.move.max_velocity_rad_per_s(i);
+    if (s.move.max_acceleration_rad_per_s2(i) > 0) amax(i) = s.move.max_acceleration_rad_per_s2(i);
+  }
+  return QuinticMove(start, goal, vmax, amax, s.move.start_time_s, s.move.duration_s);
+}
+
+ModelErrorPercent resolve_model_error(const Scenario& s, const LawSettings& law) {
+  return law.model_error ? *law.model_error : s.model_error;
+}
+
+Gains resolve_gains(const LawSettings& law, const ControllerModel& model, const QuinticMove& move) {
+  if (law.gains) return *law.gains;
+  const double tr5 = law.tr5_s.value_or(0.0);
+  if (law.kind != LawKind::feedforward_pd) return computed_torque_gains(tr5);
+  FeedforwardGainInputs in = feedforward_gain_inputs(model.inertia, move);
+  if (law.a11_kg_m2) in.a11_kg_m2 = *law.a11_kg_m2;
+  if (law.c11_N_m_s) in.c11_N_m_s = *law.c11_N_m_s;
+  return feedforward_gains(tr5, in);
+}
+
+}  // namespace flextune

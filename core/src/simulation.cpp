@@ -1,0 +1,318 @@
+#include "flextune/simulation.hpp"
+
+#include <chrono>
+#include <cmath>
+#include <deque>
+#include <optional>
+#include <vector>
+
+#include "flextune/algebraic_loop.hpp"
+#include "flextune/errors.hpp"
+#include "flextune/kinematics.hpp"
+
+namespace flextune {
+
+const char* run_status_name(RunStatus status) { return status == RunStatus::ok ? "ok" : "diverged"; }
+
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+/// Everything one law's run needs, built once from the scenario.
+class LawRun {
+ public:
+  LawRun(const Scenario& scenario, size_t law_index, const SimulationOptions& options)
+      : s_(scenario),
+        options_(options),
+        robot_(scenario.robot),
+        plant_(robot_, scenario.plant),
+        move_(resolve_move(scenario, robot_)),
+        law_(scenario.laws[law_index]),
+        error_(resolve_model_error(scenario, law_)),
+        model_(make_model()),
+        gains_(resolve_gains(law_, model_, move_)),
+        controller_(make_controller(law_.kind, model_, gains_, move_, implicit_deflection_rate())),
+        goal_tip_(forward_kinematics(robot_.lengths_m(), move_.goal())),
+        metrics_(goal_tip_, (goal_tip_ - forward_kinematics(robot_.lengths_m(), move_.start())).norm(),
+                 scenario.precision_band_m),
+        started_(Clock::now()) {
+    result_.settings = law_;
+    result_.label = law_.label.empty() ? law_name(law_.kind) : law_.label;
+    result_.gains = gains_;
+    result_.model_error = error_;
+  }
+
+  LawResult run() {
+    if (s_.timing.mode == TimingMode::continuous) {
+      run_continuous();
+    } else {
+      run_sampled();
+    }
+    result_.metrics = metrics_.finish();
+    result_.wall_time_s = std::chrono::duration<double>(Clock::now() - started_).count();
+    return std::move(result_);
+  }
+
+ private:
+  ControllerModel make_model() const {
+    ControllerModel m = make_controller_model(robot_, error_, law_.model_coupling_com_distance_m);
+    // A discontinuous sign(dq) in a continuous-time right-hand side with dq a
+    // state (Jm > 0) would make BDF chatter: use the plant's regularisation.
+    if (s_.timing.mode == TimingMode::continuous && !plant_.reduced_order()) {
+      m.sign_velocity_scale = s_.plant.dry_friction_velocity_scale_rad_per_s;
+    }
+    return m;
+  }
+
+  bool implicit_deflection_rate() const {
+    if (law_.mbc_deflection_rate == MbcDeflectionRate::automatic) return s_.timing.mode == TimingMode::continuous;
+    return law_.mbc_deflection_rate == MbcDeflectionRate::implicit;
+  }
+
+  CvodeSettings cvode_settings() const {
+    CvodeSettings c;
+    c.relative_tolerance = s_.integrator.relative_tolerance;
+    c.absolute_tolerance = s_.integrator.absolute_tolerance;
+    c.max_step_s = s_.integrator.max_step_s;
+    c.max_steps_per_call = std::min<long>(s_.integrator.max_steps, 200000);
+    return c;
+  }
+
+  /// Records a sample; returns false (and marks the run diverged) on a
+  /// non-finite state, a tip error above the bound, or an exhausted budget.
+  bool record(double t, const PlantState& ps, const Vec2& torque, const Vec2& qe_estimate, const CvodeIntegrator& ode) {
+    Sample sm;
+    sm.t_s = t;
+    sm.qd = move_.at(t).q_rad;
+    sm.q = ps.q;
+    sm.qe = ps.qe;
+    sm.qe_estimate = qe_estimate;
+    sm.tip_desired = forward_kinematics(robot_.lengths_m(), sm.qd);
+    sm.tip = forward_kinematics(robot_.lengths_m(), sm.qe);
+    sm.torque = torque;
+    result_.end_time_s = t;
+    const bool finite = ps.qe.allFinite() && ps.dqe.allFinite() && ps.q.allFinite() && ps.dq.allFinite() &&
+                        torque.allFinite() && qe_estimate.allFinite();
+    if (!finite) return diverge(t, "non-finite state or torque");
+    const double tip_error = sm.tip_error().norm();
+    metrics_.add(sm);
+    if (options_.record_series) result_.series.push_back(sm);
+    if (options_.on_sample) options_.on_sample(sm);
+    if (tip_error > s_.divergence_tip_error_m) {
+      return diverge(t, "tip error " + format_number(tip_error) + " m exceeds divergence_tip_error_m = " +
+                            format_number(s_.divergence_tip_error_m) + " m");
+    }
+    result_.integrator_stats = ode.stats();
+    if (result_.integrator_stats.steps > s_.integrator.max_steps) {
+      return diverge(t, "more than integrator.max_steps = " + std::to_string(s_.integrator.max_steps) +
+                            " integrator steps");
+    }
+    if (s_.wall_clock_budget_s > 0 &&
+        std::chrono::duration<double>(Clock::now() - started_).count() > s_.wall_clock_budget_s) {
+      return diverge(t, "wall-clock budget of " + format_number(s_.wall_clock_budget_s) + " s exceeded");
+    }
+    return true;
+  }
+
+  bool diverge(double t, std::string reason) {
+    result_.status = RunStatus::diverged;
+    result_.end_time_s = t;
+    result_.diverged_reason = std::move(reason);
+    return false;
+  }
+
+  long output_count() const { return static_cast<long>(std::floor(s_.duration_s / s_.output_period_s + 1e-9)) + 1; }
+  double output_time(long j) const { return std::min(static_cast<double>(j) * s_.output_period_s, s_.duration_s); }
+
+  // ---- continuous-time control: the controller's state joins the ODE ----
+  void run_continuous() {
+    const int np = plant_.state_size();
+    const int nc = controller_->state_size();
+    std::vector<double> y0(static_cast<size_t>(np + nc), 0.0);
+    plant_.pack(plant_.at_rest(move_.start()), std::span<double>(y0).first(static_cast<size_t>(np)));
+    controller_->initial_state(std::span<double>(y0).subspan(static_cast<size_t>(np)));
+
+    // The algebraic motor speed of the reduced order is solved at every
+    // evaluation, warm-started from the last solution.
+    Vec2 speed_guess = Vec2::Zero();
+    auto evaluate = [&, np](double t, std::span<const double> y) {
+      const auto yp = y.first(static_cast<size_t>(np));
+      const auto xc = y.subspan(static_cast<size_t>(np));
+      LoopSolution sol;
+      if (plant_.reduced_order()) {
+        sol = solve_motor_speed_loop(plant_, *controller_, t, yp, xc, speed_guess);
+        if (sol.converged) speed_guess = sol.measurement.dq_rad_per_s;
+      } else {
+        const PlantState ps = plant_.unpack(yp);
+        sol.measurement = {t, ps.q, ps.dq};
+        sol.output = controller_->compute(sol.measurement, xc);
+        sol.converged = sol.output.ok;
+      }
+      return sol;
+    };
+
+    OdeSystem system;
+    system.size = np + nc;
+    system.rhs = [&, np](double t, std::span<const double> y, std::span<double> dydt) {
+      const LoopSolution sol = evaluate(t, y);
+      if (!sol.converged) return 1;  // CVODE retries with a smaller step
+      plant_.derivative(y.first(static_cast<size_t>(np)), sol.output.torque_N_m, dydt.first(static_cast<size_t>(np)));
+      controller_->state_derivative(sol.measurement, y.subspan(static_cast<size_t>(np)), sol.output.torque_N_m,
+                                    dydt.subspan(static_cast<size_t>(np)));
+      for (double v : dydt) {
+        if (!std::isfinite(v)) return 1;
+      }
+      return 0;
+    };
+    // No analytic Jacobian here: the closed loop contains the law and, for
+    // Jm = 0, an implicitly solved speed. CVODE's difference quotients cost
+    // n extra evaluations per Jacobian update, which it rarely needs.
+    CvodeIntegrator ode(system, y0, 0.0, cvode_settings());
+
+    const long n_out = output_count();
+    for (long j = 0; j < n_out; ++j) {
+      const double t = output_time(j);
+      if (t > ode.time() + 1e-12 && !ode.advance(t, s_.duration_s)) {
+        diverge(ode.time(), ode.error());
+        return;
+      }
+      const auto y = ode.state();
+      const LoopSolution sol = evaluate(t, y);
+      if (!sol.converged) {
+        diverge(t, "the torque/speed loop has no solution (algebraic loop)");
+        return;
+      }
+      PlantState ps = plant_.unpack(y.first(static_cast<size_t>(np)));
+      ps.dq = sol.measurement.dq_rad_per_s;
+      if (!record(t, ps, sol.output.torque_N_m, sol.output.link_estimate_rad, ode)) return;
+    }
+  }
+
+  // ---- sampled control with zero-order hold and an optional delay ----
+  Measurement measure(double t, std::span<const double> y, const Vec2& applied_torque, const Vec2& previous_q,
+                      double h) const {
+    PlantState ps = plant_.unpack(y);
+    if (plant_.reduced_order()) ps.dq = plant_.motor_speed(y, applied_torque);
+    Measurement m{t, ps.q, ps.dq};
+    const double res = s_.measurement.encoder_resolution_rad;
+    if (res > 0) m.q_rad = (ps.q / res).array().round().matrix() * res;
+    if (s_.measurement.velocity == VelocityMeasurement::backward_difference) m.dq_rad_per_s = (m.q_rad - previous_q) / h;
+    return m;
+  }
+
+  void run_sampled() {
+    const int np = plant_.state_size();
+    const int nc = controller_->state_size();
+    const double h = 1.0 / s_.timing.rate_Hz;
+    std::vector<double> y0(static_cast<size_t>(np), 0.0);
+    plant_.pack(plant_.at_rest(move_.start()), y0);
+    std::vector<double> xc(static_cast<size_t>(nc), 0.0);
+    controller_->initial_state(xc);
+
+    Vec2 applied = Vec2::Zero();  // torque held over the current sample (N m)
+    OdeSystem system;
+    system.size = np;
+    system.rhs = [&](double, std::span<const double> y, std::span<double> dydt) {
+      plant_.derivative(y, applied, dydt);
+      for (double v : dydt) {
+        if (!std::isfinite(v)) return 1;
+      }
+      return 0;
+    };
+    system.jacobian = [&](double, std::span<const double> y, std::span<double> jac) {
+      plant_.jacobian(y, applied, jac);
+      return 0;
+    };
+    CvodeIntegrator ode(system, y0, 0.0, cvode_settings());
+
+    std::deque<Vec2> pending(static_cast<size_t>(s_.timing.delay_samples), Vec2::Zero());
+    Vec2 previous_q = move_.start();
+    if (s_.measurement.encoder_resolution_rad > 0) {
+      const double res = s_.measurement.encoder_resolution_rad;
+      previous_q = (previous_q / res).array().round().matrix() * res;
+    }
+    Vec2 estimate = move_.start();
+    const long n_out = output_count();
+    const long n_ticks = static_cast<long>(std::ceil(s_.duration_s * s_.timing.rate_Hz - 1e-9));
+    long j = 0;
+    for (long k = 0; k <= n_ticks; ++k) {
+      const double t_k = std::min(static_cast<double>(k) * h, s_.duration_s);
+      // Control update at the tick: the measurement is the left limit, taken
+      // with the torque held over the previous sample.
+      const Measurement m = measure(t_k, ode.state(), applied, previous_q, h);
+      previous_q = m.q_rad;
+      const ControlOutput out = controller_->compute(m, xc);
+      if (!out.ok) {
+        diverge(t_k, "the law's internal algebraic loop has no solution");
+        return;
+      }
+      controller_->advance_state(m, xc, out.torque_N_m, h);
+      pending.push_back(out.torque_N_m);
+      const Vec2 next_applied = pending.front();
+      pending.pop_front();
+      if (k > 0 && s_.integrator.reinit_at_ticks && next_applied != applied) ode.reinitialise();
+      applied = next_applied;
+      estimate = out.link_estimate_rad;
+
+      const double t_next = std::min(static_cast<double>(k + 1) * h, s_.duration_s);
+      const bool last = k == n_ticks || t_k >= s_.duration_s;
+      while (j < n_out && (output_time(j) < t_next - 1e-12 || last)) {
+        const double t = output_time(j);
+        if (t > ode.time() + 1e-12 && !ode.advance(t, t_next)) {
+          diverge(ode.time(), ode.error());
+          return;
+        }
+        PlantState ps = plant_.unpack(ode.state());
+        if (plant_.reduced_order()) ps.dq = plant_.motor_speed(ode.state(), applied);
+        if (!record(t, ps, applied, estimate, ode)) return;
+        ++j;
+      }
+      if (last) break;
+      if (t_next > ode.time() + 1e-12 && !ode.advance(t_next, t_next)) {
+        diverge(ode.time(), ode.error());
+        return;
+      }
+    }
+  }
+
+  const Scenario& s_;
+  const SimulationOptions& options_;
+  RobotModel robot_;
+  FlexibleJointPlant plant_;
+  QuinticMove move_;
+  LawSettings law_;
+  ModelErrorPercent error_;
+  ControllerModel model_;
+  Gains gains_;
+  std::unique_ptr<Controller> controller_;
+  Vec2 goal_tip_;
+  MetricsAccumulator metrics_;
+  Clock::time_point started_;
+  LawResult result_;
+};
+
+}  // namespace
+
+LawResult simulate_law(const Scenario& scenario, size_t law_index, const SimulationOptions& options) {
+  validate_scenario(scenario);
+  if (law_index >= scenario.laws.size()) {
+    throw ValidationError("laws", std::to_string(law_index), "law index out of range (" +
+                                                                 std::to_string(scenario.laws.size()) + " laws)");
+  }
+  return LawRun(scenario, law_index, options).run();
+}
+
+SimulationResult simulate(const Scenario& scenario, const SimulationOptions& options) {
+  validate_scenario(scenario);
+  const RobotModel robot(scenario.robot);
+  const QuinticMove move = resolve_move(scenario, robot);
+  SimulationResult r;
+  r.scenario_name = scenario.name;
+  r.move_duration_s = move.duration_s();
+  r.start_tip_m = forward_kinematics(robot.lengths_m(), move.start());
+  r.goal_tip_m = forward_kinematics(robot.lengths_m(), move.goal());
+  for (size_t i = 0; i < scenario.laws.size(); ++i) r.laws.push_back(LawRun(scenario, i, options).run());
+  return r;
+}
+
+}  // namespace flextune
