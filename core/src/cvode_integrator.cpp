@@ -61,6 +61,16 @@ int jacobian_trampoline(sunrealtype t, N_Vector y, N_Vector /*fy*/, SUNMatrix ja
   return 0;
 }
 
+int switching_trampoline(sunrealtype t, N_Vector y, sunrealtype* g, void* user) {
+  auto* system = static_cast<OdeSystem*>(user);
+  try {
+    return system->switching(t, {N_VGetArrayPointer(y), static_cast<size_t>(system->size)},
+                             {g, static_cast<size_t>(system->switching_functions)});
+  } catch (...) {
+    return -1;
+  }
+}
+
 void silent_error_handler(int /*code*/, const char* /*module*/, const char* /*function*/, char* message,
                           void* user) {
   // CVODE would print to stderr; keep the message for the caller instead.
@@ -93,6 +103,9 @@ CvodeIntegrator::CvodeIntegrator(OdeSystem system, std::span<const double> y0, d
   if (!h.matrix || !h.solver) throw std::runtime_error("CVODE: cannot allocate the dense linear solver");
   check(CVodeSetLinearSolver(h.cvode, h.solver, h.matrix), "CVodeSetLinearSolver");
   if (system_.jacobian) check(CVodeSetJacFn(h.cvode, jacobian_trampoline), "CVodeSetJacFn");
+  if (system_.switching && system_.switching_functions > 0) {
+    check(CVodeRootInit(h.cvode, system_.switching_functions, switching_trampoline), "CVodeRootInit");
+  }
   check(CVodeSetMaxNumSteps(h.cvode, settings.max_steps_per_call), "CVodeSetMaxNumSteps");
   if (settings.max_step_s > 0) check(CVodeSetMaxStep(h.cvode, settings.max_step_s), "CVodeSetMaxStep");
   // A diverging run makes many error-test failures; let CVODE report it rather than loop.
@@ -108,18 +121,36 @@ bool CvodeIntegrator::advance(double t_out, double t_stop) {
     error_ = "CVODE: stop time " + std::to_string(t_stop) + " is behind the integrator";
     return false;
   }
-  double t_reached = t_;
-  const int flag = CVode(h.cvode, t_out, h.y, &t_reached, CV_NORMAL);
-  t_ = t_reached;
-  if (flag < 0) {
-    error_ = std::string("CVODE: ") + CVodeGetReturnFlagName(flag) +
-             (h.last_message.empty() ? "" : " (" + h.last_message + ")");
-    return false;
+  // A kink (root of a switching function) ends a call early: restart the
+  // history there and go on. The cap guards against a state that sits on a
+  // switching surface and would make no progress.
+  for (int kinks = 0; kinks < 10000; ++kinks) {
+    double t_reached = t_;
+    const int flag = CVode(h.cvode, t_out, h.y, &t_reached, CV_NORMAL);
+    t_ = t_reached;
+    if (flag < 0) {
+      error_ = std::string("CVODE: ") + CVodeGetReturnFlagName(flag) +
+               (h.last_message.empty() ? "" : " (" + h.last_message + ")");
+      return false;
+    }
+    if (flag != CV_ROOT_RETURN) return true;
+    reinitialise();
+    if (CVodeSetStopTime(h.cvode, t_stop) < 0) {
+      error_ = "CVODE: cannot restore the stop time after a kink";
+      return false;
+    }
   }
-  return true;
+  error_ = "CVODE: more than 10000 kinks in one output interval";
+  return false;
 }
 
-void CvodeIntegrator::reinitialise() { check(CVodeReInit(handles_->cvode, t_, handles_->y), "CVodeReInit"); }
+void CvodeIntegrator::reinitialise() {
+  // CVodeReInit zeroes CVODE's counters: keep the totals.
+  const CvodeStats now = current_stats();
+  before_restarts_ = now;
+  ++before_restarts_.restarts;
+  check(CVodeReInit(handles_->cvode, t_, handles_->y), "CVodeReInit");
+}
 
 void CvodeIntegrator::reinitialise(std::span<const double> y) {
   for (size_t i = 0; i < y.size(); ++i) NV_Ith_S(handles_->y, static_cast<sunindextype>(i)) = y[i];
@@ -130,13 +161,21 @@ std::span<const double> CvodeIntegrator::state() const {
   return {N_VGetArrayPointer(handles_->y), static_cast<size_t>(system_.size)};
 }
 
-CvodeStats CvodeIntegrator::stats() const {
+CvodeStats CvodeIntegrator::stats() const { return current_stats(); }
+
+CvodeStats CvodeIntegrator::current_stats() const {
   CvodeStats s;
   CVodeGetNumSteps(handles_->cvode, &s.steps);
   CVodeGetNumRhsEvals(handles_->cvode, &s.rhs_evaluations);
   CVodeGetNumJacEvals(handles_->cvode, &s.jacobian_evaluations);
   CVodeGetNumErrTestFails(handles_->cvode, &s.error_test_failures);
   CVodeGetNumNonlinSolvConvFails(handles_->cvode, &s.nonlinear_convergence_failures);
+  s.steps += before_restarts_.steps;
+  s.rhs_evaluations += before_restarts_.rhs_evaluations;
+  s.jacobian_evaluations += before_restarts_.jacobian_evaluations;
+  s.error_test_failures += before_restarts_.error_test_failures;
+  s.nonlinear_convergence_failures += before_restarts_.nonlinear_convergence_failures;
+  s.restarts = before_restarts_.restarts;
   return s;
 }
 

@@ -75,6 +75,14 @@ Vec2 FlexibleJointPlant::motor_speed(std::span<const double> y, const Vec2& gm) 
   return dq;
 }
 
+void FlexibleJointPlant::dead_zone_switching(std::span<const double> y, const Vec2& gm, std::span<double> g) const {
+  for (int i = 0; i < 2; ++i) {
+    const double r = gm(i) - k_(i) * (y[kQ + i] - y[kQe + i]) + xi_(i) * y[kDqe + i];
+    g[static_cast<size_t>(2 * i)] = r - fs_(i);
+    g[static_cast<size_t>(2 * i + 1)] = r + fs_(i);
+  }
+}
+
 Vec2 FlexibleJointPlant::elastic_torque(const PlantState& s) const {
   return k_.cwiseProduct(s.q - s.qe) + xi_.cwiseProduct(s.dq - s.dqe);
 }

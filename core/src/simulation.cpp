@@ -223,6 +223,13 @@ class LawRun {
       plant_.jacobian(y, applied, jac);
       return 0;
     };
+    if (plant_.reduced_order()) {
+      system.switching_functions = 4;
+      system.switching = [&](double, std::span<const double> y, std::span<double> g) {
+        plant_.dead_zone_switching(y, applied, g);
+        return 0;
+      };
+    }
     CvodeIntegrator ode(system, y0, 0.0, cvode_settings());
 
     std::deque<Vec2> pending(static_cast<size_t>(s_.timing.delay_samples), Vec2::Zero());

@@ -24,6 +24,11 @@ struct OdeSystem {
   std::function<int(double t, std::span<const double> y, std::span<double> dydt)> rhs;
   /// Optional analytic Jacobian, row-major n x n.
   std::function<int(double t, std::span<const double> y, std::span<double> jacobian)> jacobian;
+  /// Optional switching functions g(t, y) whose zero crossings are kinks of
+  /// the right-hand side; the integrator stops there and restarts its BDF
+  /// history instead of stepping across the kink.
+  int switching_functions = 0;
+  std::function<int(double t, std::span<const double> y, std::span<double> g)> switching;
 };
 
 struct CvodeStats {
@@ -32,6 +37,7 @@ struct CvodeStats {
   long jacobian_evaluations = 0;
   long error_test_failures = 0;
   long nonlinear_convergence_failures = 0;
+  long restarts = 0;  ///< BDF restarts (at ticks when asked, and at kinks)
 };
 
 class CvodeIntegrator {
@@ -57,10 +63,12 @@ class CvodeIntegrator {
 
  private:
   struct Handles;
+  [[nodiscard]] CvodeStats current_stats() const;
   std::unique_ptr<Handles> handles_;
   OdeSystem system_;
   double t_;
   std::string error_;
+  CvodeStats before_restarts_;  // counters accumulated before the last CVodeReInit
 };
 
 }  // namespace flextune

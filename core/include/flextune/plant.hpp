@@ -62,6 +62,10 @@ class FlexibleJointPlant {
   /// d(dy/dt)/dy for constant Gm, row-major into `jacobian` (n x n).
   void jacobian(std::span<const double> y, const Vec2& torque_N_m, std::span<double> jacobian) const;
 
+  /// Reduced order only: the four functions r_i - Fs_i, r_i + Fs_i whose zero
+  /// crossings are the dead zone's kinks (stick <-> slip), for constant Gm.
+  void dead_zone_switching(std::span<const double> y, const Vec2& torque_N_m, std::span<double> g) const;
+
   /// Total mechanical energy: link kinetic + motor kinetic + spring (J).
   [[nodiscard]] double energy(const PlantState& s) const;
 
