@@ -27,7 +27,7 @@ target_compile_options(flextune_warnings INTERFACE -Wall -Wextra -Wpedantic -Wsh
                        -Werror)
 
 add_subdirectory(core)
-#add_subdirectory(api)
+add_subdirectory(api)
 #add_subdirectory(cli)
 
 if(FLEXTUNE_BUILD_TESTS)

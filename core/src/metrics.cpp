@@ -31,7 +31,13 @@ void MetricsAccumulator::add(const Sample& s) {
     ever_outside_band_ = true;
     last_outside_band_s_ = s.t_s;
   }
-  outside_5pct_now_ = (s.tip - goal_tip_).norm() > five_percent_band_m_;
+  const double to_goal = (s.tip - goal_tip_).norm();
+  outside_goal_band_now_ = to_goal > band_m_;
+  if (outside_goal_band_now_) {
+    ever_outside_goal_band_ = true;
+    last_outside_goal_band_s_ = s.t_s;
+  }
+  outside_5pct_now_ = to_goal > five_percent_band_m_;
   if (outside_5pct_now_) {
     ever_outside_5pct_ = true;
     last_outside_5pct_s_ = s.t_s;
@@ -46,6 +52,9 @@ LawMetrics MetricsAccumulator::finish() const {
   m.mean_abs_joint_error_rad = joint_mean_;
   m.std_joint_error_rad = n > 1 ? Vec2((joint_m2_ / (n - 1)).cwiseSqrt()) : Vec2::Zero();
   if (m.samples > 0 && !outside_band_now_) m.time_to_precision_s = ever_outside_band_ ? last_outside_band_s_ : first_t_;
+  if (m.samples > 0 && !outside_goal_band_now_) {
+    m.time_to_goal_precision_s = ever_outside_goal_band_ ? last_outside_goal_band_s_ : first_t_;
+  }
   if (m.samples > 0 && !outside_5pct_now_) m.settling_time_5pct_s = ever_outside_5pct_ ? last_outside_5pct_s_ : first_t_;
   return m;
 }

@@ -33,6 +33,10 @@ struct LawMetrics {
   Vec2 std_joint_error_rad = Vec2::Zero();       ///< std of |qd - qe| per joint (rad)
   /// Time after which |p - pd| stays within the precision band; empty: never (s).
   std::optional<double> time_to_precision_s;
+  /// Time after which the tip stays within the precision band of the goal,
+  /// |p - p_goal| <= band: the paper's "time needed for a precision of 1 um"
+  /// (Table 4), which counts the move itself; empty: never (s).
+  std::optional<double> time_to_goal_precision_s;
   double final_tip_error_m = 0;       ///< |p - pd| at the last sample (m)
   Vec2 peak_deflection_rad = Vec2::Zero();  ///< max |q - qe| per joint (rad)
   /// Time after which the tip stays within 5 % of the move's length of the goal; empty: never (s).
@@ -59,6 +63,8 @@ class MetricsAccumulator {
   bool ever_outside_band_ = false, outside_band_now_ = false;
   double last_outside_5pct_s_ = 0;
   bool outside_5pct_now_ = false, ever_outside_5pct_ = false;
+  double last_outside_goal_band_s_ = 0;
+  bool outside_goal_band_now_ = false, ever_outside_goal_band_ = false;
   double first_t_ = 0;
 };
 
