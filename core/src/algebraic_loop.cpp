@@ -1,6 +1,7 @@
 #include "flextune/algebraic_loop.hpp"
 
 #include <cmath>
+#include <utility>
 
 namespace flextune {
 namespace {
@@ -18,6 +19,9 @@ std::pair<double, double> net_dead_zone(double r, double f) {
   return {0.0, 1.0};
 }
 
+using Vec4 = Eigen::Vector4d;
+using Mat4 = Eigen::Matrix4d;
+
 }  // namespace
 
 LoopSolution solve_motor_speed_loop(const FlexibleJointPlant& plant, const Controller& controller, double t,
@@ -26,7 +30,8 @@ LoopSolution solve_motor_speed_loop(const FlexibleJointPlant& plant, const Contr
   const Vec2 k = robot.stiffness(), xi = robot.damping(), fs = robot.dry_friction(), fv = robot.viscous_friction();
   const Vec2 fs_hat = controller.dry_friction_feedback();
   const PlantState s = plant.unpack(y);
-  // r = Gm_smooth(dq) - k (q - qe) + xi dqe, net Coulomb level Fs - Fs^.
+  // Plant: dq = dz(G_smooth + r_static, Fs - Fs^) / (xi + Fv), where
+  // G_smooth is the law's torque without its Fs^ sign(dq) term.
   const Vec2 r_static = -k.cwiseProduct(s.q - s.qe) + xi.cwiseProduct(s.dqe);
   const Vec2 net_coulomb = fs - fs_hat;
   const Vec2 gain = (xi + fv).cwiseInverse();
@@ -34,43 +39,65 @@ LoopSolution solve_motor_speed_loop(const FlexibleJointPlant& plant, const Contr
   LoopSolution sol;
   sol.measurement.t_s = t;
   sol.measurement.q_rad = s.q;
-  auto smooth_torque = [&](const Vec2& dq, ControlOutput* full) {
-    Measurement m{t, s.q, dq};
-    ControlOutput out = controller.compute(m, xc);
-    if (full) *full = out;
-    Vec2 sign{friction_sign(dq(0), 0), friction_sign(dq(1), 0)};
-    return Vec2(out.torque_N_m - fs_hat.cwiseProduct(sign));
-  };
+  // Unknowns x = [dq; w]: w is the law's internal unknown when it has one.
+  ImplicitLawEvaluation probe;
+  const bool implicit = controller.implicit_form({t, s.q, Vec2::Zero()}, xc, Vec2::Zero(), probe);
+  Vec4 x = Vec4::Zero();
+  if (guess.allFinite()) x.head<2>() = guess;
 
-  Vec2 x = guess.allFinite() ? guess : Vec2::Zero();
   for (sol.iterations = 1; sol.iterations <= 40; ++sol.iterations) {
+    const Measurement m{t, s.q, x.head<2>()};
+    Vec2 torque, law_residual = Vec2::Zero();
+    Mat2 dg_ddq, dg_dw = Mat2::Zero(), dres_ddq = Mat2::Zero(), dres_dw = Mat2::Identity();
     ControlOutput out;
-    const Vec2 g = smooth_torque(x, &out);
-    if (!out.ok || !g.allFinite()) return sol;
+    if (implicit) {
+      ImplicitLawEvaluation e;
+      controller.implicit_form(m, xc, x.tail<2>(), e);
+      torque = e.torque_N_m;
+      dg_ddq = e.torque_speed_jacobian;
+      dg_dw = e.torque_unknown_jacobian;
+      law_residual = e.residual;
+      dres_ddq = e.residual_speed_jacobian;
+      dres_dw = e.residual_unknown_jacobian;
+      out.torque_N_m = e.torque_N_m;
+      out.link_estimate_rad = e.link_estimate_rad;
+    } else {
+      out = controller.compute(m, xc);
+      if (!out.ok) return sol;
+      torque = out.torque_N_m;
+      dg_ddq = out.torque_speed_jacobian;
+    }
+    const Vec2 sign{friction_sign(x(0), 0), friction_sign(x(1), 0)};
+    const Vec2 g_smooth = torque - fs_hat.cwiseProduct(sign);
+    if (!g_smooth.allFinite() || !law_residual.allFinite()) return sol;
     Vec2 phi, slope;
     for (int i = 0; i < 2; ++i) {
-      const auto [value, dvalue] = net_dead_zone(g(i) + r_static(i), net_coulomb(i));
+      const auto [value, dvalue] = net_dead_zone(g_smooth(i) + r_static(i), net_coulomb(i));
       phi(i) = value * gain(i);
       slope(i) = dvalue * gain(i);
     }
-    const Vec2 residual = x - phi;
-    if (residual.norm() <= 1e-12 * (1 + x.norm())) {
-      sol.measurement.dq_rad_per_s = x;
+    Vec4 residual;
+    residual << x.head<2>() - phi, law_residual;
+    // Converged when the speed is consistent to round-off and the law's
+    // residual (N m) is negligible against the torque.
+    if ((x.head<2>() - phi).norm() <= 1e-12 * (1 + x.head<2>().norm()) &&
+        law_residual.norm() <= 1e-11 * (1 + torque.norm())) {
+      out.ok = true;
+      sol.measurement.dq_rad_per_s = x.head<2>();
       sol.output = out;
       sol.converged = true;
       return sol;
     }
-    // J = I - diag(slope) dG/ddq, dG/ddq by forward differences (G is smooth).
-    Mat2 dg;
-    for (int j = 0; j < 2; ++j) {
-      Vec2 xp = x;
-      const double h = 1e-7 * (1 + std::abs(x(j)));
-      xp(j) += h;
-      dg.col(j) = (smooth_torque(xp, nullptr) - g) / h;
+    Mat4 jac = Mat4::Identity();
+    jac.topLeftCorner<2, 2>() = Mat2::Identity() - slope.asDiagonal() * dg_ddq;
+    if (implicit) {
+      jac.topRightCorner<2, 2>() = -(slope.asDiagonal() * dg_dw);
+      jac.bottomLeftCorner<2, 2>() = dres_ddq;
+      jac.bottomRightCorner<2, 2>() = dres_dw;
     }
-    const Mat2 jac = Mat2::Identity() - slope.asDiagonal() * dg;
-    const Eigen::PartialPivLU<Mat2> lu(jac);
-    if (!std::isfinite(lu.determinant()) || std::abs(lu.determinant()) < 1e-14) return sol;
+    const Eigen::PartialPivLU<Mat4> lu(jac);
+    const double det = lu.determinant();
+    if (!std::isfinite(det) || std::abs(det) < 1e-14) return sol;
     x -= lu.solve(residual);
     if (!x.allFinite()) return sol;
   }

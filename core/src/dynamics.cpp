@@ -39,16 +39,22 @@ Mat2 coriolis_matrix(const InertialConstants& c, double q2, const Vec2& dq) {
   return m;
 }
 
-Vec2 coriolis_torque(const InertialConstants& c, double q2, const Vec2& dq) {
-  const double h = c.beta_kg_m2 * std::sin(q2);
+Vec2 coriolis_torque_from_h(double h, const Vec2& dq) {
   return {-h * (2 * dq(0) * dq(1) + dq(1) * dq(1)), h * dq(0) * dq(0)};
 }
 
-Mat2 coriolis_torque_velocity_jacobian(const InertialConstants& c, double q2, const Vec2& dq) {
-  const double h = c.beta_kg_m2 * std::sin(q2);
+Mat2 coriolis_torque_velocity_jacobian_from_h(double h, const Vec2& dq) {
   Mat2 j;
   j << -2 * h * dq(1), -2 * h * (dq(0) + dq(1)), 2 * h * dq(0), 0;
   return j;
+}
+
+Vec2 coriolis_torque(const InertialConstants& c, double q2, const Vec2& dq) {
+  return coriolis_torque_from_h(c.beta_kg_m2 * std::sin(q2), dq);
+}
+
+Mat2 coriolis_torque_velocity_jacobian(const InertialConstants& c, double q2, const Vec2& dq) {
+  return coriolis_torque_velocity_jacobian_from_h(c.beta_kg_m2 * std::sin(q2), dq);
 }
 
 Vec2 coriolis_torque_derivative_q2(const InertialConstants& c, double q2, const Vec2& dq) {
@@ -63,6 +69,17 @@ double link_kinetic_energy(const InertialConstants& c, double q2, const Vec2& dq
 double friction_sign(double v, double scale) {
   if (scale > 0) return std::tanh(v / scale);
   return v > 0 ? 1.0 : (v < 0 ? -1.0 : 0.0);
+}
+
+Mat2 friction_torque_velocity_jacobian(const Vec2& dry, const Vec2& viscous, const Vec2& dq, double scale) {
+  Mat2 j = viscous.asDiagonal();
+  if (scale > 0) {
+    for (int i = 0; i < 2; ++i) {
+      const double th = std::tanh(dq(i) / scale);
+      j(i, i) += dry(i) * (1 - th * th) / scale;
+    }
+  }
+  return j;
 }
 
 Vec2 friction_torque(const Vec2& dry, const Vec2& viscous, const Vec2& dq, double scale) {

@@ -15,6 +15,7 @@ ControlOutput FeedforwardPdController::compute(const Measurement& m, std::span<c
                    friction_torque(model_.dry_friction, model_.viscous_friction, r.dq_rad_per_s,
                                    model_.sign_velocity_scale) +
                    gains_.kp.cwiseProduct(r.q_rad - m.q_rad) + gains_.kd.cwiseProduct(r.dq_rad_per_s - m.dq_rad_per_s);
+  out.torque_speed_jacobian = -Mat2(gains_.kd.asDiagonal());
   out.link_estimate_rad = m.q_rad;
   return out;
 }

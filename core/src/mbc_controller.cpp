@@ -23,11 +23,13 @@ ControlOutput MbcController::compute(const Measurement& m, std::span<const doubl
   const Vec2 d_hat{state[0], state[1]};          // deflection estimate d^ (rad)
   const Vec2 qe_hat = m.q_rad - d_hat;           // link angle estimate (rad)
   const Vec2 inv_xi = model_.damping.cwiseInverse();
-  // dqe^ = dq - (Ge^ - k^ d^) / xi^ = v0 - Ge^ / xi^.
-  const Vec2 v0 = m.dq_rad_per_s + model_.stiffness.cwiseProduct(d_hat).cwiseProduct(inv_xi);
   const Mat2 a_hat = mass_matrix(model_.inertia, qe_hat(1));
+  const double h = model_.inertia.beta_kg_m2 * std::sin(qe_hat(1));  // Coriolis coefficient (kg m^2)
+  const Mat2 friction_jacobian = friction_torque_velocity_jacobian(
+      model_.dry_friction, model_.viscous_friction, m.dq_rad_per_s, model_.sign_velocity_scale);
   ControlOutput out;
   out.link_estimate_rad = qe_hat;
+
   if (rate_ == DeflectionRate::previous_torque) {
     const Vec2 previous_torque{state[2], state[3]};
     const Vec2 dd_hat = (elastic_torque_estimate(m, previous_torque) - model_.stiffness.cwiseProduct(d_hat))
@@ -35,38 +37,82 @@ ControlOutput MbcController::compute(const Measurement& m, std::span<const doubl
     const Vec2 dqe_hat = m.dq_rad_per_s - dd_hat;
     const Vec2 u = r.ddq_rad_per_s2 + gains_.kp.cwiseProduct(r.q_rad - qe_hat) +
                    gains_.kd.cwiseProduct(r.dq_rad_per_s - dqe_hat);
-    out.torque_N_m = a_hat * u + coriolis_torque(model_.inertia, qe_hat(1), dqe_hat) +
+    out.torque_N_m = a_hat * u + coriolis_torque_from_h(h, dqe_hat) +
                      friction_torque(model_.dry_friction, model_.viscous_friction, m.dq_rad_per_s,
                                      model_.sign_velocity_scale);
+    // dqe^ depends on dq directly and through Fv^ dq in Ge^.
+    const Mat2 ddqe_ddq = Mat2::Identity() + Mat2(inv_xi.asDiagonal()) * friction_jacobian;
+    out.torque_speed_jacobian =
+        (-a_hat * gains_.kd.asDiagonal() + coriolis_torque_velocity_jacobian_from_h(h, dqe_hat)) * ddqe_ddq +
+        friction_jacobian;
     out.ok = out.torque_N_m.allFinite();
     return out;
   }
+
+  // dqe^ = dq - (Ge^ - k^ d^) / xi^ = v0 - Ge^ / xi^.
+  const Vec2 v0 = m.dq_rad_per_s + model_.stiffness.cwiseProduct(d_hat).cwiseProduct(inv_xi);
   const Vec2 u_static = r.ddq_rad_per_s2 + gains_.kp.cwiseProduct(r.q_rad - qe_hat) +
                         gains_.kd.cwiseProduct(r.dq_rad_per_s - v0);
+  const Mat2 a_kd_xi = a_hat * gains_.kd.cwiseProduct(inv_xi).asDiagonal();
 
   // Newton on F(G) = G - A^ (u_static + kd G / xi^) - c^(qe^, v0 - G / xi^) = 0.
   // Affine but for the Coriolis term: two or three iterations reach round-off.
-  Vec2 ge = a_hat * u_static + coriolis_torque(model_.inertia, qe_hat(1), m.dq_rad_per_s);
+  Vec2 ge = a_hat * u_static + coriolis_torque_from_h(h, m.dq_rad_per_s);
+  Mat2 jac = Mat2::Identity();
+  Mat2 cv = Mat2::Zero();
   out.ok = false;
   for (int iteration = 0; iteration < 30; ++iteration) {
     const Vec2 dqe_hat = v0 - ge.cwiseProduct(inv_xi);
-    const Vec2 residual = ge - a_hat * (u_static + gains_.kd.cwiseProduct(ge).cwiseProduct(inv_xi)) -
-                          coriolis_torque(model_.inertia, qe_hat(1), dqe_hat);
-    const Mat2 jac = Mat2::Identity() - a_hat * gains_.kd.cwiseProduct(inv_xi).asDiagonal() +
-                     coriolis_torque_velocity_jacobian(model_.inertia, qe_hat(1), dqe_hat) * inv_xi.asDiagonal();
-    const Eigen::PartialPivLU<Mat2> lu(jac);
-    if (!std::isfinite(lu.determinant()) || std::abs(lu.determinant()) < 1e-300) break;
-    const Vec2 step = lu.solve(residual);
+    cv = coriolis_torque_velocity_jacobian_from_h(h, dqe_hat);
+    const Vec2 residual = ge - a_hat * u_static - a_kd_xi * ge - coriolis_torque_from_h(h, dqe_hat);
+    jac = Mat2::Identity() - a_kd_xi + cv * inv_xi.asDiagonal();
+    const double det = jac.determinant();
+    if (!std::isfinite(det) || det == 0) break;
+    const Vec2 step = jac.inverse() * residual;
     ge -= step;
     if (!ge.allFinite()) break;
-    if (step.norm() <= 1e-13 * (1 + ge.norm())) {
+    if (step.norm() <= 1e-14 * (1 + ge.norm())) {
       out.ok = true;
       break;
     }
   }
   out.torque_N_m = ge + friction_torque(model_.dry_friction, model_.viscous_friction, m.dq_rad_per_s,
                                         model_.sign_velocity_scale);
+  // Implicit function theorem: dF/dG dG + dF/ddq ddq = 0 with
+  // dF/ddq = A^ kd - dc^/ddqe (since du_static/ddq = -kd and dv0/ddq = I).
+  if (out.ok) {
+    out.torque_speed_jacobian = -jac.inverse() * (Mat2(a_hat * gains_.kd.asDiagonal()) - cv) + friction_jacobian;
+  }
   return out;
+}
+
+bool MbcController::implicit_form(const Measurement& m, std::span<const double> state, const Vec2& ge,
+                                  ImplicitLawEvaluation& out) const {
+  if (rate_ != DeflectionRate::implicit) return false;
+  const JointReference r = move_.at(m.t_s);
+  const Vec2 d_hat{state[0], state[1]};
+  const Vec2 qe_hat = m.q_rad - d_hat;
+  const Vec2 inv_xi = model_.damping.cwiseInverse();
+  const Mat2 a_hat = mass_matrix(model_.inertia, qe_hat(1));
+  const double h = model_.inertia.beta_kg_m2 * std::sin(qe_hat(1));
+  // dqe^ = dq - (Ge^ - k^ d^) / xi^.
+  const Vec2 dqe_hat = m.dq_rad_per_s - (ge - model_.stiffness.cwiseProduct(d_hat)).cwiseProduct(inv_xi);
+  const Vec2 u = r.ddq_rad_per_s2 + gains_.kp.cwiseProduct(r.q_rad - qe_hat) +
+                 gains_.kd.cwiseProduct(r.dq_rad_per_s - dqe_hat);
+  const Mat2 cv = coriolis_torque_velocity_jacobian_from_h(h, dqe_hat);
+  // residual = Ge^ - A^ u - c^(qe^, dqe^); d dqe^/d dq = I, d dqe^/d Ge^ = -1/xi^.
+  const Mat2 du_ddqe = -Mat2(gains_.kd.asDiagonal());
+  out.residual = ge - a_hat * u - coriolis_torque_from_h(h, dqe_hat);
+  out.residual_speed_jacobian = -(a_hat * du_ddqe + cv);
+  out.residual_unknown_jacobian = Mat2::Identity() + (a_hat * du_ddqe + cv) * inv_xi.asDiagonal();
+  // torque = Ge^ + Fs^ sign(dq) + Fv^ dq.
+  out.torque_N_m = ge + friction_torque(model_.dry_friction, model_.viscous_friction, m.dq_rad_per_s,
+                                        model_.sign_velocity_scale);
+  out.torque_speed_jacobian = friction_torque_velocity_jacobian(model_.dry_friction, model_.viscous_friction,
+                                                                m.dq_rad_per_s, model_.sign_velocity_scale);
+  out.torque_unknown_jacobian = Mat2::Identity();
+  out.link_estimate_rad = qe_hat;
+  return true;
 }
 
 void MbcController::state_derivative(const Measurement& m, std::span<const double> state, const Vec2& torque,

@@ -1,5 +1,6 @@
 #include "flextune/rigid_controller.hpp"
 
+#include <cmath>
 #include <utility>
 
 namespace flextune {
@@ -11,11 +12,16 @@ ControlOutput RigidController::compute(const Measurement& m, std::span<const dou
   const JointReference r = move_.at(m.t_s);
   const Vec2 u = r.ddq_rad_per_s2 + gains_.kp.cwiseProduct(r.q_rad - m.q_rad) +
                  gains_.kd.cwiseProduct(r.dq_rad_per_s - m.dq_rad_per_s);
+  const Mat2 a_hat = mass_matrix(model_.inertia, m.q_rad(1));
+  const double h = model_.inertia.beta_kg_m2 * std::sin(m.q_rad(1));
   ControlOutput out;
-  out.torque_N_m = mass_matrix(model_.inertia, m.q_rad(1)) * u +
-                   coriolis_torque(model_.inertia, m.q_rad(1), m.dq_rad_per_s) +
+  out.torque_N_m = a_hat * u + coriolis_torque_from_h(h, m.dq_rad_per_s) +
                    friction_torque(model_.dry_friction, model_.viscous_friction, m.dq_rad_per_s,
                                    model_.sign_velocity_scale);
+  out.torque_speed_jacobian =
+      -a_hat * gains_.kd.asDiagonal() + coriolis_torque_velocity_jacobian_from_h(h, m.dq_rad_per_s) +
+      friction_torque_velocity_jacobian(model_.dry_friction, model_.viscous_friction, m.dq_rad_per_s,
+                                        model_.sign_velocity_scale);
   out.link_estimate_rad = m.q_rad;
   return out;
 }

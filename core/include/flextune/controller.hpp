@@ -57,6 +57,24 @@ struct ControlOutput {
   Vec2 torque_N_m = Vec2::Zero();  ///< motor torque Gm (N m)
   Vec2 link_estimate_rad = Vec2::Zero();  ///< the link angle the law believes (rad)
   bool ok = true;  ///< false when an internal algebraic loop has no solution
+  /// d torque / d measured speed (N m s/rad), without the jump of a dry-friction
+  /// feedback Fs^ sign(dq): what the Jm = 0 torque/speed loop needs.
+  Mat2 torque_speed_jacobian = Mat2::Zero();
+};
+
+/// A law whose torque is defined implicitly through an internal unknown w
+/// (MBC: w = Ge^, the elastic-torque estimate) written as residual(dq, w) = 0
+/// and torque(dq, w). Solving w for a given dq can be singular where the
+/// closed loop with the plant is not (MBC: where an eigenvalue of
+/// A^ kd / xi^ equals 1), so the Jm = 0 loop solves (dq, w) together.
+struct ImplicitLawEvaluation {
+  Vec2 residual = Vec2::Zero();
+  Mat2 residual_speed_jacobian = Mat2::Zero();    ///< d residual / d dq
+  Mat2 residual_unknown_jacobian = Mat2::Zero();  ///< d residual / d w
+  Vec2 torque_N_m = Vec2::Zero();                 ///< torque(dq, w) (N m)
+  Mat2 torque_speed_jacobian = Mat2::Zero();      ///< without the Fs^ sign(dq) jump
+  Mat2 torque_unknown_jacobian = Mat2::Zero();
+  Vec2 link_estimate_rad = Vec2::Zero();
 };
 
 enum class LawKind { mbc, rigid, feedforward_pd };
@@ -81,6 +99,13 @@ class Controller {
 
   /// Torque from the measurement and internal state.
   [[nodiscard]] virtual ControlOutput compute(const Measurement& m, std::span<const double> state) const = 0;
+
+  /// True, with the evaluation filled, for laws with an internal unknown (see
+  /// ImplicitLawEvaluation); `w` is the unknown's trial value.
+  virtual bool implicit_form(const Measurement& /*m*/, std::span<const double> /*state*/, const Vec2& /*w*/,
+                             ImplicitLawEvaluation& /*out*/) const {
+    return false;
+  }
 
   /// Continuous-time derivative of the internal state given the torque issued.
   virtual void state_derivative(const Measurement& /*m*/, std::span<const double> /*state*/,

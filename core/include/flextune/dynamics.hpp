@@ -45,6 +45,11 @@ Mat2 coriolis_torque_velocity_jacobian(const InertialConstants& c, double q2_rad
 /// d c / d q2 (N m / rad).
 Vec2 coriolis_torque_derivative_q2(const InertialConstants& c, double q2_rad, const Vec2& dq);
 
+/// The same terms from a precomputed h = beta sin q2 (kg m^2), for inner
+/// loops that would otherwise evaluate the sine again and again.
+Vec2 coriolis_torque_from_h(double h, const Vec2& dq);
+Mat2 coriolis_torque_velocity_jacobian_from_h(double h, const Vec2& dq);
+
 /// Kinetic energy of the links, 1/2 dq' A dq (J).
 double link_kinetic_energy(const InertialConstants& c, double q2_rad, const Vec2& dq);
 
@@ -52,6 +57,10 @@ double link_kinetic_energy(const InertialConstants& c, double q2_rad, const Vec2
 /// replaces sign(v) by tanh(v / scale); 0 gives the exact sign with sign(0) = 0.
 Vec2 friction_torque(const Vec2& dry_N_m, const Vec2& viscous_N_m_s, const Vec2& dq,
                      double sign_velocity_scale = 0.0);
+
+/// d(friction)/d dq (N m s/rad); the exact sign's jump at 0 is left out.
+Mat2 friction_torque_velocity_jacobian(const Vec2& dry_N_m, const Vec2& viscous_N_m_s, const Vec2& dq,
+                                       double sign_velocity_scale = 0.0);
 
 /// sign(v) (exact, with sign(0) = 0) or tanh(v / scale) when scale > 0.
 double friction_sign(double v, double scale);

@@ -31,6 +31,8 @@ class MbcController final : public Controller {
     return model_.sign_velocity_scale > 0 ? Vec2::Zero() : model_.dry_friction;
   }
   [[nodiscard]] ControlOutput compute(const Measurement& m, std::span<const double> state) const override;
+  bool implicit_form(const Measurement& m, std::span<const double> state, const Vec2& w,
+                     ImplicitLawEvaluation& out) const override;
   void state_derivative(const Measurement& m, std::span<const double> state, const Vec2& torque,
                         std::span<double> dstate) const override;
   void advance_state(const Measurement& m, std::span<double> state, const Vec2& torque,
