@@ -225,7 +225,8 @@ class LawRun {
       plant_.jacobian(y, applied, jac);
       return 0;
     };
-    if (plant_.reduced_order()) {
+    // Kinks only exist where there is dry friction to stick on.
+    if (plant_.reduced_order() && robot_.dry_friction().maxCoeff() > 0) {
       system.switching_functions = 4;
       system.switching = [&](double, std::span<const double> y, std::span<double> g) {
         plant_.dead_zone_switching(y, applied, g);
