@@ -319,6 +319,7 @@ SimulationResult simulate(const Scenario& scenario, const SimulationOptions& opt
   SimulationResult r;
   r.scenario_name = scenario.name;
   r.move_duration_s = move.duration_s();
+  r.precision_band_m = scenario.precision_band_m;
   r.start_tip_m = forward_kinematics(robot.lengths_m(), move.start());
   r.goal_tip_m = forward_kinematics(robot.lengths_m(), move.goal());
   for (size_t i = 0; i < scenario.laws.size(); ++i) r.laws.push_back(LawRun(scenario, i, options).run());

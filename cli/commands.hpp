@@ -1,0 +1,16 @@
+// The subcommands of `flextune`; each registers its options on the CLI11 app
+// and returns the function that runs it (exit status).
+#pragma once
+
+#include <CLI/CLI.hpp>
+
+#include <functional>
+
+namespace flextune::cli {
+
+using Command = std::function<int()>;
+
+Command add_simulate_command(CLI::App& app);
+Command add_modal_command(CLI::App& app);
+
+}  // namespace flextune::cli
