@@ -18,6 +18,13 @@ namespace {
 
 using Clock = std::chrono::steady_clock;
 
+/// Copies the integrator's counters into the result on every way out of a run.
+struct StatsOnExit {
+  LawResult& result;
+  const CvodeIntegrator& ode;
+  ~StatsOnExit() { result.integrator_stats = ode.stats(); }
+};
+
 /// Everything one law's run needs, built once from the scenario.
 class LawRun {
  public:
@@ -102,6 +109,10 @@ class LawRun {
       return diverge(t, "tip error " + format_number(tip_error) + " m exceeds divergence_tip_error_m = " +
                             format_number(s_.divergence_tip_error_m) + " m");
     }
+    // The step count and the clock are read every 64 samples: reading them
+    // at every sample cost a fifth of a fast run.
+    if (++samples_since_check_ < 64) return true;
+    samples_since_check_ = 0;
     result_.integrator_stats = ode.stats();
     if (result_.integrator_stats.steps > s_.integrator.max_steps) {
       return diverge(t, "more than integrator.max_steps = " + std::to_string(s_.integrator.max_steps) +
@@ -170,7 +181,9 @@ class LawRun {
     // Jm = 0, an implicitly solved speed. CVODE's difference quotients cost
     // n extra evaluations per Jacobian update, which it rarely needs.
     CvodeIntegrator ode(system, y0, 0.0, cvode_settings());
+    const StatsOnExit final_stats{result_, ode};
 
+    const bool full_samples = options_.record_series || static_cast<bool>(options_.on_sample);
     const long n_out = output_count();
     for (long j = 0; j < n_out; ++j) {
       const double t = output_time(j);
@@ -179,12 +192,17 @@ class LawRun {
         return;
       }
       const auto y = ode.state();
+      PlantState ps = plant_.unpack(y.first(static_cast<size_t>(np)));
+      if (!full_samples) {
+        // Metrics need the link and motor angles only: skip the law.
+        if (!record(t, ps, Vec2::Zero(), ps.q, ode)) return;
+        continue;
+      }
       const LoopSolution sol = evaluate(t, y);
       if (!sol.converged) {
         diverge(t, "the torque/speed loop has no solution (algebraic loop)");
         return;
       }
-      PlantState ps = plant_.unpack(y.first(static_cast<size_t>(np)));
       ps.dq = sol.measurement.dq_rad_per_s;
       if (!record(t, ps, sol.output.torque_N_m, sol.output.link_estimate_rad, ode)) return;
     }
@@ -234,6 +252,7 @@ class LawRun {
       };
     }
     CvodeIntegrator ode(system, y0, 0.0, cvode_settings());
+    const StatsOnExit final_stats{result_, ode};
 
     std::deque<Vec2> pending(static_cast<size_t>(s_.timing.delay_samples), Vec2::Zero());
     Vec2 previous_q = move_.start();
@@ -298,6 +317,7 @@ class LawRun {
   Vec2 goal_tip_;
   MetricsAccumulator metrics_;
   Clock::time_point started_;
+  int samples_since_check_ = 0;
   LawResult result_;
 };
 
