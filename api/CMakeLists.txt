@@ -1,0 +1,19 @@
+# The contract: JSON Schemas, and the one place where JSON becomes C++
+# structs (and results become JSON, CSV and tables). The CLI, the server and
+# the presets all go through it.
+add_library(flextune_api STATIC
+  src/degrees.cpp
+  src/document.cpp
+  src/json_reader.cpp
+  src/json_writer.cpp
+  src/robot_directory.cpp
+  src/robot_json.cpp
+  src/scenario_file.cpp
+  src/scenario_json.cpp
+)
+target_include_directories(flextune_api PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+target_link_libraries(flextune_api
+  PUBLIC flextune_core nlohmann_json::nlohmann_json
+  PRIVATE flextune_warnings)
+# Where the schema files live, for tests and tools that check documents.
+set(FLEXTUNE_SCHEMA_DIR ${CMAKE_CURRENT_SOURCE_DIR}/schemas CACHE INTERNAL "JSON Schemas of the API")

@@ -1,0 +1,77 @@
+// The JSON spelling of every enumeration of a scenario, in one table each, so
+// the parser, the writer, the schemas (checked by a test) and the messages
+// ("must be one of: ...") use the same words.
+#pragma once
+
+#include <array>
+#include <optional>
+#include <cstddef>
+#include <string>
+#include <string_view>
+
+#include "flextune/scenario.hpp"
+
+namespace flextune::api {
+
+template <class E>
+struct EnumName {
+  std::string_view name;
+  E value;
+};
+
+inline constexpr std::array<EnumName<MoveSpace>, 2> kMoveSpaceNames{{
+    {"joint", MoveSpace::joint},
+    {"cartesian", MoveSpace::cartesian},
+}};
+inline constexpr std::array<EnumName<Elbow>, 2> kElbowNames{{
+    {"negative", Elbow::negative},
+    {"positive", Elbow::positive},
+}};
+inline constexpr std::array<EnumName<TimingMode>, 2> kTimingModeNames{{
+    {"continuous", TimingMode::continuous},
+    {"sampled", TimingMode::sampled},
+}};
+inline constexpr std::array<EnumName<VelocityMeasurement>, 2> kVelocityMeasurementNames{{
+    {"exact", VelocityMeasurement::exact},
+    {"backward_difference", VelocityMeasurement::backward_difference},
+}};
+inline constexpr std::array<EnumName<LawKind>, 3> kLawKindNames{{
+    {"mbc", LawKind::mbc},
+    {"rigid", LawKind::rigid},
+    {"feedforward_pd", LawKind::feedforward_pd},
+}};
+inline constexpr std::array<EnumName<MbcDeflectionRate>, 3> kMbcDeflectionRateNames{{
+    {"automatic", MbcDeflectionRate::automatic},
+    {"implicit", MbcDeflectionRate::implicit},
+    {"previous_torque", MbcDeflectionRate::previous_torque},
+}};
+
+/// The JSON name of `value`; empty when the table lacks it (a programming error).
+template <class E, std::size_t N>
+std::string_view enum_to_name(const std::array<EnumName<E>, N>& table, E value) {
+  for (const auto& entry : table) {
+    if (entry.value == value) return entry.name;
+  }
+  return {};
+}
+
+template <class E, std::size_t N>
+std::optional<E> enum_from_name(const std::array<EnumName<E>, N>& table, std::string_view name) {
+  for (const auto& entry : table) {
+    if (entry.name == name) return entry.value;
+  }
+  return std::nullopt;
+}
+
+/// "a, b, c": the names of a table, for messages and documentation.
+template <class E, std::size_t N>
+std::string enum_name_list(const std::array<EnumName<E>, N>& table) {
+  std::string text;
+  for (const auto& entry : table) {
+    if (!text.empty()) text += ", ";
+    text += entry.name;
+  }
+  return text;
+}
+
+}  // namespace flextune::api

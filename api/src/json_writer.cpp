@@ -1,0 +1,24 @@
+#include "json_writer.hpp"
+
+#include <cmath>
+
+namespace flextune::api::detail {
+
+nlohmann::json number_or_null(double value) {
+  if (!std::isfinite(value)) return nullptr;
+  return value;
+}
+
+nlohmann::json number_or_null(const std::optional<double>& value) {
+  return value ? number_or_null(*value) : nlohmann::json(nullptr);
+}
+
+nlohmann::json pair_json(const Vec2& value) {
+  return nlohmann::json::array({number_or_null(value(0)), number_or_null(value(1))});
+}
+
+nlohmann::json pair_json(const std::array<double, 2>& value) {
+  return nlohmann::json::array({number_or_null(value[0]), number_or_null(value[1])});
+}
+
+}  // namespace flextune::api::detail

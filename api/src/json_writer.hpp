@@ -1,0 +1,24 @@
+// Writing numbers to JSON. JSON has no NaN or infinity and nlohmann would
+// silently write null for them; every number the API emits goes through
+// these helpers, which make that mapping explicit and checked. Internal to
+// flextune_api.
+#pragma once
+
+#include <array>
+#include <optional>
+
+#include <nlohmann/json.hpp>
+
+#include "flextune/types.hpp"
+
+namespace flextune::api::detail {
+
+/// `value` when finite, otherwise null.
+nlohmann::json number_or_null(double value);
+/// `value` when present and finite, otherwise null ("never" in metrics).
+nlohmann::json number_or_null(const std::optional<double>& value);
+/// [v0, v1], each finite or null.
+nlohmann::json pair_json(const Vec2& value);
+nlohmann::json pair_json(const std::array<double, 2>& value);
+
+}  // namespace flextune::api::detail

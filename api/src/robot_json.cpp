@@ -1,0 +1,137 @@
+#include "flextune/api/robot_json.hpp"
+
+#include <cmath>
+#include <limits>
+
+#include "degrees.hpp"
+#include "flextune/api/document.hpp"
+#include "flextune/api/keys.hpp"
+#include "json_reader.hpp"
+#include "json_writer.hpp"
+#include "robot_reader.hpp"
+
+namespace flextune::api {
+
+bool is_valid_robot_id(const std::string& id) {
+  if (id.empty() || id.size() > 64) return false;
+  for (const char c : id) {
+    if (!((c >= 'a' && c <= 'z') || (c >= '0' && c <= '9') || c == '-')) return false;
+  }
+  return true;
+}
+
+namespace detail {
+namespace {
+
+void read_joint(const ObjectReader& r, JointParameters& j) {
+  constexpr auto req = Presence::required;
+  r.read("length_m", j.length_m, req);
+  r.read("mass_kg", j.mass_kg, req);
+  r.read("com_distance_m", j.com_distance_m, req);
+  r.read("inertia_kg_m2", j.inertia_kg_m2, req);
+  r.read("dry_friction_N_m", j.dry_friction_N_m, req);
+  r.read("viscous_friction_N_m_s_per_rad", j.viscous_friction_N_m_s_per_rad, req);
+  r.read("stiffness_N_m_per_rad", j.stiffness_N_m_per_rad, req);
+  r.read("damping_N_m_s_per_rad", j.damping_N_m_s_per_rad, req);
+  double degrees = 0;
+  if (r.read("max_velocity_deg_per_s", degrees, req)) j.max_velocity_rad_per_s = degrees_to_radians(degrees);
+  if (r.read("max_acceleration_deg_per_s2", degrees, req)) {
+    j.max_acceleration_rad_per_s2 = degrees_to_radians(degrees);
+  }
+}
+
+void read_modes(const ObjectReader& r, MeasuredModes& m) {
+  double q2_deg = 0;
+  if (r.read("q2_deg", q2_deg, Presence::required)) m.q2_rad = degrees_to_radians(q2_deg);
+  r.read("frequencies_Hz", m.frequencies_Hz, Presence::required);
+  m.damping_ratios = {std::numeric_limits<double>::quiet_NaN(), std::numeric_limits<double>::quiet_NaN()};
+  r.read("damping_ratios", m.damping_ratios);
+}
+
+}  // namespace
+
+void read_robot(IssueList& issues, const json& robot, const std::string& path, RobotParameters& out) {
+  const ObjectReader r(issues, &robot, path, kRobotKeys);
+  if (!r.valid()) return;
+  if (r.read("id", out.id, Presence::required) && !is_valid_robot_id(out.id)) {
+    issues.add(r.field("id"), json_text(r.find("id")->get<std::string>()), kRobotIdRule);
+  }
+  r.read("name", out.name, Presence::required);
+  std::string source;
+  r.read("source", source);  // accepted for provenance; RobotParameters does not keep it
+
+  if (const json* joints = r.find("joints", Presence::required)) {
+    if (!joints->is_array() || joints->size() != static_cast<std::size_t>(kJoints)) {
+      issues.add(r.field("joints"), json_text(*joints), "must be an array of 2 objects");
+    } else {
+      for (std::size_t i = 0; i < out.joints.size(); ++i) {
+        const ObjectReader joint(issues, &(*joints)[i], index_path(r.field("joints"), i), kJointKeys);
+        if (joint.valid()) read_joint(joint, out.joints[i]);
+      }
+    }
+  }
+  if (const json* modes = r.array("measured_modes")) {
+    out.measured_modes.clear();
+    for (std::size_t i = 0; i < modes->size(); ++i) {
+      const ObjectReader mode(issues, &(*modes)[i], index_path(r.field("measured_modes"), i), kMeasuredModesKeys);
+      MeasuredModes m;
+      if (mode.valid()) read_modes(mode, m);
+      out.measured_modes.push_back(m);
+    }
+  }
+}
+
+}  // namespace detail
+
+RobotParameters robot_from_json(const nlohmann::json& robot, const std::string& field_prefix) {
+  check_document_limits(robot);
+  detail::IssueList issues;
+  RobotParameters parameters;
+  detail::read_robot(issues, robot, field_prefix, parameters);
+  try {
+    validate_robot_parameters(parameters, field_prefix);
+  } catch (const ValidationError& e) {
+    issues.add_unreported(e.issues());
+  }
+  issues.throw_if_any();
+  return parameters;
+}
+
+nlohmann::json robot_to_json(const RobotParameters& robot) {
+  using detail::number_or_null;
+  nlohmann::json j;
+  j["id"] = robot.id;
+  j["name"] = robot.name;
+  j["joints"] = nlohmann::json::array();
+  for (const auto& joint : robot.joints) {
+    j["joints"].push_back({
+        {"length_m", number_or_null(joint.length_m)},
+        {"mass_kg", number_or_null(joint.mass_kg)},
+        {"com_distance_m", number_or_null(joint.com_distance_m)},
+        {"inertia_kg_m2", number_or_null(joint.inertia_kg_m2)},
+        {"dry_friction_N_m", number_or_null(joint.dry_friction_N_m)},
+        {"viscous_friction_N_m_s_per_rad", number_or_null(joint.viscous_friction_N_m_s_per_rad)},
+        {"stiffness_N_m_per_rad", number_or_null(joint.stiffness_N_m_per_rad)},
+        {"damping_N_m_s_per_rad", number_or_null(joint.damping_N_m_s_per_rad)},
+        {"max_velocity_deg_per_s", number_or_null(detail::radians_to_degrees(joint.max_velocity_rad_per_s))},
+        {"max_acceleration_deg_per_s2",
+         number_or_null(detail::radians_to_degrees(joint.max_acceleration_rad_per_s2))},
+    });
+  }
+  if (!robot.measured_modes.empty()) {
+    j["measured_modes"] = nlohmann::json::array();
+    for (const auto& mode : robot.measured_modes) {
+      nlohmann::json m = {{"q2_deg", number_or_null(detail::radians_to_degrees(mode.q2_rad))},
+                          {"frequencies_Hz", detail::pair_json(mode.frequencies_Hz)}};
+      // NaN marks "not measured" and round-trips as an absent key; a single
+      // NaN of the pair cannot be written and becomes null.
+      if (!(std::isnan(mode.damping_ratios[0]) && std::isnan(mode.damping_ratios[1]))) {
+        m["damping_ratios"] = detail::pair_json(mode.damping_ratios);
+      }
+      j["measured_modes"].push_back(m);
+    }
+  }
+  return j;
+}
+
+}  // namespace flextune::api
