@@ -2,14 +2,18 @@
 # structs (and results become JSON, CSV and tables). The CLI, the server and
 # the presets all go through it.
 add_library(flextune_api STATIC
+  src/comparison_table.cpp
   src/degrees.cpp
   src/document.cpp
   src/json_reader.cpp
   src/json_writer.cpp
+  src/result_csv.cpp
+  src/result_json.cpp
   src/robot_directory.cpp
   src/robot_json.cpp
   src/scenario_file.cpp
   src/scenario_json.cpp
+  src/series_columns.cpp
 )
 target_include_directories(flextune_api PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(flextune_api

@@ -1,0 +1,21 @@
+// The comparison of the paper's Table 4, one row per law: max |ex| and
+// max |ey| (mm), the gains Kp and Kd, time to stay within the precision band
+// (s, or "never"), final tip error (m), plus the status, the peak deflection
+// per joint (mrad) and the 5 % settling time (s).
+#pragma once
+
+#include <string>
+
+#include "flextune/simulation.hpp"
+
+namespace flextune::api {
+
+/// A Markdown table. `precision_band_m` only names the time-to-precision
+/// column ("time to 1 um (s)"): the metric itself was computed with the
+/// scenario's band, which SimulationResult does not carry.
+std::string comparison_table_markdown(const SimulationResult& result, double precision_band_m = 1e-6);
+
+/// The same table as aligned plain text for a terminal.
+std::string comparison_table_text(const SimulationResult& result, double precision_band_m = 1e-6);
+
+}  // namespace flextune::api

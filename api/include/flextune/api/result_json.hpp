@@ -1,0 +1,23 @@
+// Results as JSON (api/schemas/result.schema.json). Metric names carry their
+// unit; a metric that never happened (time to precision, 5 % settling) is
+// null. No NaN or infinity is ever written: a non-finite number becomes null
+// explicitly rather than by nlohmann's silent conversion.
+#pragma once
+
+#include <nlohmann/json.hpp>
+
+#include "flextune/simulation.hpp"
+
+namespace flextune::api {
+
+/// One law's run; `include_series` adds "series", an object of columns
+/// (arrays named like series_columns(), one element per sample).
+nlohmann::json law_result_to_json(const LawResult& result, bool include_series);
+
+/// Every law of a run, with the scenario name and the move.
+nlohmann::json simulation_result_to_json(const SimulationResult& result, bool include_series);
+
+/// The metrics object of a law result.
+nlohmann::json metrics_to_json(const LawMetrics& metrics);
+
+}  // namespace flextune::api

@@ -1,0 +1,79 @@
+#include "flextune/api/result_json.hpp"
+
+#include "flextune/api/enum_names.hpp"
+#include "flextune/api/scenario_json.hpp"
+#include "flextune/api/series_columns.hpp"
+#include "json_writer.hpp"
+
+namespace flextune::api {
+
+using detail::number_or_null;
+using detail::pair_json;
+using nlohmann::json;
+
+json metrics_to_json(const LawMetrics& m) {
+  return {
+      {"max_abs_ex_m", number_or_null(m.max_abs_ex_m)},
+      {"max_abs_ey_m", number_or_null(m.max_abs_ey_m)},
+      {"mean_tip_error_m", number_or_null(m.mean_tip_error_m)},
+      {"std_tip_error_m", number_or_null(m.std_tip_error_m)},
+      {"mean_abs_joint_error_rad", pair_json(m.mean_abs_joint_error_rad)},
+      {"std_joint_error_rad", pair_json(m.std_joint_error_rad)},
+      {"time_to_precision_s", number_or_null(m.time_to_precision_s)},
+      {"final_tip_error_m", number_or_null(m.final_tip_error_m)},
+      {"peak_deflection_rad", pair_json(m.peak_deflection_rad)},
+      {"settling_time_5pct_s", number_or_null(m.settling_time_5pct_s)},
+      {"samples", m.samples},
+  };
+}
+
+json law_result_to_json(const LawResult& r, bool include_series) {
+  const auto& e = r.model_error;
+  const auto& st = r.integrator_stats;
+  json j = {
+      {"label", r.label},
+      {"law", enum_to_name(kLawKindNames, r.settings.kind)},
+      {"status", run_status_name(r.status)},
+      {"end_time_s", number_or_null(r.end_time_s)},
+      {"diverged_reason", r.diverged_reason},
+      {"gains", {{"kp", pair_json(r.gains.kp)}, {"kd", pair_json(r.gains.kd)}}},
+      {"model_error_percent",
+       {{"inertia", number_or_null(e.inertia)},
+        {"stiffness", number_or_null(e.stiffness)},
+        {"damping", number_or_null(e.damping)},
+        {"friction", number_or_null(e.friction)}}},
+      {"metrics", metrics_to_json(r.metrics)},
+      {"integrator",
+       {{"steps", st.steps},
+        {"rhs_evaluations", st.rhs_evaluations},
+        {"jacobian_evaluations", st.jacobian_evaluations},
+        {"error_test_failures", st.error_test_failures},
+        {"nonlinear_convergence_failures", st.nonlinear_convergence_failures}}},
+      {"wall_time_s", number_or_null(r.wall_time_s)},
+      {"settings", law_settings_to_json(r.settings)},
+  };
+  if (include_series) {
+    json series = json::object();
+    for (const auto& column : series_columns()) {
+      json values = json::array();
+      for (const auto& sample : r.series) values.push_back(number_or_null(column.value(sample)));
+      series[std::string(column.name)] = std::move(values);
+    }
+    j["series"] = std::move(series);
+  }
+  return j;
+}
+
+json simulation_result_to_json(const SimulationResult& r, bool include_series) {
+  json laws = json::array();
+  for (const auto& law : r.laws) laws.push_back(law_result_to_json(law, include_series));
+  return {
+      {"scenario", r.scenario_name},
+      {"move_duration_s", number_or_null(r.move_duration_s)},
+      {"start_tip_m", pair_json(r.start_tip_m)},
+      {"goal_tip_m", pair_json(r.goal_tip_m)},
+      {"laws", std::move(laws)},
+  };
+}
+
+}  // namespace flextune::api
