@@ -3,6 +3,7 @@ add_library(flextune_core
   src/algebraic_loop.cpp
   src/controller.cpp
   src/cvode_integrator.cpp
+  src/difference_jacobian.cpp
   src/dynamics.cpp
   src/errors.cpp
   src/feedforward_pd_controller.cpp

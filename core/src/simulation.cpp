@@ -2,11 +2,13 @@
 
 #include <chrono>
 #include <cmath>
+#include <algorithm>
 #include <deque>
 #include <optional>
 #include <vector>
 
 #include "flextune/algebraic_loop.hpp"
+#include "flextune/difference_jacobian.hpp"
 #include "flextune/errors.hpp"
 #include "flextune/kinematics.hpp"
 
@@ -177,9 +179,15 @@ class LawRun {
       }
       return 0;
     };
-    // No analytic Jacobian here: the closed loop contains the law and, for
-    // Jm = 0, an implicitly solved speed. CVODE's difference quotients cost
-    // n extra evaluations per Jacobian update, which it rarely needs.
+    // No analytic Jacobian: the closed loop contains the law and, for Jm = 0,
+    // an implicitly solved speed. See difference_jacobian.hpp for why not
+    // CVODE's own difference quotients. Typical magnitudes: 1 rad and 1 rad/s
+    // for the plant, 1e-6 rad for a law's deflection estimate.
+    std::vector<double> magnitude(static_cast<size_t>(np + nc), 1.0);
+    std::fill(magnitude.begin() + np, magnitude.end(), 1e-6);
+    system.jacobian = [&](double t, std::span<const double> y, std::span<double> jac) {
+      return central_difference_jacobian(system.rhs, t, y, magnitude, jac);
+    };
     CvodeIntegrator ode(system, y0, 0.0, cvode_settings());
     const StatsOnExit final_stats{result_, ode};
 
