@@ -2,7 +2,10 @@
 # and the agreement of the parser with the JSON Schemas.
 add_executable(flextune_api_tests
   test_document.cpp
+  test_robot_directory.cpp
   test_robot_json.cpp
+  test_round_trip.cpp
+  test_scenario_semantics.cpp
   test_scenario_structure.cpp
 )
 target_link_libraries(flextune_api_tests PRIVATE flextune_api flextune_warnings GTest::gtest_main)
