@@ -2,6 +2,7 @@
 # and the agreement of the parser with the JSON Schemas.
 add_executable(flextune_api_tests
   test_document.cpp
+  test_results.cpp
   test_robot_directory.cpp
   test_robot_json.cpp
   test_round_trip.cpp
