@@ -1,0 +1,17 @@
+# Physics tests of the engine against known answers (GoogleTest).
+add_executable(flextune_core_tests
+  test_controllers.cpp
+  test_cvode.cpp
+  test_dynamics.cpp
+  test_gains.cpp
+  test_kinematics.cpp
+  test_metrics.cpp
+  test_modal.cpp
+  test_plant.cpp
+  test_simulation.cpp
+  test_trajectory.cpp
+  test_validation.cpp
+)
+target_link_libraries(flextune_core_tests PRIVATE flextune_core flextune_warnings GTest::gtest_main)
+# Test names get a "core." prefix so `ctest -R core` selects this suite.
+gtest_discover_tests(flextune_core_tests TEST_PREFIX "core." DISCOVERY_TIMEOUT 60)
