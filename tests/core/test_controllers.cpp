@@ -1,0 +1,171 @@
+// The three control laws, evaluated at single instants against their
+// equations written out again here (DESIGN.md section 4).
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <vector>
+
+#include "flextune/controller.hpp"
+#include "flextune/gains.hpp"
+#include "paper_robot.hpp"
+
+namespace flextune {
+namespace {
+
+QuinticMove paper_move() {
+  return QuinticMove(test::paper_start(), test::paper_goal(), {test::kVmax1, test::kVmax2},
+                     {test::kAmax1, test::kAmax2});
+}
+
+Vec2 sign_of(const Vec2& v) {
+  return {v(0) > 0 ? 1.0 : (v(0) < 0 ? -1.0 : 0.0), v(1) > 0 ? 1.0 : (v(1) < 0 ? -1.0 : 0.0)};
+}
+
+TEST(Controllers, ModelErrorsScaleTheModel) {
+  const RobotModel robot(test::paper_robot_parameters());
+  ModelErrorPercent e;
+  e.inertia = 12;
+  e.stiffness = -10;
+  e.damping = 3;
+  e.friction = -50;
+  const ControllerModel m = make_controller_model(robot, e);
+  const InertialConstants exact = inertial_constants(robot.parameters());
+  // Every mass and inertia scales, so do alpha, beta and delta.
+  EXPECT_NEAR(m.inertia.alpha_kg_m2, 1.12 * exact.alpha_kg_m2, 1e-14);
+  EXPECT_NEAR(m.inertia.beta_kg_m2, 1.12 * exact.beta_kg_m2, 1e-14);
+  EXPECT_NEAR(m.inertia.delta_kg_m2, 1.12 * exact.delta_kg_m2, 1e-14);
+  EXPECT_NEAR(m.stiffness(0), 0.9 * test::kK1, 1e-9);
+  EXPECT_NEAR(m.damping(1), 1.03 * test::kXi2, 1e-12);
+  EXPECT_NEAR(m.dry_friction(0), 0.5 * test::kFs1, 1e-14);
+  EXPECT_NEAR(m.viscous_friction(1), 0.5 * test::kFv2, 1e-14);
+  // The paper's printed coupling Lc1 in place of Lc2 changes beta only.
+  const ControllerModel typo = make_controller_model(robot, {}, test::kLc1);
+  EXPECT_NEAR(typo.inertia.beta_kg_m2, test::kM2 * test::kL1 * test::kLc1, 1e-14);
+  EXPECT_NEAR(typo.inertia.delta_kg_m2, exact.delta_kg_m2, 1e-14);
+}
+
+TEST(Controllers, RigidComputedTorque) {
+  const RobotModel robot(test::paper_robot_parameters());
+  const ControllerModel model = make_controller_model(robot, {});
+  const QuinticMove move = paper_move();
+  const Gains g = computed_torque_gains(0.3846);
+  const auto law = make_controller(LawKind::rigid, model, g, move);
+  EXPECT_EQ(law->kind(), LawKind::rigid);
+  EXPECT_EQ(law->state_size(), 0);
+  const Measurement m{0.3, {1.9, -1.3}, {1.2, 0.4}};
+  const JointReference r = move.at(0.3);
+  const Vec2 u = r.ddq_rad_per_s2 + g.kp.cwiseProduct(r.q_rad - m.q_rad) + g.kd.cwiseProduct(r.dq_rad_per_s - m.dq_rad_per_s);
+  const Vec2 expected = mass_matrix(model.inertia, m.q_rad(1)) * u + coriolis_torque(model.inertia, m.q_rad(1), m.dq_rad_per_s) +
+                        model.dry_friction.cwiseProduct(sign_of(m.dq_rad_per_s)) +
+                        model.viscous_friction.cwiseProduct(m.dq_rad_per_s);
+  const ControlOutput out = law->compute(m, {});
+  EXPECT_TRUE(out.ok);
+  EXPECT_LT((out.torque_N_m - expected).norm(), 1e-12 * expected.norm());
+  EXPECT_EQ(out.link_estimate_rad, m.q_rad);  // the rigid law believes q = qe
+  EXPECT_EQ(law->dry_friction_feedback(), model.dry_friction);
+}
+
+TEST(Controllers, FeedforwardPd) {
+  const RobotModel robot(test::paper_robot_parameters());
+  const ControllerModel model = make_controller_model(robot, {});
+  const QuinticMove move = paper_move();
+  Gains g;
+  g.kp = {4441.0, 1000.0};
+  g.kd = {184.0, 20.0};
+  const auto law = make_controller(LawKind::feedforward_pd, model, g, move);
+  const Measurement m{0.5, {2.1, -1.1}, {0.7, 0.9}};
+  const JointReference r = move.at(0.5);
+  const Vec2 expected = mass_matrix(model.inertia, r.q_rad(1)) * r.ddq_rad_per_s2 +
+                        coriolis_torque(model.inertia, r.q_rad(1), r.dq_rad_per_s) +
+                        model.dry_friction.cwiseProduct(sign_of(r.dq_rad_per_s)) +
+                        model.viscous_friction.cwiseProduct(r.dq_rad_per_s) + g.kp.cwiseProduct(r.q_rad - m.q_rad) +
+                        g.kd.cwiseProduct(r.dq_rad_per_s - m.dq_rad_per_s);
+  const ControlOutput out = law->compute(m, {});
+  EXPECT_LT((out.torque_N_m - expected).norm(), 1e-12 * expected.norm());
+  // Friction feed-forward on the desired speed, not the measured one: no sign(dq) feedback.
+  EXPECT_EQ(law->dry_friction_feedback(), Vec2::Zero());
+}
+
+/// Residual of MBC's equations for a torque the law returned.
+Vec2 mbc_residual(const ControllerModel& model, const Gains& g, const QuinticMove& move, const Measurement& m,
+                  const Vec2& d_hat, const Vec2& torque, const Vec2& torque_for_rate) {
+  const JointReference r = move.at(m.t_s);
+  const Vec2 friction = model.dry_friction.cwiseProduct(sign_of(m.dq_rad_per_s)) +
+                        model.viscous_friction.cwiseProduct(m.dq_rad_per_s);
+  const Vec2 ge_rate = torque_for_rate - friction;                      // Ge^ driving the spring model
+  const Vec2 dd_hat = (ge_rate - model.stiffness.cwiseProduct(d_hat)).cwiseQuotient(model.damping);
+  const Vec2 qe_hat = m.q_rad - d_hat, dqe_hat = m.dq_rad_per_s - dd_hat;
+  const Vec2 u = r.ddq_rad_per_s2 + g.kp.cwiseProduct(r.q_rad - qe_hat) + g.kd.cwiseProduct(r.dq_rad_per_s - dqe_hat);
+  return torque - (mass_matrix(model.inertia, qe_hat(1)) * u + coriolis_torque(model.inertia, qe_hat(1), dqe_hat) + friction);
+}
+
+TEST(Controllers, MbcImplicitSolvesItsAlgebraicLoop) {
+  const RobotModel robot(test::paper_robot_parameters());
+  ModelErrorPercent e;
+  e.damping = -3;
+  const ControllerModel model = make_controller_model(robot, e);
+  const QuinticMove move = paper_move();
+  const Gains g = computed_torque_gains(0.0143);
+  const auto law = make_controller(LawKind::mbc, model, g, move, true);
+  ASSERT_EQ(law->state_size(), 2);
+  std::vector<double> state(2);
+  law->initial_state(state);
+  EXPECT_EQ(state[0], 0.0);
+  EXPECT_EQ(state[1], 0.0);
+  state = {1.2e-4, -3e-4};
+  const Measurement m{0.4, {2.0, -1.2}, {1.5, 0.8}};
+  const ControlOutput out = law->compute(m, state);
+  ASSERT_TRUE(out.ok);
+  const Vec2 d_hat{state[0], state[1]};
+  EXPECT_LT((out.link_estimate_rad - (m.q_rad - d_hat)).norm(), 1e-15);
+  // With the implicit rate, the torque itself drives dd^/dt in U: residual at round-off
+  // (the terms are kp d^ a ~ 100 N m, so 1e-9 N m is 1e-11 relative).
+  EXPECT_LT(mbc_residual(model, g, move, m, d_hat, out.torque_N_m, out.torque_N_m).norm(), 1e-9);
+  // The state derivative is the spring model: xi^ dd^/dt + k^ d^ = Gm - friction.
+  std::vector<double> dstate(2);
+  law->state_derivative(m, state, out.torque_N_m, dstate);
+  const Vec2 friction = model.dry_friction.cwiseProduct(sign_of(m.dq_rad_per_s)) +
+                        model.viscous_friction.cwiseProduct(m.dq_rad_per_s);
+  for (int i = 0; i < 2; ++i) {
+    EXPECT_NEAR(dstate[static_cast<size_t>(i)],
+                (out.torque_N_m(i) - friction(i) - model.stiffness(i) * d_hat(i)) / model.damping(i), 1e-9);
+  }
+}
+
+TEST(Controllers, MbcPreviousTorqueUsesTheLastIssuedTorque) {
+  const RobotModel robot(test::paper_robot_parameters());
+  const ControllerModel model = make_controller_model(robot, {});
+  const QuinticMove move = paper_move();
+  const Gains g = computed_torque_gains(0.0143);
+  const auto law = make_controller(LawKind::mbc, model, g, move, false);
+  ASSERT_EQ(law->state_size(), 4);
+  std::vector<double> state{1.2e-4, -3e-4, 25.0, -4.0};  // d^ (rad), last torque (N m)
+  const Measurement m{0.4, {2.0, -1.2}, {1.5, 0.8}};
+  const ControlOutput out = law->compute(m, state);
+  ASSERT_TRUE(out.ok);
+  EXPECT_LT(mbc_residual(model, g, move, m, {state[0], state[1]}, out.torque_N_m, {25.0, -4.0}).norm(), 1e-9);
+}
+
+TEST(Controllers, MbcSpringModelAdvancesExactlyOverAHold) {
+  // xi^ dd^/dt + k^ d^ = Ge^ with Ge^ constant: d(h) = d_inf + (d0 - d_inf) exp(-k^ h / xi^).
+  const RobotModel robot(test::paper_robot_parameters());
+  const ControllerModel model = make_controller_model(robot, {});
+  const QuinticMove move = paper_move();
+  const auto law = make_controller(LawKind::mbc, model, computed_torque_gains(0.0143), move, true);
+  const Measurement m{0.1, {1.7, -1.5}, {0.6, 0.3}};
+  const Vec2 torque{40.0, 6.0};
+  const Vec2 friction = model.dry_friction + model.viscous_friction.cwiseProduct(m.dq_rad_per_s);  // dq > 0
+  for (double h : {1e-5, 1e-4, 1e-3, 1e-2}) {  // shorter and longer than xi/k = 0.46 ms (joint 1)
+    std::vector<double> state{1e-4, -2e-4};
+    law->advance_state(m, state, torque, h);
+    for (int i = 0; i < 2; ++i) {
+      const double d_inf = (torque(i) - friction(i)) / model.stiffness(i);
+      const double d0 = i == 0 ? 1e-4 : -2e-4;
+      const double expected = d_inf + (d0 - d_inf) * std::exp(-model.stiffness(i) * h / model.damping(i));
+      EXPECT_NEAR(state[static_cast<size_t>(i)], expected, 1e-15) << "h = " << h << " joint " << i;
+    }
+  }
+}
+
+}  // namespace
+}  // namespace flextune
