@@ -1,0 +1,7 @@
+include(GoogleTest)
+
+# Tests of the engine (physics against known answers) and of the API layer.
+add_subdirectory(core)
+if(TARGET flextune_api)
+  add_subdirectory(api)
+endif()
