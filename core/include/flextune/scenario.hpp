@@ -90,7 +90,9 @@ struct Scenario {
   ModelErrorPercent model_error;      ///< shared by every law unless it overrides
   std::vector<LawSettings> laws;
   double precision_band_m = 1e-6;     ///< tip precision band (m)
-  double output_period_s = 1e-4;      ///< time-series and metrics sampling period (s)
+  /// Time-series and metrics sampling period (s). 1 ms is five times finer
+  /// than the paper's laser tracker (5 ms) and resolves the 80 Hz mode.
+  double output_period_s = 1e-3;
   double divergence_tip_error_m = 0.05;  ///< a tip error above this ends the run as diverged (m)
   double wall_clock_budget_s = 0;     ///< 0: none; otherwise a run over budget ends as diverged (s)
   IntegratorSettings integrator;
