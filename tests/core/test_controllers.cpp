@@ -167,5 +167,108 @@ TEST(Controllers, MbcSpringModelAdvancesExactlyOverAHold) {
   }
 }
 
+// ---- d torque / d measured speed, used by the Jm = 0 torque/speed loop ----
+
+/// Central differences of a Vec2 function of a Vec2 argument.
+template <class F>
+Mat2 speed_difference(F f, const Vec2& x, double h = 1e-6) {
+  Mat2 j;
+  for (int c = 0; c < 2; ++c) {
+    Vec2 e = Vec2::Zero();
+    e(c) = h;
+    j.col(c) = (f(x + e) - f(x - e)) / (2 * h);
+  }
+  return j;
+}
+
+// The torques are smooth in dq away from dq = 0 (where the exact sign jumps),
+// of order 100 N m with slopes of order 100..1e5 N m s/rad: central
+// differences with h = 1e-6 carry ~eps |G| / h ~ 1e-8 absolute error plus an
+// O(h^2) truncation, so 1e-6 relative to the slope's norm is safe and still
+// catches any missing term.
+constexpr double kSlopeTolerance = 1e-6;
+
+TEST(Controllers, TorqueSpeedJacobianMatchesDifferences) {
+  const RobotModel robot(test::paper_robot_parameters());
+  const QuinticMove move = paper_move();
+  const Vec2 q{2.0, -1.2}, dq{1.5, 0.8};  // dq far from 0: the sign term is constant
+  for (double sign_scale : {0.0, 2.0}) {   // exact sign, and tanh(v / 2 rad/s) (a slope that matters)
+    ControllerModel model = make_controller_model(robot, {});
+    model.sign_velocity_scale = sign_scale;
+    for (LawKind kind : {LawKind::rigid, LawKind::feedforward_pd}) {
+      const Gains g = kind == LawKind::rigid ? computed_torque_gains(0.0143)
+                                             : Gains{Vec2{4441.0, 900.0}, Vec2{184.0, 15.0}};
+      const auto law = make_controller(kind, model, g, move);
+      auto torque = [&](const Vec2& v) { return law->compute({0.4, q, v}, {}).torque_N_m; };
+      const Mat2 fd = speed_difference(torque, dq);
+      const Mat2 analytic = law->compute({0.4, q, dq}, {}).torque_speed_jacobian;
+      EXPECT_LT((analytic - fd).norm(), kSlopeTolerance * fd.norm())
+          << law_name(kind) << " scale " << sign_scale << "\n" << analytic << "\n" << fd;
+    }
+    // MBC, both ways of obtaining dd^/dt.
+    for (bool implicit : {true, false}) {
+      const auto law = make_controller(LawKind::mbc, model, computed_torque_gains(0.0143), move, implicit);
+      const std::vector<double> state = implicit ? std::vector<double>{1.2e-4, -3e-4}
+                                                 : std::vector<double>{1.2e-4, -3e-4, 25.0, -4.0};
+      auto torque = [&](const Vec2& v) {
+        const ControlOutput out = law->compute({0.4, q, v}, state);
+        EXPECT_TRUE(out.ok);
+        return out.torque_N_m;
+      };
+      const Mat2 fd = speed_difference(torque, dq);
+      const Mat2 analytic = law->compute({0.4, q, dq}, state).torque_speed_jacobian;
+      EXPECT_LT((analytic - fd).norm(), kSlopeTolerance * fd.norm())
+          << "mbc implicit " << implicit << " scale " << sign_scale << "\n" << analytic << "\n" << fd;
+    }
+  }
+}
+
+TEST(Controllers, MbcImplicitFormIsConsistentWithCompute) {
+  const RobotModel robot(test::paper_robot_parameters());
+  ModelErrorPercent e;
+  e.damping = -3;
+  e.inertia = 5;
+  const ControllerModel model = make_controller_model(robot, e);
+  const QuinticMove move = paper_move();
+  const auto law = make_controller(LawKind::mbc, model, computed_torque_gains(0.0143), move, true);
+  const std::vector<double> state{1.2e-4, -3e-4};
+  const Measurement m{0.4, {2.0, -1.2}, {1.5, 0.8}};
+  const ControlOutput out = law->compute(m, state);
+  ASSERT_TRUE(out.ok);
+  // The unknown is Ge^ = Gm - Fs^ sign(dq) - Fv^ dq; at compute's solution the residual vanishes.
+  const Vec2 friction = model.dry_friction.cwiseProduct(sign_of(m.dq_rad_per_s)) +
+                        model.viscous_friction.cwiseProduct(m.dq_rad_per_s);
+  const Vec2 w = out.torque_N_m - friction;
+  ImplicitLawEvaluation ev;
+  ASSERT_TRUE(law->implicit_form(m, state, w, ev));
+  EXPECT_LT(ev.residual.norm(), 1e-9);  // round-off of torques ~100 N m
+  EXPECT_LT((ev.torque_N_m - out.torque_N_m).norm(), 1e-12 * out.torque_N_m.norm());
+  EXPECT_LT((ev.link_estimate_rad - out.link_estimate_rad).norm(), 1e-15);
+
+  // Its four Jacobians against central differences, at a point off the solution.
+  const Vec2 w_trial = w + Vec2{3.0, -1.0};
+  ASSERT_TRUE(law->implicit_form(m, state, w_trial, ev));
+  auto eval = [&](const Vec2& dq, const Vec2& unknown) {
+    ImplicitLawEvaluation r;
+    EXPECT_TRUE(law->implicit_form({m.t_s, m.q_rad, dq}, state, unknown, r));
+    return r;
+  };
+  const Mat2 res_dq = speed_difference([&](const Vec2& v) { return eval(v, w_trial).residual; }, m.dq_rad_per_s);
+  const Mat2 res_w = speed_difference([&](const Vec2& v) { return eval(m.dq_rad_per_s, v).residual; }, w_trial);
+  const Mat2 tq_dq = speed_difference([&](const Vec2& v) { return eval(v, w_trial).torque_N_m; }, m.dq_rad_per_s);
+  const Mat2 tq_w = speed_difference([&](const Vec2& v) { return eval(m.dq_rad_per_s, v).torque_N_m; }, w_trial);
+  EXPECT_LT((ev.residual_speed_jacobian - res_dq).norm(), kSlopeTolerance * res_dq.norm()) << res_dq;
+  EXPECT_LT((ev.residual_unknown_jacobian - res_w).norm(), kSlopeTolerance * res_w.norm()) << res_w;
+  EXPECT_LT((ev.torque_speed_jacobian - tq_dq).norm(), kSlopeTolerance * tq_dq.norm()) << tq_dq;
+  EXPECT_LT((ev.torque_unknown_jacobian - tq_w).norm(), kSlopeTolerance * tq_w.norm()) << tq_w;
+
+  // Laws without an internal unknown say so.
+  const auto rigid = make_controller(LawKind::rigid, model, computed_torque_gains(0.3846), move);
+  EXPECT_FALSE(rigid->implicit_form(m, {}, Vec2::Zero(), ev));
+  const auto sampled_mbc = make_controller(LawKind::mbc, model, computed_torque_gains(0.0143), move, false);
+  const std::vector<double> sampled_state{1.2e-4, -3e-4, 25.0, -4.0};
+  EXPECT_FALSE(sampled_mbc->implicit_form(m, sampled_state, Vec2::Zero(), ev));
+}
+
 }  // namespace
 }  // namespace flextune

@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "flextune/cvode_integrator.hpp"
+#include "flextune/difference_jacobian.hpp"
 
 namespace flextune {
 namespace {
@@ -173,6 +174,74 @@ TEST(Cvode, ReinitialiseFromNewState) {
   ode.reinitialise(y1);
   ASSERT_TRUE(ode.advance(2.0, 2.0));
   EXPECT_NEAR(ode.state()[0], 2.0 * std::exp(-1.0), 1e-6);  // default tolerances 1e-8 / 1e-10
+}
+
+TEST(Cvode, SwitchingFunctionRestartsAtTheKink) {
+  // y' = -y while y > 1/2, y' = -2 y below: a kink at y = 1/2, reached at
+  // t1 = ln 2. Exact: y(2) = exp(-2 (2 - ln 2)) / 2.
+  OdeSystem system;
+  system.size = 1;
+  system.rhs = [](double, std::span<const double> y, std::span<double> dydt) {
+    dydt[0] = y[0] > 0.5 ? -y[0] : -2 * y[0];
+    return 0;
+  };
+  system.switching_functions = 1;
+  system.switching = [](double, std::span<const double> y, std::span<double> g) {
+    g[0] = y[0] - 0.5;
+    return 0;
+  };
+  CvodeSettings settings;
+  settings.relative_tolerance = 1e-10;
+  settings.absolute_tolerance = 1e-12;
+  const std::vector<double> y0{1.0};
+  CvodeIntegrator ode(system, y0, 0.0, settings);
+  ASSERT_TRUE(ode.advance(0.5, 2.0)) << ode.error();
+  EXPECT_EQ(ode.stats().restarts, 0);  // before the kink
+  ASSERT_TRUE(ode.advance(2.0, 2.0)) << ode.error();
+  EXPECT_DOUBLE_EQ(ode.time(), 2.0);  // the kink ends a call early; advance goes on to t_out
+  EXPECT_GE(ode.stats().restarts, 1);
+  const double exact = 0.5 * std::exp(-2 * (2 - std::log(2.0)));
+  // The root is located to round-off; BDF's global error after two decay
+  // phases and a restart at order 1 is ~100 rtol (measured 1.2e-8 relative at
+  // rtol 1e-10; 1.0e-7 at rtol 1e-8): 1e-7 relative. A missed or misplaced
+  // kink changes the decay rate of the second phase and the result at order 1.
+  EXPECT_NEAR(ode.state()[0], exact, 1e-7 * exact);
+}
+
+TEST(Cvode, StatisticsSurviveRestarts) {
+  const std::vector<double> y0{1.0};
+  CvodeIntegrator ode(exponential_decay(), y0, 0.0, {});
+  ASSERT_TRUE(ode.advance(1.0, 1.0));
+  const CvodeStats before = ode.stats();
+  ode.reinitialise();
+  ASSERT_TRUE(ode.advance(2.0, 2.0));
+  const CvodeStats after = ode.stats();
+  EXPECT_GT(after.steps, before.steps);  // totals, not counters zeroed by CVodeReInit
+  EXPECT_GE(after.rhs_evaluations, before.rhs_evaluations);
+  EXPECT_EQ(after.restarts, before.restarts + 1);
+}
+
+TEST(Cvode, CentralDifferenceJacobian) {
+  // f(y) = (y0^2 y1, sin y1, 1e-5 y2 / y0): the third state is tiny (like
+  // MBC's deflection estimate), so its increment comes from its typical magnitude.
+  const RightHandSide f = [](double, std::span<const double> y, std::span<double> d) {
+    d[0] = y[0] * y[0] * y[1];
+    d[1] = std::sin(y[1]);
+    d[2] = 1e-5 * y[2] / y[0];
+    return 0;
+  };
+  const std::vector<double> y{1.5, 0.7, 2e-12}, magnitude{1.0, 1.0, 1e-5};
+  std::vector<double> jac(9);
+  ASSERT_EQ(central_difference_jacobian(f, 0.0, y, magnitude, jac), 0);
+  const double expected[9] = {2 * y[0] * y[1], y[0] * y[0], 0,
+                              0, std::cos(y[1]), 0,
+                              -1e-5 * y[2] / (y[0] * y[0]), 0, 1e-5 / y[0]};
+  // Step 1e-6 max(|y|, magnitude): truncation ~1e-12, round-off ~eps |f| / step ~1e-10.
+  for (int i = 0; i < 9; ++i) EXPECT_NEAR(jac[static_cast<size_t>(i)], expected[i], 1e-8 * (1 + std::abs(expected[i]))) << i;
+  EXPECT_NEAR(jac[8], 1e-5 / 1.5, 1e-12);  // the small column is accurate too (relative 1e-7)
+  // A failing right-hand side is passed through.
+  const RightHandSide failing = [](double, std::span<const double>, std::span<double>) { return 7; };
+  EXPECT_EQ(central_difference_jacobian(failing, 0.0, y, magnitude, jac), 7);
 }
 
 }  // namespace

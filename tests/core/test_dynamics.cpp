@@ -165,5 +165,37 @@ TEST(Dynamics, KineticEnergyAndFriction) {
   EXPECT_NEAR(f(1), -3.61 - 8.915 * 0.25, 1e-14);
 }
 
+TEST(Dynamics, FrictionVelocityJacobian) {
+  const Vec2 fs{2.73, 3.61}, fv{23.12, 8.915};
+  const double h = 1e-7;
+  // Exact sign: only the viscous slope (the jump at 0 is left out by design).
+  for (const Vec2& dq : {Vec2{0.5, -0.25}, Vec2{0.0, 0.0}}) {
+    const Mat2 j = friction_torque_velocity_jacobian(fs, fv, dq);
+    EXPECT_LT((j - Mat2(fv.asDiagonal())).norm(), 1e-15);
+  }
+  // tanh(v / s): viscous plus Fs (1 - tanh^2) / s, against central differences
+  // (scale 1e-3 rad/s, h = 1e-7: truncation ~(h / s)^2 ~ 1e-8 relative).
+  const double scale = 1e-3;
+  for (const Vec2& dq : {Vec2{3e-4, -1e-3}, Vec2{0.0, 2e-3}}) {
+    Mat2 fd;
+    for (int c = 0; c < 2; ++c) {
+      Vec2 e = Vec2::Zero();
+      e(c) = h;
+      fd.col(c) = (friction_torque(fs, fv, dq + e, scale) - friction_torque(fs, fv, dq - e, scale)) / (2 * h);
+    }
+    EXPECT_LT((friction_torque_velocity_jacobian(fs, fv, dq, scale) - fd).norm(), 1e-6 * fd.norm()) << fd;
+  }
+}
+
+TEST(Dynamics, CoriolisFromPrecomputedH) {
+  const InertialConstants c = paper_inertia();
+  const double q2 = -0.8;
+  const Vec2 dq{1.3, -2.1};
+  const double h = c.beta_kg_m2 * std::sin(q2);
+  EXPECT_LT((coriolis_torque_from_h(h, dq) - design_coriolis(q2, dq)).norm(), 1e-13);
+  EXPECT_LT((coriolis_torque_velocity_jacobian_from_h(h, dq) - coriolis_torque_velocity_jacobian(c, q2, dq)).norm(),
+            1e-13);
+}
+
 }  // namespace
 }  // namespace flextune

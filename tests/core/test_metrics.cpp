@@ -68,6 +68,7 @@ TEST(Metrics, NeverWhenTheLastSampleIsOutside) {
   const LawMetrics m = acc.finish();
   EXPECT_FALSE(m.time_to_precision_s.has_value());
   EXPECT_FALSE(m.settling_time_5pct_s.has_value());
+  EXPECT_FALSE(m.time_to_goal_precision_s.has_value());
   EXPECT_DOUBLE_EQ(m.final_tip_error_m, 0.2);
 }
 
@@ -114,6 +115,33 @@ TEST(Metrics, SettlingUsesDistanceToGoalNotTrackingError) {
   EXPECT_DOUBLE_EQ(*m.time_to_precision_s, 0.0);
   ASSERT_TRUE(m.settling_time_5pct_s.has_value());
   EXPECT_NEAR(*m.settling_time_5pct_s, 0.9, 1e-15);  // at 0.9 s the tip is 0.1 m away
+}
+
+TEST(Metrics, TimeToGoalPrecision) {
+  // The paper's "time for a precision of 1 um" (Table 4) counts the move: it
+  // is the last instant the tip is farther than the band from the goal.
+  const Vec2 goal{0.2, 0.3};
+  MetricsAccumulator acc(goal, 1.0, 1e-6);
+  // Distances to the goal 1e-3, 2e-6, 5e-7, 1.5e-6 (outside again), 1e-7, 0 m at t = 0.1 .. 0.6 s.
+  const std::vector<double> distance{1e-3, 2e-6, 5e-7, 1.5e-6, 1e-7, 0.0};
+  for (size_t k = 0; k < distance.size(); ++k) {
+    Sample s;
+    s.t_s = 0.1 * static_cast<double>(k + 1);
+    s.tip = goal + Vec2{0.0, distance[k]};
+    s.tip_desired = s.tip;  // perfect tracking: only the goal band is crossed
+    acc.add(s);
+  }
+  const LawMetrics m = acc.finish();
+  ASSERT_TRUE(m.time_to_goal_precision_s.has_value());
+  EXPECT_NEAR(*m.time_to_goal_precision_s, 0.4, 1e-15);
+  ASSERT_TRUE(m.time_to_precision_s.has_value());
+  EXPECT_NEAR(*m.time_to_precision_s, 0.1, 1e-15);  // tracking error 0 throughout: the first sample
+  MetricsAccumulator away(goal, 1.0, 1e-6);
+  Sample s;
+  s.tip = goal + Vec2{2e-6, 0.0};
+  s.tip_desired = s.tip;
+  away.add(s);
+  EXPECT_FALSE(away.finish().time_to_goal_precision_s.has_value());
 }
 
 }  // namespace

@@ -179,6 +179,35 @@ TEST(Plant, EnergyDecaysAtTheDissipatedPowerReducedOrderWithDryFriction) {
   EXPECT_LT(h.energy.back(), 0.5 * e0);
 }
 
+TEST(Plant, DeadZoneSwitchingFunctions) {
+  // g = (r1 - Fs1, r1 + Fs1, r2 - Fs2, r2 + Fs2), r = Gm - k (q - qe) + xi dqe:
+  // the motor of joint i sticks exactly when g_2i <= 0 <= g_2i+1.
+  const RobotModel robot(test::paper_robot_parameters());
+  const FlexibleJointPlant plant(robot, PlantSettings{});
+  const PlantState s = deflected_state();
+  std::vector<double> y(6);
+  plant.pack(s, y);
+  const Vec2 gm{300.0, 61.0};
+  std::vector<double> g(4);
+  plant.dead_zone_switching(y, gm, g);
+  const double r1 = 300.0 - test::kK1 * 2e-3 + test::kXi1 * 0.5;     // 79.256 N m: slipping forward
+  const double r2 = 61.0 - test::kK2 * (-5e-3) + test::kXi2 * (-1.0);  // 108.327 N m
+  EXPECT_NEAR(g[0], r1 - test::kFs1, 1e-9);
+  EXPECT_NEAR(g[1], r1 + test::kFs1, 1e-9);
+  EXPECT_NEAR(g[2], r2 - test::kFs2, 1e-9);
+  EXPECT_NEAR(g[3], r2 + test::kFs2, 1e-9);
+  // Consistency with the motor speed: dz(r, Fs) / (xi + Fv).
+  const Vec2 dq = plant.motor_speed(y, gm);
+  EXPECT_NEAR(dq(0), (r1 - test::kFs1) / (test::kXi1 + test::kFv1), 1e-12);
+  EXPECT_NEAR(dq(1), (r2 - test::kFs2) / (test::kXi2 + test::kFv2), 1e-12);
+  // Inside the dead zone on joint 1: the motor sticks.
+  const Vec2 stuck{test::kK1 * 2e-3 - test::kXi1 * 0.5 + 1.0, gm(1)};  // r1 = 1 N m < Fs1
+  plant.dead_zone_switching(y, stuck, g);
+  EXPECT_LT(g[0], 0.0);
+  EXPECT_GT(g[1], 0.0);
+  EXPECT_EQ(plant.motor_speed(y, stuck)(0), 0.0);
+}
+
 // ---- Jacobian against central differences of the derivative ----
 
 /// Largest entry error of the analytic Jacobian, relative to its row's largest entry.
