@@ -162,7 +162,7 @@ json law_settings_to_json(const LawSettings& law) {
   using detail::number_or_null;
   json j;
   j["law"] = enum_to_name(kLawKindNames, law.kind);
-  if (!law.label.empty()) j["label"] = law.label;
+  j["label"] = law.label;  // empty: the law's name is used
   if (law.tr5_s) j["tr5_s"] = number_or_null(*law.tr5_s);
   if (law.gains) j["gains"] = {{"kp", detail::pair_json(law.gains->kp)}, {"kd", detail::pair_json(law.gains->kd)}};
   if (law.a11_kg_m2) j["a11_kg_m2"] = number_or_null(*law.a11_kg_m2);

@@ -1,6 +1,7 @@
 # Tests of the API layer: every validation message, round trips, results,
 # and the agreement of the parser with the JSON Schemas.
 add_executable(flextune_api_tests
+  schema_validator.cpp
   test_document.cpp
   test_results.cpp
   test_robot_directory.cpp
@@ -8,6 +9,7 @@ add_executable(flextune_api_tests
   test_round_trip.cpp
   test_scenario_semantics.cpp
   test_scenario_structure.cpp
+  test_schemas.cpp
 )
 target_link_libraries(flextune_api_tests PRIVATE flextune_api flextune_warnings GTest::gtest_main)
 target_compile_definitions(flextune_api_tests PRIVATE
