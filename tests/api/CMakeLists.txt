@@ -3,6 +3,7 @@
 add_executable(flextune_api_tests
   schema_validator.cpp
   test_document.cpp
+  test_presets.cpp
   test_results.cpp
   test_robot_directory.cpp
   test_robot_json.cpp

@@ -1,0 +1,110 @@
+// Documents kept in the repository: every preset scenario and robot parses,
+// validates, and matches its schema; so does every complete JSON example of
+// docs/scenario-format.md (blocks fenced as ```json; fragments use jsonc).
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "flextune/api/document.hpp"
+#include "flextune/api/robot_directory.hpp"
+#include "flextune/api/scenario_file.hpp"
+#include "schema_validator.hpp"
+#include "test_support.hpp"
+
+namespace flextune::api::test {
+namespace {
+
+const std::filesystem::path kPresets = FLEXTUNE_PRESET_DIR;
+
+std::vector<std::filesystem::path> json_files(const std::filesystem::path& dir) {
+  std::vector<std::filesystem::path> files;
+  for (const auto& e : std::filesystem::directory_iterator(dir)) {
+    if (e.path().extension() == ".json") files.push_back(e.path());
+  }
+  std::sort(files.begin(), files.end());
+  return files;
+}
+
+std::string errors_text(const std::vector<std::string>& errors) {
+  std::string text;
+  for (const auto& e : errors) text += "\n  " + e;
+  return text;
+}
+
+TEST(Presets, EveryScenarioParsesAndMatchesTheSchema) {
+  const SchemaValidator schemas(FLEXTUNE_SCHEMA_DIR);
+  const auto resolve = robots_from_directory(kPresets / "robots");
+  const auto files = json_files(kPresets);
+  ASSERT_FALSE(files.empty());
+  for (const auto& file : files) {
+    try {
+      (void)load_scenario_file(file, resolve);
+    } catch (const ValidationError& e) {
+      ADD_FAILURE() << file.filename() << ": " << e.what();
+    }
+    const auto errors = schemas.validate(read_json_file(file), "scenario.schema.json");
+    EXPECT_TRUE(errors.empty()) << file.filename() << errors_text(errors);
+  }
+}
+
+TEST(Presets, EveryRobotParsesAndMatchesTheSchema) {
+  const SchemaValidator schemas(FLEXTUNE_SCHEMA_DIR);
+  const auto files = json_files(kPresets / "robots");
+  ASSERT_FALSE(files.empty());
+  for (const auto& file : files) {
+    const json robot = read_json_file(file);
+    try {
+      EXPECT_EQ(robot_from_json(robot).id, file.stem().string());
+    } catch (const ValidationError& e) {
+      ADD_FAILURE() << file.filename() << ": " << e.what();
+    }
+    const auto errors = schemas.validate(robot, "robot.schema.json");
+    EXPECT_TRUE(errors.empty()) << file.filename() << errors_text(errors);
+  }
+}
+
+TEST(Presets, ThePaperRobotFileIsTheFixtureOfTheseTests) {
+  json file = read_json_file(kPresets / "robots" / "scara-s600.json");
+  json fixture = paper_robot_json();
+  file.erase("source");
+  fixture.erase("source");
+  EXPECT_EQ(file, fixture);
+}
+
+TEST(Docs, EveryCompleteExampleOfTheScenarioFormatIsValid) {
+  std::ifstream in(std::filesystem::path(FLEXTUNE_DOCS_DIR) / "scenario-format.md");
+  ASSERT_TRUE(in) << "docs/scenario-format.md";
+  const SchemaValidator schemas(FLEXTUNE_SCHEMA_DIR);
+  const auto resolve = robots_from_directory(kPresets / "robots");
+  std::string line, block;
+  bool inside = false;
+  int scenarios = 0, robots = 0;
+  while (std::getline(in, line)) {
+    if (!inside && line == "```json") {
+      inside = true;
+      block.clear();
+    } else if (inside && line == "```") {
+      inside = false;
+      json doc;
+      ASSERT_NO_THROW(doc = parse_json_document(block)) << block;
+      if (doc.contains("laws")) {
+        ++scenarios;
+        EXPECT_NO_THROW((void)scenario_from_json(doc, resolve)) << block;
+        EXPECT_TRUE(schemas.validate(doc, "scenario.schema.json").empty()) << block;
+      } else {
+        ++robots;
+        EXPECT_NO_THROW((void)robot_from_json(doc)) << block;
+        EXPECT_TRUE(schemas.validate(doc, "robot.schema.json").empty()) << block;
+      }
+    } else if (inside) {
+      block += line + "\n";
+    }
+  }
+  EXPECT_GE(scenarios, 1);
+  EXPECT_GE(robots, 1);
+}
+
+}  // namespace
+}  // namespace flextune::api::test
