@@ -3,6 +3,7 @@
 // validate_robot_parameters as it reaches a JSON user.
 #include <cmath>
 #include <limits>
+#include <ostream>
 #include <string>
 #include <vector>
 
@@ -270,6 +271,9 @@ struct RangeCase {
   const char* value;
   const char* limit;
 };
+
+// Readable parameter names in test listings (gtest would print raw bytes).
+void PrintTo(const RangeCase& c, std::ostream* out) { *out << c.key << " = " << c.value; }
 
 class RobotJointRange : public testing::TestWithParam<RangeCase> {};
 
