@@ -135,6 +135,9 @@ QuinticMove resolve_move(const Scenario& s, const RobotModel& robot) {
     start = solve(s.move.start, "start");
     goal = solve(s.move.goal, "goal");
     issues.throw_if_any();
+    // Both angles come back in (-pi, pi]: take the goal's q1 within pi of the
+    // start's, so a move across q1 = +-pi does not turn the base the long way.
+    goal(0) = start(0) + std::remainder(goal(0) - start(0), 2 * kPi);
   }
   Vec2 vmax = robot.max_velocity(), amax = robot.max_acceleration();
   for (int i = 0; i < 2; ++i) {
@@ -148,14 +151,23 @@ ModelErrorPercent resolve_model_error(const Scenario& s, const LawSettings& law)
   return law.model_error ? *law.model_error : s.model_error;
 }
 
-Gains resolve_gains(const LawSettings& law, const ControllerModel& model, const QuinticMove& move) {
+Gains resolve_gains(const LawSettings& law, const ControllerModel& model, const QuinticMove& move,
+                    const std::string& field) {
   if (law.gains) return *law.gains;
   const double tr5 = law.tr5_s.value_or(0.0);
   if (law.kind != LawKind::feedforward_pd) return computed_torque_gains(tr5);
   FeedforwardGainInputs in = feedforward_gain_inputs(model.inertia, move);
   if (law.a11_kg_m2) in.a11_kg_m2 = *law.a11_kg_m2;
   if (law.c11_N_m_s) in.c11_N_m_s = *law.c11_N_m_s;
-  return feedforward_gains(tr5, in);
+  const Gains gains = feedforward_gains(tr5, in);
+  // eq. 10 gives Kd = 2 a11 wd - c11 < 0 for tr5 > 10 a11 / c11: refuse
+  // rather than run a PD with a negative derivative gain.
+  if (gains.kd.minCoeff() < 0) {
+    throw ValidationError(field + ".tr5_s", format_number(tr5),
+                          "gives Kd = " + format_number(gains.kd(0)) + " < 0 by eq. 10; must be < 10 a11 / c11 = " +
+                              format_number(10 * in.a11_kg_m2 / in.c11_N_m_s) + " s");
+  }
+  return gains;
 }
 
 }  // namespace flextune

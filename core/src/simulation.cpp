@@ -39,7 +39,7 @@ class LawRun {
         law_(scenario.laws[law_index]),
         error_(resolve_model_error(scenario, law_)),
         model_(make_model()),
-        gains_(resolve_gains(law_, model_, move_)),
+        gains_(resolve_gains(law_, model_, move_, "laws[" + std::to_string(law_index) + "]")),
         controller_(make_controller(law_.kind, model_, gains_, move_, implicit_deflection_rate())),
         goal_tip_(forward_kinematics(robot_.lengths_m(), move_.goal())),
         metrics_(goal_tip_, (goal_tip_ - forward_kinematics(robot_.lengths_m(), move_.start())).norm(),

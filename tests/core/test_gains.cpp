@@ -3,7 +3,9 @@
 
 #include <cmath>
 
+#include "flextune/errors.hpp"
 #include "flextune/gains.hpp"
+#include "flextune/scenario.hpp"
 #include "paper_robot.hpp"
 
 namespace flextune {
@@ -68,6 +70,25 @@ TEST(Gains, FeedforwardInputsOnPaperMove) {
   EXPECT_NEAR(in.c11_N_m_s, c11, 1e-5 * c11);
   EXPECT_LE(in.c11_N_m_s, c11 * (1 + 1e-12));  // a sampled maximum cannot exceed the true one
   EXPECT_GT(c11, 0.5);  // a real, non-trivial number (about 1 N m s/rad)
+}
+
+TEST(Gains, Equation10RefusesANegativeDerivativeGain) {
+  // Kd = 2 a11 wd - c11 < 0 once tr5 > 10 a11 / c11 (about 16.8 s here).
+  Scenario s = test::paper_scenario(LawKind::feedforward_pd, 100.0);
+  const RobotModel robot(s.robot);
+  const QuinticMove move = resolve_move(s, robot);
+  const ControllerModel model = make_controller_model(robot, {});
+  try {
+    (void)resolve_gains(s.laws[0], model, move, "laws[0]");
+    FAIL() << "a negative Kd must be refused";
+  } catch (const ValidationError& e) {
+    ASSERT_EQ(e.issues().size(), 1u);
+    EXPECT_EQ(e.issues()[0].field, "laws[0].tr5_s");
+    EXPECT_EQ(e.issues()[0].value, "100");
+    EXPECT_NE(e.issues()[0].limit.find("must be < 10 a11 / c11 = 16.9"), std::string::npos) << e.issues()[0].limit;
+  }
+  s.laws[0].tr5_s = 1.0;
+  EXPECT_GT(resolve_gains(s.laws[0], model, move, "laws[0]").kd.minCoeff(), 0);
 }
 
 }  // namespace

@@ -118,5 +118,19 @@ TEST(Kinematics, UnreachableCartesianGoalNamesFieldAndInterval) {
   }
 }
 
+TEST(Kinematics, CartesianMoveAcrossPlusMinusPiTakesTheShortWay) {
+  // Tip angles 2.4 rad and 2.8 rad around the base: q1 wraps past pi on the
+  // negative elbow, and the move must still turn the base by about 0.4 rad,
+  // not by 2 pi - 0.4.
+  Scenario s = test::paper_scenario(LawKind::rigid, 0.3846);
+  s.move.space = MoveSpace::cartesian;
+  s.move.start = {0.45 * std::cos(2.4), 0.45 * std::sin(2.4)};
+  s.move.goal = {0.45 * std::cos(2.8), 0.45 * std::sin(2.8)};
+  const RobotModel robot(s.robot);
+  const QuinticMove move = resolve_move(s, robot);
+  EXPECT_NEAR(move.goal()(0) - move.start()(0), 0.4, 1e-9);
+  EXPECT_LT((forward_kinematics(kLengths, move.goal()) - s.move.goal).norm(), 1e-12);
+}
+
 }  // namespace
 }  // namespace flextune

@@ -121,7 +121,9 @@ void validate_scenario(const Scenario& scenario);
 QuinticMove resolve_move(const Scenario& scenario, const RobotModel& robot);
 
 /// The gains a law will use (explicit, or from tr5 with eq. 9 / eq. 10).
-Gains resolve_gains(const LawSettings& law, const ControllerModel& model, const QuinticMove& move);
+/// `field` names the law in errors (e.g. "laws[2]").
+Gains resolve_gains(const LawSettings& law, const ControllerModel& model, const QuinticMove& move,
+                    const std::string& field = "laws[0]");
 
 /// The model errors a law will use.
 ModelErrorPercent resolve_model_error(const Scenario& scenario, const LawSettings& law);
