@@ -15,7 +15,8 @@ option(FLEXTUNE_BUILD_BENCHMARKS "Build the Google Benchmark programs" ON)
 # Dependencies: Debian's packages through their CMake packages, never vendored.
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(SUNDIALS 6 REQUIRED)
-find_package(Boost 1.74 REQUIRED)  # Asio/Beast headers, used by the server
+find_package(Boost 1.74 REQUIRED)  # Asio (the sweeps' thread pool) and Beast (the server)
+find_package(Threads REQUIRED)
 find_package(nlohmann_json 3.10 REQUIRED)
 find_package(CLI11 2.1 REQUIRED)
 

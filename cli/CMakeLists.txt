@@ -3,6 +3,7 @@ add_executable(flextune
   main.cpp
   modal_command.cpp
   preset_paths.cpp
+  sensitivity_command.cpp
   simulate_command.cpp
 )
 target_compile_definitions(flextune PRIVATE FLEXTUNE_PRESETS_DIR="${PROJECT_SOURCE_DIR}/presets")

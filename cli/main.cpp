@@ -16,6 +16,7 @@ int main(int argc, char** argv) {
   app.set_version_flag("--version", "flextune 0.1.0");
   const flextune::cli::Command simulate = flextune::cli::add_simulate_command(app);
   const flextune::cli::Command modal = flextune::cli::add_modal_command(app);
+  const flextune::cli::Command sensitivity = flextune::cli::add_sensitivity_command(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -24,6 +25,7 @@ int main(int argc, char** argv) {
   try {
     if (app.got_subcommand("simulate")) return simulate();
     if (app.got_subcommand("modal")) return modal();
+    if (app.got_subcommand("sensitivity")) return sensitivity();
   } catch (const flextune::ValidationError& e) {
     for (const auto& issue : e.issues()) std::cerr << "flextune: invalid input: " << issue.message() << '\n';
     return 2;

@@ -17,10 +17,13 @@ add_library(flextune_core
   src/robot.cpp
   src/scenario.cpp
   src/simulation.cpp
+  src/stability_search.cpp
+  src/sweep.cpp
   src/trajectory.cpp
 )
 target_include_directories(flextune_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(flextune_core
   PUBLIC Eigen3::Eigen
+  PRIVATE Boost::headers Threads::Threads
   PRIVATE SUNDIALS::cvode_shared SUNDIALS::nvecserial_shared SUNDIALS::sunmatrixdense_shared
           SUNDIALS::sunlinsoldense_shared flextune_warnings)

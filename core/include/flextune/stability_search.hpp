@@ -1,0 +1,61 @@
+// The smallest response time t_r5% at which a law still settles without
+// vibration (the paper's Table 5), by a coarse geometric scan and bisection.
+//
+// Criterion: a run is "settled" when its status is ok and the tip stays
+// within the precision band of the goal for at least the last `tail_s`
+// seconds of the run (time_to_goal_precision_s <= duration_s - tail_s).
+// Staying within 1 um over the tail excludes a growing or sustained
+// oscillation of any amplitude that matters for the band.
+#pragma once
+
+#include <functional>
+#include <optional>
+#include <string>
+
+#include "flextune/scenario.hpp"
+#include "flextune/simulation.hpp"
+
+namespace flextune {
+
+struct StabilitySearchSettings {
+  double tr5_min_s = 0.005;   ///< lower end of the bracket (s)
+  double tr5_max_s = 1.0;     ///< upper end of the bracket (s)
+  double relative_tolerance = 1e-3;  ///< stop when hi / lo < 1 + tolerance
+  int scan_points = 12;       ///< geometric scan before the bisection
+  double tail_s = 0.2;        ///< the tip must stay in the band this long at the end (s)
+  unsigned threads = 0;       ///< threads for the scan (0: hardware)
+};
+
+struct StabilitySearchResult {
+  bool found = false;           ///< false: unstable even at tr5_max_s
+  double tr5_s = 0;             ///< smallest settled tr5 found (s)
+  double largest_unsettled_tr5_s = 0;  ///< the bracket's other end (s); 0 if settled at tr5_min_s
+  LawResult at_minimum;         ///< the run at tr5_s (metrics only)
+  int simulations = 0;
+  bool non_monotone = false;    ///< the scan saw an unsettled tr5 above a settled one
+};
+
+/// The search itself, on any predicate assumed to pass above a boundary in
+/// [lo, hi]: a geometric scan of `scan_points` (in parallel), then log-scale
+/// bisection between the last failing and the first passing point of the
+/// scan's passing tail. Returns the smallest passing value found, or nothing
+/// when `passes(hi)` fails. `evaluations` counts the predicate's calls;
+/// `non_monotone` reports a passing scan point below a failing one.
+struct BoundarySearchResult {
+  std::optional<double> lowest_passing;
+  double highest_failing = 0;  ///< 0 when lo itself passes
+  int evaluations = 0;
+  bool non_monotone = false;
+};
+BoundarySearchResult find_lowest_passing(double lo, double hi, int scan_points, double relative_tolerance,
+                                         unsigned threads, const std::function<bool(double)>& passes);
+
+/// True when the run meets the criterion above.
+bool settles(const LawResult& result, double duration_s, double tail_s);
+
+/// Searches over the tr5 of law `law_index` of `scenario` (the other laws are
+/// dropped; explicit gains of that law are replaced by eq. 9 / eq. 10).
+StabilitySearchResult find_minimum_settling_tr5(const Scenario& scenario, size_t law_index,
+                                                const StabilitySearchSettings& settings = {});
+
+}  // namespace flextune

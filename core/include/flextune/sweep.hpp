@@ -1,0 +1,55 @@
+// Parameter sweeps over a scenario, run in parallel on a thread pool. Each
+// grid point is an independent simulation whose result is stored at its own
+// index, so the results do not depend on the number of threads.
+#pragma once
+
+#include <functional>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "flextune/scenario.hpp"
+#include "flextune/simulation.hpp"
+
+namespace flextune {
+
+/// The settings a sweep can vary, by the name used on the command line and
+/// in the API (the scenario's JSON path):
+///   model_error_percent.inertia | .stiffness | .damping | .friction  (%)
+///   tr5_s (s), gains.kp, gains.kd (both joints),
+///   plant.motor_inertia_kg_m2 (both joints, kg m^2),
+///   timing.rate_Hz (switches to sampled timing), timing.delay_samples (whole samples).
+const std::vector<std::string>& sweep_parameter_names();
+
+/// A copy of `scenario` with `parameter` set to `value` on the laws selected
+/// by `law` (a label or law name; empty: every law), which are the only laws
+/// kept. Throws ValidationError for an unknown parameter or law, or a value
+/// the scenario's validation refuses.
+Scenario with_parameter(const Scenario& scenario, const std::string& parameter, double value,
+                        const std::string& law = "");
+
+/// from, from + step, ... up to `to` (inclusive within 1e-9 of a step).
+/// Throws ValidationError (fields "from", "to", "step") for a bad grid or
+/// more than 10000 points.
+std::vector<double> sweep_grid(double from, double to, double step);
+
+struct SweepOptions {
+  std::string law;      ///< empty: every law
+  unsigned threads = 0; ///< 0: one per hardware thread
+};
+
+struct SweepPoint {
+  double value = 0;
+  SimulationResult result;  ///< metrics only, no series
+};
+
+/// Runs `scenario` at every value of `parameter` in `values`. Every point is
+/// validated before any runs.
+std::vector<SweepPoint> run_sweep(const Scenario& scenario, const std::string& parameter,
+                                  const std::vector<double>& values, const SweepOptions& options = {});
+
+/// Runs `jobs(i)` for i in [0, count) on a pool of `threads` threads
+/// (0: hardware); exceptions are rethrown after all jobs ended.
+void parallel_for(size_t count, unsigned threads, const std::function<void(size_t)>& job);
+
+}  // namespace flextune

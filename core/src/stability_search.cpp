@@ -1,0 +1,106 @@
+#include "flextune/stability_search.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <map>
+#include <mutex>
+#include <vector>
+
+#include "flextune/errors.hpp"
+#include "flextune/sweep.hpp"
+
+namespace flextune {
+
+bool settles(const LawResult& r, double duration_s, double tail_s) {
+  return r.status == RunStatus::ok && r.metrics.time_to_goal_precision_s &&
+         *r.metrics.time_to_goal_precision_s <= duration_s - tail_s;
+}
+
+StabilitySearchResult find_minimum_settling_tr5(const Scenario& base, size_t law_index,
+                                                const StabilitySearchSettings& settings) {
+  IssueCollector issues;
+  issues.check_range("tr5_min_s", settings.tr5_min_s, ScenarioLimits::kMinTr5_s, ScenarioLimits::kMaxTr5_s);
+  issues.check_range("tr5_max_s", settings.tr5_max_s, ScenarioLimits::kMinTr5_s, ScenarioLimits::kMaxTr5_s);
+  issues.check_range("relative_tolerance", settings.relative_tolerance, 1e-6, 1.0, true, true);
+  issues.check_range("tail_s", settings.tail_s, 0.0, base.duration_s, false, false);
+  if (settings.scan_points < 2 || settings.scan_points > 1000) {
+    issues.add("scan_points", std::to_string(settings.scan_points), "must be in [2, 1000]");
+  }
+  if (law_index >= base.laws.size()) {
+    issues.add("law", std::to_string(law_index), "law index out of range (" + std::to_string(base.laws.size()) + " laws)");
+  }
+  issues.throw_if_any();
+  if (settings.tr5_max_s <= settings.tr5_min_s) {
+    throw ValidationError("tr5_max_s", format_number(settings.tr5_max_s),
+                          "must be > tr5_min_s = " + format_number(settings.tr5_min_s));
+  }
+
+  Scenario s = base;
+  s.laws = {base.laws[law_index]};
+  s.laws[0].gains.reset();
+  SimulationOptions options;
+  options.record_series = false;
+  auto run = [&](double tr5) {
+    Scenario at = s;
+    at.laws[0].tr5_s = tr5;
+    return simulate_law(at, 0, options);
+  };
+  // Keep the run at every evaluated tr5 so the result can report the one at
+  // the minimum without simulating it again.
+  std::mutex runs_mutex;
+  std::map<double, LawResult> runs;
+  const BoundarySearchResult boundary = find_lowest_passing(
+      settings.tr5_min_s, settings.tr5_max_s, settings.scan_points, settings.relative_tolerance, settings.threads,
+      [&](double tr5) {
+        LawResult r = run(tr5);
+        const bool ok = settles(r, s.duration_s, settings.tail_s);
+        const std::lock_guard lock(runs_mutex);
+        runs.emplace(tr5, std::move(r));
+        return ok;
+      });
+  StabilitySearchResult result;
+  result.simulations = boundary.evaluations;
+  result.non_monotone = boundary.non_monotone;
+  result.largest_unsettled_tr5_s = boundary.highest_failing;
+  if (boundary.lowest_passing) {
+    result.found = true;
+    result.tr5_s = *boundary.lowest_passing;
+    result.at_minimum = runs.at(result.tr5_s);
+  } else {
+    result.at_minimum = runs.at(settings.tr5_max_s);
+  }
+  return result;
+}
+
+BoundarySearchResult find_lowest_passing(double lo, double hi, int scan_points, double relative_tolerance,
+                                         unsigned threads, const std::function<bool(double)>& passes) {
+  const int n = std::max(scan_points, 2);
+  std::vector<double> x(static_cast<size_t>(n));
+  const double ratio = std::pow(hi / lo, 1.0 / (n - 1));
+  for (int i = 0; i < n; ++i) x[static_cast<size_t>(i)] = lo * std::pow(ratio, i);
+  x.back() = hi;
+  std::vector<char> ok(x.size(), 0);
+  parallel_for(x.size(), threads, [&](size_t i) { ok[i] = passes(x[i]) ? 1 : 0; });
+  BoundarySearchResult r;
+  r.evaluations = n;
+  int lowest = -1;  // every scan point from `lowest` upwards passes
+  for (int i = n - 1; i >= 0 && ok[static_cast<size_t>(i)]; --i) lowest = i;
+  for (int i = 0; i < lowest - 1; ++i) r.non_monotone = r.non_monotone || ok[static_cast<size_t>(i)];
+  if (lowest < 0) return r;
+  double high = x[static_cast<size_t>(lowest)];
+  if (lowest == 0) {
+    r.lowest_passing = high;
+    return r;
+  }
+  double low = x[static_cast<size_t>(lowest - 1)];
+  while (high / low > 1 + relative_tolerance) {
+    const double mid = std::sqrt(low * high);
+    ++r.evaluations;
+    (passes(mid) ? high : low) = mid;
+  }
+  r.lowest_passing = high;
+  r.highest_failing = low;
+  return r;
+}
+
+}  // namespace flextune

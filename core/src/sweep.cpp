@@ -1,0 +1,152 @@
+#include "flextune/sweep.hpp"
+
+#include <boost/asio/post.hpp>
+#include <boost/asio/thread_pool.hpp>
+
+#include <cmath>
+#include <exception>
+#include <mutex>
+#include <thread>
+
+#include "flextune/errors.hpp"
+
+namespace flextune {
+namespace {
+
+std::string law_label(const LawSettings& law) { return law.label.empty() ? law_name(law.kind) : law.label; }
+
+void set_error(ModelErrorPercent& e, const std::string& which, double value) {
+  if (which == "inertia") e.inertia = value;
+  if (which == "stiffness") e.stiffness = value;
+  if (which == "damping") e.damping = value;
+  if (which == "friction") e.friction = value;
+}
+
+std::string known_parameters() {
+  std::string text;
+  for (const auto& name : sweep_parameter_names()) text += (text.empty() ? "" : ", ") + name;
+  return text;
+}
+
+}  // namespace
+
+const std::vector<std::string>& sweep_parameter_names() {
+  static const std::vector<std::string> names = {
+      "model_error_percent.inertia", "model_error_percent.stiffness", "model_error_percent.damping",
+      "model_error_percent.friction", "tr5_s", "gains.kp", "gains.kd", "plant.motor_inertia_kg_m2",
+      "timing.rate_Hz", "timing.delay_samples"};
+  return names;
+}
+
+Scenario with_parameter(const Scenario& base, const std::string& parameter, double value, const std::string& law) {
+  bool known = false;
+  for (const auto& name : sweep_parameter_names()) known = known || name == parameter;
+  if (!known) throw ValidationError("parameter", parameter, "unknown; one of: " + known_parameters());
+  if (!std::isfinite(value)) throw ValidationError(parameter, format_number(value), "must be a finite number");
+
+  Scenario s = base;
+  if (!law.empty()) {
+    std::vector<LawSettings> kept;
+    std::string labels;
+    for (const auto& l : s.laws) {
+      if (law_label(l) == law || law_name(l.kind) == law) kept.push_back(l);
+      labels += (labels.empty() ? "" : ", ") + law_label(l);
+    }
+    if (kept.empty()) throw ValidationError("law", law, "no such law in the scenario; laws: " + labels);
+    s.laws = std::move(kept);
+  }
+
+  const std::string error_prefix = "model_error_percent.";
+  if (parameter.rfind(error_prefix, 0) == 0) {
+    const std::string which = parameter.substr(error_prefix.size());
+    for (auto& l : s.laws) {
+      ModelErrorPercent e = resolve_model_error(s, l);
+      set_error(e, which, value);
+      l.model_error = e;
+    }
+  } else if (parameter == "tr5_s") {
+    for (auto& l : s.laws) {
+      l.tr5_s = value;
+      l.gains.reset();
+    }
+  } else if (parameter == "gains.kp" || parameter == "gains.kd") {
+    // Start from the gains the law would use, then set one of them.
+    const RobotModel robot(s.robot);
+    const QuinticMove move = resolve_move(s, robot);
+    for (size_t i = 0; i < s.laws.size(); ++i) {
+      auto& l = s.laws[i];
+      const ControllerModel model =
+          make_controller_model(robot, resolve_model_error(s, l), l.model_coupling_com_distance_m);
+      Gains g = resolve_gains(l, model, move, "laws[" + std::to_string(i) + "]");
+      (parameter == "gains.kp" ? g.kp : g.kd) = Vec2::Constant(value);
+      l.gains = g;
+    }
+  } else if (parameter == "plant.motor_inertia_kg_m2") {
+    s.plant.motor_inertia_kg_m2 = Vec2::Constant(value);
+  } else if (parameter == "timing.rate_Hz") {
+    s.timing.mode = TimingMode::sampled;
+    s.timing.rate_Hz = value;
+  } else if (parameter == "timing.delay_samples") {
+    if (value != std::round(value) || std::abs(value) > 1e6) {
+      throw ValidationError(parameter, format_number(value), "must be a whole number of samples");
+    }
+    s.timing.delay_samples = static_cast<int>(value);
+  }
+  validate_scenario(s);
+  (void)resolve_move(s, RobotModel(s.robot));
+  return s;
+}
+
+std::vector<double> sweep_grid(double from, double to, double step) {
+  IssueCollector issues;
+  if (!std::isfinite(from)) issues.add("from", from, "must be a finite number");
+  if (!std::isfinite(to)) issues.add("to", to, "must be a finite number");
+  issues.check_positive("step", step);
+  issues.throw_if_any();
+  if (to < from) throw ValidationError("to", format_number(to), "must be >= from = " + format_number(from));
+  const double count = std::floor((to - from) / step + 1e-9) + 1;
+  if (count > 10000) {
+    throw ValidationError("step", format_number(step),
+                          "gives " + format_number(count) + " points from " + format_number(from) + " to " +
+                              format_number(to) + "; at most 10000");
+  }
+  std::vector<double> values;
+  for (long i = 0; i < static_cast<long>(count); ++i) values.push_back(from + static_cast<double>(i) * step);
+  return values;
+}
+
+void parallel_for(size_t count, unsigned threads, const std::function<void(size_t)>& job) {
+  if (threads == 0) threads = std::max(1u, std::thread::hardware_concurrency());
+  std::exception_ptr first_error;
+  std::mutex error_mutex;
+  boost::asio::thread_pool pool(threads);
+  for (size_t i = 0; i < count; ++i) {
+    boost::asio::post(pool, [&, i] {
+      try {
+        job(i);
+      } catch (...) {
+        const std::lock_guard lock(error_mutex);
+        if (!first_error) first_error = std::current_exception();
+      }
+    });
+  }
+  pool.join();
+  if (first_error) std::rethrow_exception(first_error);
+}
+
+std::vector<SweepPoint> run_sweep(const Scenario& base, const std::string& parameter,
+                                  const std::vector<double>& values, const SweepOptions& options) {
+  std::vector<Scenario> scenarios;
+  scenarios.reserve(values.size());
+  for (double v : values) scenarios.push_back(with_parameter(base, parameter, v, options.law));
+  std::vector<SweepPoint> points(values.size());
+  SimulationOptions sim;
+  sim.record_series = false;
+  parallel_for(values.size(), options.threads, [&](size_t i) {
+    points[i].value = values[i];
+    points[i].result = simulate(scenarios[i], sim);
+  });
+  return points;
+}
+
+}  // namespace flextune
