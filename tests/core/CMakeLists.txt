@@ -9,6 +9,7 @@ add_executable(flextune_core_tests
   test_modal.cpp
   test_plant.cpp
   test_simulation.cpp
+  test_sweep.cpp
   test_trajectory.cpp
   test_validation.cpp
 )
