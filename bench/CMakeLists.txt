@@ -3,3 +3,8 @@
 add_executable(flextune_simulation_benchmark simulation_benchmark.cpp cvode_floor_benchmark.cpp)
 target_compile_definitions(flextune_simulation_benchmark PRIVATE FLEXTUNE_PRESETS_DIR="${PROJECT_SOURCE_DIR}/presets")
 target_link_libraries(flextune_simulation_benchmark PRIVATE flextune_api benchmark::benchmark flextune_warnings)
+
+add_executable(flextune_table5_benchmark table5_benchmark.cpp)
+target_compile_definitions(flextune_table5_benchmark PRIVATE FLEXTUNE_PRESETS_DIR="${PROJECT_SOURCE_DIR}/presets")
+target_link_libraries(flextune_table5_benchmark PRIVATE flextune_api flextune_reproduction benchmark::benchmark_main
+                      flextune_warnings)

@@ -1,10 +1,13 @@
 # The `flextune` command-line program.
+add_subdirectory(reproduction)
+
 add_executable(flextune
   main.cpp
   modal_command.cpp
   preset_paths.cpp
+  reproduce_command.cpp
   sensitivity_command.cpp
   simulate_command.cpp
 )
 target_compile_definitions(flextune PRIVATE FLEXTUNE_PRESETS_DIR="${PROJECT_SOURCE_DIR}/presets")
-target_link_libraries(flextune PRIVATE flextune_api CLI11::CLI11 flextune_warnings)
+target_link_libraries(flextune PRIVATE flextune_api flextune_reproduction CLI11::CLI11 flextune_warnings)

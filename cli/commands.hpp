@@ -13,5 +13,6 @@ using Command = std::function<int()>;
 Command add_simulate_command(CLI::App& app);
 Command add_modal_command(CLI::App& app);
 Command add_sensitivity_command(CLI::App& app);
+Command add_reproduce_command(CLI::App& app);
 
 }  // namespace flextune::cli

@@ -17,6 +17,7 @@ int main(int argc, char** argv) {
   const flextune::cli::Command simulate = flextune::cli::add_simulate_command(app);
   const flextune::cli::Command modal = flextune::cli::add_modal_command(app);
   const flextune::cli::Command sensitivity = flextune::cli::add_sensitivity_command(app);
+  const flextune::cli::Command reproduce = flextune::cli::add_reproduce_command(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -26,6 +27,7 @@ int main(int argc, char** argv) {
     if (app.got_subcommand("simulate")) return simulate();
     if (app.got_subcommand("modal")) return modal();
     if (app.got_subcommand("sensitivity")) return sensitivity();
+    if (app.got_subcommand("reproduce")) return reproduce();
   } catch (const flextune::ValidationError& e) {
     for (const auto& issue : e.issues()) std::cerr << "flextune: invalid input: " << issue.message() << '\n';
     return 2;

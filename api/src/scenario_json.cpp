@@ -76,6 +76,7 @@ void read_scenario(const ObjectReader& r, const RobotResolver& resolve, Scenario
   if (const ObjectReader plant = r.object("plant", kPlantKeys); plant.valid()) {
     plant.read("motor_inertia_kg_m2", s.plant.motor_inertia_kg_m2);
     plant.read("dry_friction_velocity_scale_rad_per_s", s.plant.dry_friction_velocity_scale_rad_per_s);
+    plant.read("dry_friction", s.plant.dry_friction);
   }
   if (const ObjectReader move = r.object("move", kMoveKeys, Presence::required); move.valid()) {
     move.read_enum("space", kMoveSpaceNames, s.move.space);
@@ -181,7 +182,8 @@ json scenario_to_json(const Scenario& s) {
   j["description"] = s.description;
   j["robot"] = robot_to_json(s.robot);
   j["plant"] = {{"motor_inertia_kg_m2", pair_json(s.plant.motor_inertia_kg_m2)},
-                {"dry_friction_velocity_scale_rad_per_s", number_or_null(s.plant.dry_friction_velocity_scale_rad_per_s)}};
+                {"dry_friction_velocity_scale_rad_per_s", number_or_null(s.plant.dry_friction_velocity_scale_rad_per_s)},
+                {"dry_friction", s.plant.dry_friction}};
   j["move"] = {{"space", enum_to_name(kMoveSpaceNames, s.move.space)},
                {"start", pair_json(s.move.start)},
                {"goal", pair_json(s.move.goal)},

@@ -27,13 +27,23 @@ struct StatsOnExit {
   ~StatsOnExit() { result.integrator_stats = ode.stats(); }
 };
 
+/// The robot as simulated: the scenario's, without Coulomb friction when
+/// plant.dry_friction is off.
+RobotParameters effective_robot(const Scenario& s) {
+  RobotParameters robot = s.robot;
+  if (!s.plant.dry_friction) {
+    for (auto& j : robot.joints) j.dry_friction_N_m = 0;
+  }
+  return robot;
+}
+
 /// Everything one law's run needs, built once from the scenario.
 class LawRun {
  public:
   LawRun(const Scenario& scenario, size_t law_index, const SimulationOptions& options)
       : s_(scenario),
         options_(options),
-        robot_(scenario.robot),
+        robot_(effective_robot(scenario)),
         plant_(robot_, scenario.plant),
         move_(resolve_move(scenario, robot_)),
         law_(scenario.laws[law_index]),

@@ -67,7 +67,7 @@ StabilitySearchResult find_minimum_settling_tr5(const Scenario& base, size_t law
     result.tr5_s = *boundary.lowest_passing;
     result.at_minimum = runs.at(result.tr5_s);
   } else {
-    result.at_minimum = runs.at(settings.tr5_max_s);
+    result.at_minimum = runs.at(settings.tr5_max_s);  // what the slowest response did
   }
   return result;
 }
@@ -83,10 +83,14 @@ BoundarySearchResult find_lowest_passing(double lo, double hi, int scan_points, 
   parallel_for(x.size(), threads, [&](size_t i) { ok[i] = passes(x[i]) ? 1 : 0; });
   BoundarySearchResult r;
   r.evaluations = n;
-  int lowest = -1;  // every scan point from `lowest` upwards passes
-  for (int i = n - 1; i >= 0 && ok[static_cast<size_t>(i)]; --i) lowest = i;
-  for (int i = 0; i < lowest - 1; ++i) r.non_monotone = r.non_monotone || ok[static_cast<size_t>(i)];
+  // The lowest passing scan point. Slow responses can fail too (a run too
+  // slow to settle before its end), so passing points need not extend to hi.
+  int lowest = -1;
+  for (int i = 0; i < n && lowest < 0; ++i) {
+    if (ok[static_cast<size_t>(i)]) lowest = i;
+  }
   if (lowest < 0) return r;
+  for (int i = lowest + 1; i < n; ++i) r.non_monotone = r.non_monotone || !ok[static_cast<size_t>(i)];
   double high = x[static_cast<size_t>(lowest)];
   if (lowest == 0) {
     r.lowest_passing = high;

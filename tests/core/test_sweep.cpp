@@ -112,10 +112,13 @@ TEST(StabilitySearch, FindsAKnownBoundaryWithinTheTolerance) {
   // Nothing passes: no answer. Everything passes: the lower end.
   EXPECT_FALSE(find_lowest_passing(0.005, 1.0, 6, 1e-3, 1, [](double) { return false; }).lowest_passing);
   EXPECT_EQ(*find_lowest_passing(0.005, 1.0, 6, 1e-3, 1, [](double) { return true; }).lowest_passing, 0.005);
-  // A passing island below the boundary is reported, not taken.
-  const auto island = find_lowest_passing(0.01, 1.0, 3, 1e-3, 1, [](double x) { return x < 0.02 || x > 0.5; });
-  EXPECT_TRUE(island.non_monotone);
-  EXPECT_GT(*island.lowest_passing, 0.5);
+  // Passing only inside an interval (a slow law fails to settle in time):
+  // the lower boundary of the interval, and the failure above is reported.
+  const auto interval =
+      find_lowest_passing(0.01, 1.0, 5, 1e-4, 1, [](double x) { return x >= 0.05 && x <= 0.4; });
+  ASSERT_TRUE(interval.lowest_passing);
+  EXPECT_NEAR(*interval.lowest_passing, 0.05, 0.05 * 1e-4);
+  EXPECT_TRUE(interval.non_monotone);
 }
 
 TEST(StabilitySearch, ExactContinuousMbcSettlesAtAnyGain) {

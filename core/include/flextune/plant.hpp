@@ -24,6 +24,9 @@ struct PlantSettings {
   Vec2 motor_inertia_kg_m2 = Vec2::Zero();  ///< Jm per joint (kg m^2); both 0 or both > 0
   /// v_s in tanh(v / v_s) for the dry friction of the full-order plant (rad/s).
   double dry_friction_velocity_scale_rad_per_s = 1e-4;
+  /// false: the robot's Coulomb friction Fs is set to zero, in the plant and
+  /// in every law's model alike (a modelling choice of the reproduction study).
+  bool dry_friction = true;
 };
 
 /// Named views into the plant state vector.

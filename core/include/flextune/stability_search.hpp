@@ -27,20 +27,22 @@ struct StabilitySearchSettings {
 };
 
 struct StabilitySearchResult {
-  bool found = false;           ///< false: unstable even at tr5_max_s
+  bool found = false;           ///< false: no scanned tr5 settles
   double tr5_s = 0;             ///< smallest settled tr5 found (s)
   double largest_unsettled_tr5_s = 0;  ///< the bracket's other end (s); 0 if settled at tr5_min_s
   LawResult at_minimum;         ///< the run at tr5_s (metrics only)
   int simulations = 0;
-  bool non_monotone = false;    ///< the scan saw an unsettled tr5 above a settled one
+  bool non_monotone = false;    ///< the scan saw an unsettled tr5 above the smallest settled one
 };
 
-/// The search itself, on any predicate assumed to pass above a boundary in
-/// [lo, hi]: a geometric scan of `scan_points` (in parallel), then log-scale
-/// bisection between the last failing and the first passing point of the
-/// scan's passing tail. Returns the smallest passing value found, or nothing
-/// when `passes(hi)` fails. `evaluations` counts the predicate's calls;
-/// `non_monotone` reports a passing scan point below a failing one.
+/// The search itself, on any predicate: a geometric scan of `scan_points`
+/// over [lo, hi] (in parallel), then log-scale bisection between the lowest
+/// passing scan point and the failing point below it. Returns the smallest
+/// passing value found, or nothing when no scan point passes. A fast law
+/// fails below the boundary (it vibrates); a slow one can fail again at the
+/// top (too slow to settle before the run ends): `non_monotone` reports a
+/// failing scan point above the lowest passing one. `evaluations` counts the
+/// predicate's calls.
 struct BoundarySearchResult {
   std::optional<double> lowest_passing;
   double highest_failing = 0;  ///< 0 when lo itself passes
