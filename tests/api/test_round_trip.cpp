@@ -23,6 +23,7 @@ void expect_same_scenario(const Scenario& a, const Scenario& b) {
   EXPECT_EQ(a.robot.joints[1].max_acceleration_rad_per_s2, b.robot.joints[1].max_acceleration_rad_per_s2);
   EXPECT_EQ(a.plant.motor_inertia_kg_m2, b.plant.motor_inertia_kg_m2);
   EXPECT_EQ(a.plant.dry_friction_velocity_scale_rad_per_s, b.plant.dry_friction_velocity_scale_rad_per_s);
+  EXPECT_EQ(a.plant.dry_friction, b.plant.dry_friction);
   EXPECT_EQ(a.move.space, b.move.space);
   EXPECT_EQ(a.move.start, b.move.start);
   EXPECT_EQ(a.move.goal, b.move.goal);
@@ -79,7 +80,8 @@ TEST(RoundTrip, EveryFieldSurvives) {
   const json document = json::parse(R"({
     "name": "all-fields", "description": "every key set away from its default",
     "robot": "scara-s600",
-    "plant": {"motor_inertia_kg_m2": [0.001, 0.002], "dry_friction_velocity_scale_rad_per_s": 0.0003},
+    "plant": {"motor_inertia_kg_m2": [0.001, 0.002], "dry_friction_velocity_scale_rad_per_s": 0.0003,
+              "dry_friction": false},
     "move": {"space": "joint", "start": [0.1, -0.2], "goal": [0.7, 0.3], "elbow": "positive",
              "start_time_s": 0.05, "duration_s": 1.25,
              "max_velocity_rad_per_s": [5, 6], "max_acceleration_rad_per_s2": [7, 8]},

@@ -20,6 +20,7 @@ TEST(ScenarioJson, AMinimalDocumentTakesTheStructDefaults) {
   EXPECT_EQ(s.robot.id, "scara-s600");
   EXPECT_EQ(s.plant.motor_inertia_kg_m2, d.plant.motor_inertia_kg_m2);
   EXPECT_EQ(s.plant.dry_friction_velocity_scale_rad_per_s, d.plant.dry_friction_velocity_scale_rad_per_s);
+  EXPECT_EQ(s.plant.dry_friction, d.plant.dry_friction);
   EXPECT_EQ(s.move.space, MoveSpace::joint);
   EXPECT_EQ(s.move.elbow, Elbow::negative);
   EXPECT_EQ(s.move.start, Vec2(1.5707963267948966, -1.5707963267948966));
@@ -52,7 +53,7 @@ json full_scenario() {
   return json::parse(R"({
     "name": "paper-table4", "description": "text",
     "robot": "scara-s600",
-    "plant": {"motor_inertia_kg_m2": [0, 0], "dry_friction_velocity_scale_rad_per_s": 1e-4},
+    "plant": {"motor_inertia_kg_m2": [0, 0], "dry_friction_velocity_scale_rad_per_s": 1e-4, "dry_friction": true},
     "move": {"space": "joint", "start": [1.5707963267948966, -1.5707963267948966], "goal": [2.356194490192345, -1.0],
              "elbow": "positive", "start_time_s": 0.1, "duration_s": 0,
              "max_velocity_rad_per_s": [0, 0], "max_acceleration_rad_per_s2": [0, 0]},
@@ -304,6 +305,7 @@ TEST(ScenarioJson, WrongTypesNameTheExpectedType) {
       {"/integrator", 1, "integrator", "1", "must be an object"},
       {"/integrator/relative_tolerance", "1e-8", "integrator.relative_tolerance", "\"1e-8\"", "must be a number"},
       {"/integrator/reinit_at_ticks", 1, "integrator.reinit_at_ticks", "1", "must be a boolean"},
+      {"/plant/dry_friction", "no", "plant.dry_friction", "\"no\"", "must be a boolean"},
       {"/integrator/reinit_at_ticks", "true", "integrator.reinit_at_ticks", "\"true\"", "must be a boolean"},
   };
   for (const auto& c : cases) {

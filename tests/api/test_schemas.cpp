@@ -116,7 +116,8 @@ json complete_scenario() {
   return json::parse(R"({
     "name": "complete", "description": "every key",
     "robot": "scara-s600",
-    "plant": {"motor_inertia_kg_m2": [0.001, 0.001], "dry_friction_velocity_scale_rad_per_s": 1e-4},
+    "plant": {"motor_inertia_kg_m2": [0.001, 0.001], "dry_friction_velocity_scale_rad_per_s": 1e-4,
+              "dry_friction": false},
     "move": {"space": "joint", "start": [1.5707963267948966, -1.5707963267948966], "goal": [2.356194490192345, -1.0],
              "elbow": "negative", "start_time_s": 0, "duration_s": 1.0,
              "max_velocity_rad_per_s": [0, 0], "max_acceleration_rad_per_s2": [0, 0]},
