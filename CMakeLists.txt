@@ -29,6 +29,7 @@ target_compile_options(flextune_warnings INTERFACE -Wall -Wextra -Wpedantic -Wsh
 
 add_subdirectory(core)
 add_subdirectory(api)
+add_subdirectory(server)
 add_subdirectory(cli)
 
 if(FLEXTUNE_BUILD_TESTS)

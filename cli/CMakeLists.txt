@@ -6,8 +6,10 @@ add_executable(flextune
   modal_command.cpp
   preset_paths.cpp
   reproduce_command.cpp
+  serve_command.cpp
   sensitivity_command.cpp
   simulate_command.cpp
 )
-target_compile_definitions(flextune PRIVATE FLEXTUNE_PRESETS_DIR="${PROJECT_SOURCE_DIR}/presets")
-target_link_libraries(flextune PRIVATE flextune_api flextune_reproduction CLI11::CLI11 flextune_warnings)
+target_compile_definitions(flextune PRIVATE FLEXTUNE_PRESETS_DIR="${PROJECT_SOURCE_DIR}/presets"
+                                           FLEXTUNE_WEB_DIR="${PROJECT_SOURCE_DIR}/web")
+target_link_libraries(flextune PRIVATE flextune_api flextune_server flextune_reproduction CLI11::CLI11 flextune_warnings)

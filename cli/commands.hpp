@@ -12,6 +12,7 @@ using Command = std::function<int()>;
 
 Command add_simulate_command(CLI::App& app);
 Command add_modal_command(CLI::App& app);
+Command add_serve_command(CLI::App& app);
 Command add_sensitivity_command(CLI::App& app);
 Command add_reproduce_command(CLI::App& app);
 

@@ -16,6 +16,7 @@ int main(int argc, char** argv) {
   app.set_version_flag("--version", "flextune 0.1.0");
   const flextune::cli::Command simulate = flextune::cli::add_simulate_command(app);
   const flextune::cli::Command modal = flextune::cli::add_modal_command(app);
+  const flextune::cli::Command serve = flextune::cli::add_serve_command(app);
   const flextune::cli::Command sensitivity = flextune::cli::add_sensitivity_command(app);
   const flextune::cli::Command reproduce = flextune::cli::add_reproduce_command(app);
   try {
@@ -26,6 +27,7 @@ int main(int argc, char** argv) {
   try {
     if (app.got_subcommand("simulate")) return simulate();
     if (app.got_subcommand("modal")) return modal();
+    if (app.got_subcommand("serve")) return serve();
     if (app.got_subcommand("sensitivity")) return sensitivity();
     if (app.got_subcommand("reproduce")) return reproduce();
   } catch (const flextune::ValidationError& e) {

@@ -1,0 +1,796 @@
+openapi: 3.1.0
+info:
+  title: FlexTune API
+  version: 0.1.0
+  summary: Vibration control of a flexible-joint SCARA, simulated over HTTP.
+  description: |
+    The REST API of `flextune serve`. It runs the scenarios of
+    `docs/scenario-format.md` (the paper's model-based law MBC, rigid computed
+    torque and feedforward + PD on the Adept Cobra S600 of Farah et al.),
+    stores user presets, compares scenarios and sweeps their settings.
+
+    Units are in the names (`duration_s`, `max_abs_ex_m`). JSON never carries
+    NaN or infinity: a number that is not finite is `null`, and so is a time
+    that never happened.
+
+    Every error is `application/problem+json` (RFC 9457) with an `errors`
+    array naming the field, the offending value and the limit it broke.
+
+    Limits: request bodies at most 1 MiB (413); at most 2 x threads
+    simulations running or queued at once (429, `Retry-After: 1`); each
+    simulated law has a wall-clock budget (10 s by default, also when the
+    scenario asks for more); each read and each write of a connection times
+    out after 30 s.
+  license:
+    name: Proprietary
+    identifier: LicenseRef-FlexTune
+# No authentication: the server binds 127.0.0.1 by default and serves this machine only.
+security: []
+servers:
+  - url: http://127.0.0.1:8080/api/v1
+    description: "`flextune serve` with its defaults (loopback only)"
+tags:
+  - name: server
+    description: Liveness.
+  - name: robots
+    description: Robot parameter files (presets/robots).
+  - name: simulations
+    description: Runs of scenarios, comparisons and sensitivity studies.
+  - name: presets
+    description: Stored scenarios; built-ins are read-only.
+  - name: analysis
+    description: Modal analysis.
+paths:
+  /health:
+    get:
+      tags: [server]
+      operationId: getHealth
+      summary: Liveness, and how busy the simulation workers are
+      responses:
+        "200":
+          description: The server is up.
+          content:
+            application/json:
+              schema: {$ref: "#/components/schemas/Health"}
+              examples:
+                idle: {$ref: "#/components/examples/Health"}
+        "405": {$ref: "#/components/responses/MethodNotAllowed"}
+  /robots:
+    get:
+      tags: [robots]
+      operationId: listRobots
+      summary: The robots the server knows
+      responses:
+        "200":
+          description: Every valid robot file, by id.
+          content:
+            application/json:
+              schema: {$ref: "#/components/schemas/RobotList"}
+              examples:
+                paper: {$ref: "#/components/examples/RobotList"}
+        "405": {$ref: "#/components/responses/MethodNotAllowed"}
+  /robots/{id}:
+    get:
+      tags: [robots]
+      operationId: getRobot
+      summary: One robot's parameters (robot.schema.json)
+      parameters:
+        - name: id
+          in: path
+          required: true
+          description: The robot's id.
+          schema: {type: string, pattern: "^[a-z0-9-]{1,64}$"}
+          example: scara-s600
+      responses:
+        "200":
+          description: The robot file.
+          content:
+            application/json:
+              schema: {$ref: "#/components/schemas/Robot"}
+        "404": {$ref: "#/components/responses/NotFound"}
+        "405": {$ref: "#/components/responses/MethodNotAllowed"}
+  /simulations:
+    post:
+      tags: [simulations]
+      operationId: runSimulation
+      summary: Runs every law of a scenario
+      description: |
+        The scenario runs on the worker pool. The response has each law's
+        gains, metrics and (unless `points=0`) its time series, decimated to
+        `points` samples per law evenly spread over the run (first and last
+        included). The metrics are computed on the full series.
+      parameters:
+        - $ref: "#/components/parameters/Points"
+        - name: format
+          in: query
+          required: false
+          description: "`csv` gives the series as CSV (as does `Accept: text/csv`)."
+          schema: {type: string, enum: [json, csv], default: json}
+      requestBody:
+        required: true
+        content:
+          application/json:
+            schema: {$ref: "#/components/schemas/Scenario"}
+            examples:
+              paper-table4: {$ref: "#/components/examples/PaperTable4Scenario"}
+      responses:
+        "200":
+          description: The result of every law.
+          content:
+            application/json:
+              schema: {$ref: "#/components/schemas/Result"}
+              examples:
+                metrics-only: {$ref: "#/components/examples/MbcResult"}
+            text/csv:
+              schema: {type: string}
+              example: |
+                t_s,law,qd1_rad,qd2_rad,q1_rad,q2_rad,qe1_rad,qe2_rad,qe_est1_rad,qe_est2_rad,deflection1_rad,deflection2_rad,xd_m,yd_m,x_m,y_m,ex_m,ey_m,e1_rad,e2_rad,torque1_N_m,torque2_N_m
+                0,MBC,1.5707963267948966,-1.5707963267948966,1.5707963267948966,-1.5707963267948966,1.5707963267948966,-1.5707963267948966,1.5707963267948966,-1.5707963267948966,0,0,0.275019,0.324489,0.275019,0.324489,0,0,0,0,0,0
+        "400": {$ref: "#/components/responses/BadRequest"}
+        "405": {$ref: "#/components/responses/MethodNotAllowed"}
+        "413": {$ref: "#/components/responses/BodyTooLarge"}
+        "415": {$ref: "#/components/responses/UnsupportedMediaType"}
+        "422": {$ref: "#/components/responses/ValidationFailed"}
+        "429": {$ref: "#/components/responses/TooManySimulations"}
+        "500": {$ref: "#/components/responses/InternalError"}
+  /comparisons:
+    post:
+      tags: [simulations]
+      operationId: runComparison
+      summary: Runs several presets or scenarios and tabulates them (Table 4 columns)
+      description: |
+        One row per law of each scenario: max |ex| and max |ey| (mm), the
+        gains, time to the precision band (s), final tip error (m), peak
+        deflection per joint (mrad) and 5 % settling time (s).
+        `format=bundle` gives one downloadable JSON document with the
+        scenarios as run (robots inline), the full results with series, the
+        table and its Markdown.
+      parameters:
+        - name: format
+          in: query
+          required: false
+          description: "`json` (rows), `csv`, `markdown` (as `Accept: text/csv` or `text/markdown`), or `bundle`."
+          schema: {type: string, enum: [json, csv, markdown, bundle], default: json}
+        - $ref: "#/components/parameters/Points"
+      requestBody:
+        required: true
+        content:
+          application/json:
+            schema: {$ref: "#/components/schemas/ComparisonRequest"}
+            examples:
+              two-presets: {$ref: "#/components/examples/ComparisonRequest"}
+      responses:
+        "200":
+          description: The comparison.
+          headers:
+            Content-Disposition:
+              description: "`attachment; filename=\"flextune-comparison.json\"` for format=bundle."
+              schema: {type: string}
+          content:
+            application/json:
+              schema:
+                oneOf:
+                  - $ref: "#/components/schemas/ComparisonTable"
+                  - $ref: "#/components/schemas/ComparisonBundle"
+              examples:
+                table: {$ref: "#/components/examples/ComparisonTable"}
+            text/csv:
+              schema: {type: string}
+              example: |
+                scenario,label,law,status,max_abs_ex_mm,max_abs_ey_mm,kp1,kp2,kd1,kd2,time_to_precision_s,final_tip_error_m,peak_deflection1_mrad,peak_deflection2_mrad,settling_time_5pct_s
+                paper-table4,Rigid,rigid,ok,0.26703235401093206,0.1756161734232098,169,169,26,26,1.327,4.4489053415673326e-10,0.12911755879141396,0.65965024588021671,0.672
+            text/markdown:
+              schema: {type: string}
+              example: |
+                ### paper-table4
+
+                | law | status | max \|ex\| (mm) | max \|ey\| (mm) | Kp | Kd | time to 1 um (s) | final tip error (m) | peak deflection (mrad) | 5 % settling (s) |
+                | --- | ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: |
+                | Rigid | ok | 0.267 | 0.1756 | 169 | 26 | 1.327 | 4.449e-10 | 0.1291 / 0.6597 | 0.672 |
+        "400": {$ref: "#/components/responses/BadRequest"}
+        "404": {$ref: "#/components/responses/NotFound"}
+        "405": {$ref: "#/components/responses/MethodNotAllowed"}
+        "413": {$ref: "#/components/responses/BodyTooLarge"}
+        "415": {$ref: "#/components/responses/UnsupportedMediaType"}
+        "422": {$ref: "#/components/responses/ValidationFailed"}
+        "429": {$ref: "#/components/responses/TooManySimulations"}
+        "500": {$ref: "#/components/responses/InternalError"}
+  /sensitivity:
+    post:
+      tags: [simulations]
+      operationId: runSensitivity
+      summary: Sweeps one setting, or searches the smallest tr5 that settles (Table 5)
+      description: |
+        `mode: sweep` runs the scenario at every value of `parameter` from
+        `from` to `to` by `step` (at most 101 values), keeping only `law`
+        when given. `mode: minimum_tr5` searches, for the one law `law`, the
+        smallest response time tr5 (s) in [`tr5_min_s`, `tr5_max_s`] at which
+        the tip still settles in the precision band (paper Table 5); with
+        `parameter` it does so for each of at most 11 values.
+        Parameters: model_error_percent.inertia | .stiffness | .damping |
+        .friction (%), tr5_s (s), gains.kp, gains.kd, plant.motor_inertia_kg_m2
+        (kg m^2), timing.rate_Hz (Hz), timing.delay_samples.
+      requestBody:
+        required: true
+        content:
+          application/json:
+            schema: {$ref: "#/components/schemas/SensitivityRequest"}
+            examples:
+              damping-sweep: {$ref: "#/components/examples/SweepRequest"}
+              minimum-tr5: {$ref: "#/components/examples/MinimumTr5Request"}
+      responses:
+        "200":
+          description: The sweep's points, or one row per searched value.
+          content:
+            application/json:
+              schema:
+                oneOf:
+                  - $ref: "#/components/schemas/SweepResult"
+                  - $ref: "#/components/schemas/MinimumTr5Result"
+        "400": {$ref: "#/components/responses/BadRequest"}
+        "404": {$ref: "#/components/responses/NotFound"}
+        "405": {$ref: "#/components/responses/MethodNotAllowed"}
+        "413": {$ref: "#/components/responses/BodyTooLarge"}
+        "415": {$ref: "#/components/responses/UnsupportedMediaType"}
+        "422": {$ref: "#/components/responses/ValidationFailed"}
+        "429": {$ref: "#/components/responses/TooManySimulations"}
+        "500": {$ref: "#/components/responses/InternalError"}
+  /modal:
+    get:
+      tags: [analysis]
+      operationId: getModal
+      summary: Natural frequencies with the motors locked at elbow angle q2 (paper eq. 4)
+      parameters:
+        - name: q2
+          in: query
+          required: true
+          description: Elbow angle q2 (deg), in [-360, 360].
+          schema: {type: number, minimum: -360, maximum: 360}
+          example: 30
+        - name: robot
+          in: query
+          required: false
+          description: Robot id.
+          schema: {type: string, pattern: "^[a-z0-9-]{1,64}$", default: scara-s600}
+      responses:
+        "200":
+          description: Both natural frequencies and mode shapes.
+          content:
+            application/json:
+              schema: {$ref: "#/components/schemas/Modal"}
+              examples:
+                q2-30: {$ref: "#/components/examples/Modal"}
+        "400": {$ref: "#/components/responses/BadRequest"}
+        "404": {$ref: "#/components/responses/NotFound"}
+        "405": {$ref: "#/components/responses/MethodNotAllowed"}
+  /presets:
+    get:
+      tags: [presets]
+      operationId: listPresets
+      summary: Built-in presets (read-only) and the user's
+      responses:
+        "200":
+          description: Every preset with its ETag.
+          content:
+            application/json:
+              schema: {$ref: "#/components/schemas/PresetList"}
+              examples:
+                some: {$ref: "#/components/examples/PresetList"}
+        "405": {$ref: "#/components/responses/MethodNotAllowed"}
+  /presets/{name}:
+    parameters:
+      - $ref: "#/components/parameters/PresetName"
+    get:
+      tags: [presets]
+      operationId: getPreset
+      summary: One preset, as stored
+      parameters:
+        - name: If-None-Match
+          in: header
+          required: false
+          description: An ETag; 304 when the preset still has it.
+          schema: {type: string}
+      responses:
+        "200":
+          description: The scenario document.
+          headers:
+            ETag: {$ref: "#/components/headers/ETag"}
+          content:
+            application/json:
+              schema: {$ref: "#/components/schemas/Scenario"}
+              examples:
+                paper-table4: {$ref: "#/components/examples/PaperTable4Scenario"}
+        "304":
+          description: Not modified since the ETag in If-None-Match.
+        "400": {$ref: "#/components/responses/BadRequest"}
+        "404": {$ref: "#/components/responses/NotFound"}
+    put:
+      tags: [presets]
+      operationId: putPreset
+      summary: Creates or replaces a user preset
+      description: |
+        The scenario is validated first (422 with every issue; nothing is
+        written). It is stored under the data folder, written atomically
+        (temporary file, fsync, rename, fsync of the folder). Send the ETag
+        you read in If-Match to replace only what you read (412 otherwise),
+        or `If-None-Match: *` to create only.
+      parameters:
+        - $ref: "#/components/parameters/IfMatch"
+        - name: If-None-Match
+          in: header
+          required: false
+          description: "`*`: create only (412 when the preset exists)."
+          schema: {type: string}
+      requestBody:
+        required: true
+        content:
+          application/json:
+            schema: {$ref: "#/components/schemas/Scenario"}
+            examples:
+              paper-table4: {$ref: "#/components/examples/PaperTable4Scenario"}
+      responses:
+        "200":
+          description: Replaced.
+          headers:
+            ETag: {$ref: "#/components/headers/ETag"}
+          content:
+            application/json:
+              schema: {$ref: "#/components/schemas/PresetSaved"}
+        "201":
+          description: Created.
+          headers:
+            ETag: {$ref: "#/components/headers/ETag"}
+            Location:
+              description: The preset's URL.
+              schema: {type: string}
+          content:
+            application/json:
+              schema: {$ref: "#/components/schemas/PresetSaved"}
+              examples:
+                saved: {$ref: "#/components/examples/PresetSaved"}
+        "400": {$ref: "#/components/responses/BadRequest"}
+        "409": {$ref: "#/components/responses/BuiltInPreset"}
+        "412": {$ref: "#/components/responses/PreconditionFailed"}
+        "413": {$ref: "#/components/responses/BodyTooLarge"}
+        "415": {$ref: "#/components/responses/UnsupportedMediaType"}
+        "422": {$ref: "#/components/responses/ValidationFailed"}
+        "500": {$ref: "#/components/responses/InternalError"}
+        "503":
+          description: The server was started without a data folder.
+          content:
+            application/problem+json:
+              schema: {$ref: "#/components/schemas/Problem"}
+    delete:
+      tags: [presets]
+      operationId: deletePreset
+      summary: Deletes a user preset
+      parameters:
+        - $ref: "#/components/parameters/IfMatch"
+      responses:
+        "204":
+          description: Deleted.
+        "400": {$ref: "#/components/responses/BadRequest"}
+        "404": {$ref: "#/components/responses/NotFound"}
+        "409": {$ref: "#/components/responses/BuiltInPreset"}
+        "412": {$ref: "#/components/responses/PreconditionFailed"}
+        "500": {$ref: "#/components/responses/InternalError"}
+components:
+  parameters:
+    Points:
+      name: points
+      in: query
+      required: false
+      description: Samples per law in the returned series (0 = metrics only).
+      schema: {type: integer, minimum: 0, maximum: 20000, default: 500}
+    PresetName:
+      name: name
+      in: path
+      required: true
+      description: The preset's name.
+      schema: {type: string, pattern: "^[a-z0-9-]{1,64}$"}
+      example: my-tuning
+    IfMatch:
+      name: If-Match
+      in: header
+      required: false
+      description: The ETag the change is based on; 412 when the preset has another.
+      schema: {type: string}
+      example: '"5b0e2f1c9a7d3e48"'
+  headers:
+    ETag:
+      description: A strong entity tag, the quoted 64-bit FNV-1a hash of the stored bytes.
+      schema: {type: string}
+  schemas:
+    Scenario:
+      $ref: "schemas/scenario.schema.json"
+    Result:
+      $ref: "schemas/result.schema.json"
+    Robot:
+      $ref: "schemas/robot.schema.json"
+    LawResult:
+      $ref: "schemas/result.schema.json#/$defs/law_result"
+    NumberOrNull:
+      description: A finite number, or null.
+      type: [number, "null"]
+    Pair:
+      description: Joint 1 then joint 2; each finite or null.
+      type: array
+      minItems: 2
+      maxItems: 2
+      items: {$ref: "#/components/schemas/NumberOrNull"}
+    Problem:
+      description: RFC 9457 problem details, with the broken rules in `errors`.
+      type: object
+      required: [type, title, status, detail, errors]
+      properties:
+        type: {type: string, description: "A URN naming the kind of problem, e.g. urn:flextune:problem:validation-failed."}
+        title: {type: string, description: The HTTP reason phrase.}
+        status: {type: integer, description: The HTTP status.}
+        detail: {type: string, description: "What went wrong, for a person."}
+        instance: {type: string, description: The request target.}
+        errors:
+          type: array
+          items:
+            type: object
+            additionalProperties: false
+            required: [field, value, limit]
+            properties:
+              field: {type: string, description: "The input at fault: a JSON path (\"laws[1].tr5_s\"), a query parameter or a header."}
+              value: {type: string, description: The offending value as text.}
+              limit: {type: string, description: The rule it broke.}
+    Health:
+      type: object
+      additionalProperties: false
+      required: [status, version, simulations_in_progress, max_concurrent_simulations]
+      properties:
+        status: {const: ok}
+        version: {type: string}
+        simulations_in_progress: {type: integer, minimum: 0}
+        max_concurrent_simulations: {type: integer, minimum: 1}
+    RobotList:
+      type: object
+      additionalProperties: false
+      required: [robots]
+      properties:
+        robots:
+          type: array
+          items:
+            type: object
+            additionalProperties: false
+            required: [id, name]
+            properties:
+              id: {type: string}
+              name: {type: string}
+    Modal:
+      type: object
+      additionalProperties: false
+      required: [robot, q2_deg, frequencies_Hz, mode_shapes]
+      properties:
+        robot: {type: string}
+        q2_deg: {type: number, description: Elbow angle (deg).}
+        frequencies_Hz: {$ref: "#/components/schemas/Pair", description: "Ascending natural frequencies (Hz)."}
+        mode_shapes:
+          description: Link-angle mode shapes, unit norm, one per frequency.
+          type: array
+          minItems: 2
+          maxItems: 2
+          items: {$ref: "#/components/schemas/Pair"}
+    PresetList:
+      type: object
+      additionalProperties: false
+      required: [presets]
+      properties:
+        presets:
+          type: array
+          items:
+            type: object
+            additionalProperties: false
+            required: [name, builtin, etag, description]
+            properties:
+              name: {type: string, pattern: "^[a-z0-9-]{1,64}$"}
+              builtin: {type: boolean, description: "true: from presets/, read-only."}
+              etag: {type: string}
+              description: {type: string}
+    PresetSaved:
+      type: object
+      additionalProperties: false
+      required: [name, builtin, etag]
+      properties:
+        name: {type: string}
+        builtin: {const: false}
+        etag: {type: string}
+    ComparisonRequest:
+      type: object
+      additionalProperties: false
+      required: [scenarios]
+      properties:
+        scenarios:
+          description: Preset names or inline scenarios, 1 to 8.
+          type: array
+          minItems: 1
+          maxItems: 8
+          items:
+            oneOf:
+              - {type: string, pattern: "^[a-z0-9-]{1,64}$"}
+              - {$ref: "#/components/schemas/Scenario"}
+    ComparisonRow:
+      type: object
+      additionalProperties: false
+      required: [scenario, label, law, status, max_abs_ex_mm, max_abs_ey_mm, kp, kd, time_to_precision_s,
+                 final_tip_error_m, peak_deflection_mrad, settling_time_5pct_s]
+      properties:
+        scenario: {type: string}
+        label: {type: string}
+        law: {enum: [mbc, rigid, feedforward_pd]}
+        status: {enum: [ok, diverged]}
+        max_abs_ex_mm: {$ref: "#/components/schemas/NumberOrNull"}
+        max_abs_ey_mm: {$ref: "#/components/schemas/NumberOrNull"}
+        kp: {$ref: "#/components/schemas/Pair"}
+        kd: {$ref: "#/components/schemas/Pair"}
+        time_to_precision_s: {$ref: "#/components/schemas/NumberOrNull"}
+        final_tip_error_m: {$ref: "#/components/schemas/NumberOrNull"}
+        peak_deflection_mrad: {$ref: "#/components/schemas/Pair"}
+        settling_time_5pct_s: {$ref: "#/components/schemas/NumberOrNull"}
+    ComparisonTable:
+      type: object
+      additionalProperties: false
+      required: [rows]
+      properties:
+        rows:
+          type: array
+          items: {$ref: "#/components/schemas/ComparisonRow"}
+    ComparisonBundle:
+      type: object
+      additionalProperties: false
+      required: [kind, version, scenarios, results, table, markdown]
+      properties:
+        kind: {const: flextune-comparison-bundle}
+        version: {const: 1}
+        scenarios:
+          type: array
+          items: {$ref: "#/components/schemas/Scenario"}
+        results:
+          type: array
+          items: {$ref: "#/components/schemas/Result"}
+        table:
+          type: array
+          items: {$ref: "#/components/schemas/ComparisonRow"}
+        markdown: {type: string}
+    SensitivityRequest:
+      type: object
+      additionalProperties: false
+      required: [scenario]
+      properties:
+        scenario:
+          oneOf:
+            - {type: string, pattern: "^[a-z0-9-]{1,64}$"}
+            - {$ref: "#/components/schemas/Scenario"}
+        mode: {enum: [sweep, minimum_tr5], default: sweep}
+        law: {type: string, description: "A law's label or name; required for minimum_tr5 when the scenario has several."}
+        parameter: {type: string, description: The setting to vary (see the operation).}
+        from: {type: number}
+        to: {type: number}
+        step: {type: number, exclusiveMinimum: 0}
+        tr5_min_s: {type: number, default: 0.005, description: Lower end of the tr5 bracket (s).}
+        tr5_max_s: {type: number, default: 1.0, description: Upper end of the tr5 bracket (s).}
+    SweepResult:
+      type: object
+      additionalProperties: false
+      required: [mode, parameter, points]
+      properties:
+        mode: {const: sweep}
+        parameter: {type: string}
+        points:
+          type: array
+          items:
+            type: object
+            additionalProperties: false
+            required: [value, laws]
+            properties:
+              value: {type: number}
+              laws:
+                type: array
+                items: {$ref: "#/components/schemas/LawResult"}
+    MinimumTr5Result:
+      type: object
+      additionalProperties: false
+      required: [mode, parameter, rows]
+      properties:
+        mode: {const: minimum_tr5}
+        parameter: {type: [string, "null"]}
+        rows:
+          type: array
+          items:
+            type: object
+            additionalProperties: false
+            required: [value, found, tr5_s, largest_unsettled_tr5_s, simulations, non_monotone, at_minimum]
+            properties:
+              value: {$ref: "#/components/schemas/NumberOrNull"}
+              found: {type: boolean, description: "false: unsettled even at tr5_max_s."}
+              tr5_s: {$ref: "#/components/schemas/NumberOrNull"}
+              largest_unsettled_tr5_s: {type: number}
+              simulations: {type: integer}
+              non_monotone: {type: boolean}
+              at_minimum: {$ref: "#/components/schemas/LawResult"}
+  responses:
+    BadRequest:
+      description: Malformed JSON, a bad query parameter or a bad name.
+      content:
+        application/problem+json:
+          schema: {$ref: "#/components/schemas/Problem"}
+          examples:
+            bad-json: {$ref: "#/components/examples/BadJsonProblem"}
+    NotFound:
+      description: No such resource.
+      content:
+        application/problem+json:
+          schema: {$ref: "#/components/schemas/Problem"}
+    MethodNotAllowed:
+      description: The resource does not allow this method (see Allow).
+      headers:
+        Allow:
+          description: The allowed methods.
+          schema: {type: string}
+      content:
+        application/problem+json:
+          schema: {$ref: "#/components/schemas/Problem"}
+    BuiltInPreset:
+      description: Built-in presets are read-only.
+      content:
+        application/problem+json:
+          schema: {$ref: "#/components/schemas/Problem"}
+    PreconditionFailed:
+      description: If-Match or If-None-Match did not hold (someone else changed the preset).
+      content:
+        application/problem+json:
+          schema: {$ref: "#/components/schemas/Problem"}
+    BodyTooLarge:
+      description: The body is over 1 MiB.
+      content:
+        application/problem+json:
+          schema: {$ref: "#/components/schemas/Problem"}
+    UnsupportedMediaType:
+      description: The body is not application/json.
+      content:
+        application/problem+json:
+          schema: {$ref: "#/components/schemas/Problem"}
+    ValidationFailed:
+      description: The input is well-formed but breaks a rule; `errors` has every issue.
+      content:
+        application/problem+json:
+          schema: {$ref: "#/components/schemas/Problem"}
+          examples:
+            out-of-range: {$ref: "#/components/examples/ValidationProblem"}
+    TooManySimulations:
+      description: All simulation slots are busy; retry after the seconds in Retry-After.
+      headers:
+        Retry-After:
+          description: Seconds to wait.
+          schema: {type: integer}
+      content:
+        application/problem+json:
+          schema: {$ref: "#/components/schemas/Problem"}
+    InternalError:
+      description: A fault of the server (the log has the details).
+      content:
+        application/problem+json:
+          schema: {$ref: "#/components/schemas/Problem"}
+  examples:
+    Health:
+      value: {status: ok, version: 0.1.0, simulations_in_progress: 0, max_concurrent_simulations: 4}
+    RobotList:
+      value:
+        robots:
+          - {id: scara-s600, name: "Adept Cobra S600, axes 1 and 2"}
+    Modal:
+      value:
+        robot: scara-s600
+        q2_deg: 30
+        frequencies_Hz: [20.951246441167093, 82.37324035145821]
+        mode_shapes:
+          - [-0.18154815905185412, -0.9833820549231528]
+          - [0.4639736097944843, -0.8858490217945019]
+    PresetList:
+      value:
+        presets:
+          - name: paper-table4
+            builtin: true
+            etag: '"8d2c1f0e5b7a3946"'
+            description: "The paper's comparison (Table 4): MBC, rigid computed torque and feedforward + PD."
+          - {name: my-tuning, builtin: false, etag: '"1f3e5d7c9b0a2468"', description: ""}
+    PresetSaved:
+      value: {name: my-tuning, builtin: false, etag: '"1f3e5d7c9b0a2468"'}
+    PaperTable4Scenario:
+      summary: presets/paper-table4.json, the paper's Table 4
+      value:
+        name: paper-table4
+        description: "The paper's comparison (Table 4) on the identified Cobra S600."
+        robot: scara-s600
+        plant: {motor_inertia_kg_m2: [0, 0]}
+        move:
+          space: joint
+          start: [1.5707963267948966, -1.5707963267948966]
+          goal: [2.356194490192345, -1.0]
+        duration_s: 2.0
+        timing: {mode: continuous}
+        laws:
+          - {law: mbc, label: MBC, tr5_s: 0.0143, gains: {kp: [122500, 122500], kd: [700, 700]}}
+          - {law: rigid, label: Rigid, tr5_s: 0.3846, gains: {kp: [169, 169], kd: [26, 26]}}
+          - {law: feedforward_pd, label: Feedforward, tr5_s: 0.103, gains: {kp: [4441, 4441], kd: [184, 184]}}
+        precision_band_m: 1.0e-6
+    MbcResult:
+      summary: One law, points=0 (metrics only)
+      value:
+        scenario: paper-table4
+        move_duration_s: 0.8204125417694254
+        start_tip_m: [0.275019, 0.324489]
+        goal_tip_m: [-0.17088076194174712, 0.4981587840568116]
+        laws:
+          - label: MBC
+            law: mbc
+            status: ok
+            end_time_s: 1.0
+            diverged_reason: ""
+            gains: {kp: [122500.0, 122500.0], kd: [700.0, 700.0]}
+            model_error_percent: {inertia: 0.0, stiffness: 0.0, damping: 0.0, friction: 0.0}
+            metrics:
+              max_abs_ex_m: 2.6217716608822883e-09
+              max_abs_ey_m: 3.771200574043121e-10
+              mean_tip_error_m: 3.2200475965043025e-10
+              std_tip_error_m: 4.0972520036450035e-10
+              mean_abs_joint_error_rad: [4.961074117837758e-10, 3.6055144362397894e-10]
+              std_joint_error_rad: [5.954830986118675e-10, 4.327735137528068e-10]
+              time_to_precision_s: 0.0
+              final_tip_error_m: 0.0
+              peak_deflection_rad: [0.00012874750264302293, 0.0006576631710486502]
+              settling_time_5pct_s: 0.673
+              samples: 1001
+            integrator: {steps: 442, rhs_evaluations: 607, jacobian_evaluations: 9, error_test_failures: 30,
+                         nonlinear_convergence_failures: 1}
+            wall_time_s: 0.003044462
+            settings:
+              law: mbc
+              label: MBC
+              tr5_s: 0.0143
+              gains: {kp: [122500.0, 122500.0], kd: [700.0, 700.0]}
+              model_coupling_com_distance_m: 0.0
+              mbc_deflection_rate: automatic
+    ComparisonRequest:
+      value: {scenarios: [paper-table4, mbc-damping-error]}
+    ComparisonTable:
+      value:
+        rows:
+          - scenario: paper-table4
+            label: Rigid
+            law: rigid
+            status: ok
+            max_abs_ex_mm: 0.26703235401093206
+            max_abs_ey_mm: 0.1756161734232098
+            kp: [169.0, 169.0]
+            kd: [26.0, 26.0]
+            time_to_precision_s: 1.327
+            final_tip_error_m: 4.4489053415673326e-10
+            peak_deflection_mrad: [0.12911755879141396, 0.6596502458802167]
+            settling_time_5pct_s: 0.672
+    SweepRequest:
+      value: {scenario: paper-table4, law: MBC, parameter: model_error_percent.damping, from: -20, to: 20, step: 10}
+    MinimumTr5Request:
+      value: {scenario: paper-table4, mode: minimum_tr5, law: MBC, tr5_min_s: 0.005, tr5_max_s: 0.1}
+    BadJsonProblem:
+      value:
+        type: urn:flextune:problem:bad-request
+        title: Bad Request
+        status: 400
+        detail: the body is not valid JSON
+        instance: /api/v1/simulations
+        errors:
+          - {field: (body), value: "byte 11 (line 1, column 11): syntax error while parsing value - unexpected '}'", limit: must be valid JSON}
+    ValidationProblem:
+      value:
+        type: urn:flextune:problem:validation-failed
+        title: Unprocessable Entity
+        status: 422
+        detail: the input failed validation
+        instance: /api/v1/simulations
+        errors:
+          - {field: duration_s, value: "100", limit: "must be in (0, 60]"}

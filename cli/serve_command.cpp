@@ -1,0 +1,76 @@
+// flextune serve [--host 127.0.0.1] [--port 8080] [--data-dir DIR] [--threads N]
+// The HTTP server: the web page and the REST API under /api/v1.
+#include <cstdlib>
+#include <iostream>
+#include <memory>
+#include <string>
+#include <thread>
+
+#include "commands.hpp"
+#include "flextune/errors.hpp"
+#include "flextune/server/server.hpp"
+#include "preset_paths.hpp"
+
+namespace flextune::cli {
+namespace {
+
+struct ServeOptions {
+  server::ServerSettings settings;
+  std::string data_dir;
+  std::string web_dir = FLEXTUNE_WEB_DIR;
+  unsigned threads = 0;
+  std::size_t max_simulations = 0;
+  bool quiet = false;
+};
+
+/// $XDG_DATA_HOME/flextune, else ~/.local/share/flextune, else ./flextune-data.
+std::filesystem::path default_data_dir() {
+  if (const char* xdg = std::getenv("XDG_DATA_HOME"); xdg && *xdg) return std::filesystem::path(xdg) / "flextune";
+  if (const char* home = std::getenv("HOME"); home && *home) {
+    return std::filesystem::path(home) / ".local" / "share" / "flextune";
+  }
+  return "flextune-data";
+}
+
+int run(ServeOptions& o) {
+  IssueCollector issues;
+  if (o.threads > 64) issues.add("--threads", std::to_string(o.threads), "must be in [1, 64] (0: one per core)");
+  if (o.max_simulations > 1024) issues.add("--max-simulations", std::to_string(o.max_simulations), "must be <= 1024");
+  issues.throw_if_any();
+  auto& s = o.settings;
+  s.threads = o.threads ? o.threads : std::max(1u, std::thread::hardware_concurrency());
+  s.max_concurrent_simulations = o.max_simulations;
+  s.presets_dir = presets_directory();
+  s.data_dir = o.data_dir.empty() ? default_data_dir() : std::filesystem::path(o.data_dir);
+  s.web_dir = o.web_dir;
+  s.log_requests = !o.quiet;
+  server::Server server(s);
+  server.stop_on_signals();
+  std::cout << "FlexTune serving http://" << (s.host.find(':') != std::string::npos ? "[" + s.host + "]" : s.host)
+            << ":" << server.port() << "/" << std::endl;
+  std::cerr << "flextune serve: user presets in " << s.data_dir.string() << ", " << s.threads << " threads, "
+            << s.simulation_capacity() << " concurrent simulations at most; Ctrl-C stops" << std::endl;
+  server.run();
+  std::cerr << "flextune serve: stopped" << std::endl;
+  return 0;
+}
+
+}  // namespace
+
+Command add_serve_command(CLI::App& app) {
+  auto options = std::make_shared<ServeOptions>();
+  CLI::App* sub = app.add_subcommand("serve", "Serve the web page and the REST API (/api/v1)");
+  sub->add_option("--host", options->settings.host, "Address to bind (default 127.0.0.1: this machine only)");
+  sub->add_option("--port", options->settings.port, "TCP port (0: any free port; the address is printed)");
+  sub->add_option("--data-dir", options->data_dir, "Folder for user presets (default ~/.local/share/flextune)");
+  sub->add_option("--threads", options->threads, "I/O threads and simulation workers, each (0: one per core)");
+  sub->add_option("--max-simulations", options->max_simulations,
+                  "Simulations running or queued at once before 429 (0: 2 x threads)");
+  sub->add_option("--web-dir", options->web_dir, "Static files to serve (default: the repository's web/)");
+  sub->add_option("--budget", options->settings.simulation_budget_s, "Wall-clock budget of each simulated law (s)")
+      ->check(CLI::Range(0.01, 600.0));
+  sub->add_flag("--quiet", options->quiet, "No log line per request");
+  return [options] { return run(*options); };
+}
+
+}  // namespace flextune::cli

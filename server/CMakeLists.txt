@@ -1,0 +1,38 @@
+# The HTTP server (Boost.Beast): listener, session, and request handlers that
+# are plain functions (Response handle(const Request&, Context&)), testable
+# without sockets. Simulations run on a worker pool, never on I/O threads.
+find_package(spdlog REQUIRED)   # Debian's libspdlog-dev (with libfmt-dev)
+find_package(Threads REQUIRED)
+
+add_library(flextune_server STATIC
+  src/atomic_file.cpp
+  src/comparison_handler.cpp
+  src/content_hash.cpp
+  src/context.cpp
+  src/health_handler.cpp
+  src/http_session.cpp
+  src/listener.cpp
+  src/mime_types.cpp
+  src/modal_handler.cpp
+  src/preconditions.cpp
+  src/preset_handlers.cpp
+  src/preset_store.cpp
+  src/problem.cpp
+  src/request_checks.cpp
+  src/request_log.cpp
+  src/request_target.cpp
+  src/robot_handlers.cpp
+  src/router.cpp
+  src/scenario_input.cpp
+  src/server.cpp
+  src/sensitivity_handler.cpp
+  src/series_decimation.cpp
+  src/simulation_handler.cpp
+  src/static_files.cpp
+)
+target_include_directories(flextune_server PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+target_link_libraries(flextune_server
+  PUBLIC flextune_api Boost::headers spdlog::spdlog Threads::Threads
+  PRIVATE flextune_warnings)
+# Where the web front end lives, for the default of `flextune serve --web-dir`.
+set(FLEXTUNE_WEB_DIR ${PROJECT_SOURCE_DIR}/web CACHE INTERNAL "Static files served by flextune serve")

@@ -1,0 +1,49 @@
+// What the handlers share: the settings, the robots, the presets and the
+// admission counter for simulations. One per server; handlers receive it by
+// reference, tests build one without any socket.
+#pragma once
+
+#include <chrono>
+#include <cstddef>
+#include <filesystem>
+#include <memory>
+#include <string>
+
+#include <spdlog/logger.h>
+
+#include "flextune/api/scenario_json.hpp"
+#include "flextune/server/preset_store.hpp"
+#include "flextune/server/simulation_slots.hpp"
+
+namespace flextune::server {
+
+struct ServerSettings {
+  std::string host = "127.0.0.1";  ///< address to bind; loopback unless told otherwise
+  unsigned short port = 8080;      ///< 0: any free port (read it back with Server::port())
+  std::filesystem::path presets_dir;  ///< built-in presets (*.json) and robots/ below it
+  std::filesystem::path data_dir;     ///< user presets go to <data_dir>/presets; empty: read-only
+  std::filesystem::path web_dir;      ///< static files
+  unsigned threads = 2;               ///< I/O threads and simulation workers (each)
+  std::size_t max_concurrent_simulations = 0;  ///< 0: 2 x threads
+  /// Wall-clock budget of each simulated law (s); a request asking for none
+  /// or more gets this one.
+  double simulation_budget_s = 10.0;
+  std::chrono::seconds io_timeout{30};  ///< each read and each write (s)
+  bool log_requests = true;
+
+  [[nodiscard]] std::size_t simulation_capacity() const {
+    return max_concurrent_simulations ? max_concurrent_simulations : 2 * static_cast<std::size_t>(threads);
+  }
+};
+
+struct Context {
+  explicit Context(ServerSettings server_settings);
+
+  ServerSettings settings;
+  api::RobotResolver robots;
+  PresetStore presets;
+  SimulationSlots simulation_slots;
+  std::shared_ptr<spdlog::logger> log;
+};
+
+}  // namespace flextune::server

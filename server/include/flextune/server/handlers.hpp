@@ -1,0 +1,33 @@
+// The API's endpoints as plain functions: one request and the context in,
+// one response out (or an HttpError / ValidationError thrown, which the
+// router turns into a problem). No sockets, so tests call them directly.
+#pragma once
+
+#include <string>
+
+#include "flextune/server/context.hpp"
+#include "flextune/server/http.hpp"
+#include "flextune/server/request_target.hpp"
+
+namespace flextune::server {
+
+Response handle_health(const Request& request, Context& context);
+Response handle_robot_list(const Request& request, Context& context);
+Response handle_robot(const Request& request, Context& context, const std::string& id);
+Response handle_simulation(const Request& request, Context& context, const RequestTarget& target);
+Response handle_modal(const Request& request, Context& context, const RequestTarget& target);
+Response handle_preset_list(const Request& request, Context& context);
+Response handle_preset_get(const Request& request, Context& context, const std::string& name);
+Response handle_preset_put(const Request& request, Context& context, const std::string& name);
+Response handle_preset_delete(const Request& request, Context& context, const std::string& name);
+Response handle_comparison(const Request& request, Context& context, const RequestTarget& target);
+Response handle_sensitivity(const Request& request, Context& context);
+
+/// A 200 (or `status`) response with a JSON body.
+Response json_response(const Request& request, const nlohmann::json& body, http::status status = http::status::ok);
+
+/// A response with `body` of `content_type`.
+Response text_response(const Request& request, std::string body, const std::string& content_type,
+                       http::status status = http::status::ok);
+
+}  // namespace flextune::server

@@ -1,0 +1,54 @@
+// One HTTP/1.1 connection (Beast's advanced server: do_read / on_read,
+// do_write / on_write). The connection's strand runs every step; a request
+// that simulates is posted to the worker pool and its response posted back to
+// the strand. One request is handled at a time, so there is a single
+// outstanding write and the next read starts when it is done.
+#pragma once
+
+#include <chrono>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include <boost/asio/thread_pool.hpp>
+#include <boost/beast/core.hpp>
+#include <boost/beast/http.hpp>
+
+#include "flextune/errors.hpp"
+#include "flextune/server/context.hpp"
+#include "flextune/server/http.hpp"
+#include "flextune/server/simulation_slots.hpp"
+
+namespace flextune::server {
+
+class HttpSession : public std::enable_shared_from_this<HttpSession> {
+ public:
+  HttpSession(boost::asio::ip::tcp::socket&& socket, boost::asio::thread_pool& workers, Context& context);
+
+  void run();
+
+ private:
+  void do_read();
+  void on_read(boost::beast::error_code ec, std::size_t bytes);
+  void dispatch_request();
+  void run_on_workers(std::optional<SimulationSlots::Slot> slot);
+  void send(Response&& response);
+  template <class Message>
+  void do_write(Message&& message);
+  void on_write(bool close, boost::beast::error_code ec, std::size_t bytes);
+  void do_close();
+  void send_problem_and_close(http::status status, const std::string& detail,
+                              const std::vector<ValidationIssue>& issues);
+
+  boost::beast::tcp_stream stream_;
+  boost::beast::flat_buffer buffer_;
+  boost::asio::thread_pool& workers_;
+  Context& context_;
+  std::optional<http::request_parser<http::string_body>> parser_;
+  Request request_;
+  std::shared_ptr<void> response_;  ///< the message being written; alive until on_write
+  std::chrono::steady_clock::time_point started_;
+};
+
+}  // namespace flextune::server

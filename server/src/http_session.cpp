@@ -1,0 +1,136 @@
+#include "flextune/server/http_session.hpp"
+
+#include <boost/asio/dispatch.hpp>
+#include <boost/asio/post.hpp>
+
+#include "flextune/server/problem.hpp"
+#include "flextune/server/request_log.hpp"
+#include "flextune/server/router.hpp"
+
+namespace flextune::server {
+
+namespace beast = boost::beast;
+namespace net = boost::asio;
+
+HttpSession::HttpSession(net::ip::tcp::socket&& socket, net::thread_pool& workers, Context& context)
+    : stream_(std::move(socket)), workers_(workers), context_(context) {}
+
+void HttpSession::run() {
+  // The socket's executor is this connection's strand: run every step there.
+  net::dispatch(stream_.get_executor(), beast::bind_front_handler(&HttpSession::do_read, shared_from_this()));
+}
+
+void HttpSession::do_read() {
+  parser_.emplace();
+  parser_->body_limit(kMaxRequestBodyBytes);
+  request_ = {};
+  stream_.expires_after(context_.settings.io_timeout);
+  http::async_read(stream_, buffer_, *parser_, beast::bind_front_handler(&HttpSession::on_read, shared_from_this()));
+}
+
+void HttpSession::on_read(beast::error_code ec, std::size_t /*bytes*/) {
+  if (ec == http::error::end_of_stream || ec == beast::error::timeout || ec == net::error::operation_aborted) {
+    return do_close();
+  }
+  if (ec == http::error::body_limit) {
+    const std::string limit = std::to_string(kMaxRequestBodyBytes);
+    return send_problem_and_close(http::status::payload_too_large, "the request body is larger than " + limit + " bytes",
+                                  {{"(body)", "more than " + limit + " bytes", "must be at most " + limit + " bytes"}});
+  }
+  if (ec) {
+    // A malformed request: answer once (the write fails harmlessly when the
+    // peer is gone), then close.
+    if (ec.category() == make_error_code(http::error::bad_target).category()) {
+      return send_problem_and_close(http::status::bad_request, "malformed HTTP request: " + ec.message(), {});
+    }
+    return do_close();
+  }
+  started_ = std::chrono::steady_clock::now();
+  request_ = parser_->release();
+  dispatch_request();
+}
+
+void HttpSession::dispatch_request() {
+  switch (work_kind(request_)) {
+    case Work::io_thread:
+      return send(handle_request(request_, context_));
+    case Work::blocking:
+      return run_on_workers(std::nullopt);
+    case Work::simulation: {
+      auto slot = context_.simulation_slots.try_acquire();
+      if (!slot) {
+        Response busy = problem_response(
+            http::status::too_many_requests,
+            "all " + std::to_string(context_.simulation_slots.capacity()) + " simulation slots are busy; retry shortly",
+            {{"concurrent simulations", std::to_string(context_.simulation_slots.capacity()),
+              "must not exceed " + std::to_string(context_.simulation_slots.capacity())}},
+            std::string(request_.target()), request_.version());
+        busy.set(http::field::retry_after, "1");
+        return send(std::move(busy));
+      }
+      return run_on_workers(std::move(slot));
+    }
+  }
+}
+
+void HttpSession::run_on_workers(std::optional<SimulationSlots::Slot> slot) {
+  // No read is pending while the work runs, so request_ is not touched
+  // elsewhere; the response comes back to the strand for the write.
+  net::post(workers_, [self = shared_from_this(), slot = std::move(slot)]() mutable {
+    Response response = handle_request(self->request_, self->context_);
+    slot.reset();  // free the slot before the (possibly slow) write
+    net::post(self->stream_.get_executor(),
+              [self, response = std::move(response)]() mutable { self->send(std::move(response)); });
+  });
+}
+
+void HttpSession::send(Response&& response) {
+  response.set(http::field::server, kServerName);
+  response.keep_alive(request_.keep_alive());
+  const double duration_ms =
+      std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - started_).count();
+  log_request(*context_.log, to_std(request_.method_string()), to_std(request_.target()), response.result_int(),
+              response.body().size(), duration_ms);
+  if (request_.method() == http::verb::head) {
+    // Same header fields (Content-Length included), no body.
+    http::response<http::empty_body> head(std::move(response.base()));
+    return do_write(std::move(head));
+  }
+  do_write(std::move(response));
+}
+
+template <class Message>
+void HttpSession::do_write(Message&& message) {
+  auto shared = std::make_shared<std::decay_t<Message>>(std::forward<Message>(message));
+  response_ = shared;
+  stream_.expires_after(context_.settings.io_timeout);
+  http::async_write(stream_, *shared,
+                    beast::bind_front_handler(&HttpSession::on_write, shared_from_this(), shared->need_eof()));
+}
+
+void HttpSession::on_write(bool close, beast::error_code ec, std::size_t /*bytes*/) {
+  if (ec) return do_close();
+  response_.reset();
+  if (close) return do_close();
+  do_read();
+}
+
+void HttpSession::send_problem_and_close(http::status status, const std::string& detail,
+                                         const std::vector<ValidationIssue>& issues) {
+  started_ = std::chrono::steady_clock::now();
+  // The header was read (or partly read): keep its method and target for the log.
+  request_ = {};
+  request_.method(parser_->get().method());
+  request_.target(parser_->get().target());
+  request_.keep_alive(false);
+  Response response = problem_response(status, detail, issues, std::string(request_.target()), 11);
+  response.set(http::field::connection, "close");
+  send(std::move(response));
+}
+
+void HttpSession::do_close() {
+  beast::error_code ec;
+  stream_.socket().shutdown(net::ip::tcp::socket::shutdown_send, ec);
+}
+
+}  // namespace flextune::server

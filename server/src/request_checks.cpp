@@ -1,0 +1,112 @@
+#include "flextune/server/request_checks.hpp"
+
+#include <cctype>
+#include <charconv>
+#include <cmath>
+#include <cstdlib>
+
+#include "flextune/api/document.hpp"
+#include "flextune/errors.hpp"
+#include "flextune/server/problem.hpp"
+
+namespace flextune::server {
+namespace {
+
+std::string lowercase(std::string_view text) {
+  std::string out(text);
+  for (auto& c : out) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+  return out;
+}
+
+/// The media type of a Content-Type or Accept item, without parameters.
+std::string media_type(std::string_view value) {
+  const auto semicolon = value.find(';');
+  std::string_view type = value.substr(0, semicolon);
+  while (!type.empty() && type.front() == ' ') type.remove_prefix(1);
+  while (!type.empty() && type.back() == ' ') type.remove_suffix(1);
+  return lowercase(type);
+}
+
+bool accept_lists(const Request& request, const std::string& type) {
+  const auto it = request.find(http::field::accept);
+  if (it == request.end()) return false;
+  std::string_view accept = to_std(it->value());
+  while (!accept.empty()) {
+    const auto comma = accept.find(',');
+    if (media_type(accept.substr(0, comma)) == type) return true;
+    if (comma == std::string_view::npos) break;
+    accept.remove_prefix(comma + 1);
+  }
+  return false;
+}
+
+}  // namespace
+
+void require_json_content_type(const Request& request) {
+  const auto it = request.find(http::field::content_type);
+  const std::string type = it == request.end() ? std::string() : media_type(to_std(it->value()));
+  if (type != "application/json") {
+    throw HttpError(http::status::unsupported_media_type, "the body must be JSON",
+                    {{"Content-Type", type.empty() ? "(absent)" : type, "must be application/json"}});
+  }
+}
+
+nlohmann::json parse_json_body(const Request& request) {
+  require_json_content_type(request);
+  try {
+    return api::parse_json_document(request.body(), "(body)");
+  } catch (const ValidationError& e) {
+    // A syntax error is a malformed request (400); a document over api's
+    // depth or length limits is well-formed but refused (422, by the router).
+    for (const auto& issue : e.issues()) {
+      if (issue.limit == "must be valid JSON") {
+        throw HttpError(http::status::bad_request, "the body is not valid JSON", e.issues());
+      }
+    }
+    throw;
+  }
+}
+
+std::size_t query_size(const RequestTarget& target, const std::string& key, std::size_t fallback, std::size_t min,
+                       std::size_t max) {
+  const auto it = target.query.find(key);
+  if (it == target.query.end()) return fallback;
+  const std::string& text = it->second;
+  std::size_t value = 0;
+  const auto [end, ec] = std::from_chars(text.data(), text.data() + text.size(), value);
+  const std::string rule = "must be a whole number in [" + std::to_string(min) + ", " + std::to_string(max) + "]";
+  if (ec != std::errc() || end != text.data() + text.size() || value < min || value > max) {
+    throw HttpError(http::status::bad_request, "query parameter " + key + " is out of range", {{key, text, rule}});
+  }
+  return value;
+}
+
+std::optional<double> query_number(const RequestTarget& target, const std::string& key, double min, double max) {
+  const auto it = target.query.find(key);
+  if (it == target.query.end()) return std::nullopt;
+  const std::string& text = it->second;
+  char* end = nullptr;
+  const double value = text.empty() ? std::nan("") : std::strtod(text.c_str(), &end);
+  if (text.empty() || end != text.c_str() + text.size() || !std::isfinite(value) || value < min || value > max) {
+    throw HttpError(http::status::bad_request, "query parameter " + key + " is out of range",
+                    {{key, text, "must be a number in [" + format_number(min) + ", " + format_number(max) + "]"}});
+  }
+  return value;
+}
+
+OutputFormat output_format(const Request& request, const RequestTarget& target, const std::string& offered) {
+  const auto offers = [&](const std::string& name) { return offered.find(name) != std::string::npos; };
+  if (const auto it = target.query.find("format"); it != target.query.end()) {
+    const std::string& f = it->second;
+    if (f == "json" && offers("json")) return OutputFormat::json;
+    if (f == "csv" && offers("csv")) return OutputFormat::csv;
+    if (f == "markdown" && offers("markdown")) return OutputFormat::markdown;
+    if (f == "bundle" && offers("bundle")) return OutputFormat::bundle;
+    throw HttpError(http::status::bad_request, "unknown format", {{"format", f, "must be one of: " + offered}});
+  }
+  if (offers("csv") && accept_lists(request, "text/csv")) return OutputFormat::csv;
+  if (offers("markdown") && accept_lists(request, "text/markdown")) return OutputFormat::markdown;
+  return OutputFormat::json;
+}
+
+}  // namespace flextune::server

@@ -1,0 +1,115 @@
+#include "flextune/server/router.hpp"
+
+#include <exception>
+#include <vector>
+
+#include "flextune/errors.hpp"
+#include "flextune/server/handlers.hpp"
+#include "flextune/server/problem.hpp"
+#include "flextune/server/request_target.hpp"
+#include "flextune/server/static_files.hpp"
+
+namespace flextune::server {
+namespace {
+
+/// The path below /api/v1 split at "/" ("/presets/a" -> {"presets", "a"});
+/// nullopt when the path is not under the API.
+std::optional<std::vector<std::string>> api_segments(const std::string& path) {
+  const std::string prefix = kApiPrefix;
+  if (path.rfind(prefix, 0) != 0) return std::nullopt;
+  if (path.size() > prefix.size() && path[prefix.size()] != '/') return std::nullopt;
+  std::vector<std::string> segments;
+  std::size_t start = prefix.size() + 1;
+  while (start < path.size()) {
+    const auto slash = path.find('/', start);
+    segments.push_back(path.substr(start, slash == std::string::npos ? std::string::npos : slash - start));
+    if (slash == std::string::npos) break;
+    start = slash + 1;
+  }
+  return segments;
+}
+
+bool is_read(const Request& request) {
+  return request.method() == http::verb::get || request.method() == http::verb::head;
+}
+
+Response route_api(const Request& request, Context& context, const RequestTarget& target,
+                   const std::vector<std::string>& s) {
+  if (s.size() == 1 && s[0] == "health") return handle_health(request, context);
+  if (s.size() == 1 && s[0] == "robots") return handle_robot_list(request, context);
+  if (s.size() == 2 && s[0] == "robots") return handle_robot(request, context, s[1]);
+  if (s.size() == 1 && s[0] == "simulations") return handle_simulation(request, context, target);
+  if (s.size() == 1 && s[0] == "comparisons") return handle_comparison(request, context, target);
+  if (s.size() == 1 && s[0] == "sensitivity") return handle_sensitivity(request, context);
+  if (s.size() == 1 && s[0] == "modal") return handle_modal(request, context, target);
+  if (s.size() == 1 && s[0] == "presets") return handle_preset_list(request, context);
+  if (s.size() == 2 && s[0] == "presets") {
+    if (is_read(request)) return handle_preset_get(request, context, s[1]);
+    if (request.method() == http::verb::put) return handle_preset_put(request, context, s[1]);
+    if (request.method() == http::verb::delete_) return handle_preset_delete(request, context, s[1]);
+    throw method_not_allowed("GET, HEAD, PUT, DELETE");
+  }
+  throw HttpError(http::status::not_found, "no API resource at " + target.path);
+}
+
+Response problem_for(const Request& request, const HttpError& error) {
+  Response response = problem_response(error.status(), error.what(), error.issues(), std::string(request.target()),
+                                       request.version());
+  for (const auto& [field, value] : error.headers) response.set(field, value);
+  return response;
+}
+
+}  // namespace
+
+Response json_response(const Request& request, const nlohmann::json& body, http::status status) {
+  return text_response(request, body.dump(-1, ' ', false, nlohmann::json::error_handler_t::replace), "application/json",
+                       status);
+}
+
+Response text_response(const Request& request, std::string body, const std::string& content_type, http::status status) {
+  Response response(status, request.version());
+  response.set(http::field::content_type, content_type);
+  response.set(http::field::cache_control, "no-store");
+  response.body() = std::move(body);
+  response.prepare_payload();
+  return response;
+}
+
+Work work_kind(const Request& request) {
+  const auto target = parse_request_target(to_std(request.target()));
+  if (!target) return Work::io_thread;
+  const auto segments = api_segments(target->path);
+  if (!segments || segments->empty()) return Work::io_thread;
+  const std::string& first = (*segments)[0];
+  const bool post = request.method() == http::verb::post;
+  if (post && segments->size() == 1 && (first == "simulations" || first == "comparisons" || first == "sensitivity")) {
+    return Work::simulation;
+  }
+  const bool changes = request.method() == http::verb::put || request.method() == http::verb::delete_;
+  if (changes && first == "presets") return Work::blocking;
+  return Work::io_thread;
+}
+
+Response handle_request(const Request& request, Context& context) {
+  const std::string instance(request.target());
+  try {
+    const auto target = parse_request_target(to_std(request.target()));
+    if (!target) {
+      throw HttpError(http::status::bad_request, "malformed request target",
+                      {{"target", instance, "must be percent-encoded without %00"}});
+    }
+    if (const auto segments = api_segments(target->path)) return route_api(request, context, *target, *segments);
+    return serve_static_file(request, target->path, context.settings.web_dir);
+  } catch (const HttpError& e) {
+    return problem_for(request, e);
+  } catch (const ValidationError& e) {
+    return problem_response(http::status::unprocessable_entity, "the input failed validation", e.issues(), instance,
+                            request.version());
+  } catch (const std::exception& e) {
+    context.log->error("internal error on {}: {}", instance, e.what());
+    return problem_response(http::status::internal_server_error, "internal error; the server log has the details", {},
+                            instance, request.version());
+  }
+}
+
+}  // namespace flextune::server

@@ -1,0 +1,38 @@
+#include "scenario_input.hpp"
+
+#include "flextune/api/document.hpp"
+#include "flextune/api/scenario_json.hpp"
+#include "flextune/errors.hpp"
+#include "flextune/server/problem.hpp"
+
+namespace flextune::server {
+
+void apply_wall_clock_budget(Scenario& scenario, const Context& context) {
+  const double budget = context.settings.simulation_budget_s;
+  if (scenario.wall_clock_budget_s <= 0 || scenario.wall_clock_budget_s > budget) scenario.wall_clock_budget_s = budget;
+}
+
+Scenario scenario_from_request_json(const nlohmann::json& document, Context& context, const std::string& field_prefix) {
+  Scenario scenario;
+  try {
+    scenario = api::scenario_from_json(document, context.robots);
+  } catch (const ValidationError& e) {
+    if (field_prefix.empty()) throw;
+    std::vector<ValidationIssue> issues = e.issues();
+    for (auto& issue : issues) issue.field = field_prefix + issue.field;
+    throw ValidationError(std::move(issues));
+  }
+  apply_wall_clock_budget(scenario, context);
+  return scenario;
+}
+
+Scenario scenario_from_preset(const std::string& name, Context& context, const std::string& field) {
+  const auto preset = context.presets.find(name);
+  if (!preset) {
+    throw HttpError(http::status::not_found, "no preset named \"" + name + "\"",
+                    {{field, name, "must name a preset (GET /api/v1/presets lists them)"}});
+  }
+  return scenario_from_request_json(api::parse_json_document(preset->content, field), context, field + ".");
+}
+
+}  // namespace flextune::server

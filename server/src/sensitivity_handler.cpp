@@ -1,0 +1,161 @@
+// POST /api/v1/sensitivity: a parameter sweep of a scenario (core's
+// run_sweep), or the smallest tr5 that still settles (core's
+// find_minimum_settling_tr5, the paper's Table 5), optionally for each value
+// of a swept parameter. Body:
+//   {"scenario": "preset" | {...}, "mode": "sweep" | "minimum_tr5", "law": "MBC",
+//    "parameter": "model_error_percent.damping", "from": -20, "to": 20, "step": 10,
+//    "tr5_min_s": 0.005, "tr5_max_s": 1.0}
+#include <optional>
+#include <set>
+
+#include "flextune/api/result_json.hpp"
+#include "flextune/errors.hpp"
+#include "flextune/server/handlers.hpp"
+#include "flextune/server/problem.hpp"
+#include "flextune/server/request_checks.hpp"
+#include "flextune/stability_search.hpp"
+#include "flextune/sweep.hpp"
+#include "scenario_input.hpp"
+
+namespace flextune::server {
+namespace {
+
+/// Grid points of one sweep over HTTP (each a full simulation of every law).
+constexpr std::size_t kMaxSweepPoints = 101;
+/// Values of a minimum-tr5 request (each a search of about 25 simulations).
+constexpr std::size_t kMaxSearchRows = 11;
+
+const std::set<std::string> kSensitivityKeys{"scenario", "mode", "law", "parameter", "from", "to", "step",
+                                             "tr5_min_s", "tr5_max_s"};
+
+struct SensitivityRequest {
+  Scenario scenario;
+  std::string mode = "sweep";
+  std::string law;
+  std::string parameter;
+  std::vector<double> values;  ///< empty: no sweep (minimum_tr5 of the scenario as is)
+  double tr5_min_s = StabilitySearchSettings{}.tr5_min_s;
+  double tr5_max_s = StabilitySearchSettings{}.tr5_max_s;
+};
+
+double number_field(const nlohmann::json& body, const std::string& key, IssueCollector& issues) {
+  if (!body.contains(key)) {
+    issues.add(key, "(absent)", "is required with \"parameter\"");
+    return 0;
+  }
+  if (!body[key].is_number()) {
+    issues.add(key, body[key].dump(), "must be a number");
+    return 0;
+  }
+  return body[key].get<double>();
+}
+
+SensitivityRequest parse_request(const nlohmann::json& body, Context& context) {
+  if (!body.is_object()) throw ValidationError("(body)", body.dump().substr(0, 80), "must be an object");
+  IssueCollector issues;
+  for (const auto& [key, value] : body.items()) {
+    if (!kSensitivityKeys.count(key)) issues.add(key, value.dump().substr(0, 80), "unknown key");
+  }
+  SensitivityRequest r;
+  for (const auto* key : {"mode", "law", "parameter"}) {
+    if (body.contains(key) && !body[key].is_string()) issues.add(key, body[key].dump(), "must be a string");
+  }
+  for (const auto* key : {"tr5_min_s", "tr5_max_s"}) {
+    if (body.contains(key) && !body[key].is_number()) issues.add(key, body[key].dump(), "must be a number (s)");
+  }
+  if (!body.contains("scenario")) issues.add("scenario", "(absent)", "is required: a preset name or a scenario object");
+  issues.throw_if_any();
+
+  r.mode = body.value("mode", std::string("sweep"));
+  if (r.mode != "sweep" && r.mode != "minimum_tr5") {
+    throw ValidationError("mode", r.mode, "must be one of: sweep, minimum_tr5");
+  }
+  r.law = body.value("law", std::string());
+  r.parameter = body.value("parameter", std::string());
+  r.tr5_min_s = body.value("tr5_min_s", r.tr5_min_s);
+  r.tr5_max_s = body.value("tr5_max_s", r.tr5_max_s);
+  const auto& scenario = body["scenario"];
+  if (scenario.is_string()) {
+    r.scenario = scenario_from_preset(scenario.get<std::string>(), context, "scenario");
+  } else if (scenario.is_object()) {
+    r.scenario = scenario_from_request_json(scenario, context, "scenario.");
+  } else {
+    throw ValidationError("scenario", scenario.dump().substr(0, 80), "must be a preset name or a scenario object");
+  }
+
+  if (r.parameter.empty()) {
+    if (r.mode == "sweep") throw ValidationError("parameter", "(absent)", "is required with mode sweep");
+    return r;
+  }
+  const double from = number_field(body, "from", issues);
+  const double to = number_field(body, "to", issues);
+  const double step = number_field(body, "step", issues);
+  issues.throw_if_any();
+  r.values = sweep_grid(from, to, step);
+  const std::size_t cap = r.mode == "sweep" ? kMaxSweepPoints : kMaxSearchRows;
+  if (r.values.size() > cap) {
+    throw ValidationError("step", format_number(step),
+                          "gives " + std::to_string(r.values.size()) + " values; at most " + std::to_string(cap) +
+                              " per request in mode " + r.mode);
+  }
+  return r;
+}
+
+nlohmann::json sweep_response(const SensitivityRequest& r, Context& context) {
+  const auto points = run_sweep(r.scenario, r.parameter, r.values, {r.law, context.settings.threads});
+  nlohmann::json out = nlohmann::json::array();
+  for (const auto& p : points) {
+    nlohmann::json laws = nlohmann::json::array();
+    for (const auto& law : p.result.laws) laws.push_back(api::law_result_to_json(law, false));
+    out.push_back({{"value", p.value}, {"laws", std::move(laws)}});
+  }
+  return {{"mode", "sweep"}, {"parameter", r.parameter}, {"points", std::move(out)}};
+}
+
+nlohmann::json minimum_tr5_response(const SensitivityRequest& r, Context& context) {
+  const bool swept = !r.values.empty();
+  const std::vector<double> values = swept ? r.values : std::vector<double>{0.0};
+  std::vector<Scenario> rows;
+  for (const double v : values) {
+    // with_parameter keeps only the named law; tr5 is replaced by the search anyway.
+    Scenario s = swept ? with_parameter(r.scenario, r.parameter, v, r.law)
+                       : (r.law.empty() ? r.scenario : with_parameter(r.scenario, "tr5_s", 0.1, r.law));
+    if (s.laws.size() != 1) {
+      throw ValidationError("law", r.law.empty() ? "(absent)" : r.law,
+                            "the minimum-tr5 search needs exactly one law; the scenario has " +
+                                std::to_string(s.laws.size()));
+    }
+    rows.push_back(std::move(s));
+  }
+  StabilitySearchSettings settings;
+  settings.tr5_min_s = r.tr5_min_s;
+  settings.tr5_max_s = r.tr5_max_s;
+  settings.threads = 1;  // the rows run in parallel instead
+  std::vector<StabilitySearchResult> results(rows.size());
+  parallel_for(rows.size(), context.settings.threads,
+               [&](std::size_t i) { results[i] = find_minimum_settling_tr5(rows[i], 0, settings); });
+  nlohmann::json out = nlohmann::json::array();
+  for (std::size_t i = 0; i < rows.size(); ++i) {
+    const auto& res = results[i];
+    out.push_back({{"value", swept ? nlohmann::json(values[i]) : nlohmann::json(nullptr)},
+                   {"found", res.found},
+                   {"tr5_s", res.found ? nlohmann::json(res.tr5_s) : nlohmann::json(nullptr)},
+                   {"largest_unsettled_tr5_s", res.largest_unsettled_tr5_s},
+                   {"simulations", res.simulations},
+                   {"non_monotone", res.non_monotone},
+                   {"at_minimum", api::law_result_to_json(res.at_minimum, false)}});
+  }
+  return {{"mode", "minimum_tr5"},
+          {"parameter", swept ? nlohmann::json(r.parameter) : nlohmann::json(nullptr)},
+          {"rows", std::move(out)}};
+}
+
+}  // namespace
+
+Response handle_sensitivity(const Request& request, Context& context) {
+  if (request.method() != http::verb::post) throw method_not_allowed("POST");
+  const SensitivityRequest r = parse_request(parse_json_body(request), context);
+  return json_response(request, r.mode == "sweep" ? sweep_response(r, context) : minimum_tr5_response(r, context));
+}
+
+}  // namespace flextune::server

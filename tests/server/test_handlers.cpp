@@ -1,0 +1,394 @@
+// The request handlers as plain functions: handle_request(request, context)
+// for every endpoint and every error class it can answer, no sockets.
+#include <fstream>
+
+#include <gtest/gtest.h>
+
+#include "../api/schema_validator.hpp"
+#include "flextune/server/router.hpp"
+#include "test_support.hpp"
+
+namespace flextune::server::test {
+namespace {
+
+using nlohmann::json;
+using http::status;
+using http::verb;
+
+class Handlers : public ::testing::Test {
+ protected:
+  Handlers() : context_(test_settings(data_.path())) {}
+
+  Response call(verb method, const std::string& target, const std::string& body = "",
+                const std::string& content_type = "application/json") {
+    return handle_request(make_request(method, target, body, content_type), context_);
+  }
+  Response call(Request request) { return handle_request(request, context_); }
+
+  /// A problem response with `expected` status; returns its body.
+  json expect_problem(const Response& response, status expected) {
+    EXPECT_EQ(response.result(), expected) << response.body();
+    EXPECT_EQ(response[http::field::content_type], "application/problem+json");
+    json problem = body_json(response);
+    EXPECT_EQ(problem.at("status"), static_cast<unsigned>(expected));
+    EXPECT_TRUE(problem.at("type").is_string());
+    EXPECT_TRUE(problem.at("title").is_string());
+    EXPECT_TRUE(problem.at("detail").is_string());
+    EXPECT_TRUE(problem.at("errors").is_array());
+    return problem;
+  }
+
+  TemporaryDirectory data_;
+  Context context_;
+};
+
+const api::test::SchemaValidator& schemas() {
+  static const api::test::SchemaValidator validator(FLEXTUNE_SCHEMA_DIR);
+  return validator;
+}
+
+std::string small_scenario(double duration_s = 1.0) {
+  json scenario = json::parse(preset_text("paper-table4"));
+  scenario["duration_s"] = duration_s;
+  return scenario.dump();
+}
+
+TEST_F(Handlers, HealthSaysOkAndHowBusy) {
+  const Response r = call(verb::get, "/api/v1/health");
+  ASSERT_EQ(r.result(), status::ok);
+  const json body = body_json(r);
+  EXPECT_EQ(body["status"], "ok");
+  EXPECT_EQ(body["max_concurrent_simulations"], 4);  // 2 x 2 threads
+  EXPECT_EQ(body["simulations_in_progress"], 0);
+}
+
+TEST_F(Handlers, RobotsListAndOne) {
+  const json list = body_json(call(verb::get, "/api/v1/robots"));
+  ASSERT_EQ(list["robots"].size(), 1u);
+  EXPECT_EQ(list["robots"][0]["id"], "scara-s600");
+  const Response one = call(verb::get, "/api/v1/robots/scara-s600");
+  ASSERT_EQ(one.result(), status::ok);
+  EXPECT_TRUE(schemas().validate(body_json(one), "robot.schema.json").empty());
+  EXPECT_EQ(body_json(one)["joints"][1]["stiffness_N_m_per_rad"], 12062);
+}
+
+TEST_F(Handlers, UnknownRobotIs404AndBadIdToo) {
+  expect_problem(call(verb::get, "/api/v1/robots/puma-560"), status::not_found);
+  const json problem = expect_problem(call(verb::get, "/api/v1/robots/Bad_Id"), status::not_found);
+  EXPECT_TRUE(has_error_field(problem, "id"));
+}
+
+TEST_F(Handlers, WrongMethodIs405WithAllow) {
+  const Response r = call(verb::delete_, "/api/v1/robots");
+  expect_problem(r, status::method_not_allowed);
+  EXPECT_EQ(r[http::field::allow], "GET, HEAD");
+  EXPECT_EQ(call(verb::get, "/api/v1/simulations")[http::field::allow], "POST");
+  EXPECT_EQ(call(verb::post, "/api/v1/presets/x", "{}")[http::field::allow], "GET, HEAD, PUT, DELETE");
+}
+
+TEST_F(Handlers, UnknownApiPathIs404) {
+  expect_problem(call(verb::get, "/api/v1/nothing-here"), status::not_found);
+  expect_problem(call(verb::get, "/api/v1/robots/scara-s600/extra"), status::not_found);
+}
+
+TEST_F(Handlers, SimulationGivesEveryLawWithDecimatedSeriesMatchingTheSchema) {
+  const Response r = call(verb::post, "/api/v1/simulations?points=50", preset_text("paper-table4"));
+  ASSERT_EQ(r.result(), status::ok) << r.body();
+  EXPECT_EQ(r[http::field::content_type], "application/json");
+  const json body = body_json(r);
+  const auto errors = schemas().validate(body, "result.schema.json");
+  EXPECT_TRUE(errors.empty()) << errors.front();
+  ASSERT_EQ(body["laws"].size(), 3u);
+  EXPECT_EQ(body["laws"][0]["label"], "MBC");
+  EXPECT_EQ(body["laws"][0]["status"], "ok");
+  const auto& t = body["laws"][0]["series"]["t_s"];
+  EXPECT_EQ(t.size(), 50u);
+  EXPECT_DOUBLE_EQ(t.back().get<double>(), 2.0);  // the last sample is kept
+  // MBC on the exact model follows the move to within micrometres (Table 4).
+  EXPECT_LT(body["laws"][0]["metrics"]["max_abs_ex_m"].get<double>(), 1e-5);
+  EXPECT_GT(body["laws"][1]["metrics"]["max_abs_ex_m"].get<double>(), 1e-4);
+}
+
+TEST_F(Handlers, SimulationDefaultsTo500PointsAndZeroMeansMetricsOnly) {
+  const json full = body_json(call(verb::post, "/api/v1/simulations", small_scenario()));
+  EXPECT_EQ(full["laws"][2]["series"]["x_m"].size(), 500u);
+  const json metrics_only = body_json(call(verb::post, "/api/v1/simulations?points=0", small_scenario()));
+  EXPECT_FALSE(metrics_only["laws"][0].contains("series"));
+}
+
+TEST_F(Handlers, SimulationAsCsvByQueryOrAccept) {
+  const Response by_query = call(verb::post, "/api/v1/simulations?format=csv&points=5", small_scenario());
+  ASSERT_EQ(by_query.result(), status::ok);
+  EXPECT_EQ(by_query[http::field::content_type], "text/csv; charset=utf-8");
+  EXPECT_EQ(by_query.body().rfind("t_s,law,qd1_rad", 0), 0u);
+  // header + 5 rows for each of 3 laws
+  EXPECT_EQ(std::count(by_query.body().begin(), by_query.body().end(), '\n'), 16);
+  Request accept = make_request(verb::post, "/api/v1/simulations?points=5", small_scenario());
+  accept.set(http::field::accept, "text/csv");
+  EXPECT_EQ(call(accept).body(), by_query.body());
+}
+
+TEST_F(Handlers, SimulationBadJsonIs400WithThePosition) {
+  const json problem = expect_problem(call(verb::post, "/api/v1/simulations", "{\"laws\": [}"), status::bad_request);
+  ASSERT_EQ(problem["errors"].size(), 1u);
+  EXPECT_EQ(problem["errors"][0]["field"], "(body)");
+  EXPECT_NE(problem["errors"][0]["value"].get<std::string>().find("byte 11"), std::string::npos);
+  EXPECT_EQ(problem["errors"][0]["limit"], "must be valid JSON");
+}
+
+TEST_F(Handlers, SimulationWithoutJsonContentTypeIs415) {
+  const json problem =
+      expect_problem(call(verb::post, "/api/v1/simulations", small_scenario(), "text/plain"), status::unsupported_media_type);
+  EXPECT_EQ(problem["errors"][0]["field"], "Content-Type");
+  EXPECT_EQ(problem["errors"][0]["value"], "text/plain");
+  EXPECT_EQ(call(verb::post, "/api/v1/simulations", small_scenario(), "application/json; charset=utf-8").result(),
+            status::ok);
+}
+
+TEST_F(Handlers, InvalidScenarioIs422NamingFieldValueAndLimit) {
+  json scenario = json::parse(preset_text("paper-table4"));
+  scenario["duration_s"] = 1000;
+  scenario["laws"][1]["tr5_s"] = -1;
+  const json problem = expect_problem(call(verb::post, "/api/v1/simulations", scenario.dump()), status::unprocessable_entity);
+  bool duration_named = false;
+  for (const auto& e : problem["errors"]) {
+    if (e["field"] == "duration_s") {
+      duration_named = true;
+      EXPECT_EQ(e["value"], "1000");
+      EXPECT_NE(e["limit"].get<std::string>().find("60"), std::string::npos) << e.dump();
+    }
+  }
+  EXPECT_TRUE(duration_named) << problem.dump();
+  EXPECT_TRUE(has_error_field(problem, "laws[1].tr5_s")) << problem.dump();
+}
+
+TEST_F(Handlers, TooManyPointsOrUnknownFormatIs400) {
+  json problem = expect_problem(call(verb::post, "/api/v1/simulations?points=20001", small_scenario()), status::bad_request);
+  EXPECT_EQ(problem["errors"][0]["field"], "points");
+  EXPECT_EQ(problem["errors"][0]["value"], "20001");
+  EXPECT_EQ(problem["errors"][0]["limit"], "must be a whole number in [0, 20000]");
+  problem = expect_problem(call(verb::post, "/api/v1/simulations?format=xml", small_scenario()), status::bad_request);
+  EXPECT_EQ(problem["errors"][0]["field"], "format");
+}
+
+TEST_F(Handlers, TheServerBudgetCapsEverySimulation) {
+  ServerSettings settings = test_settings(data_.path());
+  settings.simulation_budget_s = 1e-6;  // far too short for any run
+  Context tight(settings);
+  const Response r = handle_request(make_request(verb::post, "/api/v1/simulations?points=0", small_scenario()), tight);
+  ASSERT_EQ(r.result(), status::ok);
+  const json body = body_json(r);
+  EXPECT_EQ(body["laws"][0]["status"], "diverged");
+  EXPECT_NE(body["laws"][0]["diverged_reason"].get<std::string>().find("wall-clock budget"), std::string::npos);
+}
+
+TEST_F(Handlers, ModalFrequenciesAtQ2) {
+  const Response r = call(verb::get, "/api/v1/modal?q2=0");
+  ASSERT_EQ(r.result(), status::ok) << r.body();
+  const json body = body_json(r);
+  EXPECT_EQ(body["robot"], "scara-s600");
+  // The model's values at q2 = 0, as `flextune modal` prints them (Table 1
+  // measures 20.33 Hz and 81.96 Hz; docs/model.md discusses the gap).
+  EXPECT_NEAR(body["frequencies_Hz"][0].get<double>(), 20.66, 0.01);
+  EXPECT_NEAR(body["frequencies_Hz"][1].get<double>(), 91.08, 0.01);
+  const json at_90 = body_json(call(verb::get, "/api/v1/modal?q2=90&robot=scara-s600"));
+  EXPECT_GT(at_90["frequencies_Hz"][0].get<double>(), body["frequencies_Hz"][0].get<double>());
+}
+
+TEST_F(Handlers, ModalNeedsAFiniteQ2InRangeAndAKnownRobot) {
+  json problem = expect_problem(call(verb::get, "/api/v1/modal"), status::bad_request);
+  EXPECT_EQ(problem["errors"][0]["field"], "q2");
+  problem = expect_problem(call(verb::get, "/api/v1/modal?q2=nan"), status::bad_request);
+  EXPECT_EQ(problem["errors"][0]["value"], "nan");
+  problem = expect_problem(call(verb::get, "/api/v1/modal?q2=400"), status::bad_request);
+  EXPECT_EQ(problem["errors"][0]["limit"], "must be a number in [-360, 360]");
+  expect_problem(call(verb::get, "/api/v1/modal?q2=10&robot=nobody"), status::not_found);
+}
+
+TEST_F(Handlers, PresetListHasBuiltInsWithETags) {
+  const json body = body_json(call(verb::get, "/api/v1/presets"));
+  bool found = false;
+  for (const auto& p : body["presets"]) {
+    if (p["name"] == "paper-table4") {
+      found = true;
+      EXPECT_TRUE(p["builtin"].get<bool>());
+      EXPECT_EQ(p["etag"].get<std::string>().size(), 18u);
+      EXPECT_FALSE(p["description"].get<std::string>().empty());
+    }
+  }
+  EXPECT_TRUE(found);
+}
+
+TEST_F(Handlers, GetPresetGivesTheFileAndItsETagAnd304WhenUnchanged) {
+  const Response r = call(verb::get, "/api/v1/presets/paper-table4");
+  ASSERT_EQ(r.result(), status::ok);
+  EXPECT_EQ(r.body(), preset_text("paper-table4"));
+  const std::string etag(r[http::field::etag]);
+  ASSERT_FALSE(etag.empty());
+  Request again = make_request(verb::get, "/api/v1/presets/paper-table4");
+  again.set(http::field::if_none_match, etag);
+  EXPECT_EQ(call(again).result(), status::not_modified);
+  expect_problem(call(verb::get, "/api/v1/presets/not-there"), status::not_found);
+  const json problem = expect_problem(call(verb::get, "/api/v1/presets/Bad_Name"), status::bad_request);
+  EXPECT_EQ(problem["errors"][0]["limit"], "must match [a-z0-9-]{1,64}");
+}
+
+TEST_F(Handlers, BuiltInPresetsAreReadOnly) {
+  json problem = expect_problem(call(verb::put, "/api/v1/presets/paper-table4", small_scenario()), status::conflict);
+  EXPECT_EQ(problem["errors"][0]["field"], "name");
+  expect_problem(call(verb::delete_, "/api/v1/presets/paper-table4"), status::conflict);
+  EXPECT_EQ(call(verb::get, "/api/v1/presets/paper-table4").body(), preset_text("paper-table4"));
+}
+
+TEST_F(Handlers, PutCreatesThenReplacesWithIfMatch) {
+  const Response created = call(verb::put, "/api/v1/presets/my-run", small_scenario(1.0));
+  ASSERT_EQ(created.result(), status::created) << created.body();
+  const std::string etag(created[http::field::etag]);
+  EXPECT_EQ(created[http::field::location], "/api/v1/presets/my-run");
+  EXPECT_EQ(std::string(call(verb::get, "/api/v1/presets/my-run")[http::field::etag]), etag);
+  EXPECT_TRUE(std::filesystem::exists(data_.path() / "presets" / "my-run.json"));
+
+  Request stale = make_request(verb::put, "/api/v1/presets/my-run", small_scenario(1.5));
+  stale.set(http::field::if_match, "\"0000000000000000\"");
+  const json problem = expect_problem(call(stale), status::precondition_failed);
+  EXPECT_EQ(problem["errors"][0]["field"], "If-Match");
+
+  Request fresh = make_request(verb::put, "/api/v1/presets/my-run", small_scenario(1.5));
+  fresh.set(http::field::if_match, etag);
+  const Response replaced = call(fresh);
+  ASSERT_EQ(replaced.result(), status::ok) << replaced.body();
+  EXPECT_NE(std::string(replaced[http::field::etag]), etag);
+  EXPECT_EQ(body_json(call(verb::get, "/api/v1/presets/my-run"))["duration_s"], 1.5);
+
+  Request create_only = make_request(verb::put, "/api/v1/presets/my-run", small_scenario());
+  create_only.set(http::field::if_none_match, "*");
+  expect_problem(call(create_only), status::precondition_failed);
+}
+
+TEST_F(Handlers, PutValidatesBeforeSavingAndKeepsTheOldPreset) {
+  ASSERT_EQ(call(verb::put, "/api/v1/presets/keep-me", small_scenario(1.0)).result(), status::created);
+  const std::string before = call(verb::get, "/api/v1/presets/keep-me").body();
+  json bad = json::parse(small_scenario());
+  bad["move"]["goal"] = {1, "up"};
+  const json problem = expect_problem(call(verb::put, "/api/v1/presets/keep-me", bad.dump()), status::unprocessable_entity);
+  EXPECT_FALSE(problem["errors"].empty());
+  expect_problem(call(verb::put, "/api/v1/presets/keep-me", "{not json"), status::bad_request);
+  expect_problem(call(verb::put, "/api/v1/presets/keep-me", small_scenario(), "text/plain"), status::unsupported_media_type);
+  EXPECT_EQ(call(verb::get, "/api/v1/presets/keep-me").body(), before);
+  expect_problem(call(verb::put, "/api/v1/presets/new-bad", bad.dump()), status::unprocessable_entity);
+  EXPECT_FALSE(std::filesystem::exists(data_.path() / "presets" / "new-bad.json"));
+  const json name_problem = expect_problem(call(verb::put, "/api/v1/presets/" + std::string(65, 'a'), small_scenario()),
+                                           status::bad_request);
+  EXPECT_EQ(name_problem["errors"][0]["field"], "name");
+}
+
+TEST_F(Handlers, DeleteHonoursIfMatch) {
+  const Response created = call(verb::put, "/api/v1/presets/to-delete", small_scenario());
+  Request stale = make_request(verb::delete_, "/api/v1/presets/to-delete");
+  stale.set(http::field::if_match, "\"1234\"");
+  expect_problem(call(stale), status::precondition_failed);
+  Request fresh = make_request(verb::delete_, "/api/v1/presets/to-delete");
+  fresh.set(http::field::if_match, std::string(created[http::field::etag]));
+  EXPECT_EQ(call(fresh).result(), status::no_content);
+  expect_problem(call(verb::get, "/api/v1/presets/to-delete"), status::not_found);
+  expect_problem(call(verb::delete_, "/api/v1/presets/to-delete"), status::not_found);
+}
+
+TEST_F(Handlers, UserPresetsAreListedAndRunnable) {
+  ASSERT_EQ(call(verb::put, "/api/v1/presets/short-one", small_scenario(0.9)).result(), status::created);
+  const json list = body_json(call(verb::get, "/api/v1/presets"));
+  bool found = false;
+  for (const auto& p : list["presets"]) found = found || (p["name"] == "short-one" && !p["builtin"].get<bool>());
+  EXPECT_TRUE(found);
+  const Response run = call(verb::post, "/api/v1/comparisons", R"({"scenarios": ["short-one"]})");
+  ASSERT_EQ(run.result(), status::ok) << run.body();
+}
+
+TEST_F(Handlers, AFailingDiskIs500WithoutDetailsLeaking) {
+  std::filesystem::remove_all(data_.path() / "presets");
+  std::ofstream(data_.path() / "presets") << "not a folder";
+  const json problem = expect_problem(call(verb::put, "/api/v1/presets/anything", small_scenario()),
+                                      status::internal_server_error);
+  EXPECT_EQ(problem["detail"], "internal error; the server log has the details");
+}
+
+TEST_F(Handlers, ComparisonOfPresetsAndInlineScenarios) {
+  json inline_scenario = json::parse(small_scenario());
+  inline_scenario["name"] = "inline";
+  const json request = {{"scenarios", {"paper-table4", inline_scenario}}};
+  const Response r = call(verb::post, "/api/v1/comparisons", request.dump());
+  ASSERT_EQ(r.result(), status::ok) << r.body();
+  const json rows = body_json(r)["rows"];
+  ASSERT_EQ(rows.size(), 6u);
+  EXPECT_EQ(rows[0]["scenario"], "paper-table4");
+  EXPECT_EQ(rows[3]["scenario"], "inline");
+  EXPECT_EQ(rows[1]["kp"][0], 169);
+  EXPECT_GT(rows[1]["max_abs_ex_mm"].get<double>(), 0.1);  // Table 4: about 0.27 mm for the rigid law
+}
+
+TEST_F(Handlers, ComparisonAsMarkdownCsvAndBundle) {
+  const std::string request = R"({"scenarios": ["paper-table4"]})";
+  const Response markdown = call(verb::post, "/api/v1/comparisons?format=markdown", request);
+  EXPECT_EQ(markdown[http::field::content_type], "text/markdown; charset=utf-8");
+  EXPECT_NE(markdown.body().find("### paper-table4"), std::string::npos);
+  EXPECT_NE(markdown.body().find("| MBC"), std::string::npos);
+  const Response csv = call(verb::post, "/api/v1/comparisons?format=csv", request);
+  EXPECT_EQ(csv.body().rfind("scenario,label,law,status,max_abs_ex_mm", 0), 0u);
+  EXPECT_EQ(std::count(csv.body().begin(), csv.body().end(), '\n'), 4);
+  const Response bundle = call(verb::post, "/api/v1/comparisons?format=bundle&points=20", request);
+  ASSERT_EQ(bundle.result(), status::ok);
+  EXPECT_NE(std::string(bundle[http::field::content_disposition]).find("attachment"), std::string::npos);
+  const json b = body_json(bundle);
+  EXPECT_EQ(b["kind"], "flextune-comparison-bundle");
+  EXPECT_TRUE(schemas().validate(b["scenarios"][0], "scenario.schema.json").empty());
+  EXPECT_TRUE(schemas().validate(b["results"][0], "result.schema.json").empty());
+  EXPECT_LE(b["results"][0]["laws"][0]["series"]["t_s"].size(), 20u);
+  EXPECT_EQ(b["table"].size(), 3u);
+}
+
+TEST_F(Handlers, ComparisonErrorsNameTheItem) {
+  json problem = expect_problem(call(verb::post, "/api/v1/comparisons", R"({"scenarios": ["paper-table4", "nope"]})"),
+                                status::not_found);
+  EXPECT_EQ(problem["errors"][0]["field"], "scenarios[1]");
+  problem = expect_problem(call(verb::post, "/api/v1/comparisons", R"({"scenarios": []})"), status::unprocessable_entity);
+  EXPECT_EQ(problem["errors"][0]["field"], "scenarios");
+  problem = expect_problem(call(verb::post, "/api/v1/comparisons", R"({"scenarios": [1]})"), status::unprocessable_entity);
+  EXPECT_EQ(problem["errors"][0]["field"], "scenarios[0]");
+  json bad = json::parse(small_scenario());
+  bad["duration_s"] = -1;
+  problem = expect_problem(call(verb::post, "/api/v1/comparisons", json{{"scenarios", {bad}}}.dump()),
+                           status::unprocessable_entity);
+  EXPECT_TRUE(has_error_field(problem, "scenarios[0].duration_s")) << problem.dump();
+  problem = expect_problem(call(verb::post, "/api/v1/comparisons", R"({"scenarios": ["a"], "extra": 1})"),
+                           status::unprocessable_entity);
+  EXPECT_EQ(problem["errors"][0]["field"], "extra");
+}
+
+TEST_F(Handlers, StaticFilesWithMimeTypesAndCacheHeaders) {
+  const Response index = call(verb::get, "/");
+  ASSERT_EQ(index.result(), status::ok);
+  EXPECT_EQ(index[http::field::content_type], "text/html; charset=utf-8");
+  EXPECT_EQ(index[http::field::cache_control], "no-cache");
+  EXPECT_NE(index.body().find("<title>FlexTune</title>"), std::string::npos);
+  EXPECT_EQ(call(verb::get, "/app.js")[http::field::content_type], "text/javascript; charset=utf-8");
+  EXPECT_EQ(call(verb::get, "/style.css")[http::field::content_type], "text/css; charset=utf-8");
+  Request again = make_request(verb::get, "/index.html");
+  again.set(http::field::if_none_match, std::string(index[http::field::etag]));
+  EXPECT_EQ(call(again).result(), status::not_modified);
+  expect_problem(call(verb::get, "/missing.html"), status::not_found);
+  EXPECT_EQ(call(verb::post, "/index.html", "{}")[http::field::allow], "GET, HEAD");
+}
+
+TEST_F(Handlers, StaticFilesNeverLeaveTheWebRoot) {
+  for (const std::string target : {"/../CMakeLists.txt", "/%2e%2e/CMakeLists.txt", "/%2E%2E%2FCMakeLists.txt",
+                                   "/..%5cCMakeLists.txt", "/a/../../CMakeLists.txt", "/..", "//etc/passwd"}) {
+    const Response r = call(verb::get, target);
+    EXPECT_EQ(r.result(), status::not_found) << target;
+    EXPECT_EQ(r.body().find("project(flextune"), std::string::npos) << target;
+  }
+  expect_problem(call(verb::get, "/index.html%00.js"), status::bad_request);
+  expect_problem(call(verb::get, "/%zz"), status::bad_request);
+}
+
+}  // namespace
+}  // namespace flextune::server::test
