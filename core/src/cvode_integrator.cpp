@@ -16,6 +16,7 @@ namespace flextune {
 struct CvodeIntegrator::Handles {
   SUNContext context = nullptr;
   N_Vector y = nullptr;
+  N_Vector dense = nullptr;  // interpolation output
   SUNMatrix matrix = nullptr;
   SUNLinearSolver solver = nullptr;
   void* cvode = nullptr;
@@ -25,6 +26,7 @@ struct CvodeIntegrator::Handles {
     if (cvode) CVodeFree(&cvode);
     if (solver) SUNLinSolFree(solver);
     if (matrix) SUNMatDestroy(matrix);
+    if (dense) N_VDestroy(dense);
     if (y) N_VDestroy(y);
     if (context) SUNContext_Free(&context);
   }
@@ -90,7 +92,8 @@ CvodeIntegrator::CvodeIntegrator(OdeSystem system, std::span<const double> y0, d
   auto& h = *handles_;
   check(SUNContext_Create(nullptr, &h.context), "SUNContext_Create");
   h.y = N_VNew_Serial(n, h.context);
-  if (!h.y) throw std::runtime_error("CVODE: cannot allocate the state vector");
+  h.dense = N_VNew_Serial(n, h.context);
+  if (!h.y || !h.dense) throw std::runtime_error("CVODE: cannot allocate the state vector");
   for (sunindextype i = 0; i < n; ++i) NV_Ith_S(h.y, i) = y0[static_cast<size_t>(i)];
   h.cvode = CVodeCreate(CV_BDF, h.context);
   if (!h.cvode) throw std::runtime_error("CVODE: CVodeCreate failed");
@@ -142,6 +145,29 @@ bool CvodeIntegrator::advance(double t_out, double t_stop) {
   }
   error_ = "CVODE: more than 10000 kinks in one output interval";
   return false;
+}
+
+bool CvodeIntegrator::step(double t_stop) {
+  auto& h = *handles_;
+  if (CVodeSetStopTime(h.cvode, t_stop) < 0) {
+    error_ = "CVODE: stop time " + std::to_string(t_stop) + " is behind the integrator";
+    return false;
+  }
+  double t_reached = t_;
+  const int flag = CVode(h.cvode, t_stop, h.y, &t_reached, CV_ONE_STEP);
+  t_ = t_reached;
+  if (flag < 0) {
+    error_ = std::string("CVODE: ") + CVodeGetReturnFlagName(flag) +
+             (h.last_message.empty() ? "" : " (" + h.last_message + ")");
+    return false;
+  }
+  return true;
+}
+
+bool CvodeIntegrator::interpolate(double t, std::span<double> y) const {
+  if (CVodeGetDky(handles_->cvode, t, 0, handles_->dense) < 0) return false;
+  for (size_t i = 0; i < y.size(); ++i) y[i] = NV_Ith_S(handles_->dense, static_cast<sunindextype>(i));
+  return true;
 }
 
 void CvodeIntegrator::reinitialise() {

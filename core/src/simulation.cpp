@@ -102,11 +102,14 @@ class LawRun {
   bool record(double t, const PlantState& ps, const Vec2& torque, const Vec2& qe_estimate, const CvodeIntegrator& ode) {
     Sample sm;
     sm.t_s = t;
-    sm.qd = move_.at(t).q_rad;
+    // After the move the desired pose is the goal: reuse its tip rather than
+    // evaluate the move and the kinematics again (most samples of a run).
+    const bool moving = t < move_.end_time_s();
+    sm.qd = moving ? move_.at(t).q_rad : move_.goal();
     sm.q = ps.q;
     sm.qe = ps.qe;
     sm.qe_estimate = qe_estimate;
-    sm.tip_desired = forward_kinematics(robot_.lengths_m(), sm.qd);
+    sm.tip_desired = moving ? forward_kinematics(robot_.lengths_m(), sm.qd) : goal_tip_;
     sm.tip = forward_kinematics(robot_.lengths_m(), sm.qe);
     sm.torque = torque;
     result_.end_time_s = t;
@@ -130,11 +133,17 @@ class LawRun {
       return diverge(t, "more than integrator.max_steps = " + std::to_string(s_.integrator.max_steps) +
                             " integrator steps");
     }
-    if (s_.wall_clock_budget_s > 0 &&
-        std::chrono::duration<double>(Clock::now() - started_).count() > s_.wall_clock_budget_s) {
-      return diverge(t, "wall-clock budget of " + format_number(s_.wall_clock_budget_s) + " s exceeded");
-    }
+    if (over_wall_clock_budget()) return diverge(t, wall_clock_message());
     return true;
+  }
+
+  bool over_wall_clock_budget() const {
+    return s_.wall_clock_budget_s > 0 &&
+           std::chrono::duration<double>(Clock::now() - started_).count() > s_.wall_clock_budget_s;
+  }
+
+  std::string wall_clock_message() const {
+    return "wall-clock budget of " + format_number(s_.wall_clock_budget_s) + " s exceeded";
   }
 
   bool diverge(double t, std::string reason) {
@@ -201,16 +210,47 @@ class LawRun {
     CvodeIntegrator ode(system, y0, 0.0, cvode_settings());
     const StatsOnExit final_stats{result_, ode};
 
+    // Dense output: one CVODE step at a time, every sample inside the step
+    // interpolated (cheaper than one CVode call per sample).
     const bool full_samples = options_.record_series || static_cast<bool>(options_.on_sample);
     const long n_out = output_count();
+    std::vector<double> y(static_cast<size_t>(np + nc));
+    long steps_taken = 0;
+    const long max_steps_per_sample = cvode_settings().max_steps_per_call;
     for (long j = 0; j < n_out; ++j) {
       const double t = output_time(j);
-      if (t > ode.time() + 1e-12 && !ode.advance(t, s_.duration_s)) {
-        diverge(ode.time(), ode.error());
+      long steps_since_sample = 0;
+      while (t > ode.time() + 1e-12) {
+        if (!ode.step(s_.duration_s)) {
+          diverge(ode.time(), ode.error());
+          return;
+        }
+        // The same budgets as record() checks, per step: a run creeping with
+        // tiny steps between two samples must still end.
+        // CVode(tout) stopped after max_steps_per_call steps towards one
+        // sample; stepping one at a time keeps that cap.
+        if (++steps_since_sample > max_steps_per_sample) {
+          diverge(ode.time(), "CVODE: CV_TOO_MUCH_WORK (more than " + std::to_string(max_steps_per_sample) +
+                                  " steps between two samples)");
+          return;
+        }
+        if (++steps_taken > s_.integrator.max_steps) {
+          diverge(ode.time(), "more than integrator.max_steps = " + std::to_string(s_.integrator.max_steps) +
+                                  " integrator steps");
+          return;
+        }
+        if ((steps_taken & 1023) == 0 && over_wall_clock_budget()) {
+          diverge(ode.time(), wall_clock_message());
+          return;
+        }
+      }
+      if (std::abs(t - ode.time()) <= 1e-12) {
+        std::copy(ode.state().begin(), ode.state().end(), y.begin());  // no step taken yet, or a step ends here
+      } else if (!ode.interpolate(t, y)) {
+        diverge(t, "CVODE: no dense output at t = " + format_number(t));
         return;
       }
-      const auto y = ode.state();
-      PlantState ps = plant_.unpack(y.first(static_cast<size_t>(np)));
+      PlantState ps = plant_.unpack(std::span<const double>(y).first(static_cast<size_t>(np)));
       if (!full_samples) {
         // Metrics need the link and motor angles only: skip the law.
         if (!record(t, ps, Vec2::Zero(), ps.q, ode)) return;

@@ -51,6 +51,13 @@ class CvodeIntegrator {
   /// Returns false and sets `error()` when CVODE fails.
   bool advance(double t_out, double t_stop);
 
+  /// Takes one internal step without passing `t_stop`; returns false on
+  /// failure. `time()` and `state()` are then at the step's end.
+  bool step(double t_stop);
+
+  /// The interpolated state at `t`, within the last step (dense output).
+  bool interpolate(double t, std::span<double> y) const;
+
   /// Restarts the BDF history from the current state (after a jump in the
   /// right-hand side) or from a new state.
   void reinitialise();
