@@ -9,6 +9,7 @@
 
 #include "flextune/errors.hpp"
 #include "flextune/gains.hpp"
+#include "flextune/kinematics.hpp"
 #include "flextune/modal.hpp"
 #include "plots.hpp"
 #include "reproduction.hpp"
@@ -164,14 +165,38 @@ std::string write_report(const Scenario& paper, const Scenario& paper_table5, co
        << seconds(m.time_to_goal_precision_s) << " | " << diff << " | " << num(p.final_precision_m, 1) << " | "
        << num(m.final_tip_error_m, 2) << " |\n";
   }
-  const double move_s = resolve_move(chosen_scenario, RobotModel(chosen_scenario.robot)).duration_s();
   const auto t_of = [](const LawResult& r) { return r.metrics.time_to_goal_precision_s.value_or(1e9); };
   const bool paper_order = t_of(with_series.mbc) < t_of(with_series.feedforward) &&
                            t_of(with_series.feedforward) < t_of(with_series.rigid);
-  md << "\nThe move lasts " << num(move_s, 5)
-     << " s. MBC's errors are micrometres at most because its model is exact (section 1); the paper's 1.1 mm "
-     << "for MBC is the mismatch this model lacks. The rigid law and feedforward + PD track with errors set by "
-     << "their gains and the move. The order of the times to 1 um is "
+  // When the desired tip itself enters the band of the goal: no law that
+  // tracks the move can be within 1 um of the goal earlier.
+  const RobotModel chosen_robot(chosen_scenario.robot);
+  const QuinticMove move = resolve_move(chosen_scenario, chosen_robot);
+  const Vec2 goal_tip = forward_kinematics(chosen_robot.lengths_m(), move.goal());
+  double reference_in_band_s = 0;
+  for (double t = 0; t <= move.end_time_s(); t += 1e-4) {
+    if ((forward_kinematics(chosen_robot.lengths_m(), move.at(t).q_rad) - goal_tip).norm() > 1e-6) {
+      reference_in_band_s = t;
+    }
+  }
+  const Findings& coupling = findings[2];  // C3: the printed Lc1 in the model
+  md << "\nWhere the numbers differ, and why:\n\n"
+     << "- *Time to 1 um.* The move lasts " << num(move.duration_s(), 5) << " s and the desired tip itself stays "
+     << "within 1 um of the goal from " << num(reference_in_band_s) << " s (the quintic's tail is flat), so an exact "
+     << "MBC cannot do better than about that, and does: " << seconds(with_series.mbc.metrics.time_to_goal_precision_s)
+     << " s. The paper's MBC needs 0.913 s, about 0.1 s after the end of the move: it lags its reference, "
+     << "which is the same unmodelled mismatch as its millimetre tracking errors.\n"
+     << "- *MBC's tracking errors.* Micrometres at most here because the model is exact (section 1); the paper's "
+     << "1.1 mm is the mismatch this model lacks.\n"
+     << "- *The rigid law and feedforward + PD* track with errors set by their gains and the move: the same order "
+     << "of magnitude as the paper's in x, smaller in y. A plant/model mismatch brings them closer: with the "
+     << "paper's printed eq. 2 (Lc1 in the coupling terms) in the controllers' model only (C3), the rigid law's "
+     << "largest errors become " << num(coupling.rigid.metrics.max_abs_ex_m * 1e3, 3) << " mm and "
+     << num(coupling.rigid.metrics.max_abs_ey_m * 1e3, 3) << " mm and it reaches 1 um at "
+     << seconds(coupling.rigid.metrics.time_to_goal_precision_s) << " s (the paper: 1.4 mm, 0.6 mm, 1.498 s), "
+     << "but feedforward + PD then keeps a final error of " << num(coupling.feedforward.metrics.final_tip_error_m, 2)
+     << " m and MBC stays exact, since MBC's coupling terms act on the link estimate only through c^.\n"
+     << "- The order of the times to 1 um is "
      << (paper_order ? "the paper's (MBC, then feedforward + PD, then rigid)" : "not the paper's") << ".\n\n"
      << "![Tip error against time](img/tip-error.png)\n\n";
 
