@@ -78,27 +78,13 @@ int run_sweep_mode(const Scenario& scenario, const SensitivityOptions& o) {
 }
 
 int run_min_stable_mode(const Scenario& scenario, const SensitivityOptions& o) {
-  std::vector<double> values = grid(o);
+  const std::vector<double> values = grid(o);
   const bool swept = !values.empty();
-  if (!swept) values = {0.0};
-  // One scenario per row, each with one law.
-  std::vector<Scenario> rows;
-  for (double v : values) {
-    Scenario s = swept ? with_parameter(scenario, o.parameter, v, o.law) : scenario;
-    if (!swept && !o.law.empty()) s = with_parameter(scenario, "tr5_s", 0.1, o.law);
-    if (s.laws.size() != 1) {
-      throw ValidationError("--law", o.law.empty() ? "(missing)" : o.law,
-                            "the minimum-tr5 search needs exactly one law; the scenario has " +
-                                std::to_string(s.laws.size()));
-    }
-    rows.push_back(std::move(s));
-  }
   StabilitySearchSettings settings;
   settings.tr5_min_s = o.tr5_min_s;
   settings.tr5_max_s = o.tr5_max_s;
-  settings.threads = 1;  // rows run in parallel instead
-  std::vector<StabilitySearchResult> results(rows.size());
-  parallel_for(rows.size(), o.threads, [&](size_t i) { results[i] = find_minimum_settling_tr5(rows[i], 0, settings); });
+  const std::vector<StabilitySearchResult> results =
+      minimum_settling_tr5_sweep(scenario, o.parameter, values, o.law, settings, o.threads);
 
   std::ofstream csv;
   if (!o.csv_path.empty()) {
@@ -108,7 +94,7 @@ int run_min_stable_mode(const Scenario& scenario, const SensitivityOptions& o) {
   }
   std::printf("%-36s %10s %12s %10s %18s %6s\n", "type of defect", "tr5 (s)", "Kp", "Kd", "time to 1 um (s)",
               "runs");
-  for (size_t i = 0; i < rows.size(); ++i) {
+  for (size_t i = 0; i < results.size(); ++i) {
     const auto& r = results[i];
     const std::string defect = swept ? o.parameter + " = " + format_number(values[i]) : "none";
     const std::string tr5 = r.found ? format_number(r.tr5_s) : "> " + format_number(o.tr5_max_s);

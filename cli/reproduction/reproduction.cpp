@@ -117,13 +117,9 @@ SensitivityCurve run_sensitivity_curve(const Scenario& configured, const std::st
   SensitivityCurve curve;
   curve.parameter = parameter;
   curve.error_percent = errors;
-  curve.tr5_s.resize(errors.size());
-  StabilitySearchSettings one_thread = settings;
-  one_thread.threads = 1;
-  parallel_for(errors.size(), threads, [&](size_t i) {
-    const StabilitySearchResult r = find_minimum_settling_tr5(mbc_only(configured, parameter, errors[i]), 0, one_thread);
-    if (r.found) curve.tr5_s[i] = r.tr5_s;
-  });
+  for (const auto& r : minimum_settling_tr5_sweep(mbc_only(configured, "", 0), parameter, errors, "", settings, threads)) {
+    curve.tr5_s.push_back(r.found ? std::optional<double>(r.tr5_s) : std::nullopt);
+  }
   return curve;
 }
 

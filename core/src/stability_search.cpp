@@ -107,4 +107,29 @@ BoundarySearchResult find_lowest_passing(double lo, double hi, int scan_points, 
   return r;
 }
 
+std::vector<StabilitySearchResult> minimum_settling_tr5_sweep(const Scenario& scenario, const std::string& parameter,
+                                                              const std::vector<double>& values,
+                                                              const std::string& law,
+                                                              const StabilitySearchSettings& settings,
+                                                              unsigned threads) {
+  const bool swept = !values.empty();
+  std::vector<Scenario> rows;
+  for (const double v : swept ? values : std::vector<double>{0.0}) {
+    // with_parameter keeps only the named law; its tr5 is the search's anyway.
+    Scenario s = swept ? with_parameter(scenario, parameter, v, law)
+                       : (law.empty() ? scenario : with_parameter(scenario, "tr5_s", 0.1, law));
+    if (s.laws.size() != 1) {
+      throw ValidationError("law", law.empty() ? "(absent)" : law,
+                            "the minimum-tr5 search needs exactly one law; the scenario has " +
+                                std::to_string(s.laws.size()));
+    }
+    rows.push_back(std::move(s));
+  }
+  StabilitySearchSettings one_thread = settings;
+  one_thread.threads = 1;  // the rows run in parallel instead
+  std::vector<StabilitySearchResult> results(rows.size());
+  parallel_for(rows.size(), threads, [&](size_t i) { results[i] = find_minimum_settling_tr5(rows[i], 0, one_thread); });
+  return results;
+}
+
 }  // namespace flextune

@@ -114,30 +114,15 @@ nlohmann::json sweep_response(const SensitivityRequest& r, Context& context) {
 
 nlohmann::json minimum_tr5_response(const SensitivityRequest& r, Context& context) {
   const bool swept = !r.values.empty();
-  const std::vector<double> values = swept ? r.values : std::vector<double>{0.0};
-  std::vector<Scenario> rows;
-  for (const double v : values) {
-    // with_parameter keeps only the named law; tr5 is replaced by the search anyway.
-    Scenario s = swept ? with_parameter(r.scenario, r.parameter, v, r.law)
-                       : (r.law.empty() ? r.scenario : with_parameter(r.scenario, "tr5_s", 0.1, r.law));
-    if (s.laws.size() != 1) {
-      throw ValidationError("law", r.law.empty() ? "(absent)" : r.law,
-                            "the minimum-tr5 search needs exactly one law; the scenario has " +
-                                std::to_string(s.laws.size()));
-    }
-    rows.push_back(std::move(s));
-  }
   StabilitySearchSettings settings;
   settings.tr5_min_s = r.tr5_min_s;
   settings.tr5_max_s = r.tr5_max_s;
-  settings.threads = 1;  // the rows run in parallel instead
-  std::vector<StabilitySearchResult> results(rows.size());
-  parallel_for(rows.size(), context.settings.threads,
-               [&](std::size_t i) { results[i] = find_minimum_settling_tr5(rows[i], 0, settings); });
+  const std::vector<StabilitySearchResult> results =
+      minimum_settling_tr5_sweep(r.scenario, r.parameter, r.values, r.law, settings, context.settings.threads);
   nlohmann::json out = nlohmann::json::array();
-  for (std::size_t i = 0; i < rows.size(); ++i) {
+  for (std::size_t i = 0; i < results.size(); ++i) {
     const auto& res = results[i];
-    out.push_back({{"value", swept ? nlohmann::json(values[i]) : nlohmann::json(nullptr)},
+    out.push_back({{"value", swept ? nlohmann::json(r.values[i]) : nlohmann::json(nullptr)},
                    {"found", res.found},
                    {"tr5_s", res.found ? nlohmann::json(res.tr5_s) : nlohmann::json(nullptr)},
                    {"largest_unsettled_tr5_s", res.largest_unsettled_tr5_s},

@@ -11,6 +11,7 @@
 #include <functional>
 #include <optional>
 #include <string>
+#include <vector>
 
 #include "flextune/scenario.hpp"
 #include "flextune/simulation.hpp"
@@ -59,5 +60,15 @@ bool settles(const LawResult& result, double duration_s, double tail_s);
 /// dropped; explicit gains of that law are replaced by eq. 9 / eq. 10).
 StabilitySearchResult find_minimum_settling_tr5(const Scenario& scenario, size_t law_index,
                                                 const StabilitySearchSettings& settings = {});
+
+/// One search per value of `parameter` (sweep.hpp) on the single law that
+/// `law` selects, or one search on the scenario as is when `values` is empty;
+/// the searches run in parallel on `threads` (0: one per core). Throws
+/// ValidationError (field "law") unless exactly one law is selected.
+std::vector<StabilitySearchResult> minimum_settling_tr5_sweep(const Scenario& scenario, const std::string& parameter,
+                                                              const std::vector<double>& values,
+                                                              const std::string& law,
+                                                              const StabilitySearchSettings& settings,
+                                                              unsigned threads);
 
 }  // namespace flextune
