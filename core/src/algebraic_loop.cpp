@@ -44,6 +44,17 @@ LoopSolution solve_motor_speed_loop(const FlexibleJointPlant& plant, const Contr
   const bool implicit = controller.implicit_form({t, s.q, Vec2::Zero()}, xc, Vec2::Zero(), probe);
   Vec4 x = Vec4::Zero();
   if (guess.allFinite()) x.head<2>() = guess;
+  if (implicit) {
+    // Start the law's unknown from one Newton step at the guessed speed
+    // (skipped where that step is singular; the joint iteration is not).
+    ImplicitLawEvaluation e;
+    controller.implicit_form({t, s.q, x.head<2>()}, xc, Vec2::Zero(), e);
+    const double det = e.residual_unknown_jacobian.determinant();
+    if (std::isfinite(det) && std::abs(det) > 1e-12) {
+      const Vec2 w = -e.residual_unknown_jacobian.inverse() * e.residual;
+      if (w.allFinite()) x.tail<2>() = w;
+    }
+  }
 
   for (sol.iterations = 1; sol.iterations <= 40; ++sol.iterations) {
     const Measurement m{t, s.q, x.head<2>()};

@@ -165,17 +165,18 @@ class LawRun {
     controller_->initial_state(std::span<double>(y0).subspan(static_cast<size_t>(np)));
 
     // The algebraic motor speed of the reduced order is solved at every
-    // evaluation, always from the same starting point: a warm start from the
-    // previous evaluation would make the right-hand side depend on the call
-    // history at round-off level, which wrecked CVODE's difference-quotient
-    // Jacobian (20 times more steps on the paper's MBC run).
-    const Vec2 speed_guess = Vec2::Zero();
+    // evaluation, from a starting point that is a function of the state
+    // alone (the link speed, close to the motor speed when the deflection
+    // rate is small): a warm start from the previous evaluation would make
+    // the right-hand side depend on the call history at round-off level,
+    // which wrecked CVODE's difference-quotient Jacobian (20 times more
+    // steps on the paper's MBC run).
     auto evaluate = [&, np](double t, std::span<const double> y) {
       const auto yp = y.first(static_cast<size_t>(np));
       const auto xc = y.subspan(static_cast<size_t>(np));
       LoopSolution sol;
       if (plant_.reduced_order()) {
-        sol = solve_motor_speed_loop(plant_, *controller_, t, yp, xc, speed_guess);
+        sol = solve_motor_speed_loop(plant_, *controller_, t, yp, xc, plant_.unpack(yp).dqe);
       } else {
         const PlantState ps = plant_.unpack(yp);
         sol.measurement = {t, ps.q, ps.dq};
