@@ -12,6 +12,7 @@
 #include "flextune/kinematics.hpp"
 #include "flextune/modal.hpp"
 #include "plots.hpp"
+#include "flextune/sweep.hpp"
 #include "reproduction.hpp"
 
 namespace flextune::reproduction {
@@ -223,12 +224,31 @@ std::string write_report(const Scenario& paper, const Scenario& paper_table5, co
     return t;
   };
   const double td = worst("damping"), ts = worst("stiffness"), ti = worst("inertia");
+  // The run behind the damping row's difference: MBC at the paper's tr5 with -10 % damping.
+  const double paper_damping_tr5 = 0.0358;
+  Scenario damping_at_paper = with_parameter(paper_table5, "model_error_percent.damping", -10, "");
+  damping_at_paper.laws[0].gains.reset();
+  damping_at_paper.laws[0].tr5_s = paper_damping_tr5;
+  SimulationOptions metrics_only;
+  metrics_only.record_series = false;
+  const LawResult paper_damping_run = simulate_law(damping_at_paper, 0, metrics_only);
   md << "\nRanking by the slowest tr5 each parameter forces: damping " << num(td) << " s, stiffness " << num(ts)
      << " s, inertia " << num(ti) << " s: the paper's ranking damping > stiffness > inertia is "
      << ((td > ts && ts > ti) ? "reproduced" : (td > ts ? "reproduced for damping over stiffness only" : "not reproduced"))
      << ". The dangerous side is underestimation (DESIGN.md 6.5): in MBC the deflection estimate closes a loop "
         "whose gain at high frequency is about a kd eps / (xi (1 + eps)) for a damping error eps, so an "
         "underestimate beyond a few percent puts a pole in the right half plane until kd is lowered.\n\n"
+     << "Where the tr5 differ, and why:\n\n"
+     << "- *No error, inertia errors:* with Jm = 0 and continuous control, MBC's link error obeys "
+        "e'' + kd e' + kp e = 0 whatever the gains; an inertia error leaves the spring model exact (it is fed "
+        "the true elastic torque) and only perturbs that error equation, so the fastest tr5 of the bracket "
+        "settles. The paper's limits (0.0143 s, 0.0154 s) come from something its plant has and this one "
+        "lacks.\n"
+     << "- *Damping -10 %:* at the paper's " << num(paper_damping_tr5) << " s (kd = " << num(10 / paper_damping_tr5, 4)
+     << ") this MBC " << law_outcome(paper_damping_run)
+     << "; DESIGN.md 6.5's linear estimate asks for kd below about 250, and the search finds kd = "
+     << num(10 / td, 4) << ".\n"
+     << "- *Stiffness -10 %:* " << num(ts) << " s against the paper's 0.0286 s, the closest row.\n\n"
      << "![Smallest settling tr5 against model error](img/min-tr5.png)\n\n";
 
   md << "## 4. Table 1, side by side\n\n"
