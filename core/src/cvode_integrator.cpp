@@ -6,6 +6,7 @@
 #include <sunlinsol/sunlinsol_dense.h>
 #include <sunmatrix/sunmatrix_dense.h>
 
+#include <cstdlib>
 #include <stdexcept>
 #include <utility>
 #include <vector>
@@ -79,6 +80,15 @@ void silent_error_handler(int /*code*/, const char* /*module*/, const char* /*fu
   *static_cast<std::string*>(user) = message ? message : "";
 }
 
+/// CVODE's name for a return flag. CVodeGetReturnFlagName returns a string
+/// malloc'd for the caller, which must free it (AddressSanitizer found the leak).
+std::string flag_name(int flag) {
+  char* name = CVodeGetReturnFlagName(flag);
+  std::string text = name ? name : "unknown flag " + std::to_string(flag);
+  std::free(name);
+  return text;
+}
+
 void check(int flag, const char* what) {
   if (flag < 0) throw std::runtime_error(std::string("CVODE set-up failed in ") + what);
 }
@@ -132,7 +142,7 @@ bool CvodeIntegrator::advance(double t_out, double t_stop) {
     const int flag = CVode(h.cvode, t_out, h.y, &t_reached, CV_NORMAL);
     t_ = t_reached;
     if (flag < 0) {
-      error_ = std::string("CVODE: ") + CVodeGetReturnFlagName(flag) +
+      error_ = "CVODE: " + flag_name(flag) +
                (h.last_message.empty() ? "" : " (" + h.last_message + ")");
       return false;
     }
@@ -157,7 +167,7 @@ bool CvodeIntegrator::step(double t_stop) {
   const int flag = CVode(h.cvode, t_stop, h.y, &t_reached, CV_ONE_STEP);
   t_ = t_reached;
   if (flag < 0) {
-    error_ = std::string("CVODE: ") + CVodeGetReturnFlagName(flag) +
+    error_ = "CVODE: " + flag_name(flag) +
              (h.last_message.empty() ? "" : " (" + h.last_message + ")");
     return false;
   }
