@@ -128,50 +128,41 @@ CvodeIntegrator::CvodeIntegrator(OdeSystem system, std::span<const double> y0, d
 
 CvodeIntegrator::~CvodeIntegrator() = default;
 
-bool CvodeIntegrator::advance(double t_out, double t_stop) {
-  auto& h = *handles_;
-  if (CVodeSetStopTime(h.cvode, t_stop) < 0) {
+bool CvodeIntegrator::set_stop_time(double t_stop) {
+  if (CVodeSetStopTime(handles_->cvode, t_stop) < 0) {
     error_ = "CVODE: stop time " + std::to_string(t_stop) + " is behind the integrator";
     return false;
   }
+  return true;
+}
+
+int CvodeIntegrator::call_cvode(double t_out, int task) {
+  auto& h = *handles_;
+  double t_reached = t_;
+  const int flag = CVode(h.cvode, t_out, h.y, &t_reached, task);
+  t_ = t_reached;
+  if (flag < 0) error_ = "CVODE: " + flag_name(flag) + (h.last_message.empty() ? "" : " (" + h.last_message + ")");
+  return flag;
+}
+
+bool CvodeIntegrator::advance(double t_out, double t_stop) {
+  if (!set_stop_time(t_stop)) return false;
   // A kink (root of a switching function) ends a call early: restart the
   // history there and go on. The cap guards against a state that sits on a
   // switching surface and would make no progress.
   for (int kinks = 0; kinks < 10000; ++kinks) {
-    double t_reached = t_;
-    const int flag = CVode(h.cvode, t_out, h.y, &t_reached, CV_NORMAL);
-    t_ = t_reached;
-    if (flag < 0) {
-      error_ = "CVODE: " + flag_name(flag) +
-               (h.last_message.empty() ? "" : " (" + h.last_message + ")");
-      return false;
-    }
+    const int flag = call_cvode(t_out, CV_NORMAL);
+    if (flag < 0) return false;
     if (flag != CV_ROOT_RETURN) return true;
     reinitialise();
-    if (CVodeSetStopTime(h.cvode, t_stop) < 0) {
-      error_ = "CVODE: cannot restore the stop time after a kink";
-      return false;
-    }
+    if (!set_stop_time(t_stop)) return false;
   }
   error_ = "CVODE: more than 10000 kinks in one output interval";
   return false;
 }
 
 bool CvodeIntegrator::step(double t_stop) {
-  auto& h = *handles_;
-  if (CVodeSetStopTime(h.cvode, t_stop) < 0) {
-    error_ = "CVODE: stop time " + std::to_string(t_stop) + " is behind the integrator";
-    return false;
-  }
-  double t_reached = t_;
-  const int flag = CVode(h.cvode, t_stop, h.y, &t_reached, CV_ONE_STEP);
-  t_ = t_reached;
-  if (flag < 0) {
-    error_ = "CVODE: " + flag_name(flag) +
-             (h.last_message.empty() ? "" : " (" + h.last_message + ")");
-    return false;
-  }
-  return true;
+  return set_stop_time(t_stop) && call_cvode(t_stop, CV_ONE_STEP) >= 0;
 }
 
 bool CvodeIntegrator::interpolate(double t, std::span<double> y) const {

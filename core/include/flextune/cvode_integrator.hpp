@@ -71,6 +71,9 @@ class CvodeIntegrator {
  private:
   struct Handles;
   [[nodiscard]] CvodeStats current_stats() const;
+  bool set_stop_time(double t_stop);
+  /// CVode towards t_out with `task` (CV_NORMAL, CV_ONE_STEP); sets error() on failure.
+  int call_cvode(double t_out, int task);
   std::unique_ptr<Handles> handles_;
   OdeSystem system_;
   double t_;
