@@ -8,6 +8,14 @@ add_library(flextune_core
   src/errors.cpp
   src/feedforward_pd_controller.cpp
   src/gains.cpp
+  src/identification/butterworth.cpp
+  src/identification/circle_fit.cpp
+  src/identification/dynamic_identification.cpp
+  src/identification/geometric_identification.cpp
+  src/identification/least_squares.cpp
+  src/identification/measurement_generator.cpp
+  src/identification/modal_identification.cpp
+  src/identification/plane_fit.cpp
   src/kinematics.cpp
   src/mbc_controller.cpp
   src/metrics.cpp

@@ -1,0 +1,106 @@
+// Dynamic identification (paper section 2.4.2): the base parameters of the
+// rigid model, eq. 2, from encoder angles and motor currents logged along
+// moves.
+//
+//  1. torque from current, eq. 5: Gamma_j = K_j v_j (K_j = R_j g_j K_T, N m/A);
+//  2. per motion, angles and torques through the same zero-phase Butterworth
+//     low-pass (so both sides of eq. 2 see the same filter), then speeds and
+//     accelerations by central differences;
+//  3. dry friction from the low-speed motions, joint by joint:
+//     Gamma_j = Fs_j sign(dq_j) + Fv_j dq_j (inertial terms neglected);
+//  4. the remaining parameters by linear least squares on eq. 2's regressor
+//     form over the fast motions, with Fs known:
+//       Gamma_1 - Fs1 sign(dq1) = alpha ddq1 + beta (cos q2 (2 ddq1 + ddq2)
+//                                 - sin q2 (2 dq1 dq2 + dq2^2)) + delta ddq2 + Fv1 dq1
+//       Gamma_2 - Fs2 sign(dq2) = beta (cos q2 ddq1 + sin q2 dq1^2)
+//                                 + delta (ddq1 + ddq2) + Fv2 dq2
+//     (alpha, beta, delta as in dynamics.hpp: the Lagrange model has 3
+//     inertial base parameters, not the 6 of m1 m2 Lc1 Lc2 I1 I2).
+// The fits use the filtered torques, but sigma^2 = ||r||^2 / (m - n) takes
+// the residuals of the unfiltered torques: the filter narrows the noise's
+// band, so filtered residuals are correlated over ~fs / (2 fc) samples and
+// would understate the scatter of the estimates several times over (a
+// smooth regressor passes the filter, so W' (filtered noise) ~ W' (noise)).
+// Samples where a joint moves slower than `min_speed_rad_per_s` are left out
+// of that joint's equation: there sign(dq) is undefined and the friction is
+// static (any torque below Fs).
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "flextune/dynamics.hpp"
+#include "flextune/identification/least_squares.hpp"
+#include "flextune/robot.hpp"
+
+namespace flextune::identification {
+
+/// One logged move, uniformly sampled.
+struct MotionRecord {
+  int id = 0;              ///< the motion's number in the log
+  bool low_speed = false;  ///< a low-speed motion (dry friction) or a fast one (the rest)
+  std::vector<double> t_s;         ///< sample times (s), uniform
+  std::vector<Vec2> q_rad;         ///< encoder angles (rad)
+  std::vector<Vec2> current_A;     ///< motor currents (A)
+};
+
+struct DynamicMeasurements {
+  Vec2 torque_constant_N_m_per_A = Vec2::Ones();  ///< K_j of eq. 5 (N m/A)
+  std::vector<MotionRecord> motions;
+};
+
+struct DynamicSettings {
+  int filter_order = 4;             ///< Butterworth order (2, 4, 6, 8)
+  double cutoff_Hz = 10;            ///< cut-off: above the moves' content, below the 20 Hz first mode (Hz)
+  double min_speed_rad_per_s = 0.05;  ///< slower samples are left out of a joint's equation (rad/s)
+};
+
+/// Filtered signals and torques of one motion, for the plots.
+struct TorqueTrace {
+  int motion = 0;
+  bool low_speed = false;
+  std::vector<double> t_s;
+  std::vector<Vec2> measured_N_m;   ///< K v, filtered (N m)
+  std::vector<Vec2> raw_N_m;        ///< K v, unfiltered (N m)
+  std::vector<Vec2> model_N_m;      ///< eq. 2 with the identified parameters (N m)
+  std::vector<Vec2> dq_rad_per_s;   ///< estimated speed (rad/s)
+};
+
+struct DynamicIdentification {
+  InertialConstants inertia;
+  Vec2 dry_friction_N_m = Vec2::Zero();
+  Vec2 viscous_friction_N_m_s = Vec2::Zero();
+  /// Step 3 per joint: Fs_j and the low-speed Fv_j (reported, not used).
+  std::vector<Estimate> dry_friction_estimates;
+  /// Step 4: alpha_kg_m2, beta_kg_m2, delta_kg_m2, Fv1_N_m_s_per_rad, Fv2_N_m_s_per_rad.
+  std::vector<Estimate> estimates;
+  double condition_number = 0;   ///< of the step-4 regressor with unit-norm columns
+  size_t equations = 0;          ///< rows of the step-4 regressor
+  /// Torque residuals Gamma_measured - Gamma_model over the step-4 equations,
+  /// with the unfiltered measured torque (N m): joint 1, joint 2, both.
+  ResidualStatistics residual_joint1, residual_joint2, residual;
+  /// The same over both joints with the filtered torque the fit used (N m).
+  ResidualStatistics filtered_residual;
+  std::vector<TorqueTrace> traces;
+};
+
+/// Throws ValidationError naming the motion and the sample when the data
+/// are unusable (too short, non-uniform, no low-speed motion of a joint, no
+/// excitation of a parameter).
+DynamicIdentification identify_dynamics(const DynamicMeasurements& measurements, const DynamicSettings& settings = {});
+
+/// Eq. 2 torque for the base parameters (N m); sign(dq) is 0 below `min_speed`.
+Vec2 rigid_model_torque(const InertialConstants& c, const Vec2& dry_N_m, const Vec2& viscous_N_m_s, const Vec2& q,
+                        const Vec2& dq, const Vec2& ddq, double min_speed_rad_per_s);
+
+/// A robot whose alpha, beta, delta, Fs, Fv are the identified ones. Only
+/// those enter FlexTune's dynamics, but the robot file stores the physical
+/// parameters: m1, Lc1, m2 and the lengths are kept from `base`; Lc2 = beta /
+/// (m2 L1), I2 = delta - m2 Lc2^2, I1 = alpha - m1 Lc1^2 - m2 L1^2 - delta.
+/// Each choice is described in `notes`. Throws ValidationError when the
+/// identified constants cannot be met with positive inertias.
+RobotParameters robot_with_base_parameters(const RobotParameters& base, const InertialConstants& c,
+                                           const Vec2& dry_N_m, const Vec2& viscous_N_m_s,
+                                           std::vector<std::string>& notes);
+
+}  // namespace flextune::identification
