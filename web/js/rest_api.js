@@ -1,0 +1,90 @@
+// The REST API of api/openapi.yaml as functions (no DOM). Errors are thrown
+// as ApiError with the problem's title, detail and `field = value: limit` lines.
+const kApi = "/api/v1";
+
+export class ApiError extends Error {
+  constructor(status, problem) {
+    const lines = (problem.errors ?? []).map((e) => `${e.field} = ${e.value}: ${e.limit}`);
+    super(`${problem.title ?? status}: ${problem.detail ?? ""}${lines.length ? "\n" + lines.join("\n") : ""}`);
+    this.status = status;
+    this.problem = problem;
+  }
+}
+
+async function request(path, options = {}) {
+  const response = await fetch(`${kApi}${path}`, options);
+  if (!response.ok && response.status !== 304) {
+    let problem = {};
+    try {
+      problem = await response.json();
+    } catch {
+      problem = { title: `HTTP ${response.status}` };
+    }
+    throw new ApiError(response.status, problem);
+  }
+  return response;
+}
+
+const kJsonHeaders = { "Content-Type": "application/json" };
+
+export async function list_presets() {
+  return (await (await request("/presets")).json()).presets;
+}
+
+/** {scenario, etag} of one preset. */
+export async function get_preset(name) {
+  const response = await request(`/presets/${encodeURIComponent(name)}`);
+  return { scenario: await response.json(), etag: response.headers.get("ETag") };
+}
+
+/**
+ * Stores a user preset. With `etag`, replaces only that version (412
+ * otherwise); without, creates or replaces. Returns {name, builtin, etag}.
+ */
+export async function put_preset(name, scenario, etag = null) {
+  const headers = { ...kJsonHeaders };
+  if (etag) headers["If-Match"] = etag;
+  const response = await request(`/presets/${encodeURIComponent(name)}`, {
+    method: "PUT", headers, body: JSON.stringify(scenario),
+  });
+  return response.json();
+}
+
+export async function list_robots() {
+  return (await (await request("/robots")).json()).robots;
+}
+
+export async function get_robot(id) {
+  return (await request(`/robots/${encodeURIComponent(id)}`)).json();
+}
+
+/** Natural frequencies (Hz) with the motors locked at elbow angle q2 (deg). */
+export async function get_modal(q2_deg, robot = "scara-s600") {
+  const query = new URLSearchParams({ q2: String(q2_deg), robot });
+  return (await request(`/modal?${query}`)).json();
+}
+
+export async function post_sensitivity(body) {
+  return (await request("/sensitivity", { method: "POST", headers: kJsonHeaders, body: JSON.stringify(body) })).json();
+}
+
+/**
+ * Runs scenarios (names or objects) as a comparison. `format`: json (rows),
+ * csv, markdown or bundle; returns parsed JSON for json and bundle, text otherwise.
+ */
+export async function post_comparison(scenarios, format = "json", points = null) {
+  const query = new URLSearchParams({ format });
+  if (points !== null) query.set("points", String(points));
+  const response = await request(`/comparisons?${query}`, {
+    method: "POST", headers: kJsonHeaders, body: JSON.stringify({ scenarios }),
+  });
+  return format === "json" || format === "bundle" ? response.json() : response.text();
+}
+
+/** One scenario's full result with series of `points` samples per law (result.schema.json). */
+export async function post_simulation(scenario, points = 2000) {
+  const response = await request(`/simulations?points=${points}`, {
+    method: "POST", headers: kJsonHeaders, body: JSON.stringify(scenario),
+  });
+  return response.json();
+}

@@ -1,0 +1,197 @@
+// The scenario being edited and the live-protocol patches that edits make
+// (no DOM). The scenario is the JSON of docs/scenario-format.md; edits go
+// through the set_* methods, each of which returns the JSON Merge Patch that
+// brings the server's copy to the same state.
+import { apply_merge_patch, compose_merge_patches } from "./merge_patch.js";
+
+/** Defaults of docs/scenario-format.md for the fields the controls show (SI units). */
+export const kScenarioDefaults = Object.freeze({
+  "duration_s": 2,
+  "plant.motor_inertia_kg_m2": [0, 0],
+  "plant.dry_friction": true,
+  "move.space": "joint",
+  "move.elbow": "negative",
+  "timing.mode": "sampled",
+  "timing.rate_Hz": 10000,
+  "timing.delay_samples": 0,
+  "model_error_percent.inertia": 0,
+  "model_error_percent.stiffness": 0,
+  "model_error_percent.damping": 0,
+  "model_error_percent.friction": 0,
+  "precision_band_m": 1e-6,
+});
+
+/** The law names of the scenario format and their display names. */
+export const kLawNames = Object.freeze({ mbc: "MBC", rigid: "Rigid", feedforward_pd: "Feedforward + PD" });
+
+/** Builds {a: {b: value}} from "a.b". */
+export function patch_for_path(path, value) {
+  const keys = path.split(".");
+  const patch = {};
+  let node = patch;
+  keys.forEach((key, i) => {
+    if (i === keys.length - 1) node[key] = value;
+    else node = node[key] = {};
+  });
+  return patch;
+}
+
+export class ScenarioState {
+  /** @param {object} scenario a scenario document (copied). */
+  constructor(scenario) {
+    this.scenario_ = structuredClone(scenario);
+  }
+
+  /** A deep copy of the scenario as edited. */
+  scenario() {
+    return structuredClone(this.scenario_);
+  }
+
+  /** The value at a dotted path, or its documented default when absent. */
+  get(path) {
+    let node = this.scenario_;
+    for (const key of path.split(".")) {
+      if (node === null || typeof node !== "object" || !(key in node)) return structuredClone(kScenarioDefaults[path]);
+      node = node[key];
+    }
+    return structuredClone(node);
+  }
+
+  /** Sets the value at a dotted path; returns the patch. */
+  set(path, value) {
+    return this.apply_(patch_for_path(path, value));
+  }
+
+  /** Sets element `index` of a 2-array at `path` (e.g. move.start); returns the patch (the whole array). */
+  set_element(path, index, value) {
+    const array = this.get(path) ?? [0, 0];
+    array[index] = value;
+    return this.set(path, array);
+  }
+
+  laws() {
+    return structuredClone(this.scenario_.laws ?? []);
+  }
+
+  /** "tr5" when law i's gains come from tr5_s, "manual" when it gives gains. */
+  gain_mode(i) {
+    return this.scenario_.laws[i].gains ? "manual" : "tr5";
+  }
+
+  /**
+   * Law i takes its gains from tr5_s (s): explicit gains are removed, since
+   * they would override tr5_s. The patch carries the whole laws array (the
+   * protocol replaces arrays).
+   */
+  set_law_tr5(i, tr5_s) {
+    const laws = this.laws();
+    laws[i].tr5_s = tr5_s;
+    delete laws[i].gains;
+    return this.apply_({ laws });
+  }
+
+  /** Law i uses explicit gains {kp: [2], kd: [2]}; tr5_s is kept for reference. */
+  set_law_gains(i, gains) {
+    const laws = this.laws();
+    laws[i].gains = structuredClone(gains);
+    return this.apply_({ laws });
+  }
+
+  /** Switches law i between "tr5" and "manual"; `gains` seeds the manual gains (e.g. the derived ones). */
+  set_gain_mode(i, mode, gains) {
+    if (mode === "manual") return this.set_law_gains(i, gains);
+    const laws = this.laws();
+    return this.set_law_tr5(i, laws[i].tr5_s ?? 0.1);
+  }
+
+  /**
+   * Changes the move's space, converting start and goal so the move stays
+   * the same: joint (rad) <-> Cartesian (m). `to_cartesian(q)` and
+   * `to_joint(p, elbow)` are the robot's kinematics.
+   */
+  set_move_space(space, to_cartesian, to_joint) {
+    const current = this.get("move.space");
+    if (current === space) return {};
+    const start = this.get("move.start");
+    const goal = this.get("move.goal");
+    const elbow = this.get("move.elbow");
+    const convert = space === "cartesian" ? to_cartesian : (p) => to_joint(p, elbow);
+    const converted = [convert(start), convert(goal)];
+    if (converted.some((p) => p === null)) return {};
+    return this.apply_({ move: { space, start: converted[0], goal: converted[1] } });
+  }
+
+  apply_(patch) {
+    this.scenario_ = apply_merge_patch(this.scenario_, patch);
+    return patch;
+  }
+}
+
+/**
+ * Collects patches and sends them as one `update` at most every `delay_ms`
+ * (the debounce of the controls). Patches not yet confirmed by a `started`
+ * are sent again with the next update, so an update the server refused
+ * (an `error`) does not leave the server's scenario behind the page's:
+ * applying a merge patch twice has the effect of applying it once.
+ */
+export class PatchQueue {
+  /**
+   * @param {(patch: object, id: string) => void} send sends one update
+   * @param {{delay_ms?: number, set_timer?: Function, clear_timer?: Function}} options
+   */
+  constructor(send, options = {}) {
+    this.send_ = send;
+    this.delay_ms_ = options.delay_ms ?? 50;
+    this.set_timer_ = options.set_timer ?? ((f, ms) => setTimeout(f, ms));
+    this.clear_timer_ = options.clear_timer ?? ((t) => clearTimeout(t));
+    this.unconfirmed_ = null;  // the composed patch not yet confirmed
+    this.timer_ = null;
+    this.counter_ = 0;
+    this.last_sent_id_ = null;
+    this.dirty_since_send_ = false;
+  }
+
+  /** Adds a patch; the update goes out `delay_ms` later (with any others added meanwhile). */
+  add(patch) {
+    if (!patch || Object.keys(patch).length === 0) return;
+    this.unconfirmed_ = this.unconfirmed_ ? compose_merge_patches(this.unconfirmed_, patch) : structuredClone(patch);
+    this.dirty_since_send_ = true;
+    if (this.timer_ === null) {
+      this.timer_ = this.set_timer_(() => {
+        this.timer_ = null;
+        this.flush();
+      }, this.delay_ms_);
+    }
+  }
+
+  /** Sends now; returns the id sent, or null when there was nothing to send. */
+  flush() {
+    if (this.timer_ !== null) this.clear_timer_(this.timer_);
+    this.timer_ = null;
+    if (!this.unconfirmed_ || !this.dirty_since_send_) return null;
+    this.counter_ += 1;
+    const id = `u${this.counter_}`;
+    this.last_sent_id_ = id;
+    this.dirty_since_send_ = false;
+    this.send_(structuredClone(this.unconfirmed_), id);
+    return id;
+  }
+
+  /** A `started` replied to `id`: if it is the last update and nothing changed since, all is confirmed. */
+  confirm(id) {
+    if (id === this.last_sent_id_ && !this.dirty_since_send_) this.unconfirmed_ = null;
+  }
+
+  /** Forgets every pending patch (a `start` sent the whole scenario). */
+  clear() {
+    if (this.timer_ !== null) this.clear_timer_(this.timer_);
+    this.timer_ = null;
+    this.unconfirmed_ = null;
+    this.dirty_since_send_ = false;
+  }
+
+  /** The patch not yet confirmed, or null. */
+  pending() {
+    return this.unconfirmed_ ? structuredClone(this.unconfirmed_) : null;
+  }
+}
