@@ -30,10 +30,10 @@ export function format_pair(values, digits = 6) {
   return values.map((v) => format_number(v, digits)).join(" / ");
 }
 
-/** The value an <input type="number"> shows: full precision, no exponent clutter for ordinary values. */
-export function input_text(value) {
+/** The value an <input type="number"> shows: `digits` significant digits, no float noise (0.30000000000000004). */
+export function input_text(value, digits = 12) {
   if (value === null || value === undefined || !Number.isFinite(value)) return "";
-  return String(Number(value.toPrecision(12)));
+  return String(Number(value.toPrecision(digits)));
 }
 
 function trim_zeros(text) {
