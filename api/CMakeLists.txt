@@ -5,6 +5,8 @@ add_library(flextune_api STATIC
   src/comparison_table.cpp
   src/degrees.cpp
   src/document.cpp
+  src/identification_csv.cpp
+  src/identification_json.cpp
   src/json_reader.cpp
   src/json_writer.cpp
   src/result_csv.cpp

@@ -2,6 +2,7 @@
 add_subdirectory(reproduction)
 
 add_executable(flextune
+  identify_command.cpp
   main.cpp
   modal_command.cpp
   preset_paths.cpp

@@ -19,6 +19,7 @@ int main(int argc, char** argv) {
   const flextune::cli::Command serve = flextune::cli::add_serve_command(app);
   const flextune::cli::Command sensitivity = flextune::cli::add_sensitivity_command(app);
   const flextune::cli::Command reproduce = flextune::cli::add_reproduce_command(app);
+  const flextune::cli::Command identify = flextune::cli::add_identify_command(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -30,6 +31,7 @@ int main(int argc, char** argv) {
     if (app.got_subcommand("serve")) return serve();
     if (app.got_subcommand("sensitivity")) return sensitivity();
     if (app.got_subcommand("reproduce")) return reproduce();
+    if (app.got_subcommand("identify")) return identify();
   } catch (const flextune::ValidationError& e) {
     for (const auto& issue : e.issues()) std::cerr << "flextune: invalid input: " << issue.message() << '\n';
     return 2;
