@@ -42,8 +42,9 @@ const client = new LiveClient(live_url(window.location), {
   on_close: ({ attempt, delay_ms }) => on_close(attempt, delay_ms),
   on_message: (message) => on_message(message),
 });
-const patches = new PatchQueue((patch, id) => {
-  page.sent_at.set(id, performance.now());
+const patches = new PatchQueue((patch, id, changed_at_ms) => {
+  // From the change in the control, so the debounce counts.
+  page.sent_at.set(id, changed_at_ms);
   client.send("update", { patch, id });
 });
 const presets = new PresetPicker(
@@ -144,11 +145,15 @@ function on_message(message) {
 function on_started(message) {
   page.run_id = message.run;
   page.started = message;
+  delete $("run-info").dataset.latencyMs;
   page.finished = false;
   if (message.in_reply_to) {
     patches.confirm(message.in_reply_to);
     const t0 = page.sent_at.get(message.in_reply_to);
-    if (t0 !== undefined) page.latency_run = { run: message.run, id: message.in_reply_to, t0 };
+    if (t0 !== undefined) {
+      page.latency_run = { run: message.run, id: message.in_reply_to, t0 };
+      $("run-info").dataset.startedMs = (performance.now() - t0).toFixed(1);
+    }
     page.sent_at.delete(message.in_reply_to);
   }
   page.run = new RunData(message.laws.map((law) => law.label));

@@ -128,22 +128,28 @@ export class ScenarioState {
 }
 
 /**
- * Collects patches and sends them as one `update` at most every `delay_ms`
- * (the debounce of the controls). Patches not yet confirmed by a `started`
+ * Collects patches and sends them as `update`s, at most one every
+ * `delay_ms` (the controls' debounce): a change after a quiet spell goes out
+ * at once, changes in quick succession (typing, a held arrow key) are merged
+ * and go out `delay_ms` after the previous update. Patches not yet confirmed by a `started`
  * are sent again with the next update, so an update the server refused
  * (an `error`) does not leave the server's scenario behind the page's:
  * applying a merge patch twice has the effect of applying it once.
  */
 export class PatchQueue {
   /**
-   * @param {(patch: object, id: string) => void} send sends one update
-   * @param {{delay_ms?: number, set_timer?: Function, clear_timer?: Function}} options
+   * @param {(patch: object, id: string, changed_at_ms: number) => void} send sends one update;
+   *   changed_at_ms is the clock (options.now) at the first change the update carries
+   * @param {{delay_ms?: number, set_timer?: Function, clear_timer?: Function, now?: () => number}} options
    */
   constructor(send, options = {}) {
     this.send_ = send;
     this.delay_ms_ = options.delay_ms ?? 50;
     this.set_timer_ = options.set_timer ?? ((f, ms) => setTimeout(f, ms));
     this.clear_timer_ = options.clear_timer ?? ((t) => clearTimeout(t));
+    this.now_ = options.now ?? (() => performance.now());
+    this.changed_at_ms_ = null;  // when the first change not yet sent was made
+    this.last_sent_at_ms_ = null;
     this.unconfirmed_ = null;  // the composed patch not yet confirmed
     this.timer_ = null;
     this.counter_ = 0;
@@ -151,17 +157,23 @@ export class PatchQueue {
     this.dirty_since_send_ = false;
   }
 
-  /** Adds a patch; the update goes out `delay_ms` later (with any others added meanwhile). */
+  /** Adds a patch: sent now, or with any others added meanwhile `delay_ms` after the previous update. */
   add(patch) {
     if (!patch || Object.keys(patch).length === 0) return;
     this.unconfirmed_ = this.unconfirmed_ ? compose_merge_patches(this.unconfirmed_, patch) : structuredClone(patch);
+    const now = this.now_();
+    if (!this.dirty_since_send_) this.changed_at_ms_ = now;
     this.dirty_since_send_ = true;
-    if (this.timer_ === null) {
-      this.timer_ = this.set_timer_(() => {
-        this.timer_ = null;
-        this.flush();
-      }, this.delay_ms_);
+    if (this.timer_ !== null) return;
+    const wait_ms = this.last_sent_at_ms_ === null ? 0 : this.last_sent_at_ms_ + this.delay_ms_ - now;
+    if (wait_ms <= 0) {
+      this.flush();
+      return;
     }
+    this.timer_ = this.set_timer_(() => {
+      this.timer_ = null;
+      this.flush();
+    }, wait_ms);
   }
 
   /** Sends now; returns the id sent, or null when there was nothing to send. */
@@ -173,7 +185,8 @@ export class PatchQueue {
     const id = `u${this.counter_}`;
     this.last_sent_id_ = id;
     this.dirty_since_send_ = false;
-    this.send_(structuredClone(this.unconfirmed_), id);
+    this.last_sent_at_ms_ = this.now_();
+    this.send_(structuredClone(this.unconfirmed_), id, this.changed_at_ms_);
     return id;
   }
 

@@ -79,44 +79,58 @@ function fake_timers() {
   };
 }
 
-test("PatchQueue debounces: patches within the delay go out as one update", () => {
+function setup_queue(delay_ms = 50) {
   const timers = fake_timers();
   const sent = [];
-  const queue = new PatchQueue((patch, id) => sent.push({ patch, id }), { delay_ms: 50, ...timers });
+  const clock = { now: 1000 };
+  const queue = new PatchQueue((patch, id, changed_at_ms) => sent.push({ patch, id, changed_at_ms }),
+    { delay_ms, now: () => clock.now, ...timers });
+  return { timers, sent, clock, queue };
+}
+
+test("PatchQueue sends a change after a quiet spell at once", () => {
+  const { sent, timers, queue } = setup_queue();
   queue.add({ model_error_percent: { stiffness: -5 } });
+  assert.deepEqual(sent, [{ patch: { model_error_percent: { stiffness: -5 } }, id: "u1", changed_at_ms: 1000 }]);
+  assert.equal(timers.timers.length, 0);
+});
+
+test("PatchQueue merges changes in quick succession into one update, at most one per delay", () => {
+  const { sent, timers, clock, queue } = setup_queue();
+  queue.add({ model_error_percent: { stiffness: -5 } });
+  clock.now = 1010;
   queue.add({ model_error_percent: { stiffness: -10 } });
+  clock.now = 1030;
   queue.add({ timing: { rate_Hz: 1000 } });
-  assert.equal(sent.length, 0);
+  assert.equal(sent.length, 1);
   assert.equal(timers.timers.length, 1);
-  assert.equal(timers.timers[0].ms, 50);
+  assert.equal(timers.timers[0].ms, 40, "50 ms after the previous update");
+  clock.now = 1050;
   timers.fire();
-  assert.deepEqual(sent, [{ patch: { model_error_percent: { stiffness: -10 }, timing: { rate_Hz: 1000 } }, id: "u1" }]);
+  assert.deepEqual(sent[1], { patch: { model_error_percent: { stiffness: -10 }, timing: { rate_Hz: 1000 } }, id: "u2",
+    changed_at_ms: 1010 }, "all unconfirmed changes, timed from the first one not yet sent");
 });
 
 test("PatchQueue resends what the server has not confirmed, and forgets it once confirmed", () => {
-  const timers = fake_timers();
-  const sent = [];
-  const queue = new PatchQueue((patch, id) => sent.push({ patch, id }), timers);
+  const { sent, clock, queue } = setup_queue();
   queue.add({ laws: [{ law: "mbc", tr5_s: -1 }] });
-  timers.fire();
   // The server answers u1 with an error: nothing is confirmed; the next change carries both.
+  clock.now = 2000;
   queue.add({ duration_s: 3 });
-  timers.fire();
-  assert.deepEqual(sent[1], { patch: { laws: [{ law: "mbc", tr5_s: -1 }], duration_s: 3 }, id: "u2" });
+  assert.deepEqual(sent[1].patch, { laws: [{ law: "mbc", tr5_s: -1 }], duration_s: 3 });
   queue.confirm("u1");
   assert.notEqual(queue.pending(), null, "a reply to an older update confirms nothing");
   queue.confirm("u2");
   assert.equal(queue.pending(), null);
+  clock.now = 3000;
   queue.add({ duration_s: 4 });
-  timers.fire();
-  assert.deepEqual(sent[2], { patch: { duration_s: 4 }, id: "u3" });
+  assert.deepEqual(sent[2], { patch: { duration_s: 4 }, id: "u3", changed_at_ms: 3000 });
 });
 
 test("PatchQueue does not confirm when a change came after the update was sent", () => {
-  const timers = fake_timers();
-  const queue = new PatchQueue(() => {}, timers);
+  const { clock, queue } = setup_queue();
   queue.add({ duration_s: 3 });
-  timers.fire();
+  clock.now = 1010;
   queue.add({ duration_s: 5 });
   queue.confirm("u1");
   assert.deepEqual(queue.pending(), { duration_s: 5 });

@@ -22,3 +22,12 @@ test("the Table 5 request searches one value of one parameter for one law", () =
   const none = minimum_tr5_request(scenario, "MBC", kTable5Defects[0]);
   assert.equal("parameter" in none, false);
 });
+
+test("log_splits labels whole decades, at most 7 of them", async () => {
+  const { log_splits, chart_values } = await import("../../../web/js/charts.js");
+  assert.deepEqual(log_splits(1e-9, 1e-3), [1e-9, 1e-8, 1e-7, 1e-6, 1e-5, 1e-4, 1e-3]);
+  assert.deepEqual(log_splits(1e-13, 1e-2), [1e-12, 1e-10, 1e-8, 1e-6, 1e-4, 1e-2]);
+  assert.deepEqual(log_splits(0, 1), []);
+  assert.deepEqual(chart_values([-2e-6, 0, null, 3], true), [2e-6, null, null, 3]);
+  assert.deepEqual(chart_values([-2e-6, 0], false), [-2e-6, 0]);
+});
