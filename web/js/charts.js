@@ -141,6 +141,17 @@ export class ErrorCharts {
         hooks: { draw: [(u) => { if (band) this.draw_band_(u); }] },
       };
       const plot = new uPlot(options, this.data_for_(chart.quantity), figure);
+      // The legend toggles a series on click; make it operable from the keyboard too.
+      for (const entry of figure.querySelectorAll(".u-legend .u-series")) {
+        entry.tabIndex = 0;
+        entry.setAttribute("role", "button");
+        entry.setAttribute("aria-label", `show or hide ${entry.textContent.trim()}`);
+        entry.addEventListener("keydown", (event) => {
+          if (event.key !== "Enter" && event.key !== " ") return;
+          event.preventDefault();
+          entry.querySelector("th")?.click();
+        });
+      }
       this.plots_.push({ plot, quantity: chart.quantity, title_: caption.textContent });
     }
   }

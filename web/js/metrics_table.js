@@ -77,8 +77,10 @@ export class MetricsTable {
         c[10].textContent = format_pair(law.gains.kd);
       }
     }
+    const reasons = finished.laws.filter((law) => law.status === "diverged" && law.diverged_reason)
+      .map((law) => `${law.label} diverged: ${law.diverged_reason}.`);
     this.note_.textContent = "Metrics over the whole run; a diverged law's metrics cover the time until it diverged. " +
-      "Time to the band: when the tip enters the precision band for good (never: it did not).";
+      "Time to the band: when the tip enters the precision band for good (never: it did not). " + reasons.join(" ");
     this.table_.dataset.filled = "true";
   }
 
