@@ -40,8 +40,8 @@ export class MetricsTable {
       swatch.style.background = law_color(i);
       cells[0].replaceChildren(swatch, document.createTextNode(law.label));
       cells[8].textContent = law.tr5_s === undefined || law.tr5_s === null ? "–" : format_number(law.tr5_s);
-      cells[9].textContent = format_pair(law.gains?.kp);
-      cells[10].textContent = format_pair(law.gains?.kd);
+      cells[9].textContent = gains_text(law.gains?.kp);
+      cells[10].textContent = gains_text(law.gains?.kd);
       this.set_status_(row, cells, "running");
       for (let c = 2; c <= 7; ++c) cells[c].textContent = "…";
       return { label: law.label, row, cells };
@@ -70,11 +70,12 @@ export class MetricsTable {
       c[3].textContent = format_number(scale(m.max_abs_ey_m, 1e3));
       c[4].textContent = format_um(m.mean_tip_error_m);
       c[5].textContent = format_um(m.std_tip_error_m);
-      c[6].textContent = format_time_s(m.time_to_precision_s);
+      // A law that diverged never settles for good, whatever its samples before it ended say.
+      c[6].textContent = law.status === "diverged" ? "never (diverged)" : format_time_s(m.time_to_precision_s);
       c[7].textContent = format_um(m.final_tip_error_m);
       if (law.gains) {
-        c[9].textContent = format_pair(law.gains.kp);
-        c[10].textContent = format_pair(law.gains.kd);
+        c[9].textContent = gains_text(law.gains.kp);
+        c[10].textContent = gains_text(law.gains.kd);
       }
     }
     const reasons = finished.laws.filter((law) => law.status === "diverged" && law.diverged_reason)
@@ -92,6 +93,12 @@ export class MetricsTable {
     cells[1].title = reason || "";
     cells[1].className = `status status-${status}`;
   }
+}
+
+/** Joint 1 / joint 2 gains; one number when both joints have the same (the paper's tables). */
+function gains_text(pair) {
+  if (Array.isArray(pair) && pair.length === 2 && pair[0] === pair[1]) return format_number(pair[0], 6);
+  return format_pair(pair);
 }
 
 function scale(value, factor) {
