@@ -18,3 +18,14 @@ if(TARGET flextune)
                    -DWORK=${CMAKE_CURRENT_BINARY_DIR}/cli_examples -P ${CMAKE_CURRENT_SOURCE_DIR}/cli_examples.cmake)
   set_tests_properties(identification.cli_examples PROPERTIES TIMEOUT 120)
 endif()
+
+# The dashboard's identification page in a browser (Debian's chromium via the
+# harness of tests/web/e2e, which scripts/setup installs).
+if(TARGET flextune AND EXISTS ${PROJECT_SOURCE_DIR}/tests/web/e2e/harness.mjs)
+  find_program(FLEXTUNE_NODE node REQUIRED)
+  add_test(NAME identification.web_page
+           COMMAND ${FLEXTUNE_NODE} ${CMAKE_CURRENT_SOURCE_DIR}/identify_page.mjs
+                   --flextune $<TARGET_FILE:flextune> --web-dir ${PROJECT_SOURCE_DIR}/web
+                   --screenshots ${CMAKE_BINARY_DIR}/web-screenshots --docs ${PROJECT_SOURCE_DIR}/docs/identification)
+  set_tests_properties(identification.web_page PROPERTIES TIMEOUT 90 RESOURCE_LOCK flextune_web_browser)
+endif()
