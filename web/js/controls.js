@@ -233,6 +233,9 @@ export class Controls {
         const check = reachability(value, this.lengths_);
         ok = ok && check.ok;
         lines.push(`${which}: ${check.message}`);
+        for (const j of [1, 2]) {
+          this.move_parts_.points.querySelector(`#move-${which}-${j}`)?.setAttribute("aria-invalid", check.ok ? "false" : "true");
+        }
       } else {
         const tip = forward_kinematics(value, this.lengths_);
         lines.push(`${which} tip: (${(tip[0] * 1e3).toFixed(1)}, ${(tip[1] * 1e3).toFixed(1)}) mm`);
@@ -241,8 +244,5 @@ export class Controls {
     const { reach } = this.move_parts_;
     reach.textContent = lines.join("; ");
     reach.className = ok ? "reach" : "reach error";
-    for (const input of this.move_parts_.points.querySelectorAll("input")) {
-      input.setAttribute("aria-invalid", ok ? "false" : "true");
-    }
   }
 }
