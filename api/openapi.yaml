@@ -40,6 +40,8 @@ tags:
     description: Stored scenarios; built-ins are read-only.
   - name: analysis
     description: Modal analysis.
+  - name: identification
+    description: The robot model from measurements (docs/identification.md).
 paths:
   /health:
     get:
@@ -263,6 +265,99 @@ paths:
         "400": {$ref: "#/components/responses/BadRequest"}
         "404": {$ref: "#/components/responses/NotFound"}
         "405": {$ref: "#/components/responses/MethodNotAllowed"}
+  /identification/{kind}:
+    post:
+      tags: [identification]
+      operationId: runIdentification
+      summary: Identifies the robot model from measurements (paper sections 2.3 and 2.4)
+      description: |
+        The body is a CSV (formats, limits and examples in
+        docs/identification.md). `geometric`: laser-tracker points of two
+        circular motions (set,q1_rad,q2_rad,x_m,y_m,z_m) give L1 and L2;
+        `dynamic`: encoder angles and motor currents along moves
+        (motion,kind,t_s,q1_rad,q2_rad,i1_A,i2_A) give the base parameters
+        of eq. 2 (alpha, beta, delta, Fv) and the dry friction Fs;
+        `modal`: natural frequencies and damping ratios at several q2
+        (q2_deg,f1_Hz,f2_Hz,zeta1,zeta2) give the joint stiffness (eq. 4)
+        and damping (c = 2 zeta sqrt(k a)). The answer has every estimate
+        with its standard deviation, residual statistics, the data of the
+        fit and residual plots, and the identified robot: the base robot
+        with the identified parameters replaced (`notes` says which). A CSV
+        error names the line, the column, the value and the limit (422).
+      parameters:
+        - name: kind
+          in: path
+          required: true
+          schema: {type: string, enum: [geometric, dynamic, modal]}
+        - name: base
+          in: query
+          required: false
+          description: Robot id giving every parameter the data do not identify.
+          schema: {type: string, pattern: "^[a-z0-9-]{1,64}$", default: scara-s600}
+        - name: id
+          in: query
+          required: false
+          description: Id of the identified robot (default "<base>-identified").
+          schema: {type: string, pattern: "^[a-z0-9-]{1,64}$"}
+        - name: torque_constant_1
+          in: query
+          required: false
+          description: "dynamic, required there: K1 of eq. 5, current to torque (N m/A)."
+          schema: {type: number, minimum: 1.0e-9, maximum: 1000000}
+        - name: torque_constant_2
+          in: query
+          required: false
+          description: "dynamic, required there: K2 of eq. 5 (N m/A)."
+          schema: {type: number, minimum: 1.0e-9, maximum: 1000000}
+        - name: cutoff_Hz
+          in: query
+          required: false
+          description: "dynamic: cut-off of the zero-phase Butterworth low-pass (Hz), below half the sample rate."
+          schema: {type: number, default: 10}
+        - name: order
+          in: query
+          required: false
+          description: "dynamic: order of the Butterworth low-pass (2, 4, 6 or 8)."
+          schema: {type: integer, default: 4}
+        - name: min_speed_rad_per_s
+          in: query
+          required: false
+          description: "dynamic: samples where a joint moves slower are left out of its equation (rad/s)."
+          schema: {type: number, default: 0.05}
+        - name: points
+          in: query
+          required: false
+          description: "dynamic: points per plotted series (evenly spread, first and last kept)."
+          schema: {type: integer, minimum: 2, maximum: 20000, default: 400}
+      requestBody:
+        required: true
+        content:
+          text/csv:
+            schema: {type: string}
+            examples:
+              paper-table1:
+                summary: The paper's Table 1 (docs/identification/paper-table1.csv), for kind modal
+                value: "q2_deg,f1_Hz,f2_Hz,zeta1,zeta2\n0,20.33,81.96,0.0951,0.0218\n45,24,80,,\n90,31.98,75.01,,\n"
+      responses:
+        "200":
+          description: The estimates, the fit, its residuals and the identified robot.
+          content:
+            application/json:
+              schema: {$ref: "#/components/schemas/IdentificationResult"}
+              examples:
+                paper-table1: {$ref: "#/components/examples/ModalIdentification"}
+        "400": {$ref: "#/components/responses/BadRequest"}
+        "404": {$ref: "#/components/responses/NotFound"}
+        "405": {$ref: "#/components/responses/MethodNotAllowed"}
+        "413": {$ref: "#/components/responses/BodyTooLarge"}
+        "415":
+          description: The body is not text/csv.
+          content:
+            application/problem+json:
+              schema: {$ref: "#/components/schemas/Problem"}
+        "422": {$ref: "#/components/responses/ValidationFailed"}
+        "429": {$ref: "#/components/responses/TooManySimulations"}
+        "500": {$ref: "#/components/responses/InternalError"}
   /presets:
     get:
       tags: [presets]
@@ -438,6 +533,84 @@ components:
               field: {type: string, description: "The input at fault: a JSON path (\"laws[1].tr5_s\"), a query parameter or a header."}
               value: {type: string, description: The offending value as text.}
               limit: {type: string, description: The rule it broke.}
+    Estimate:
+      description: One identified parameter (SI units, the unit in the name) and its standard deviation, from cov = sigma^2 (W^T W)^-1.
+      type: object
+      additionalProperties: false
+      required: [name, value, sigma]
+      properties:
+        name: {type: string}
+        value: {$ref: "#/components/schemas/NumberOrNull"}
+        sigma: {$ref: "#/components/schemas/NumberOrNull"}
+    ResidualStatistics:
+      description: Statistics of a set of residuals, in the unit of the field that holds them.
+      type: object
+      additionalProperties: false
+      required: [count, mean, standard_deviation, mean_abs, rms, max_abs]
+      properties:
+        count: {type: integer, minimum: 0}
+        mean: {$ref: "#/components/schemas/NumberOrNull"}
+        standard_deviation: {$ref: "#/components/schemas/NumberOrNull"}
+        mean_abs: {$ref: "#/components/schemas/NumberOrNull"}
+        rms: {$ref: "#/components/schemas/NumberOrNull"}
+        max_abs: {$ref: "#/components/schemas/NumberOrNull"}
+    IdentificationResult:
+      description: |
+        Common to every kind: kind, estimates, base_robot, robot, notes.
+        geometric adds plane, frame_angle_rad, circles (centre, radius, the
+        points in plane coordinates and their residuals, m), validation
+        (statistics_m and each point's measured and model position, m) and
+        circle_point_errors_m. dynamic adds dry_friction_estimates,
+        settings, equations, condition_number, residual_N_m (joint1,
+        joint2, all, filtered) and traces (per motion: t_s and the
+        measured, filtered and model torques of each joint, N m, thinned to
+        `points`). modal adds rows (q2_deg, measured_Hz, fitted_Hz),
+        residual_Hz and damping (q2_deg and a11, a22 where c was taken).
+      type: object
+      required: [kind, estimates, base_robot, robot, notes]
+      properties:
+        kind: {type: string, enum: [geometric, dynamic, modal]}
+        estimates: {type: array, items: {$ref: "#/components/schemas/Estimate"}}
+        dry_friction_estimates: {type: array, items: {$ref: "#/components/schemas/Estimate"}}
+        base_robot: {type: string}
+        robot: {$ref: "#/components/schemas/Robot"}
+        notes: {type: array, items: {type: string}}
+        residual_Hz: {$ref: "#/components/schemas/ResidualStatistics"}
+        rows:
+          type: array
+          items:
+            type: object
+            additionalProperties: false
+            required: [q2_deg, measured_Hz, fitted_Hz]
+            properties:
+              q2_deg: {type: number}
+              measured_Hz: {$ref: "#/components/schemas/Pair"}
+              fitted_Hz: {$ref: "#/components/schemas/Pair"}
+        residual_N_m:
+          type: object
+          additionalProperties: {$ref: "#/components/schemas/ResidualStatistics"}
+        damping:
+          type: object
+          properties:
+            q2_deg: {type: number}
+            inertia_kg_m2: {$ref: "#/components/schemas/Pair"}
+        plane: {type: object, description: "origin_m, unit normal (tracker frame) and rms_distance_m of the fitted plane."}
+        frame_angle_rad: {$ref: "#/components/schemas/NumberOrNull"}
+        circles: {type: array, items: {type: object}}
+        validation: {type: object}
+        circle_point_errors_m: {$ref: "#/components/schemas/ResidualStatistics"}
+        settings: {type: object}
+        equations: {type: integer, minimum: 0}
+        condition_number: {$ref: "#/components/schemas/NumberOrNull"}
+        traces:
+          type: array
+          items:
+            type: object
+            required: [motion, kind, t_s, measured1_N_m, measured2_N_m, model1_N_m, model2_N_m]
+            properties:
+              motion: {type: integer}
+              kind: {type: string, enum: [low_speed, fast]}
+              t_s: {type: array, items: {$ref: "#/components/schemas/NumberOrNull"}}
     Health:
       type: object
       additionalProperties: false
@@ -676,6 +849,9 @@ components:
         application/problem+json:
           schema: {$ref: "#/components/schemas/Problem"}
   examples:
+    ModalIdentification:
+      summary: "flextune identify modal docs/identification/paper-table1.csv --json: eq. 4 fitted to the paper's Table 1"
+      value: {"base_robot": "scara-s600", "damping": {"inertia_kg_m2": [2.3418359805614104, 0.52638125], "q2_deg": 0.0}, "estimates": [{"name": "k1_N_m_per_rad", "sigma": 34490.5477489086, "value": 131141.7308823034}, {"name": "k2_N_m_per_rad", "sigma": 7958.053638655478, "value": 13126.141583650295}, {"name": "c1_N_m_s_per_rad", "sigma": 13.860802963050737, "value": 105.40451286689427}, {"name": "c2_N_m_s_per_rad", "sigma": 1.0986137214633518, "value": 3.6241422610228287}], "kind": "modal", "notes": ["identified: k1, k2 (eq. 4 fit), c1, c2 (c = 2 zeta sqrt(k a_jj) at q2 = 0 deg)", "kept from the base robot: lengths, masses, centres of mass, inertias (they give A(q2) in eq. 4), friction, limits; measured_modes replaced by the data"], "residual_Hz": {"count": 6, "max_abs": 11.880401915199599, "mean": -1.777708073283727, "mean_abs": 6.109294728974014, "rms": 7.551687252957745, "standard_deviation": 8.039980177040217}, "robot": {"id": "scara-s600-identified", "joints": [{"com_distance_m": 0.12, "damping_N_m_s_per_rad": 105.40451286689427, "dry_friction_N_m": 2.73, "inertia_kg_m2": 0.082, "length_m": 0.324489, "mass_kg": 12.0, "max_acceleration_deg_per_s2": 386.0, "max_velocity_deg_per_s": 386.0, "stiffness_N_m_per_rad": 131141.7308823034, "viscous_friction_N_m_s_per_rad": 23.12}, {"com_distance_m": 0.225, "damping_N_m_s_per_rad": 3.6241422610228287, "dry_friction_N_m": 3.61, "inertia_kg_m2": 0.212, "length_m": 0.275019, "mass_kg": 6.21, "max_acceleration_deg_per_s2": 720.0, "max_velocity_deg_per_s": 720.0, "stiffness_N_m_per_rad": 13126.141583650295, "viscous_friction_N_m_s_per_rad": 8.915}], "measured_modes": [{"damping_ratios": [0.0951, 0.0218], "frequencies_Hz": [20.33, 81.96], "q2_deg": 0.0}, {"frequencies_Hz": [24.0, 80.0], "q2_deg": 45.0}, {"frequencies_Hz": [31.98, 75.01], "q2_deg": 90.0}], "name": "Adept Cobra S600, axes 1 and 2 (modal identification)"}, "rows": [{"fitted_Hz": [21.44435805187126, 93.84040191519959], "measured_Hz": [20.33, 81.96], "q2_deg": 0.0}, {"fitted_Hz": [22.13144561025948, 77.49081453493753], "measured_Hz": [24.0, 80.0], "q2_deg": 45.0}, {"fitted_Hz": [23.765322001420934, 63.941409446608844], "measured_Hz": [31.98, 75.01], "q2_deg": 90.0}]}
     Health:
       value: {status: ok, version: 0.1.0, simulations_in_progress: 0, max_concurrent_simulations: 4}
     RobotList:

@@ -10,6 +10,7 @@ add_library(flextune_server STATIC
   src/content_hash.cpp
   src/context.cpp
   src/health_handler.cpp
+  src/identification_handler.cpp
   src/http_session.cpp
   src/listener.cpp
   src/mime_types.cpp

@@ -5,6 +5,7 @@
 
 #include "flextune/errors.hpp"
 #include "flextune/server/handlers.hpp"
+#include "flextune/server/identification_handler.hpp"
 #include "flextune/server/problem.hpp"
 #include "flextune/server/request_target.hpp"
 #include "flextune/server/static_files.hpp"
@@ -43,6 +44,7 @@ Response route_api(const Request& request, Context& context, const RequestTarget
   if (s.size() == 1 && s[0] == "sensitivity") return handle_sensitivity(request, context);
   if (s.size() == 1 && s[0] == "modal") return handle_modal(request, context, target);
   if (s.size() == 1 && s[0] == "presets") return handle_preset_list(request, context);
+  if (s.size() == 2 && s[0] == "identification") return handle_identification(request, context, target, s[1]);
   if (s.size() == 2 && s[0] == "presets") {
     if (is_read(request)) return handle_preset_get(request, context, s[1]);
     if (request.method() == http::verb::put) return handle_preset_put(request, context, s[1]);
@@ -85,6 +87,8 @@ Work work_kind(const Request& request) {
   if (post && segments->size() == 1 && (first == "simulations" || first == "comparisons" || first == "sensitivity")) {
     return Work::simulation;
   }
+  // Identification fits (a dynamic log is ~10^4 rows) run off the I/O threads, with a slot.
+  if (post && segments->size() == 2 && first == "identification") return Work::simulation;
   const bool changes = request.method() == http::verb::put || request.method() == http::verb::delete_;
   if (changes && first == "presets") return Work::blocking;
   return Work::io_thread;
