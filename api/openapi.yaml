@@ -40,6 +40,8 @@ tags:
     description: Stored scenarios; built-ins are read-only.
   - name: analysis
     description: Modal analysis.
+  - name: live
+    description: Live sessions over WebSocket (api/live-protocol.md).
   - name: identification
     description: The robot model from measurements (docs/identification.md).
 paths:
@@ -358,6 +360,46 @@ paths:
         "422": {$ref: "#/components/responses/ValidationFailed"}
         "429": {$ref: "#/components/responses/TooManySimulations"}
         "500": {$ref: "#/components/responses/InternalError"}
+  /live:
+    get:
+      tags: [live]
+      operationId: openLiveSession
+      summary: Open a live session (WebSocket upgrade)
+      description: |
+        Upgrades the connection to a WebSocket that runs the laws of a
+        scenario together at a chosen pace and streams their samples: the
+        messages are specified in `api/live-protocol.md` (version 1). A
+        browser's `Origin` must be the page's own or one given with
+        `flextune serve --allow-origin`; at most `--max-live-sessions`
+        (default 32) sessions are open at once.
+      parameters:
+        - name: Upgrade
+          in: header
+          required: true
+          description: "Must be `websocket` (with `Connection: Upgrade` and the RFC 6455 key and version)."
+          schema: {type: string, enum: [websocket]}
+      responses:
+        "101":
+          description: Switching Protocols; the connection is now a live session.
+        "403":
+          description: A page from another origin.
+          content:
+            application/problem+json:
+              schema: {$ref: "#/components/schemas/Problem"}
+        "426":
+          description: A plain HTTP request; the endpoint speaks WebSocket only.
+          content:
+            application/problem+json:
+              schema: {$ref: "#/components/schemas/Problem"}
+        "503":
+          description: Every live-session place is taken; retry after the seconds in Retry-After.
+          headers:
+            Retry-After:
+              description: Seconds to wait.
+              schema: {type: integer}
+          content:
+            application/problem+json:
+              schema: {$ref: "#/components/schemas/Problem"}
   /presets:
     get:
       tags: [presets]
@@ -896,6 +938,7 @@ components:
         precision_band_m: 1.0e-6
     MbcResult:
       summary: One law, points=0 (metrics only)
+      description: "presets/paper-table4.json with duration_s 1.0 and only its first law, through `flextune simulate --json`."
       value:
         scenario: paper-table4
         move_duration_s: 0.8204125417694254
@@ -910,20 +953,21 @@ components:
             gains: {kp: [122500.0, 122500.0], kd: [700.0, 700.0]}
             model_error_percent: {inertia: 0.0, stiffness: 0.0, damping: 0.0, friction: 0.0}
             metrics:
-              max_abs_ex_m: 2.6217716608822883e-09
-              max_abs_ey_m: 3.771200574043121e-10
-              mean_tip_error_m: 3.2200475965043025e-10
-              std_tip_error_m: 4.0972520036450035e-10
-              mean_abs_joint_error_rad: [4.961074117837758e-10, 3.6055144362397894e-10]
-              std_joint_error_rad: [5.954830986118675e-10, 4.327735137528068e-10]
+              max_abs_ex_m: 1.323878506820364e-09
+              max_abs_ey_m: 3.776507440100829e-10
+              mean_tip_error_m: 2.8964642751289516e-10
+              std_tip_error_m: 2.443490123649699e-10
+              mean_abs_joint_error_rad: [4.4976538865775995e-10, 3.2687273722463444e-10]
+              std_joint_error_rad: [3.708010495562086e-10, 2.694823438141441e-10]
               time_to_precision_s: 0.0
-              final_tip_error_m: 0.0
-              peak_deflection_rad: [0.00012874750264302293, 0.0006576631710486502]
+              time_to_goal_precision_s: 0.8150000000000001
+              final_tip_error_m: 2.482534153247273e-16
+              peak_deflection_rad: [0.00012874637663040644, 0.0006576632995429765]
               settling_time_5pct_s: 0.673
               samples: 1001
-            integrator: {steps: 442, rhs_evaluations: 607, jacobian_evaluations: 9, error_test_failures: 30,
+            integrator: {steps: 462, rhs_evaluations: 630, jacobian_evaluations: 10, error_test_failures: 33,
                          nonlinear_convergence_failures: 1}
-            wall_time_s: 0.003044462
+            wall_time_s: 0.002079097
             settings:
               law: mbc
               label: MBC

@@ -69,6 +69,11 @@ Command add_serve_command(CLI::App& app) {
   sub->add_option("--web-dir", options->web_dir, "Static files to serve (default: the repository's web/)");
   sub->add_option("--budget", options->settings.simulation_budget_s, "Wall-clock budget of each simulated law (s)")
       ->check(CLI::Range(0.01, 600.0));
+  sub->add_option("--max-live-sessions", options->settings.max_live_sessions,
+                  "Live (WebSocket) sessions at once before 503")
+      ->check(CLI::Range(std::size_t{1}, std::size_t{1024}));
+  sub->add_option("--allow-origin", options->settings.allowed_origins,
+                  "Another origin (http://host:port) whose pages may open live sessions; repeatable");
   sub->add_flag("--quiet", options->quiet, "No log line per request");
   return [options] { return run(*options); };
 }

@@ -13,6 +13,12 @@ add_library(flextune_server STATIC
   src/identification_handler.cpp
   src/http_session.cpp
   src/listener.cpp
+  src/live_admission.cpp
+  src/live_messages.cpp
+  src/live_player.cpp
+  src/live_replies.cpp
+  src/live_run.cpp
+  src/live_session.cpp
   src/mime_types.cpp
   src/modal_handler.cpp
   src/preconditions.cpp

@@ -1,8 +1,8 @@
-#include "json_writer.hpp"
+#include "flextune/api/json_writer.hpp"
 
 #include <cmath>
 
-namespace flextune::api::detail {
+namespace flextune::api {
 
 nlohmann::json number_or_null(double value) {
   if (!std::isfinite(value)) return nullptr;
@@ -21,4 +21,4 @@ nlohmann::json pair_json(const std::array<double, 2>& value) {
   return nlohmann::json::array({number_or_null(value[0]), number_or_null(value[1])});
 }
 
-}  // namespace flextune::api::detail
+}  // namespace flextune::api

@@ -3,12 +3,10 @@
 #include "flextune/api/enum_names.hpp"
 #include "flextune/api/scenario_json.hpp"
 #include "flextune/api/series_columns.hpp"
-#include "json_writer.hpp"
+#include "flextune/api/json_writer.hpp"
 
 namespace flextune::api {
 
-using detail::number_or_null;
-using detail::pair_json;
 using nlohmann::json;
 
 json metrics_to_json(const LawMetrics& m) {
@@ -20,6 +18,7 @@ json metrics_to_json(const LawMetrics& m) {
       {"mean_abs_joint_error_rad", pair_json(m.mean_abs_joint_error_rad)},
       {"std_joint_error_rad", pair_json(m.std_joint_error_rad)},
       {"time_to_precision_s", number_or_null(m.time_to_precision_s)},
+      {"time_to_goal_precision_s", number_or_null(m.time_to_goal_precision_s)},
       {"final_tip_error_m", number_or_null(m.final_tip_error_m)},
       {"peak_deflection_rad", pair_json(m.peak_deflection_rad)},
       {"settling_time_5pct_s", number_or_null(m.settling_time_5pct_s)},

@@ -7,7 +7,7 @@
 #include "flextune/api/document.hpp"
 #include "flextune/api/keys.hpp"
 #include "json_reader.hpp"
-#include "json_writer.hpp"
+#include "flextune/api/json_writer.hpp"
 #include "robot_reader.hpp"
 
 namespace flextune::api {
@@ -98,8 +98,7 @@ RobotParameters robot_from_json(const nlohmann::json& robot, const std::string& 
 }
 
 nlohmann::json robot_to_json(const RobotParameters& robot) {
-  using detail::number_or_null;
-  nlohmann::json j;
+    nlohmann::json j;
   j["id"] = robot.id;
   j["name"] = robot.name;
   j["joints"] = nlohmann::json::array();
@@ -122,11 +121,11 @@ nlohmann::json robot_to_json(const RobotParameters& robot) {
     j["measured_modes"] = nlohmann::json::array();
     for (const auto& mode : robot.measured_modes) {
       nlohmann::json m = {{"q2_deg", number_or_null(detail::radians_to_degrees(mode.q2_rad))},
-                          {"frequencies_Hz", detail::pair_json(mode.frequencies_Hz)}};
+                          {"frequencies_Hz", pair_json(mode.frequencies_Hz)}};
       // NaN marks "not measured" and round-trips as an absent key; a single
       // NaN of the pair cannot be written and becomes null.
       if (!(std::isnan(mode.damping_ratios[0]) && std::isnan(mode.damping_ratios[1]))) {
-        m["damping_ratios"] = detail::pair_json(mode.damping_ratios);
+        m["damping_ratios"] = pair_json(mode.damping_ratios);
       }
       j["measured_modes"].push_back(m);
     }

@@ -5,7 +5,7 @@
 #include "flextune/api/keys.hpp"
 #include "flextune/api/robot_json.hpp"
 #include "json_reader.hpp"
-#include "json_writer.hpp"
+#include "flextune/api/json_writer.hpp"
 #include "robot_reader.hpp"
 
 namespace flextune::api {
@@ -123,8 +123,7 @@ void read_scenario(const ObjectReader& r, const RobotResolver& resolve, Scenario
 }
 
 json model_error_json(const ModelErrorPercent& e) {
-  using detail::number_or_null;
-  return {{"inertia", number_or_null(e.inertia)},
+    return {{"inertia", number_or_null(e.inertia)},
           {"stiffness", number_or_null(e.stiffness)},
           {"damping", number_or_null(e.damping)},
           {"friction", number_or_null(e.friction)}};
@@ -160,12 +159,11 @@ Scenario scenario_from_json(const nlohmann::json& document, const RobotResolver&
 }
 
 json law_settings_to_json(const LawSettings& law) {
-  using detail::number_or_null;
-  json j;
+    json j;
   j["law"] = enum_to_name(kLawKindNames, law.kind);
   j["label"] = law.label;  // empty: the law's name is used
   if (law.tr5_s) j["tr5_s"] = number_or_null(*law.tr5_s);
-  if (law.gains) j["gains"] = {{"kp", detail::pair_json(law.gains->kp)}, {"kd", detail::pair_json(law.gains->kd)}};
+  if (law.gains) j["gains"] = {{"kp", pair_json(law.gains->kp)}, {"kd", pair_json(law.gains->kd)}};
   if (law.a11_kg_m2) j["a11_kg_m2"] = number_or_null(*law.a11_kg_m2);
   if (law.c11_N_m_s) j["c11_N_m_s"] = number_or_null(*law.c11_N_m_s);
   if (law.model_error) j["model_error_percent"] = model_error_json(*law.model_error);
@@ -175,9 +173,7 @@ json law_settings_to_json(const LawSettings& law) {
 }
 
 json scenario_to_json(const Scenario& s) {
-  using detail::number_or_null;
-  using detail::pair_json;
-  json j;
+      json j;
   j["name"] = s.name;
   j["description"] = s.description;
   j["robot"] = robot_to_json(s.robot);

@@ -61,6 +61,8 @@ class LawRun {
     result_.model_error = error_;
   }
 
+  [[nodiscard]] const Gains& gains() const { return gains_; }
+
   LawResult run() {
     if (s_.timing.mode == TimingMode::continuous) {
       run_continuous();
@@ -380,15 +382,27 @@ class LawRun {
   LawResult result_;
 };
 
-}  // namespace
-
-LawResult simulate_law(const Scenario& scenario, size_t law_index, const SimulationOptions& options) {
+void validate_law_index(const Scenario& scenario, size_t law_index) {
   validate_scenario(scenario);
   if (law_index >= scenario.laws.size()) {
     throw ValidationError("laws", std::to_string(law_index), "law index out of range (" +
                                                                  std::to_string(scenario.laws.size()) + " laws)");
   }
+}
+
+}  // namespace
+
+LawResult simulate_law(const Scenario& scenario, size_t law_index, const SimulationOptions& options) {
+  validate_law_index(scenario, law_index);
   return LawRun(scenario, law_index, options).run();
+}
+
+Gains resolve_law_gains(const Scenario& scenario, size_t law_index) {
+  validate_law_index(scenario, law_index);
+  // Building a run resolves the move, the law's model and its gains exactly
+  // as simulate_law does; nothing is integrated.
+  const SimulationOptions no_output{false, {}};
+  return LawRun(scenario, law_index, no_output).gains();
 }
 
 SimulationResult simulate(const Scenario& scenario, const SimulationOptions& options) {

@@ -11,6 +11,7 @@ Context::Context(ServerSettings server_settings)
       robots(api::robots_from_directory(settings.presets_dir / "robots")),
       presets(settings.presets_dir, settings.data_dir.empty() ? std::filesystem::path() : settings.data_dir / "presets"),
       simulation_slots(settings.simulation_capacity()),
+      live_slots(settings.max_live_sessions),
       // Not registered with spdlog's registry, so several servers (tests) can coexist.
       log(std::make_shared<spdlog::logger>("http", std::make_shared<spdlog::sinks::stderr_sink_mt>())) {
   log->set_pattern("%Y-%m-%dT%H:%M:%S.%e %l %v");

@@ -3,6 +3,8 @@
 #include <boost/asio/dispatch.hpp>
 #include <boost/asio/post.hpp>
 
+#include "flextune/server/live_admission.hpp"
+#include "flextune/server/live_session.hpp"
 #include "flextune/server/problem.hpp"
 #include "flextune/server/request_log.hpp"
 #include "flextune/server/router.hpp"
@@ -47,7 +49,25 @@ void HttpSession::on_read(beast::error_code ec, std::size_t /*bytes*/) {
   }
   started_ = std::chrono::steady_clock::now();
   request_ = parser_->release();
+  if (targets_live_endpoint(request_)) return upgrade_to_live();
   dispatch_request();
+}
+
+void HttpSession::upgrade_to_live() {
+  if (auto refusal = live_upgrade_refusal(request_, context_.settings)) return send(problem_for(request_, *refusal));
+  auto slot = context_.live_slots.try_acquire();
+  if (!slot) {
+    const std::string capacity = std::to_string(context_.live_slots.capacity());
+    HttpError busy(http::status::service_unavailable, "all " + capacity + " live sessions are taken; retry shortly",
+                   {{"live sessions", capacity, "must not exceed " + capacity + " (flextune serve --max-live-sessions)"}});
+    busy.headers.emplace_back(http::field::retry_after, "5");
+    return send(problem_for(request_, busy));
+  }
+  log_request(*context_.log, to_std(request_.method_string()), to_std(request_.target()), 101, 0,
+              std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - started_).count());
+  // The connection now belongs to the live session; this HTTP session ends
+  // when the last handler holding it returns.
+  std::make_shared<LiveSession>(std::move(stream_), workers_, context_, std::move(*slot))->run(std::move(request_));
 }
 
 void HttpSession::dispatch_request() {

@@ -16,6 +16,7 @@ HttpError method_not_allowed(const std::string& allow) {
 std::string problem_type(http::status status) {
   switch (status) {
     case http::status::bad_request: return "urn:flextune:problem:bad-request";
+    case http::status::forbidden: return "urn:flextune:problem:forbidden";
     case http::status::not_found: return "urn:flextune:problem:not-found";
     case http::status::method_not_allowed: return "urn:flextune:problem:method-not-allowed";
     case http::status::conflict: return "urn:flextune:problem:conflict";
@@ -23,6 +24,7 @@ std::string problem_type(http::status status) {
     case http::status::payload_too_large: return "urn:flextune:problem:body-too-large";
     case http::status::unsupported_media_type: return "urn:flextune:problem:unsupported-media-type";
     case http::status::unprocessable_entity: return "urn:flextune:problem:validation-failed";
+    case http::status::upgrade_required: return "urn:flextune:problem:upgrade-required";
     case http::status::too_many_requests: return "urn:flextune:problem:too-many-simulations";
     case http::status::service_unavailable: return "urn:flextune:problem:unavailable";
     default: return "urn:flextune:problem:internal-error";
@@ -49,6 +51,13 @@ Response problem_response(http::status status, const std::string& detail, const 
   // Replacement of invalid UTF-8 keeps a hostile value from throwing here.
   response.body() = body.dump(-1, ' ', false, nlohmann::json::error_handler_t::replace);
   response.prepare_payload();
+  return response;
+}
+
+Response problem_for(const Request& request, const HttpError& error) {
+  Response response = problem_response(error.status(), error.what(), error.issues(), std::string(request.target()),
+                                       request.version());
+  for (const auto& [field, value] : error.headers) response.set(field, value);
   return response;
 }
 

@@ -54,13 +54,6 @@ Response route_api(const Request& request, Context& context, const RequestTarget
   throw HttpError(http::status::not_found, "no API resource at " + target.path);
 }
 
-Response problem_for(const Request& request, const HttpError& error) {
-  Response response = problem_response(error.status(), error.what(), error.issues(), std::string(request.target()),
-                                       request.version());
-  for (const auto& [field, value] : error.headers) response.set(field, value);
-  return response;
-}
-
 }  // namespace
 
 Response json_response(const Request& request, const nlohmann::json& body, http::status status) {

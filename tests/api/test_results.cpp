@@ -201,9 +201,9 @@ TEST(ResultJson, NonFiniteNumbersAreNeverEmitted) {
       if (leaf.is_null()) ++nulls;
     });
     // move: duration 1 + start tip 2 + goal tip 2; law: end time 1, gains 4, model errors 4,
-    // metrics 13 (samples is an integer), wall time 1; settings: tr5 1, gains 4, a11 1, c11 1,
+    // metrics 14 (samples is an integer), wall time 1; settings: tr5 1, gains 4, a11 1, c11 1,
     // errors 4, coupling 1; series: 21 columns x 3 samples.
-    const int expected = 5 + (1 + 4 + 4 + 13 + 1) + (1 + 4 + 1 + 1 + 4 + 1) + 21 * 3;
+    const int expected = 5 + (1 + 4 + 4 + 14 + 1) + (1 + 4 + 1 + 1 + 4 + 1) + 21 * 3;
     EXPECT_EQ(nulls, expected) << j.dump();
     const std::string text = j.dump();
     EXPECT_EQ(text.find("NaN"), std::string::npos);

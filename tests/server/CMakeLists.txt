@@ -4,9 +4,12 @@
 add_executable(flextune_server_tests
   ${PROJECT_SOURCE_DIR}/tests/api/schema_validator.cpp  # the api suite's JSON Schema checker
   http_client.cpp
+  live_client.cpp
   test_handlers.cpp
   test_identification.cpp
+  test_live_protocol.cpp
   test_live_server.cpp
+  test_live_sessions.cpp
   test_parts.cpp
   test_process.cpp
   test_sensitivity.cpp

@@ -369,7 +369,7 @@ TEST_F(Handlers, StaticFilesWithMimeTypesAndCacheHeaders) {
   ASSERT_EQ(index.result(), status::ok);
   EXPECT_EQ(index[http::field::content_type], "text/html; charset=utf-8");
   EXPECT_EQ(index[http::field::cache_control], "no-cache");
-  EXPECT_NE(index.body().find("<title>FlexTune</title>"), std::string::npos);
+  EXPECT_NE(index.body().find("<title>FlexTune"), std::string::npos);
   EXPECT_EQ(call(verb::get, "/app.js")[http::field::content_type], "text/javascript; charset=utf-8");
   EXPECT_EQ(call(verb::get, "/style.css")[http::field::content_type], "text/css; charset=utf-8");
   Request again = make_request(verb::get, "/index.html");

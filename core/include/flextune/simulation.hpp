@@ -49,6 +49,10 @@ struct SimulationOptions {
 /// Runs law `law_index` of the scenario. Validates the scenario first.
 LawResult simulate_law(const Scenario& scenario, size_t law_index, const SimulationOptions& options = {});
 
+/// The gains law `law_index` will use (explicit, or from tr5_s with its
+/// model), without running it. Validates the scenario first.
+Gains resolve_law_gains(const Scenario& scenario, size_t law_index);
+
 /// Runs every law of the scenario.
 SimulationResult simulate(const Scenario& scenario, const SimulationOptions& options = {});
 

@@ -8,6 +8,7 @@
 #include <filesystem>
 #include <memory>
 #include <string>
+#include <vector>
 
 #include <spdlog/logger.h>
 
@@ -30,6 +31,10 @@ struct ServerSettings {
   double simulation_budget_s = 10.0;
   std::chrono::seconds io_timeout{30};  ///< each read and each write (s)
   bool log_requests = true;
+  std::size_t max_live_sessions = 32;  ///< WebSocket live sessions at once; one more gets 503
+  /// Origins allowed to open a live session besides the page's own
+  /// ("http://host:port", compared exactly).
+  std::vector<std::string> allowed_origins;
 
   [[nodiscard]] std::size_t simulation_capacity() const {
     return max_concurrent_simulations ? max_concurrent_simulations : 2 * static_cast<std::size_t>(threads);
@@ -43,6 +48,7 @@ struct Context {
   api::RobotResolver robots;
   PresetStore presets;
   SimulationSlots simulation_slots;
+  SimulationSlots live_slots;  ///< places for live sessions (max_live_sessions)
   std::shared_ptr<spdlog::logger> log;
 };
 

@@ -32,6 +32,7 @@ class HttpSession : public std::enable_shared_from_this<HttpSession> {
   void do_read();
   void on_read(boost::beast::error_code ec, std::size_t bytes);
   void dispatch_request();
+  void upgrade_to_live();
   void run_on_workers(std::optional<SimulationSlots::Slot> slot);
   void send(Response&& response);
   template <class Message>

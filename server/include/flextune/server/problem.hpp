@@ -35,6 +35,10 @@ HttpError method_not_allowed(const std::string& allow);
 Response problem_response(http::status status, const std::string& detail, const std::vector<ValidationIssue>& issues,
                           const std::string& instance, unsigned http_version = 11);
 
+/// The problem response for an HttpError answering `request` (its extra
+/// header fields included).
+Response problem_for(const Request& request, const HttpError& error);
+
 /// The "type" URI of a status's problem ("urn:flextune:problem:validation-failed").
 std::string problem_type(http::status status);
 

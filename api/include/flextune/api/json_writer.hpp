@@ -1,7 +1,7 @@
 // Writing numbers to JSON. JSON has no NaN or infinity and nlohmann would
 // silently write null for them; every number the API emits goes through
-// these helpers, which make that mapping explicit and checked. Internal to
-// flextune_api.
+// these helpers, which make that mapping explicit and checked (the server's
+// live frames use them too).
 #pragma once
 
 #include <array>
@@ -11,7 +11,7 @@
 
 #include "flextune/types.hpp"
 
-namespace flextune::api::detail {
+namespace flextune::api {
 
 /// `value` when finite, otherwise null.
 nlohmann::json number_or_null(double value);
@@ -21,4 +21,4 @@ nlohmann::json number_or_null(const std::optional<double>& value);
 nlohmann::json pair_json(const Vec2& value);
 nlohmann::json pair_json(const std::array<double, 2>& value);
 
-}  // namespace flextune::api::detail
+}  // namespace flextune::api

@@ -1,0 +1,72 @@
+// One run of a live session: every law of a scenario computed on the worker
+// pool as fast as it goes, each into its own buffer, read by the session's
+// player at its own pace. The computation never waits for the reader, and
+// the buffers are bounded by the scenario (LiveLimits::kMaxSamplesPerLaw).
+#pragma once
+
+#include <atomic>
+#include <memory>
+#include <mutex>
+#include <vector>
+
+#include <boost/asio/thread_pool.hpp>
+
+#include "flextune/simulation.hpp"
+
+namespace flextune::server::live {
+
+/// Where one law stands, as the reader sees it.
+enum class LawProgress {
+  running,   ///< still computing, or computed samples not yet taken
+  ok,        ///< reached duration_s and every sample was taken
+  diverged,  ///< ended early and every sample was taken
+};
+
+const char* law_progress_name(LawProgress progress);
+
+class LiveRun {
+ public:
+  /// Starts computing every law of `scenario` (already validated) on `workers`.
+  LiveRun(const Scenario& scenario, boost::asio::thread_pool& workers);
+  /// Cancels the computation; the workers drop their work within one sample.
+  ~LiveRun();
+  LiveRun(const LiveRun&) = delete;
+  LiveRun& operator=(const LiveRun&) = delete;
+
+  [[nodiscard]] std::size_t law_count() const;
+
+  /// The time (s) up to which every law still computing has produced its
+  /// samples; duration_s when all are done. A player never plays past it.
+  [[nodiscard]] double computed_until_s() const;
+
+  /// Moves into `out[i]` the samples of law i with t <= until_s not taken
+  /// before, and returns each law's progress after the take.
+  std::vector<LawProgress> take(double until_s, std::vector<std::vector<Sample>>& out);
+
+  /// True when every law has finished computing.
+  [[nodiscard]] bool computed() const;
+
+  /// Each law's result (metrics, status, gains; no series). Only after computed().
+  [[nodiscard]] std::vector<LawResult> results() const;
+
+ private:
+  struct LawBuffer {
+    std::vector<Sample> samples;  ///< produced so far
+    std::size_t taken = 0;        ///< samples[0, taken) were given to the reader
+    bool done = false;
+    LawResult result;
+  };
+  /// Shared with the worker tasks, which may outlive the LiveRun by one sample.
+  struct State {
+    mutable std::mutex mutex;
+    std::vector<LawBuffer> laws;
+    double duration_s = 0;
+    std::atomic<bool> cancelled{false};
+  };
+  static void compute_law(const std::shared_ptr<State>& state, const std::shared_ptr<const Scenario>& scenario,
+                          std::size_t law_index);
+
+  std::shared_ptr<State> state_;
+};
+
+}  // namespace flextune::server::live

@@ -1,0 +1,65 @@
+// One WebSocket connection of the live protocol (Beast's websocket server
+// example: do_read / on_read, do_write / on_write on the connection's
+// strand). A steady timer ticks the LivePlayer fps times a second. There is
+// a single outstanding write: while it is in flight a tick sends nothing and
+// is counted, so the next frame covers the longer interval (coalescing) and
+// a slow client never grows a queue of frames. Replies to commands wait in
+// a short queue; a client that lets it overflow is closed.
+#pragma once
+
+#include <chrono>
+#include <cstdint>
+#include <deque>
+#include <memory>
+#include <string>
+
+#include <boost/asio/steady_timer.hpp>
+#include <boost/asio/thread_pool.hpp>
+#include <boost/beast/core.hpp>
+#include <boost/beast/websocket.hpp>
+
+#include "flextune/server/context.hpp"
+#include "flextune/server/http.hpp"
+#include "flextune/server/live_player.hpp"
+#include "flextune/server/simulation_slots.hpp"
+
+namespace flextune::server {
+
+class LiveSession : public std::enable_shared_from_this<LiveSession> {
+ public:
+  /// Replies queued beyond the frame being written before the client is
+  /// considered not to be reading and closed.
+  static constexpr std::size_t kMaxQueuedReplies = 64;
+
+  LiveSession(boost::beast::tcp_stream&& stream, boost::asio::thread_pool& workers, Context& context,
+              SimulationSlots::Slot slot);
+
+  /// Accepts the upgrade `request` (already read by the HTTP session).
+  void run(Request request);
+
+ private:
+  void on_accept(boost::beast::error_code ec);
+  void do_read();
+  void on_read(boost::beast::error_code ec, std::size_t bytes);
+  void schedule_tick();
+  void on_tick(boost::beast::error_code ec);
+  void queue_reply(std::string text);
+  void do_write();
+  void on_write(boost::beast::error_code ec, std::size_t bytes);
+  void close(boost::beast::websocket::close_code code, const std::string& reason);
+
+  boost::beast::websocket::stream<boost::beast::tcp_stream> ws_;
+  boost::beast::flat_buffer buffer_;
+  boost::asio::steady_timer timer_;
+  Context& context_;
+  SimulationSlots::Slot slot_;  ///< one of the server's live-session places, held for the connection
+  live::LivePlayer player_;
+  std::uint64_t id_;
+  std::deque<std::string> replies_;  ///< waiting to be written
+  std::string writing_;              ///< the message being written; alive until on_write
+  bool write_in_flight_ = false;
+  std::uint64_t coalesced_ = 0;      ///< ticks skipped since the last frame
+  bool closing_ = false;
+};
+
+}  // namespace flextune::server

@@ -1,0 +1,150 @@
+#include "flextune/server/live_replies.hpp"
+
+#include "flextune/api/enum_names.hpp"
+#include "flextune/api/json_writer.hpp"
+#include "flextune/api/result_json.hpp"
+#include "flextune/kinematics.hpp"
+#include "flextune/robot.hpp"
+
+namespace flextune::server::live {
+
+namespace {
+
+using nlohmann::json;
+using api::number_or_null;
+using api::pair_json;
+
+json envelope(const char* type) { return {{"v", kProtocolVersion}, {"type", type}}; }
+
+void add_reply_to(json& message, const std::string& in_reply_to) {
+  if (!in_reply_to.empty()) message["in_reply_to"] = in_reply_to;
+}
+
+/// The sample columns a frame carries, named as in the REST API's series.
+json sample_columns(const std::vector<Sample>& samples) {
+  json t = json::array(), e1 = json::array(), e2 = json::array(), ex = json::array(), ey = json::array(),
+       d1 = json::array(), d2 = json::array(), tau1 = json::array(), tau2 = json::array();
+  for (const Sample& s : samples) {
+    const Vec2 joint_error = s.joint_error();
+    const Vec2 tip_error = s.tip_error();
+    const Vec2 deflection = s.deflection();
+    t.push_back(number_or_null(s.t_s));
+    e1.push_back(number_or_null(joint_error(0)));
+    e2.push_back(number_or_null(joint_error(1)));
+    ex.push_back(number_or_null(tip_error(0)));
+    ey.push_back(number_or_null(tip_error(1)));
+    d1.push_back(number_or_null(deflection(0)));
+    d2.push_back(number_or_null(deflection(1)));
+    tau1.push_back(number_or_null(s.torque(0)));
+    tau2.push_back(number_or_null(s.torque(1)));
+  }
+  return {{"t_s", t},     {"e1_rad", e1},          {"e2_rad", e2},          {"ex_m", ex},           {"ey_m", ey},
+          {"deflection1_rad", d1}, {"deflection2_rad", d2}, {"torque1_N_m", tau1}, {"torque2_N_m", tau2}};
+}
+
+json pose_json(const Sample& s) {
+  return {{"t_s", number_or_null(s.t_s)}, {"qd_rad", pair_json(s.qd)},    {"qe_rad", pair_json(s.qe)},
+          {"qe_est_rad", pair_json(s.qe_estimate)}, {"tip_m", pair_json(s.tip)}, {"tip_desired_m", pair_json(s.tip_desired)}};
+}
+
+}  // namespace
+
+json speed_json(const PlaybackSpeed& speed) {
+  return speed.as_fast_as_possible ? json("max") : number_or_null(speed.factor);
+}
+
+json hello_message(std::uint64_t session_id) {
+  json m = envelope("hello");
+  m["session"] = session_id;
+  m["limits"] = {{"max_message_bytes", LiveLimits::kMaxMessageBytes},
+                 {"fps", {LiveLimits::kMinFps, LiveLimits::kMaxFps}},
+                 {"speed", {LiveLimits::kMinSpeed, LiveLimits::kMaxSpeed}},
+                 {"max_samples_per_law", LiveLimits::kMaxSamplesPerLaw},
+                 {"max_points_per_frame", {LiveLimits::kMinPointsPerFrame, LiveLimits::kMaxPointsPerFrame}}};
+  return m;
+}
+
+json started_message(int run, const std::string& in_reply_to, const json& document, const Scenario& scenario,
+                     const PlaybackSpeed& speed, bool paused) {
+  const RobotModel robot(scenario.robot);
+  const QuinticMove move = resolve_move(scenario, robot);
+  json laws = json::array();
+  for (std::size_t i = 0; i < scenario.laws.size(); ++i) {
+    const LawSettings& law = scenario.laws[i];
+    const Gains gains = resolve_law_gains(scenario, i);
+    const ModelErrorPercent error = resolve_model_error(scenario, law);
+    laws.push_back({{"label", law.label.empty() ? law_name(law.kind) : law.label},
+                    {"law", api::enum_to_name(api::kLawKindNames, law.kind)},
+                    {"gains", {{"kp", pair_json(gains.kp)}, {"kd", pair_json(gains.kd)}}},
+                    {"tr5_s", number_or_null(law.tr5_s)},
+                    {"model_error_percent",
+                     {{"inertia", number_or_null(error.inertia)},
+                      {"stiffness", number_or_null(error.stiffness)},
+                      {"damping", number_or_null(error.damping)},
+                      {"friction", number_or_null(error.friction)}}}});
+  }
+  json m = envelope("started");
+  m["run"] = run;
+  add_reply_to(m, in_reply_to);
+  m["scenario"] = document;
+  m["robot"] = {{"id", scenario.robot.id}, {"lengths_m", pair_json(robot.lengths_m())}};
+  m["duration_s"] = number_or_null(scenario.duration_s);
+  m["move_duration_s"] = number_or_null(move.duration_s());
+  m["precision_band_m"] = number_or_null(scenario.precision_band_m);
+  m["start_tip_m"] = pair_json(forward_kinematics(robot.lengths_m(), move.start()));
+  m["goal_tip_m"] = pair_json(forward_kinematics(robot.lengths_m(), move.goal()));
+  m["speed"] = speed_json(speed);
+  m["paused"] = paused;
+  m["laws"] = std::move(laws);
+  return m;
+}
+
+json frame_message(int run, std::uint64_t seq, double t_s, const PlaybackSpeed& speed, std::uint64_t coalesced,
+                   const std::vector<FrameLaw>& laws) {
+  json m = envelope("frame");
+  m["run"] = run;
+  m["seq"] = seq;
+  m["t_s"] = number_or_null(t_s);
+  m["speed"] = speed_json(speed);
+  m["coalesced"] = coalesced;
+  json out = json::array();
+  for (const FrameLaw& law : laws) {
+    json entry = {{"label", law.label}, {"status", law_progress_name(law.progress)}, {"samples", sample_columns(law.samples)}};
+    entry["pose"] = law.pose ? pose_json(*law.pose) : json(nullptr);
+    out.push_back(std::move(entry));
+  }
+  m["laws"] = std::move(out);
+  return m;
+}
+
+json finished_message(int run, const std::vector<LawResult>& results) {
+  json m = envelope("finished");
+  m["run"] = run;
+  json laws = json::array();
+  for (const LawResult& r : results) laws.push_back(api::law_result_to_json(r, false));
+  m["laws"] = std::move(laws);
+  return m;
+}
+
+json state_message(const std::string& in_reply_to, int run, const char* state, const PlaybackSpeed& speed) {
+  json m = envelope("state");
+  add_reply_to(m, in_reply_to);
+  m["run"] = run;
+  m["state"] = state;
+  m["speed"] = speed_json(speed);
+  return m;
+}
+
+json error_message(const std::string& in_reply_to, const std::string& title, const std::string& detail,
+                   const std::vector<ValidationIssue>& issues) {
+  json m = envelope("error");
+  add_reply_to(m, in_reply_to);
+  m["title"] = title;
+  m["detail"] = detail;
+  json errors = json::array();
+  for (const auto& issue : issues) errors.push_back({{"field", issue.field}, {"value", issue.value}, {"limit", issue.limit}});
+  m["errors"] = std::move(errors);
+  return m;
+}
+
+}  // namespace flextune::server::live

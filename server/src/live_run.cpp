@@ -1,0 +1,124 @@
+#include "flextune/server/live_run.hpp"
+
+#include <algorithm>
+#include <limits>
+
+#include <boost/asio/post.hpp>
+
+namespace flextune::server::live {
+
+namespace {
+
+/// Thrown from the sample callback to abandon a replaced run: it unwinds the
+/// simulation's C++ frames only (the callback runs between CVODE calls).
+struct RunCancelled {};
+
+/// Samples handed to the shared buffer at once: one lock per batch instead
+/// of one per sample, and still under 1/50 s of simulated time at 1 ms.
+constexpr std::size_t kBatch = 16;
+
+}  // namespace
+
+const char* law_progress_name(LawProgress progress) {
+  switch (progress) {
+    case LawProgress::running:
+      return "running";
+    case LawProgress::ok:
+      return "ok";
+    case LawProgress::diverged:
+      return "diverged";
+  }
+  return "running";
+}
+
+LiveRun::LiveRun(const Scenario& scenario, boost::asio::thread_pool& workers) : state_(std::make_shared<State>()) {
+  state_->laws.resize(scenario.laws.size());
+  state_->duration_s = scenario.duration_s;
+  const auto shared_scenario = std::make_shared<const Scenario>(scenario);
+  for (std::size_t i = 0; i < scenario.laws.size(); ++i) {
+    boost::asio::post(workers, [state = state_, shared_scenario, i] { compute_law(state, shared_scenario, i); });
+  }
+}
+
+LiveRun::~LiveRun() { state_->cancelled = true; }
+
+void LiveRun::compute_law(const std::shared_ptr<State>& state, const std::shared_ptr<const Scenario>& scenario,
+                          std::size_t law_index) {
+  std::vector<Sample> batch;
+  batch.reserve(kBatch);
+  const auto flush = [&] {
+    const std::lock_guard lock(state->mutex);
+    auto& samples = state->laws[law_index].samples;
+    samples.insert(samples.end(), batch.begin(), batch.end());
+    batch.clear();
+  };
+  SimulationOptions options;
+  options.record_series = false;
+  options.on_sample = [&](const Sample& sample) {
+    if (state->cancelled.load(std::memory_order_relaxed)) throw RunCancelled{};
+    batch.push_back(sample);
+    if (batch.size() == kBatch) flush();
+  };
+  LawResult result;
+  try {
+    if (state->cancelled) return;
+    result = simulate_law(*scenario, law_index, options);
+  } catch (const RunCancelled&) {
+    return;
+  } catch (const std::exception& e) {
+    // The scenario was validated, so this is a failure of the run itself:
+    // report it as a divergence rather than lose the law.
+    result.settings = scenario->laws[law_index];
+    result.label = result.settings.label.empty() ? law_name(result.settings.kind) : result.settings.label;
+    result.status = RunStatus::diverged;
+    result.diverged_reason = e.what();
+  }
+  flush();
+  const std::lock_guard lock(state->mutex);
+  state->laws[law_index].result = std::move(result);
+  state->laws[law_index].done = true;
+}
+
+std::size_t LiveRun::law_count() const { return state_->laws.size(); }
+
+double LiveRun::computed_until_s() const {
+  const std::lock_guard lock(state_->mutex);
+  double until = state_->duration_s;
+  for (const auto& law : state_->laws) {
+    if (law.done) continue;
+    until = std::min(until, law.samples.empty() ? 0.0 : law.samples.back().t_s);
+  }
+  return until;
+}
+
+std::vector<LawProgress> LiveRun::take(double until_s, std::vector<std::vector<Sample>>& out) {
+  const std::lock_guard lock(state_->mutex);
+  out.resize(state_->laws.size());
+  std::vector<LawProgress> progress(state_->laws.size(), LawProgress::running);
+  for (std::size_t i = 0; i < state_->laws.size(); ++i) {
+    LawBuffer& law = state_->laws[i];
+    const auto first = law.samples.begin() + static_cast<std::ptrdiff_t>(law.taken);
+    const auto last = std::upper_bound(first, law.samples.end(), until_s,
+                                       [](double t, const Sample& s) { return t < s.t_s; });
+    out[i].assign(first, last);
+    law.taken = static_cast<std::size_t>(last - law.samples.begin());
+    if (law.done && law.taken == law.samples.size()) {
+      progress[i] = law.result.status == RunStatus::ok ? LawProgress::ok : LawProgress::diverged;
+    }
+  }
+  return progress;
+}
+
+bool LiveRun::computed() const {
+  const std::lock_guard lock(state_->mutex);
+  return std::all_of(state_->laws.begin(), state_->laws.end(), [](const LawBuffer& law) { return law.done; });
+}
+
+std::vector<LawResult> LiveRun::results() const {
+  const std::lock_guard lock(state_->mutex);
+  std::vector<LawResult> results;
+  for (const auto& law : state_->laws) results.push_back(law.result);
+  return results;
+}
+
+}  // namespace flextune::server::live

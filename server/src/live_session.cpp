@@ -1,0 +1,164 @@
+#include "flextune/server/live_session.hpp"
+
+#include <atomic>
+
+#include <boost/asio/dispatch.hpp>
+
+#include "flextune/server/live_messages.hpp"
+#include "flextune/server/live_replies.hpp"
+
+namespace flextune::server {
+
+namespace beast = boost::beast;
+namespace net = boost::asio;
+namespace websocket = beast::websocket;
+
+namespace {
+
+std::uint64_t next_session_id() {
+  static std::atomic<std::uint64_t> counter{0};
+  return ++counter;
+}
+
+}  // namespace
+
+LiveSession::LiveSession(beast::tcp_stream&& stream, net::thread_pool& workers, Context& context,
+                         SimulationSlots::Slot slot)
+    : ws_(std::move(stream)),
+      timer_(ws_.get_executor()),
+      context_(context),
+      slot_(std::move(slot)),
+      player_(context, workers),
+      id_(next_session_id()) {}
+
+void LiveSession::run(Request request) {
+  // The HTTP session's deadline no longer applies: the websocket stream has
+  // its own timeouts (handshake, and a ping every 15 s answered within 30 s).
+  beast::get_lowest_layer(ws_).expires_never();
+  // Frames are small and frequent: without TCP_NODELAY, Nagle's algorithm
+  // holds a frame until the client's delayed ACK (about 40 ms on Linux).
+  beast::error_code ignored;
+  beast::get_lowest_layer(ws_).socket().set_option(net::ip::tcp::no_delay(true), ignored);
+  websocket::stream_base::timeout timeouts{};
+  timeouts.handshake_timeout = std::chrono::seconds(30);
+  timeouts.idle_timeout = std::chrono::seconds(30);
+  timeouts.keep_alive_pings = true;
+  ws_.set_option(timeouts);
+  ws_.set_option(websocket::stream_base::decorator(
+      [](websocket::response_type& response) { response.set(http::field::server, kServerName); }));
+  ws_.read_message_max(live::LiveLimits::kMaxMessageBytes);
+  ws_.text(true);
+  context_.log->info("live session {} opened", id_);
+  ws_.async_accept(request, beast::bind_front_handler(&LiveSession::on_accept, shared_from_this()));
+}
+
+void LiveSession::on_accept(beast::error_code ec) {
+  if (ec) return;
+  queue_reply(live::hello_message(id_).dump());
+  do_read();
+  schedule_tick();
+}
+
+void LiveSession::do_read() {
+  ws_.async_read(buffer_, beast::bind_front_handler(&LiveSession::on_read, shared_from_this()));
+}
+
+void LiveSession::on_read(beast::error_code ec, std::size_t /*bytes*/) {
+  if (ec) {
+    // Closed by the client, timed out, or a message over the limit (Beast
+    // closes with 1009): the session ends; the timer holds no reference past
+    // its next expiry.
+    closing_ = true;
+    timer_.cancel();
+    if (ec != websocket::error::closed) context_.log->info("live session {} ended: {}", id_, ec.message());
+    return;
+  }
+  const std::string text = beast::buffers_to_string(buffer_.data());
+  buffer_.consume(buffer_.size());
+  if (!ws_.got_text()) {
+    queue_reply(live::error_message({}, "Invalid message", "messages must be JSON text frames",
+                                    {{"(message)", "binary frame", "must be a text frame"}})
+                    .dump());
+  } else {
+    try {
+      const live::LiveCommand command = live::parse_live_command(text);
+      for (const auto& reply : player_.handle(command, live::LivePlayer::Clock::now())) queue_reply(reply.dump());
+      // A new run polls for its first frame at once rather than at the next
+      // regular tick.
+      if (player_.awaiting_first_frame()) {
+        timer_.cancel();
+      }
+    } catch (const live::LiveMessageError& e) {
+      queue_reply(live::error_message(e.id(), "Invalid message", "the message was ignored", e.issues()).dump());
+    }
+  }
+  if (!closing_) do_read();
+}
+
+void LiveSession::schedule_tick() {
+  if (closing_) return;
+  // A new run's first frame goes out as soon as its first samples exist
+  // (a 4 ms poll); then frames follow at the session's rate.
+  const auto period = player_.awaiting_first_frame() ? std::chrono::microseconds(4000)
+                                                     : std::chrono::microseconds(1'000'000 / player_.fps());
+  timer_.expires_after(period);
+  timer_.async_wait(beast::bind_front_handler(&LiveSession::on_tick, shared_from_this()));
+}
+
+void LiveSession::on_tick(beast::error_code ec) {
+  if (closing_) return;
+  if (ec == net::error::operation_aborted) return schedule_tick();  // cancelled to tick sooner
+  if (ec) return;
+  if (write_in_flight_ || !replies_.empty()) {
+    // The client has not taken the last message: fold this tick into the next.
+    if (player_.state() == live::PlayerState::running) ++coalesced_;
+  } else {
+    for (auto& message : player_.tick(live::LivePlayer::Clock::now(), coalesced_)) queue_reply(message.dump());
+    coalesced_ = 0;
+  }
+  schedule_tick();
+}
+
+void LiveSession::queue_reply(std::string text) {
+  if (closing_) return;
+  if (replies_.size() >= kMaxQueuedReplies) {
+    return close(websocket::close_code::policy_error, "the client does not read its messages");
+  }
+  replies_.push_back(std::move(text));
+  if (!write_in_flight_) do_write();
+}
+
+void LiveSession::do_write() {
+  write_in_flight_ = true;
+  writing_ = std::move(replies_.front());
+  replies_.pop_front();
+  ws_.async_write(net::buffer(writing_), beast::bind_front_handler(&LiveSession::on_write, shared_from_this()));
+}
+
+void LiveSession::on_write(beast::error_code ec, std::size_t /*bytes*/) {
+  write_in_flight_ = false;
+  writing_.clear();
+  if (ec) {
+    closing_ = true;
+    timer_.cancel();
+    return;
+  }
+  if (!replies_.empty() && !closing_) do_write();
+}
+
+void LiveSession::close(websocket::close_code code, const std::string& reason) {
+  closing_ = true;
+  timer_.cancel();
+  replies_.clear();
+  context_.log->warn("live session {} closed: {}", id_, reason);
+  if (write_in_flight_) {
+    // A write that does not complete (the peer reads nothing) would hold a
+    // close frame back forever: drop the connection instead.
+    beast::error_code ignored;
+    beast::get_lowest_layer(ws_).socket().close(ignored);
+    return;
+  }
+  ws_.async_close(websocket::close_reason(code, reason), [self = shared_from_this()](beast::error_code) {});
+}
+
+}  // namespace flextune::server

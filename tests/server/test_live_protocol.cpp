@@ -1,0 +1,218 @@
+// The live protocol without sockets: message parsing (every rule named),
+// peak-keeping decimation, and the player's clock (speed, pause, stop,
+// update, restart) driven by a clock of the test's own.
+#include <chrono>
+#include <thread>
+
+#include <boost/asio/thread_pool.hpp>
+#include <gtest/gtest.h>
+
+#include "flextune/server/live_messages.hpp"
+#include "flextune/server/live_player.hpp"
+#include "flextune/server/series_decimation.hpp"
+#include "test_support.hpp"
+
+namespace flextune::server::test {
+namespace {
+
+using live::CommandKind;
+using live::LiveCommand;
+using live::LiveMessageError;
+using live::parse_live_command;
+using nlohmann::json;
+
+/// The issues of the error `text` raises, as "field = value: limit" lines.
+std::vector<std::string> issues_of(const std::string& text, std::string* id = nullptr) {
+  try {
+    parse_live_command(text);
+  } catch (const LiveMessageError& e) {
+    if (id) *id = e.id();
+    std::vector<std::string> lines;
+    for (const auto& issue : e.issues()) lines.push_back(issue.message());
+    return lines;
+  }
+  return {};
+}
+
+TEST(LiveMessages, ParsesEveryCommand) {
+  const LiveCommand start = parse_live_command(
+      R"({"v": 1, "type": "start", "preset": "paper-table4", "speed": 2.5, "fps": 30, "max_points_per_frame": 8, "id": "s1"})");
+  EXPECT_EQ(start.kind, CommandKind::start);
+  EXPECT_EQ(start.id, "s1");
+  EXPECT_EQ(*start.preset, "paper-table4");
+  EXPECT_DOUBLE_EQ(start.speed->factor, 2.5);
+  EXPECT_EQ(*start.fps, 30);
+  EXPECT_EQ(*start.max_points_per_frame, 8);
+  const LiveCommand update = parse_live_command(R"({"v": 1, "type": "update", "patch": {"duration_s": 1}})");
+  EXPECT_EQ(update.kind, CommandKind::update);
+  EXPECT_EQ((*update.patch)["duration_s"], 1);
+  const LiveCommand fastest = parse_live_command(R"({"v": 1, "type": "speed", "speed": "max"})");
+  EXPECT_TRUE(fastest.speed->as_fast_as_possible);
+  for (const char* type : {"pause", "resume", "restart", "stop"}) {
+    EXPECT_EQ(live::command_name(parse_live_command(json{{"v", 1}, {"type", type}}.dump()).kind), std::string(type));
+  }
+}
+
+TEST(LiveMessages, NamesTheFieldTheValueAndTheLimit) {
+  EXPECT_EQ(issues_of(R"({"v": 2, "type": "pause"})"),
+            std::vector<std::string>{"v = 2: must be 1 (the protocol version)"});
+  EXPECT_EQ(issues_of(R"({"type": "pause"})"),
+            std::vector<std::string>{"v = (missing): is required (the protocol version, 1)"});
+  EXPECT_EQ(issues_of(R"({"v": 1, "type": "jump"})"),
+            std::vector<std::string>{"type = \"jump\": must be one of: start, update, pause, resume, restart, stop, speed"});
+  EXPECT_EQ(issues_of(R"({"v": 1, "type": "speed", "speed": 20})"),
+            std::vector<std::string>{"speed = 20: must be a number in [0.1, 10] (times real time) or \"max\""});
+  EXPECT_EQ(issues_of(R"({"v": 1, "type": "start", "preset": "p", "fps": 61})"),
+            std::vector<std::string>{"fps = 61: must be an integer in [30, 60]"});
+  EXPECT_EQ(issues_of(R"({"v": 1, "type": "start", "preset": "p", "max_points_per_frame": 2.5})"),
+            std::vector<std::string>{"max_points_per_frame = 2.5: must be an integer in [2, 200]"});
+  EXPECT_EQ(issues_of(R"({"v": 1, "type": "start"})"),
+            std::vector<std::string>{"scenario = (missing): give exactly one of scenario and preset"});
+  EXPECT_EQ(issues_of(R"({"v": 1, "type": "update", "patch": [1]})"),
+            std::vector<std::string>{"patch = [1]: must be an object (a JSON Merge Patch of the scenario)"});
+  EXPECT_EQ(issues_of(R"({"v": 1, "type": "pause", "gains": 1})"),
+            std::vector<std::string>{"gains = gains: unknown field for \"pause\"; allowed: v, type, id"});
+  EXPECT_EQ(issues_of(R"([1, 2])"), std::vector<std::string>{"(message) = [1,2]: must be a JSON object"});
+  const auto syntax = issues_of("{\"v\": 1,");
+  ASSERT_EQ(syntax.size(), 1u);
+  EXPECT_NE(syntax[0].find("must be valid JSON"), std::string::npos) << syntax[0];
+}
+
+TEST(LiveMessages, AnErrorKeepsTheIdItCouldRead) {
+  std::string id;
+  issues_of(R"({"v": 1, "type": "speed", "speed": 0, "id": "u7"})", &id);
+  EXPECT_EQ(id, "u7");
+  const auto too_long = issues_of(json{{"v", 1}, {"type", "pause"}, {"id", std::string(65, 'x')}}.dump(), &id);
+  EXPECT_EQ(id, "");
+  ASSERT_EQ(too_long.size(), 1u);
+  EXPECT_NE(too_long[0].find("must be a string of at most 64 characters"), std::string::npos);
+}
+
+Sample sample_at(double t, double tip_error_m) {
+  Sample s;
+  s.t_s = t;
+  s.tip = Vec2(tip_error_m, 0);
+  return s;
+}
+
+TEST(LiveDecimation, KeepsEachRunsPeakAndTheLastSample) {
+  std::vector<Sample> samples;
+  for (int i = 0; i < 100; ++i) samples.push_back(sample_at(i * 1e-3, i == 37 ? 5.0 : 1e-6 * i));
+  const auto kept = decimate_keeping_peaks(samples, 10);
+  ASSERT_EQ(kept.size(), 10u);
+  // Run 3 is samples [30, 40): its peak is the spike at 37.
+  EXPECT_DOUBLE_EQ(kept[3].t_s, 0.037);
+  EXPECT_DOUBLE_EQ(kept.back().t_s, 0.099);
+  for (std::size_t k = 0; k + 1 < kept.size(); ++k) EXPECT_LT(kept[k].t_s, kept[k + 1].t_s);
+  EXPECT_EQ(decimate_keeping_peaks(samples, 200).size(), 100u);
+}
+
+/// A player over the repository's presets with its own workers and clock.
+class LivePlayerTest : public ::testing::Test {
+ protected:
+  using Clock = live::LivePlayer::Clock;
+
+  TemporaryDirectory data_;
+  Context context_{test_settings(data_.path())};
+  boost::asio::thread_pool workers_{2};
+  live::LivePlayer player_{context_, workers_};
+  Clock::time_point t0_ = Clock::now();
+
+  std::vector<json> command(const std::string& text, double at_s = 0) {
+    return player_.handle(parse_live_command(text), at(at_s));
+  }
+  [[nodiscard]] Clock::time_point at(double s) const {
+    return t0_ + std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(s));
+  }
+  void wait_until_computed() {
+    for (int i = 0; i < 2000 && !player_.computed(); ++i) std::this_thread::sleep_for(std::chrono::milliseconds(5));
+    ASSERT_TRUE(player_.computed());
+  }
+};
+
+TEST_F(LivePlayerTest, PlaysAtTheChosenSpeedAndPausesWithoutCountingThePause) {
+  const auto started = command(R"({"v": 1, "type": "start", "preset": "paper-table4", "speed": 2})");
+  ASSERT_EQ(started.size(), 1u);
+  EXPECT_EQ(started[0]["type"], "started");
+  EXPECT_EQ(started[0]["run"], 1);
+  EXPECT_EQ(started[0]["laws"][0]["gains"]["kp"][0], 122500);
+  wait_until_computed();
+  auto frames = player_.tick(at(0.1));
+  ASSERT_EQ(frames.size(), 1u);
+  EXPECT_NEAR(frames[0]["t_s"].get<double>(), 0.2, 1e-9);  // 0.1 s of wall time at 2x
+  EXPECT_EQ(frames[0]["laws"].size(), 3u);
+  EXPECT_LE(frames[0]["laws"][0]["samples"]["t_s"].size(), 20u);
+  EXPECT_NEAR(frames[0]["laws"][0]["samples"]["t_s"].back().get<double>(), 0.2, 1e-9);
+
+  EXPECT_EQ(command(R"({"v": 1, "type": "pause", "id": "p"})", 0.1)[0]["state"], "paused");
+  EXPECT_TRUE(player_.tick(at(5.0)).empty());
+  EXPECT_EQ(command(R"({"v": 1, "type": "resume"})", 5.0)[0]["state"], "running");
+  frames = player_.tick(at(5.1));
+  ASSERT_EQ(frames.size(), 1u);
+  EXPECT_NEAR(frames[0]["t_s"].get<double>(), 0.4, 1e-9);
+
+  command(R"({"v": 1, "type": "speed", "speed": "max"})", 5.1);
+  frames = player_.tick(at(5.1));
+  ASSERT_EQ(frames.size(), 2u);
+  EXPECT_DOUBLE_EQ(frames[0]["t_s"].get<double>(), 2.0);
+  EXPECT_EQ(frames[1]["type"], "finished");
+  for (const auto& law : frames[1]["laws"]) EXPECT_EQ(law["status"], "ok") << law["label"];
+  EXPECT_EQ(player_.state(), live::PlayerState::finished);
+  EXPECT_TRUE(player_.tick(at(6.0)).empty());
+}
+
+TEST_F(LivePlayerTest, AValidUpdateRestartsAndABadOneLeavesTheRunAlone) {
+  command(R"({"v": 1, "type": "start", "preset": "paper-table4"})");
+  const auto bad = command(R"({"v": 1, "type": "update", "id": "u1", "patch": {"laws": [{"law": "mbc", "tr5_s": -1}]}})");
+  ASSERT_EQ(bad.size(), 1u);
+  EXPECT_EQ(bad[0]["type"], "error");
+  EXPECT_EQ(bad[0]["in_reply_to"], "u1");
+  EXPECT_EQ(bad[0]["errors"][0]["field"], "laws[0].tr5_s");
+  EXPECT_EQ(player_.run_number(), 1);
+
+  const auto good = command(R"({"v": 1, "type": "update", "id": "u2", "patch": {"model_error_percent": {"stiffness": -10}}})");
+  ASSERT_EQ(good.size(), 1u);
+  EXPECT_EQ(good[0]["type"], "started");
+  EXPECT_EQ(good[0]["run"], 2);
+  EXPECT_EQ(good[0]["in_reply_to"], "u2");
+  EXPECT_EQ(good[0]["scenario"]["model_error_percent"]["stiffness"], -10);
+  EXPECT_EQ(good[0]["laws"][1]["model_error_percent"]["stiffness"], -10);
+  // The merge kept what the patch did not name.
+  EXPECT_EQ(good[0]["scenario"]["timing"]["mode"], "continuous");
+
+  const auto gains_from_tr5 = command(
+      R"({"v": 1, "type": "update", "patch": {"laws": [{"law": "rigid", "tr5_s": 0.0143}]}})");
+  // Without explicit gains they come from tr5 (eq. 9, tested in core):
+  // the reply reports the derived ones, here those of MBC's tr5 in Table 4.
+  EXPECT_NEAR(gains_from_tr5[0]["laws"][0]["gains"]["kp"][0].get<double>(), 122500, 1500);
+  EXPECT_EQ(player_.run_number(), 3);
+}
+
+TEST_F(LivePlayerTest, RefusesALiveScenarioTooLongForItsBuffers) {
+  json scenario = json::parse(preset_text("paper-table4"));
+  scenario["duration_s"] = 40;
+  const auto replies = player_.handle(
+      parse_live_command(json{{"v", 1}, {"type", "start"}, {"scenario", scenario}}.dump()), at(0));
+  ASSERT_EQ(replies.size(), 1u);
+  EXPECT_EQ(replies[0]["errors"][0]["field"], "duration_s");
+  EXPECT_EQ(replies[0]["errors"][0]["limit"],
+            "must be at most 30 s in a live session with output_period_s = 0.001 (at most 30000 samples per law)");
+  EXPECT_EQ(player_.state(), live::PlayerState::idle);
+}
+
+TEST_F(LivePlayerTest, StopEndsTheFramesAndUpdateBeforeStartIsAnError) {
+  const auto early = command(R"({"v": 1, "type": "update", "patch": {}})");
+  EXPECT_EQ(early[0]["type"], "error");
+  EXPECT_EQ(early[0]["errors"][0]["limit"], "must follow a start");
+  const auto unknown = command(R"({"v": 1, "type": "start", "preset": "no-such-preset"})");
+  EXPECT_EQ(unknown[0]["errors"][0]["field"], "preset");
+  command(R"({"v": 1, "type": "start", "preset": "paper-table4"})");
+  EXPECT_EQ(command(R"({"v": 1, "type": "stop"})")[0]["state"], "stopped");
+  EXPECT_TRUE(player_.tick(at(1.0)).empty());
+  const auto again = command(R"({"v": 1, "type": "restart"})", 1.0);
+  EXPECT_EQ(again[0]["run"], 2);
+  EXPECT_EQ(player_.state(), live::PlayerState::running);
+}
+
+}  // namespace
+}  // namespace flextune::server::test
