@@ -83,12 +83,18 @@ std::size_t LiveRun::law_count() const { return state_->laws.size(); }
 
 double LiveRun::computed_until_s() const {
   const std::lock_guard lock(state_->mutex);
-  double until = state_->duration_s;
+  // The furthest any law still computing has got: the laws are computed on
+  // a pool with fewer threads than laws, so waiting for the slowest would
+  // hold the first frame until a whole law has run. A law behind catches up
+  // later (take() still gives it every sample up to the playback time).
+  bool any_running = false;
+  double until = 0;
   for (const auto& law : state_->laws) {
     if (law.done) continue;
-    until = std::min(until, law.samples.empty() ? 0.0 : law.samples.back().t_s);
+    any_running = true;
+    if (!law.samples.empty()) until = std::max(until, law.samples.back().t_s);
   }
-  return until;
+  return any_running ? until : state_->duration_s;
 }
 
 std::vector<LawProgress> LiveRun::take(double until_s, std::vector<std::vector<Sample>>& out) {

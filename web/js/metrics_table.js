@@ -71,7 +71,7 @@ export class MetricsTable {
       c[4].textContent = format_um(m.mean_tip_error_m);
       c[5].textContent = format_um(m.std_tip_error_m);
       // A law that diverged never settles for good, whatever its samples before it ended say.
-      c[6].textContent = law.status === "diverged" ? "never (diverged)" : format_time_s(m.time_to_precision_s);
+      c[6].textContent = law.status === "diverged" ? "never (diverged)" : format_time_s(m.time_to_goal_precision_s);
       c[7].textContent = format_um(m.final_tip_error_m);
       if (law.gains) {
         c[9].textContent = gains_text(law.gains.kp);
@@ -81,7 +81,7 @@ export class MetricsTable {
     const reasons = finished.laws.filter((law) => law.status === "diverged" && law.diverged_reason)
       .map((law) => `${law.label} diverged: ${law.diverged_reason}.`);
     this.note_.textContent = "Metrics over the whole run; a diverged law's metrics cover the time until it diverged. " +
-      "Time to the band: when the tip enters the precision band for good (never: it did not). " + reasons.join(" ");
+      "Time to 1 µm: when the tip enters the precision band around the goal for good, the move included, as in the paper's Table 4 (never: it did not). " + reasons.join(" ");
     this.table_.dataset.filled = "true";
   }
 

@@ -86,7 +86,7 @@ export class SensitivityView {
     const law = row.at_minimum ?? {};
     const tr5 = row.found ? format_number(row.tr5_s) : `none in the bracket (unsettled up to ${format_number(row.largest_unsettled_tr5_s)})`;
     const cells = [defect.label, tr5, format_pair(law.gains?.kp), format_pair(law.gains?.kd),
-      row.found ? format_time_s(law.metrics?.time_to_precision_s) : "–", String(row.simulations)];
+      row.found ? format_time_s(law.metrics?.time_to_goal_precision_s) : "–", String(row.simulations)];
     const tr = body.insertRow();
     for (const text of cells) tr.insertCell().textContent = text;
   }

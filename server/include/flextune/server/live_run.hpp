@@ -35,8 +35,8 @@ class LiveRun {
 
   [[nodiscard]] std::size_t law_count() const;
 
-  /// The time (s) up to which every law still computing has produced its
-  /// samples; duration_s when all are done. A player never plays past it.
+  /// The time (s) up to which the furthest law still computing has produced
+  /// its samples; duration_s when all are done. A player never plays past it.
   [[nodiscard]] double computed_until_s() const;
 
   /// Moves into `out[i]` the samples of law i with t <= until_s not taken
