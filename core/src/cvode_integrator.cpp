@@ -97,7 +97,10 @@ void check(int flag, const char* what) {
 
 CvodeIntegrator::CvodeIntegrator(OdeSystem system, std::span<const double> y0, double t0,
                                  const CvodeSettings& settings)
-    : handles_(std::make_unique<Handles>()), system_(std::move(system)), t_(t0) {
+    : handles_(std::make_unique<Handles>()),
+      system_(std::move(system)),
+      t_(t0),
+      max_steps_per_call_(settings.max_steps_per_call) {
   const auto n = static_cast<sunindextype>(system_.size);
   auto& h = *handles_;
   check(SUNContext_Create(nullptr, &h.context), "SUNContext_Create");
@@ -148,12 +151,19 @@ int CvodeIntegrator::call_cvode(double t_out, int task) {
 bool CvodeIntegrator::advance(double t_out, double t_stop) {
   if (!set_stop_time(t_stop)) return false;
   // A kink (root of a switching function) ends a call early: restart the
-  // history there and go on. The cap guards against a state that sits on a
-  // switching surface and would make no progress.
+  // history there and go on. The caps guard against a state that sits on a
+  // switching surface and would make no progress: each call may take
+  // max_steps_per_call steps, and so may all of them together.
+  const long steps_before = current_stats().steps;
   for (int kinks = 0; kinks < 10000; ++kinks) {
     const int flag = call_cvode(t_out, CV_NORMAL);
     if (flag < 0) return false;
     if (flag != CV_ROOT_RETURN) return true;
+    if (current_stats().steps - steps_before > max_steps_per_call_) {
+      error_ = "CVODE: CV_TOO_MUCH_WORK (more than " + std::to_string(max_steps_per_call_) + " steps across " +
+               std::to_string(kinks + 1) + " kinks towards t = " + std::to_string(t_out) + ")";
+      return false;
+    }
     reinitialise();
     if (!set_stop_time(t_stop)) return false;
   }

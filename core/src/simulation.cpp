@@ -148,6 +148,23 @@ class LawRun {
     return "wall-clock budget of " + format_number(s_.wall_clock_budget_s) + " s exceeded";
   }
 
+  /// Asked by every right-hand-side evaluation: true once the budget is
+  /// spent, and the evaluation then fails (< 0), which ends the CVODE call
+  /// in progress. Without it a single call could outlast the budget many
+  /// times: one creeping with tiny steps, or a stiff joint (1e9 N m/rad)
+  /// chattering on a dry-friction kink, restarted at each of up to 10000
+  /// kinks (tests/load/test_numerical_faults.cpp). The clock is read every
+  /// 256 evaluations.
+  bool out_of_time() {
+    if (!out_of_time_ && (++evaluations_ & 255) == 0) out_of_time_ = over_wall_clock_budget();
+    return out_of_time_;
+  }
+
+  /// Why the integrator stopped: the budget, when out_of_time() stopped it.
+  std::string integrator_failure(const CvodeIntegrator& ode) const {
+    return out_of_time_ ? wall_clock_message() : ode.error();
+  }
+
   bool diverge(double t, std::string reason) {
     result_.status = RunStatus::diverged;
     result_.end_time_s = t;
@@ -191,6 +208,7 @@ class LawRun {
     OdeSystem system;
     system.size = np + nc;
     system.rhs = [&, np](double t, std::span<const double> y, std::span<double> dydt) {
+      if (out_of_time()) return -1;
       const LoopSolution sol = evaluate(t, y);
       if (!sol.converged) return 1;  // CVODE retries with a smaller step
       plant_.derivative(y.first(static_cast<size_t>(np)), sol.output.torque_N_m, dydt.first(static_cast<size_t>(np)));
@@ -225,7 +243,7 @@ class LawRun {
       long steps_since_sample = 0;
       while (t > ode.time() + 1e-12) {
         if (!ode.step(s_.duration_s)) {
-          diverge(ode.time(), ode.error());
+          diverge(ode.time(), integrator_failure(ode));
           return;
         }
         // The same budgets as record() checks, per step: a run creeping with
@@ -294,6 +312,7 @@ class LawRun {
     OdeSystem system;
     system.size = np;
     system.rhs = [&](double, std::span<const double> y, std::span<double> dydt) {
+      if (out_of_time()) return -1;
       plant_.derivative(y, applied, dydt);
       for (double v : dydt) {
         if (!std::isfinite(v)) return 1;
@@ -349,7 +368,7 @@ class LawRun {
       while (j < n_out && (output_time(j) < t_next - 1e-12 || last)) {
         const double t = output_time(j);
         if (t > ode.time() + 1e-12 && !ode.advance(t, t_next)) {
-          diverge(ode.time(), ode.error());
+          diverge(ode.time(), integrator_failure(ode));
           return;
         }
         PlantState ps = plant_.unpack(ode.state());
@@ -359,7 +378,7 @@ class LawRun {
       }
       if (last) break;
       if (t_next > ode.time() + 1e-12 && !ode.advance(t_next, t_next)) {
-        diverge(ode.time(), ode.error());
+        diverge(ode.time(), integrator_failure(ode));
         return;
       }
     }
@@ -379,6 +398,8 @@ class LawRun {
   MetricsAccumulator metrics_;
   Clock::time_point started_;
   int samples_since_check_ = 0;
+  long evaluations_ = 0;     ///< right-hand-side evaluations, for out_of_time()
+  bool out_of_time_ = false; ///< the budget ran out inside a CVODE call
   LawResult result_;
 };
 

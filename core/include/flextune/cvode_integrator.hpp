@@ -77,6 +77,7 @@ class CvodeIntegrator {
   std::unique_ptr<Handles> handles_;
   OdeSystem system_;
   double t_;
+  long max_steps_per_call_;  ///< CVODE's cap per call, and advance()'s across kinks
   std::string error_;
   CvodeStats before_restarts_;  // counters accumulated before the last CVodeReInit
 };
