@@ -1,5 +1,7 @@
 // flextune serve [--host 127.0.0.1] [--port 8080] [--data-dir DIR] [--threads N]
+//                [--expose --token TOKEN]
 // The HTTP server: the web page and the REST API under /api/v1.
+#include <chrono>
 #include <cstdlib>
 #include <iostream>
 #include <memory>
@@ -8,6 +10,7 @@
 
 #include "commands.hpp"
 #include "flextune/errors.hpp"
+#include "flextune/server/access_token.hpp"
 #include "flextune/server/server.hpp"
 #include "preset_paths.hpp"
 
@@ -21,6 +24,7 @@ struct ServeOptions {
   unsigned threads = 0;
   std::size_t max_simulations = 0;
   bool quiet = false;
+  int io_timeout_s = 30;
 };
 
 /// $XDG_DATA_HOME/flextune, else ~/.local/share/flextune, else ./flextune-data.
@@ -44,6 +48,10 @@ int run(ServeOptions& o) {
   s.data_dir = o.data_dir.empty() ? default_data_dir() : std::filesystem::path(o.data_dir);
   s.web_dir = o.web_dir;
   s.log_requests = !o.quiet;
+  s.io_timeout = std::chrono::seconds(o.io_timeout_s);
+  // The token from the environment keeps it out of `ps` and the shell history.
+  if (const char* token = std::getenv("FLEXTUNE_TOKEN"); s.access_token.empty() && token) s.access_token = token;
+  server::check_exposure(s);
   server::Server server(s);
   server.stop_on_signals();
   std::cout << "FlexTune serving http://" << (s.host.find(':') != std::string::npos ? "[" + s.host + "]" : s.host)
@@ -60,7 +68,7 @@ int run(ServeOptions& o) {
 Command add_serve_command(CLI::App& app) {
   auto options = std::make_shared<ServeOptions>();
   CLI::App* sub = app.add_subcommand("serve", "Serve the web page and the REST API (/api/v1)");
-  sub->add_option("--host", options->settings.host, "Address to bind (default 127.0.0.1: this machine only)");
+  sub->add_option("--host", options->settings.host, "Address to bind (default 127.0.0.1: this machine only; any other needs --expose)");
   sub->add_option("--port", options->settings.port, "TCP port (0: any free port; the address is printed)");
   sub->add_option("--data-dir", options->data_dir, "Folder for user presets (default ~/.local/share/flextune)");
   sub->add_option("--threads", options->threads, "I/O threads and simulation workers, each (0: one per core)");
@@ -74,6 +82,13 @@ Command add_serve_command(CLI::App& app) {
       ->check(CLI::Range(std::size_t{1}, std::size_t{1024}));
   sub->add_option("--allow-origin", options->settings.allowed_origins,
                   "Another origin (http://host:port) whose pages may open live sessions; repeatable");
+  sub->add_flag("--expose", options->settings.expose,
+                "Allow a --host beyond loopback; every API request then needs the --token");
+  sub->add_option("--token", options->settings.access_token,
+                  "Access token every /api request must carry (Authorization: Bearer; default $FLEXTUNE_TOKEN)");
+  sub->add_option("--io-timeout", options->io_timeout_s,
+                  "Seconds each read (a whole request, headers and body) and each write may take")
+      ->check(CLI::Range(1, 3600));
   sub->add_flag("--quiet", options->quiet, "No log line per request");
   return [options] { return run(*options); };
 }

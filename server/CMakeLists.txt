@@ -5,6 +5,7 @@ find_package(spdlog REQUIRED)   # Debian's libspdlog-dev (with libfmt-dev)
 find_package(Threads REQUIRED)
 
 add_library(flextune_server STATIC
+  src/access_token.cpp
   src/atomic_file.cpp
   src/comparison_handler.cpp
   src/content_hash.cpp

@@ -4,6 +4,7 @@
 #include <vector>
 
 #include "flextune/errors.hpp"
+#include "flextune/server/access_token.hpp"
 #include "flextune/server/handlers.hpp"
 #include "flextune/server/identification_handler.hpp"
 #include "flextune/server/problem.hpp"
@@ -94,6 +95,9 @@ Response handle_request(const Request& request, Context& context) {
     if (!target) {
       throw HttpError(http::status::bad_request, "malformed request target",
                       {{"target", instance, "must be percent-encoded without %00"}});
+    }
+    if (needs_token(target->path, context.settings) && !has_valid_token(request, context.settings)) {
+      throw token_refusal();
     }
     if (const auto segments = api_segments(target->path)) return route_api(request, context, *target, *segments);
     return serve_static_file(request, target->path, context.settings.web_dir);

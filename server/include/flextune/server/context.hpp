@@ -31,6 +31,10 @@ struct ServerSettings {
   double simulation_budget_s = 10.0;
   std::chrono::seconds io_timeout{30};  ///< each read and each write (s)
   bool log_requests = true;
+  /// Allows a --host beyond loopback (then access_token is required); see access_token.hpp.
+  bool expose = false;
+  /// Non-empty: every /api request needs "Authorization: Bearer <token>".
+  std::string access_token;
   std::size_t max_live_sessions = 32;  ///< WebSocket live sessions at once; one more gets 503
   /// Origins allowed to open a live session besides the page's own
   /// ("http://host:port", compared exactly).
