@@ -30,7 +30,7 @@ bool has_field(const std::vector<ValidationIssue>& issues, const std::string& fi
 
 TEST(Validation, PaperScenarioIsValid) {
   EXPECT_TRUE(issues_of(test::paper_scenario(LawKind::mbc, 0.0143)).empty());
-  EXPECT_NO_THROW(RobotModel(test::paper_robot_parameters()));
+  EXPECT_NO_THROW(RobotModel{test::paper_robot_parameters()});  // braces: clang parses RobotModel(f()) as a declaration
 }
 
 TEST(Validation, RobotParameterMessagesNameFieldValueAndLimit) {
