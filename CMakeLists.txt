@@ -11,6 +11,22 @@ endif()
 
 option(FLEXTUNE_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(FLEXTUNE_BUILD_BENCHMARKS "Build the Google Benchmark programs" ON)
+# Hardening builds (scripts/harden, docs/reliability.md): every target of the
+# project, tests included, built with AddressSanitizer + UndefinedBehaviorSanitizer
+# and, for the libFuzzer targets of tests/fuzz, with coverage instrumentation.
+option(FLEXTUNE_SANITIZE "Build with -fsanitize=address,undefined" OFF)
+option(FLEXTUNE_FUZZ "Build the libFuzzer targets of tests/fuzz (clang only)" OFF)
+if(FLEXTUNE_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+if(FLEXTUNE_FUZZ)
+  if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
+    message(FATAL_ERROR "FLEXTUNE_FUZZ needs clang (libFuzzer): configure with CXX=clang++")
+  endif()
+  # Coverage for libFuzzer in all code; only the fuzz targets link libFuzzer's main.
+  add_compile_options(-fsanitize=fuzzer-no-link)
+endif()
 
 # Dependencies: Debian's packages through their CMake packages, never vendored.
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
@@ -24,7 +40,8 @@ find_package(CLI11 2.1 REQUIRED)
 add_library(flextune_warnings INTERFACE)
 target_compile_options(flextune_warnings INTERFACE -Wall -Wextra -Wpedantic -Wshadow -Wconversion
                        -Wno-sign-conversion
-                       -Wno-restrict  # GCC 12 false positive on std::string concatenation (GCC bug 105329)
+                       # GCC 12 false positive on std::string concatenation (GCC bug 105329); clang has no such option.
+                       $<$<CXX_COMPILER_ID:GNU>:-Wno-restrict>
                        -Werror)
 
 add_subdirectory(core)
