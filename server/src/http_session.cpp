@@ -3,6 +3,7 @@
 #include <boost/asio/dispatch.hpp>
 #include <boost/asio/post.hpp>
 
+#include "flextune/server/access_token.hpp"
 #include "flextune/server/live_admission.hpp"
 #include "flextune/server/live_session.hpp"
 #include "flextune/server/problem.hpp"
@@ -54,6 +55,9 @@ void HttpSession::on_read(beast::error_code ec, std::size_t /*bytes*/) {
 }
 
 void HttpSession::upgrade_to_live() {
+  // The router checks the token of every other /api request; an upgrade
+  // never reaches the router.
+  if (!has_valid_token(request_, context_.settings)) return send(problem_for(request_, token_refusal()));
   if (auto refusal = live_upgrade_refusal(request_, context_.settings)) return send(problem_for(request_, *refusal));
   auto slot = context_.live_slots.try_acquire();
   if (!slot) {
@@ -140,7 +144,9 @@ void HttpSession::send_problem_and_close(http::status status, const std::string&
   started_ = std::chrono::steady_clock::now();
   // The header was read (or partly read): keep its method and target for the log.
   request_ = {};
-  request_.method(parser_->get().method());
+  // Beast throws on verb::unknown (a request line that did not parse): keep
+  // only a method it knows, so a garbage request cannot end the process.
+  if (const http::verb method = parser_->get().method(); method != http::verb::unknown) request_.method(method);
   request_.target(parser_->get().target());
   request_.keep_alive(false);
   Response response = problem_response(status, detail, issues, std::string(request_.target()), 11);

@@ -43,11 +43,15 @@ std::string allowed_keys(const CommandSpec& spec) {
   return names;
 }
 
-/// The value as JSON text for a message, cut to 60 characters.
+/// The value as JSON text for a message, cut to about 60 bytes on a UTF-8
+/// character boundary (a cut inside a character would make the error reply
+/// itself invalid UTF-8, which nlohmann refuses to dump).
 std::string shown(const json& value) {
-  std::string text = value.dump();
-  if (text.size() > 60) text = text.substr(0, 57) + "...";
-  return text;
+  std::string text = value.dump(-1, ' ', false, json::error_handler_t::replace);
+  if (text.size() <= 60) return text;
+  std::size_t cut = 57;
+  while (cut > 0 && (static_cast<unsigned char>(text[cut]) & 0xC0) == 0x80) --cut;  // a continuation byte
+  return text.substr(0, cut) + "...";
 }
 
 std::optional<int> read_integer(const json& message, const char* key, int low, int high, IssueCollector& issues) {

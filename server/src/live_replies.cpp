@@ -49,6 +49,8 @@ json pose_json(const Sample& s) {
 
 }  // namespace
 
+std::string to_text(const json& message) { return message.dump(-1, ' ', false, json::error_handler_t::replace); }
+
 json speed_json(const PlaybackSpeed& speed) {
   return speed.as_fast_as_possible ? json("max") : number_or_null(speed.factor);
 }

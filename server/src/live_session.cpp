@@ -54,7 +54,7 @@ void LiveSession::run(Request request) {
 
 void LiveSession::on_accept(beast::error_code ec) {
   if (ec) return;
-  queue_reply(live::hello_message(id_).dump());
+  queue_reply(live::to_text(live::hello_message(id_)));
   do_read();
   schedule_tick();
 }
@@ -76,20 +76,19 @@ void LiveSession::on_read(beast::error_code ec, std::size_t /*bytes*/) {
   const std::string text = beast::buffers_to_string(buffer_.data());
   buffer_.consume(buffer_.size());
   if (!ws_.got_text()) {
-    queue_reply(live::error_message({}, "Invalid message", "messages must be JSON text frames",
-                                    {{"(message)", "binary frame", "must be a text frame"}})
-                    .dump());
+    queue_reply(live::to_text(live::error_message({}, "Invalid message", "messages must be JSON text frames",
+                                                  {{"(message)", "binary frame", "must be a text frame"}})));
   } else {
     try {
       const live::LiveCommand command = live::parse_live_command(text);
-      for (const auto& reply : player_.handle(command, live::LivePlayer::Clock::now())) queue_reply(reply.dump());
+      for (const auto& reply : player_.handle(command, live::LivePlayer::Clock::now())) queue_reply(live::to_text(reply));
       // A new run polls for its first frame at once rather than at the next
       // regular tick.
       if (player_.awaiting_first_frame()) {
         timer_.cancel();
       }
     } catch (const live::LiveMessageError& e) {
-      queue_reply(live::error_message(e.id(), "Invalid message", "the message was ignored", e.issues()).dump());
+      queue_reply(live::to_text(live::error_message(e.id(), "Invalid message", "the message was ignored", e.issues())));
     }
   }
   if (!closing_) do_read();
@@ -113,7 +112,7 @@ void LiveSession::on_tick(beast::error_code ec) {
     // The client has not taken the last message: fold this tick into the next.
     if (player_.state() == live::PlayerState::running) ++coalesced_;
   } else {
-    for (auto& message : player_.tick(live::LivePlayer::Clock::now(), coalesced_)) queue_reply(message.dump());
+    for (auto& message : player_.tick(live::LivePlayer::Clock::now(), coalesced_)) queue_reply(live::to_text(message));
     coalesced_ = 0;
   }
   schedule_tick();

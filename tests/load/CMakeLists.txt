@@ -5,6 +5,8 @@
 # figures they print are quoted in docs/reliability.md.
 add_executable(flextune_fault_tests
   ${PROJECT_SOURCE_DIR}/tests/server/test_support.cpp  # the server suite's fixtures
+  ${PROJECT_SOURCE_DIR}/tests/server/http_client.cpp
+  ${PROJECT_SOURCE_DIR}/tests/server/live_client.cpp
   connection.cpp
   fault_support.cpp
   server_process.cpp
@@ -12,6 +14,7 @@ add_executable(flextune_fault_tests
   test_crash_restart.cpp
   test_disconnects.cpp
   test_exposure.cpp
+  test_live_faults.cpp
   test_malformed_http.cpp
   test_numerical_faults.cpp
   test_slow_clients.cpp

@@ -75,13 +75,10 @@ void expect_400_and_close(const std::vector<BadRequest>& requests) {
 
 TEST(Faults, MalformedRequestsGetA400AndACloseAndTheServerStaysUp) { expect_400_and_close(bad_requests()); }
 
-// Disabled: each of these ends the server process today. The session's
-// send_problem_and_close (server/src/http_session.cpp) copies the parser's
-// method into the logged request, and Beast's request::method(verb::unknown)
-// throws std::invalid_argument out of the I/O handler (std::terminate). Enable
-// once it keeps the method only when known (parser_->get().method() !=
-// http::verb::unknown) or copies method_string().
-TEST(Faults, DISABLED_BadRequestLinesGetA400AndTheServerStaysUp) { expect_400_and_close(bad_request_lines()); }
+// Each of these once ended the server process: send_problem_and_close
+// copied the parser's method, and Beast's request::method(verb::unknown)
+// throws out of the I/O handler (std::terminate).
+TEST(Faults, BadRequestLinesGetA400AndTheServerStaysUp) { expect_400_and_close(bad_request_lines()); }
 
 /// The status of a PUT whose body (or Content-Length) is over the 1 MiB limit.
 std::optional<Response> over_limit(unsigned short port, const std::string& head, const std::string& body) {

@@ -9,6 +9,7 @@
 
 #include "flextune/server/live_messages.hpp"
 #include "flextune/server/live_player.hpp"
+#include "flextune/server/request_log.hpp"
 #include "flextune/server/series_decimation.hpp"
 #include "test_support.hpp"
 
@@ -76,6 +77,24 @@ TEST(LiveMessages, NamesTheFieldTheValueAndTheLimit) {
   const auto syntax = issues_of("{\"v\": 1,");
   ASSERT_EQ(syntax.size(), 1u);
   EXPECT_NE(syntax[0].find("must be valid JSON"), std::string::npos) << syntax[0];
+}
+
+TEST(LiveMessages, AValueCutForTheErrorStaysValidUtf8) {
+  // An id too long (65 bytes): the quote and 55 ASCII characters, then "é"
+  // (2 bytes) at bytes 56 and 57, where a cut at 57 would split it (found by
+  // fuzz_live: the error reply's dump threw type_error.316).
+  const std::string id = std::string(55, 'a') + "\u00e9\u00e9\u00e9\u00e9\u00e9";
+  const auto lines = issues_of(R"({"v": 1, "type": "pause", "id": ")" + id + R"("})");
+  ASSERT_EQ(lines.size(), 1u);
+  EXPECT_NO_THROW(json(lines[0]).dump());
+  EXPECT_NE(lines[0].find("id = \"" + std::string(55, 'a') + "...: must be a string"), std::string::npos) << lines[0];
+}
+
+TEST(RequestLog, TheLiveTokenIsRedacted) {
+  EXPECT_EQ(redact_token("/api/v1/live?token=s3cret-s3cret-s3cret&x=1"), "/api/v1/live?token=REDACTED&x=1");
+  EXPECT_EQ(redact_token("/api/v1/live?a=1&token=abc"), "/api/v1/live?a=1&token=REDACTED");
+  EXPECT_EQ(redact_token("/api/v1/live?mytoken=abc"), "/api/v1/live?mytoken=abc");
+  EXPECT_EQ(redact_token("/token=abc"), "/token=abc");
 }
 
 TEST(LiveMessages, AnErrorKeepsTheIdItCouldRead) {

@@ -82,9 +82,10 @@ TEST_F(LiveSessions, PlaysThePaperPresetToItsEnd) {
 
 TEST_F(LiveSessions, PlaysInRealTimeAtSpeedOne) {
   LiveClient client(port());
+  // The server's clock starts when it receives the start: after this.
+  const auto begun = std::chrono::steady_clock::now();
   client.send(live_message("start", {{"preset", "paper-table4"}}));
   client.read_until("started");
-  const auto begun = std::chrono::steady_clock::now();
   const json first = client.read_until("frame");
   json latest = first;
   while (std::chrono::steady_clock::now() - begun < 300ms) latest = client.read_until("frame");
@@ -197,6 +198,18 @@ TEST_F(LiveSessions, RefusesForeignOriginsPlainHttpAndSessionsBeyondTheCap) {
     status = refused_upgrade_status(port(), "");
   }
   EXPECT_EQ(status, 0u);
+}
+
+TEST_F(LiveSessions, WithATokenAnUpgradeWithoutItIsRefused) {
+  const std::string token = "live-session-token-0123456789";
+  ServerSettings settings = test_settings(data_.path());
+  settings.access_token = token;
+  start_server(settings);
+  EXPECT_EQ(refused_upgrade_status(port(), ""), 401u);
+  EXPECT_EQ(refused_upgrade_status(port(), "", "/api/v1/live?token=wrong-token-0123456789"), 401u);
+  EXPECT_EQ(refused_upgrade_status(port(), "", "/api/v1/live?token=" + token), 0u);
+  LiveClient client(port(), "", "/api/v1/live?token=" + token);
+  EXPECT_EQ(client.read_until("hello")["type"], "hello");
 }
 
 TEST_F(LiveSessions, TwentySessionsAtOnceEachPlayToTheirEnd) {

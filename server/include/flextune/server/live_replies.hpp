@@ -43,6 +43,10 @@ nlohmann::json state_message(const std::string& in_reply_to, int run, const char
 nlohmann::json error_message(const std::string& in_reply_to, const std::string& title, const std::string& detail,
                              const std::vector<ValidationIssue>& issues);
 
+/// A message as the text of one frame. Invalid UTF-8 (from a value cut in
+/// the middle of a character somewhere upstream) is replaced, not thrown.
+std::string to_text(const nlohmann::json& message);
+
 /// The speed as the protocol writes it: a number, or "max".
 nlohmann::json speed_json(const PlaybackSpeed& speed);
 
