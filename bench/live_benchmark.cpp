@@ -4,61 +4,36 @@
 // `update` to the first frame of the run it started (percentiles), while
 // every session retunes every `--update-every` seconds.
 //
-//   flextune_live_benchmark --flextune build/cli/flextune [--sessions 20]
-//       [--seconds 10] [--update-every 0.25]
+//   flextune_live_benchmark [--sessions 20] [--seconds 10] [--update-every 0.25]
+// (the flextune binary of the same build, started by tests/load's ServerProcess)
 #include <algorithm>
 #include <atomic>
 #include <chrono>
 #include <cstdio>
 #include <fstream>
 #include <iostream>
-#include <mutex>
 #include <sstream>
 #include <string>
 #include <thread>
 #include <vector>
 
 #include <signal.h>
-#include <sys/wait.h>
 #include <unistd.h>
 
 #include <CLI/CLI.hpp>
 
 #include "live_client.hpp"
+#include "server_process.hpp"
+#include "test_support.hpp"
 
 namespace {
 
 using flextune::server::test::live_message;
 using flextune::server::test::LiveClient;
+using flextune::server::test::ServerProcess;
+using flextune::server::test::TemporaryDirectory;
 using nlohmann::json;
 using Clock = std::chrono::steady_clock;
-
-struct ServerProcess {
-  pid_t pid = -1;
-  unsigned short port = 0;
-};
-
-/// Starts `flextune serve --port 0` and reads the port it announces.
-ServerProcess start_server(const std::string& binary, unsigned threads) {
-  int out[2];
-  if (pipe(out) != 0) throw std::runtime_error("pipe failed");
-  const pid_t pid = fork();
-  if (pid == 0) {
-    dup2(out[1], STDOUT_FILENO);
-    close(out[0]);
-    const std::string threads_text = std::to_string(threads);
-    execl(binary.c_str(), binary.c_str(), "serve", "--host", "127.0.0.1", "--port", "0", "--quiet", "--threads",
-          threads_text.c_str(), "--data-dir", "/tmp/flextune-live-benchmark", static_cast<char*>(nullptr));
-    _exit(127);
-  }
-  close(out[1]);
-  std::string line;
-  char c = 0;
-  while (read(out[0], &c, 1) == 1 && c != '\n') line += c;
-  const auto colon = line.rfind(':');
-  if (colon == std::string::npos) throw std::runtime_error("flextune serve printed: " + line);
-  return {pid, static_cast<unsigned short>(std::stoi(line.substr(colon + 1)))};
-}
 
 /// User + system CPU time of `pid` (s).
 double cpu_seconds(pid_t pid) {
@@ -70,19 +45,6 @@ double cpu_seconds(pid_t pid) {
   double utime = 0, stime = 0;
   fields >> utime >> stime;
   return (utime + stime) / static_cast<double>(sysconf(_SC_CLK_TCK));
-}
-
-long rss_kib(pid_t pid) {
-  std::ifstream status("/proc/" + std::to_string(pid) + "/status");
-  std::string key;
-  while (status >> key) {
-    if (key == "VmRSS:") {
-      long kib = 0;
-      status >> kib;
-      return kib;
-    }
-  }
-  return -1;
 }
 
 double percentile(std::vector<double> values, double p) {
@@ -149,12 +111,10 @@ SessionStats run_session(unsigned short port, int index, double seconds, double 
 
 int main(int argc, char** argv) {
   CLI::App app("Live sessions against flextune serve: server CPU and update-to-frame latency");
-  std::string binary;
   int sessions = 20;
   double seconds = 10;
   double update_every_s = 0.25;
   unsigned threads = 2;
-  app.add_option("--flextune", binary, "The flextune binary")->required();
   app.add_option("--sessions", sessions, "Live sessions at once")->check(CLI::Range(1, 200));
   app.add_option("--seconds", seconds, "Measurement window (s)")->check(CLI::Range(1.0, 120.0));
   app.add_option("--update-every", update_every_s, "Seconds between updates of each session")
@@ -162,29 +122,29 @@ int main(int argc, char** argv) {
   app.add_option("--threads", threads, "flextune serve --threads")->check(CLI::Range(1u, 64u));
   CLI11_PARSE(app, argc, argv);
 
-  const ServerProcess server = start_server(binary, threads);
-  const long rss_before = rss_kib(server.pid);
-  const double cpu_before = cpu_seconds(server.pid);
+  const TemporaryDirectory data;
+  ServerProcess server(data.path(), {"--threads", std::to_string(threads)});
+  const long rss_before = server.rss_kib();
+  const double cpu_before = cpu_seconds(server.pid());
   const auto began = Clock::now();
   std::vector<SessionStats> results(static_cast<std::size_t>(sessions));
   std::vector<std::thread> clients;
   std::atomic<long> rss_peak{rss_before};
   for (int i = 0; i < sessions; ++i) {
-    clients.emplace_back([&, i] { results[static_cast<std::size_t>(i)] = run_session(server.port, i, seconds, update_every_s); });
+    clients.emplace_back([&, i] { results[static_cast<std::size_t>(i)] = run_session(server.port(), i, seconds, update_every_s); });
   }
   std::thread sampler([&] {
     while (Clock::now() - began < std::chrono::duration<double>(seconds)) {
-      rss_peak = std::max(rss_peak.load(), rss_kib(server.pid));
+      rss_peak = std::max(rss_peak.load(), server.rss_kib());
       std::this_thread::sleep_for(std::chrono::milliseconds(100));
     }
   });
   for (auto& t : clients) t.join();
   sampler.join();
   const double wall_s = std::chrono::duration<double>(Clock::now() - began).count();
-  const double cpu_s = cpu_seconds(server.pid) - cpu_before;
-  const long rss_after = rss_kib(server.pid);
-  kill(server.pid, SIGTERM);
-  waitpid(server.pid, nullptr, 0);
+  const double cpu_s = cpu_seconds(server.pid()) - cpu_before;
+  const long rss_after = server.rss_kib();
+  server.signal_and_wait(SIGTERM);
 
   std::vector<double> latencies;
   long frames = 0, coalesced = 0;

@@ -79,8 +79,20 @@ TEST(LiveServer, KeepsAConnectionAliveAcrossRequests) {
 TEST(LiveServer, BodyOverOneMebibyteIs413) {
   TemporaryDirectory data;
   LiveServer server(test_settings(data.path()));
-  const std::string big = "[" + std::string(kMaxRequestBodyBytes, ' ') + "]";
-  const Response r = send(server.port(), verb::post, "/api/v1/simulations", big);
+  // Only the header, announcing a body 2 bytes over the limit: the server
+  // answers 413 from the header alone and closes, and a client still writing
+  // the body would race that close (EPIPE or a reset that can discard the
+  // answer). tests/load's faults suite sends real oversized bodies.
+  boost::asio::io_context io;
+  boost::beast::tcp_stream stream(io);
+  stream.expires_after(std::chrono::seconds(10));
+  stream.connect(boost::asio::ip::tcp::endpoint(boost::asio::ip::make_address("127.0.0.1"), server.port()));
+  const std::string head = "POST /api/v1/simulations HTTP/1.1\r\nHost: 127.0.0.1\r\nContent-Type: application/json\r\n"
+                           "Content-Length: " + std::to_string(kMaxRequestBodyBytes + 2) + "\r\n\r\n[";
+  boost::asio::write(stream, boost::asio::buffer(head));
+  boost::beast::flat_buffer buffer;
+  Response r;
+  http::read(stream, buffer, r);
   EXPECT_EQ(r.result(), status::payload_too_large);
   EXPECT_EQ(r[http::field::content_type], "application/problem+json");
   const json problem = body_json(r);
