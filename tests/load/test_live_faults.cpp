@@ -22,6 +22,17 @@ namespace {
 using namespace std::chrono_literals;
 using nlohmann::json;
 
+/// How much 10 silent live sessions may grow the server (KiB).
+#if defined(__has_feature)
+#if __has_feature(address_sanitizer)
+constexpr long kLiveGrowthBoundKib = 800 * 1024;
+#else
+constexpr long kLiveGrowthBoundKib = 160 * 1024;
+#endif
+#else
+constexpr long kLiveGrowthBoundKib = 160 * 1024;
+#endif
+
 /// The paper's comparison over 30 s of simulated time (the live maximum at
 /// 1 ms), so a run streams for 3 s at 10x.
 json long_run_start() {
@@ -57,9 +68,10 @@ TEST(Faults, LiveClientsThatNeverReadKeepTheServersMemoryBounded) {
   silent.clear();
   const long after = rss.report("10 live clients that never read, 4 s at 10x");
   // Each session's samples are bounded (30000 per law, about 11 MB for three
-  // laws) and at most one frame waits per client: 10 sessions stay well
-  // under 10 x 16 MiB above the start.
-  EXPECT_LT(peak - rss.before_kib(), kSilent * 16 * 1024) << "peak " << peak << " KiB";
+  // laws) and at most one frame waits per client: 10 sessions stay under
+  // 10 x 16 MiB above the start (measured: 126 MiB). AddressSanitizer's
+  // redzones and its 256 MiB quarantine raise that (measured: 504 MiB).
+  EXPECT_LT(peak - rss.before_kib(), kLiveGrowthBoundKib) << "peak " << peak << " KiB";
   EXPECT_GT(after, 0);
   EXPECT_TRUE(health_ok(server.port()));
   EXPECT_TRUE(server.running());
