@@ -69,7 +69,7 @@ TEST(Faults, LiveClientsThatNeverReadKeepTheServersMemoryBounded) {
   const long after = rss.report("10 live clients that never read, 4 s at 10x");
   // Each session's samples are bounded (30000 per law, about 11 MB for three
   // laws) and at most one frame waits per client: 10 sessions stay under
-  // 10 x 16 MiB above the start (measured: 126 MiB). AddressSanitizer's
+  // 10 x 16 MiB above the start (measured: 123 MiB). AddressSanitizer's
   // redzones and its 256 MiB quarantine raise that (measured: 504 MiB).
   EXPECT_LT(peak - rss.before_kib(), kLiveGrowthBoundKib) << "peak " << peak << " KiB";
   EXPECT_GT(after, 0);
