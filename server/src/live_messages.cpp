@@ -150,7 +150,9 @@ LiveCommand parse_live_command(std::string_view text) {
   command.id = id;
   for (const auto& [key, value] : message.items()) {
     if (key != "v" && key != "type" && key != "id" && !spec->keys.contains(key)) {
-      issues.add(key, key, "unknown field for \"" + std::string(spec->name) + "\"; allowed: " + allowed_keys(*spec));
+      // An empty key still needs a name in the error.
+      const std::string shown_key = key.empty() ? "\"\"" : key;
+      issues.add(shown_key, shown_key, "unknown field for \"" + std::string(spec->name) + "\"; allowed: " + allowed_keys(*spec));
     }
   }
   switch (spec->kind) {

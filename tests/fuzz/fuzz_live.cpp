@@ -32,12 +32,13 @@ const nlohmann::json& session_document() {
   return document;
 }
 
-/// What the session sends: the message dumped with nlohmann's default
-/// (strict UTF-8) handler, so the text must be valid UTF-8.
+/// What the session sends: live::to_text, which replaces invalid UTF-8 (a
+/// parser message quoting the raw bytes of a bad message has some) instead
+/// of throwing; the text must be valid JSON again.
 void check_frame(const nlohmann::json& message, std::string_view what) {
   require_finite(message, what);
   try {
-    (void)message.dump();
+    if (!nlohmann::json::accept(live::to_text(message))) fail(std::string(what) + " is not valid JSON text");
   } catch (const nlohmann::json::exception& e) {
     fail(std::string(what) + " does not dump: " + e.what());
   }
