@@ -194,7 +194,9 @@ ObjectReader::ObjectReader(IssueList& issues, const json* object, std::string pa
   for (const auto& [key, member] : object_->items()) {
     bool known = false;
     for (const auto& a : allowed) known = known || a == key;
-    if (!known) issues_->add(field(key), truncate_text(key), "unknown field; allowed: " + allowed_list);
+    // An empty key is named "" so that the issue still says where it is.
+    const std::string shown_key = key.empty() ? "\"\"" : key;
+    if (!known) issues_->add(field(shown_key), truncate_text(shown_key), "unknown field; allowed: " + allowed_list);
   }
 }
 
