@@ -34,8 +34,14 @@ run_case("controls_overlay", async ({ server, page, shot }) => {
 
   // Keep the finished run, change the damping error, and see both.
   await page.click("#pin-run");
+  // Wait for the next run by its number: the table's unfilled state can be
+  // too short to see when the run computes and plays fast.
+  const run_before = Number((await page.textContent("#run-info")).match(/^Run (\d+)/)[1]);
   await page.fill("#error-damping", "-10");
-  await page.waitForSelector("#metrics[data-filled=\"false\"]", { state: "attached", timeout: 10000 });
+  await page.waitForFunction((n) => {
+    const m = document.querySelector("#run-info").textContent.match(/^Run (\d+)/);
+    return m && Number(m[1]) > n;
+  }, run_before, { timeout: 10000 });
   await wait_finished(page, 25000);
   const legend = await page.$$eval("#charts figure:nth-child(3) .u-legend .u-series", (s) => s.map((e) => e.textContent.trim()));
   check(legend.length === 6 && legend.some((l) => /MBC \(run \d+\)/.test(l)), `legend: ${legend.join(", ")}`);
