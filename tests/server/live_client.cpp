@@ -33,7 +33,9 @@ LiveClient::LiveClient(unsigned short port, const std::string& origin, const std
   websocket::response_type response;
   beast::error_code ec;
   connect_and_upgrade(ws_, port, origin, target, response, ec);
-  if (ec) throw boost::system::system_error(ec, "live upgrade refused with HTTP " + std::to_string(response.result_int()));
+  // Beast 1.74 leaves `response` untouched when the handshake fails, so its
+  // status is not known here; refused_upgrade_status() reads it.
+  if (ec) throw boost::system::system_error(ec, "live upgrade refused");
   ws_.text(true);
 }
 

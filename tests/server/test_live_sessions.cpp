@@ -184,8 +184,10 @@ TEST_F(LiveSessions, RefusesForeignOriginsPlainHttpAndSessionsBeyondTheCap) {
   settings.max_live_sessions = 2;
   settings.allowed_origins = {"http://tuning.example:9000"};
   start_server(settings);
-  EXPECT_EQ(refused_upgrade_status(port(), "http://tuning.example:9000"), 0u);
-  LiveClient first(port());
+  // A listed origin is let in. An upgrade probe here would hold one of the
+  // two places until the server noticed its close (slow under ASan), so the
+  // listed origin opens the first of the two sessions that fill the cap.
+  LiveClient first(port(), "http://tuning.example:9000");
   LiveClient second(port());
   first.read_until("hello");
   second.read_until("hello");
