@@ -16,6 +16,7 @@ add_library(flextune_api STATIC
   src/scenario_file.cpp
   src/scenario_json.cpp
   src/series_columns.cpp
+  src/value_text.cpp
 )
 target_include_directories(flextune_api PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(flextune_api

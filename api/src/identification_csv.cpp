@@ -7,6 +7,7 @@
 #include <sstream>
 
 #include "degrees.hpp"
+#include "flextune/api/value_text.hpp"
 #include "flextune/errors.hpp"
 
 namespace flextune::api {
@@ -18,12 +19,8 @@ struct CsvRow {
   std::vector<std::string_view> fields;
 };
 
-std::string quoted(std::string_view s) {
-  constexpr std::size_t kShown = 40;  // long values are cut in messages
-  std::string v(s.substr(0, kShown));
-  if (s.size() > kShown) v += "...";
-  return "\"" + v + "\"";
-}
+/// A CSV field as shown in an error: quoted, cut on a UTF-8 boundary.
+std::string quoted(std::string_view s) { return "\"" + truncate_text(std::string(s)) + "\""; }
 
 std::vector<std::string_view> split(std::string_view line) {
   std::vector<std::string_view> out;

@@ -9,24 +9,6 @@
 
 namespace flextune::api::detail {
 
-std::string truncate_text(std::string text) {
-  if (text.size() > kMaxValueText) {
-    text.resize(kMaxValueText - 3);
-    // Do not leave half a UTF-8 sequence before the ellipsis.
-    while (!text.empty() && (static_cast<unsigned char>(text.back()) & 0xC0) == 0x80) text.pop_back();
-    if (!text.empty() && (static_cast<unsigned char>(text.back()) & 0x80) != 0) text.pop_back();
-    text += "...";
-  }
-  return text;
-}
-
-std::string json_text(const json& value) {
-  if (value.is_number_float() && !std::isfinite(value.get<double>())) return format_number(value.get<double>());
-  // `replace` keeps dump() from throwing on invalid UTF-8 in a value built in
-  // code (the parser itself rejects such strings).
-  return truncate_text(value.dump(-1, ' ', false, json::error_handler_t::replace));
-}
-
 std::string child_path(const std::string& parent, std::string_view key) {
   std::string segment = truncate_text(std::string(key));
   return parent.empty() ? segment : parent + "." + segment;

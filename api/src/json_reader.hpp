@@ -17,6 +17,7 @@
 #include <nlohmann/json.hpp>
 
 #include "flextune/api/enum_names.hpp"
+#include "flextune/api/value_text.hpp"
 #include "flextune/errors.hpp"
 #include "flextune/types.hpp"
 
@@ -24,15 +25,9 @@ namespace flextune::api::detail {
 
 using nlohmann::json;
 
-/// Longest value text in a message (characters); longer texts end in "...".
-inline constexpr std::size_t kMaxValueText = 60;
-
-/// `text` cut to kMaxValueText characters, the cut marked with "...".
-std::string truncate_text(std::string text);
-
-/// The value as compact JSON text, truncated. Non-finite numbers (1e400
-/// parses as inf) are spelled "inf", "-inf", "NaN": JSON would print null.
-std::string json_text(const json& value);
+using api::json_text;
+using api::kMaxValueText;
+using api::truncate_text;
 
 /// "key" below the document, "parent.key" below an object; a key is
 /// truncated like a value so a hostile key cannot blow up a message.

@@ -5,6 +5,7 @@
 #include <set>
 
 #include "flextune/api/document.hpp"
+#include "flextune/api/value_text.hpp"
 
 namespace flextune::server::live {
 
@@ -43,28 +44,17 @@ std::string allowed_keys(const CommandSpec& spec) {
   return names;
 }
 
-/// The value as JSON text for a message, cut to about 60 bytes on a UTF-8
-/// character boundary (a cut inside a character would make the error reply
-/// itself invalid UTF-8, which nlohmann refuses to dump).
-std::string shown(const json& value) {
-  std::string text = value.dump(-1, ' ', false, json::error_handler_t::replace);
-  if (text.size() <= 60) return text;
-  std::size_t cut = 57;
-  while (cut > 0 && (static_cast<unsigned char>(text[cut]) & 0xC0) == 0x80) --cut;  // a continuation byte
-  return text.substr(0, cut) + "...";
-}
-
 std::optional<int> read_integer(const json& message, const char* key, int low, int high, IssueCollector& issues) {
   if (!message.contains(key)) return std::nullopt;
   const json& value = message.at(key);
   const std::string range = "must be an integer in [" + std::to_string(low) + ", " + std::to_string(high) + "]";
   if (!value.is_number()) {
-    issues.add(key, shown(value), range);
+    issues.add(key, api::json_text(value), range);
     return std::nullopt;
   }
   const double number = value.get<double>();
   if (!(number >= low && number <= high) || std::floor(number) != number) {
-    issues.add(key, shown(value), range);
+    issues.add(key, api::json_text(value), range);
     return std::nullopt;
   }
   return static_cast<int>(number);
@@ -80,7 +70,7 @@ std::optional<PlaybackSpeed> read_speed(const json& message, IssueCollector& iss
     const double factor = value.get<double>();
     if (factor >= LiveLimits::kMinSpeed && factor <= LiveLimits::kMaxSpeed) return PlaybackSpeed{false, factor};
   }
-  issues.add("speed", shown(value), rule);
+  issues.add("speed", api::json_text(value), rule);
   return std::nullopt;
 }
 
@@ -89,7 +79,7 @@ std::string read_id(const json& message, IssueCollector* issues) {
   if (!message.contains("id")) return {};
   const json& value = message.at("id");
   if (value.is_string() && value.get<std::string>().size() <= LiveLimits::kMaxIdLength) return value.get<std::string>();
-  if (issues) issues->add("id", shown(value), "must be a string of at most " + std::to_string(LiveLimits::kMaxIdLength) + " characters");
+  if (issues) issues->add("id", api::json_text(value), "must be a string of at most " + std::to_string(LiveLimits::kMaxIdLength) + " characters");
   return {};
 }
 
@@ -124,14 +114,14 @@ LiveCommand parse_live_command(std::string_view text) {
     throw LiveMessageError(e.issues(), {});
   }
   if (!message.is_object()) {
-    throw LiveMessageError({{"(message)", shown(message), "must be a JSON object"}}, {});
+    throw LiveMessageError({{"(message)", api::json_text(message), "must be a JSON object"}}, {});
   }
   IssueCollector issues;
   const std::string id = read_id(message, &issues);
   if (!message.contains("v")) {
     issues.add("v", "(missing)", "is required (the protocol version, " + std::to_string(kProtocolVersion) + ")");
   } else if (message.at("v") != json(kProtocolVersion)) {
-    issues.add("v", shown(message.at("v")), "must be " + std::to_string(kProtocolVersion) + " (the protocol version)");
+    issues.add("v", api::json_text(message.at("v")), "must be " + std::to_string(kProtocolVersion) + " (the protocol version)");
   }
   const CommandSpec* spec = nullptr;
   if (!message.contains("type")) {
@@ -141,7 +131,7 @@ LiveCommand parse_live_command(std::string_view text) {
     for (const auto& candidate : command_specs()) {
       if (type.is_string() && type.get<std::string>() == candidate.name) spec = &candidate;
     }
-    if (!spec) issues.add("type", shown(type), "must be one of: " + type_names());
+    if (!spec) issues.add("type", api::json_text(type), "must be one of: " + type_names());
   }
   throw_if_any(issues, id);
 
@@ -165,12 +155,12 @@ LiveCommand parse_live_command(std::string_view text) {
         if (message.at("scenario").is_object()) {
           command.scenario = message.at("scenario");
         } else {
-          issues.add("scenario", shown(message.at("scenario")), "must be an object (a scenario)");
+          issues.add("scenario", api::json_text(message.at("scenario")), "must be an object (a scenario)");
         }
       } else if (message.at("preset").is_string()) {
         command.preset = message.at("preset").get<std::string>();
       } else {
-        issues.add("preset", shown(message.at("preset")), "must be a string (a preset's name)");
+        issues.add("preset", api::json_text(message.at("preset")), "must be a string (a preset's name)");
       }
       command.speed = read_speed(message, issues);
       command.fps = read_integer(message, "fps", LiveLimits::kMinFps, LiveLimits::kMaxFps, issues);
@@ -182,7 +172,7 @@ LiveCommand parse_live_command(std::string_view text) {
       if (!message.contains("patch")) {
         issues.add("patch", "(missing)", "is required (a JSON Merge Patch of the scenario)");
       } else if (!message.at("patch").is_object()) {
-        issues.add("patch", shown(message.at("patch")), "must be an object (a JSON Merge Patch of the scenario)");
+        issues.add("patch", api::json_text(message.at("patch")), "must be an object (a JSON Merge Patch of the scenario)");
       } else {
         command.patch = message.at("patch");
       }

@@ -2,6 +2,7 @@
 // CSV bodies from the measurement generator come back as the parameters that
 // generated them; bad bodies and queries get problems naming the field.
 #include <cmath>
+#include <string>
 
 #include <gtest/gtest.h>
 
@@ -106,6 +107,13 @@ TEST_F(Identification, BadCsvNamesTheLineAndTheColumn) {
   EXPECT_EQ(p["errors"][0]["limit"], "must be a number");
   const json header = problem(post("/api/v1/identification/geometric", "x,y\n1,2\n"), status::unprocessable_entity);
   EXPECT_TRUE(has_error_field(header, "line 1 (header)")) << header.dump();
+  // A long header of two-byte characters ("é" is C3 A9) is cut between
+  // characters, so the problem is valid UTF-8 with no replacement character.
+  std::string accents;
+  for (int i = 0; i < 100; ++i) accents += "\xC3\xA9";
+  const json cut = problem(post("/api/v1/identification/geometric", accents + "\n1,2\n"), status::unprocessable_entity);
+  const std::string shown = cut["errors"][0]["value"].get<std::string>();
+  EXPECT_EQ(shown, "\"" + accents.substr(0, 56) + "...\"");
   const json ratio = problem(post("/api/v1/identification/modal", "q2_deg,f1_Hz,f2_Hz,zeta1,zeta2\n0,20,80,9.5,\n"),
                              status::unprocessable_entity);
   EXPECT_TRUE(has_error_field(ratio, "line 2, column zeta1")) << ratio.dump();
