@@ -181,16 +181,16 @@ paths:
             text/csv:
               schema: {type: string}
               example: |
-                scenario,label,law,status,max_abs_ex_mm,max_abs_ey_mm,kp1,kp2,kd1,kd2,time_to_precision_s,final_tip_error_m,peak_deflection1_mrad,peak_deflection2_mrad,settling_time_5pct_s
-                paper-table4,Rigid,rigid,ok,0.26703235401093206,0.1756161734232098,169,169,26,26,1.327,4.4489053415673326e-10,0.12911755879141396,0.65965024588021671,0.672
+                scenario,label,law,status,max_abs_ex_mm,max_abs_ey_mm,kp1,kp2,kd1,kd2,time_to_precision_s,time_to_goal_precision_s,final_tip_error_m,peak_deflection1_mrad,peak_deflection2_mrad,settling_time_5pct_s
+                paper-table4,MBC,mbc,ok,7.343081975808019e-07,3.784081381574822e-07,122500,122500,700,700,0,0.81500000000000006,1.1102230246251565e-16,0.12874626473102779,0.65766191453930922,0.67300000000000004
             text/markdown:
               schema: {type: string}
               example: |
                 ### paper-table4
 
-                | law | status | max \|ex\| (mm) | max \|ey\| (mm) | Kp | Kd | time to 1 um (s) | final tip error (m) | peak deflection (mrad) | 5 % settling (s) |
+                | law | status | max \|ex\| (mm) | max \|ey\| (mm) | Kp | Kd | time to 1 um of goal (s) | final tip error (m) | peak deflection (mrad) | 5 % settling (s) |
                 | --- | ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: |
-                | Rigid | ok | 0.267 | 0.1756 | 169 | 26 | 1.327 | 4.449e-10 | 0.1291 / 0.6597 | 0.672 |
+                | MBC | ok | 7.343e-07 | 3.784e-07 | 122500 | 700 | 0.815 | 1.110e-16 | 0.1287 / 0.6577 | 0.673 |
         "400": {$ref: "#/components/responses/BadRequest"}
         "404": {$ref: "#/components/responses/NotFound"}
         "405": {$ref: "#/components/responses/MethodNotAllowed"}
@@ -732,7 +732,7 @@ components:
       type: object
       additionalProperties: false
       required: [scenario, label, law, status, max_abs_ex_mm, max_abs_ey_mm, kp, kd, time_to_precision_s,
-                 final_tip_error_m, peak_deflection_mrad, settling_time_5pct_s]
+                 time_to_goal_precision_s, final_tip_error_m, peak_deflection_mrad, settling_time_5pct_s]
       properties:
         scenario: {type: string}
         label: {type: string}
@@ -743,6 +743,9 @@ components:
         kp: {$ref: "#/components/schemas/Pair"}
         kd: {$ref: "#/components/schemas/Pair"}
         time_to_precision_s: {$ref: "#/components/schemas/NumberOrNull"}
+        time_to_goal_precision_s:
+          $ref: "#/components/schemas/NumberOrNull"
+          description: "Table 4's time for 1 um: when the tip last leaves the precision band around the goal (not the reference)."
         final_tip_error_m: {$ref: "#/components/schemas/NumberOrNull"}
         peak_deflection_mrad: {$ref: "#/components/schemas/Pair"}
         settling_time_5pct_s: {$ref: "#/components/schemas/NumberOrNull"}
@@ -981,17 +984,18 @@ components:
       value:
         rows:
           - scenario: paper-table4
-            label: Rigid
-            law: rigid
+            label: MBC
+            law: mbc
             status: ok
-            max_abs_ex_mm: 0.26703235401093206
-            max_abs_ey_mm: 0.1756161734232098
-            kp: [169.0, 169.0]
-            kd: [26.0, 26.0]
-            time_to_precision_s: 1.327
-            final_tip_error_m: 4.4489053415673326e-10
-            peak_deflection_mrad: [0.12911755879141396, 0.6596502458802167]
-            settling_time_5pct_s: 0.672
+            max_abs_ex_mm: 7.343081975808019e-07
+            max_abs_ey_mm: 3.784081381574822e-07
+            kp: [122500.0, 122500.0]
+            kd: [700.0, 700.0]
+            time_to_precision_s: 0.0
+            time_to_goal_precision_s: 0.8150000000000001
+            final_tip_error_m: 1.1102230246251565e-16
+            peak_deflection_mrad: [0.1287462647310278, 0.6576619145393092]
+            settling_time_5pct_s: 0.673
     SweepRequest:
       value: {scenario: paper-table4, law: MBC, parameter: model_error_percent.damping, from: -20, to: 20, step: 10}
     MinimumTr5Request:

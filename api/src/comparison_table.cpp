@@ -39,7 +39,8 @@ Row header(double band_m) {
           "max |ey| (mm)",
           "Kp",
           "Kd",
-          "time to " + band_text(band_m) + " (s)",
+          // Table 4's "time for 1 um": the band around the goal, not the reference.
+          "time to " + band_text(band_m) + " of goal (s)",
           "final tip error (m)",
           "peak deflection (mrad)",
           "5 % settling (s)"};
@@ -57,7 +58,7 @@ Row row(const LawResult& r) {
           fmt("%.4g", m.max_abs_ey_m * 1e3),
           pair_text("%.6g", r.gains.kp),
           pair_text("%.6g", r.gains.kd),
-          optional_time(m.time_to_precision_s),
+          optional_time(m.time_to_goal_precision_s),
           fmt("%.3e", m.final_tip_error_m),
           pair_text("%.4g", m.peak_deflection_rad * 1e3),
           optional_time(m.settling_time_5pct_s)};

@@ -79,6 +79,7 @@ nlohmann::json table_rows(const std::vector<ComparedScenario>& compared) {
           {"kp", pair_or_null(law.gains.kp)},
           {"kd", pair_or_null(law.gains.kd)},
           {"time_to_precision_s", number_or_null(m.time_to_precision_s)},
+          {"time_to_goal_precision_s", number_or_null(m.time_to_goal_precision_s)},
           {"final_tip_error_m", number_or_null(m.final_tip_error_m)},
           {"peak_deflection_mrad", pair_or_null(m.peak_deflection_rad, kRadiansToMilliradians)},
           {"settling_time_5pct_s", number_or_null(m.settling_time_5pct_s)},
@@ -104,13 +105,14 @@ std::string csv_text(const std::string& text) {
 
 std::string table_csv(const nlohmann::json& rows) {
   std::string csv =
-      "scenario,label,law,status,max_abs_ex_mm,max_abs_ey_mm,kp1,kp2,kd1,kd2,time_to_precision_s,final_tip_error_m,"
-      "peak_deflection1_mrad,peak_deflection2_mrad,settling_time_5pct_s\r\n";
+      "scenario,label,law,status,max_abs_ex_mm,max_abs_ey_mm,kp1,kp2,kd1,kd2,time_to_precision_s,"
+      "time_to_goal_precision_s,final_tip_error_m,peak_deflection1_mrad,peak_deflection2_mrad,settling_time_5pct_s\r\n";
   for (const auto& r : rows) {
     csv += csv_text(r["scenario"]) + "," + csv_text(r["label"]) + "," + csv_text(r["law"]) + "," +
            csv_text(r["status"]) + "," + csv_number(r["max_abs_ex_mm"]) + "," + csv_number(r["max_abs_ey_mm"]) + "," +
            csv_number(r["kp"][0]) + "," + csv_number(r["kp"][1]) + "," + csv_number(r["kd"][0]) + "," +
            csv_number(r["kd"][1]) + "," + csv_number(r["time_to_precision_s"]) + "," +
+           csv_number(r["time_to_goal_precision_s"]) + "," +
            csv_number(r["final_tip_error_m"]) + "," + csv_number(r["peak_deflection_mrad"][0]) + "," +
            csv_number(r["peak_deflection_mrad"][1]) + "," + csv_number(r["settling_time_5pct_s"]) + "\r\n";
   }

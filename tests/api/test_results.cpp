@@ -56,6 +56,7 @@ SimulationResult hand_made_result() {
   mbc.metrics.mean_abs_joint_error_rad = {1e-4, 2e-4};
   mbc.metrics.std_joint_error_rad = {3e-5, 4e-5};
   mbc.metrics.time_to_precision_s = 0.913;
+  mbc.metrics.time_to_goal_precision_s = 0.934;
   mbc.metrics.final_tip_error_m = 1e-9;
   mbc.metrics.peak_deflection_rad = {1.5e-3, 2.5e-3};
   mbc.metrics.settling_time_5pct_s = 0.7;
@@ -173,7 +174,7 @@ LawResult poisoned(double value) {
   LawMetrics& m = r.metrics;
   m.max_abs_ex_m = m.max_abs_ey_m = m.mean_tip_error_m = m.std_tip_error_m = m.final_tip_error_m = value;
   m.mean_abs_joint_error_rad = m.std_joint_error_rad = m.peak_deflection_rad = Vec2::Constant(value);
-  m.time_to_precision_s = value;
+  m.time_to_precision_s = m.time_to_goal_precision_s = value;
   m.settling_time_5pct_s = value;
   r.wall_time_s = value;
   for (auto& s : r.series) {
@@ -327,18 +328,18 @@ TEST(ComparisonTable, MarkdownHasTheColumnsOfTable4) {
   const auto lines = lines_of(table);
   ASSERT_EQ(lines.size(), 4u) << table;
   EXPECT_EQ(lines[0],
-            "| law | status | max \\|ex\\| (mm) | max \\|ey\\| (mm) | Kp | Kd | time to 1 um (s) | final tip error (m) "
+            "| law | status | max \\|ex\\| (mm) | max \\|ey\\| (mm) | Kp | Kd | time to 1 um of goal (s) | final tip error (m) "
             "| peak deflection (mrad) | 5 % settling (s) |");
   EXPECT_EQ(lines[1], "| --- | ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: |");
-  EXPECT_EQ(lines[2], "| MBC | ok | 1.1 | 0.58 | 122500 | 700 | 0.913 | 1.000e-09 | 1.5 / 2.5 | 0.7 |");
+  EXPECT_EQ(lines[2], "| MBC | ok | 1.1 | 0.58 | 122500 | 700 | 0.934 | 1.000e-09 | 1.5 / 2.5 | 0.7 |");
   EXPECT_EQ(lines[3],
             "| Feedforward, sampled | diverged at 0.0123 s | 60 | 0 | 4441 / 4000 | 184 / 150 | never | 0.000e+00 | 0 | "
             "never |");
 }
 
 TEST(ComparisonTable, TheBandNamesTheColumn) {
-  EXPECT_NE(comparison_table_markdown(hand_made_result(), 5e-5).find("| time to 50 um (s) |"), std::string::npos);
-  EXPECT_NE(comparison_table_text(hand_made_result(), 1e-3).find("time to 1 mm (s)"), std::string::npos);
+  EXPECT_NE(comparison_table_markdown(hand_made_result(), 5e-5).find("| time to 50 um of goal (s) |"), std::string::npos);
+  EXPECT_NE(comparison_table_text(hand_made_result(), 1e-3).find("time to 1 mm of goal (s)"), std::string::npos);
 }
 
 TEST(ComparisonTable, MarkdownEscapesPipesInLabels) {

@@ -1,6 +1,7 @@
 // The comparison of the paper's Table 4, one row per law: max |ex| and
-// max |ey| (mm), the gains Kp and Kd, time to stay within the precision band
-// (s, or "never"), final tip error (m), plus the status, the peak deflection
+// max |ey| (mm), the gains Kp and Kd, time after which the tip stays within
+// the precision band around the goal (s, or "never": the paper's "time for
+// 1 um"), final tip error (m), plus the status, the peak deflection
 // per joint (mrad) and the 5 % settling time (s).
 #pragma once
 
@@ -11,7 +12,7 @@
 namespace flextune::api {
 
 /// A Markdown table. `precision_band_m` only names the time-to-precision
-/// column ("time to 1 um (s)"): the metric itself was computed with the
+/// column ("time to 1 um of goal (s)"): the metric itself was computed with the
 /// scenario's band, which SimulationResult does not carry.
 std::string comparison_table_markdown(const SimulationResult& result, double precision_band_m = 1e-6);
 
