@@ -75,7 +75,11 @@ void HttpSession::upgrade_to_live() {
 }
 
 void HttpSession::dispatch_request() {
-  switch (work_kind(request_)) {
+  // Without the token the router answers 401 at once, here: a refused
+  // request must not wait for (or take) a simulation slot or a worker.
+  // Every request that would leave the I/O thread is under /api.
+  const Work kind = has_valid_token(request_, context_.settings) ? work_kind(request_) : Work::io_thread;
+  switch (kind) {
     case Work::io_thread:
       return send(handle_request(request_, context_));
     case Work::blocking:

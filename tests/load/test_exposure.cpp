@@ -40,11 +40,6 @@ TEST(Exposure, ExposeNeedsAToken) {
   EXPECT_EQ(short_token.stderr_text.find("abc"), std::string::npos) << "the token must not be echoed";
 }
 
-Request with_authorization(Request request, const std::string& value) {
-  request.set(http::field::authorization, value);
-  return request;
-}
-
 void expect_refused(unsigned short port, Request request) {
   Connection c(port);
   const Response r = c.round_trip(std::move(request));

@@ -2,7 +2,10 @@
 // every endpoint over the wire, the limits only a connection can show (body
 // size, concurrency, timeouts), restarts and concurrent conditional PUTs.
 #include <atomic>
+#include <chrono>
+#include <filesystem>
 #include <future>
+#include <thread>
 #include <vector>
 
 #include <boost/asio/connect.hpp>
@@ -101,24 +104,35 @@ TEST(LiveServer, BodyOverOneMebibyteIs413) {
   EXPECT_EQ(send(server.port(), verb::get, "/api/v1/health").result(), status::ok);
 }
 
-TEST(LiveServer, BeyondTheSimulationCapIs429) {
-  TemporaryDirectory data;
-  ServerSettings settings = test_settings(data.path());
+/// One simulation slot, and a budget (s) that bounds the slow run below.
+ServerSettings one_slot_settings(const std::filesystem::path& data) {
+  ServerSettings settings = test_settings(data);
   settings.max_concurrent_simulations = 1;
-  settings.simulation_budget_s = 1.5;  // bounds the slow run below (s)
-  LiveServer server(settings);
-  // A long sampled run: 60 s at 10 kHz takes far longer than the budget.
+  settings.simulation_budget_s = 1.5;
+  return settings;
+}
+
+/// Starts a run that holds the server's only slot until the budget ends it
+/// (60 s sampled at 10 kHz takes far longer) and returns once it holds it.
+std::future<Response> hold_the_only_slot(unsigned short port, const std::string& authorization = "") {
   json slow = json::parse(preset_text("paper-table4-sampled"));
   slow["duration_s"] = 60;
   slow["laws"] = json::array({slow["laws"][0]});
-  auto first = std::async(std::launch::async, [&] {
-    return send(server.port(), verb::post, "/api/v1/simulations?points=0", slow.dump());
+  auto run = std::async(std::launch::async, [port, authorization, body = slow.dump()] {
+    return send_request(port, with_authorization(make_request(verb::post, "/api/v1/simulations?points=0", body), authorization));
   });
-  // Wait until the first holds the only slot.
   for (int i = 0; i < 200; ++i) {
-    if (body_json(send(server.port(), verb::get, "/api/v1/health"))["simulations_in_progress"] == 1) break;
+    const Response health = send_request(port, with_authorization(make_request(verb::get, "/api/v1/health"), authorization));
+    if (body_json(health)["simulations_in_progress"] == 1) break;
     std::this_thread::sleep_for(std::chrono::milliseconds(5));
   }
+  return run;
+}
+
+TEST(LiveServer, BeyondTheSimulationCapIs429) {
+  TemporaryDirectory data;
+  LiveServer server(one_slot_settings(data.path()));
+  auto first = hold_the_only_slot(server.port());
   const Response refused = send(server.port(), verb::post, "/api/v1/simulations?points=0", scenario_text(0.9));
   EXPECT_EQ(refused.result(), status::too_many_requests);
   EXPECT_EQ(std::string(refused[http::field::retry_after]), "1");
@@ -127,6 +141,20 @@ TEST(LiveServer, BeyondTheSimulationCapIs429) {
   ASSERT_EQ(slow_result.result(), status::ok);
   EXPECT_EQ(body_json(slow_result)["laws"][0]["status"], "diverged");  // ended by the budget
   EXPECT_EQ(send(server.port(), verb::post, "/api/v1/simulations?points=0", scenario_text(0.9)).result(), status::ok);
+}
+
+TEST(LiveServer, WithoutTheTokenASimulationIsRefusedBeforeItWaitsForASlot) {
+  // 401, not 429: a caller without the token learns nothing of the load,
+  // and never takes a slot or a worker.
+  constexpr const char* kToken = "slot-test-token-0123456789";
+  TemporaryDirectory data;
+  ServerSettings settings = one_slot_settings(data.path());
+  settings.access_token = kToken;
+  LiveServer server(settings);
+  auto first = hold_the_only_slot(server.port(), std::string("Bearer ") + kToken);
+  const Response refused = send(server.port(), verb::post, "/api/v1/simulations?points=0", scenario_text(0.9));
+  EXPECT_EQ(refused.result(), status::unauthorized) << refused.body();
+  EXPECT_EQ(first.get().result(), status::ok);
 }
 
 TEST(LiveServer, AnIdleConnectionIsClosedAfterTheReadTimeout) {

@@ -43,6 +43,11 @@ Request make_request(http::verb method, const std::string& target, const std::st
   return request;
 }
 
+Request with_authorization(Request request, const std::string& authorization) {
+  if (!authorization.empty()) request.set(http::field::authorization, authorization);
+  return request;
+}
+
 std::string preset_text(const std::string& name) {
   std::ifstream in(std::filesystem::path(FLEXTUNE_PRESET_DIR) / (name + ".json"));
   std::ostringstream text;

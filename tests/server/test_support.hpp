@@ -33,6 +33,9 @@ ServerSettings test_settings(const std::filesystem::path& data_dir);
 Request make_request(http::verb method, const std::string& target, const std::string& body = "",
                      const std::string& content_type = "application/json");
 
+/// `request` with "Authorization: <authorization>" (unchanged when empty).
+Request with_authorization(Request request, const std::string& authorization);
+
 /// The text of presets/<name>.json.
 std::string preset_text(const std::string& name);
 
