@@ -12,8 +12,8 @@ target_link_libraries(flextune_table5_benchmark PRIVATE flextune_api flextune_re
 # Live sessions against the real binary (docs/benchmarks.md, "Live dashboard").
 add_executable(flextune_live_benchmark live_benchmark.cpp ${PROJECT_SOURCE_DIR}/tests/server/live_client.cpp
                ${PROJECT_SOURCE_DIR}/tests/server/http_client.cpp ${PROJECT_SOURCE_DIR}/tests/server/test_support.cpp
-               ${PROJECT_SOURCE_DIR}/tests/load/server_process.cpp)
-target_include_directories(flextune_live_benchmark PRIVATE ${PROJECT_SOURCE_DIR}/tests/server ${PROJECT_SOURCE_DIR}/tests/load)
+               ${PROJECT_SOURCE_DIR}/tests/server/server_process.cpp)
+target_include_directories(flextune_live_benchmark PRIVATE ${PROJECT_SOURCE_DIR}/tests/server)
 target_compile_definitions(flextune_live_benchmark PRIVATE FLEXTUNE_PRESET_DIR="${PROJECT_SOURCE_DIR}/presets"
                            FLEXTUNE_WEB_DIR="${PROJECT_SOURCE_DIR}/web" FLEXTUNE_BINARY="$<TARGET_FILE:flextune>")
 target_link_libraries(flextune_live_benchmark PRIVATE flextune_server CLI11::CLI11 flextune_warnings)

@@ -7,9 +7,9 @@ add_executable(flextune_fault_tests
   ${PROJECT_SOURCE_DIR}/tests/server/test_support.cpp  # the server suite's fixtures
   ${PROJECT_SOURCE_DIR}/tests/server/http_client.cpp
   ${PROJECT_SOURCE_DIR}/tests/server/live_client.cpp
+  ${PROJECT_SOURCE_DIR}/tests/server/server_process.cpp
   connection.cpp
   fault_support.cpp
-  server_process.cpp
   test_concurrency.cpp
   test_crash_restart.cpp
   test_disconnects.cpp

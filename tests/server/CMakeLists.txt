@@ -5,6 +5,7 @@ add_executable(flextune_server_tests
   ${PROJECT_SOURCE_DIR}/tests/api/schema_validator.cpp  # the api suite's JSON Schema checker
   http_client.cpp
   live_client.cpp
+  server_process.cpp
   test_handlers.cpp
   test_identification.cpp
   test_live_protocol.cpp

@@ -1,16 +1,10 @@
 // The flextune binary as a user runs it: `flextune serve --port 0` prints its
 // address, stops cleanly on SIGTERM, and a kill -9 in the middle of a stream
 // of preset writes leaves every preset file whole and valid.
-#include <fcntl.h>
 #include <signal.h>
 #include <sys/wait.h>
-#include <unistd.h>
 
 #include <atomic>
-#include <cstdio>
-#include <fstream>
-#include <regex>
-#include <sstream>
 #include <thread>
 #include <vector>
 
@@ -20,6 +14,7 @@
 #include "flextune/api/robot_directory.hpp"
 #include "flextune/api/scenario_json.hpp"
 #include "http_client.hpp"
+#include "server_process.hpp"
 #include "test_support.hpp"
 
 namespace flextune::server::test {
@@ -28,65 +23,6 @@ namespace {
 using nlohmann::json;
 using http::status;
 using http::verb;
-
-/// `flextune serve` in a child process on a free port; SIGKILLed on destruction
-/// if still running.
-class ServerProcess {
- public:
-  explicit ServerProcess(const std::filesystem::path& data_dir) {
-    int out[2];
-    if (::pipe(out) != 0) throw std::runtime_error("pipe failed");
-    pid_ = ::fork();
-    if (pid_ == 0) {
-      ::dup2(out[1], STDOUT_FILENO);
-      ::close(out[0]);
-      ::close(out[1]);
-      const std::string data = data_dir.string();
-      ::execl(FLEXTUNE_BINARY, FLEXTUNE_BINARY, "serve", "--port", "0", "--threads", "2", "--quiet", "--data-dir",
-              data.c_str(), static_cast<char*>(nullptr));
-      ::_exit(127);
-    }
-    ::close(out[1]);
-    // The first line names the address: "FlexTune serving http://127.0.0.1:PORT/".
-    std::string line;
-    char c = 0;
-    while (::read(out[0], &c, 1) == 1 && c != '\n') line += c;
-    ::close(out[0]);
-    std::smatch match;
-    if (!std::regex_search(line, match, std::regex(R"(^FlexTune serving http://127\.0\.0\.1:(\d+)/$)"))) {
-      throw std::runtime_error("unexpected first line: " + line);
-    }
-    port_ = static_cast<unsigned short>(std::stoi(match[1]));
-  }
-  ~ServerProcess() {
-    if (pid_ > 0) {
-      ::kill(pid_, SIGKILL);
-      ::waitpid(pid_, nullptr, 0);
-    }
-  }
-  ServerProcess(const ServerProcess&) = delete;
-  ServerProcess& operator=(const ServerProcess&) = delete;
-
-  [[nodiscard]] unsigned short port() const { return port_; }
-
-  /// Sends `signal` and waits (at most 10 s) for the exit; returns the wait status.
-  int signal_and_wait(int signal) {
-    ::kill(pid_, signal);
-    int wait_status = 0;
-    for (int i = 0; i < 1000; ++i) {
-      if (::waitpid(pid_, &wait_status, WNOHANG) == pid_) {
-        pid_ = -1;
-        return wait_status;
-      }
-      std::this_thread::sleep_for(std::chrono::milliseconds(10));
-    }
-    throw std::runtime_error("the server did not exit within 10 s");
-  }
-
- private:
-  pid_t pid_ = -1;
-  unsigned short port_ = 0;
-};
 
 std::string scenario_text(double duration_s, const std::string& description) {
   json scenario = json::parse(preset_text("paper-table4"));
@@ -98,7 +34,7 @@ std::string scenario_text(double duration_s, const std::string& description) {
 
 TEST(ServerProcess, PrintsItsAddressAndStopsCleanlyOnSigterm) {
   TemporaryDirectory data;
-  ServerProcess server(data.path());
+  ServerProcess server(data.path(), {"--threads", "2"});
   EXPECT_EQ(send(server.port(), verb::get, "/api/v1/health").result(), status::ok);
   const int wait_status = server.signal_and_wait(SIGTERM);
   ASSERT_TRUE(WIFEXITED(wait_status));
@@ -107,7 +43,7 @@ TEST(ServerProcess, PrintsItsAddressAndStopsCleanlyOnSigterm) {
 
 TEST(ServerProcess, StopsCleanlyOnSigint) {
   TemporaryDirectory data;
-  ServerProcess server(data.path());
+  ServerProcess server(data.path(), {"--threads", "2"});
   const int wait_status = server.signal_and_wait(SIGINT);
   ASSERT_TRUE(WIFEXITED(wait_status));
   EXPECT_EQ(WEXITSTATUS(wait_status), 0);
@@ -118,7 +54,7 @@ TEST(ServerProcess, KillNineDuringWritesLeavesEveryPresetValid) {
   constexpr int kWriters = 4;
   std::atomic<int> acknowledged{0};
   {
-    ServerProcess server(data.path());
+    ServerProcess server(data.path(), {"--threads", "2"});
     std::atomic<bool> stop{false};
     std::vector<std::thread> writers;
     for (int w = 0; w < kWriters; ++w) {
@@ -157,7 +93,7 @@ TEST(ServerProcess, KillNineDuringWritesLeavesEveryPresetValid) {
   EXPECT_LE(names.size(), static_cast<std::size_t>(kWriters));
 
   // A restart serves each of them (and clears any leftover temporary file).
-  ServerProcess again(data.path());
+  ServerProcess again(data.path(), {"--threads", "2"});
   for (const auto& name : names) {
     const Response r = send(again.port(), verb::get, "/api/v1/presets/" + name);
     ASSERT_EQ(r.result(), status::ok);
