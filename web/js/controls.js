@@ -1,5 +1,5 @@
 // The scenario controls: laws (tr5% with the derived gains, or manual
-// gains), model errors, timing, motor inertia, the move (with a reachability
+// gains), model errors, timing (with the run's duration), motor inertia, the move (with a reachability
 // check) and the playback speed. Every edit goes through ScenarioState and
 // hands its patch to `on_patch`; the caller debounces and sends it.
 import { el, number_field, read_number, select_field } from "./dom.js";
@@ -132,6 +132,11 @@ export class Controls {
       this.state_.get("timing.mode"));
     const rate = number_field("timing-rate", "Rate", "Hz", input_text(this.state_.get("timing.rate_Hz")), { min: 10, max: 1e6, step: 100 });
     const delay = number_field("timing-delay", "Delay", "samples", input_text(this.state_.get("timing.delay_samples")), { min: 0, max: 1000, step: 1 });
+    // The simulated time (s). The move's own length comes from the robot's
+    // limits; a run shorter than it ends before the goal, and the run line
+    // above the charts shows both.
+    const duration = number_field("duration", "Duration", "s", input_text(this.state_.get("duration_s")),
+      { min: 0.01, max: 60, step: 0.1, hint: "simulated time, the move included" });
     const sync = () => {
       const sampled = mode.select.value === "sampled";
       rate.input.disabled = !sampled;
@@ -155,7 +160,11 @@ export class Controls {
       const value = read_number(delay.input);
       if (value !== null) this.emit_(this.state_.set("timing.delay_samples", Math.round(value)));
     });
-    section.append(mode.row, rate.row, delay.row);
+    duration.input.addEventListener("input", () => {
+      const value = read_number(duration.input);
+      if (value !== null) this.emit_(this.state_.set("duration_s", value));
+    });
+    section.append(duration.row, mode.row, rate.row, delay.row);
     return section;
   }
 

@@ -1,7 +1,8 @@
 // The controls beyond tr5%: a Cartesian move with its reachability check
 // (an unreachable goal is flagged in the page and refused by the server,
 // the run going on), the linear view, and the overlays: the finished run
-// kept behind the live one, and a saved preset's run from /api/v1/comparisons.
+// kept behind the live one, and a saved preset's run from /api/v1/comparisons;
+// the run's duration, refused beyond the live limit.
 import { check, run_case } from "./harness.mjs";
 import { open_dashboard, wait_finished } from "./steps.mjs";
 
@@ -62,4 +63,17 @@ run_case("controls_overlay", async ({ server, page, shot }) => {
   check(!/log/.test(caption), `caption in linear view: ${caption}`);
   await page.waitForTimeout(200);
   await shot("linear-view-overlay.png", { clip: { x: 300, y: 100, width: 1100, height: 650 } });
+
+  // The run's duration: beyond what a live run holds it is refused, naming
+  // the field; a shorter one plays.
+  await page.fill("#duration", "45");
+  await page.waitForSelector("#errors:not([hidden])", { timeout: 10000 });
+  const long_error = await page.textContent("#errors");
+  check(/duration_s/.test(long_error), `the server's error does not name duration_s: ${long_error}`);
+  console.log(`refused duration: ${long_error.replace(/\s+/g, " ").slice(0, 200)}`);
+  await page.fill("#duration", "1.5");
+  await page.waitForSelector("#errors[hidden]", { state: "attached", timeout: 10000 });
+  await page.waitForFunction(() => /simulated for 1\.5 s/.test(document.querySelector("#run-info").textContent), null,
+    { timeout: 10000 });
+  await wait_finished(page, 25000);
 });
