@@ -4,7 +4,7 @@
 // down to the 1 um precision band is visible; the band is a dashed line on
 // the Cartesian charts. A pinned run ("overlay") is drawn dashed and paler.
 import uPlot from "../node_modules/uplot/dist/uPlot.esm.js";
-import { law_color } from "./law_colors.js";
+import { law_color, overlay_law_color } from "./law_colors.js";
 import { join_tables } from "./run_data.js";
 import { format_number } from "./format.js";
 
@@ -117,7 +117,8 @@ export class ErrorCharts {
       }));
       if (this.overlay_) {
         this.overlay_.run.labels().forEach((label, i) => series.push({
-          label: `${label} (${this.overlay_.name})`, stroke: law_color(i) + "80", width: 1.2, dash: [6, 4],
+          label: `${label} (${this.overlay_.name})`, stroke: overlay_law_color(labels, label, i) + "80", width: 1.2,
+          dash: [6, 4],
           spanGaps: true, points: { show: false }, value: (u, v) => (v === null ? "–" : format_number(v, 3)),
         }));
       }
