@@ -44,6 +44,22 @@ target_compile_options(flextune_warnings INTERFACE -Wall -Wextra -Wpedantic -Wsh
                        $<$<CXX_COMPILER_ID:GNU>:-Wno-restrict>
                        -Werror)
 
+# Precompiled third-party headers, one set per target (PRIVATE: nothing
+# propagates). A server or test file parses Beast, Asio, nlohmann and
+# GoogleTest for 10 to 20 s on the CI machine before any of its own code, so
+# each target parses them once instead. Only Debian's headers go in;
+# FLEXTUNE_PCH=OFF builds as before (and shows a missing include).
+option(FLEXTUNE_PCH "Precompile the heavy third-party headers of each target" ON)
+set(FLEXTUNE_PCH_CORE <Eigen/Dense>)
+set(FLEXTUNE_PCH_API ${FLEXTUNE_PCH_CORE} <nlohmann/json.hpp>)
+set(FLEXTUNE_PCH_SERVER ${FLEXTUNE_PCH_API} <boost/beast/core.hpp> <boost/beast/http.hpp> <boost/beast/websocket.hpp>
+    <boost/asio/thread_pool.hpp> <spdlog/spdlog.h>)
+function(flextune_precompile target)
+  if(FLEXTUNE_PCH)
+    target_precompile_headers(${target} PRIVATE ${ARGN})
+  endif()
+endfunction()
+
 add_subdirectory(core)
 add_subdirectory(api)
 add_subdirectory(server)

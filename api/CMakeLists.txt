@@ -22,5 +22,6 @@ target_include_directories(flextune_api PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/inclu
 target_link_libraries(flextune_api
   PUBLIC flextune_core nlohmann_json::nlohmann_json
   PRIVATE flextune_warnings)
+flextune_precompile(flextune_api ${FLEXTUNE_PCH_API})
 # Where the schema files live, for tests and tools that check documents.
 set(FLEXTUNE_SCHEMA_DIR ${CMAKE_CURRENT_SOURCE_DIR}/schemas CACHE INTERNAL "JSON Schemas of the API")

@@ -35,3 +35,4 @@ target_link_libraries(flextune_core
   PRIVATE Boost::headers Threads::Threads
   PRIVATE SUNDIALS::cvode_shared SUNDIALS::nvecserial_shared SUNDIALS::sunmatrixdense_shared
           SUNDIALS::sunlinsoldense_shared flextune_warnings)
+flextune_precompile(flextune_core ${FLEXTUNE_PCH_CORE})

@@ -42,5 +42,6 @@ target_include_directories(flextune_server PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/in
 target_link_libraries(flextune_server
   PUBLIC flextune_api Boost::headers spdlog::spdlog Threads::Threads
   PRIVATE flextune_warnings)
+flextune_precompile(flextune_server ${FLEXTUNE_PCH_SERVER})
 # Where the web front end lives, for the default of `flextune serve --web-dir`.
 set(FLEXTUNE_WEB_DIR ${PROJECT_SOURCE_DIR}/web CACHE INTERNAL "Static files served by flextune serve")

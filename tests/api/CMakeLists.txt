@@ -13,6 +13,7 @@ add_executable(flextune_api_tests
   test_schemas.cpp
 )
 target_link_libraries(flextune_api_tests PRIVATE flextune_api flextune_warnings GTest::gtest_main)
+flextune_precompile(flextune_api_tests ${FLEXTUNE_PCH_API} <gtest/gtest.h>)
 target_compile_definitions(flextune_api_tests PRIVATE
   FLEXTUNE_SCHEMA_DIR="${PROJECT_SOURCE_DIR}/api/schemas"
   FLEXTUNE_PRESET_DIR="${PROJECT_SOURCE_DIR}/presets"

@@ -8,6 +8,7 @@ add_executable(flextune_identification_tests
 )
 target_include_directories(flextune_identification_tests PRIVATE ${PROJECT_SOURCE_DIR}/tests/core)
 target_link_libraries(flextune_identification_tests PRIVATE flextune_core flextune_warnings GTest::gtest_main)
+flextune_precompile(flextune_identification_tests ${FLEXTUNE_PCH_CORE} <gtest/gtest.h>)
 # Test names get an "identification." prefix so `ctest -R identification` selects this suite.
 gtest_discover_tests(flextune_identification_tests TEST_PREFIX "identification." DISCOVERY_TIMEOUT 60)
 

@@ -21,6 +21,7 @@ add_executable(flextune_fault_tests
 )
 target_include_directories(flextune_fault_tests PRIVATE ${PROJECT_SOURCE_DIR}/tests/server)
 target_link_libraries(flextune_fault_tests PRIVATE flextune_server flextune_warnings GTest::gtest_main)
+flextune_precompile(flextune_fault_tests ${FLEXTUNE_PCH_SERVER} <gtest/gtest.h>)
 target_compile_definitions(flextune_fault_tests PRIVATE
   FLEXTUNE_PRESET_DIR="${PROJECT_SOURCE_DIR}/presets"
   FLEXTUNE_WEB_DIR="${PROJECT_SOURCE_DIR}/web"

@@ -17,6 +17,7 @@ add_executable(flextune_server_tests
   test_support.cpp
 )
 target_link_libraries(flextune_server_tests PRIVATE flextune_server flextune_warnings GTest::gtest_main)
+flextune_precompile(flextune_server_tests ${FLEXTUNE_PCH_SERVER} <gtest/gtest.h>)
 target_compile_definitions(flextune_server_tests PRIVATE
   FLEXTUNE_PRESET_DIR="${PROJECT_SOURCE_DIR}/presets"
   FLEXTUNE_WEB_DIR="${PROJECT_SOURCE_DIR}/web"
