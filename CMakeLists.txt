@@ -47,9 +47,12 @@ target_compile_options(flextune_warnings INTERFACE -Wall -Wextra -Wpedantic -Wsh
 # Precompiled third-party headers, one set per target (PRIVATE: nothing
 # propagates). A server or test file parses Beast, Asio, nlohmann and
 # GoogleTest for 10 to 20 s on the CI machine before any of its own code, so
-# each target parses them once instead. Only Debian's headers go in;
-# FLEXTUNE_PCH=OFF builds as before (and shows a missing include).
-option(FLEXTUNE_PCH "Precompile the heavy third-party headers of each target" ON)
+# each target parses them once instead. Only Debian's headers go in.
+# scripts/harden turns it on for the clang build. Off by default: the GCC
+# build stays the one that shows a missing include, and GCC 12 with these
+# headers precompiled gives a false -Warray-bounds on std::string (as in GCC
+# bug 105329) in dynamic_identification.cpp.
+option(FLEXTUNE_PCH "Precompile the heavy third-party headers of each target" OFF)
 set(FLEXTUNE_PCH_CORE <Eigen/Dense>)
 set(FLEXTUNE_PCH_API ${FLEXTUNE_PCH_CORE} <nlohmann/json.hpp>)
 set(FLEXTUNE_PCH_SERVER ${FLEXTUNE_PCH_API} <boost/beast/core.hpp> <boost/beast/http.hpp> <boost/beast/websocket.hpp>
