@@ -54,7 +54,15 @@ void check_scenario(const nlohmann::json& document, const live::LiveCommand& com
     return;
   }
   const live::PlaybackSpeed speed = command.speed.value_or(live::PlaybackSpeed{});
-  check_frame(live::started_message(1, command.id, document, scenario, speed, false), "started_message");
+  try {
+    check_frame(live::started_message(1, command.id, document, scenario, speed, false), "started_message");
+  } catch (const ValidationError& e) {
+    // A valid scenario whose gains cannot be resolved (eq. 10 gives Kd < 0
+    // for a long feedforward tr5): LivePlayer catches this and replies with
+    // an error, keeping the run in force (server.LiveProtocol tests it).
+    check_frame(live::error_message(command.id, "Invalid update", "the gains cannot be resolved", e.issues()),
+                "error_message(gains)");
+  }
 }
 
 }  // namespace

@@ -188,6 +188,14 @@ TEST_F(LivePlayerTest, AValidUpdateRestartsAndABadOneLeavesTheRunAlone) {
   EXPECT_EQ(bad[0]["in_reply_to"], "u1");
   EXPECT_EQ(bad[0]["errors"][0]["field"], "laws[0].tr5_s");
   EXPECT_EQ(player_.run_number(), 1);
+  // A valid scenario whose gains cannot be resolved (eq. 10: Kd < 0 for a
+  // feedforward tr5 of 100 s; fuzz_live's input): an error, the run goes on.
+  const auto no_gains = command(
+      R"({"v": 1, "type": "update", "id": "u3", "patch": {"laws": [{"law": "feedforward_pd", "tr5_s": 100}]}})");
+  ASSERT_EQ(no_gains.size(), 1u);
+  EXPECT_EQ(no_gains[0]["type"], "error");
+  EXPECT_EQ(no_gains[0]["errors"][0]["field"], "laws[0].tr5_s");
+  EXPECT_EQ(player_.run_number(), 1);
 
   const auto good = command(R"({"v": 1, "type": "update", "id": "u2", "patch": {"model_error_percent": {"stiffness": -10}}})");
   ASSERT_EQ(good.size(), 1u);
