@@ -20,9 +20,10 @@ if(TARGET flextune)
   set_tests_properties(identification.cli_examples PROPERTIES TIMEOUT 120)
 endif()
 
-# The dashboard's identification page in a browser (Debian's chromium via the
-# harness of tests/web/e2e, which scripts/setup installs).
-if(TARGET flextune AND EXISTS ${PROJECT_SOURCE_DIR}/tests/web/e2e/harness.mjs)
+# The dashboard's identification page in a browser: Debian's chromium through
+# tests/web's playwright-core (scripts/setup installs both); the script is
+# self-contained otherwise. Screenshots: build/web-screenshots/identify-*.png.
+if(TARGET flextune AND EXISTS ${PROJECT_SOURCE_DIR}/tests/web/package.json)
   find_program(FLEXTUNE_NODE node REQUIRED)
   add_test(NAME identification.web_page
            COMMAND ${FLEXTUNE_NODE} ${CMAKE_CURRENT_SOURCE_DIR}/identify_page.mjs
