@@ -1,13 +1,17 @@
-// The samples of one run as the page received them, frame by frame, kept as
-// one table with a shared time column (what uPlot draws): no DOM.
-//
-// Each law's samples in a frame are decimated on their own, so the laws'
-// times differ. A frame's columns are merged on the union of their times,
-// a law without a sample at a time getting null there (uPlot leaves a gap
-// or, with spanGaps, joins across it).
+// The samples of one run as the page received them, one buffer per law: no
+// DOM. The live protocol decimates each law on its own and lets a frame's
+// laws cover different spans (api/live-protocol.md), so a law's samples are
+// appended after that law's own last time, never after another law's: the
+// page holds exactly what the server sent for each law. The charts draw the
+// laws on the union of their times (joined()), with nulls where a law has no
+// sample, which uPlot joins across (spanGaps).
 
-/** The per-law quantities the page keeps, as named in the protocol's `samples`. */
-export const kQuantities = Object.freeze(["e1_rad", "e2_rad", "ex_m", "ey_m"]);
+/** Every per-sample column the page keeps, in the REST API's series order (api/src/series_columns.cpp). */
+export const kColumns = Object.freeze([
+  "qd1_rad", "qd2_rad", "q1_rad", "q2_rad", "qe1_rad", "qe2_rad", "qe_est1_rad", "qe_est2_rad",
+  "deflection1_rad", "deflection2_rad", "xd_m", "yd_m", "x_m", "y_m", "ex_m", "ey_m", "e1_rad", "e2_rad",
+  "torque1_N_m", "torque2_N_m",
+]);
 
 /**
  * Joins tables that each have a sorted time column: `tables[k] = {t: [..],
@@ -25,7 +29,6 @@ export function join_tables(tables) {
   for (const table of tables) {
     const aligned = table.columns.map(() => new Array(t.length).fill(null));
     for (let i = 0; i < table.t.length; ++i) {
-      // Binary search: a table need not be sorted for this to stay bounded.
       const row = lower_bound(t, table.t[i]);
       if (t[row] !== table.t[i]) continue;
       table.columns.forEach((column, c) => { aligned[c][row] = finite_or_null(column[i]); });
@@ -35,7 +38,8 @@ export function join_tables(tables) {
   return { t, columns };
 }
 
-function lower_bound(sorted, value) {
+/** The first index of `sorted` whose value is not below `value`. */
+export function lower_bound(sorted, value) {
   let lo = 0;
   let hi = sorted.length;
   while (lo < hi) {
@@ -50,99 +54,169 @@ function finite_or_null(value) {
   return typeof value === "number" && Number.isFinite(value) ? value : null;
 }
 
-/** The samples of one run: per law, the quantities of kQuantities, on a shared time column. */
+/** One law's samples: its own strictly increasing time column and the columns it was sent. */
+class LawSamples {
+  constructor(label) {
+    this.label = label;
+    this.t = [];
+    this.columns = new Map();  // name -> values aligned with t (null: not finite on the wire)
+    this.received = 0;         // samples the server sent for this law, kept or not
+    this.status = "running";   // running | ok | diverged (from the frames)
+    this.pose = null;          // the last frame's pose
+  }
+
+  column(name) {
+    let values = this.columns.get(name);
+    if (!values) {
+      values = new Array(this.t.length).fill(null);
+      this.columns.set(name, values);
+    }
+    return values;
+  }
+
+  /** Appends the samples (protocol/REST columns) after this law's last time; returns how many were kept. */
+  append(samples) {
+    const times = samples?.t_s;
+    if (!Array.isArray(times)) return 0;
+    this.received += times.length;
+    const names = Object.keys(samples).filter((name) => name !== "t_s" && Array.isArray(samples[name]));
+    for (const name of names) this.column(name);
+    let kept = 0;
+    for (let k = 0; k < times.length; ++k) {
+      const t = times[k];
+      if (typeof t !== "number" || !(this.t.length === 0 || t > this.t[this.t.length - 1])) continue;
+      this.t.push(t);
+      for (const [name, values] of this.columns) values.push(finite_or_null(samples[name]?.[k]));
+      kept += 1;
+    }
+    return kept;
+  }
+}
+
+/** The samples of one run, per law. */
 export class RunData {
-  /** @param {string[]} labels the laws' labels, in the order of the `started` message */
+  /** @param {string[]} labels the laws' labels, in the order of the `started` message (or the result) */
   constructor(labels) {
-    this.labels_ = [...labels];
-    this.t_ = [];
-    // columns_[law][quantity]: arrays aligned with t_.
-    this.columns_ = this.labels_.map(() => kQuantities.map(() => []));
+    this.laws_ = labels.map((label) => new LawSamples(label));
     this.last_seq_ = -1;
+    this.version_ = 0;        // bumped at every change: joined() caches on it
+    this.joined_cache_ = new Map();
   }
 
   labels() {
-    return [...this.labels_];
+    return this.laws_.map((law) => law.label);
   }
 
+  law_count() {
+    return this.laws_.length;
+  }
+
+  /** Samples held, all laws together. */
   size() {
-    return this.t_.length;
+    return this.laws_.reduce((sum, law) => sum + law.t.length, 0);
+  }
+
+  /** Law `i`'s own samples: {label, t, column(name), received, status, pose}; do not modify. */
+  law(i) {
+    return this.laws_[i];
+  }
+
+  /** Per law: {label, received, held, first_t, last_t}: what the tests compare with what the server sent. */
+  accounting() {
+    return this.laws_.map((law) => ({ label: law.label, received: law.received, held: law.t.length,
+      first_t: law.t.length ? law.t[0] : null, last_t: law.t.length ? law.t[law.t.length - 1] : null }));
   }
 
   /**
    * Appends one `frame` message's samples. Frames must come in order; a
    * frame with a seq not above the last one's is ignored (returns false).
-   * Samples at or before the last time already held are dropped, so the time
-   * column stays strictly increasing.
+   * Each law's samples at or before that law's last time are dropped.
    */
   append_frame(frame) {
     if (typeof frame.seq === "number") {
       if (frame.seq <= this.last_seq_) return false;
       this.last_seq_ = frame.seq;
     }
-    const last_t = this.t_.length ? this.t_[this.t_.length - 1] : -Infinity;
-    const tables = this.labels_.map((label, i) => {
-      const law = (frame.laws ?? []).find((l) => l.label === label) ?? frame.laws?.[i];
-      const samples = law?.samples;
-      if (!samples || !Array.isArray(samples.t_s)) return { t: [], columns: kQuantities.map(() => []) };
-      const keep = [];
-      samples.t_s.forEach((t, k) => { if (typeof t === "number" && t > last_t) keep.push(k); });
-      return {
-        t: keep.map((k) => samples.t_s[k]),
-        columns: kQuantities.map((q) => keep.map((k) => (samples[q] ?? [])[k])),
-      };
+    (frame.laws ?? []).forEach((entry, i) => {
+      const law = this.laws_.find((l) => l.label === entry.label) ?? (entry.label === undefined ? this.laws_[i] : null);
+      if (!law) return;
+      law.append(entry.samples);
+      if (entry.status) law.status = entry.status;
+      if (entry.pose) law.pose = entry.pose;
     });
-    const joined = join_tables(tables);
-    for (const t of joined.t) this.t_.push(t);
-    this.labels_.forEach((_, law) => {
-      kQuantities.forEach((_, q) => {
-        const column = joined.columns[law * kQuantities.length + q];
-        const target = this.columns_[law][q];
-        for (const v of column) target.push(v);
-      });
-    });
+    this.version_ += 1;
     return true;
   }
 
-  /** The shared time column (s); do not modify. */
-  times() {
-    return this.t_;
-  }
-
-  /** Law `law`'s column of `quantity` (one of kQuantities), aligned with times(); do not modify. */
-  column(law, quantity) {
-    return this.columns_[law][kQuantities.indexOf(quantity)];
-  }
-
-  /** Tip error |p - pd| (m) of law `law` at each time, null where absent. */
-  tip_error(law) {
-    const ex = this.column(law, "ex_m");
-    const ey = this.column(law, "ey_m");
-    return ex.map((x, i) => (x === null || ey[i] === null ? null : Math.hypot(x, ey[i])));
+  /**
+   * The laws' columns of `quantity` on the union of their times:
+   * {t, columns: [law 0, law 1, ..]}. `map(law, i)` may compute a derived
+   * column (an array aligned with law.t) instead of reading one.
+   */
+  joined(quantity, map = null) {
+    const key = map ? null : quantity;
+    const cached = key && this.joined_cache_.get(key);
+    if (cached && cached.version === this.version_) return cached.value;
+    const value = join_tables(this.laws_.map((law) => ({
+      t: law.t, columns: [map ? map(law) : (law.columns.get(quantity) ?? [])],
+    })));
+    if (key) this.joined_cache_.set(key, { version: this.version_, value });
+    return value;
   }
 
   /**
-   * The samples as CSV: a header `t_s,<label>_e1_rad,...` (one column per
-   * law and quantity), one row per time; an absent sample is an empty field.
-   * Numbers use the shortest text that reads back to the same double.
+   * The samples as CSV, one row per law and sample (the layout of the REST
+   * API's CSV: `t_s,law,<columns>`), every column any law was sent; an
+   * absent or non-finite value is an empty field. Numbers are JavaScript's
+   * shortest text that reads back to the same double. `header_lines` go
+   * first, each prefixed with "# " (read with a comment character, e.g.
+   * pandas.read_csv(comment="#")).
    */
-  to_csv() {
-    const quote = (text) => (/[",\n]/.test(text) ? `"${text.replaceAll('"', '""')}"` : text);
-    const header = ["t_s"];
-    for (const label of this.labels_) for (const q of kQuantities) header.push(quote(`${label}_${q}`));
-    const lines = [header.join(",")];
-    for (let i = 0; i < this.t_.length; ++i) {
-      const row = [String(this.t_[i])];
-      for (const law of this.columns_) for (const column of law) row.push(column[i] === null ? "" : String(column[i]));
-      lines.push(row.join(","));
+  to_csv(header_lines = []) {
+    const quote = (text) => (/[",\n#]/.test(text) ? `"${text.replaceAll('"', '""')}"` : text);
+    const present = kColumns.filter((name) => this.laws_.some((law) => law.columns.has(name)));
+    const extra = [...new Set(this.laws_.flatMap((law) => [...law.columns.keys()]))].filter((n) => !kColumns.includes(n));
+    const names = [...present, ...extra];
+    const lines = header_lines.map((line) => `# ${line.replaceAll("\n", " ")}`);
+    lines.push(["t_s", "law", ...names].join(","));
+    for (const law of this.laws_) {
+      const label = quote(law.label);
+      const columns = names.map((name) => law.columns.get(name));
+      for (let k = 0; k < law.t.length; ++k) {
+        const row = [String(law.t[k]), label];
+        for (const values of columns) {
+          const v = values ? values[k] : null;
+          row.push(v === null || v === undefined ? "" : String(v));
+        }
+        lines.push(row.join(","));
+      }
     }
     return lines.join("\n") + "\n";
   }
 }
 
-/** A RunData of a REST result (result.schema.json with series): for overlays. */
+/** A RunData of a REST result (result.schema.json with series): the preview and overlays. */
 export function run_from_result(result) {
   const run = new RunData(result.laws.map((law) => law.label));
-  run.append_frame({ laws: result.laws.map((law) => ({ label: law.label, samples: law.series })) });
+  result.laws.forEach((law, i) => {
+    const held = run.law(i);
+    held.append(law.series ?? { t_s: [] });
+    held.status = law.status ?? "ok";
+  });
+  run.version_ += 1;
   return run;
+}
+
+/**
+ * The pose of a law's sample nearest to t (s; the last sample when t is
+ * null) in the shape of a frame's `pose`, from the columns a REST result
+ * carries (qd, qe, qe_est, tip); null when the law has none.
+ */
+export function pose_at(law, t) {
+  if (!law || law.t.length === 0 || !law.columns.has("qe1_rad")) return null;
+  let k = t === null ? law.t.length - 1 : Math.min(lower_bound(law.t, t), law.t.length - 1);
+  if (k > 0 && t !== null && Math.abs(law.t[k - 1] - t) < Math.abs(law.t[k] - t)) k -= 1;
+  const pair = (a, b) => [law.columns.get(a)?.[k] ?? null, law.columns.get(b)?.[k] ?? null];
+  return { t_s: law.t[k], qd_rad: pair("qd1_rad", "qd2_rad"), qe_rad: pair("qe1_rad", "qe2_rad"),
+    qe_est_rad: pair("qe_est1_rad", "qe_est2_rad"), tip_m: pair("x_m", "y_m"), tip_desired_m: pair("xd_m", "yd_m") };
 }
