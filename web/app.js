@@ -1,56 +1,89 @@
-// The live tuning dashboard: wires the REST API, the live protocol
-// (api/live-protocol.md) and the views. State lives in ScenarioState (what
-// is edited), RunData (what was received) and the messages of the run; only
-// the view modules touch the DOM.
+// The tuning dashboard: wires the REST API, the live protocol
+// (api/live-protocol.md) and the views. Two ways to run the settings:
+// - the whole-run preview (the default): every change simulates all laws
+//   over the whole run (POST /api/v1/simulations) and redraws at once;
+// - playback (Play): the live session streams the run at the chosen speed,
+//   to watch the arm move; a settings change goes back to the preview.
+// State lives in ScenarioState (what is edited), RunData (what was
+// received, per law) and the last result; only the view modules touch the DOM.
 import { ArmViews } from "./js/arm_view.js";
-import { ErrorCharts } from "./js/charts.js";
+import { ChartBoard, kChartKinds } from "./js/charts.js";
 import { Controls } from "./js/controls.js";
-import { export_bundle_json, export_png, export_samples_csv, export_table_csv } from "./js/export.js";
+import { download, export_bundle_json, export_png, export_table_csv } from "./js/export.js";
 import { format_number } from "./js/format.js";
-import { law_color } from "./js/law_colors.js";
+import { SettingsHistory } from "./js/history.js";
+import { law_color, overlay_law_color } from "./js/law_colors.js";
+import { LawStrip } from "./js/law_strip.js";
 import { LiveClient, live_url } from "./js/live_client.js";
 import { MetricsTable } from "./js/metrics_table.js";
+import { modelling_line } from "./js/modelling_line.js";
 import { ModalView } from "./js/modal_view.js";
 import { PresetPicker } from "./js/presets.js";
-import { post_comparison } from "./js/rest_api.js";
-import { RunData, run_from_result } from "./js/run_data.js";
-import { PatchQueue, ScenarioState } from "./js/scenario_state.js";
+import { PreviewRunner } from "./js/preview.js";
+import { post_comparison, post_simulation } from "./js/rest_api.js";
+import { RunData, pose_at, run_from_result } from "./js/run_data.js";
+import { ScenarioState } from "./js/scenario_state.js";
 import { SensitivityView } from "./js/sensitivity_view.js";
+import { reference_label } from "./js/settings_diff.js";
+import { TipPathChart } from "./js/tip_path_chart.js";
 
 const $ = (id) => document.getElementById(id);
-const kDefaultPreset = "paper-table4";
+const kDefaultPreset = "paper-claim";
+const kSettingsKey = "flextune.settings.v1";  // local storage: {name, scenario} as last edited
+const kViewKey = "flextune.view.v1";          // local storage: {hidden: [keys], charts: [ids], log}
+// Samples per law of a preview: while a slider is dragged, about one per pixel of a chart (the
+// server keeps each interval's largest tip error, so peaks survive); when a value is final, more
+// for zooming in. 2000 samples of the 21 columns of three laws are 2.4 MB of JSON, 600 are 0.7 MB.
+const kPreviewPoints = 2000;
+const kDragPreviewPoints = 600;
 
 const page = {
-  state: null,          // ScenarioState being edited
-  name: kDefaultPreset, // the preset it came from (file names of exports)
-  run_id: null,         // `run` of the current `started`
-  run: null,            // RunData of the current run
-  started: null,
-  finished: false,
+  state: null,           // ScenarioState being edited
+  name: kDefaultPreset,  // the preset it came from (file names of exports)
+  snapshot: "",          // JSON of the scenario as last run (the undo history's "before")
+  mode: "preview",       // "preview" | "playback"
+  run: null,             // RunData the charts show
+  result_laws: null,     // result laws of the run shown (REST or `finished`), null while playing
+  started: null,         // the live `started` of the playback
+  run_id: null,
   paused: false,
-  sent_at: new Map(),   // message id -> performance.now() when sent
-  latency_run: null,    // {run, id, t0}: waiting for the first frame of the run an update started
+  reference: null,       // {name, run, laws, scenario}
+  hidden: new Set(),
+  cursor_t: null,
+  latencies_ms: [],      // preview: change to redrawn charts (the benchmark reads them)
+  timings: [],           // preview: where the time went, per result
   connected_once: false,
 };
 
-const charts = new ErrorCharts($("charts"));
+const colors = {
+  live: (label, i) => law_color(i),
+  reference: (label, i) => overlay_law_color(page.run?.labels() ?? [], label, i),
+};
+const charts = new ChartBoard($("charts"), {
+  colors, is_hidden: (key) => page.hidden.has(key), on_cursor: (t) => on_cursor(t),
+});
+const tip_path = new TipPathChart($("tip-path"), { colors, is_hidden: (key) => page.hidden.has(key) });
 const arms = new ArmViews($("arms"));
+const strip = new LawStrip($("law-strip"), { on_toggle: (key) => toggle_law(key), is_hidden: (key) => page.hidden.has(key),
+  // A divergence within milliseconds is one pixel wide on a 2 s axis: show three times its time.
+  on_zoom: (t_s) => charts.set_x_range([0, Math.max(3 * t_s, 1e-4)]) });
 const table = new MetricsTable($("metrics"), $("metrics-note"));
-const controls = new Controls($("scenario-controls"), { on_patch: (patch) => patches.add(patch) });
+const history = new SettingsHistory();
+const controls = new Controls($("scenario-controls"), { on_change: (patch, phase, key) => on_settings_changed(phase, key) });
+const preview = new PreviewRunner((scenario, points) => post_simulation(scenario, points), {
+  on_result: (result, info) => on_preview_result(result, info),
+  on_error: (error) => on_preview_error(error),
+  on_busy: (busy) => document.body.classList.toggle("computing", busy),
+});
 const client = new LiveClient(live_url(window.location), {
   on_open: () => on_open(),
   on_close: ({ attempt, delay_ms }) => on_close(attempt, delay_ms),
   on_message: (message) => on_message(message),
 });
-const patches = new PatchQueue((patch, id, changed_at_ms) => {
-  // From the change in the control, so the debounce counts.
-  page.sent_at.set(id, changed_at_ms);
-  client.send("update", { patch, id });
-});
 const presets = new PresetPicker(
   { select: $("preset"), start: $("preset-start"), name: $("preset-name"), save: $("preset-save"),
     status: $("preset-status"), overlay_select: $("overlay-preset") },
-  { on_load: (name, scenario) => load_scenario(name, scenario), current_scenario: () => page.state.scenario() });
+  { on_load: (name, scenario, preset) => load_scenario(name, scenario, preset), current_scenario: () => page.state.scenario() });
 new ModalView({ from: $("modal-from"), to: $("modal-to"), step: $("modal-step"), run: $("modal-run"),
   status: $("modal-status"), chart: $("modal-chart"), table: $("modal-table") });
 const sensitivity = new SensitivityView({ law: $("sens-law"), tr5_min: $("sens-tr5-min"), tr5_max: $("sens-tr5-max"),
@@ -92,47 +125,280 @@ function show_errors(title, problems = []) {
   box.hidden = false;
 }
 
-// ---- the session ----
+// ---- settings ----
 
-function load_scenario(name, scenario) {
-  page.name = name;
-  page.state = new ScenarioState(scenario);
-  patches.clear();
-  controls.render(page.state);
-  sensitivity.set_laws(page.state.laws());
-  show_errors(null);
-  start_session();
+function law_colors_of_state() {
+  return page.state.laws().map((law, i) => law_color(i));
 }
 
-/** Sends `start` with the whole scenario as edited (after loading a preset, or after a reconnection). */
-function start_session() {
-  if (!page.state) return;
-  patches.clear();
-  const id = `s${Date.now()}`;
-  page.sent_at.set(id, performance.now());
+function load_scenario(name, scenario, preset = null, { keep_history = false } = {}) {
+  page.name = name;
+  page.state = new ScenarioState(scenario);
+  page.snapshot = JSON.stringify(page.state.scenario());
+  if (!keep_history) history.clear();
+  controls.render(page.state, law_colors_of_state());
+  sensitivity.set_laws(page.state.laws());
+  show_story(preset?.description ?? scenario.description ?? "");
+  show_errors(null);
+  save_settings();
+  sync_history_buttons();
+  run_preview();
+}
+
+function show_story(description) {
+  const story = $("story");
+  story.replaceChildren();
+  const strong = document.createElement("strong");
+  strong.textContent = `${page.name}: `;
+  // The preset's story, without the modelling choices it lists: the line after it states those of the settings in force.
+  const text = document.createTextNode(`${description.split(/ Modelling choices:/)[0]} `);
+  const line = document.createElement("span");
+  line.className = "modelling";
+  line.textContent = `Modelling: ${modelling_line(page.state.scenario())}. `;
+  const link = document.createElement("a");
+  link.href = "/docs/reproduction.md";
+  link.textContent = "Which modelling choices reproduce the paper: docs/reproduction.md";
+  story.append(strong, text, line, link);
+}
+
+function refresh_modelling_line() {
+  const line = $("story").querySelector(".modelling");
+  if (line) line.textContent = `Modelling: ${modelling_line(page.state.scenario())}. `;
+}
+
+/** A control changed the scenario (ScenarioState already holds the change). */
+function on_settings_changed(phase, key) {
+  const now = performance.now();
+  history.record(page.snapshot, key);
+  page.snapshot = JSON.stringify(page.state.scenario());
+  save_settings();
+  sync_history_buttons();
+  refresh_modelling_line();
+  if (page.mode === "playback") stop_playback();
+  run_preview(now, phase === "drag" ? kDragPreviewPoints : kPreviewPoints);
+}
+
+function save_settings() {
+  try {
+    localStorage.setItem(kSettingsKey, JSON.stringify({ name: page.name, scenario: page.state.scenario() }));
+  } catch {
+    // Storage full or disabled: the page works without it.
+  }
+}
+
+function restore_settings() {
+  try {
+    const saved = JSON.parse(localStorage.getItem(kSettingsKey) ?? "null");
+    if (saved && typeof saved.name === "string" && saved.scenario && Array.isArray(saved.scenario.laws)) return saved;
+  } catch {
+    // A corrupt entry is ignored.
+  }
+  return null;
+}
+
+function save_view() {
+  try {
+    localStorage.setItem(kViewKey, JSON.stringify({ hidden: [...page.hidden], charts: charts.shown(), log: $("log-scale").checked,
+      tip_path: !$("tip-path").hidden }));
+  } catch {
+    // As above.
+  }
+}
+
+function restore_view() {
+  try {
+    const view = JSON.parse(localStorage.getItem(kViewKey) ?? "null");
+    if (!view) return;
+    if (Array.isArray(view.hidden)) page.hidden = new Set(view.hidden.filter((k) => typeof k === "string"));
+    if (Array.isArray(view.charts)) charts.set_shown(view.charts.filter((id) => kChartKinds.some((k) => k.id === id)));
+    if (typeof view.log === "boolean") {
+      $("log-scale").checked = view.log;
+      charts.set_log(view.log);
+    }
+    if (view.tip_path) $("tip-path").hidden = false;
+  } catch {
+    // As above.
+  }
+}
+
+function undo_redo(direction) {
+  const current = JSON.stringify(page.state.scenario());
+  const target = direction === "undo" ? history.undo(current) : history.redo(current);
+  if (target === null) return;
+  load_scenario(page.name, JSON.parse(target), null, { keep_history: true });
+}
+
+function sync_history_buttons() {
+  $("undo").disabled = !history.can_undo();
+  $("redo").disabled = !history.can_redo();
+}
+
+// ---- the whole-run preview ----
+
+function run_preview(changed_at = performance.now(), points = kPreviewPoints) {
+  page.mode = "preview";
+  sync_play_button();
+  preview.request(page.state.scenario(), changed_at, points);
+}
+
+function on_preview_result(result, info) {
+  if (page.mode !== "preview") return;
+  show_errors(null);
+  const t0 = performance.now();
+  const run = run_from_result(result);
+  page.result_laws = result.laws;
+  const t1 = performance.now();
+  show_run(run, result.laws);
+  controls.show_gains(result.laws);
+  const t2 = performance.now();
+  charts.draw_now();
+  const drawn_at = performance.now();
+  page.timings.push({ request_ms: info.ms, hold_ms: t1 - t0, views_ms: t2 - t1, draw_ms: drawn_at - t2 });
+  if (page.timings.length > 200) page.timings.shift();
+  for (const t of info.requested_at) {
+    page.latencies_ms.push(drawn_at - t);
+    if (page.latencies_ms.length > 1000) page.latencies_ms.shift();
+  }
+  const scenario = info.scenario;
+  $("run-info").textContent = `Whole run computed in ${format_number(info.ms, 3)} ms: move of ` +
+    `${format_number(result.move_duration_s, 4)} s, ${format_number(scenario.duration_s ?? 2, 4)} s simulated. ` +
+    "Press Play to watch it in real time.";
+  $("run-info").dataset.latencyMs = (drawn_at - info.requested_at[info.requested_at.length - 1]).toFixed(1);
+  $("pin").disabled = false;
+}
+
+function on_preview_error(error) {
+  show_errors(error.message.split("\n")[0], error.problem?.errors ?? []);
+  $("run-info").textContent = "These settings cannot run (see the message above); the charts show the last run that could.";
+}
+
+/** Shows a run (preview, or playback as it arrives) in every view. */
+function show_run(run, result_laws) {
+  const scenario = page.state.scenario();
+  page.run = run;
+  const ends = result_laws ? result_laws.map((l) => ({ status: l.status, end_time_s: l.end_time_s })) : [];
+  charts.set_run_shape(scenario.duration_s ?? 2, scenario.precision_band_m ?? 1e-6);
+  charts.set_live(run, ends);
+  tip_path.set_run(run);
+  if (arms.labels_ !== JSON.stringify(run.labels())) {
+    arms.set_run(page.state.laws().map((law, i) => ({ label: run.labels()[i] ?? law.label, law: law.law })),
+      arm_lengths(), run.labels().map((l, i) => law_color(i)));
+    arms.labels_ = JSON.stringify(run.labels());
+  }
+  show_poses();
+  refresh_tables();
+}
+
+function arm_lengths() {
+  return page.started?.robot?.lengths_m ?? [0.324489, 0.275019];
+}
+
+function strip_entries() {
+  const scenario = page.state.scenario();
+  const entries = page.run ? page.run.labels().map((label, i) => ({
+    key: label, label, color: law_color(i), dashed: false, run: page.run, index: i,
+    result_law: page.result_laws?.[i] ?? null, duration_s: scenario.duration_s ?? 2,
+  })) : [];
+  if (page.reference) {
+    page.reference.run.labels().forEach((label, i) => entries.push({
+      key: `ref:${label}`, label: `${reference_label(page.reference.scenario, scenario, label)} (reference)`,
+      color: colors.reference(label, i), dashed: true, run: page.reference.run, index: i,
+      result_law: page.reference.laws[i], duration_s: page.reference.scenario.duration_s ?? 2,
+    }));
+  }
+  return entries;
+}
+
+function refresh_tables() {
+  const entries = strip_entries();
+  const key = JSON.stringify(entries.map((e) => [e.key, e.label]));
+  if (key !== strip.key_) {
+    strip.set_rows(entries);
+    strip.key_ = key;
+  } else {
+    strip.refresh(entries);
+  }
+  const labels = page.run?.labels() ?? [];
+  table.show({ laws: page.result_laws, labels, colors: labels.map((l, i) => law_color(i)),
+    band_m: page.state.scenario().precision_band_m, duration_s: page.state.scenario().duration_s ?? 2,
+    reference: page.reference ? { name: "reference", laws: page.reference.laws } : null });
+  if (page.reference) {
+    charts.set_reference({ run: page.reference.run, name: "reference" });
+  }
+}
+
+function on_cursor(t) {
+  page.cursor_t = t;
+  strip.show_cursor(t);
+  if (page.mode === "preview") show_poses();
+}
+
+/** The top views at the cursor's time, or at each law's last sample. */
+function show_poses() {
+  if (!page.run || page.mode !== "preview") return;
+  for (let i = 0; i < page.run.law_count(); ++i) {
+    const law = page.run.law(i);
+    arms.set_pose(i, pose_at(law, page.cursor_t), page.result_laws?.[i]?.status);
+  }
+}
+
+function toggle_law(key) {
+  if (page.hidden.has(key)) page.hidden.delete(key);
+  else page.hidden.add(key);
+  charts.apply_visibility();
+  tip_path.draw();
+  strip.sync_visibility();
+  save_view();
+}
+
+// ---- playback over the live session ----
+
+function start_playback() {
+  if (!client.is_open()) {
+    show_errors("Playback needs the live connection, which is down; the preview still works.");
+    return;
+  }
+  preview.cancel();
+  page.mode = "playback";
+  page.paused = false;
+  delete document.body.dataset.playback;
+  sync_play_button();
   const speed = $("speed").value;
-  // 100 points per law and frame (the protocol's default is 20): at high speed a frame spans a long
-  // interval, and the settling tail needs the detail.
-  client.send("start", { scenario: page.state.scenario(), id, speed: speed === "max" ? "max" : Number(speed),
-    max_points_per_frame: 100 });
+  client.send("start", { scenario: page.state.scenario(), id: `s${Date.now()}`, speed: speed === "max" ? "max" : Number(speed),
+    max_points_per_frame: 200 });
+}
+
+function stop_playback() {
+  client.send("stop", { id: `x${Date.now()}` });
+  page.mode = "preview";
+  page.started = null;
+  page.run_id = null;
+  sync_play_button();
+}
+
+function sync_play_button() {
+  const button = $("play");
+  const playing = page.mode === "playback";
+  const finished = playing && document.body.dataset.playback === "finished";
+  button.textContent = !playing ? "▶ Play" : finished ? "↻ Play again" : page.paused ? "▶ Resume" : "❚❚ Pause";
+  button.setAttribute("aria-pressed", playing && !page.paused ? "true" : "false");
+  document.body.dataset.mode = page.mode;
 }
 
 function on_open() {
-  show_connection(page.connected_once ? "Reconnected: the session was restarted." : "Connected.", "online");
+  show_connection(page.connected_once ? "Reconnected." : "Connected.", "online");
   page.connected_once = true;
-  page.paused = false;
-  sync_pause_button();
-  start_session();
+  if (page.mode === "playback") start_playback();
 }
 
 function on_close(attempt, delay_ms) {
   const seconds = (delay_ms / 1000).toFixed(1);
-  show_connection(`The server went away (connection lost). Reconnecting in ${seconds} s (attempt ${attempt})…; your settings are kept and the run restarts when it is back.`, "offline");
+  show_connection(`The server went away (connection lost). Reconnecting in ${seconds} s (attempt ${attempt})…; ` +
+    "your settings are kept.", "offline");
 }
 
 function on_message(message) {
   switch (message.type) {
-    case "hello": break;
     case "started": on_started(message); break;
     case "frame": on_frame(message); break;
     case "finished": on_finished(message); break;
@@ -143,112 +409,124 @@ function on_message(message) {
 }
 
 function on_started(message) {
+  if (page.mode !== "playback") return;
   page.run_id = message.run;
   page.started = message;
-  delete $("run-info").dataset.latencyMs;
-  page.finished = false;
-  if (message.in_reply_to) {
-    patches.confirm(message.in_reply_to);
-    const t0 = page.sent_at.get(message.in_reply_to);
-    if (t0 !== undefined) {
-      page.latency_run = { run: message.run, id: message.in_reply_to, t0 };
-      $("run-info").dataset.startedMs = (performance.now() - t0).toFixed(1);
-    }
-    page.sent_at.delete(message.in_reply_to);
-  }
-  page.run = new RunData(message.laws.map((law) => law.label));
-  charts.set_band(message.precision_band_m ?? 1e-6);
-  charts.set_run(page.run);
-  arms.set_run(message.laws, message.robot?.lengths_m ?? [0.325, 0.275]);
-  table.set_run(message);
-  controls.set_lengths(message.robot?.lengths_m ?? [0.325, 0.275]);
-  controls.show_started(message);
-  $("pin-run").disabled = true;
+  page.result_laws = null;
+  const run = new RunData(message.laws.map((law) => law.label));
+  run.frames_ = 0;
+  show_run(run, null);
+  controls.show_gains(message.laws);
   page.paused = Boolean(message.paused);
-  sync_pause_button();
-  show_errors(null);
-  $("run-info").textContent = `Run ${message.run}: move of ${format_number(message.move_duration_s)} s, ` +
-    `simulated for ${format_number(message.duration_s)} s at ${message.speed === "max" ? "full" : message.speed + " ×"} speed.`;
+  sync_play_button();
+  $("run-info").textContent = `Playing at ${message.speed === "max" ? "full" : `${message.speed} ×`} speed: ` +
+    `move of ${format_number(message.move_duration_s, 4)} s, ${format_number(message.duration_s, 4)} s simulated.`;
 }
 
 function on_frame(message) {
-  if (message.run !== page.run_id || !page.run) return;
+  if (page.mode !== "playback" || message.run !== page.run_id || !page.run) return;
   page.run.append_frame(message);
+  page.run.frames_ += 1;
   charts.request_draw();
+  tip_path.draw();
   arms.update(message.laws);
-  table.update_status(message.laws);
-  if (page.latency_run && page.latency_run.run === message.run) {
-    const ms = performance.now() - page.latency_run.t0;
-    $("run-info").dataset.latencyMs = ms.toFixed(1);
-    $("run-info").textContent = $("run-info").textContent.replace(/ Change to first frame: .*$/, "") +
-      ` Change to first frame: ${ms.toFixed(0)} ms.`;
-    page.latency_run = null;
-  }
-  $("charts").dataset.drawnSeries = String(count_drawn_series());
-}
-
-function count_drawn_series() {
-  if (!page.run) return 0;
-  let count = 0;
-  page.run.labels().forEach((_, i) => { if (page.run.column(i, "ex_m").some((v) => v !== null)) count += 1; });
-  return count;
+  strip.refresh(strip_entries());
+  $("charts").dataset.playbackT = String(message.t_s);
 }
 
 function on_finished(message) {
-  if (message.run !== page.run_id) return;
-  page.finished = true;
-  table.fill(message);
-  $("pin-run").disabled = false;
-  const diverged = message.laws.filter((law) => law.status === "diverged").map((law) => law.label);
-  $("run-info").textContent += diverged.length ? ` Finished; diverged (unstable): ${diverged.join(", ")}.` : " Finished.";
+  if (page.mode !== "playback" || message.run !== page.run_id) return;
+  page.result_laws = message.laws;
+  charts.set_ends(message.laws.map((l) => ({ status: l.status, end_time_s: l.end_time_s })));
+  refresh_tables();
+  $("run-info").textContent += " Played to the end.";
+  document.body.dataset.playback = "finished";
+  sync_play_button();
 }
 
 function on_state(message) {
   page.paused = message.state === "paused";
-  sync_pause_button();
+  sync_play_button();
 }
 
 function on_error(message) {
   show_errors(`${message.title ?? "Error"}: ${message.detail ?? ""}`, message.errors ?? []);
 }
 
-function sync_pause_button() {
-  const button = $("pause");
-  button.textContent = page.paused ? "Resume" : "Pause";
-  button.setAttribute("aria-pressed", page.paused ? "true" : "false");
-}
-
 // ---- toolbar ----
 
+$("play").addEventListener("click", () => {
+  if (page.mode !== "playback" || document.body.dataset.playback === "finished") start_playback();
+  else client.send(page.paused ? "resume" : "pause", { id: `p${Date.now()}` });
+});
 $("speed").addEventListener("change", () => {
   const value = $("speed").value;
-  client.send("speed", { speed: value === "max" ? "max" : Number(value), id: `v${Date.now()}` });
+  if (page.mode === "playback") client.send("speed", { speed: value === "max" ? "max" : Number(value), id: `v${Date.now()}` });
 });
-$("pause").addEventListener("click", () => client.send(page.paused ? "resume" : "pause", { id: `p${Date.now()}` }));
-$("restart").addEventListener("click", () => client.send("restart", { id: `r${Date.now()}` }));
-$("log-scale").addEventListener("change", () => charts.set_log($("log-scale").checked));
+$("undo").addEventListener("click", () => undo_redo("undo"));
+$("redo").addEventListener("click", () => undo_redo("redo"));
+$("log-scale").addEventListener("change", () => {
+  charts.set_log($("log-scale").checked);
+  save_view();
+});
+$("reset-zoom").addEventListener("click", () => charts.reset_zoom());
 
-$("pin-run").addEventListener("click", () => {
-  if (!page.run) return;
-  charts.set_overlay({ run: page.run, name: `run ${page.run_id}` });
-  $("overlay-clear").disabled = false;
+function pin(run, laws, scenario) {
+  page.reference = { run, laws, scenario };
+  $("unpin").disabled = false;
+  refresh_tables();
+  charts.request_draw();
+}
+$("pin").addEventListener("click", () => {
+  if (!page.run || !page.result_laws) return;
+  pin(page.run, page.result_laws, page.state.scenario());
 });
-$("overlay-clear").addEventListener("click", () => {
-  charts.set_overlay(null);
-  $("overlay-clear").disabled = true;
+$("unpin").addEventListener("click", () => {
+  page.reference = null;
+  charts.set_reference(null);
+  $("unpin").disabled = true;
+  refresh_tables();
 });
-$("overlay-preset-run").addEventListener("click", async () => {
+$("overlay-preset-run").addEventListener("click", () => guarded(async () => {
   const name = $("overlay-preset").value;
-  $("run-info").textContent = `Computing the run of ${name} for the overlay…`;
-  try {
-    const bundle = await post_comparison([name], "bundle", 2000);
-    charts.set_overlay({ run: run_from_result(bundle.results[0]), name });
-    $("overlay-clear").disabled = false;
-    $("run-info").textContent = `Overlay: ${name} (dashed).`;
-  } catch (error) {
-    show_errors(error.message);
+  $("run-info").textContent = `Computing ${name} to pin it as the reference…`;
+  const bundle = await post_comparison([name], "bundle", kPreviewPoints);
+  const result = bundle.results[0];
+  pin(run_from_result(result), result.laws, bundle.scenarios?.[0] ?? (await (await fetch(`/api/v1/presets/${name}`)).json()));
+  $("run-info").textContent = `Pinned ${name} as the reference (dashed).`;
+}));
+
+// The chart picker: which quantities are charted.
+function build_chart_picker() {
+  const box = $("chart-picker");
+  box.replaceChildren();
+  const add = (id, text, checked, on_change) => {
+    const input = document.createElement("input");
+    input.type = "checkbox";
+    input.id = `chart-${id}`;
+    input.checked = checked;
+    input.addEventListener("change", () => on_change(input.checked));
+    const label = document.createElement("label");
+    label.className = "check";
+    label.append(input, document.createTextNode(` ${text}`));
+    box.append(label);
+  };
+  for (const kind of kChartKinds) {
+    add(kind.id, kind.title, charts.shown().includes(kind.id), (on) => {
+      const shown = new Set(charts.shown());
+      if (on) shown.add(kind.id);
+      else shown.delete(kind.id);
+      charts.set_shown(kChartKinds.filter((k) => shown.has(k.id)).map((k) => k.id));
+      save_view();
+    });
   }
-});
+  add("tip-path", "Tip path (y against x)", !$("tip-path").hidden, (on) => {
+    $("tip-path").hidden = !on;
+    tip_path.key_ = "";
+    tip_path.draw();
+    save_view();
+  });
+}
 
 async function guarded(action) {
   try {
@@ -257,23 +535,81 @@ async function guarded(action) {
     show_errors(error.message);
   }
 }
+
 $("export-csv").addEventListener("click", () => guarded(async () => {
   if (!page.run || page.run.size() === 0) throw new Error("nothing to export yet: no samples received");
-  export_samples_csv(page.run, page.name);
+  const header = [`FlexTune samples of ${page.name}, ${page.mode === "playback" ? "as streamed by the live session" : "of the whole-run preview"}`,
+    `scenario: ${JSON.stringify(page.state.scenario())}`];
+  download(new Blob([page.run.to_csv(header)], { type: "text/csv" }), `${page.name}-samples.csv`);
 }));
 $("export-table-csv").addEventListener("click", () => guarded(() => export_table_csv(page.state.scenario(), page.name)));
 $("export-json").addEventListener("click", () => guarded(() => export_bundle_json(page.state.scenario(), page.name)));
-$("export-png").addEventListener("click", () => guarded(() => export_png(charts.canvases(), page.name,
+$("export-png").addEventListener("click", () => guarded(() => export_png(charts, page.name,
   (page.run?.labels() ?? []).map((label, i) => ({ label, color: law_color(i) })))));
+
+// Keyboard: Ctrl+Z / Ctrl+Shift+Z (or Ctrl+Y) undo and redo settings; Space plays or pauses.
+document.addEventListener("keydown", (event) => {
+  const target = event.target;
+  const typing = target instanceof HTMLInputElement && target.type !== "range" && target.type !== "checkbox" ||
+    target instanceof HTMLTextAreaElement || target instanceof HTMLSelectElement;
+  if ((event.ctrlKey || event.metaKey) && !typing) {
+    const key = event.key.toLowerCase();
+    if (key === "z" || key === "y") {
+      event.preventDefault();
+      undo_redo(key === "y" || event.shiftKey ? "redo" : "undo");
+    }
+  } else if (event.key === " " && !typing && !(target instanceof HTMLButtonElement) && !(target instanceof HTMLInputElement)) {
+    event.preventDefault();
+    $("play").click();
+  }
+});
+
+// The skip links move the focus to their control (an in-page link alone only scrolls to it).
+for (const link of document.querySelectorAll("a.skip")) {
+  link.addEventListener("click", (event) => {
+    const target = document.querySelector(link.getAttribute("href"));
+    if (!target) return;
+    event.preventDefault();
+    target.focus();
+  });
+}
+
+// For the benchmark and the tests: what the page holds and how fast it answered.
+window.flextune = {
+  latencies_ms: () => [...page.latencies_ms],
+  timings: () => [...page.timings],
+  accounting: () => page.run?.accounting() ?? [],
+  charts: () => charts.charts().map((c) => ({ id: c.id, series: c.plan.map((s) => s.key),
+    shown: c.plot.series.slice(1).map((s) => s.show), data: c.data })),
+  mode: () => page.mode,
+  law_samples: (i, names) => {
+    const law = page.run?.law(i);
+    return law ? { t: [...law.t], ...Object.fromEntries(names.map((n) => [n, [...(law.columns.get(n) ?? [])]])) } : null;
+  },
+  draws: () => charts.draws_,
+  x_range: () => charts.x_range(),
+  scales: () => charts.charts().map((c) => ({ id: c.id, x: [c.plot.scales.x.min, c.plot.scales.x.max],
+    y: [c.plot.scales.y.min, c.plot.scales.y.max], cursor_left: c.plot.cursor.left })),
+};
 
 // ---- start ----
 
 async function main() {
+  restore_view();
+  build_chart_picker();
+  let list = [];
   try {
-    await presets.refresh(kDefaultPreset);
-    await presets.load(kDefaultPreset);
+    list = await presets.refresh(kDefaultPreset);
   } catch (error) {
     show_errors(`Cannot read the presets: ${error.message}`);
+  }
+  const saved = restore_settings();
+  if (saved) {
+    $("preset").value = list.some((p) => p.name === saved.name) ? saved.name : $("preset").value;
+    load_scenario(saved.name, saved.scenario, list.find((p) => p.name === saved.name));
+    $("preset-status").textContent = `Your settings from the last visit (started from ${saved.name}); "Load preset" resets them.`;
+  } else {
+    await presets.load(kDefaultPreset);
   }
   client.connect();
 }

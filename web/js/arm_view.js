@@ -2,10 +2,9 @@
 // true link pose in the law's colour and, for MBC, the link pose the law
 // estimates (qe_est) dashed. Link lengths come from the `started` message.
 import { elbow_position, forward_kinematics } from "./kinematics.js";
-import { law_color } from "./law_colors.js";
 import { format_um } from "./format.js";
 
-const kSize = 220;  // CSS px of each square view
+const kSize = 180;  // CSS px of each square view
 
 export class ArmViews {
   /** @param {HTMLElement} container */
@@ -16,7 +15,7 @@ export class ArmViews {
   }
 
   /** A new run: one view per law. `laws` are the `started` message's laws. */
-  set_run(laws, lengths_m) {
+  set_run(laws, lengths_m, colors) {
     this.lengths_ = lengths_m;
     this.container_.replaceChildren();
     this.views_ = laws.map((law, i) => {
@@ -33,12 +32,12 @@ export class ArmViews {
       const caption = document.createElement("figcaption");
       const swatch = document.createElement("span");
       swatch.className = "swatch";
-      swatch.style.background = law_color(i);
+      swatch.style.setProperty("--swatch", colors[i]);
       const text = document.createElement("span");
       caption.append(swatch, text);
       figure.append(canvas, caption);
       this.container_.append(figure);
-      const view = { label: law.label, law: law.law, canvas, text, color: law_color(i), pose: null, status: "running" };
+      const view = { label: law.label, law: law.law, canvas, text, color: colors[i], pose: null, status: "running" };
       text.textContent = `${law.label}: waiting`;
       return view;
     });
@@ -54,6 +53,15 @@ export class ArmViews {
       view.status = law.status ?? view.status;
       this.draw_(view);
     });
+  }
+
+  /** Law i's pose ({t_s, qd_rad, qe_rad, qe_est_rad, tip_m, tip_desired_m}) and status, e.g. at the cursor time. */
+  set_pose(i, pose, status) {
+    const view = this.views_[i];
+    if (!view) return;
+    view.pose = pose;
+    if (status) view.status = status;
+    this.draw_(view);
   }
 
   draw_(view) {
@@ -95,7 +103,7 @@ export class ArmViews {
     let text = `${view.label}: ${view.status}`;
     if (pose && Array.isArray(pose.tip_m) && Array.isArray(pose.tip_desired_m) && valid(pose.tip_m) && valid(pose.tip_desired_m)) {
       const error = Math.hypot(pose.tip_m[0] - pose.tip_desired_m[0], pose.tip_m[1] - pose.tip_desired_m[1]);
-      text += `, t = ${pose.t_s.toFixed(3)} s, |p - pd| = ${format_um(error, 3)} µm`;
+      text += `, t = ${pose.t_s.toFixed(4)} s, |p - pd| = ${format_um(error, 3)} µm`;
     }
     view.text.textContent = text;
     view.canvas.dataset.status = view.status;

@@ -1,27 +1,43 @@
-// The scenario controls: laws (tr5% with the derived gains, or manual
-// gains), model errors, timing (with the run's duration), motor inertia, the move (with a reachability
-// check) and the playback speed. Every edit goes through ScenarioState and
-// hands its patch to `on_patch`; the caller debounces and sends it.
-import { el, number_field, read_number, select_field } from "./dom.js";
-import { format_pair, input_text } from "./format.js";
+// The scenario controls, each a slider with its number box: per law its
+// t_r5% (log scale; moving it switches the law to gains from t_r5%), its
+// manual gains and its own model errors; the shared model errors; the motor
+// inertia; the timing; the move. Every edit goes through ScenarioState and
+// hands its patch to `on_change(patch, phase, key)`: phase "drag" while a
+// slider moves, "commit" when a value is final; `key` names the control
+// (the undo history merges a burst of edits of one control).
+import { el, select_field } from "./dom.js";
+import { format_pair } from "./format.js";
 import { forward_kinematics, inverse_kinematics, reachability } from "./kinematics.js";
-import { law_color } from "./law_colors.js";
 import { kLawNames } from "./scenario_state.js";
+import { slider_field } from "./slider_field.js";
 
 const kDeg = 180 / Math.PI;
+
+/** The model errors a law's model can carry, in %, with the scenario format's limits. */
+const kErrorKeys = [["inertia", "Inertia"], ["stiffness", "Stiffness"], ["damping", "Damping"], ["friction", "Friction"]];
+const kErrorSpec = { unit: "%", range: [-50, 50], limits: [-90, 200] };
+
+/** Gain slider ranges per law: the computed-torque laws' gains are in 1/s^2 and 1/s, feedforward + PD's in N m/rad. */
+function gain_specs(law) {
+  const ff = law === "feedforward_pd";
+  return {
+    kp: { unit: ff ? "N m/rad" : "1/s²", range: ff ? [10, 1e6] : [1, 1e7], limits: [0, 1e12], log: true },
+    kd: { unit: ff ? "N m s/rad" : "1/s", range: ff ? [0.1, 1e4] : [0.1, 1e5], limits: [0, 1e9], log: true },
+  };
+}
 
 export class Controls {
   /**
    * @param {HTMLElement} root the element the controls go in
-   * @param {{on_patch: (patch: object) => void, on_speed: (speed) => void}} handlers
+   * @param {{on_change: (patch: object, phase: string, key: string) => void}} handlers
    */
   constructor(root, handlers) {
     this.root_ = root;
     this.handlers_ = handlers;
     this.state_ = null;
     this.lengths_ = [0.324489, 0.275019];
-    this.derived_ = [];  // per law: the gains of the last `started`
     this.law_parts_ = [];
+    this.colors_ = [];
   }
 
   /** Link lengths (m) of the robot, for the move's kinematics. */
@@ -30,36 +46,46 @@ export class Controls {
     if (this.state_) this.update_reach_();
   }
 
-  /** Builds every control from a ScenarioState (a preset was loaded). */
-  render(state) {
+  /** Builds every control from a ScenarioState; `colors[i]` is law i's colour. */
+  render(state, colors) {
     this.state_ = state;
-    this.root_.replaceChildren(
-      this.laws_section_(), this.errors_section_(), this.timing_section_(), this.plant_section_(), this.move_section_());
+    this.colors_ = colors;
+    this.root_.replaceChildren(this.laws_section_(), this.errors_section_(), this.plant_section_(), this.timing_section_(),
+      this.move_section_());
     this.update_reach_();
   }
 
-  /** The `started` message: the gains each law uses (derived from tr5 or given). */
-  show_started(started) {
-    this.derived_ = started.laws.map((law) => law.gains);
-    started.laws.forEach((law, i) => {
+  /** The gains each law uses (from a result or `started`): shown under its t_r5%. */
+  show_gains(laws) {
+    laws.forEach((law, i) => {
       const parts = this.law_parts_[i];
-      if (!parts) return;
-      parts.derived.textContent = `Kp = ${format_pair(law.gains?.kp, 6)}, Kd = ${format_pair(law.gains?.kd, 6)}` +
-        (this.state_.gain_mode(i) === "tr5" ? " (from tr5%)" : " (given)");
+      if (!parts || !law.gains) return;
+      parts.gains = law.gains;
+      const manual = this.state_.gain_mode(i) === "manual";
+      const eq = this.state_.laws()[i]?.law === "feedforward_pd" ? 10 : 9;
+      parts.derived.textContent = manual
+        ? `Gains given: Kp = ${format_pair(law.gains.kp, 6)}, Kd = ${format_pair(law.gains.kd, 6)}. ` +
+          `t_r5% is not used; move it to take the gains from t_r5% (eq. ${eq}).`
+        : `Gains from t_r5% (eq. ${eq}): Kp = ${format_pair(law.gains.kp, 6)}, Kd = ${format_pair(law.gains.kd, 6)}.`;
+      parts.derived.dataset.mode = manual ? "manual" : "tr5";
+      parts.tr5.row.classList.toggle("unused", manual);
+      if (!manual) {
+        for (const [k, j, key] of [["kp", 0, "kp1"], ["kp", 1, "kp2"], ["kd", 0, "kd1"], ["kd", 1, "kd2"]]) parts.fields[key].set(law.gains[k][j]);
+      }
     });
   }
 
-  emit_(patch) {
-    if (patch && Object.keys(patch).length) this.handlers_.on_patch(patch);
+  emit_(patch, phase, key) {
+    if (patch && Object.keys(patch).length) this.handlers_.on_change(patch, phase, key);
   }
 
   laws_section_() {
     const section = el("fieldset", { class: "group" }, [el("legend", { text: "Control laws" })]);
     this.law_parts_ = this.state_.laws().map((law, i) => {
       const box = el("fieldset", { class: "law", "data-law-index": String(i) });
-      this.fill_law_(box, i);
+      const parts = this.fill_law_(box, i);
       section.append(box);
-      return box.parts;
+      return parts;
     });
     return section;
   }
@@ -67,60 +93,78 @@ export class Controls {
   fill_law_(box, i) {
     const law = this.state_.laws()[i];
     const prefix = `law-${i}`;
-    const legend = el("legend", {}, [el("span", { class: "swatch", style: `background:${law_color(i)}` }),
-      document.createTextNode(law.label && law.label !== kLawNames[law.law] && law.label !== law.law
-        ? `${law.label} (${kLawNames[law.law] ?? law.law})` : kLawNames[law.law] ?? law.law)]);
-    const mode = select_field(`${prefix}-mode`, "Gains", [["tr5", "from tr5%"], ["manual", "manual"]],
-      this.state_.gain_mode(i));
-    const tr5 = number_field(`${prefix}-tr5`, "tr5%", "s", input_text(law.tr5_s ?? 0.1),
-      { min: 0.0001, max: 100, step: 0.0001,
-        hint: `response time at 5 %; the gains follow from it by eq. ${law.law === "feedforward_pd" ? 10 : 9}` });
-    const derived = el("output", { id: `${prefix}-derived`, for: `${prefix}-tr5`, class: "derived", "aria-live": "polite", text: "" });
-    const gains = law.gains ?? this.derived_[i] ?? { kp: [0, 0], kd: [0, 0] };
-    const unit_kp = law.law === "feedforward_pd" ? "N m/rad" : "1/s²";
-    const unit_kd = law.law === "feedforward_pd" ? "N m s/rad" : "1/s";
-    const fields = {
-      kp1: number_field(`${prefix}-kp1`, "Kp joint 1", unit_kp, input_text(gains.kp[0]), { min: 0 }),
-      kp2: number_field(`${prefix}-kp2`, "Kp joint 2", unit_kp, input_text(gains.kp[1]), { min: 0 }),
-      kd1: number_field(`${prefix}-kd1`, "Kd joint 1", unit_kd, input_text(gains.kd[0]), { min: 0 }),
-      kd2: number_field(`${prefix}-kd2`, "Kd joint 2", unit_kd, input_text(gains.kd[1]), { min: 0 }),
-    };
-    const manual = el("div", { class: "gains", hidden: this.state_.gain_mode(i) !== "manual" },
-      Object.values(fields).map((f) => f.row));
-    tr5.input.disabled = this.state_.gain_mode(i) === "manual";
-    box.replaceChildren(legend, mode.row, tr5.row, derived, manual);
-    box.parts = { derived };
-    if (this.law_parts_[i]) this.law_parts_[i] = box.parts;
-
-    mode.select.addEventListener("change", () => {
-      const seed = this.state_.laws()[i].gains ?? this.derived_[i] ?? { kp: [1, 1], kd: [1, 1] };
-      this.emit_(this.state_.set_gain_mode(i, mode.select.value, seed));
-      this.fill_law_(box, i);
-      box.querySelector(`#${prefix}-mode`).focus();
+    const name = kLawNames[law.law] ?? law.law;
+    const legend = el("legend", {}, [el("span", { class: "swatch", style: `--swatch:${this.colors_[i]}` }),
+      document.createTextNode(law.label && law.label !== name ? `${law.label} (${name})` : name)]);
+    const tr5 = slider_field({ id: `${prefix}-tr5`, label: "t_r5%", unit: "s", value: law.tr5_s ?? 0.1, range: [0.002, 1],
+      limits: [0.0001, 100], log: true }, (value, phase) => {
+      const was_manual = this.state_.gain_mode(i) === "manual";
+      this.emit_(this.state_.set_law_tr5(i, value), phase, `${prefix}-tr5`);
+      if (was_manual) {
+        this.law_parts_[i].derived.textContent = `Gains from t_r5% (eq. ${law.law === "feedforward_pd" ? 10 : 9}): computing…`;
+        this.law_parts_[i].derived.dataset.mode = "tr5";
+        this.law_parts_[i].tr5.row.classList.remove("unused");
+      }
     });
-    tr5.input.addEventListener("input", () => {
-      const value = read_number(tr5.input);
-      if (value !== null) this.emit_(this.state_.set_law_tr5(i, value));
-    });
-    for (const input of Object.values(fields).map((f) => f.input)) {
-      input.addEventListener("input", () => {
-        const v = Object.fromEntries(Object.entries(fields).map(([k, f]) => [k, read_number(f.input)]));
-        if (Object.values(v).some((x) => x === null)) return;
-        this.emit_(this.state_.set_law_gains(i, { kp: [v.kp1, v.kp2], kd: [v.kd1, v.kd2] }));
+    const derived = el("output", { id: `${prefix}-derived`, for: `${prefix}-tr5`, class: "derived", "aria-live": "polite" });
+    const specs = gain_specs(law.law);
+    const seed = law.gains ?? { kp: [1, 1], kd: [1, 1] };
+    const fields = {};
+    const manual = el("details", { class: "manual-gains" }, [el("summary", { text: "Gains (manual)" })]);
+    for (const [key, label, k, j] of [["kp1", "Kp joint 1", "kp", 0], ["kp2", "Kp joint 2", "kp", 1],
+      ["kd1", "Kd joint 1", "kd", 0], ["kd2", "Kd joint 2", "kd", 1]]) {
+      fields[key] = slider_field({ id: `${prefix}-${key}`, label, ...specs[k], value: seed[k][j] }, (value, phase) => {
+        const gains = structuredClone(this.state_.laws()[i].gains ?? this.law_parts_[i].gains ?? seed);
+        gains[k][j] = value;
+        this.emit_(this.state_.set_law_gains(i, gains), phase, `${prefix}-${key}`);
       });
+      manual.append(fields[key].row);
     }
+    const own = this.state_.laws()[i].model_error_percent;
+    const own_box = el("input", { type: "checkbox", id: `${prefix}-own-errors`, checked: Boolean(own) });
+    const errors = el("div", { class: "own-errors", hidden: !own });
+    const error_fields = {};
+    for (const [key, label] of kErrorKeys) {
+      error_fields[key] = slider_field({ id: `${prefix}-error-${key}`, label, ...kErrorSpec, value: own?.[key] ?? 0 },
+        (value, phase) => {
+          const current = { inertia: 0, stiffness: 0, damping: 0, friction: 0, ...this.state_.laws()[i].model_error_percent };
+          current[key] = value;
+          this.emit_(this.state_.set_law_errors(i, current), phase, `${prefix}-error-${key}`);
+        });
+      errors.append(error_fields[key].row);
+    }
+    own_box.addEventListener("change", () => {
+      errors.hidden = !own_box.checked;
+      const shared = Object.fromEntries(kErrorKeys.map(([key]) => [key, this.state_.get(`model_error_percent.${key}`)]));
+      if (own_box.checked) for (const [key] of kErrorKeys) error_fields[key].set(shared[key]);
+      this.emit_(this.state_.set_law_errors(i, own_box.checked ? shared : null), "commit", `${prefix}-own-errors`);
+    });
+    const own_row = el("div", { class: "check" }, [own_box,
+      el("label", { for: `${prefix}-own-errors`, text: "Own model errors (instead of the shared ones)" })]);
+    box.replaceChildren(legend, tr5.row, derived, manual, own_row, errors);
+    return { derived, tr5, fields, gains: law.gains ?? null };
   }
 
   errors_section_() {
-    const section = el("fieldset", { class: "group" }, [el("legend", { text: "Model errors of the controllers" })]);
-    section.append(el("p", { class: "hint", text: "The controllers' parameter is the true one times (1 + e/100); a law's own errors, when it has them, replace these." }));
-    for (const [key, label] of [["inertia", "Inertia"], ["stiffness", "Stiffness"], ["damping", "Damping"], ["friction", "Friction"]]) {
+    const section = el("fieldset", { class: "group" }, [el("legend", { text: "Model errors (shared)" })]);
+    section.append(el("p", { class: "hint", text: "The controllers' parameter is the true one times (1 + e/100), for every law without its own." }));
+    for (const [key, label] of kErrorKeys) {
       const path = `model_error_percent.${key}`;
-      const field = number_field(`error-${key}`, label, "%", input_text(this.state_.get(path)), { min: -90, max: 200, step: 1 });
-      field.input.addEventListener("input", () => {
-        const value = read_number(field.input);
-        if (value !== null) this.emit_(this.state_.set(path, value));
-      });
+      const field = slider_field({ id: `error-${key}`, label, ...kErrorSpec, value: this.state_.get(path) },
+        (value, phase) => this.emit_(this.state_.set(path, value), phase, `error-${key}`));
+      section.append(field.row);
+    }
+    return section;
+  }
+
+  plant_section_() {
+    const section = el("fieldset", { class: "group" }, [el("legend", { text: "Motors" })]);
+    const jm = this.state_.get("plant.motor_inertia_kg_m2");
+    for (const j of [0, 1]) {
+      const field = slider_field({ id: `motor-inertia-${j + 1}`, label: `Motor inertia ${j + 1}`, unit: "kg m²", value: jm[j],
+        range: [0, 0.003], limits: [0, 1000],
+        hint: j === 1 ? "both 0: the reduced-order plant (paper eq. 3); both > 0: full order" : undefined },
+      (value, phase) => this.emit_(this.state_.set_element("plant.motor_inertia_kg_m2", j, value), phase, `motor-inertia-${j + 1}`));
       section.append(field.row);
     }
     return section;
@@ -128,59 +172,33 @@ export class Controls {
 
   timing_section_() {
     const section = el("fieldset", { class: "group" }, [el("legend", { text: "Timing" })]);
+    const duration = slider_field({ id: "duration", label: "Duration", unit: "s", value: this.state_.get("duration_s"),
+      range: [0.5, 10], limits: [0.001, 60], hint: "simulated time, the move included" },
+    (value, phase) => this.emit_(this.state_.set("duration_s", value), phase, "duration"));
     const mode = select_field("timing-mode", "Control", [["continuous", "continuous"], ["sampled", "sampled (zero-order hold)"]],
       this.state_.get("timing.mode"));
-    const rate = number_field("timing-rate", "Rate", "Hz", input_text(this.state_.get("timing.rate_Hz")), { min: 10, max: 1e6, step: 100 });
-    const delay = number_field("timing-delay", "Delay", "samples", input_text(this.state_.get("timing.delay_samples")), { min: 0, max: 1000, step: 1 });
-    // The simulated time (s). The move's own length comes from the robot's
-    // limits; a run shorter than it ends before the goal, and the run line
-    // above the charts shows both.
-    const duration = number_field("duration", "Duration", "s", input_text(this.state_.get("duration_s")),
-      { min: 0.01, max: 60, step: 0.1, hint: "simulated time, the move included" });
+    const rate = slider_field({ id: "timing-rate", label: "Rate", unit: "Hz", value: this.state_.get("timing.rate_Hz"),
+      range: [100, 100000], limits: [10, 1e6], log: true },
+    (value, phase) => this.emit_(this.state_.set("timing.rate_Hz", value), phase, "timing-rate"));
+    const delay = slider_field({ id: "timing-delay", label: "Delay", unit: "samples", value: this.state_.get("timing.delay_samples"),
+      range: [0, 10], limits: [0, 1000], integer: true },
+    (value, phase) => this.emit_(this.state_.set("timing.delay_samples", value), phase, "timing-delay"));
     const sync = () => {
       const sampled = mode.select.value === "sampled";
-      rate.input.disabled = !sampled;
-      delay.input.disabled = !sampled;
+      rate.set_disabled(!sampled);
+      delay.set_disabled(!sampled);
     };
     sync();
     mode.select.addEventListener("change", () => {
       // Continuous timing requires delay 0 (docs/scenario-format.md).
       const patch = mode.select.value === "continuous"
         ? this.state_.set("timing", { ...this.state_.get("timing"), mode: "continuous", delay_samples: 0 })
-        : this.state_.set("timing.mode", "sampled");
-      if (mode.select.value === "continuous") delay.input.value = "0";
+        : this.state_.set("timing", { mode: "sampled", rate_Hz: this.state_.get("timing.rate_Hz"), delay_samples: this.state_.get("timing.delay_samples") });
+      if (mode.select.value === "continuous") delay.set(0);
       sync();
-      this.emit_(patch);
-    });
-    rate.input.addEventListener("input", () => {
-      const value = read_number(rate.input);
-      if (value !== null) this.emit_(this.state_.set("timing.rate_Hz", value));
-    });
-    delay.input.addEventListener("input", () => {
-      const value = read_number(delay.input);
-      if (value !== null) this.emit_(this.state_.set("timing.delay_samples", Math.round(value)));
-    });
-    duration.input.addEventListener("input", () => {
-      const value = read_number(duration.input);
-      if (value !== null) this.emit_(this.state_.set("duration_s", value));
+      this.emit_(patch, "commit", "timing-mode");
     });
     section.append(duration.row, mode.row, rate.row, delay.row);
-    return section;
-  }
-
-  plant_section_() {
-    const section = el("fieldset", { class: "group" }, [el("legend", { text: "Motors" })]);
-    const jm = this.state_.get("plant.motor_inertia_kg_m2");
-    const hint = "both 0: the reduced-order plant (paper eq. 3); both > 0: full order";
-    const fields = [0, 1].map((j) => number_field(`motor-inertia-${j + 1}`, `Motor inertia ${j + 1}`, "kg m²",
-      input_text(jm[j]), { min: 0, max: 1000, step: 0.0001, hint: j === 1 ? hint : undefined }));
-    for (const [j, field] of fields.entries()) {
-      field.input.addEventListener("input", () => {
-        const value = read_number(field.input);
-        if (value !== null) this.emit_(this.state_.set_element("plant.motor_inertia_kg_m2", j, value));
-      });
-      section.append(field.row);
-    }
     return section;
   }
 
@@ -197,11 +215,11 @@ export class Controls {
     space.select.addEventListener("change", () => {
       const to_cartesian = (q) => forward_kinematics(q, this.lengths_);
       const to_joint = (p, branch) => inverse_kinematics(p, this.lengths_, branch);
-      this.emit_(this.state_.set_move_space(space.select.value, to_cartesian, to_joint));
+      this.emit_(this.state_.set_move_space(space.select.value, to_cartesian, to_joint), "commit", "move-space");
       this.fill_points_();
       this.update_reach_();
     });
-    elbow.select.addEventListener("change", () => this.emit_(this.state_.set("move.elbow", elbow.select.value)));
+    elbow.select.addEventListener("change", () => this.emit_(this.state_.set("move.elbow", elbow.select.value), "commit", "move-elbow"));
     section.append(space.row, elbow.row, points, reach);
     return section;
   }
@@ -212,17 +230,18 @@ export class Controls {
     const factor = cartesian ? 1e3 : kDeg;
     const unit = cartesian ? "mm" : "deg";
     const names = cartesian ? ["x", "y"] : ["q1", "q2"];
+    const reach_mm = (this.lengths_[0] + this.lengths_[1]) * 1e3;
     const { points } = this.move_parts_;
     points.replaceChildren();
     for (const which of ["start", "goal"]) {
       const values = this.state_.get(`move.${which}`);
       for (const j of [0, 1]) {
-        const field = number_field(`move-${which}-${j + 1}`, `${which === "start" ? "Start" : "Goal"} ${names[j]}`, unit,
-          input_text(values[j] * factor, 8), { step: cartesian ? 1 : 0.5 });
-        field.input.addEventListener("input", () => {
-          const value = read_number(field.input);
-          if (value === null) return;
-          this.emit_(this.state_.set_element(`move.${which}`, j, value / factor));
+        const id = `move-${which}-${j + 1}`;
+        const range = cartesian ? [-Math.round(reach_mm), Math.round(reach_mm)] : [-180, 180];
+        const field = slider_field({ id, label: `${which === "start" ? "Start" : "Goal"} ${names[j]}`, unit,
+          value: Number((values[j] * factor).toPrecision(8)), range, limits: cartesian ? [-1e4, 1e4] : [-360, 360] },
+        (value, phase) => {
+          this.emit_(this.state_.set_element(`move.${which}`, j, value / factor), phase, id);
           this.update_reach_();
         });
         points.append(field.row);

@@ -1,106 +1,97 @@
-// The metrics table (the columns of the paper's Table 4) for each law,
-// filled from the `finished` message; while a run plays it shows each law's
-// status (a diverged law is marked at once).
-import { format_number, format_pair, format_time_s, format_um } from "./format.js";
-import { law_color } from "./law_colors.js";
+// The metrics table (the columns of the paper's Table 4) for each law of
+// the current run and, when a run is pinned as the reference, the
+// reference's row and the difference under each law. A diverged law's
+// metrics are never shown as numbers (they would read as good tracking):
+// its row says "diverged at t".
+import { el } from "./dom.js";
+import { format_number, format_pair } from "./format.js";
+import { law_status } from "./law_status.js";
 
-const kHeaders = [
-  ["Law", ""], ["Status", ""], ["max |ex|", "mm"], ["max |ey|", "mm"], ["mean |p - pd|", "µm"],
-  ["std |p - pd|", "µm"], ["time to 1 µm", "s"], ["final |p - pd|", "µm"], ["tr5%", "s"], ["Kp", ""], ["Kd", ""],
-];
-
-export class MetricsTable {
-  /** @param {HTMLTableElement} table */
-  constructor(table, note) {
-    this.table_ = table;
-    this.note_ = note;
-    this.rows_ = [];
-  }
-
-  /** A new run: one row per law, metrics pending. */
-  set_run(started) {
-    const head = this.table_.createTHead();
-    head.replaceChildren();
-    const header_row = head.insertRow();
-    const band_um = (started.precision_band_m ?? 1e-6) * 1e6;
-    for (const [name, unit] of kHeaders) {
-      const th = document.createElement("th");
-      th.scope = "col";
-      th.textContent = name.replace("1 µm", `${format_number(band_um, 3)} µm`) + (unit ? ` (${unit})` : "");
-      header_row.append(th);
-    }
-    for (const body of [...this.table_.tBodies]) body.remove();
-    const body = this.table_.createTBody();
-    this.rows_ = started.laws.map((law, i) => {
-      const row = body.insertRow();
-      row.dataset.label = law.label;
-      const cells = kHeaders.map(() => row.insertCell());
-      const swatch = document.createElement("span");
-      swatch.className = "swatch";
-      swatch.style.background = law_color(i);
-      cells[0].replaceChildren(swatch, document.createTextNode(law.label));
-      cells[8].textContent = law.tr5_s === undefined || law.tr5_s === null ? "–" : format_number(law.tr5_s);
-      cells[9].textContent = gains_text(law.gains?.kp);
-      cells[10].textContent = gains_text(law.gains?.kd);
-      this.set_status_(row, cells, "running");
-      for (let c = 2; c <= 7; ++c) cells[c].textContent = "…";
-      return { label: law.label, row, cells };
-    });
-    this.note_.textContent = "Running; the metrics come when the run has been played to its end.";
-    this.table_.dataset.filled = "false";
-  }
-
-  /** Per-law status from a frame. */
-  update_status(frame_laws) {
-    for (const law of frame_laws) {
-      const entry = this.rows_.find((r) => r.label === law.label);
-      if (entry && law.status) this.set_status_(entry.row, entry.cells, law.status);
-    }
-  }
-
-  /** The `finished` message: every column. */
-  fill(finished) {
-    for (const law of finished.laws) {
-      const entry = this.rows_.find((r) => r.label === law.label);
-      if (!entry) continue;
-      const m = law.metrics ?? {};
-      const c = entry.cells;
-      this.set_status_(entry.row, c, law.status, law.diverged_reason, law.end_time_s);
-      c[2].textContent = format_number(scale(m.max_abs_ex_m, 1e3));
-      c[3].textContent = format_number(scale(m.max_abs_ey_m, 1e3));
-      c[4].textContent = format_um(m.mean_tip_error_m);
-      c[5].textContent = format_um(m.std_tip_error_m);
-      // A law that diverged never settles for good, whatever its samples before it ended say.
-      c[6].textContent = law.status === "diverged" ? "never (diverged)" : format_time_s(m.time_to_goal_precision_s);
-      c[7].textContent = format_um(m.final_tip_error_m);
-      if (law.gains) {
-        c[9].textContent = gains_text(law.gains.kp);
-        c[10].textContent = gains_text(law.gains.kd);
-      }
-    }
-    const reasons = finished.laws.filter((law) => law.status === "diverged" && law.diverged_reason)
-      .map((law) => `${law.label} diverged: ${law.diverged_reason}.`);
-    this.note_.textContent = "Metrics over the whole run; a diverged law's metrics cover the time until it diverged. " +
-      "Time to 1 µm: when the tip enters the precision band around the goal for good, the move included, as in the paper's Table 4 (never: it did not). " + reasons.join(" ");
-    this.table_.dataset.filled = "true";
-  }
-
-  /** The status; a diverged law's reason (often long: a CVODE message) goes in the cell's tooltip. */
-  set_status_(row, cells, status, reason = "", end_time_s = null) {
-    row.dataset.status = status;
-    const at = typeof end_time_s === "number" ? ` at ${format_number(end_time_s, 3)} s` : "";
-    cells[1].textContent = status === "diverged" ? `diverged (unstable)${at}` : status;
-    cells[1].title = reason || "";
-    cells[1].className = `status status-${status}`;
-  }
-}
+/** The columns: header, unit, value of a result law (in display units), digits. */
+export const kMetricColumns = Object.freeze([
+  { name: "max |ex|", unit: "mm", value: (l) => l.metrics?.max_abs_ex_m * 1e3 },
+  { name: "max |ey|", unit: "mm", value: (l) => l.metrics?.max_abs_ey_m * 1e3 },
+  { name: "mean |p − pd|", unit: "µm", value: (l) => l.metrics?.mean_tip_error_m * 1e6 },
+  { name: "std |p − pd|", unit: "µm", value: (l) => l.metrics?.std_tip_error_m * 1e6 },
+  { name: "time to 1 µm", unit: "s", value: (l) => l.metrics?.time_to_goal_precision_s, never: true },
+  { name: "final |p − pd|", unit: "µm", value: (l) => l.metrics?.final_tip_error_m * 1e6 },
+]);
 
 /** Joint 1 / joint 2 gains; one number when both joints have the same (the paper's tables). */
-function gains_text(pair) {
+export function gains_text(pair) {
   if (Array.isArray(pair) && pair.length === 2 && pair[0] === pair[1]) return format_number(pair[0], 6);
   return format_pair(pair);
 }
 
-function scale(value, factor) {
-  return typeof value === "number" ? value * factor : value;
+/** The text of one metric cell of a result law. */
+export function metric_text(law, column) {
+  if (law.status === "diverged") return "–";
+  const v = column.value(law);
+  if (column.never && (v === null || v === undefined)) return "never";
+  return typeof v === "number" && Number.isFinite(v) ? format_number(v, 4) : "–";
+}
+
+/** The difference live − reference of one metric, signed, or "" when either is not a number. */
+export function metric_difference(live, reference, column) {
+  if (live.status === "diverged" || reference.status === "diverged") return "";
+  const a = column.value(live);
+  const b = column.value(reference);
+  if (typeof a !== "number" || typeof b !== "number" || !Number.isFinite(a) || !Number.isFinite(b)) return "";
+  const d = a - b;
+  return d === 0 ? "0" : `${d > 0 ? "+" : "−"}${format_number(Math.abs(d), 3)}`;
+}
+
+export class MetricsTable {
+  /** @param {HTMLTableElement} table @param {HTMLElement} note */
+  constructor(table, note) {
+    this.table_ = table;
+    this.note_ = note;
+  }
+
+  /**
+   * Fills the table: `laws` are result laws (REST or `finished`) or null
+   * while a run plays; `reference` = {name, laws, labels} or null.
+   */
+  show({ laws, labels, colors, band_m, duration_s, reference }) {
+    const band = `${format_number((band_m ?? 1e-6) * 1e6, 3)} µm`;
+    const head = el("thead", {}, [el("tr", {}, [
+      el("th", { scope: "col", text: "Law" }), el("th", { scope: "col", text: "Status" }),
+      ...kMetricColumns.map((c) => el("th", { scope: "col", text: `${c.name.replace("1 µm", band)} (${c.unit})` })),
+      el("th", { scope: "col", text: "tr5% (s)" }), el("th", { scope: "col", text: "Kp" }), el("th", { scope: "col", text: "Kd" }),
+    ])]);
+    const body = el("tbody");
+    labels.forEach((label, i) => {
+      const law = laws?.[i] ?? null;
+      body.append(this.row_(label, colors[i], law, duration_s, false));
+      const ref = reference?.laws.find((l) => l.label === label);
+      if (ref) {
+        body.append(this.row_(`${label} (${reference.name})`, colors[i], ref, duration_s, true));
+        if (law) {
+          body.append(el("tr", { class: "difference", "data-label": `${label} difference` }, [
+            el("th", { scope: "row", text: "difference" }), el("td", {}),
+            ...kMetricColumns.map((c) => el("td", { class: "num", text: metric_difference(law, ref, c) })),
+            el("td", {}), el("td", {}), el("td", {})]));
+        }
+      }
+    });
+    this.table_.replaceChildren(head, body);
+    this.table_.dataset.filled = laws ? "true" : "false";
+    this.note_.textContent = laws
+      ? `Metrics over the whole run. Time to ${band}: when the tip enters the precision band around the goal for good, ` +
+        "the move included, as in the paper's Table 4 (never: it did not). A diverged law has no metrics."
+      : "Playing: the metrics come when the run has been played to its end.";
+  }
+
+  row_(label, color, law, duration_s, is_reference) {
+    const status = law ? law_status(law, duration_s) : { state: "running", text: "running", detail: "" };
+    const swatch = el("span", { class: `swatch${is_reference ? " dashed" : ""}`, style: `--swatch:${color}` });
+    const cells = [el("th", { scope: "row" }, [swatch, document.createTextNode(label)]),
+      el("td", { class: `status state-${status.state}`, text: status.text, title: status.detail })];
+    for (const c of kMetricColumns) cells.push(el("td", { class: "num", text: law ? metric_text(law, c) : "…" }));
+    const tr5 = law?.settings?.tr5_s ?? law?.tr5_s;
+    cells.push(el("td", { class: "num", text: typeof tr5 === "number" ? format_number(tr5, 4) : "–" }));
+    cells.push(el("td", { class: "num", text: gains_text(law?.gains?.kp) }));
+    cells.push(el("td", { class: "num", text: gains_text(law?.gains?.kd) }));
+    return el("tr", { "data-label": label, "data-status": law?.status ?? "running", class: is_reference ? "reference" : "" }, cells);
+  }
 }

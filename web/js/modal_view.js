@@ -1,7 +1,7 @@
 // The modal view: the two natural frequencies (Hz) with the motors locked
 // (paper eq. 4) against the elbow angle q2, one GET /api/v1/modal per
 // angle, with the robot's measured modes (paper Table 1) as points.
-import uPlot from "../node_modules/uplot/dist/uPlot.esm.js";
+import uPlot from "./uplot.js";
 import { get_modal, get_robot } from "./rest_api.js";
 import { format_number } from "./format.js";
 

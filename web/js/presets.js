@@ -15,6 +15,7 @@ export class PresetPicker {
     this.e_ = elements;
     this.handlers_ = handlers;
     this.etags_ = new Map();  // user preset name -> ETag this page last read or wrote
+    this.presets_ = [];       // the last list: {name, builtin, description, etag}
     elements.start.addEventListener("click", () => this.load(elements.select.value));
     elements.save.addEventListener("click", () => this.save());
     elements.name.addEventListener("keydown", (event) => { if (event.key === "Enter") this.save(); });
@@ -23,6 +24,7 @@ export class PresetPicker {
   /** Fills the pickers; keeps `selected` selected. */
   async refresh(selected = this.e_.select.value) {
     const presets = await list_presets();
+    this.presets_ = presets;
     for (const select of [this.e_.select, this.e_.overlay_select].filter(Boolean)) {
       const keep = select === this.e_.select ? selected : select.value;
       select.replaceChildren(...presets.map((p) => {
@@ -44,7 +46,7 @@ export class PresetPicker {
       const { scenario, etag } = await get_preset(name);
       if (etag) this.etags_.set(name, etag);
       this.e_.select.value = name;
-      this.handlers_.on_load(name, scenario);
+      this.handlers_.on_load(name, scenario, (this.presets_ ?? []).find((p) => p.name === name) ?? null);
       this.status_(`Loaded ${name}.`);
     } catch (error) {
       this.status_(error.message, true);

@@ -97,6 +97,17 @@ export class ScenarioState {
     return this.apply_({ laws });
   }
 
+  /**
+   * Law i's own model errors ({inertia, stiffness, damping, friction} in %),
+   * or null to use the scenario's shared ones again.
+   */
+  set_law_errors(i, errors) {
+    const laws = this.laws();
+    if (errors) laws[i].model_error_percent = structuredClone(errors);
+    else delete laws[i].model_error_percent;
+    return this.apply_({ laws });
+  }
+
   /** Switches law i between "tr5" and "manual"; `gains` seeds the manual gains (e.g. the derived ones). */
   set_gain_mode(i, mode, gains) {
     if (mode === "manual") return this.set_law_gains(i, gains);

@@ -1,10 +1,11 @@
 // The modal view (GET /api/v1/modal per q2) and the sensitivity view
 // (POST /api/v1/sensitivity, minimum_tr5) on the page.
 import { check, run_case } from "./harness.mjs";
-import { open_dashboard } from "./steps.mjs";
+import { load_preset, open_dashboard } from "./steps.mjs";
 
 run_case("analysis_views", async ({ server, page, shot }) => {
   await open_dashboard(page, server.url);
+  await load_preset(page, "paper-table4");  // continuous: the searches below take seconds, not minutes
   await page.fill("#modal-step", "15");
   await page.click("#modal-run");
   await page.waitForSelector("#modal-table:not([hidden]) tbody tr", { timeout: 15000 });

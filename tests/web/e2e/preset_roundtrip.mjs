@@ -2,11 +2,13 @@
 // the page, starts the saved preset and finds the change again; the server's
 // copy is checked over HTTP too.
 import { check, run_case } from "./harness.mjs";
-import { open_dashboard, wait_finished } from "./steps.mjs";
+import { commit_value, load_preset, open_dashboard, wait_preview } from "./steps.mjs";
 
 run_case("preset_roundtrip", async ({ server, page, shot }) => {
   await open_dashboard(page, server.url);
-  await page.fill("#error-stiffness", "-10");
+  await commit_value(page, "#error-stiffness", -10);
+  await wait_preview(page);
+  await page.click("details.save-preset summary");
   await page.fill("#preset-name", "Bad Name");
   await page.click("#preset-save");
   await page.waitForSelector("#preset-status.error", { timeout: 5000 });
@@ -19,15 +21,11 @@ run_case("preset_roundtrip", async ({ server, page, shot }) => {
   check(stored.model_error_percent?.stiffness === -10, `stored preset: ${JSON.stringify(stored.model_error_percent)}`);
   check(stored.name === "e2e-stiffness", `stored name ${stored.name}`);
 
-  await page.reload({ waitUntil: "load" });
-  await page.waitForSelector("#connection.online", { timeout: 15000 });
+  await open_dashboard(page, server.url);  // fresh settings: the default preset
   check(await page.$eval("#error-stiffness", (i) => i.value) === "0", "the default preset has a stiffness error");
-  await page.selectOption("#preset", "e2e-stiffness");
-  await page.click("#preset-start");
-  await page.waitForFunction(() => document.querySelector("#error-stiffness").value === "-10", null, { timeout: 10000 });
-  await page.waitForSelector("#metrics tbody tr", { timeout: 10000 });
-  await wait_finished(page, 25000);
+  await load_preset(page, "e2e-stiffness");
+  check(await page.$eval("#error-stiffness", (i) => i.value) === "-10", "the saved preset lost its stiffness error");
   const option = await page.$eval('#preset option[value="e2e-stiffness"]', (o) => o.textContent);
   check(/yours/.test(option), `the saved preset is listed as "${option}"`);
-  await shot("preset-roundtrip.png", { clip: { x: 0, y: 0, width: 1400, height: 1000 } });
+  await shot("preset-roundtrip.png");
 });

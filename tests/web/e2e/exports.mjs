@@ -1,0 +1,50 @@
+// Exports a user can reuse (issue 11, point 8): the samples CSV has every
+// column the run has (torques, deflection, tip positions) and the scenario
+// in its header, in numbers that read back exactly; the PNG is twice the
+// charts' CSS pixel size.
+import { readFileSync } from "node:fs";
+import { check, run_case } from "./harness.mjs";
+import { load_preset, open_dashboard } from "./steps.mjs";
+
+/** Width and height of a PNG file (its IHDR chunk). */
+function png_size(bytes) {
+  check(bytes.subarray(1, 4).toString() === "PNG", "not a PNG file");
+  return { width: bytes.readUInt32BE(16), height: bytes.readUInt32BE(20) };
+}
+
+run_case("exports", async ({ server, page }) => {
+  await page.setViewportSize({ width: 1440, height: 900 });
+  await open_dashboard(page, server.url);
+  await load_preset(page, "paper-table4");
+  await page.click("details.menu summary >> text=Export");
+  const [csv_download] = await Promise.all([page.waitForEvent("download"), page.click("#export-csv")]);
+  const lines = readFileSync(await csv_download.path(), "utf8").trim().split("\n");
+  const comments = lines.filter((l) => l.startsWith("# "));
+  const scenario_line = comments.find((l) => l.startsWith("# scenario: "));
+  check(scenario_line, `no scenario in the header: ${comments}`);
+  const scenario = JSON.parse(scenario_line.slice("# scenario: ".length));
+  check(scenario.laws.length === 3 && scenario.timing.mode === "continuous", "the header's scenario is not the one run");
+  const header = lines.find((l) => !l.startsWith("#")).split(",");
+  for (const column of ["t_s", "law", "e1_rad", "ex_m", "torque1_N_m", "torque2_N_m", "deflection1_rad", "x_m", "y_m", "xd_m", "yd_m"]) {
+    check(header.includes(column), `the CSV has no ${column} column: ${header}`);
+  }
+  // Every number reads back to the value the page holds (the shortest round-trip text).
+  const held = await page.evaluate(() => window.flextune.law_samples(0, ["ex_m", "torque1_N_m"]));
+  const law_col = header.indexOf("law");
+  const mbc = lines.filter((l) => !l.startsWith("#")).slice(1).map((l) => l.split(",")).filter((r) => r[law_col] === "MBC");
+  check(mbc.length === held.t.length, `CSV rows of MBC ${mbc.length}, held ${held.t.length}`);
+  for (const [name, values] of [["t_s", held.t], ["ex_m", held.ex_m], ["torque1_N_m", held.torque1_N_m]]) {
+    const c = header.indexOf(name);
+    const bad = mbc.findIndex((r, k) => (r[c] === "" ? null : Number(r[c])) !== values[k]);
+    check(bad < 0, `CSV ${name} row ${bad}: "${mbc[bad]?.[c]}" does not read back to ${values[bad]}`);
+  }
+  console.log(`CSV: ${lines.length - comments.length - 1} rows, columns ${header.join(",")}`);
+
+  const chart_px = await page.$$eval("#charts .uplot canvas", (canvases) => canvases.map((c) => [c.clientWidth, c.clientHeight]));
+  const [png_download] = await Promise.all([page.waitForEvent("download"), page.click("#export-png")]);
+  const size = png_size(readFileSync(await png_download.path()));
+  const [w, h] = chart_px[0];
+  console.log(`charts ${w} x ${h} CSS px each; PNG ${size.width} x ${size.height}`);
+  check(size.width === 2 * 2 * w, `PNG width ${size.width}, want 2 columns x 2 x ${w}`);
+  check(size.height >= 2 * 2 * h, `PNG height ${size.height} below 2 rows x 2 x ${h}`);
+});

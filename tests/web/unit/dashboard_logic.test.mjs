@@ -1,0 +1,151 @@
+// The dashboard's non-DOM rules: sliders and number boxes, undo history,
+// the preview's latest-wins queue, law statuses, what differs between two
+// settings, the modelling line, and chart zoom arithmetic.
+import { test } from "node:test";
+import assert from "node:assert/strict";
+import { SettingsHistory } from "../../../web/js/history.js";
+import { PreviewRunner } from "../../../web/js/preview.js";
+import { divergence_words, format_instant, law_status } from "../../../web/js/law_status.js";
+import { law_differences, reference_label } from "../../../web/js/settings_diff.js";
+import { modelling_line } from "../../../web/js/modelling_line.js";
+import { parse_setting, slider_position, slider_value } from "../../../web/js/slider_field.js";
+import { linear_range, value_at, zoom_range } from "../../../web/js/charts.js";
+import { metric_difference, metric_text, kMetricColumns } from "../../../web/js/metrics_table.js";
+import { equal_aspect } from "../../../web/js/tip_path_chart.js";
+
+test("a log slider spans its range and maps back to its position", () => {
+  assert.equal(slider_value(0, 0.002, 1, true), 0.002);
+  assert.equal(slider_value(1000, 0.002, 1, true), 1);
+  const p = slider_position(0.0143, 0.002, 1, true);
+  assert.ok(Math.abs(slider_value(p, 0.002, 1, true) - 0.0143) / 0.0143 < 0.01);
+  assert.equal(slider_position(1e-6, 0.002, 1, true), 0, "below the range: clamped");
+  assert.equal(slider_value(500, -50, 50, false), 0);
+});
+
+test("a number box accepts only a complete value inside the limits, and says why not", () => {
+  assert.deepEqual(parse_setting(" 0.02 ", [0.0001, 100], "t_r5% (s)"), { value: 0.02 });
+  assert.match(parse_setting("0", [0.0001, 100], "t_r5% (s)").error, /t_r5% \(s\) = 0: must be in \[0.0001, 100\]/);
+  assert.match(parse_setting("", [0, 1], "x").error, /a number is needed/);
+  assert.match(parse_setting("0.0.2", [0, 1], "x").error, /not a number/);
+  assert.match(parse_setting("-", [0, 1], "x").error, /not a number/);
+});
+
+test("the history merges a burst of one control into one step, and undoes and redoes", () => {
+  let now = 0;
+  const h = new SettingsHistory({ now: () => now, merge_ms: 800 });
+  h.record("A", "tr5");
+  now = 100; h.record("A1", "tr5");   // the same drag: merged
+  now = 2000; h.record("B", "tr5");   // a pause: a new step
+  now = 2100; h.record("C", "damping");
+  assert.equal(h.undo("D"), "C");
+  assert.equal(h.undo("C"), "B");
+  assert.equal(h.undo("B"), "A");
+  assert.equal(h.undo("A"), null);
+  assert.equal(h.redo("A"), "B");
+  h.record("B", "x");
+  assert.equal(h.can_redo(), false, "a new change drops the redo steps");
+});
+
+test("the history keeps a bounded number of steps", () => {
+  let now = 0;
+  const h = new SettingsHistory({ now: () => now, limit: 3 });
+  for (const s of ["a", "b", "c", "d", "e"]) { now += 1000; h.record(s, s); }
+  assert.equal(h.undo("f"), "e");
+  assert.equal(h.undo("e"), "d");
+  assert.equal(h.undo("d"), "c");
+  assert.equal(h.undo("c"), null);
+});
+
+test("the preview sends one request at a time and folds the changes made meanwhile into the next", async () => {
+  const sent = [];
+  const replies = [];
+  let resolve_first;
+  const runner = new PreviewRunner((scenario) => {
+    sent.push(scenario.v);
+    return sent.length === 1 ? new Promise((r) => { resolve_first = r; }) : Promise.resolve({ v: scenario.v });
+  }, { on_result: (result, info) => replies.push([result.v, info.requested_at.length]), on_error: () => {} }, () => 0);
+  runner.request({ v: 1 });
+  runner.request({ v: 2 });
+  runner.request({ v: 3 });
+  assert.deepEqual(sent, [1], "one in flight");
+  resolve_first({ v: 1 });
+  await new Promise((r) => setTimeout(r, 0));
+  await new Promise((r) => setTimeout(r, 0));
+  assert.deepEqual(sent, [1, 3], "the latest settings go next; 2 is never simulated");
+  assert.deepEqual(replies, [[1, 1], [3, 2]], "the second reply answers both changes made while the first ran");
+});
+
+test("a cancelled preview's reply is dropped", async () => {
+  const replies = [];
+  const runner = new PreviewRunner(async (s) => s, { on_result: (r) => replies.push(r), on_error: () => {} }, () => 0);
+  runner.request({ v: 1 });
+  runner.cancel();
+  await new Promise((r) => setTimeout(r, 0));
+  assert.deepEqual(replies, []);
+});
+
+test("law statuses: settled with its time, not settled, diverged with the reason in words", () => {
+  const settled = law_status({ status: "ok", metrics: { time_to_goal_precision_s: 0.8153, final_tip_error_m: 1e-12 } }, 2);
+  assert.equal(settled.state, "settled");
+  assert.equal(settled.text, "settled at 0.8153 s");
+  const moving = law_status({ status: "ok", metrics: { time_to_goal_precision_s: null, final_tip_error_m: 5.4e-6 } }, 2);
+  assert.equal(moving.state, "moving");
+  assert.equal(moving.text, "not settled by 2 s");
+  assert.match(moving.detail, /5\.4 µm/);
+  const diverged = law_status({ status: "diverged", end_time_s: 0.000927, diverged_reason: "CVODE: CV_TOO_MUCH_WORK mxstep",
+    divergence: { kind: "unstable", summary: "Unstable: the tip error grew 1000-fold." }, metrics: {} }, 2);
+  assert.equal(diverged.text, "diverged at 0.927 ms");
+  assert.equal(diverged.detail, "Unstable: the tip error grew 1000-fold.");
+  assert.match(diverged.technical, /CV_TOO_MUCH_WORK/);
+  assert.equal(law_status({ status: "running" }, 2).state, "running");
+  assert.match(divergence_words({ diverged_reason: "wall-clock budget of 1 s exceeded" }), /budget/);
+  assert.equal(format_instant(1.3284), "1.328 s");
+});
+
+test("a diverged law's metrics are never shown as numbers, and differences are signed", () => {
+  const time = kMetricColumns.find((c) => c.name === "time to 1 µm");
+  const ex = kMetricColumns.find((c) => c.name === "max |ex|");
+  const diverged = { status: "diverged", metrics: { max_abs_ex_m: 0, time_to_goal_precision_s: 0 } };
+  assert.equal(metric_text(diverged, ex), "–");
+  assert.equal(metric_text(diverged, time), "–");
+  assert.equal(metric_text({ status: "ok", metrics: { time_to_goal_precision_s: null } }, time), "never");
+  const a = { status: "ok", metrics: { max_abs_ex_m: 0.002 } };
+  const b = { status: "ok", metrics: { max_abs_ex_m: 0.0015 } };
+  assert.equal(metric_difference(a, b, ex), "+0.5");
+  assert.equal(metric_difference(b, a, ex), "−0.5");
+  assert.equal(metric_difference(a, diverged, ex), "");
+});
+
+test("a pinned run is named by what differs from the current settings", () => {
+  const base = { timing: { mode: "continuous" }, laws: [{ law: "mbc", label: "MBC", tr5_s: 0.0143 }] };
+  const damped = { ...structuredClone(base), model_error_percent: { damping: -10 } };
+  assert.equal(reference_label(damped, base, "MBC"), "MBC, damping −10 %");
+  assert.equal(reference_label(base, base, "MBC"), "MBC, same settings");
+  const own = structuredClone(base);
+  own.laws[0].model_error_percent = { stiffness: 5 };
+  assert.deepEqual(law_differences(own, base, "MBC"), ["stiffness +5 %"]);
+  const sampled = { ...structuredClone(base), timing: { mode: "sampled", rate_Hz: 1000, delay_samples: 1 } };
+  sampled.laws[0].tr5_s = 0.02;
+  assert.deepEqual(law_differences(sampled, base, "MBC"), ["t_r5% 0.02 s", "sampled 1 kHz, delay 1"]);
+});
+
+test("the modelling line names timing, motor inertia, friction and model errors", () => {
+  assert.equal(modelling_line({ timing: { mode: "sampled", rate_Hz: 10000 }, plant: { motor_inertia_kg_m2: [0, 0], dry_friction: false }, laws: [] }),
+    "sampled at 10 kHz (zero-order hold, no delay), no motor inertia (paper eq. 3), no dry friction, exact controller model");
+  assert.equal(modelling_line({ timing: { mode: "continuous" }, model_error_percent: { damping: -10 }, laws: [] }),
+    "continuous-time control, no motor inertia (paper eq. 3), dry friction, model errors damping -10 %");
+});
+
+test("zoom and range arithmetic of the charts", () => {
+  assert.deepEqual(zoom_range([0, 2], 1, 0.5), [0.5, 1.5]);
+  assert.deepEqual(linear_range(0, 10), [-0.5, 10.5]);
+  const [lo, hi] = linear_range(3, 3);
+  assert.ok(lo < 3 && hi > 3, "a flat series gets a range around it");
+  const law = { t: [0, 0.1, 0.2], columns: new Map([["e1_rad", [1, 2, 3]]]) };
+  assert.equal(value_at(law, "e1_rad", 0.14), 2);
+  assert.equal(value_at(law, "e1_rad", 0.16), 3);
+  assert.equal(value_at(law, "e1_rad", 5), 3);
+  assert.equal(value_at(law, "e1_rad", null), null);
+  const fit = equal_aspect([0, 1], [0, 0.1], 400, 200);
+  assert.ok(Math.abs((fit.x[1] - fit.x[0]) / 400 - (fit.y[1] - fit.y[0]) / 200) < 1e-12, "equal metres per pixel");
+});

@@ -1,0 +1,114 @@
+// The strip above the charts: one row per law with its colour (a button
+// that hides or shows the law on every chart), its status (settled at t,
+// not settled, diverged at t, with the reason in plain words), the key
+// metrics, and the values of every chart's quantity under the cursor.
+// The reference run's laws follow, dashed.
+import { el } from "./dom.js";
+import { format_number, format_um } from "./format.js";
+import { law_status } from "./law_status.js";
+import { value_at } from "./charts.js";
+
+const kCursorColumns = [["e1_rad", "e1 (rad)"], ["e2_rad", "e2 (rad)"], ["ex_m", "ex (µm)", 1e6], ["ey_m", "ey (µm)", 1e6]];
+
+export class LawStrip {
+  /** @param {HTMLTableElement} table; handlers {on_toggle(key), is_hidden(key), on_zoom(t_s): show the time up to a divergence} */
+  constructor(table, handlers) {
+    this.table_ = table;
+    this.handlers_ = handlers;
+    this.rows_ = [];   // {key, cells, run, law}
+    this.cursor_t_ = null;
+  }
+
+  /**
+   * The laws to show: entries {key, label, color, dashed, laws_run (RunData), index, result_law (or null),
+   * duration_s, playing}.
+   */
+  set_rows(entries) {
+    const first = (text) => el("th", { scope: "col", rowSpan: 2, text });
+    const head = el("thead", {}, [
+      el("tr", {}, [first("Law"), first("Status"), first("max |ex| (mm)"), first("max |ey| (mm)"), first("final |p − pd| (µm)"),
+        el("th", { scope: "colgroup", class: "cursor-head", colSpan: 4, id: "cursor-head", text: "last sample" })]),
+      el("tr", {}, kCursorColumns.map(([, title]) => el("th", { scope: "col", class: "cursor-unit", text: title }))),
+    ]);
+    const body = el("tbody");
+    this.rows_ = entries.map((entry) => {
+      const toggle = el("button", { type: "button", class: "law-toggle", "aria-pressed": "true",
+        title: "show or hide this law on every chart" }, [
+        el("span", { class: `swatch${entry.dashed ? " dashed" : ""}`, style: `--swatch:${entry.color}` }),
+        document.createTextNode(entry.label)]);
+      toggle.title = `${entry.label}: show or hide on every chart`;
+      toggle.addEventListener("click", () => this.handlers_.on_toggle(entry.key));
+      const cells = {
+        law: el("th", { scope: "row" }, [toggle]),
+        status: el("td", { class: "status" }),
+        ex: el("td", { class: "num" }), ey: el("td", { class: "num" }), final: el("td", { class: "num" }),
+        cursor: kCursorColumns.map(() => el("td", { class: "num cursor" })),
+      };
+      const row = el("tr", { "data-key": entry.key, "data-label": entry.label }, [cells.law, cells.status, cells.ex, cells.ey,
+        cells.final, ...cells.cursor]);
+      body.append(row);
+      const r = { entry, row, cells, toggle };
+      this.fill_(r);
+      return r;
+    });
+    this.table_.replaceChildren(head, body);
+    this.sync_visibility();
+    this.show_cursor(this.cursor_t_);
+  }
+
+  /** Refreshes statuses and metrics (a frame or a result arrived). */
+  refresh(entries) {
+    entries.forEach((entry, i) => {
+      const r = this.rows_[i];
+      if (!r || r.entry.key !== entry.key) return;
+      r.entry = entry;
+      this.fill_(r);
+    });
+  }
+
+  sync_visibility() {
+    for (const r of this.rows_) {
+      const hidden = this.handlers_.is_hidden(r.entry.key);
+      r.toggle.setAttribute("aria-pressed", hidden ? "false" : "true");
+      r.row.classList.toggle("hidden-law", hidden);
+    }
+  }
+
+  /** The values at time t (s) under the cursor, or the last ones when t is null. */
+  show_cursor(t) {
+    this.cursor_t_ = t;
+    const head = this.table_.querySelector("#cursor-head");
+    if (head) head.textContent = t === null ? "at the last sample (point at a chart for values)" : `under the cursor, t = ${format_number(t, 4)} s`;
+    for (const r of this.rows_) {
+      const law = r.entry.run?.law(r.entry.index);
+      const at = t ?? (law && law.t.length ? law.t[law.t.length - 1] : null);
+      kCursorColumns.forEach(([name, , factor], c) => {
+        const v = value_at(law, name, at);
+        r.cells.cursor[c].textContent = v === null || v === undefined ? "–" : format_number(v * (factor ?? 1), 3);
+      });
+    }
+  }
+
+  fill_(r) {
+    const { entry, cells, row } = r;
+    const law = entry.result_law ?? { status: entry.run?.law(entry.index)?.status ?? "running" };
+    const status = law_status(law, entry.duration_s);
+    row.dataset.status = law.status ?? "running";
+    row.dataset.state = status.state;
+    cells.status.className = `status state-${status.state}`;
+    // A divergence's reason is said in the row; the other states' explanations are tooltips.
+    const headline = el("strong", { text: status.text });
+    const shown = status.state === "diverged" && Number.isFinite(law.end_time_s) && this.handlers_.on_zoom
+      ? el("button", { type: "button", class: "zoom-to", title: "zoom the charts in on the divergence" }, [headline])
+      : headline;
+    if (shown !== headline) shown.addEventListener("click", () => this.handlers_.on_zoom(law.end_time_s));
+    cells.status.replaceChildren(shown,
+      status.state === "diverged" && status.detail ? el("span", { class: "why", text: ` ${status.detail}` }) : document.createTextNode(""));
+    cells.status.title = status.technical ? `solver: ${status.technical}` : status.detail;
+    const m = law.metrics;
+    const diverged = law.status === "diverged";
+    cells.ex.textContent = m && !diverged ? format_number(m.max_abs_ex_m * 1e3, 3) : diverged ? "–" : "…";
+    cells.ey.textContent = m && !diverged ? format_number(m.max_abs_ey_m * 1e3, 3) : diverged ? "–" : "…";
+    cells.final.textContent = m && !diverged ? format_um(m.final_tip_error_m, 3) : diverged ? "–" : "…";
+  }
+}

@@ -1,0 +1,60 @@
+// What differs between two scenarios, per law, in a few words ("damping
+// −10 %", "t_r5% 0.02 s", "sampled 1 kHz"): the names of a pinned
+// reference run ("MBC, damping −10 %"). No DOM.
+import { format_number } from "./format.js";
+
+const kErrorNames = { inertia: "inertia", stiffness: "stiffness", damping: "damping", friction: "friction" };
+
+function effective_errors(scenario, law) {
+  const shared = { inertia: 0, stiffness: 0, damping: 0, friction: 0, ...(scenario.model_error_percent ?? {}) };
+  return law?.model_error_percent ? { inertia: 0, stiffness: 0, damping: 0, friction: 0, ...law.model_error_percent } : shared;
+}
+
+function timing_text(timing = {}) {
+  const mode = timing.mode ?? "sampled";
+  if (mode === "continuous") return "continuous";
+  const rate = timing.rate_Hz ?? 10000;
+  const delay = timing.delay_samples ?? 0;
+  return `sampled ${rate >= 1000 ? `${format_number(rate / 1000, 4)} kHz` : `${format_number(rate, 4)} Hz`}` +
+    (delay ? `, delay ${delay}` : "");
+}
+
+function signed(v) {
+  return `${v > 0 ? "+" : v < 0 ? "−" : ""}${format_number(Math.abs(v), 3)}`;
+}
+
+/**
+ * The settings of `reference`'s law `label` that differ from `current`'s
+ * (the law with the same label there), as short phrases, in the reference's
+ * values. An empty list: the same settings.
+ */
+export function law_differences(reference, current, label) {
+  const ref_law = (reference.laws ?? []).find((l) => (l.label ?? l.law) === label);
+  const cur_law = (current.laws ?? []).find((l) => (l.label ?? l.law) === label);
+  if (!ref_law) return [];
+  if (!cur_law) return ["not in the current run"];
+  const out = [];
+  const re = effective_errors(reference, ref_law);
+  const ce = effective_errors(current, cur_law);
+  for (const key of Object.keys(kErrorNames)) if (re[key] !== ce[key]) out.push(`${kErrorNames[key]} ${signed(re[key])} %`);
+  if (ref_law.gains && JSON.stringify(ref_law.gains) !== JSON.stringify(cur_law.gains)) {
+    out.push(`Kp ${format_number(ref_law.gains.kp[0], 4)}, Kd ${format_number(ref_law.gains.kd[0], 4)}`);
+  } else if (!ref_law.gains && (cur_law.gains || ref_law.tr5_s !== cur_law.tr5_s)) {
+    out.push(`t_r5% ${format_number(ref_law.tr5_s, 4)} s`);
+  }
+  if (timing_text(reference.timing) !== timing_text(current.timing)) out.push(timing_text(reference.timing));
+  const rj = JSON.stringify(reference.plant?.motor_inertia_kg_m2 ?? [0, 0]);
+  if (rj !== JSON.stringify(current.plant?.motor_inertia_kg_m2 ?? [0, 0])) out.push(`Jm ${rj.replace(/[[\]]/g, "").replace(",", " / ")} kg m²`);
+  if ((reference.plant?.dry_friction ?? true) !== (current.plant?.dry_friction ?? true)) {
+    out.push(reference.plant?.dry_friction ?? true ? "dry friction" : "no dry friction");
+  }
+  if ((reference.duration_s ?? 2) !== (current.duration_s ?? 2)) out.push(`${format_number(reference.duration_s ?? 2, 4)} s run`);
+  if (JSON.stringify(reference.move) !== JSON.stringify(current.move)) out.push("another move");
+  return out;
+}
+
+/** "MBC, damping −10 %" (or "MBC, same settings"): a reference law's name. */
+export function reference_label(reference, current, label) {
+  const differences = law_differences(reference, current, label);
+  return `${label}, ${differences.length ? differences.join(", ") : "same settings"}`;
+}
