@@ -953,6 +953,7 @@ components:
             status: ok
             end_time_s: 1.0
             diverged_reason: ""
+            divergence: {kind: none, summary: ""}
             gains: {kp: [122500.0, 122500.0], kd: [700.0, 700.0]}
             model_error_percent: {inertia: 0.0, stiffness: 0.0, damping: 0.0, friction: 0.0}
             metrics:

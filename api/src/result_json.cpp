@@ -35,6 +35,7 @@ json law_result_to_json(const LawResult& r, bool include_series) {
       {"status", run_status_name(r.status)},
       {"end_time_s", number_or_null(r.end_time_s)},
       {"diverged_reason", r.diverged_reason},
+      {"divergence", {{"kind", divergence_kind_name(r.divergence_kind)}, {"summary", r.divergence_summary}}},
       {"gains", {{"kp", pair_json(r.gains.kp)}, {"kd", pair_json(r.gains.kd)}}},
       {"model_error_percent",
        {{"inertia", number_or_null(e.inertia)},

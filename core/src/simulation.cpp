@@ -1,9 +1,11 @@
 #include "flextune/simulation.hpp"
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
-#include <algorithm>
+#include <cstdio>
 #include <deque>
+#include <limits>
 #include <optional>
 #include <vector>
 
@@ -16,7 +18,61 @@ namespace flextune {
 
 const char* run_status_name(RunStatus status) { return status == RunStatus::ok ? "ok" : "diverged"; }
 
+const char* divergence_kind_name(DivergenceKind kind) {
+  switch (kind) {
+    case DivergenceKind::none:
+      return "none";
+    case DivergenceKind::unstable:
+      return "unstable";
+    case DivergenceKind::solver:
+      return "solver";
+    case DivergenceKind::budget:
+      return "budget";
+  }
+  return "none";
+}
+
 namespace {
+
+/// What ended a diverged run, before it is classified (DivergenceKind).
+enum class Stop {
+  tip_error,       ///< a recorded sample's tip error passed divergence_tip_error_m
+  non_finite,      ///< a recorded sample's state or torque was not finite
+  integrator,      ///< CVODE failed, or took too many steps between two samples, or had no dense output
+  algebraic_loop,  ///< the torque/speed loop or the law's own loop had no solution
+  step_budget,     ///< integrator.max_steps was spent
+  wall_clock,      ///< wall_clock_budget_s was spent
+};
+
+/// `t` for a sentence: "0.927 ms" under a second, "1.23 s" above.
+std::string instant_text(double t_s) {
+  char buffer[48];
+  if (std::abs(t_s) < 1) {
+    std::snprintf(buffer, sizeof buffer, "%.3g ms", t_s * 1e3);
+  } else {
+    std::snprintf(buffer, sizeof buffer, "%.3g s", t_s);
+  }
+  return buffer;
+}
+
+/// A magnitude for a sentence, three significant digits.
+std::string short_number(double value) {
+  char buffer[48];
+  std::snprintf(buffer, sizeof buffer, "%.3g", value);
+  return buffer;
+}
+
+bool all_finite(std::span<const double> y) {
+  return std::all_of(y.begin(), y.end(), [](double v) { return std::isfinite(v); });
+}
+
+/// The last state a diverged run reached, as a sample plus the speeds the
+/// classification looks at.
+struct FinalState {
+  Sample sample;
+  Vec2 link_speed_rad_per_s = Vec2::Zero();
+  Vec2 motor_speed_rad_per_s = Vec2::Zero();  ///< NaN where unknown (an unsolved loop)
+};
 
 using Clock = std::chrono::steady_clock;
 
@@ -99,9 +155,7 @@ class LawRun {
     return c;
   }
 
-  /// Records a sample; returns false (and marks the run diverged) on a
-  /// non-finite state, a tip error above the bound, or an exhausted budget.
-  bool record(double t, const PlantState& ps, const Vec2& torque, const Vec2& qe_estimate, const CvodeIntegrator& ode) {
+  Sample make_sample(double t, const PlantState& ps, const Vec2& torque, const Vec2& qe_estimate) const {
     Sample sm;
     sm.t_s = t;
     // After the move the desired pose is the goal: reuse its tip rather than
@@ -114,17 +168,24 @@ class LawRun {
     sm.tip_desired = moving ? forward_kinematics(robot_.lengths_m(), sm.qd) : goal_tip_;
     sm.tip = forward_kinematics(robot_.lengths_m(), sm.qe);
     sm.torque = torque;
+    return sm;
+  }
+
+  /// Records a sample; returns false (and marks the run diverged) on a
+  /// non-finite state, a tip error above the bound, or an exhausted budget.
+  bool record(double t, const PlantState& ps, const Vec2& torque, const Vec2& qe_estimate, const CvodeIntegrator& ode) {
+    const Sample sm = make_sample(t, ps, torque, qe_estimate);
     result_.end_time_s = t;
     const bool finite = ps.qe.allFinite() && ps.dqe.allFinite() && ps.q.allFinite() && ps.dq.allFinite() &&
                         torque.allFinite() && qe_estimate.allFinite();
-    if (!finite) return diverge(t, "non-finite state or torque");
+    if (!finite) return stop_with_final_state(t, Stop::non_finite, "non-finite state or torque");
     const double tip_error = sm.tip_error().norm();
     metrics_.add(sm);
-    if (options_.record_series) result_.series.push_back(sm);
-    if (options_.on_sample) options_.on_sample(sm);
+    emit(sm);
     if (tip_error > s_.divergence_tip_error_m) {
-      return diverge(t, "tip error " + format_number(tip_error) + " m exceeds divergence_tip_error_m = " +
-                            format_number(s_.divergence_tip_error_m) + " m");
+      return diverge(t, Stop::tip_error,
+                     "tip error " + format_number(tip_error) + " m exceeds divergence_tip_error_m = " +
+                         format_number(s_.divergence_tip_error_m) + " m");
     }
     // The step count and the clock are read every 64 samples: reading them
     // at every sample cost a fifth of a fast run.
@@ -132,11 +193,164 @@ class LawRun {
     samples_since_check_ = 0;
     result_.integrator_stats = ode.stats();
     if (result_.integrator_stats.steps > s_.integrator.max_steps) {
-      return diverge(t, "more than integrator.max_steps = " + std::to_string(s_.integrator.max_steps) +
-                            " integrator steps");
+      return stop_with_final_state(t, Stop::step_budget, step_budget_message());
     }
-    if (over_wall_clock_budget()) return diverge(t, wall_clock_message());
+    if (over_wall_clock_budget()) return stop_with_final_state(t, Stop::wall_clock, wall_clock_message());
     return true;
+  }
+
+  /// Hands a sample to the series and the callback, when they are asked for.
+  void emit(const Sample& sm) {
+    last_emitted_t_ = sm.t_s;
+    if (options_.record_series) result_.series.push_back(sm);
+    if (options_.on_sample) options_.on_sample(sm);
+  }
+
+  [[nodiscard]] bool full_samples() const { return options_.record_series || static_cast<bool>(options_.on_sample); }
+
+  // ---- the last state reached, for a diverged run's final sample ----
+
+  /// Keeps the integrator's state at `t` (plant, then the controller's state
+  /// in continuous timing) with the torque held and the law's link estimate,
+  /// when it is finite: a later failure may leave a non-finite one.
+  void keep_reached(double t, std::span<const double> y, const Vec2& torque, const Vec2& estimate) {
+    if (!all_finite(y)) return;
+    reached_t_ = t;
+    reached_y_.assign(y.begin(), y.end());
+    reached_torque_ = torque;
+    reached_estimate_ = estimate;
+  }
+
+  /// The last finite state kept, as a sample with its speeds; empty when none.
+  std::optional<FinalState> final_state() const {
+    if (reached_t_ < 0) return std::nullopt;
+    const std::span<const double> y(reached_y_);
+    const int np = plant_.state_size();
+    FinalState f;
+    PlantState ps = plant_.unpack(y.first(static_cast<size_t>(np)));
+    Vec2 torque = reached_torque_;
+    Vec2 estimate = reached_estimate_;
+    if (s_.timing.mode == TimingMode::continuous) {
+      // The torque and, for Jm = 0, the motor speed are the law's answer at
+      // this state; an unsolved loop leaves them unknown.
+      const LoopSolution sol = evaluate_continuous(reached_t_, y);
+      constexpr double kUnknown = std::numeric_limits<double>::quiet_NaN();
+      torque = sol.converged ? sol.output.torque_N_m : Vec2::Constant(kUnknown);
+      estimate = sol.converged ? sol.output.link_estimate_rad : Vec2::Constant(kUnknown);
+      if (plant_.reduced_order()) ps.dq = sol.converged ? sol.measurement.dq_rad_per_s : Vec2::Constant(kUnknown);
+    } else if (plant_.reduced_order()) {
+      ps.dq = plant_.motor_speed(y, torque);
+    }
+    f.sample = make_sample(reached_t_, ps, torque, estimate);
+    f.link_speed_rad_per_s = ps.dqe;
+    f.motor_speed_rad_per_s = ps.dq;
+    return f;
+  }
+
+  /// Ends the run at `t` for `stop`, classified from the last finite state
+  /// reached, which also becomes the series' last sample when it is later
+  /// than the last one recorded.
+  bool stop_with_final_state(double t, Stop stop, std::string reason) {
+    const std::optional<FinalState> f = final_state();
+    diverge(t, stop, std::move(reason), f ? &*f : nullptr);
+    // Between the last sample handed out and the divergence time (a
+    // continuous run's step may end past a sample that was not finite).
+    if (f && full_samples() && f->sample.t_s > last_emitted_t_ + 1e-12 && f->sample.t_s <= t + 1e-12) emit(f->sample);
+    return false;
+  }
+
+  /// Ends the run after the integrator stopped at its current state.
+  bool stop_at_integrator(const CvodeIntegrator& ode, Stop stop, std::string reason, const Vec2& torque,
+                          const Vec2& estimate) {
+    keep_reached(ode.time(), ode.state(), torque, estimate);
+    return stop_with_final_state(ode.time(), stop, std::move(reason));
+  }
+
+  /// The move's speed scale for kRunawaySpeedFactor: its peak joint speed,
+  /// at least kMinimumSpeedScale_rad_per_s (rad/s).
+  double speed_scale_rad_per_s() const {
+    const double peak = move_.duration_s() > 0
+                            ? move_.at(move_.start_time_s() + 0.5 * move_.duration_s()).dq_rad_per_s.cwiseAbs().maxCoeff()
+                            : 0.0;
+    return std::max(peak, kMinimumSpeedScale_rad_per_s);
+  }
+
+  /// The evidence that the motion had run away at `f`, in words; empty when
+  /// it had not: its tip error past divergence_tip_error_m, or a link or
+  /// motor speed past kRunawaySpeedFactor times the move's speed scale.
+  std::string runaway_evidence(const FinalState& f) const {
+    const double tip_error = f.sample.tip_error().norm();
+    if (std::isfinite(tip_error) && tip_error > s_.divergence_tip_error_m) {
+      return "tip error " + short_number(tip_error) + " m, past divergence_tip_error_m = " +
+             format_number(s_.divergence_tip_error_m) + " m";
+    }
+    const double scale = speed_scale_rad_per_s();
+    const double bound = kRunawaySpeedFactor * scale;
+    std::string what;
+    double fastest = 0;
+    for (int i = 0; i < 2; ++i) {
+      const double link = std::abs(f.link_speed_rad_per_s(i));
+      const double motor = std::abs(f.motor_speed_rad_per_s(i));
+      if (std::isfinite(link) && link > fastest) {
+        fastest = link;
+        what = "link " + std::to_string(i + 1);
+      }
+      if (std::isfinite(motor) && motor > fastest) {
+        fastest = motor;
+        what = "motor " + std::to_string(i + 1);
+      }
+    }
+    if (fastest <= bound) return "";
+    return what + " at " + short_number(fastest) + " rad/s, over " + short_number(kRunawaySpeedFactor) +
+           " times the move's peak joint speed of " + short_number(scale) + " rad/s";
+  }
+
+  /// Marks the run diverged at `t` and classifies it (DivergenceKind) from
+  /// `stop` and, for the stops that are not by themselves a verdict, from the
+  /// last finite state reached, `final` (null: none).
+  bool diverge(double t, Stop stop, std::string reason, const FinalState* final = nullptr) {
+    result_.status = RunStatus::diverged;
+    result_.end_time_s = t;
+    result_.diverged_reason = std::move(reason);
+    const std::string at = instant_text(t);
+    if (stop == Stop::wall_clock) {
+      result_.divergence_kind = DivergenceKind::budget;
+      result_.divergence_summary = "Stopped: the run's wall-clock budget of " + format_number(s_.wall_clock_budget_s) +
+                                   " s was spent at " + at + " of simulated time.";
+      return false;
+    }
+    if (stop == Stop::tip_error) {
+      result_.divergence_kind = DivergenceKind::unstable;
+      result_.divergence_summary = "Unstable: the tip error grew past " + format_number(s_.divergence_tip_error_m) +
+                                   " m at " + at + ".";
+      return false;
+    }
+    const std::string evidence = final ? runaway_evidence(*final) : "";
+    if (!evidence.empty()) {
+      result_.divergence_kind = DivergenceKind::unstable;
+      const char* what = "The solver gave up";
+      if (stop == Stop::algebraic_loop) what = "The torque equation had no solution";
+      if (stop == Stop::non_finite) what = "The numbers overflowed";
+      if (stop == Stop::step_budget) what = "The run used up its integrator.max_steps";
+      result_.divergence_summary = std::string(what) + " at " + at + " while the motion was running away (" +
+                                   evidence + "): the loop is unstable at these settings.";
+      return false;
+    }
+    if (stop == Stop::step_budget) {
+      result_.divergence_kind = DivergenceKind::budget;
+      result_.divergence_summary = "Stopped: the run's step budget of integrator.max_steps = " +
+                                   std::to_string(s_.integrator.max_steps) + " was spent at " + at +
+                                   " of simulated time.";
+      return false;
+    }
+    result_.divergence_kind = DivergenceKind::solver;
+    const char* what = "the integrator could not go on";
+    if (stop == Stop::algebraic_loop) what = "the torque equation had no solution";
+    if (stop == Stop::non_finite) what = "a number became infinite or undefined";
+    result_.divergence_summary = std::string("Solver failure: ") + what + " at " + at +
+                                 " while the motion was still within its normal range, so this is a numerical "
+                                 "failure, not a sign of instability.";
+    return false;
   }
 
   bool over_wall_clock_budget() const {
@@ -146,6 +360,10 @@ class LawRun {
 
   std::string wall_clock_message() const {
     return "wall-clock budget of " + format_number(s_.wall_clock_budget_s) + " s exceeded";
+  }
+
+  std::string step_budget_message() const {
+    return "more than integrator.max_steps = " + std::to_string(s_.integrator.max_steps) + " integrator steps";
   }
 
   /// Asked by every right-hand-side evaluation: true once the budget is
@@ -160,50 +378,49 @@ class LawRun {
     return out_of_time_;
   }
 
-  /// Why the integrator stopped: the budget, when out_of_time() stopped it.
-  std::string integrator_failure(const CvodeIntegrator& ode) const {
-    return out_of_time_ ? wall_clock_message() : ode.error();
-  }
-
-  bool diverge(double t, std::string reason) {
-    result_.status = RunStatus::diverged;
-    result_.end_time_s = t;
-    result_.diverged_reason = std::move(reason);
-    return false;
+  /// Ends the run where the integrator failed: on the budget, when
+  /// out_of_time() stopped it.
+  bool integrator_failed(const CvodeIntegrator& ode, const Vec2& torque, const Vec2& estimate) {
+    if (out_of_time_) return stop_at_integrator(ode, Stop::wall_clock, wall_clock_message(), torque, estimate);
+    return stop_at_integrator(ode, Stop::integrator, ode.error(), torque, estimate);
   }
 
   long output_count() const { return static_cast<long>(std::floor(s_.duration_s / s_.output_period_s + 1e-9)) + 1; }
   double output_time(long j) const { return std::min(static_cast<double>(j) * s_.output_period_s, s_.duration_s); }
 
   // ---- continuous-time control: the controller's state joins the ODE ----
+
+  /// The law's answer at the state `y` (plant, then the controller's state).
+  /// The algebraic motor speed of the reduced order is solved at every
+  /// evaluation, from a starting point that is a function of the state
+  /// alone (the link speed, close to the motor speed when the deflection
+  /// rate is small): a warm start from the previous evaluation would make
+  /// the right-hand side depend on the call history at round-off level,
+  /// which wrecked CVODE's difference-quotient Jacobian (20 times more
+  /// steps on the paper's MBC run).
+  LoopSolution evaluate_continuous(double t, std::span<const double> y) const {
+    const auto np = static_cast<size_t>(plant_.state_size());
+    const auto yp = y.first(np);
+    const auto xc = y.subspan(np);
+    LoopSolution sol;
+    if (plant_.reduced_order()) {
+      sol = solve_motor_speed_loop(plant_, *controller_, t, yp, xc, plant_.unpack(yp).dqe);
+    } else {
+      const PlantState ps = plant_.unpack(yp);
+      sol.measurement = {t, ps.q, ps.dq};
+      sol.output = controller_->compute(sol.measurement, xc);
+      sol.converged = sol.output.ok;
+    }
+    return sol;
+  }
+
   void run_continuous() {
     const int np = plant_.state_size();
     const int nc = controller_->state_size();
     std::vector<double> y0(static_cast<size_t>(np + nc), 0.0);
     plant_.pack(plant_.at_rest(move_.start()), std::span<double>(y0).first(static_cast<size_t>(np)));
     controller_->initial_state(std::span<double>(y0).subspan(static_cast<size_t>(np)));
-
-    // The algebraic motor speed of the reduced order is solved at every
-    // evaluation, from a starting point that is a function of the state
-    // alone (the link speed, close to the motor speed when the deflection
-    // rate is small): a warm start from the previous evaluation would make
-    // the right-hand side depend on the call history at round-off level,
-    // which wrecked CVODE's difference-quotient Jacobian (20 times more
-    // steps on the paper's MBC run).
-    auto evaluate = [&, np](double t, std::span<const double> y) {
-      const auto yp = y.first(static_cast<size_t>(np));
-      const auto xc = y.subspan(static_cast<size_t>(np));
-      LoopSolution sol;
-      if (plant_.reduced_order()) {
-        sol = solve_motor_speed_loop(plant_, *controller_, t, yp, xc, plant_.unpack(yp).dqe);
-      } else {
-        const PlantState ps = plant_.unpack(yp);
-        sol.measurement = {t, ps.q, ps.dq};
-        sol.output = controller_->compute(sol.measurement, xc);
-        sol.converged = sol.output.ok;
-      }
-      return sol;
-    };
+    const auto evaluate = [this](double t, std::span<const double> y) { return evaluate_continuous(t, y); };
 
     OdeSystem system;
     system.size = np + nc;
@@ -233,17 +450,20 @@ class LawRun {
 
     // Dense output: one CVODE step at a time, every sample inside the step
     // interpolated (cheaper than one CVode call per sample).
-    const bool full_samples = options_.record_series || static_cast<bool>(options_.on_sample);
+    const bool full_samples = this->full_samples();
     const long n_out = output_count();
     std::vector<double> y(static_cast<size_t>(np + nc));
     long steps_taken = 0;
     const long max_steps_per_sample = cvode_settings().max_steps_per_call;
+    // The torque and estimate are the law's answer at the state, computed
+    // only if the run diverges (final_state()).
+    const Vec2 unused = Vec2::Zero();
     for (long j = 0; j < n_out; ++j) {
       const double t = output_time(j);
       long steps_since_sample = 0;
       while (t > ode.time() + 1e-12) {
         if (!ode.step(s_.duration_s)) {
-          diverge(ode.time(), integrator_failure(ode));
+          integrator_failed(ode, unused, unused);
           return;
         }
         // The same budgets as record() checks, per step: a run creeping with
@@ -251,24 +471,28 @@ class LawRun {
         // CVode(tout) stopped after max_steps_per_call steps towards one
         // sample; stepping one at a time keeps that cap.
         if (++steps_since_sample > max_steps_per_sample) {
-          diverge(ode.time(), "CVODE: CV_TOO_MUCH_WORK (more than " + std::to_string(max_steps_per_sample) +
-                                  " steps between two samples)");
+          stop_at_integrator(ode, Stop::integrator,
+                             "CVODE: CV_TOO_MUCH_WORK (more than " + std::to_string(max_steps_per_sample) +
+                                 " steps between two samples)",
+                             unused, unused);
           return;
         }
         if (++steps_taken > s_.integrator.max_steps) {
-          diverge(ode.time(), "more than integrator.max_steps = " + std::to_string(s_.integrator.max_steps) +
-                                  " integrator steps");
+          stop_at_integrator(ode, Stop::step_budget, step_budget_message(), unused, unused);
           return;
         }
         if ((steps_taken & 1023) == 0 && over_wall_clock_budget()) {
-          diverge(ode.time(), wall_clock_message());
+          stop_at_integrator(ode, Stop::wall_clock, wall_clock_message(), unused, unused);
           return;
         }
+        // A copy per step, for the classification and final sample of a
+        // run that diverges later (with or without a series alike).
+        keep_reached(ode.time(), ode.state(), unused, unused);
       }
       if (std::abs(t - ode.time()) <= 1e-12) {
         std::copy(ode.state().begin(), ode.state().end(), y.begin());  // no step taken yet, or a step ends here
       } else if (!ode.interpolate(t, y)) {
-        diverge(t, "CVODE: no dense output at t = " + format_number(t));
+        stop_with_final_state(t, Stop::integrator, "CVODE: no dense output at t = " + format_number(t));
         return;
       }
       PlantState ps = plant_.unpack(std::span<const double>(y).first(static_cast<size_t>(np)));
@@ -279,7 +503,8 @@ class LawRun {
       }
       const LoopSolution sol = evaluate(t, y);
       if (!sol.converged) {
-        diverge(t, "the torque/speed loop has no solution (algebraic loop)");
+        keep_reached(t, y, unused, unused);
+        stop_with_final_state(t, Stop::algebraic_loop, "the torque/speed loop has no solution (algebraic loop)");
         return;
       }
       ps.dq = sol.measurement.dq_rad_per_s;
@@ -352,7 +577,7 @@ class LawRun {
       previous_q = m.q_rad;
       const ControlOutput out = controller_->compute(m, xc);
       if (!out.ok) {
-        diverge(t_k, "the law's internal algebraic loop has no solution");
+        stop_with_final_state(t_k, Stop::algebraic_loop, "the law's internal algebraic loop has no solution");
         return;
       }
       controller_->advance_state(m, xc, out.torque_N_m, h);
@@ -367,9 +592,12 @@ class LawRun {
       const bool last = k == n_ticks || t_k >= s_.duration_s;
       while (j < n_out && (output_time(j) < t_next - 1e-12 || last)) {
         const double t = output_time(j);
-        if (t > ode.time() + 1e-12 && !ode.advance(t, t_next)) {
-          diverge(ode.time(), integrator_failure(ode));
-          return;
+        if (t > ode.time() + 1e-12) {
+          if (!ode.advance(t, t_next)) {
+            integrator_failed(ode, applied, estimate);
+            return;
+          }
+          keep_reached(ode.time(), ode.state(), applied, estimate);
         }
         PlantState ps = plant_.unpack(ode.state());
         if (plant_.reduced_order()) ps.dq = plant_.motor_speed(ode.state(), applied);
@@ -377,9 +605,13 @@ class LawRun {
         ++j;
       }
       if (last) break;
-      if (t_next > ode.time() + 1e-12 && !ode.advance(t_next, t_next)) {
-        diverge(ode.time(), integrator_failure(ode));
-        return;
+      if (t_next > ode.time() + 1e-12) {
+        if (!ode.advance(t_next, t_next)) {
+          integrator_failed(ode, applied, estimate);
+          return;
+        }
+        // The left limit at the next tick, for a run that diverges later.
+        keep_reached(ode.time(), ode.state(), applied, estimate);
       }
     }
   }
@@ -398,6 +630,11 @@ class LawRun {
   MetricsAccumulator metrics_;
   Clock::time_point started_;
   int samples_since_check_ = 0;
+  double last_emitted_t_ = -std::numeric_limits<double>::infinity();  ///< the last sample handed out (s)
+  double reached_t_ = -1;            ///< the last finite state kept (s); < 0: none yet
+  std::vector<double> reached_y_;    ///< that state: plant, then the controller's in continuous timing
+  Vec2 reached_torque_ = Vec2::Zero();    ///< the torque held there (sampled timing) (N m)
+  Vec2 reached_estimate_ = Vec2::Zero();  ///< the law's link estimate there (sampled timing) (rad)
   long evaluations_ = 0;     ///< right-hand-side evaluations, for out_of_time()
   bool out_of_time_ = false; ///< the budget ran out inside a CVODE call
   LawResult result_;

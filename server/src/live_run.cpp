@@ -72,6 +72,9 @@ void LiveRun::compute_law(const std::shared_ptr<State>& state, const std::shared
     result.label = result.settings.label.empty() ? law_name(result.settings.kind) : result.settings.label;
     result.status = RunStatus::diverged;
     result.diverged_reason = e.what();
+    result.divergence_kind = DivergenceKind::solver;
+    result.divergence_summary = "Solver failure: the run stopped on an error of its own (see diverged_reason), not "
+                                "on anything the motion did.";
   }
   flush();
   const std::lock_guard lock(state->mutex);

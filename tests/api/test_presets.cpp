@@ -2,12 +2,14 @@
 // validates, and matches its schema; so does every complete JSON example of
 // docs/scenario-format.md (blocks fenced as ```json; fragments use jsonc).
 #include <filesystem>
+#include <iostream>
 #include <fstream>
 #include <sstream>
 #include <string>
 #include <vector>
 
 #include "flextune/api/document.hpp"
+#include "flextune/api/result_json.hpp"
 #include "flextune/api/robot_directory.hpp"
 #include "flextune/api/scenario_file.hpp"
 #include "schema_validator.hpp"
@@ -71,6 +73,45 @@ TEST(Presets, ThePaperRobotFileIsTheFixtureOfTheseTests) {
   file.erase("source");
   fixture.erase("source");
   EXPECT_EQ(file, fixture);
+}
+
+/// The index of the law labelled `label` in `scenario` (fails when absent).
+std::size_t law_index(const Scenario& scenario, const std::string& label) {
+  for (std::size_t i = 0; i < scenario.laws.size(); ++i) {
+    if (scenario.laws[i].label == label) return i;
+  }
+  ADD_FAILURE() << "no law " << label;
+  return 0;
+}
+
+TEST(Presets, TheUnstableLawsOfThePresetsAreClassifiedUnstable) {
+  // DESIGN.md 6.2: sampled with Jm = 0, the rigid law at MBC's gains and
+  // feedforward + PD at the paper's feed the motor speed back above xi + Fv.
+  // CVODE is what stops them (CV_TOO_MUCH_WORK), with the motion running away.
+  const SchemaValidator schemas(FLEXTUNE_SCHEMA_DIR);
+  const auto resolve = robots_from_directory(kPresets / "robots");
+  const std::vector<std::pair<std::string, std::string>> runs{{"rigid-at-mbc-gains", "Rigid tr5 0.0143 s"},
+                                                              {"paper-table4-sampled", "Feedforward"}};
+  for (const auto& [preset, label] : runs) {
+    const Scenario scenario = load_scenario_file(kPresets / (preset + ".json"), resolve);
+    const LawResult r = simulate_law(scenario, law_index(scenario, label));
+    std::cout << preset << ", " << label << ": " << r.divergence_summary << " [" << r.diverged_reason << "]\n";
+    ASSERT_EQ(r.status, RunStatus::diverged) << preset;
+    EXPECT_EQ(r.divergence_kind, DivergenceKind::unstable) << preset << ": " << r.divergence_summary;
+    EXPECT_NE(r.diverged_reason.find("CVODE"), std::string::npos) << r.diverged_reason;
+    // The series reaches the divergence: its last sample is at end_time_s.
+    ASSERT_FALSE(r.series.empty());
+    EXPECT_DOUBLE_EQ(r.series.back().t_s, r.end_time_s);
+    const json j = law_result_to_json(r, true);
+    EXPECT_EQ(j["divergence"]["kind"], "unstable");
+    EXPECT_EQ(j["divergence"]["summary"], r.divergence_summary);
+    EXPECT_EQ(j["series"]["t_s"].back(), r.end_time_s);
+    SimulationResult whole;
+    whole.scenario_name = preset;
+    whole.laws.push_back(r);
+    const auto errors = schemas.validate(simulation_result_to_json(whole, true), "result.schema.json");
+    EXPECT_TRUE(errors.empty()) << errors_text(errors);
+  }
 }
 
 TEST(Docs, EveryCompleteExampleOfTheScenarioFormatIsValid) {

@@ -74,6 +74,8 @@ SimulationResult hand_made_result() {
   ff.status = RunStatus::diverged;
   ff.end_time_s = 0.0123;
   ff.diverged_reason = "tip error 0.06 m exceeds divergence_tip_error_m = 0.05 m";
+  ff.divergence_kind = DivergenceKind::unstable;
+  ff.divergence_summary = "Unstable: the tip error grew past 0.05 m at 12.3 ms.";
   ff.metrics.max_abs_ex_m = 0.06;
   ff.metrics.samples = 3;
   ff.series = {sample(0), sample(1e-4), sample(2e-4)};
@@ -91,6 +93,7 @@ TEST(ResultJson, LawResultCarriesUnitSuffixedNames) {
   EXPECT_EQ(j["status"], "ok");
   EXPECT_EQ(j["end_time_s"], 2.0);
   EXPECT_EQ(j["diverged_reason"], "");
+  EXPECT_EQ(j["divergence"], json::parse(R"({"kind": "none", "summary": ""})"));
   EXPECT_EQ(j["gains"], json::parse(R"({"kp": [122500, 122500], "kd": [700, 700]})"));
   EXPECT_EQ(j["model_error_percent"], json::parse(R"({"inertia": 0, "stiffness": 0, "damping": -10, "friction": 0})"));
   const json& m = j["metrics"];
@@ -117,6 +120,8 @@ TEST(ResultJson, NeverIsNull) {
   const json j = law_result_to_json(r.laws[1], false);
   EXPECT_EQ(j["status"], "diverged");
   EXPECT_EQ(j["diverged_reason"], "tip error 0.06 m exceeds divergence_tip_error_m = 0.05 m");
+  EXPECT_EQ(j["divergence"]["kind"], "unstable");
+  EXPECT_EQ(j["divergence"]["summary"], "Unstable: the tip error grew past 0.05 m at 12.3 ms.");
   EXPECT_TRUE(j["metrics"]["time_to_precision_s"].is_null());
   EXPECT_TRUE(j["metrics"]["settling_time_5pct_s"].is_null());
 }

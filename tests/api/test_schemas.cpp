@@ -272,6 +272,12 @@ TEST(Schemas, EnumNamesAreTheParsers) {
   };
   EXPECT_EQ(w.enums, expected);
   EXPECT_EQ(walk_schema("result.schema.json").enums.at("laws[].law"), names(kLawKindNames));
+  json kinds = json::array();
+  for (const auto kind :
+       {DivergenceKind::none, DivergenceKind::unstable, DivergenceKind::solver, DivergenceKind::budget}) {
+    kinds.push_back(divergence_kind_name(kind));
+  }
+  EXPECT_EQ(walk_schema("result.schema.json").enums.at("laws[].divergence.kind"), kinds);
 }
 
 TEST(Schemas, DefaultsAreWhatTheParserGivesForAnAbsentKey) {

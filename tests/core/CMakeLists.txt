@@ -1,6 +1,7 @@
 # Physics tests of the engine against known answers (GoogleTest).
 add_executable(flextune_core_tests
   test_controllers.cpp
+  test_divergence.cpp
   test_cvode.cpp
   test_dynamics.cpp
   test_gains.cpp

@@ -183,10 +183,19 @@ void run_extreme(const Extreme& extreme, const char* timing) {
     const double wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     std::cout << "[extreme] " << extreme.name << ", " << timing << ", " << r.label << ": " << run_status_name(r.status)
               << " at t = " << r.end_time_s << " s after " << wall_s << " s wall"
-              << (r.diverged_reason.empty() ? "" : " (" + r.diverged_reason + ")") << std::endl;
+              << (r.diverged_reason.empty() ? "" : " (" + r.diverged_reason + ")") << " ["
+              << divergence_kind_name(r.divergence_kind) << ": " << r.divergence_summary << "]" << std::endl;
     EXPECT_LT(wall_s, kBudget_s + kBudgetSlack_s) << extreme.name << " " << timing << " " << r.label;
     if (r.status == RunStatus::diverged) {
       EXPECT_FALSE(r.diverged_reason.empty());
+      EXPECT_NE(r.divergence_kind, DivergenceKind::none);
+      EXPECT_FALSE(r.divergence_summary.empty());
+      // The budget is a budget, whatever the state: never called unstable.
+      if (r.diverged_reason.find("wall-clock budget") != std::string::npos) {
+        EXPECT_EQ(r.divergence_kind, DivergenceKind::budget) << r.divergence_summary;
+      }
+    } else {
+      EXPECT_EQ(r.divergence_kind, DivergenceKind::none);
     }
     expect_finite_numbers(api::law_result_to_json(r, true), r.label);
   }

@@ -180,6 +180,9 @@ TEST_F(Handlers, TheServerBudgetCapsEverySimulation) {
   const json body = body_json(r);
   EXPECT_EQ(body["laws"][0]["status"], "diverged");
   EXPECT_NE(body["laws"][0]["diverged_reason"].get<std::string>().find("wall-clock budget"), std::string::npos);
+  EXPECT_EQ(body["laws"][0]["divergence"]["kind"], "budget");
+  EXPECT_EQ(body["laws"][0]["divergence"]["summary"].get<std::string>().rfind("Stopped: the run's wall-clock budget", 0),
+            0u);
 }
 
 TEST_F(Handlers, ModalFrequenciesAtQ2) {

@@ -2,6 +2,7 @@
 // a run played to its end, updates, pause and stop, bad messages that leave
 // the connection up, Origin and capacity refusals, and 20 sessions at once.
 #include <chrono>
+#include <cmath>
 #include <future>
 #include <thread>
 
@@ -168,8 +169,24 @@ TEST_F(LiveSessions, TheRigidLawAtMbcsResponseTimeDivergesUnderSampledControl) {
   std::vector<json> frames;
   const json finished = play_to_end(client, 2, frames);
   EXPECT_EQ(finished["laws"][0]["status"], "diverged");
-  EXPECT_LT(finished["laws"][0]["end_time_s"].get<double>(), 0.01);
+  const double end_time_s = finished["laws"][0]["end_time_s"].get<double>();
+  EXPECT_LT(end_time_s, 0.01);
   EXPECT_EQ(frames.back()["laws"][0]["status"], "diverged");
+  // CVODE stops it, with the motion running away: unstable, said plainly.
+  EXPECT_EQ(finished["laws"][0]["divergence"]["kind"], "unstable");
+  EXPECT_NE(finished["laws"][0]["divergence"]["summary"].get<std::string>().find("unstable at these settings"),
+            std::string::npos)
+      << finished["laws"][0]["divergence"];
+  // The frames' trace reaches the divergence: the last sample sent is at
+  // end_time_s, between two output samples, and the pose is that state.
+  double last_t_s = -1;
+  for (const auto& frame : frames) {
+    const auto& t = frame["laws"][0]["samples"]["t_s"];
+    if (!t.empty()) last_t_s = t.back().get<double>();
+  }
+  EXPECT_DOUBLE_EQ(last_t_s, end_time_s);
+  EXPECT_GT(std::fmod(end_time_s, 1e-3), 1e-6);
+  EXPECT_DOUBLE_EQ(frames.back()["laws"][0]["pose"]["t_s"].get<double>(), end_time_s);
 }
 
 TEST_F(LiveSessions, RefusesForeignOriginsPlainHttpAndSessionsBeyondTheCap) {

@@ -17,6 +17,28 @@ namespace flextune {
 enum class RunStatus { ok, diverged };
 const char* run_status_name(RunStatus status);
 
+/// Why a diverged run stopped, for a reader who has to act on it
+/// (docs/model.md, "Unstable, solver failure or budget"):
+/// - unstable: the closed loop ran away. The tip error passed
+///   divergence_tip_error_m, or the integrator (or the law's algebraic loop,
+///   or the step budget, or a non-finite number) stopped the run when the last
+///   state it reached had run away: a tip error past that bound, or a link or
+///   motor speed above kRunawaySpeedFactor times the move's speed scale.
+/// - solver: the integrator or the law's algebraic loop failed while the
+///   motion was still within those bounds: a numerical failure, not evidence
+///   of instability.
+/// - budget: the run's wall-clock budget was spent (always), or its
+///   integrator.max_steps step budget was spent with the motion within bounds.
+/// - none: the run is ok.
+enum class DivergenceKind { none, unstable, solver, budget };
+const char* divergence_kind_name(DivergenceKind kind);
+
+/// A link or motor speed above this many times the move's speed scale
+/// (its peak joint speed 15/8 |dq| / T, at least kMinimumSpeedScale) is a
+/// runaway: no stable law tracking the quintic comes near it.
+inline constexpr double kRunawaySpeedFactor = 10;
+inline constexpr double kMinimumSpeedScale_rad_per_s = 1;
+
 struct LawResult {
   LawSettings settings;
   std::string label;
@@ -24,9 +46,14 @@ struct LawResult {
   ModelErrorPercent model_error;    ///< the model errors used
   RunStatus status = RunStatus::ok;
   double end_time_s = 0;            ///< last simulated instant (s); the divergence time if diverged
-  std::string diverged_reason;      ///< empty when ok
+  std::string diverged_reason;      ///< the raw technical reason; empty when ok
+  DivergenceKind divergence_kind = DivergenceKind::none;  ///< none when ok
+  std::string divergence_summary;   ///< one plain sentence saying what happened; empty when ok
   LawMetrics metrics;
-  std::vector<Sample> series;       ///< empty unless recorded
+  /// Empty unless recorded. A diverged run's series ends with one more
+  /// sample at the last finite state the integrator reached (between two
+  /// output samples), which the metrics leave out.
+  std::vector<Sample> series;
   CvodeStats integrator_stats;
   double wall_time_s = 0;
 };
@@ -42,7 +69,8 @@ struct SimulationResult {
 
 struct SimulationOptions {
   bool record_series = true;
-  /// Called for every recorded sample (may be empty).
+  /// Called for every recorded sample (may be empty), and for a diverged
+  /// run's final sample (LawResult::series).
   std::function<void(const Sample&)> on_sample;
 };
 

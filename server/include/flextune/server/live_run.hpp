@@ -1,7 +1,8 @@
 // One run of a live session: every law of a scenario computed on the worker
 // pool as fast as it goes, each into its own buffer, read by the session's
 // player at its own pace. The computation never waits for the reader, and
-// the buffers are bounded by the scenario (LiveLimits::kMaxSamplesPerLaw).
+// the buffers are bounded by the scenario (LiveLimits::kMaxSamplesPerLaw
+// output samples, plus a diverged law's final sample).
 #pragma once
 
 #include <atomic>

@@ -1,0 +1,225 @@
+// How a diverged run is classified (DivergenceKind, docs/model.md "Unstable,
+// solver failure or budget") and how its series ends: the runs of DESIGN.md
+// 6.2 that are unstable whatever stops them, a solver failure with the motion
+// in its normal range, the two budgets, and the final sample at the last
+// state the integrator reached.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <iostream>
+#include <vector>
+
+#include "flextune/simulation.hpp"
+#include "paper_robot.hpp"
+
+namespace flextune {
+namespace {
+
+void print(const char* name, const LawResult& r) {
+  std::cout << name << ": " << run_status_name(r.status) << " at " << r.end_time_s << " s, "
+            << divergence_kind_name(r.divergence_kind) << ": " << r.divergence_summary << " [" << r.diverged_reason
+            << "]\n";
+}
+
+bool finite(const Sample& s) {
+  return std::isfinite(s.t_s) && s.q.allFinite() && s.qe.allFinite() && s.qd.allFinite() && s.tip.allFinite() &&
+         s.tip_desired.allFinite();
+}
+
+/// The rigid law at MBC's response time, sampled at 10 kHz with Jm = 0: as
+/// presets/rigid-at-mbc-gains.json's first law. kd a ~ 700 * 2 N m s/rad
+/// against xi1 + Fv1 = 80.6 N m s/rad: the held torque grows ~17 times per
+/// sample (DESIGN.md 6.2), and CVODE, not the tip-error bound, stops the run.
+Scenario rigid_at_mbc_gains() {
+  Scenario s = test::paper_scenario(LawKind::rigid, 0.0143);
+  s.timing.mode = TimingMode::sampled;
+  s.timing.rate_Hz = 10000;
+  s.wall_clock_budget_s = 30;
+  return s;
+}
+
+/// Feedforward + PD at the paper's gains, sampled at 10 kHz, Jm = 0: as
+/// presets/paper-table4-sampled.json's third law. Kd a22 against xi2 + Fv2 =
+/// 21.9 N m s/rad: unstable at any sample rate (DESIGN.md 6.2).
+Scenario feedforward_sampled() {
+  Scenario s = test::paper_scenario(LawKind::feedforward_pd, 0.103);
+  s.laws[0].gains = Gains{{4441, 4441}, {184, 184}};
+  s.timing.mode = TimingMode::sampled;
+  s.timing.rate_Hz = 10000;
+  s.wall_clock_budget_s = 30;
+  return s;
+}
+
+TEST(Divergence, AnOkRunHasNoDivergenceAndNoExtraSample) {
+  Scenario s = test::paper_scenario(LawKind::rigid, 0.3846);
+  s.duration_s = 0.2;
+  const LawResult r = simulate_law(s, 0);
+  ASSERT_EQ(r.status, RunStatus::ok) << r.diverged_reason;
+  EXPECT_EQ(r.divergence_kind, DivergenceKind::none);
+  EXPECT_EQ(r.divergence_summary, "");
+  EXPECT_EQ(r.diverged_reason, "");
+  EXPECT_EQ(static_cast<long>(r.series.size()), r.metrics.samples);
+  EXPECT_DOUBLE_EQ(r.series.back().t_s, 0.2);
+  EXPECT_STREQ(divergence_kind_name(DivergenceKind::none), "none");
+}
+
+TEST(Divergence, RigidAtMbcGainsIsUnstableThoughTheSolverStopsIt) {
+  const LawResult r = simulate_law(rigid_at_mbc_gains(), 0);
+  print("rigid tr5 0.0143 s, 10 kHz", r);
+  ASSERT_EQ(r.status, RunStatus::diverged);
+  EXPECT_EQ(r.divergence_kind, DivergenceKind::unstable);
+  // The raw reason stays CVODE's; the summary says what it means.
+  EXPECT_NE(r.diverged_reason.find("CVODE"), std::string::npos) << r.diverged_reason;
+  EXPECT_NE(r.divergence_summary.find("The solver gave up at"), std::string::npos) << r.divergence_summary;
+  EXPECT_NE(r.divergence_summary.find("unstable at these settings"), std::string::npos) << r.divergence_summary;
+  EXPECT_LT(r.end_time_s, 0.01);
+
+  // Without dry friction it runs away sooner (docs/reproduction.md, C6).
+  Scenario frictionless = rigid_at_mbc_gains();
+  frictionless.plant.dry_friction = false;
+  const LawResult f = simulate_law(frictionless, 0);
+  print("the same without dry friction", f);
+  ASSERT_EQ(f.status, RunStatus::diverged);
+  EXPECT_EQ(f.divergence_kind, DivergenceKind::unstable);
+  EXPECT_LT(f.end_time_s, 0.002);
+}
+
+TEST(Divergence, FeedforwardSampledIsUnstable) {
+  const LawResult r = simulate_law(feedforward_sampled(), 0);
+  print("feedforward + PD, 10 kHz", r);
+  ASSERT_EQ(r.status, RunStatus::diverged);
+  EXPECT_EQ(r.divergence_kind, DivergenceKind::unstable);
+  EXPECT_LT(r.end_time_s, 0.05);
+}
+
+TEST(Divergence, MbcWithMotorInertiaInContinuousTimeIsUnstable) {
+  // DESIGN.md 6.3: with Jm > 0 MBC's estimated deflection rate closes a loop
+  // of gain about a kd / xi with the wrong sign; the motor runs away within
+  // a millisecond and CVODE fails on it (docs/reproduction.md, C4).
+  Scenario s = test::paper_scenario(LawKind::mbc, 0.0143);
+  s.timing.mode = TimingMode::continuous;
+  s.plant.motor_inertia_kg_m2 = {1e-4, 1e-4};
+  s.wall_clock_budget_s = 30;
+  const LawResult r = simulate_law(s, 0);
+  print("MBC continuous, Jm = 1e-4", r);
+  ASSERT_EQ(r.status, RunStatus::diverged);
+  EXPECT_EQ(r.divergence_kind, DivergenceKind::unstable);
+  EXPECT_NE(r.divergence_summary.find("times the move's peak joint speed"), std::string::npos) << r.divergence_summary;
+}
+
+TEST(Divergence, TheClassificationAndMetricsDoNotDependOnRecordingTheSeries) {
+  // The final sample goes to the series only: the metrics, the kind and
+  // the summary are the same with and without it.
+  const LawResult with = simulate_law(rigid_at_mbc_gains(), 0, {true, {}});
+  const LawResult without = simulate_law(rigid_at_mbc_gains(), 0, {false, {}});
+  EXPECT_EQ(with.divergence_kind, without.divergence_kind);
+  EXPECT_EQ(with.divergence_summary, without.divergence_summary);
+  EXPECT_EQ(with.end_time_s, without.end_time_s);
+  EXPECT_EQ(with.metrics.samples, without.metrics.samples);
+  EXPECT_EQ(with.metrics.max_abs_ex_m, without.metrics.max_abs_ex_m);
+  EXPECT_EQ(with.metrics.final_tip_error_m, without.metrics.final_tip_error_m);
+  EXPECT_EQ(with.metrics.peak_deflection_rad, without.metrics.peak_deflection_rad);
+  EXPECT_EQ(static_cast<long>(with.series.size()), with.metrics.samples + 1);
+}
+
+TEST(Divergence, TipErrorPastTheBoundIsUnstable) {
+  // Sampled at 50 Hz, far too slow for feedforward + PD's gains: the tip
+  // error grows past divergence_tip_error_m at an output sample.
+  Scenario s = feedforward_sampled();
+  s.timing.rate_Hz = 50;
+  const LawResult r = simulate_law(s, 0);
+  print("feedforward + PD, 50 Hz", r);
+  ASSERT_EQ(r.status, RunStatus::diverged);
+  EXPECT_EQ(r.divergence_kind, DivergenceKind::unstable);
+  EXPECT_NE(r.diverged_reason.find("exceeds divergence_tip_error_m"), std::string::npos) << r.diverged_reason;
+  EXPECT_EQ(r.divergence_summary.rfind("Unstable: the tip error grew past 0.05 m at ", 0), 0u) << r.divergence_summary;
+  // Stopped at an output sample: the series ends there, with no extra sample.
+  EXPECT_EQ(static_cast<long>(r.series.size()), r.metrics.samples);
+  EXPECT_DOUBLE_EQ(r.series.back().t_s, r.end_time_s);
+}
+
+TEST(Divergence, AnIntegratorFailureWithTheMotionInRangeIsASolverFailure) {
+  // A stable law (rigid at tr5 = 0.3846 s) with a step cap CVODE cannot
+  // meet: at most 1e-7 s per step and 500 steps per call, against 0.1 ms
+  // control ticks (1000 steps). The motion is at rest: a numerical failure.
+  Scenario s = test::paper_scenario(LawKind::rigid, 0.3846);
+  s.integrator.max_step_s = 1e-7;
+  s.integrator.max_steps = 500;
+  const LawResult r = simulate_law(s, 0);
+  print("rigid tr5 0.3846 s, 500 steps of 0.1 us", r);
+  ASSERT_EQ(r.status, RunStatus::diverged);
+  EXPECT_EQ(r.divergence_kind, DivergenceKind::solver);
+  EXPECT_EQ(r.divergence_summary.rfind("Solver failure: ", 0), 0u) << r.divergence_summary;
+  EXPECT_NE(r.diverged_reason.find("CV_TOO_MUCH_WORK"), std::string::npos) << r.diverged_reason;
+
+  // Continuous timing: the cap between two samples, counted by the run.
+  s.timing.mode = TimingMode::continuous;
+  const LawResult c = simulate_law(s, 0);
+  print("continuous, the same cap", c);
+  ASSERT_EQ(c.status, RunStatus::diverged);
+  EXPECT_EQ(c.divergence_kind, DivergenceKind::solver);
+}
+
+TEST(Divergence, TheStepBudgetWithTheMotionInRangeIsABudget) {
+  // 2e-5 s steps at most: 5 per tick, 10000 for the 0.2 s run, against 5000.
+  Scenario s = test::paper_scenario(LawKind::rigid, 0.3846);
+  s.duration_s = 0.2;
+  s.integrator.max_step_s = 2e-5;
+  s.integrator.max_steps = 5000;
+  const LawResult r = simulate_law(s, 0);
+  print("rigid tr5 0.3846 s, 5000 steps", r);
+  ASSERT_EQ(r.status, RunStatus::diverged);
+  EXPECT_EQ(r.divergence_kind, DivergenceKind::budget);
+  EXPECT_EQ(r.divergence_summary.rfind("Stopped: the run's step budget of integrator.max_steps = 5000 was spent at ",
+                                       0),
+            0u)
+      << r.divergence_summary;
+}
+
+TEST(Divergence, TheWallClockBudgetIsABudget) {
+  // 1 ns: spent by the first time the clock is read (64 samples in).
+  Scenario s = test::paper_scenario(LawKind::mbc, 0.0143);
+  s.timing.mode = TimingMode::continuous;
+  s.wall_clock_budget_s = 1e-9;
+  const LawResult r = simulate_law(s, 0);
+  print("MBC continuous, 1 ns budget", r);
+  ASSERT_EQ(r.status, RunStatus::diverged);
+  EXPECT_EQ(r.divergence_kind, DivergenceKind::budget);
+  EXPECT_EQ(r.divergence_summary.rfind("Stopped: the run's wall-clock budget of 1e-09 s was spent at ", 0), 0u)
+      << r.divergence_summary;
+  EXPECT_NE(r.diverged_reason.find("wall-clock budget"), std::string::npos);
+
+  // Even a run that is running away: the budget is what stopped it.
+  Scenario rigid = rigid_at_mbc_gains();
+  rigid.wall_clock_budget_s = 1e-9;
+  const LawResult b = simulate_law(rigid, 0);
+  print("rigid tr5 0.0143 s, 1 ns budget", b);
+  ASSERT_EQ(b.status, RunStatus::diverged);
+  EXPECT_EQ(b.divergence_kind, DivergenceKind::budget);
+}
+
+TEST(Divergence, TheSeriesEndsAtTheLastStateReached) {
+  std::vector<Sample> streamed;
+  SimulationOptions options;
+  options.on_sample = [&](const Sample& sample) { streamed.push_back(sample); };
+  const LawResult r = simulate_law(rigid_at_mbc_gains(), 0, options);
+  ASSERT_EQ(r.status, RunStatus::diverged);
+  ASSERT_GE(r.series.size(), 2u);
+  // One sample more than the metrics: at the divergence time, between two
+  // output samples (1 ms apart), and finite.
+  EXPECT_EQ(static_cast<long>(r.series.size()), r.metrics.samples + 1);
+  const Sample& last = r.series.back();
+  const Sample& before = r.series[r.series.size() - 2];
+  EXPECT_DOUBLE_EQ(last.t_s, r.end_time_s);
+  EXPECT_GT(last.t_s, before.t_s);
+  EXPECT_LT(last.t_s, before.t_s + 1e-3);
+  EXPECT_TRUE(finite(last));
+  EXPECT_TRUE(last.torque.allFinite());
+  // The callback gets the same samples, the final one included.
+  ASSERT_EQ(streamed.size(), r.series.size());
+  EXPECT_DOUBLE_EQ(streamed.back().t_s, last.t_s);
+  EXPECT_EQ(streamed.back().qe, last.qe);
+}
+
+}  // namespace
+}  // namespace flextune
