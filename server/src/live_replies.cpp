@@ -20,10 +20,12 @@ void add_reply_to(json& message, const std::string& in_reply_to) {
   if (!in_reply_to.empty()) message["in_reply_to"] = in_reply_to;
 }
 
-/// The sample columns a frame carries, named as in the REST API's series.
+/// The sample columns a frame carries, named as in the REST API's series
+/// (api/src/series_columns.cpp).
 json sample_columns(const std::vector<Sample>& samples) {
   json t = json::array(), e1 = json::array(), e2 = json::array(), ex = json::array(), ey = json::array(),
-       d1 = json::array(), d2 = json::array(), tau1 = json::array(), tau2 = json::array();
+       x = json::array(), y = json::array(), xd = json::array(), yd = json::array(), d1 = json::array(),
+       d2 = json::array(), tau1 = json::array(), tau2 = json::array();
   for (const Sample& s : samples) {
     const Vec2 joint_error = s.joint_error();
     const Vec2 tip_error = s.tip_error();
@@ -33,13 +35,19 @@ json sample_columns(const std::vector<Sample>& samples) {
     e2.push_back(number_or_null(joint_error(1)));
     ex.push_back(number_or_null(tip_error(0)));
     ey.push_back(number_or_null(tip_error(1)));
+    x.push_back(number_or_null(s.tip(0)));
+    y.push_back(number_or_null(s.tip(1)));
+    xd.push_back(number_or_null(s.tip_desired(0)));
+    yd.push_back(number_or_null(s.tip_desired(1)));
     d1.push_back(number_or_null(deflection(0)));
     d2.push_back(number_or_null(deflection(1)));
     tau1.push_back(number_or_null(s.torque(0)));
     tau2.push_back(number_or_null(s.torque(1)));
   }
-  return {{"t_s", t},     {"e1_rad", e1},          {"e2_rad", e2},          {"ex_m", ex},           {"ey_m", ey},
-          {"deflection1_rad", d1}, {"deflection2_rad", d2}, {"torque1_N_m", tau1}, {"torque2_N_m", tau2}};
+  return {{"t_s", t},       {"e1_rad", e1},          {"e2_rad", e2},          {"ex_m", ex},
+          {"ey_m", ey},     {"x_m", x},              {"y_m", y},              {"xd_m", xd},
+          {"yd_m", yd},     {"deflection1_rad", d1}, {"deflection2_rad", d2}, {"torque1_N_m", tau1},
+          {"torque2_N_m", tau2}};
 }
 
 json pose_json(const Sample& s) {

@@ -1,6 +1,7 @@
 // The live protocol over real WebSockets against a server in this process:
 // a run played to its end, updates, pause and stop, bad messages that leave
 // the connection up, Origin and capacity refusals, and 20 sessions at once.
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <future>
@@ -66,8 +67,22 @@ TEST_F(LiveSessions, PlaysThePaperPresetToItsEnd) {
     for (const auto& law : frame["laws"]) {
       const auto& samples = law["samples"];
       EXPECT_LE(samples["t_s"].size(), 20u);
-      for (const char* column : {"e1_rad", "e2_rad", "ex_m", "ey_m", "deflection1_rad", "torque2_N_m"}) {
-        EXPECT_EQ(samples[column].size(), samples["t_s"].size()) << column;
+      // Exactly these columns, named as in the REST API's series.
+      std::vector<std::string> names;
+      for (const auto& [name, column] : samples.items()) names.push_back(name);
+      std::sort(names.begin(), names.end());
+      EXPECT_EQ(names, (std::vector<std::string>{"deflection1_rad", "deflection2_rad", "e1_rad", "e2_rad", "ex_m",
+                                                 "ey_m", "t_s", "torque1_N_m", "torque2_N_m", "x_m", "xd_m", "y_m",
+                                                 "yd_m"}));
+      for (const auto& [name, column] : samples.items()) {
+        EXPECT_EQ(column.size(), samples["t_s"].size()) << name;
+      }
+      // The true and desired tips are the tip error's two sides.
+      for (std::size_t i = 0; i < samples["t_s"].size(); ++i) {
+        EXPECT_NEAR(samples["x_m"][i].get<double>() - samples["xd_m"][i].get<double>(),
+                    samples["ex_m"][i].get<double>(), 1e-12);
+        EXPECT_NEAR(samples["y_m"][i].get<double>() - samples["yd_m"][i].get<double>(),
+                    samples["ey_m"][i].get<double>(), 1e-12);
       }
     }
   }
