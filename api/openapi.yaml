@@ -102,7 +102,11 @@ paths:
         The scenario runs on the worker pool. The response has each law's
         gains, metrics and (unless `points=0`) its time series, decimated to
         `points` samples per law evenly spread over the run (first and last
-        included). The metrics are computed on the full series.
+        included). The metrics are computed on the full series. A request
+        the server answered before (the same scenario, query and format) is
+        answered from a bounded cache of recent responses (64 MiB), marked
+        `X-FlexTune-Cache: hit` (else `miss`); a run cut short by its
+        wall-clock budget is not kept.
       parameters:
         - $ref: "#/components/parameters/Points"
         - name: format
@@ -110,6 +114,15 @@ paths:
           required: false
           description: "`csv` gives the series as CSV (as does `Accept: text/csv`)."
           schema: {type: string, enum: [json, csv], default: json}
+        - name: columns
+          in: query
+          required: false
+          description: |
+            JSON only: the series columns to return, comma-separated (`t_s` is
+            always included), for a smaller response: the dashboard's preview
+            asks for the columns it draws. Every column when absent; an
+            unknown name is a 400 that lists the allowed ones.
+          schema: {type: string, example: "e1_rad,e2_rad,ex_m,ey_m"}
       requestBody:
         required: true
         content:

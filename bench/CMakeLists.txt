@@ -15,6 +15,6 @@ add_executable(flextune_live_benchmark live_benchmark.cpp ${PROJECT_SOURCE_DIR}/
                ${PROJECT_SOURCE_DIR}/tests/server/server_process.cpp)
 target_include_directories(flextune_live_benchmark PRIVATE ${PROJECT_SOURCE_DIR}/tests/server)
 target_compile_definitions(flextune_live_benchmark PRIVATE FLEXTUNE_PRESET_DIR="${PROJECT_SOURCE_DIR}/presets"
-                           FLEXTUNE_WEB_DIR="${PROJECT_SOURCE_DIR}/web" FLEXTUNE_BINARY="$<TARGET_FILE:flextune>")
+                           FLEXTUNE_WEB_DIR="${PROJECT_SOURCE_DIR}/web" FLEXTUNE_DOCS_DIR="${PROJECT_SOURCE_DIR}/docs" FLEXTUNE_BINARY="$<TARGET_FILE:flextune>")
 target_link_libraries(flextune_live_benchmark PRIVATE flextune_server CLI11::CLI11 flextune_warnings)
 add_dependencies(flextune_live_benchmark flextune)

@@ -12,6 +12,7 @@ add_executable(flextune
   simulate_command.cpp
 )
 target_compile_definitions(flextune PRIVATE FLEXTUNE_PRESETS_DIR="${PROJECT_SOURCE_DIR}/presets"
-                                           FLEXTUNE_WEB_DIR="${PROJECT_SOURCE_DIR}/web")
+                                           FLEXTUNE_WEB_DIR="${PROJECT_SOURCE_DIR}/web"
+                                           FLEXTUNE_DOCS_DIR="${PROJECT_SOURCE_DIR}/docs")
 target_link_libraries(flextune PRIVATE flextune_api flextune_server flextune_reproduction CLI11::CLI11 flextune_warnings)
 flextune_precompile(flextune ${FLEXTUNE_PCH_SERVER} <CLI/CLI.hpp>)

@@ -47,6 +47,7 @@ int run(ServeOptions& o) {
   s.presets_dir = presets_directory();
   s.data_dir = o.data_dir.empty() ? default_data_dir() : std::filesystem::path(o.data_dir);
   s.web_dir = o.web_dir;
+  s.docs_dir = FLEXTUNE_DOCS_DIR;
   s.log_requests = !o.quiet;
   s.io_timeout = std::chrono::seconds(o.io_timeout_s);
   // The token from the environment keeps it out of `ps` and the shell history.

@@ -26,7 +26,7 @@ json metrics_to_json(const LawMetrics& m) {
   };
 }
 
-json law_result_to_json(const LawResult& r, bool include_series) {
+json law_result_to_json(const LawResult& r, bool include_series, std::span<const SeriesColumn> columns) {
   const auto& e = r.model_error;
   const auto& st = r.integrator_stats;
   json j = {
@@ -54,7 +54,7 @@ json law_result_to_json(const LawResult& r, bool include_series) {
   };
   if (include_series) {
     json series = json::object();
-    for (const auto& column : series_columns()) {
+    for (const auto& column : columns) {
       json values = json::array();
       for (const auto& sample : r.series) values.push_back(number_or_null(column.value(sample)));
       series[std::string(column.name)] = std::move(values);
@@ -64,9 +64,9 @@ json law_result_to_json(const LawResult& r, bool include_series) {
   return j;
 }
 
-json simulation_result_to_json(const SimulationResult& r, bool include_series) {
+json simulation_result_to_json(const SimulationResult& r, bool include_series, std::span<const SeriesColumn> columns) {
   json laws = json::array();
-  for (const auto& law : r.laws) laws.push_back(law_result_to_json(law, include_series));
+  for (const auto& law : r.laws) laws.push_back(law_result_to_json(law, include_series, columns));
   return {
       {"scenario", r.scenario_name},
       {"move_duration_s", number_or_null(r.move_duration_s)},

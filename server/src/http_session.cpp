@@ -16,7 +16,12 @@ namespace beast = boost::beast;
 namespace net = boost::asio;
 
 HttpSession::HttpSession(net::ip::tcp::socket&& socket, net::thread_pool& workers, Context& context)
-    : stream_(std::move(socket)), workers_(workers), context_(context) {}
+    : stream_(std::move(socket)), workers_(workers), context_(context) {
+  // A response's last segment would otherwise wait for the client's delayed ACK of the one
+  // before (Nagle's algorithm, about 40 ms on Linux): the page's previews are 0.1 to 1 MB.
+  beast::error_code ignored;
+  stream_.socket().set_option(net::ip::tcp::no_delay(true), ignored);
+}
 
 void HttpSession::run() {
   // The socket's executor is this connection's strand: run every step there.

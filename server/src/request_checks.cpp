@@ -1,5 +1,6 @@
 #include "flextune/server/request_checks.hpp"
 
+#include <algorithm>
 #include <cctype>
 #include <charconv>
 #include <cmath>
@@ -92,6 +93,33 @@ std::optional<double> query_number(const RequestTarget& target, const std::strin
                     {{key, text, "must be a number in [" + format_number(min) + ", " + format_number(max) + "]"}});
   }
   return value;
+}
+
+std::vector<api::SeriesColumn> query_series_columns(const RequestTarget& target) {
+  const auto all = api::series_columns();
+  const auto it = target.query.find("columns");
+  if (it == target.query.end()) return {all.begin(), all.end()};
+  std::vector<std::string_view> asked;
+  std::string_view rest = it->second;
+  while (!rest.empty()) {
+    const std::size_t comma = rest.find(',');
+    asked.push_back(rest.substr(0, comma));
+    rest = comma == std::string_view::npos ? std::string_view() : rest.substr(comma + 1);
+  }
+  std::string allowed;
+  for (const auto& column : all) allowed += (allowed.empty() ? "" : ", ") + std::string(column.name);
+  for (const std::string_view name : asked) {
+    const bool known = std::any_of(all.begin(), all.end(), [&](const api::SeriesColumn& c) { return c.name == name; });
+    if (!known) {
+      throw HttpError(http::status::bad_request, "query parameter columns names an unknown column",
+                      {{"columns", std::string(name), "must be a comma-separated list of: " + allowed}});
+    }
+  }
+  std::vector<api::SeriesColumn> kept;
+  for (const auto& column : all) {
+    if (column.name == "t_s" || std::find(asked.begin(), asked.end(), column.name) != asked.end()) kept.push_back(column);
+  }
+  return kept;
 }
 
 OutputFormat output_format(const Request& request, const RequestTarget& target, const std::string& offered) {

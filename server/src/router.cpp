@@ -1,6 +1,7 @@
 #include "flextune/server/router.hpp"
 
 #include <exception>
+#include <string_view>
 #include <vector>
 
 #include "flextune/errors.hpp"
@@ -100,6 +101,14 @@ Response handle_request(const Request& request, Context& context) {
       throw token_refusal();
     }
     if (const auto segments = api_segments(target->path)) return route_api(request, context, *target, *segments);
+    if (constexpr std::string_view kDocs = "/docs/"; target->path.starts_with(kDocs) && !context.settings.docs_dir.empty()) {
+      Response response = serve_static_file(request, target->path.substr(kDocs.size() - 1), context.settings.docs_dir);
+      // Shown by the browser as text, not offered as a download.
+      if (response[http::field::content_type].starts_with("text/markdown")) {
+        response.set(http::field::content_type, "text/plain; charset=utf-8");
+      }
+      return response;
+    }
     return serve_static_file(request, target->path, context.settings.web_dir);
   } catch (const HttpError& e) {
     return problem_for(request, e);

@@ -1,8 +1,10 @@
-// POST /api/v1/simulations[?points=N][&format=json|csv]
+// POST /api/v1/simulations[?points=N][&format=json|csv][&columns=a,b,...]
+#include <algorithm>
 #include <sstream>
 
 #include "flextune/api/result_csv.hpp"
 #include "flextune/api/result_json.hpp"
+#include "flextune/server/content_hash.hpp"
 #include "flextune/server/handlers.hpp"
 #include "flextune/server/problem.hpp"
 #include "flextune/server/request_checks.hpp"
@@ -16,19 +18,43 @@ Response handle_simulation(const Request& request, Context& context, const Reque
   if (request.method() != http::verb::post) throw method_not_allowed("POST");
   const std::size_t points = query_size(target, "points", kDefaultSeriesPoints, 0, kMaxSeriesPoints);
   const OutputFormat format = output_format(request, target, "json, csv");
-  const Scenario scenario = scenario_from_request_json(parse_json_body(request), context);
+  const std::vector<api::SeriesColumn> columns = query_series_columns(target);
+  const nlohmann::json body = parse_json_body(request);
+  const Scenario scenario = scenario_from_request_json(body, context);
+
+  // The same request again (a reload, an undo) is answered from the cache: a run is a pure
+  // function of its scenario (the robot files are read once at start), the query and the format.
+  std::string key = content_etag(body.dump(-1, ' ', false, nlohmann::json::error_handler_t::replace)) + " points=" + std::to_string(points) +
+                    (format == OutputFormat::csv ? " csv" : " json") + " columns=";
+  for (const auto& column : columns) key += std::string(column.name) + ",";
+  const char* content_type = format == OutputFormat::csv ? "text/csv; charset=utf-8" : "application/json";
+  if (auto cached = context.simulation_cache.find(key)) {
+    Response response = text_response(request, std::move(*cached), content_type);
+    response.set("X-FlexTune-Cache", "hit");
+    return response;
+  }
 
   SimulationOptions options;
   options.record_series = points > 0;
   SimulationResult result = simulate(scenario, options);
   decimate_result(result, points);
 
+  std::string text;
   if (format == OutputFormat::csv) {
     std::ostringstream csv;
     api::write_series_csv(csv, result);
-    return text_response(request, std::move(csv).str(), "text/csv; charset=utf-8");
+    text = std::move(csv).str();
+  } else {
+    text = api::simulation_result_to_json(result, points > 0, columns)
+               .dump(-1, ' ', false, nlohmann::json::error_handler_t::replace);
   }
-  return json_response(request, api::simulation_result_to_json(result, points > 0));
+  // A run cut short by the wall-clock budget depends on the machine's load: not stored.
+  const bool repeatable = std::none_of(result.laws.begin(), result.laws.end(),
+                                       [](const LawResult& law) { return law.divergence_kind == DivergenceKind::budget; });
+  if (repeatable) context.simulation_cache.store(key, text);
+  Response response = text_response(request, std::move(text), content_type);
+  response.set("X-FlexTune-Cache", "miss");
+  return response;
 }
 
 }  // namespace flextune::server

@@ -25,6 +25,7 @@ flextune_precompile(flextune_fault_tests ${FLEXTUNE_PCH_SERVER} <gtest/gtest.h>)
 target_compile_definitions(flextune_fault_tests PRIVATE
   FLEXTUNE_PRESET_DIR="${PROJECT_SOURCE_DIR}/presets"
   FLEXTUNE_WEB_DIR="${PROJECT_SOURCE_DIR}/web"
+  FLEXTUNE_DOCS_DIR="${PROJECT_SOURCE_DIR}/docs"
   FLEXTUNE_BINARY="$<TARGET_FILE:flextune>")
 add_dependencies(flextune_fault_tests flextune)
 # "faults." prefix: `ctest -R faults` selects this suite.

@@ -21,6 +21,7 @@ flextune_precompile(flextune_server_tests ${FLEXTUNE_PCH_SERVER} <gtest/gtest.h>
 target_compile_definitions(flextune_server_tests PRIVATE
   FLEXTUNE_PRESET_DIR="${PROJECT_SOURCE_DIR}/presets"
   FLEXTUNE_WEB_DIR="${PROJECT_SOURCE_DIR}/web"
+  FLEXTUNE_DOCS_DIR="${PROJECT_SOURCE_DIR}/docs"
   FLEXTUNE_SCHEMA_DIR="${PROJECT_SOURCE_DIR}/api/schemas"
   FLEXTUNE_BINARY="$<TARGET_FILE:flextune>")
 add_dependencies(flextune_server_tests flextune)

@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include "../api/schema_validator.hpp"
+#include "flextune/server/result_cache.hpp"
 #include "flextune/server/router.hpp"
 #include "test_support.hpp"
 
@@ -114,6 +115,76 @@ TEST_F(Handlers, SimulationDefaultsTo500PointsAndZeroMeansMetricsOnly) {
   EXPECT_EQ(full["laws"][2]["series"]["x_m"].size(), 500u);
   const json metrics_only = body_json(call(verb::post, "/api/v1/simulations?points=0", small_scenario()));
   EXPECT_FALSE(metrics_only["laws"][0].contains("series"));
+}
+
+TEST_F(Handlers, SimulationSeriesCarryOnlyTheColumnsAskedForAndAnUnknownOneIsNamed) {
+  const json some = body_json(call(verb::post, "/api/v1/simulations?points=20&columns=ex_m,e1_rad", small_scenario()));
+  const auto& series = some["laws"][0]["series"];
+  std::vector<std::string> names;
+  for (const auto& [name, values] : series.items()) {
+    names.push_back(name);
+    EXPECT_EQ(values.size(), 20u) << name;
+  }
+  std::sort(names.begin(), names.end());
+  EXPECT_EQ(names, (std::vector<std::string>{"e1_rad", "ex_m", "t_s"}));  // t_s always
+  const auto errors = schemas().validate(some, "result.schema.json");
+  EXPECT_TRUE(errors.empty()) << errors.front();
+  // The same values as in the full series.
+  const json full = body_json(call(verb::post, "/api/v1/simulations?points=20", small_scenario()));
+  EXPECT_EQ(series["ex_m"], full["laws"][0]["series"]["ex_m"]);
+  const json problem =
+      expect_problem(call(verb::post, "/api/v1/simulations?columns=ex_m,speed", small_scenario()), status::bad_request);
+  EXPECT_EQ(problem["errors"][0]["field"], "columns");
+  EXPECT_EQ(problem["errors"][0]["value"], "speed");
+  EXPECT_NE(problem["errors"][0]["limit"].get<std::string>().find("torque2_N_m"), std::string::npos);
+}
+
+TEST_F(Handlers, ARepeatedSimulationIsAnsweredFromTheCacheWithTheSameBody) {
+  const std::string target = "/api/v1/simulations?points=30&columns=ex_m";
+  const Response first = call(verb::post, target, small_scenario());
+  const Response again = call(verb::post, target, small_scenario());
+  ASSERT_EQ(again.result(), status::ok);
+  EXPECT_EQ(first["X-FlexTune-Cache"], "miss");
+  EXPECT_EQ(again["X-FlexTune-Cache"], "hit");
+  EXPECT_EQ(again.body(), first.body());
+  EXPECT_EQ(again[http::field::content_type], "application/json");
+  // Another query, format or scenario is another entry.
+  EXPECT_EQ(call(verb::post, "/api/v1/simulations?points=31&columns=ex_m", small_scenario())["X-FlexTune-Cache"], "miss");
+  EXPECT_EQ(call(verb::post, target + "&format=csv", small_scenario())["X-FlexTune-Cache"], "miss");
+  json other = json::parse(small_scenario());
+  other["duration_s"] = 0.3;
+  EXPECT_EQ(call(verb::post, target, other.dump())["X-FlexTune-Cache"], "miss");
+  EXPECT_EQ(context_.simulation_cache.hits(), 1u);
+}
+
+TEST_F(Handlers, ARunCutShortByItsWallClockBudgetIsNotCached) {
+  ServerSettings settings = test_settings(data_.path());
+  settings.simulation_budget_s = 1e-6;  // far too short for any run
+  Context tight(settings);
+  const auto run = [&] {
+    return handle_request(make_request(verb::post, "/api/v1/simulations?points=0", small_scenario()), tight);
+  };
+  EXPECT_EQ(run()["X-FlexTune-Cache"], "miss");
+  EXPECT_EQ(run()["X-FlexTune-Cache"], "miss");
+  EXPECT_EQ(tight.simulation_cache.bytes(), 0u);
+}
+
+TEST(ResultCache, DropsTheLeastRecentlyUsedToStayWithinItsBytes) {
+  ResultCache cache(400);  // entries of at most 100 bytes
+  cache.store("a", std::string(90, 'a'));
+  cache.store("b", std::string(90, 'b'));
+  cache.store("c", std::string(90, 'c'));
+  ASSERT_TRUE(cache.find("a"));  // a is now the most recent
+  cache.store("d", std::string(90, 'd'));
+  cache.store("e", std::string(90, 'e'));  // over 400: b goes, then c is the oldest
+  EXPECT_FALSE(cache.find("b"));
+  EXPECT_TRUE(cache.find("a"));
+  EXPECT_TRUE(cache.find("e"));
+  EXPECT_LE(cache.bytes(), 400u);
+  cache.store("big", std::string(200, 'x'));  // over a quarter: not stored
+  EXPECT_FALSE(cache.find("big"));
+  cache.store("a", "new");
+  EXPECT_EQ(*cache.find("a"), "new");
 }
 
 TEST_F(Handlers, SimulationAsCsvByQueryOrAccept) {
@@ -391,6 +462,21 @@ TEST_F(Handlers, StaticFilesNeverLeaveTheWebRoot) {
   }
   expect_problem(call(verb::get, "/index.html%00.js"), status::bad_request);
   expect_problem(call(verb::get, "/%zz"), status::bad_request);
+}
+
+TEST_F(Handlers, TheDocsAreServedAsTextUnderDocsAndNothingBesideThem) {
+  // The page links the reproduction report (docs/reproduction.md).
+  const Response report = call(verb::get, "/docs/reproduction.md");
+  ASSERT_EQ(report.result(), status::ok);
+  EXPECT_EQ(report[http::field::content_type], "text/plain; charset=utf-8");
+  EXPECT_NE(report.body().find("C6"), std::string::npos);
+  for (const std::string target : {"/docs/../CMakeLists.txt", "/docs/%2e%2e/README.md", "/docs/missing.md", "/docs/"}) {
+    EXPECT_EQ(call(verb::get, target).result(), status::not_found) << target;
+  }
+  ServerSettings settings = test_settings(data_.path());
+  settings.docs_dir.clear();
+  Context without(settings);
+  EXPECT_EQ(handle_request(make_request(verb::get, "/docs/reproduction.md"), without).result(), status::not_found);
 }
 
 }  // namespace

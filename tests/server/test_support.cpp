@@ -24,6 +24,7 @@ ServerSettings test_settings(const std::filesystem::path& data_dir) {
   s.port = 0;
   s.presets_dir = FLEXTUNE_PRESET_DIR;
   s.web_dir = FLEXTUNE_WEB_DIR;
+  s.docs_dir = FLEXTUNE_DOCS_DIR;
   s.data_dir = data_dir;
   s.threads = 2;
   s.log_requests = false;

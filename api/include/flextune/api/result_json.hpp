@@ -4,18 +4,24 @@
 // explicitly rather than by nlohmann's silent conversion.
 #pragma once
 
+#include <span>
+
 #include <nlohmann/json.hpp>
 
+#include "flextune/api/series_columns.hpp"
 #include "flextune/simulation.hpp"
 
 namespace flextune::api {
 
-/// One law's run; `include_series` adds "series", an object of columns
-/// (arrays named like series_columns(), one element per sample).
-nlohmann::json law_result_to_json(const LawResult& result, bool include_series);
+/// One law's run; `include_series` adds "series", an object of `columns`
+/// (arrays named like series_columns(), one element per sample; all of them
+/// by default).
+nlohmann::json law_result_to_json(const LawResult& result, bool include_series,
+                                  std::span<const SeriesColumn> columns = series_columns());
 
 /// Every law of a run, with the scenario name and the move.
-nlohmann::json simulation_result_to_json(const SimulationResult& result, bool include_series);
+nlohmann::json simulation_result_to_json(const SimulationResult& result, bool include_series,
+                                         std::span<const SeriesColumn> columns = series_columns());
 
 /// The metrics object of a law result.
 nlohmann::json metrics_to_json(const LawMetrics& metrics);

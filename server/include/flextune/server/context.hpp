@@ -14,6 +14,7 @@
 
 #include "flextune/api/scenario_json.hpp"
 #include "flextune/server/preset_store.hpp"
+#include "flextune/server/result_cache.hpp"
 #include "flextune/server/simulation_slots.hpp"
 
 namespace flextune::server {
@@ -24,6 +25,9 @@ struct ServerSettings {
   std::filesystem::path presets_dir;  ///< built-in presets (*.json) and robots/ below it
   std::filesystem::path data_dir;     ///< user presets go to <data_dir>/presets; empty: read-only
   std::filesystem::path web_dir;      ///< static files
+  /// The repository's docs/, served read-only under /docs/ (the page links
+  /// the reproduction report); empty: not served.
+  std::filesystem::path docs_dir;
   unsigned threads = 2;               ///< I/O threads and simulation workers (each)
   std::size_t max_concurrent_simulations = 0;  ///< 0: 2 x threads
   /// Wall-clock budget of each simulated law (s); a request asking for none
@@ -36,6 +40,8 @@ struct ServerSettings {
   /// Non-empty: every /api request needs "Authorization: Bearer <token>".
   std::string access_token;
   std::size_t max_live_sessions = 32;  ///< WebSocket live sessions at once; one more gets 503
+  /// Recent POST /simulations responses kept (bytes; 0: none), see result_cache.hpp.
+  std::size_t simulation_cache_bytes = 64u << 20;
   /// Origins allowed to open a live session besides the page's own
   /// ("http://host:port", compared exactly).
   std::vector<std::string> allowed_origins;
@@ -53,6 +59,7 @@ struct Context {
   PresetStore presets;
   SimulationSlots simulation_slots;
   SimulationSlots live_slots;  ///< places for live sessions (max_live_sessions)
+  ResultCache simulation_cache;  ///< recent simulation responses (simulation_cache_bytes)
   std::shared_ptr<spdlog::logger> log;
 };
 

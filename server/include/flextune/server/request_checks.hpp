@@ -5,9 +5,11 @@
 #include <cstddef>
 #include <optional>
 #include <string>
+#include <vector>
 
 #include <nlohmann/json.hpp>
 
+#include "flextune/api/series_columns.hpp"
 #include "flextune/server/http.hpp"
 #include "flextune/server/request_target.hpp"
 
@@ -26,6 +28,11 @@ std::size_t query_size(const RequestTarget& target, const std::string& key, std:
 
 /// A number query parameter in [min, max]; nullopt when absent. 400 otherwise.
 std::optional<double> query_number(const RequestTarget& target, const std::string& key, double min, double max);
+
+/// ?columns=a,b,...: the series columns to return (names of
+/// api::series_columns(), in that table's order, t_s always first); every
+/// column when absent. 400 naming an unknown column and the allowed names.
+std::vector<api::SeriesColumn> query_series_columns(const RequestTarget& target);
 
 /// Output formats a handler offers; `format` from ?format= wins over Accept.
 enum class OutputFormat { json, csv, markdown, bundle };
