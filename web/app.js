@@ -19,8 +19,8 @@ import { MetricsTable } from "./js/metrics_table.js";
 import { modelling_line } from "./js/modelling_line.js";
 import { ModalView } from "./js/modal_view.js";
 import { PresetPicker } from "./js/presets.js";
-import { PreviewRunner } from "./js/preview.js";
-import { post_comparison, post_simulation } from "./js/rest_api.js";
+import { PreviewRunner, simulate_laws_in_parallel } from "./js/preview.js";
+import { get_preset, post_comparison, post_simulation } from "./js/rest_api.js";
 import { RunData, pose_at, run_from_result } from "./js/run_data.js";
 import { ScenarioState } from "./js/scenario_state.js";
 import { SensitivityView } from "./js/sensitivity_view.js";
@@ -33,9 +33,9 @@ const kSettingsKey = "flextune.settings.v1";  // local storage: {name, scenario}
 const kViewKey = "flextune.view.v1";          // local storage: {hidden: [keys], charts: [ids], log}
 // Samples per law of a preview: while a slider is dragged, about one per pixel of a chart (the
 // server keeps each interval's largest tip error, so peaks survive); when a value is final, more
-// for zooming in. 2000 samples of the 21 columns of three laws are 2.4 MB of JSON, 600 are 0.7 MB.
+// for zooming in. 2000 samples of the 21 columns of three laws are 2.4 MB of JSON, 400 are 0.5 MB.
 const kPreviewPoints = 2000;
-const kDragPreviewPoints = 600;
+const kDragPreviewPoints = 400;
 
 const page = {
   state: null,           // ScenarioState being edited
@@ -70,7 +70,7 @@ const strip = new LawStrip($("law-strip"), { on_toggle: (key) => toggle_law(key)
 const table = new MetricsTable($("metrics"), $("metrics-note"));
 const history = new SettingsHistory();
 const controls = new Controls($("scenario-controls"), { on_change: (patch, phase, key) => on_settings_changed(phase, key) });
-const preview = new PreviewRunner((scenario, points) => post_simulation(scenario, points), {
+const preview = new PreviewRunner((scenario, points, columns) => simulate_laws_in_parallel(scenario, points, columns, post_simulation), {
   on_result: (result, info) => on_preview_result(result, info),
   on_error: (error) => on_preview_error(error),
   on_busy: (busy) => document.body.classList.toggle("computing", busy),
@@ -178,6 +178,20 @@ function on_settings_changed(phase, key) {
   run_preview(now, phase === "drag" ? kDragPreviewPoints : kPreviewPoints);
 }
 
+/**
+ * The series columns the page draws now: the shown charts' quantities and
+ * the top views' (which the tip path uses too); a chart shown later asks again. A dragged slider's
+ * previews ask for these only (half the response or less: the transfer
+ * from the server into the page costs about 50 ms per MB here). The samples
+ * export asks the server again for every column of the same samples.
+ */
+function drawn_columns() {
+  const columns = new Set(kChartKinds.filter((k) => charts.shown().includes(k.id)).map((k) => k.quantity));
+  // The top views' poses (and the tip path's points) at the cursor.
+  for (const c of ["qd1_rad", "qd2_rad", "qe1_rad", "qe2_rad", "qe_est1_rad", "qe_est2_rad", "x_m", "y_m", "xd_m", "yd_m"]) columns.add(c);
+  return [...columns];
+}
+
 function save_settings() {
   try {
     localStorage.setItem(kSettingsKey, JSON.stringify({ name: page.name, scenario: page.state.scenario() }));
@@ -238,21 +252,24 @@ function sync_history_buttons() {
 function run_preview(changed_at = performance.now(), points = kPreviewPoints) {
   page.mode = "preview";
   sync_play_button();
-  preview.request(page.state.scenario(), changed_at, points);
+  preview.request(page.state.scenario(), changed_at, points, drawn_columns());
 }
 
 function on_preview_result(result, info) {
   if (page.mode !== "preview") return;
+  if (performance.getEntriesByName("flextune-first-result").length === 0) performance.mark("flextune-first-result");
   show_errors(null);
   const t0 = performance.now();
   const run = run_from_result(result);
   page.result_laws = result.laws;
+  page.preview_request = { scenario: info.scenario, points: info.points };
   const t1 = performance.now();
   show_run(run, result.laws);
   controls.show_gains(result.laws);
   const t2 = performance.now();
   charts.draw_now();
   const drawn_at = performance.now();
+  if (performance.getEntriesByName("flextune-first-draw").length === 0) performance.mark("flextune-first-draw");
   page.timings.push({ request_ms: info.ms, hold_ms: t1 - t0, views_ms: t2 - t1, draw_ms: drawn_at - t2 });
   if (page.timings.length > 200) page.timings.shift();
   for (const t of info.requested_at) {
@@ -263,7 +280,7 @@ function on_preview_result(result, info) {
   $("run-info").textContent = `Whole run computed in ${format_number(info.ms, 3)} ms: move of ` +
     `${format_number(result.move_duration_s, 4)} s, ${format_number(scenario.duration_s ?? 2, 4)} s simulated. ` +
     "Press Play to watch it in real time.";
-  $("run-info").dataset.latencyMs = (drawn_at - info.requested_at[info.requested_at.length - 1]).toFixed(1);
+  if (info.requested_at.length) $("run-info").dataset.latencyMs = (drawn_at - info.requested_at[info.requested_at.length - 1]).toFixed(1);
   $("pin").disabled = false;
 }
 
@@ -294,12 +311,13 @@ function arm_lengths() {
 }
 
 function strip_entries() {
-  const scenario = page.state.scenario();
+  const duration_s = page.state.get("duration_s");
   const entries = page.run ? page.run.labels().map((label, i) => ({
     key: label, label, color: law_color(i), dashed: false, run: page.run, index: i,
-    result_law: page.result_laws?.[i] ?? null, duration_s: scenario.duration_s ?? 2,
+    result_law: page.result_laws?.[i] ?? null, duration_s,
   })) : [];
   if (page.reference) {
+    const scenario = page.state.scenario();
     page.reference.run.labels().forEach((label, i) => entries.push({
       key: `ref:${label}`, label: `${reference_label(page.reference.scenario, scenario, label)} (reference)`,
       color: colors.reference(label, i), dashed: true, run: page.reference.run, index: i,
@@ -428,10 +446,24 @@ function on_frame(message) {
   page.run.append_frame(message);
   page.run.frames_ += 1;
   charts.request_draw();
-  tip_path.draw();
-  arms.update(message.laws);
-  strip.refresh(strip_entries());
-  $("charts").dataset.playbackT = String(message.t_s);
+  page.frame_laws = message.laws;
+  // The other views follow at the next animation frame too, once for any number of frames.
+  if (!page.views_pending) {
+    page.views_pending = true;
+    requestAnimationFrame(() => {
+      page.views_pending = false;
+      if (page.mode !== "playback" || !page.frame_laws) return;
+      tip_path.draw();
+      // The top views at most 25 times a second: smooth enough to watch the arm, and a fifth of
+      // the main thread at every frame (four canvases and their captions).
+      const now = performance.now();
+      if (!(now - (page.arms_drawn_at ?? -Infinity) < 40) || page.frame_laws.some((l) => l.status !== "running")) {
+        arms.update(page.frame_laws);
+        page.arms_drawn_at = now;
+      }
+      strip.refresh(strip_entries());
+    });
+  }
 }
 
 function on_finished(message) {
@@ -518,6 +550,8 @@ function build_chart_picker() {
       else shown.delete(kind.id);
       charts.set_shown(kChartKinds.filter((k) => shown.has(k.id)).map((k) => k.id));
       save_view();
+      // A chart shown now needs its column, which the preview did not ask for.
+      if (on && page.mode === "preview") run_preview();
     });
   }
   add("tip-path", "Tip path (y against x)", !$("tip-path").hidden, (on) => {
@@ -538,9 +572,17 @@ async function guarded(action) {
 
 $("export-csv").addEventListener("click", () => guarded(async () => {
   if (!page.run || page.run.size() === 0) throw new Error("nothing to export yet: no samples received");
+  let run = page.run;
+  let scenario = page.state.scenario();
+  if (page.mode !== "playback" && page.preview_request) {
+    // The preview holds the columns it draws; the same request with every column gives the same
+    // samples (the server's decimation depends on the run and the count only) and all their columns.
+    ({ scenario } = page.preview_request);
+    run = run_from_result(await simulate_laws_in_parallel(scenario, page.preview_request.points, null, post_simulation));
+  }
   const header = [`FlexTune samples of ${page.name}, ${page.mode === "playback" ? "as streamed by the live session" : "of the whole-run preview"}`,
-    `scenario: ${JSON.stringify(page.state.scenario())}`];
-  download(new Blob([page.run.to_csv(header)], { type: "text/csv" }), `${page.name}-samples.csv`);
+    `scenario: ${JSON.stringify(scenario)}`];
+  download(new Blob([run.to_csv(header)], { type: "text/csv" }), `${page.name}-samples.csv`);
 }));
 $("export-table-csv").addEventListener("click", () => guarded(() => export_table_csv(page.state.scenario(), page.name)));
 $("export-json").addEventListener("click", () => guarded(() => export_bundle_json(page.state.scenario(), page.name)));
@@ -595,19 +637,22 @@ window.flextune = {
 // ---- start ----
 
 async function main() {
+  performance.mark("flextune-main");
   restore_view();
   build_chart_picker();
-  let list = [];
-  try {
-    list = await presets.refresh(kDefaultPreset);
-  } catch (error) {
-    show_errors(`Cannot read the presets: ${error.message}`);
-  }
   const saved = restore_settings();
+  // The list and the default preset are fetched together: the first preview waits for both.
+  const [listed, first] = await Promise.allSettled([presets.refresh(kDefaultPreset),
+    saved ? Promise.resolve(null) : get_preset(kDefaultPreset)]);
+  const list = listed.status === "fulfilled" ? listed.value : [];
+  if (listed.status === "rejected") show_errors(`Cannot read the presets: ${listed.reason.message}`);
   if (saved) {
     $("preset").value = list.some((p) => p.name === saved.name) ? saved.name : $("preset").value;
     load_scenario(saved.name, saved.scenario, list.find((p) => p.name === saved.name));
     $("preset-status").textContent = `Your settings from the last visit (started from ${saved.name}); "Load preset" resets them.`;
+  } else if (first.status === "fulfilled") {
+    load_scenario(kDefaultPreset, first.value.scenario, list.find((p) => p.name === kDefaultPreset));
+    $("preset-status").textContent = `Loaded ${kDefaultPreset}.`;
   } else {
     await presets.load(kDefaultPreset);
   }

@@ -12,19 +12,13 @@
 // 0.5 mm. Then "Save for tuning" stores a preset that the API serves with the
 // identified robot inline. Screenshots: identify-{kind}-{W}x{H}.png.
 //
-// Self-contained on purpose (the dashboard's tests/web/e2e harness is its
-// own); it only borrows tests/web's playwright-core install.
+// The server, the browser, the time limit and the clean-up are the
+// dashboard tests' harness (tests/web/e2e/harness.mjs).
 // node identify_page.mjs --flextune BIN --web-dir web --screenshots DIR --docs docs/identification
-import { spawn } from "node:child_process";
-import { mkdirSync, mkdtempSync, readFileSync, rmSync, writeFileSync } from "node:fs";
-import { tmpdir } from "node:os";
+import { readFileSync, writeFileSync } from "node:fs";
 import path from "node:path";
-import { fileURLToPath } from "node:url";
+import { check, run_case } from "../web/e2e/harness.mjs";
 
-const here = path.dirname(fileURLToPath(import.meta.url));
-const { chromium } = await import(path.join(here, "../web/node_modules/playwright-core/index.mjs"));
-
-const kLimit_s = 85;  // CTest's TIMEOUT is 90 s
 const kSizes = [{ width: 1440, height: 900 }, { width: 1024, height: 768 }];
 const kCases = [
   { kind: "geometric", file: "geometric.csv", first: "L1_m", canvases: 4, warn: false },
@@ -34,51 +28,6 @@ const kCases = [
       /does not follow the measurements/, /treat k and c with care/, /Threshold: 5 % of the measured frequency/] },
 ];
 
-function parseArgs(argv) {
-  const args = {};
-  for (let i = 0; i < argv.length; i += 2) {
-    if (!argv[i].startsWith("--") || argv[i + 1] === undefined) throw new Error(`bad argument ${argv[i]}`);
-    args[argv[i].slice(2).replace(/-/g, "_")] = argv[i + 1];
-  }
-  for (const key of ["flextune", "web_dir", "screenshots", "docs"]) {
-    if (!args[key]) throw new Error(`--${key.replace(/_/g, "-")} is required`);
-  }
-  return args;
-}
-
-function check(condition, message) {
-  if (!condition) throw new Error(message);
-}
-
-/// `flextune serve` on port 0; resolves with {url, stop, stderr} once it printed its address (at most 15 s).
-function startServer(flextune, webDir, dataDir) {
-  return new Promise((resolve, reject) => {
-    const child = spawn(flextune, ["serve", "--host", "127.0.0.1", "--port", "0", "--data-dir", dataDir,
-      "--web-dir", webDir, "--threads", "2", "--quiet"], { stdio: ["ignore", "pipe", "pipe"] });
-    let out = "", err = "";
-    const timer = setTimeout(() => { child.kill("SIGKILL"); reject(new Error(`no address within 15 s; stderr: ${err}`)); }, 15000);
-    child.stderr.on("data", (d) => { err = (err + d).slice(-4000); });
-    child.stdout.on("data", (d) => {
-      out += d;
-      const match = out.match(/FlexTune serving (http:\/\/127\.0\.0\.1:\d+\/)/);
-      if (!match) return;
-      clearTimeout(timer);
-      const stop = () => new Promise((done) => {
-        if (child.exitCode !== null || child.signalCode !== null) return done();
-        const kill = setTimeout(() => child.kill("SIGKILL"), 5000);
-        child.once("exit", () => { clearTimeout(kill); done(); });
-        child.kill("SIGTERM");
-      });
-      resolve({ url: match[1], stop, stderr: () => err });
-    });
-    child.once("exit", (code, signal) => {
-      clearTimeout(timer);
-      reject(new Error(`flextune serve exited (${code ?? signal}) before serving; stderr: ${err}`));
-    });
-  });
-}
-
-/// Layout checks at the current size, in the page: a list of problems (empty when all is well).
 function layoutProblems() {
   const problems = [];
   const visible = (e) => e.getClientRects().length > 0 && getComputedStyle(e).visibility !== "hidden";
@@ -181,101 +130,60 @@ async function identify(page, kind, file) {
     shown: e.getClientRects().length > 0 }));
 }
 
-async function main() {
-  const args = parseArgs(process.argv.slice(2));
-  const work = mkdtempSync(path.join(tmpdir(), "flextune-identify-page-"));
-  const dataDir = path.join(work, "data");
-  mkdirSync(dataDir);
-  mkdirSync(args.screenshots, { recursive: true });
-  const guard = setTimeout(() => { console.error(`identify_page: over ${kLimit_s} s, giving up`); process.exit(1); }, kLimit_s * 1000);
-  let server = null, browser = null, failed = false;
-  const pageErrors = [];
-  try {
-    server = await startServer(args.flextune, args.web_dir, dataDir);
-    browser = await chromium.launchPersistentContext(path.join(work, "profile"), {
-      executablePath: "/usr/bin/chromium", headless: true, timeout: 30000, viewport: kSizes[0],
-      args: ["--headless", "--no-sandbox", "--disable-gpu", "--disable-quic", "--no-first-run",
-        "--disable-background-networking", "--disable-component-update", "--disable-sync"],
-    });
-    browser.setDefaultTimeout(20000);
-    const page = browser.pages()[0] ?? await browser.newPage();
-    page.on("pageerror", (e) => pageErrors.push(String(e)));
-    page.on("console", (m) => { if (m.type() === "error") pageErrors.push(m.text()); });
-    const shot = async (file, options) => {
-      const target = path.join(args.screenshots, file);
-      await page.screenshot({ path: target, ...options });
-      console.log(`screenshot: ${target}`);
-    };
+run_case("identify_page", async ({ server, page, shot, args, work_dir }) => {
+  // The geometric result as the API gives it, for the circle checks.
+  const geometric = await (await fetch(`${server.url}api/v1/identification/geometric`, {
+    method: "POST", headers: { "Content-Type": "text/csv" },
+    body: readFileSync(path.join(args.docs, "geometric.csv"), "utf8") })).json();
 
-    // The geometric result as the API gives it, for the circle checks.
-    const geometric = await (await fetch(`${server.url}api/v1/identification/geometric`, {
-      method: "POST", headers: { "Content-Type": "text/csv" },
-      body: readFileSync(path.join(args.docs, "geometric.csv"), "utf8") })).json();
-
-    for (const size of kSizes) {
-      const tag = `${size.width}x${size.height}`;
-      await page.setViewportSize(size);
-      await page.goto(`${server.url}identify.html`);
-      await page.waitForSelector("#base option[value='scara-s600']", { state: "attached" });
-      const before = await page.evaluate(layoutProblems);
-      check(before.length === 0, `${tag}, empty page: ${before.join("; ")}`);
-      for (const c of kCases) {
-        const quality = await identify(page, c.kind, path.join(args.docs, c.file));
-        const rows = await page.$$eval("#estimates tbody tr", (trs) => trs.map((tr) => [...tr.cells].map((td) => td.textContent)));
-        console.log(`${tag} ${c.kind}: ${JSON.stringify(rows)}`);
-        console.log(`${tag} ${c.kind}: fit quality: ${quality.text}`);
-        check(rows[0][0] === c.first && Number(rows[0][1]) > 0 && Number(rows[0][2]) > 0, `${c.kind}: first row ${rows[0]}`);
-        check(await page.$$eval("#plots canvas", (l) => l.length) >= c.canvases, `${c.kind}: too few canvases`);
-        check(await page.$$eval("#notes li", (l) => l.length) >= 2, `${c.kind}: notes`);
-        check(quality.shown && quality.warn === c.warn, `${tag} ${c.kind}: warning ${quality.warn}, want ${c.warn}: ${quality.text}`);
-        for (const pattern of c.says ?? []) check(pattern.test(quality.text), `${tag} ${c.kind}: no ${pattern} in "${quality.text}"`);
-        const problems = await page.evaluate(layoutProblems);
-        if (c.kind === "geometric") problems.push(...await page.evaluate(circleProblems, geometric.circles));
-        check(problems.length === 0, `${tag} ${c.kind}: ${problems.join("; ")}`);
-        await shot(`identify-${c.kind}-${tag}.png`, { fullPage: true });
-        if (c.warn) await shot(`identify-${c.kind}-${tag}-first-screen.png`);
-      }
+  for (const size of kSizes) {
+    const tag = `${size.width}x${size.height}`;
+    await page.setViewportSize(size);
+    await page.goto(`${server.url}identify.html`);
+    await page.waitForSelector("#base option[value='scara-s600']", { state: "attached" });
+    const before = await page.evaluate(layoutProblems);
+    check(before.length === 0, `${tag}, empty page: ${before.join("; ")}`);
+    for (const c of kCases) {
+      const quality = await identify(page, c.kind, path.join(args.docs, c.file));
+      const rows = await page.$$eval("#estimates tbody tr", (trs) => trs.map((tr) => [...tr.cells].map((td) => td.textContent)));
+      console.log(`${tag} ${c.kind}: ${JSON.stringify(rows)}`);
+      console.log(`${tag} ${c.kind}: fit quality: ${quality.text}`);
+      check(rows[0][0] === c.first && Number(rows[0][1]) > 0 && Number(rows[0][2]) > 0, `${c.kind}: first row ${rows[0]}`);
+      check(await page.$$eval("#plots canvas", (l) => l.length) >= c.canvases, `${c.kind}: too few canvases`);
+      check(await page.$$eval("#notes li", (l) => l.length) >= 2, `${c.kind}: notes`);
+      check(quality.shown && quality.warn === c.warn, `${tag} ${c.kind}: warning ${quality.warn}, want ${c.warn}: ${quality.text}`);
+      for (const pattern of c.says ?? []) check(pattern.test(quality.text), `${tag} ${c.kind}: no ${pattern} in "${quality.text}"`);
+      const problems = await page.evaluate(layoutProblems);
+      if (c.kind === "geometric") problems.push(...await page.evaluate(circleProblems, geometric.circles));
+      check(problems.length === 0, `${tag} ${c.kind}: ${problems.join("; ")}`);
+      await shot(`identify-${c.kind}-${tag}.png`, { fullPage: true });
+      if (c.warn) await shot(`identify-${c.kind}-${tag}-first-screen.png`);
     }
-
-    // One circle point moved by 0.5 mm off its circle: the geometric fit is warned about.
-    const lines = readFileSync(path.join(args.docs, "geometric.csv"), "utf8").split("\n");
-    const i = lines.findIndex((l) => l.startsWith("q2_circle,"));
-    const f = lines[i].split(",");
-    f[3] = String(Number(f[3]) + 5e-4);
-    lines[i] = f.join(",");
-    const moved = path.join(work, "geometric-moved.csv");
-    writeFileSync(moved, lines.join("\n"));
-    const bad = await identify(page, "geometric", moved);
-    console.log(`geometric, one point moved: ${bad.text}`);
-    check(bad.warn && /times the tracker's accuracy/.test(bad.text), `moved point: no warning: ${bad.text}`);
-    await shot("identify-geometric-moved-point.png");
-
-    // The Table 1 result saved for tuning, then read back through the API.
-    await identify(page, "modal", path.join(args.docs, "paper-table1.csv"));
-    await page.fill("#preset-name", "table1-identified");
-    await page.click("#save");
-    await page.waitForFunction(() => /^Saved/.test(document.querySelector("#save-status").textContent) ||
-      !document.querySelector("#errors").hidden, null, { timeout: 15000 });
-    check(await page.$eval("#errors", (e) => e.hidden), `save: ${await page.textContent("#errors")}`);
-    const preset = await (await fetch(`${server.url}api/v1/presets/table1-identified`)).json();
-    const k1 = Number(await page.$eval("#estimates tbody tr td:nth-child(2)", (td) => td.textContent));
-    check(typeof preset.robot === "object" && preset.robot.id === "scara-s600-identified", `preset robot ${JSON.stringify(preset.robot)}`);
-    check(Math.abs(preset.robot.joints[0].stiffness_N_m_per_rad / k1 - 1) < 1e-6, `stiffness ${preset.robot.joints[0].stiffness_N_m_per_rad} vs ${k1}`);
-    check(preset.laws.length === 3, "the laws of paper-table4");
-    check(pageErrors.length === 0, `errors in the page: ${pageErrors.join("; ")}`);
-    console.log("identify_page: ok");
-  } catch (error) {
-    failed = true;
-    console.error(`identify_page: FAILED: ${error.stack ?? error}`);
-    if (pageErrors.length) console.error(`page errors: ${pageErrors.join("; ")}`);
-    if (server) console.error(`server stderr (tail): ${server.stderr().slice(-1500)}`);
-  } finally {
-    if (browser) await browser.close().catch(() => {});
-    if (server) await server.stop();
-    clearTimeout(guard);
-    rmSync(work, { recursive: true, force: true });
   }
-  process.exit(failed ? 1 : 0);
-}
 
-await main();
+  // One circle point moved by 0.5 mm off its circle: the geometric fit is warned about.
+  const lines = readFileSync(path.join(args.docs, "geometric.csv"), "utf8").split("\n");
+  const i = lines.findIndex((l) => l.startsWith("q2_circle,"));
+  const f = lines[i].split(",");
+  f[3] = String(Number(f[3]) + 5e-4);
+  lines[i] = f.join(",");
+  const moved = path.join(work_dir, "geometric-moved.csv");
+  writeFileSync(moved, lines.join("\n"));
+  const bad = await identify(page, "geometric", moved);
+  console.log(`geometric, one point moved: ${bad.text}`);
+  check(bad.warn && /times the tracker's accuracy/.test(bad.text), `moved point: no warning: ${bad.text}`);
+  await shot("identify-geometric-moved-point.png");
+
+  // The Table 1 result saved for tuning, then read back through the API.
+  await identify(page, "modal", path.join(args.docs, "paper-table1.csv"));
+  await page.fill("#preset-name", "table1-identified");
+  await page.click("#save");
+  await page.waitForFunction(() => /^Saved/.test(document.querySelector("#save-status").textContent) ||
+    !document.querySelector("#errors").hidden, null, { timeout: 15000 });
+  check(await page.$eval("#errors", (e) => e.hidden), `save: ${await page.textContent("#errors")}`);
+  const preset = await (await fetch(`${server.url}api/v1/presets/table1-identified`)).json();
+  const k1 = Number(await page.$eval("#estimates tbody tr td:nth-child(2)", (td) => td.textContent));
+  check(typeof preset.robot === "object" && preset.robot.id === "scara-s600-identified", `preset robot ${JSON.stringify(preset.robot)}`);
+  check(Math.abs(preset.robot.joints[0].stiffness_N_m_per_rad / k1 - 1) < 1e-6, `stiffness ${preset.robot.joints[0].stiffness_N_m_per_rad} vs ${k1}`);
+  check(preset.laws.length === 3, "the laws of paper-table4");
+}, 85);  // CTest's TIMEOUT is 90 s

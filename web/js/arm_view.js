@@ -12,6 +12,15 @@ export class ArmViews {
     this.container_ = container;
     this.views_ = [];
     this.lengths_ = [0.325, 0.275];
+    // Drawn only while on screen: during a playback the poses change 50 times a second, and the
+    // top view is below the first screen (drawing it unseen took a fifth of the main thread).
+    this.visible_ = true;
+    if (typeof IntersectionObserver !== "undefined") {
+      new IntersectionObserver((entries) => {
+        this.visible_ = entries.some((e) => e.isIntersecting);
+        if (this.visible_) for (const view of this.views_) this.draw_(view);
+      }).observe(container);
+    }
   }
 
   /** A new run: one view per law. `laws` are the `started` message's laws. */
@@ -51,7 +60,7 @@ export class ArmViews {
       if (!view) return;
       if (law.pose) view.pose = law.pose;
       view.status = law.status ?? view.status;
-      this.draw_(view);
+      if (this.visible_) this.draw_(view);
     });
   }
 
@@ -61,7 +70,7 @@ export class ArmViews {
     if (!view) return;
     view.pose = pose;
     if (status) view.status = status;
-    this.draw_(view);
+    if (this.visible_) this.draw_(view);
   }
 
   draw_(view) {

@@ -207,7 +207,7 @@ export class ChartBoard {
         show: !this.options_.is_hidden(s.key) });
     }
     return {
-      width, height, series, pxAlign: 0,
+      width, height, series,
       legend: { show: false },
       scales: {
         x: { time: false, auto: false, range: () => this.x_range() },

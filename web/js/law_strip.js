@@ -92,6 +92,10 @@ export class LawStrip {
   fill_(r) {
     const { entry, cells, row } = r;
     const law = entry.result_law ?? { status: entry.run?.law(entry.index)?.status ?? "running" };
+    // Frames come 50 times a second: touch the DOM only when something shown changed.
+    const signature = JSON.stringify([law.status, law.end_time_s, law.metrics, law.divergence, entry.duration_s]);
+    if (signature === r.signature) return;
+    r.signature = signature;
     const status = law_status(law, entry.duration_s);
     row.dataset.status = law.status ?? "running";
     row.dataset.state = status.state;

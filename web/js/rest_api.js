@@ -81,9 +81,15 @@ export async function post_comparison(scenarios, format = "json", points = null)
   return format === "json" || format === "bundle" ? response.json() : response.text();
 }
 
-/** One scenario's full result with series of `points` samples per law (result.schema.json). */
-export async function post_simulation(scenario, points = 2000) {
-  const response = await request(`/simulations?points=${points}`, {
+/**
+ * One scenario's result with series of `points` samples per law
+ * (result.schema.json); `columns` (names) limits the series to those, for a
+ * smaller response; null: every column.
+ */
+export async function post_simulation(scenario, points = 2000, columns = null) {
+  const query = new URLSearchParams({ points: String(points) });
+  if (columns) query.set("columns", columns.join(","));
+  const response = await request(`/simulations?${query}`, {
     method: "POST", headers: kJsonHeaders, body: JSON.stringify(scenario),
   });
   return response.json();

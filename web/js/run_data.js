@@ -20,22 +20,45 @@ export const kColumns = Object.freeze([
  * sample at a time. Equal times (to the last bit) are merged.
  */
 export function join_tables(tables) {
-  const times = [];
-  for (const table of tables) for (const t of table.t) if (Number.isFinite(t)) times.push(t);
-  times.sort((a, b) => a - b);
+  // Each table's times are sorted (a law's own samples), so a k-way merge gives their union in
+  // O(n k) without sorting; an unsorted table (not from this page) is sorted first.
+  const sorted = tables.map((table) => (is_sorted(table.t) ? table : sort_table(table)));
   const t = [];
-  for (const value of times) if (t.length === 0 || t[t.length - 1] !== value) t.push(value);
+  const cursors = sorted.map(() => 0);
+  for (;;) {
+    let next = Infinity;
+    for (let k = 0; k < sorted.length; ++k) {
+      const times = sorted[k].t;
+      while (cursors[k] < times.length && !Number.isFinite(times[cursors[k]])) cursors[k] += 1;
+      if (cursors[k] < times.length && times[cursors[k]] < next) next = times[cursors[k]];
+    }
+    if (next === Infinity) break;
+    t.push(next);
+    for (let k = 0; k < sorted.length; ++k) while (cursors[k] < sorted[k].t.length && sorted[k].t[cursors[k]] === next) cursors[k] += 1;
+  }
   const columns = [];
-  for (const table of tables) {
+  for (const table of sorted) {
     const aligned = table.columns.map(() => new Array(t.length).fill(null));
+    let row = 0;
     for (let i = 0; i < table.t.length; ++i) {
-      const row = lower_bound(t, table.t[i]);
-      if (t[row] !== table.t[i]) continue;
-      table.columns.forEach((column, c) => { aligned[c][row] = finite_or_null(column[i]); });
+      const time = table.t[i];
+      if (!Number.isFinite(time)) continue;
+      while (t[row] < time) row += 1;
+      for (let c = 0; c < table.columns.length; ++c) aligned[c][row] = finite_or_null(table.columns[c][i]);
     }
     columns.push(...aligned);
   }
   return { t, columns };
+}
+
+function is_sorted(times) {
+  for (let i = 1; i < times.length; ++i) if (!(times[i - 1] <= times[i])) return false;
+  return true;
+}
+
+function sort_table(table) {
+  const order = table.t.map((_, i) => i).filter((i) => Number.isFinite(table.t[i])).sort((a, b) => table.t[a] - table.t[b]);
+  return { t: order.map((i) => table.t[i]), columns: table.columns.map((column) => order.map((i) => column[i])) };
 }
 
 /** The first index of `sorted` whose value is not below `value`. */
@@ -100,7 +123,8 @@ export class RunData {
     this.laws_ = labels.map((label) => new LawSamples(label));
     this.last_seq_ = -1;
     this.version_ = 0;        // bumped at every change: joined() caches on it
-    this.joined_cache_ = new Map();
+    this.joined_cache_ = new Map();  // quantity -> {version, value}
+    this.union_cache_ = null;
   }
 
   labels() {
@@ -150,18 +174,42 @@ export class RunData {
 
   /**
    * The laws' columns of `quantity` on the union of their times:
-   * {t, columns: [law 0, law 1, ..]}. `map(law, i)` may compute a derived
-   * column (an array aligned with law.t) instead of reading one.
+   * {t, columns: [law 0, law 1, ..]}, null where a law has no sample;
+   * cached until the next change.
    */
-  joined(quantity, map = null) {
-    const key = map ? null : quantity;
-    const cached = key && this.joined_cache_.get(key);
+  joined(quantity) {
+    const cached = this.joined_cache_.get(quantity);
     if (cached && cached.version === this.version_) return cached.value;
-    const value = join_tables(this.laws_.map((law) => ({
-      t: law.t, columns: [map ? map(law) : (law.columns.get(quantity) ?? [])],
-    })));
-    if (key) this.joined_cache_.set(key, { version: this.version_, value });
+    const union = this.union_();
+    const columns = this.laws_.map((law, i) => {
+      const out = new Array(union.t.length).fill(null);
+      const values = law.columns.get(quantity);
+      if (!values) return out;
+      const rows = union.rows[i];
+      for (let k = 0; k < rows.length; ++k) out[rows[k]] = values[k];
+      return out;
+    });
+    const value = { t: union.t, columns };
+    this.joined_cache_.set(quantity, { version: this.version_, value });
     return value;
+  }
+
+  /**
+   * The union of the laws' times and, per law, the row of each of its
+   * samples in it: computed once per change and shared by every quantity
+   * (a chart per quantity redraws at every frame of a playback).
+   */
+  union_() {
+    if (this.union_cache_?.version === this.version_) return this.union_cache_;
+    const joined = join_tables(this.laws_.map((law) => ({ t: law.t, columns: [law.t.map((_, k) => k)] })));
+    const rows = this.laws_.map((law, i) => {
+      const index = joined.columns[i];
+      const out = new Array(law.t.length);
+      for (let r = 0; r < index.length; ++r) if (index[r] !== null) out[index[r]] = r;
+      return out;
+    });
+    this.union_cache_ = { version: this.version_, t: joined.t, rows };
+    return this.union_cache_;
   }
 
   /**

@@ -29,15 +29,18 @@ run_case("exports", async ({ server, page }) => {
     check(header.includes(column), `the CSV has no ${column} column: ${header}`);
   }
   // Every number reads back to the value the page holds (the shortest round-trip text).
-  const held = await page.evaluate(() => window.flextune.law_samples(0, ["ex_m", "torque1_N_m"]));
+  // The page holds the columns it draws; the export has the same samples with every column.
+  const held = await page.evaluate(() => window.flextune.law_samples(0, ["ex_m", "e1_rad"]));
   const law_col = header.indexOf("law");
   const mbc = lines.filter((l) => !l.startsWith("#")).slice(1).map((l) => l.split(",")).filter((r) => r[law_col] === "MBC");
   check(mbc.length === held.t.length, `CSV rows of MBC ${mbc.length}, held ${held.t.length}`);
-  for (const [name, values] of [["t_s", held.t], ["ex_m", held.ex_m], ["torque1_N_m", held.torque1_N_m]]) {
+  for (const [name, values] of [["t_s", held.t], ["ex_m", held.ex_m], ["e1_rad", held.e1_rad]]) {
     const c = header.indexOf(name);
     const bad = mbc.findIndex((r, k) => (r[c] === "" ? null : Number(r[c])) !== values[k]);
     check(bad < 0, `CSV ${name} row ${bad}: "${mbc[bad]?.[c]}" does not read back to ${values[bad]}`);
   }
+  const torque = header.indexOf("torque1_N_m");
+  check(mbc.every((r) => Number.isFinite(Number(r[torque])) && r[torque] !== ""), "the CSV's torques are not all numbers");
   console.log(`CSV: ${lines.length - comments.length - 1} rows, columns ${header.join(",")}`);
 
   const chart_px = await page.$$eval("#charts .uplot canvas", (canvases) => canvases.map((c) => [c.clientWidth, c.clientHeight]));

@@ -19,7 +19,8 @@ run_case("tuning_preview", async ({ server, page, shot }) => {
   for (let i = 0; i < 5; ++i) await page.keyboard.press("ArrowLeft");
   await wait_preview(page);
   const sent = simulations.slice(before);
-  check(sent.length >= 1 && sent.length <= 5, `${sent.length} previews for 5 slider steps`);
+  // Each key is an input and a change event: at most two previews per step, fewer when they come faster.
+  check(sent.length >= 1 && sent.length <= 10, `${sent.length} previews for 5 slider steps`);
   const last = sent[sent.length - 1].laws[1];
   check(last.gains === undefined && last.tr5_s < 0.3846, `the rigid law after the slider: ${JSON.stringify(last)}`);
   check(/Gains from t_r5%/.test(await page.textContent("#law-1-derived")), "the slider did not switch Rigid to gains from t_r5%");

@@ -56,17 +56,18 @@ test("the history keeps a bounded number of steps", () => {
   assert.equal(h.undo("c"), null);
 });
 
-test("the preview sends one request at a time and folds the changes made meanwhile into the next", async () => {
+test("with one request out at a time, the changes made meanwhile are folded into the next", async () => {
   const sent = [];
   const replies = [];
   let resolve_first;
+  let clock = 0;
   const runner = new PreviewRunner((scenario) => {
     sent.push(scenario.v);
     return sent.length === 1 ? new Promise((r) => { resolve_first = r; }) : Promise.resolve({ v: scenario.v });
-  }, { on_result: (result, info) => replies.push([result.v, info.requested_at.length]), on_error: () => {} }, () => 0);
-  runner.request({ v: 1 });
-  runner.request({ v: 2 });
-  runner.request({ v: 3 });
+  }, { on_result: (result, info) => replies.push([result.v, info.requested_at.length]), on_error: () => {} }, () => clock, 1);
+  runner.request({ v: 1 }, clock++);
+  runner.request({ v: 2 }, clock++);
+  runner.request({ v: 3 }, clock++);
   assert.deepEqual(sent, [1], "one in flight");
   resolve_first({ v: 1 });
   await new Promise((r) => setTimeout(r, 0));
@@ -75,9 +76,32 @@ test("the preview sends one request at a time and folds the changes made meanwhi
   assert.deepEqual(replies, [[1, 1], [3, 2]], "the second reply answers both changes made while the first ran");
 });
 
+test("with two requests out, a reply older than the one shown is dropped and its changes count as answered", async () => {
+  const resolvers = [];
+  const replies = [];
+  let clock = 0;
+  const runner = new PreviewRunner((scenario) => new Promise((r) => resolvers.push(() => r({ v: scenario.v }))),
+    { on_result: (result, info) => replies.push([result.v, info.requested_at]), on_error: () => {} }, () => clock, 2);
+  runner.request({ v: 1 }, clock++);  // sent at 1
+  runner.request({ v: 2 }, clock++);  // sent at 2
+  runner.request({ v: 3 }, clock++);  // waits
+  assert.equal(resolvers.length, 2, "two out at once");
+  resolvers[1]();                     // the newer reply first
+  await new Promise((r) => setTimeout(r, 0));
+  await new Promise((r) => setTimeout(r, 0));
+  assert.deepEqual(replies, [[2, [0, 1]]], "the reply to 2 answers the changes at 0 and 1");
+  assert.equal(resolvers.length, 3, "3 went out when a place was free");
+  resolvers[0]();                     // the older reply: dropped
+  resolvers[2]();
+  await new Promise((r) => setTimeout(r, 0));
+  await new Promise((r) => setTimeout(r, 0));
+  assert.deepEqual(replies, [[2, [0, 1]], [3, [2]]]);
+  assert.equal(runner.busy(), false);
+});
+
 test("a cancelled preview's reply is dropped", async () => {
   const replies = [];
-  const runner = new PreviewRunner(async (s) => s, { on_result: (r) => replies.push(r), on_error: () => {} }, () => 0);
+  const runner = new PreviewRunner(async (s) => s, { on_result: (r) => replies.push(r), on_error: () => {} }, () => 0, 1);
   runner.request({ v: 1 });
   runner.cancel();
   await new Promise((r) => setTimeout(r, 0));
@@ -148,4 +172,45 @@ test("zoom and range arithmetic of the charts", () => {
   assert.equal(value_at(law, "e1_rad", null), null);
   const fit = equal_aspect([0, 1], [0, 0.1], 400, 200);
   assert.ok(Math.abs((fit.x[1] - fit.x[0]) / 400 - (fit.y[1] - fit.y[0]) / 200) < 1e-12, "equal metres per pixel");
+});
+
+test("a sampled scenario's laws are simulated in two requests sent together, and put back in order", async () => {
+  const { simulate_laws_in_parallel } = await import("../../../web/js/preview.js");
+  let in_flight = 0;
+  let most = 0;
+  const post = async (scenario) => {
+    in_flight += 1;
+    most = Math.max(most, in_flight);
+    await new Promise((r) => setTimeout(r, 5));
+    in_flight -= 1;
+    sizes.push(scenario.laws.length);
+    return { move_duration_s: 0.82, laws: scenario.laws.map((l) => ({ label: l.label, status: "ok" })) };
+  };
+  const sizes = [];
+  const scenario = { duration_s: 2, laws: ["A", "B", "C", "D", "E"].map((label) => ({ law: "mbc", label, tr5_s: 0.1 })) };
+  const result = await simulate_laws_in_parallel(scenario, 600, null, post);
+  assert.deepEqual(result.laws.map((l) => l.label), ["A", "B", "C", "D", "E"]);
+  assert.equal(result.move_duration_s, 0.82);
+  assert.equal(most, 2);
+  assert.deepEqual(sizes.sort(), [2, 3]);
+  sizes.length = 0;
+  await simulate_laws_in_parallel({ ...scenario, timing: { mode: "continuous" } }, 600, null, post);
+  assert.deepEqual(sizes, [5], "continuous laws take milliseconds: one request");
+});
+
+test("a problem of one law's request names the law by its place in the scenario", async () => {
+  const { simulate_laws_in_parallel } = await import("../../../web/js/preview.js");
+  const { ApiError } = await import("../../../web/js/rest_api.js");
+  const scenario = { laws: ["A", "B", "C"].map((label) => ({ law: "mbc", label, tr5_s: 0.1 })) };
+  const post_two = async (s) => {
+    if (s.laws.some((l) => l.label === "C")) {
+      throw new ApiError(422, { title: "invalid", errors: [{ field: "laws[0].tr5_s", value: "-1", limit: "must be in [0.0001, 100]" }] });
+    }
+    return { laws: s.laws };
+  };
+  await assert.rejects(simulate_laws_in_parallel(scenario, 600, null, post_two), (error) => {
+    assert.equal(error.problem.errors[0].field, "laws[2].tr5_s");
+    assert.match(error.message, /laws\[2\]\.tr5_s = -1: must be in/);
+    return true;
+  });
 });
