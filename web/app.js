@@ -53,6 +53,12 @@ const page = {
   latencies_ms: [],      // preview: change to redrawn charts (the benchmark reads them)
   timings: [],           // preview: where the time went, per result
   connected_once: false,
+  strip_rows: "",        // the laws the strip has rows for (rebuilt when they change)
+  arm_labels: "",        // the laws the top views are built for
+  frame_laws: null,      // the last frame's laws, drawn at the next animation frame
+  views_pending: false,
+  arms_drawn_at: -Infinity,
+  preview_request: null, // {scenario, points} of the preview shown (the samples export asks again)
 };
 
 const colors = {
@@ -297,10 +303,10 @@ function show_run(run, result_laws) {
   charts.set_run_shape(scenario.duration_s ?? 2, scenario.precision_band_m ?? 1e-6);
   charts.set_live(run, ends);
   tip_path.set_run(run);
-  if (arms.labels_ !== JSON.stringify(run.labels())) {
+  if (page.arm_labels !== JSON.stringify(run.labels())) {
     arms.set_run(page.state.laws().map((law, i) => ({ label: run.labels()[i] ?? law.label, law: law.law })),
       arm_lengths(), run.labels().map((l, i) => law_color(i)));
-    arms.labels_ = JSON.stringify(run.labels());
+    page.arm_labels = JSON.stringify(run.labels());
   }
   show_poses();
   refresh_tables();
@@ -330,9 +336,9 @@ function strip_entries() {
 function refresh_tables() {
   const entries = strip_entries();
   const key = JSON.stringify(entries.map((e) => [e.key, e.label]));
-  if (key !== strip.key_) {
+  if (key !== page.strip_rows) {
     strip.set_rows(entries);
-    strip.key_ = key;
+    page.strip_rows = key;
   } else {
     strip.refresh(entries);
   }
@@ -432,7 +438,6 @@ function on_started(message) {
   page.started = message;
   page.result_laws = null;
   const run = new RunData(message.laws.map((law) => law.label));
-  run.frames_ = 0;
   show_run(run, null);
   controls.show_gains(message.laws);
   page.paused = Boolean(message.paused);
@@ -444,7 +449,6 @@ function on_started(message) {
 function on_frame(message) {
   if (page.mode !== "playback" || message.run !== page.run_id || !page.run) return;
   page.run.append_frame(message);
-  page.run.frames_ += 1;
   charts.request_draw();
   page.frame_laws = message.laws;
   // The other views follow at the next animation frame too, once for any number of frames.
@@ -457,7 +461,7 @@ function on_frame(message) {
       // The top views at most 25 times a second: smooth enough to watch the arm, and a fifth of
       // the main thread at every frame (four canvases and their captions).
       const now = performance.now();
-      if (!(now - (page.arms_drawn_at ?? -Infinity) < 40) || page.frame_laws.some((l) => l.status !== "running")) {
+      if (now - page.arms_drawn_at >= 40 || page.frame_laws.some((l) => l.status !== "running")) {
         arms.update(page.frame_laws);
         page.arms_drawn_at = now;
       }
@@ -556,8 +560,7 @@ function build_chart_picker() {
   }
   add("tip-path", "Tip path (y against x)", !$("tip-path").hidden, (on) => {
     $("tip-path").hidden = !on;
-    tip_path.key_ = "";
-    tip_path.draw();
+    tip_path.redraw();
     save_view();
   });
 }

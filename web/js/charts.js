@@ -151,10 +151,6 @@ export class ChartBoard {
     this.draw_now();
   }
 
-  zoomed() {
-    return this.x_range_ !== null || this.y_ranges_.size > 0;
-  }
-
   /** The time range shown (s). */
   x_range() {
     return this.x_range_ ?? [0, this.duration_s_];

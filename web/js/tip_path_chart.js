@@ -48,8 +48,10 @@ export class TipPathChart {
     this.plot_.setData(this.data_(), !this.zoomed_);
   }
 
-  resize(width) {
-    if (this.plot_) this.plot_.setSize({ width, height: Math.min(360, Math.round(width * 0.6)) });
+  /** Builds the chart again (it was hidden, or its laws changed) and draws. */
+  redraw() {
+    this.key_ = "";
+    this.draw();
   }
 
   data_() {
