@@ -12,6 +12,7 @@ add_library(flextune_server STATIC
   src/context.cpp
   src/health_handler.cpp
   src/identification_handler.cpp
+  src/host_check.cpp
   src/http_session.cpp
   src/listener.cpp
   src/live_admission.cpp

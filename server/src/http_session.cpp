@@ -4,6 +4,7 @@
 #include <boost/asio/post.hpp>
 
 #include "flextune/server/access_token.hpp"
+#include "flextune/server/host_check.hpp"
 #include "flextune/server/live_admission.hpp"
 #include "flextune/server/live_session.hpp"
 #include "flextune/server/problem.hpp"
@@ -55,6 +56,8 @@ void HttpSession::on_read(beast::error_code ec, std::size_t /*bytes*/) {
   }
   started_ = std::chrono::steady_clock::now();
   request_ = parser_->release();
+  // Before anything else, the live endpoint's Origin check included (it trusts Host).
+  if (auto refusal = host_refusal(request_, context_.settings)) return send(problem_for(request_, *refusal));
   if (targets_live_endpoint(request_)) return upgrade_to_live();
   dispatch_request();
 }

@@ -19,6 +19,7 @@ std::string problem_type(http::status status) {
     case http::status::forbidden: return "urn:flextune:problem:forbidden";
     case http::status::not_found: return "urn:flextune:problem:not-found";
     case http::status::method_not_allowed: return "urn:flextune:problem:method-not-allowed";
+    case http::status::misdirected_request: return "urn:flextune:problem:misdirected-request";
     case http::status::conflict: return "urn:flextune:problem:conflict";
     case http::status::precondition_failed: return "urn:flextune:problem:precondition-failed";
     case http::status::payload_too_large: return "urn:flextune:problem:body-too-large";

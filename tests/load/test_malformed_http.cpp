@@ -26,16 +26,16 @@ struct BadRequest {
 std::vector<BadRequest> bad_request_lines() {
   return {
       {"garbage request line", "GARBAGE\r\n\r\n"},
-      {"unknown version", "GET / HTTP/9.9\r\nHost: x\r\n\r\n"},
+      {"unknown version", "GET / HTTP/9.9\r\nHost: 127.0.0.1\r\n\r\n"},
       {"HTTP/0.9 request line", "GET /\r\n\r\n"},
-      {"NUL in the target", std::string("GET /\0a HTTP/1.1\r\nHost: x\r\n\r\n", 28)},
-      {"space in the target", "GET /a b HTTP/1.1\r\nHost: x\r\n\r\n"},
+      {"NUL in the target", std::string("GET /\0a HTTP/1.1\r\nHost: 127.0.0.1\r\n\r\n", 28)},
+      {"space in the target", "GET /a b HTTP/1.1\r\nHost: 127.0.0.1\r\n\r\n"},
       {"binary junk", [] {
          std::string r;
          for (int i = 0; i < 4096; ++i) r += static_cast<char>((i * 7919) % 256);
          return r;
        }()},
-      {"100 KB header", "GET / HTTP/1.1\r\nHost: x\r\nX-Big: " + std::string(100000, 'a') + "\r\n\r\n"},
+      {"100 KB header", "GET / HTTP/1.1\r\nHost: 127.0.0.1\r\nX-Big: " + std::string(100000, 'a') + "\r\n\r\n"},
       {"10000 headers", [] {
          std::string r = "GET / HTTP/1.1\r\n";
          for (int i = 0; i < 10000; ++i) r += "X-" + std::to_string(i) + ": 1\r\n";
@@ -47,12 +47,12 @@ std::vector<BadRequest> bad_request_lines() {
 std::vector<BadRequest> bad_requests() {
   return {
       {"header without a colon", "GET / HTTP/1.1\r\nHost 127.0.0.1\r\n\r\n"},
-      {"negative Content-Length", "PUT /api/v1/presets/a HTTP/1.1\r\nHost: x\r\nContent-Length: -5\r\n\r\n"},
+      {"negative Content-Length", "PUT /api/v1/presets/a HTTP/1.1\r\nHost: 127.0.0.1\r\nContent-Length: -5\r\n\r\n"},
       {"two Content-Lengths",
-       "PUT /api/v1/presets/a HTTP/1.1\r\nHost: x\r\nContent-Length: 1\r\nContent-Length: 2\r\n\r\nab"},
+       "PUT /api/v1/presets/a HTTP/1.1\r\nHost: 127.0.0.1\r\nContent-Length: 1\r\nContent-Length: 2\r\n\r\nab"},
       {"bad chunk size",
-       "POST /api/v1/simulations HTTP/1.1\r\nHost: x\r\nTransfer-Encoding: chunked\r\n\r\nzz\r\nabc\r\n0\r\n\r\n"},
-      {"percent escape cut short", "GET /api/v1/presets/%4 HTTP/1.1\r\nHost: x\r\nConnection: close\r\n\r\n"},
+       "POST /api/v1/simulations HTTP/1.1\r\nHost: 127.0.0.1\r\nTransfer-Encoding: chunked\r\n\r\nzz\r\nabc\r\n0\r\n\r\n"},
+      {"percent escape cut short", "GET /api/v1/presets/%4 HTTP/1.1\r\nHost: 127.0.0.1\r\nConnection: close\r\n\r\n"},
   };
 }
 
@@ -95,7 +95,7 @@ TEST(Faults, BodiesOverTheLimitGet413WithoutBeingStored) {
   ServerProcess server(data.path(), {"--threads", "2"});
   RssMonitor rss(server);
   const std::string two_mib(2u << 20, ' ');
-  const std::string put = "PUT /api/v1/presets/too-big HTTP/1.1\r\nHost: x\r\nContent-Type: application/json\r\n";
+  const std::string put = "PUT /api/v1/presets/too-big HTTP/1.1\r\nHost: 127.0.0.1\r\nContent-Type: application/json\r\n";
 
   const auto declared = over_limit(server.port(), put + "Content-Length: " + std::to_string(two_mib.size()) + "\r\n\r\n",
                                    two_mib);

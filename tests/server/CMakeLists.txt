@@ -7,6 +7,7 @@ add_executable(flextune_server_tests
   live_client.cpp
   server_process.cpp
   test_handlers.cpp
+  test_host_check.cpp
   test_identification.cpp
   test_live_protocol.cpp
   test_live_server.cpp

@@ -84,11 +84,12 @@ void LiveClient::drop() {
   beast::get_lowest_layer(ws_).socket().close(ignored);
 }
 
-unsigned refused_upgrade_status(unsigned short port, const std::string& origin, const std::string& target) {
+unsigned refused_upgrade_status(unsigned short port, const std::string& origin, const std::string& target,
+                                const std::string& host) {
   // A hand-made upgrade request (RFC 6455 section 1.3's sample key), so the
   // status of a refusal can be read.
   Request request(http::verb::get, target, 11);
-  request.set(http::field::host, "127.0.0.1:" + std::to_string(port));
+  request.set(http::field::host, host.empty() ? "127.0.0.1:" + std::to_string(port) : host);
   request.set(http::field::connection, "Upgrade");
   request.set(http::field::upgrade, "websocket");
   request.set(http::field::sec_websocket_version, "13");

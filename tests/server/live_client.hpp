@@ -44,9 +44,10 @@ class LiveClient {
   boost::beast::error_code read_result_;
 };
 
-/// The HTTP status with which an upgrade to `target` is refused (0: accepted).
+/// The HTTP status with which an upgrade to `target` is refused (0: accepted);
+/// `host` is the Host sent (empty: 127.0.0.1:port).
 unsigned refused_upgrade_status(unsigned short port, const std::string& origin,
-                                const std::string& target = "/api/v1/live");
+                                const std::string& target = "/api/v1/live", const std::string& host = "");
 
 /// {"v": 1, "type": type} plus `fields`.
 nlohmann::json live_message(const std::string& type, nlohmann::json fields = nlohmann::json::object());
