@@ -3,6 +3,7 @@
 #include <cerrno>
 #include <cstring>
 #include <fstream>
+#include <set>
 #include <sstream>
 #include <system_error>
 #include <vector>
@@ -35,10 +36,13 @@ std::string parse_error_text(const json::parse_error& e) {
   return text + ": " + message;
 }
 
-/// Follows a document with nlohmann's SAX interface to learn where a number
-/// overflows: nlohmann 3.11 rejects 1e400 with out_of_range.406 instead of
-/// storing inf, and says neither where nor in which field.
-class OverflowLocator final : public nlohmann::json_sax<json> {
+/// Follows a document with nlohmann's SAX interface, knowing the path of
+/// the value being read. It finds two things json::parse does not say:
+/// where a number overflows (nlohmann 3.11 rejects 1e400 with
+/// out_of_range.406 instead of storing inf, and says neither where nor in
+/// which field), and the first repeated key of an object (nlohmann keeps
+/// the last silently).
+class DocumentWalker final : public nlohmann::json_sax<json> {
  public:
   bool null() override { return value(); }
   bool boolean(bool) override { return value(); }
@@ -49,11 +53,18 @@ class OverflowLocator final : public nlohmann::json_sax<json> {
   bool binary(binary_t&) override { return value(); }
   bool start_object(std::size_t) override {
     value();
-    frames_.push_back({false, 0, {}});
+    frames_.push_back({false, 0, {}, {}});
     return true;
   }
   bool key(string_t& k) override {
-    frames_.back().key = k;
+    Frame& object = frames_.back();
+    if (!object.keys.insert(k).second) {
+      repeated_key_ = true;
+      token_ = k;
+      path_ = detail::child_path(path_through(frames_.size() - 1), k);
+      return false;
+    }
+    object.key = k;
     return true;
   }
   bool end_object() override {
@@ -62,7 +73,7 @@ class OverflowLocator final : public nlohmann::json_sax<json> {
   }
   bool start_array(std::size_t) override {
     value();
-    frames_.push_back({true, 0, {}});
+    frames_.push_back({true, 0, {}, {}});
     return true;
   }
   bool end_array() override {
@@ -71,36 +82,50 @@ class OverflowLocator final : public nlohmann::json_sax<json> {
   }
   bool parse_error(std::size_t, const std::string& last_token, const nlohmann::detail::exception&) override {
     token_ = last_token;
-    // The failing value was not announced: in an array it is the next element.
-    path_.clear();
-    for (std::size_t i = 0; i < frames_.size(); ++i) {
-      const Frame& f = frames_[i];
-      const bool last = i + 1 == frames_.size();
-      if (f.array) {
-        path_ = detail::index_path(path_, last ? f.elements : f.elements - 1);
-      } else {
-        path_ = detail::child_path(path_, f.key);
-      }
-    }
+    path_ = path_through(frames_.size());
     return false;
   }
 
+  /// The path of the failing value (a parse error) or of the repeated key.
   [[nodiscard]] const std::string& path() const { return path_; }
+  /// The failing token, or the repeated key.
   [[nodiscard]] const std::string& token() const { return token_; }
+  [[nodiscard]] bool repeated_key() const { return repeated_key_; }
 
  private:
   struct Frame {
     bool array;
-    std::size_t elements;  // values seen so far (arrays)
-    std::string key;       // the current key (objects)
+    std::size_t elements;        // values seen so far (arrays)
+    std::string key;             // the current key (objects)
+    std::set<std::string> keys;  // the keys seen so far (objects)
   };
   bool value() {
     if (!frames_.empty() && frames_.back().array) ++frames_.back().elements;
     return true;
   }
+  /// The path through the first `n` containers. The value that failed to
+  /// parse was not announced: in the innermost array it is the next element.
+  [[nodiscard]] std::string path_through(std::size_t n) const {
+    std::string path;
+    for (std::size_t i = 0; i < n; ++i) {
+      const Frame& f = frames_[i];
+      const bool innermost = i + 1 == frames_.size();
+      path = f.array ? detail::index_path(path, innermost ? f.elements : f.elements - 1) : detail::child_path(path, f.key);
+    }
+    return path;
+  }
   std::vector<Frame> frames_;
   std::string path_, token_;
+  bool repeated_key_ = false;
 };
+
+/// `path` inside the document read as `field`: a placeholder such as
+/// "(body)" adds nothing (an issue names "duration_s", not "(body).duration_s").
+std::string field_path(const std::string& field, const std::string& path) {
+  if (path.empty()) return field;
+  if (field == kDocumentField || field.starts_with("(")) return path;
+  return field + "." + path;
+}
 
 /// Depth-first walk that stops at the first violation; recursion depth is
 /// bounded by kMaxDocumentDepth because deeper containers are not entered.
@@ -132,14 +157,17 @@ json parse_json_document(std::string_view text, const std::string& field) {
   try {
     document = json::parse(text.begin(), text.end());
   } catch (const json::parse_error& e) {
-    throw ValidationError(field, parse_error_text(e), "must be valid JSON");
+    throw ValidationError(field, parse_error_text(e), std::string(kInvalidJson));
   } catch (const json::out_of_range&) {
-    OverflowLocator locator;
-    (void)json::sax_parse(text.begin(), text.end(), &locator);
-    std::string where = locator.path();
-    if (field != kDocumentField) where = where.empty() ? field : field + "." + where;
-    if (where.empty()) where = field;
-    throw ValidationError(where, detail::truncate_text(locator.token()), "must be a finite number");
+    DocumentWalker walker;
+    (void)json::sax_parse(text.begin(), text.end(), &walker);
+    throw ValidationError(field_path(field, walker.path()), detail::truncate_text(walker.token()), "must be a finite number");
+  }
+  // A second, cheap pass for what json::parse accepts silently: a repeated key.
+  DocumentWalker walker;
+  (void)json::sax_parse(text.begin(), text.end(), &walker);
+  if (walker.repeated_key()) {
+    throw ValidationError(field_path(field, walker.path()), detail::truncate_text(walker.token()), std::string(kRepeatedKey));
   }
   check_document_limits(document);
   return document;

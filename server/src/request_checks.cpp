@@ -57,10 +57,10 @@ nlohmann::json parse_json_body(const Request& request) {
   try {
     return api::parse_json_document(request.body(), "(body)");
   } catch (const ValidationError& e) {
-    // A syntax error is a malformed request (400); a document over api's
+    // A syntax error or a repeated key is a malformed request (400); a document over api's
     // depth or length limits is well-formed but refused (422, by the router).
     for (const auto& issue : e.issues()) {
-      if (issue.limit == "must be valid JSON") {
+      if (issue.limit == api::kInvalidJson || issue.limit == api::kRepeatedKey) {
         throw HttpError(http::status::bad_request, "the body is not valid JSON", e.issues());
       }
     }
@@ -86,9 +86,11 @@ std::optional<double> query_number(const RequestTarget& target, const std::strin
   const auto it = target.query.find(key);
   if (it == target.query.end()) return std::nullopt;
   const std::string& text = it->second;
+  // A decimal number only: strtod also reads hexadecimal ("0x10" as 16), "inf" and "nan".
+  const bool decimal = !text.empty() && text.find_first_not_of("0123456789+-.eE") == std::string::npos;
   char* end = nullptr;
-  const double value = text.empty() ? std::nan("") : std::strtod(text.c_str(), &end);
-  if (text.empty() || end != text.c_str() + text.size() || !std::isfinite(value) || value < min || value > max) {
+  const double value = decimal ? std::strtod(text.c_str(), &end) : std::nan("");
+  if (!decimal || end != text.c_str() + text.size() || !std::isfinite(value) || value < min || value > max) {
     throw HttpError(http::status::bad_request, "query parameter " + key + " is out of range",
                     {{key, text, "must be a number in [" + format_number(min) + ", " + format_number(max) + "]"}});
   }

@@ -57,6 +57,27 @@ TEST(Document, ANumberOverflowingADoubleNamesItsField) {
                          "robot.a.b", "2e308", "must be a finite number"));
 }
 
+TEST(Document, AnOverflowInARequestBodyNamesTheFieldAsEveryOtherIssueDoes) {
+  // "(body)" is a placeholder, not a path: the issue names duration_s, not (body).duration_s.
+  EXPECT_TRUE(only_issue(issues_of([] { (void)parse_json_document(R"({"duration_s": 1e400})", "(body)"); }),
+                         "duration_s", "1e400", "must be a finite number"));
+  EXPECT_TRUE(only_issue(issues_of([] { (void)parse_json_document("1e400", "(body)"); }), "(body)", "1e400",
+                         "must be a finite number"));
+}
+
+TEST(Document, ARepeatedKeyIsRefusedNamingItsPath) {
+  const std::string limit(kRepeatedKey);
+  EXPECT_TRUE(only_issue(issues_of([] { (void)parse_json_document(R"({"duration_s": 2, "duration_s": 60})"); }),
+                         "duration_s", "duration_s", limit));
+  EXPECT_TRUE(only_issue(
+      issues_of([] { (void)parse_json_document(R"({"laws": [{"law": "mbc"}, {"law": "rigid", "tr5_s": 1, "tr5_s": 2}]})"); }),
+      "laws[1].tr5_s", "tr5_s", limit));
+  EXPECT_TRUE(only_issue(issues_of([] { (void)parse_json_document(R"({"a": {"b": [[{"c": 1, "c": 1}]]}})", "preset"); }),
+                         "preset.a.b[0][0].c", "c", limit));
+  // The same key in two objects is no repetition.
+  EXPECT_NO_THROW((void)parse_json_document(R"({"a": {"k": 1}, "b": {"k": 2}, "k": [{"k": 3}, {"k": 4}]})"));
+}
+
 TEST(Document, ANumberThatUnderflowsIsZeroNotAnError) {
   EXPECT_EQ(parse_json_document("[1e-400]")[0].get<double>(), 0.0);
 }

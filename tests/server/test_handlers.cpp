@@ -187,6 +187,16 @@ TEST(ResultCache, DropsTheLeastRecentlyUsedToStayWithinItsBytes) {
   EXPECT_EQ(*cache.find("a"), "new");
 }
 
+TEST_F(Handlers, ABodyWithARepeatedKeyIs400NamingTheKey) {
+  // The last duration_s would otherwise win silently.
+  std::string body = small_scenario();
+  body.insert(body.rfind('}'), R"(, "duration_s": 60)");
+  const json problem = expect_problem(call(verb::post, "/api/v1/simulations?points=0", body), status::bad_request);
+  ASSERT_EQ(problem["errors"].size(), 1u) << problem.dump();
+  EXPECT_EQ(problem["errors"][0]["field"], "duration_s");
+  EXPECT_NE(problem["errors"][0]["limit"].get<std::string>().find("must not repeat a key"), std::string::npos);
+}
+
 TEST_F(Handlers, SimulationAsCsvByQueryOrAccept) {
   const Response by_query = call(verb::post, "/api/v1/simulations?format=csv&points=5", small_scenario());
   ASSERT_EQ(by_query.result(), status::ok);
@@ -276,6 +286,11 @@ TEST_F(Handlers, ModalNeedsAFiniteQ2InRangeAndAKnownRobot) {
   EXPECT_EQ(problem["errors"][0]["value"], "nan");
   problem = expect_problem(call(verb::get, "/api/v1/modal?q2=400"), status::bad_request);
   EXPECT_EQ(problem["errors"][0]["limit"], "must be a number in [-360, 360]");
+  // strtod reads these as numbers (16, infinity, 16); a decimal number is asked for.
+  for (const std::string q2 : {"0x10", "inf", "1e1000", "0X1p4", "%2010"}) {
+    problem = expect_problem(call(verb::get, "/api/v1/modal?q2=" + q2), status::bad_request);
+    EXPECT_EQ(problem["errors"][0]["field"], "q2") << q2;
+  }
   expect_problem(call(verb::get, "/api/v1/modal?q2=10&robot=nobody"), status::not_found);
 }
 

@@ -77,6 +77,10 @@ TEST(LiveMessages, NamesTheFieldTheValueAndTheLimit) {
   const auto syntax = issues_of("{\"v\": 1,");
   ASSERT_EQ(syntax.size(), 1u);
   EXPECT_NE(syntax[0].find("must be valid JSON"), std::string::npos) << syntax[0];
+  // A repeated key would otherwise let the last one win silently.
+  const auto repeated = issues_of(R"({"v": 1, "type": "update", "patch": {"duration_s": 2, "duration_s": 60}})");
+  ASSERT_EQ(repeated.size(), 1u);
+  EXPECT_EQ(repeated[0].rfind("patch.duration_s = duration_s: must not repeat a key", 0), 0u) << repeated[0];
 }
 
 TEST(LiveMessages, AValueCutForTheErrorStaysValidUtf8) {
