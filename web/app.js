@@ -167,21 +167,24 @@ function show_story(description) {
   story.append(strong, text, line, link);
 }
 
-function refresh_modelling_line() {
+function refresh_modelling_line(scenario) {
   const line = $("story").querySelector(".modelling");
-  if (line) line.textContent = `Modelling: ${modelling_line(page.state.scenario())}. `;
+  if (line) line.textContent = `Modelling: ${modelling_line(scenario)}. `;
 }
 
 /** A control changed the scenario (ScenarioState already holds the change). */
 function on_settings_changed(phase, key) {
   const now = performance.now();
+  // One copy of the scenario per change, for the history, the storage, the line and the preview
+  // (a dragged slider changes it dozens of times a second).
+  const scenario = page.state.scenario();
   history.record(page.snapshot, key);
-  page.snapshot = JSON.stringify(page.state.scenario());
-  save_settings();
+  page.snapshot = JSON.stringify(scenario);
+  save_settings(scenario);
   sync_history_buttons();
-  refresh_modelling_line();
+  refresh_modelling_line(scenario);
   if (page.mode === "playback") stop_playback();
-  run_preview(now, phase === "drag" ? kDragPreviewPoints : kPreviewPoints);
+  run_preview(now, phase === "drag" ? kDragPreviewPoints : kPreviewPoints, scenario);
 }
 
 /**
@@ -198,9 +201,9 @@ function drawn_columns() {
   return [...columns];
 }
 
-function save_settings() {
+function save_settings(scenario = page.state.scenario()) {
   try {
-    localStorage.setItem(kSettingsKey, JSON.stringify({ name: page.name, scenario: page.state.scenario() }));
+    localStorage.setItem(kSettingsKey, JSON.stringify({ name: page.name, scenario }));
   } catch {
     // Storage full or disabled: the page works without it.
   }
@@ -255,10 +258,10 @@ function sync_history_buttons() {
 
 // ---- the whole-run preview ----
 
-function run_preview(changed_at = performance.now(), points = kPreviewPoints) {
+function run_preview(changed_at = performance.now(), points = kPreviewPoints, scenario = page.state.scenario()) {
   page.mode = "preview";
   sync_play_button();
-  preview.request(page.state.scenario(), changed_at, points, drawn_columns());
+  preview.request(scenario, changed_at, points, drawn_columns());
 }
 
 function on_preview_result(result, info) {
@@ -344,7 +347,7 @@ function refresh_tables() {
   }
   const labels = page.run?.labels() ?? [];
   table.show({ laws: page.result_laws, labels, colors: labels.map((l, i) => law_color(i)),
-    band_m: page.state.scenario().precision_band_m, duration_s: page.state.scenario().duration_s ?? 2,
+    band_m: page.state.get("precision_band_m"), duration_s: page.state.get("duration_s"),
     reference: page.reference ? { name: "reference", laws: page.reference.laws } : null });
   if (page.reference) {
     charts.set_reference({ run: page.reference.run, name: "reference" });
