@@ -78,6 +78,9 @@ Command add_serve_command(CLI::App& app) {
   sub->add_option("--web-dir", options->web_dir, "Static files to serve (default: the repository's web/)");
   sub->add_option("--budget", options->settings.simulation_budget_s, "Wall-clock budget of each simulated law (s)")
       ->check(CLI::Range(0.01, 600.0));
+  sub->add_option("--request-budget", options->settings.request_budget_s,
+                  "Wall-clock budget of a whole request, every law and sweep point together (s)")
+      ->check(CLI::Range(0.01, 3600.0));
   sub->add_option("--max-live-sessions", options->settings.max_live_sessions,
                   "Live (WebSocket) sessions at once before 503")
       ->check(CLI::Range(std::size_t{1}, std::size_t{1024}));

@@ -23,7 +23,9 @@ add_library(flextune_core
   src/plant.cpp
   src/rigid_controller.cpp
   src/robot.cpp
+  src/run_control.cpp
   src/scenario.cpp
+  src/series_decimation.cpp
   src/simulation.cpp
   src/stability_search.cpp
   src/sweep.cpp

@@ -30,6 +30,7 @@ add_library(flextune_server STATIC
   src/request_checks.cpp
   src/request_log.cpp
   src/request_target.cpp
+  src/request_work.cpp
   src/robot_handlers.cpp
   src/result_cache.cpp
   src/router.cpp

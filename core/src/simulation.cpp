@@ -13,6 +13,7 @@
 #include "flextune/difference_jacobian.hpp"
 #include "flextune/errors.hpp"
 #include "flextune/kinematics.hpp"
+#include "flextune/series_decimation.hpp"
 
 namespace flextune {
 
@@ -110,7 +111,8 @@ class LawRun {
         goal_tip_(forward_kinematics(robot_.lengths_m(), move_.goal())),
         metrics_(goal_tip_, (goal_tip_ - forward_kinematics(robot_.lengths_m(), move_.start())).norm(),
                  scenario.precision_band_m),
-        started_(Clock::now()) {
+        started_(Clock::now()),
+        series_(static_cast<std::size_t>(output_count()), options.max_series_points) {
     result_.settings = law_;
     result_.label = law_.label.empty() ? law_name(law_.kind) : law_.label;
     result_.gains = gains_;
@@ -126,6 +128,7 @@ class LawRun {
       run_sampled();
     }
     result_.metrics = metrics_.finish();
+    result_.series = series_.finish();
     result_.wall_time_s = std::chrono::duration<double>(Clock::now() - started_).count();
     return std::move(result_);
   }
@@ -202,7 +205,7 @@ class LawRun {
   /// Hands a sample to the series and the callback, when they are asked for.
   void emit(const Sample& sm) {
     last_emitted_t_ = sm.t_s;
-    if (options_.record_series) result_.series.push_back(sm);
+    if (options_.record_series) series_.add(sm);
     if (options_.on_sample) options_.on_sample(sm);
   }
 
@@ -315,8 +318,11 @@ class LawRun {
     const std::string at = instant_text(t);
     if (stop == Stop::wall_clock) {
       result_.divergence_kind = DivergenceKind::budget;
-      result_.divergence_summary = "Stopped: the run's wall-clock budget of " + format_number(s_.wall_clock_budget_s) +
-                                   " s was spent at " + at + " of simulated time.";
+      const std::string request_stop = options_.control ? options_.control->stop_reason() : "";
+      result_.divergence_summary =
+          request_stop.empty() ? "Stopped: the run's wall-clock budget of " + format_number(s_.wall_clock_budget_s) +
+                                     " s was spent at " + at + " of simulated time."
+                               : "Stopped at " + at + " of simulated time: " + request_stop + ".";
       return false;
     }
     if (stop == Stop::tip_error) {
@@ -353,12 +359,16 @@ class LawRun {
     return false;
   }
 
+  /// The run's own budget, or its request's deadline or cancellation (RunControl).
   bool over_wall_clock_budget() const {
+    if (options_.control && options_.control->stopped()) return true;
     return s_.wall_clock_budget_s > 0 &&
            std::chrono::duration<double>(Clock::now() - started_).count() > s_.wall_clock_budget_s;
   }
 
   std::string wall_clock_message() const {
+    const std::string request_stop = options_.control ? options_.control->stop_reason() : "";
+    if (!request_stop.empty()) return request_stop;
     return "wall-clock budget of " + format_number(s_.wall_clock_budget_s) + " s exceeded";
   }
 
@@ -629,6 +639,7 @@ class LawRun {
   Vec2 goal_tip_;
   MetricsAccumulator metrics_;
   Clock::time_point started_;
+  SeriesDecimator series_;  ///< the recorded series, thinned as it grows
   int samples_since_check_ = 0;
   double last_emitted_t_ = -std::numeric_limits<double>::infinity();  ///< the last sample handed out (s)
   double reached_t_ = -1;            ///< the last finite state kept (s); < 0: none yet

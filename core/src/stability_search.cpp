@@ -40,7 +40,9 @@ StabilitySearchResult find_minimum_settling_tr5(const Scenario& base, size_t law
   s.laws[0].gains.reset();
   SimulationOptions options;
   options.record_series = false;
+  options.control = settings.control;
   auto run = [&](double tr5) {
+    throw_if_stopped(settings.control, "the minimum-tr5 search stopped");
     Scenario at = s;
     at.laws[0].tr5_s = tr5;
     return simulate_law(at, 0, options);
@@ -57,7 +59,9 @@ StabilitySearchResult find_minimum_settling_tr5(const Scenario& base, size_t law
         const std::lock_guard lock(runs_mutex);
         runs.emplace(tr5, std::move(r));
         return ok;
-      });
+      },
+      settings.post);
+  throw_if_stopped(settings.control, "the minimum-tr5 search stopped");
   StabilitySearchResult result;
   result.simulations = boundary.evaluations;
   result.non_monotone = boundary.non_monotone;
@@ -72,15 +76,23 @@ StabilitySearchResult find_minimum_settling_tr5(const Scenario& base, size_t law
   return result;
 }
 
+int max_search_simulations(const StabilitySearchSettings& settings) {
+  const int n = std::max(settings.scan_points, 2);
+  const double interval = std::log(settings.tr5_max_s / settings.tr5_min_s) / (n - 1);  // ln of adjacent scan ratio
+  const double bisections = std::ceil(std::log2(std::max(1.0, interval / std::log1p(settings.relative_tolerance))));
+  return n + static_cast<int>(bisections);
+}
+
 BoundarySearchResult find_lowest_passing(double lo, double hi, int scan_points, double relative_tolerance,
-                                         unsigned threads, const std::function<bool(double)>& passes) {
+                                         unsigned threads, const std::function<bool(double)>& passes,
+                                         const TaskPoster& post) {
   const int n = std::max(scan_points, 2);
   std::vector<double> x(static_cast<size_t>(n));
   const double ratio = std::pow(hi / lo, 1.0 / (n - 1));
   for (int i = 0; i < n; ++i) x[static_cast<size_t>(i)] = lo * std::pow(ratio, i);
   x.back() = hi;
   std::vector<char> ok(x.size(), 0);
-  parallel_for(x.size(), threads, [&](size_t i) { ok[i] = passes(x[i]) ? 1 : 0; });
+  parallel_for(x.size(), threads, [&](size_t i) { ok[i] = passes(x[i]) ? 1 : 0; }, post);
   BoundarySearchResult r;
   r.evaluations = n;
   // The lowest passing scan point. Slow responses can fail too (a run too
@@ -128,7 +140,9 @@ std::vector<StabilitySearchResult> minimum_settling_tr5_sweep(const Scenario& sc
   StabilitySearchSettings one_thread = settings;
   one_thread.threads = 1;  // the rows run in parallel instead
   std::vector<StabilitySearchResult> results(rows.size());
-  parallel_for(rows.size(), threads, [&](size_t i) { results[i] = find_minimum_settling_tr5(rows[i], 0, one_thread); });
+  parallel_for(
+      rows.size(), threads, [&](size_t i) { results[i] = find_minimum_settling_tr5(rows[i], 0, one_thread); },
+      settings.post);
   return results;
 }
 

@@ -3,8 +3,11 @@
 #include <boost/asio/post.hpp>
 #include <boost/asio/thread_pool.hpp>
 
+#include <atomic>
 #include <cmath>
+#include <condition_variable>
 #include <exception>
+#include <memory>
 #include <mutex>
 #include <thread>
 
@@ -115,8 +118,53 @@ std::vector<double> sweep_grid(double from, double to, double step) {
   return values;
 }
 
-void parallel_for(size_t count, unsigned threads, const std::function<void(size_t)>& job) {
+namespace {
+
+/// parallel_for on a pool that outlives the call. A helper that starts
+/// after every job was taken touches only this (shared) state, never the
+/// caller's `job`, which may be gone by then.
+struct SharedProgress {
+  std::atomic<size_t> next{0};
+  std::mutex mutex;
+  std::condition_variable all_done;
+  size_t finished = 0;
+  std::exception_ptr first_error;
+};
+
+void parallel_for_on(size_t count, unsigned threads, const std::function<void(size_t)>& job, const TaskPoster& post) {
+  auto progress = std::make_shared<SharedProgress>();
+  const std::function<void(size_t)>* job_alive_until_all_finished = &job;
+  auto take_jobs = [progress, job_alive_until_all_finished, count] {
+    for (size_t i = progress->next.fetch_add(1); i < count; i = progress->next.fetch_add(1)) {
+      std::exception_ptr error;
+      try {
+        (*job_alive_until_all_finished)(i);
+      } catch (...) {
+        error = std::current_exception();
+      }
+      const std::lock_guard lock(progress->mutex);
+      if (error && !progress->first_error) progress->first_error = error;
+      if (++progress->finished == count) progress->all_done.notify_all();
+    }
+  };
+  const size_t helpers = std::min<size_t>(threads, count) - 1;
+  for (size_t h = 0; h < helpers; ++h) post(take_jobs);
+  take_jobs();
+  std::unique_lock lock(progress->mutex);
+  progress->all_done.wait(lock, [&] { return progress->finished == count; });
+  if (progress->first_error) std::rethrow_exception(progress->first_error);
+}
+
+}  // namespace
+
+void throw_if_stopped(const RunControl* control, const std::string& what) {
+  if (control && control->stopped()) throw RunsStopped(what + ": " + control->stop_reason(), control->cancelled());
+}
+
+void parallel_for(size_t count, unsigned threads, const std::function<void(size_t)>& job, const TaskPoster& post) {
   if (threads == 0) threads = std::max(1u, std::thread::hardware_concurrency());
+  if (count == 0) return;
+  if (post) return parallel_for_on(count, threads, job, post);
   std::exception_ptr first_error;
   std::mutex error_mutex;
   boost::asio::thread_pool pool(threads);
@@ -142,10 +190,19 @@ std::vector<SweepPoint> run_sweep(const Scenario& base, const std::string& param
   std::vector<SweepPoint> points(values.size());
   SimulationOptions sim;
   sim.record_series = false;
-  parallel_for(values.size(), options.threads, [&](size_t i) {
-    points[i].value = values[i];
-    points[i].result = simulate(scenarios[i], sim);
-  });
+  sim.control = options.control;
+  std::atomic<size_t> ran{0};
+  parallel_for(
+      values.size(), options.threads,
+      [&](size_t i) {
+        if (options.control && options.control->stopped()) return;
+        points[i].value = values[i];
+        points[i].result = simulate(scenarios[i], sim);
+        ++ran;
+      },
+      options.post);
+  throw_if_stopped(options.control, "the sweep stopped after " + std::to_string(ran.load()) + " of " +
+                                        std::to_string(values.size()) + " values");
   return points;
 }
 

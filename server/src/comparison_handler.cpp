@@ -12,6 +12,7 @@
 #include "flextune/server/handlers.hpp"
 #include "flextune/server/problem.hpp"
 #include "flextune/server/request_checks.hpp"
+#include "flextune/server/request_work.hpp"
 #include "flextune/server/series_decimation.hpp"
 #include "flextune/simulation.hpp"
 #include "scenario_input.hpp"
@@ -131,18 +132,29 @@ std::string table_markdown(const std::vector<ComparedScenario>& compared) {
 
 }  // namespace
 
-Response handle_comparison(const Request& request, Context& context, const RequestTarget& target) {
+Response handle_comparison(const Request& request, Context& context, const RequestTarget& target,
+                           const RunControl& control) {
   if (request.method() != http::verb::post) throw method_not_allowed("POST");
   const OutputFormat format = output_format(request, target, "json, csv, markdown, bundle");
   const std::size_t points = query_size(target, "points", kDefaultSeriesPoints, 0, kMaxSeriesPoints);
   const bool with_series = format == OutputFormat::bundle && points > 0;
 
+  std::vector<Scenario> compared_scenarios = scenarios_of(parse_json_body(request), context);
+  double samples = 0;
+  std::string how;
+  for (const auto& scenario : compared_scenarios) {
+    samples += static_cast<double>(scenario.laws.size()) * samples_per_run(scenario);
+    how += (how.empty() ? "" : " + ") + runs_times_samples(std::to_string(scenario.laws.size()) + " laws", scenario);
+  }
+  check_request_work(samples, "scenarios", how);
+
   std::vector<ComparedScenario> compared;
-  for (auto& scenario : scenarios_of(parse_json_body(request), context)) {
+  for (auto& scenario : compared_scenarios) {
     SimulationOptions options;
     options.record_series = with_series;
+    options.max_series_points = points;
+    options.control = &control;
     SimulationResult result = simulate(scenario, options);
-    decimate_result(result, with_series ? points : 0);
     compared.push_back({std::move(scenario), std::move(result)});
   }
   const nlohmann::json rows = table_rows(compared);

@@ -1,5 +1,9 @@
 #include "flextune/server/http_session.hpp"
 
+#include <sys/socket.h>
+
+#include <cerrno>
+
 #include <boost/asio/dispatch.hpp>
 #include <boost/asio/post.hpp>
 
@@ -16,8 +20,8 @@ namespace flextune::server {
 namespace beast = boost::beast;
 namespace net = boost::asio;
 
-HttpSession::HttpSession(net::ip::tcp::socket&& socket, net::thread_pool& workers, Context& context)
-    : stream_(std::move(socket)), workers_(workers), context_(context) {
+HttpSession::HttpSession(net::ip::tcp::socket&& socket, WorkerPools pools, Context& context)
+    : stream_(std::move(socket)), pools_(pools), context_(context) {
   // A response's last segment would otherwise wait for the client's delayed ACK of the one
   // before (Nagle's algorithm, about 40 ms on Linux): the page's previews are 0.1 to 1 MB.
   beast::error_code ignored;
@@ -79,7 +83,7 @@ void HttpSession::upgrade_to_live() {
               std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - started_).count());
   // The connection now belongs to the live session; this HTTP session ends
   // when the last handler holding it returns.
-  std::make_shared<LiveSession>(std::move(stream_), workers_, context_, std::move(*slot))->run(std::move(request_));
+  std::make_shared<LiveSession>(std::move(stream_), pools_.live, context_, std::move(*slot))->run(std::move(request_));
 }
 
 void HttpSession::dispatch_request() {
@@ -110,14 +114,47 @@ void HttpSession::dispatch_request() {
 }
 
 void HttpSession::run_on_workers(std::optional<SimulationSlots::Slot> slot) {
+  // The request's deadline covers the work of a simulation slot; preset
+  // writes have none (they end with their fsync).
+  auto control = std::make_shared<RunControl>(slot ? context_.settings.request_budget_s : 0.0);
+  watch_for_departure(control);
   // No read is pending while the work runs, so request_ is not touched
   // elsewhere; the response comes back to the strand for the write.
-  net::post(workers_, [self = shared_from_this(), slot = std::move(slot)]() mutable {
-    Response response = handle_request(self->request_, self->context_);
+  net::post(pools_.requests, [self = shared_from_this(), slot = std::move(slot), control]() mutable {
+    Response response = handle_request(self->request_, self->context_, *control);
     slot.reset();  // free the slot before the (possibly slow) write
-    net::post(self->stream_.get_executor(),
-              [self, response = std::move(response)]() mutable { self->send(std::move(response)); });
+    net::post(self->stream_.get_executor(), [self, control, response = std::move(response)]() mutable {
+      self->stop_watching();
+      if (!control->cancelled()) return self->send(std::move(response));
+      // Nobody to answer: logged as nginx's 499 (client closed request).
+      log_request(*self->context_.log, to_std(self->request_.method_string()), to_std(self->request_.target()), 499,
+                  0, std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - self->started_).count());
+      self->do_close();
+    });
   });
+}
+
+void HttpSession::watch_for_departure(const std::shared_ptr<RunControl>& control) {
+  // No read is pending while the work runs: a wait for readability sees the
+  // client's FIN or RST, or the next request of a pipelining client.
+  stream_.socket().async_wait(net::socket_base::wait_read, [self = shared_from_this(), control](beast::error_code ec) {
+    if (ec) return;  // operation_aborted: the work ended first (stop_watching)
+    // A peek that never blocks (Asio's own receive would wait on EAGAIN).
+    char byte = 0;
+    const ssize_t bytes = ::recv(self->stream_.socket().native_handle(), &byte, 1, MSG_PEEK | MSG_DONTWAIT);
+    if (bytes < 0 && (errno == EAGAIN || errno == EWOULDBLOCK || errno == EINTR)) {
+      return self->watch_for_departure(control);  // woken with nothing to read: wait again
+    }
+    // End of stream (0) or a reset (< 0): the client left. Bytes: a
+    // pipelined request, read after this response; the client is still there.
+    if (bytes <= 0) control->cancel();
+  });
+}
+
+void HttpSession::stop_watching() {
+  // Only the departure wait is pending on the socket here (no read, no write yet).
+  beast::error_code ignored;
+  stream_.socket().cancel(ignored);
 }
 
 void HttpSession::send(Response&& response) {

@@ -41,11 +41,20 @@ LivePlayer::LivePlayer(Context& context, boost::asio::thread_pool& workers) : co
 Scenario LivePlayer::scenario_for_live(const json& document) const {
   Scenario scenario = scenario_from_request_json(document, context_);
   const double samples = scenario.duration_s / scenario.output_period_s;
+  const auto laws = static_cast<double>(scenario.laws.size());
   if (samples > LiveLimits::kMaxSamplesPerLaw) {
     throw ValidationError("duration_s", format_number(scenario.duration_s),
                           "must be at most " + format_number(LiveLimits::kMaxSamplesPerLaw * scenario.output_period_s) +
                               " s in a live session with output_period_s = " + format_number(scenario.output_period_s) +
                               " (at most " + format_number(LiveLimits::kMaxSamplesPerLaw) + " samples per law)");
+  }
+  if (samples * laws > LiveLimits::kMaxSamplesPerSession) {
+    throw ValidationError("duration_s", format_number(scenario.duration_s),
+                          "must be at most " +
+                              format_number(LiveLimits::kMaxSamplesPerSession / laws * scenario.output_period_s) +
+                              " s in a live session of " + format_number(laws) + " laws with output_period_s = " +
+                              format_number(scenario.output_period_s) + " (at most " +
+                              format_number(LiveLimits::kMaxSamplesPerSession) + " samples per session)");
   }
   return scenario;
 }
@@ -59,7 +68,7 @@ json LivePlayer::start_run(json document, Scenario scenario, const std::string& 
   ++run_number_;
   document_ = std::move(document);
   scenario_ = std::move(scenario);
-  run_ = std::make_unique<LiveRun>(*scenario_, workers_);
+  run_ = std::make_unique<LiveRun>(*scenario_, workers_, context_.live_load);
   labels_.clear();
   for (const auto& law : started["laws"]) labels_.push_back(law["label"].get<std::string>());
   last_sample_.assign(scenario_->laws.size(), std::nullopt);

@@ -70,6 +70,7 @@ json hello_message(std::uint64_t session_id) {
                  {"fps", {LiveLimits::kMinFps, LiveLimits::kMaxFps}},
                  {"speed", {LiveLimits::kMinSpeed, LiveLimits::kMaxSpeed}},
                  {"max_samples_per_law", LiveLimits::kMaxSamplesPerLaw},
+                 {"max_samples_per_session", LiveLimits::kMaxSamplesPerSession},
                  {"max_points_per_frame", {LiveLimits::kMinPointsPerFrame, LiveLimits::kMaxPointsPerFrame}}};
   return m;
 }

@@ -31,12 +31,19 @@ const char* law_progress_name(LawProgress progress) {
   return "running";
 }
 
-LiveRun::LiveRun(const Scenario& scenario, boost::asio::thread_pool& workers) : state_(std::make_shared<State>()) {
+LiveRun::LiveRun(const Scenario& scenario, boost::asio::thread_pool& workers, LiveLoad& load)
+    : state_(std::make_shared<State>()) {
   state_->laws.resize(scenario.laws.size());
   state_->duration_s = scenario.duration_s;
   const auto shared_scenario = std::make_shared<const Scenario>(scenario);
   for (std::size_t i = 0; i < scenario.laws.size(); ++i) {
-    boost::asio::post(workers, [state = state_, shared_scenario, i] { compute_law(state, shared_scenario, i); });
+    ++load.laws_waiting;
+    boost::asio::post(workers, [&load, state = state_, shared_scenario, i] {
+      --load.laws_waiting;
+      ++load.laws_computing;
+      compute_law(state, shared_scenario, i);
+      --load.laws_computing;
+    });
   }
 }
 
@@ -48,8 +55,9 @@ void LiveRun::compute_law(const std::shared_ptr<State>& state, const std::shared
   batch.reserve(kBatch);
   const auto flush = [&] {
     const std::lock_guard lock(state->mutex);
-    auto& samples = state->laws[law_index].samples;
-    samples.insert(samples.end(), batch.begin(), batch.end());
+    auto& law = state->laws[law_index];
+    law.samples.insert(law.samples.end(), batch.begin(), batch.end());
+    if (!batch.empty()) law.produced_until_s = batch.back().t_s;
     batch.clear();
   };
   SimulationOptions options;
@@ -95,7 +103,7 @@ double LiveRun::computed_until_s() const {
   for (const auto& law : state_->laws) {
     if (law.done) continue;
     any_running = true;
-    if (!law.samples.empty()) until = std::max(until, law.samples.back().t_s);
+    until = std::max(until, law.produced_until_s);
   }
   return any_running ? until : state_->duration_s;
 }
@@ -106,12 +114,11 @@ std::vector<LawProgress> LiveRun::take(double until_s, std::vector<std::vector<S
   std::vector<LawProgress> progress(state_->laws.size(), LawProgress::running);
   for (std::size_t i = 0; i < state_->laws.size(); ++i) {
     LawBuffer& law = state_->laws[i];
-    const auto first = law.samples.begin() + static_cast<std::ptrdiff_t>(law.taken);
-    const auto last = std::upper_bound(first, law.samples.end(), until_s,
+    const auto last = std::upper_bound(law.samples.begin(), law.samples.end(), until_s,
                                        [](double t, const Sample& s) { return t < s.t_s; });
-    out[i].assign(first, last);
-    law.taken = static_cast<std::size_t>(last - law.samples.begin());
-    if (law.done && law.taken == law.samples.size()) {
+    out[i].assign(law.samples.begin(), last);
+    law.samples.erase(law.samples.begin(), last);  // sent: the session keeps no copy
+    if (law.done && law.samples.empty()) {
       progress[i] = law.result.status == RunStatus::ok ? LawProgress::ok : LawProgress::diverged;
     }
   }

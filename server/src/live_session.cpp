@@ -91,7 +91,19 @@ void LiveSession::on_read(beast::error_code ec, std::size_t /*bytes*/) {
       queue_reply(live::to_text(live::error_message(e.id(), "Invalid message", "the message was ignored", e.issues())));
     }
   }
-  if (!closing_) do_read();
+  if (closing_) return;
+  if (replies_.size() >= kMaxQueuedReplies) {
+    // Let TCP hold the client back until the queue drains (on_write).
+    reading_paused_ = true;
+    return;
+  }
+  do_read();
+}
+
+void LiveSession::resume_reading_if_drained() {
+  if (!reading_paused_ || closing_ || replies_.size() > kMaxQueuedReplies / 2) return;
+  reading_paused_ = false;
+  do_read();
 }
 
 void LiveSession::schedule_tick() {
@@ -108,6 +120,10 @@ void LiveSession::on_tick(beast::error_code ec) {
   if (closing_) return;
   if (ec == net::error::operation_aborted) return schedule_tick();  // cancelled to tick sooner
   if (ec) return;
+  if (write_in_flight_ && std::chrono::steady_clock::now() - write_started_ > kWriteStall) {
+    return close(websocket::close_code::policy_error, "the client has not read a message for " +
+                                                          std::to_string(kWriteStall.count()) + " s");
+  }
   if (write_in_flight_ || !replies_.empty()) {
     // The client has not taken the last message: fold this tick into the next.
     if (player_.state() == live::PlayerState::running) ++coalesced_;
@@ -120,15 +136,16 @@ void LiveSession::on_tick(beast::error_code ec) {
 
 void LiveSession::queue_reply(std::string text) {
   if (closing_) return;
-  if (replies_.size() >= kMaxQueuedReplies) {
-    return close(websocket::close_code::policy_error, "the client does not read its messages");
-  }
+  // Bounded without a check: commands are not read while kMaxQueuedReplies
+  // wait, one command queues at most two replies, and frames wait for an
+  // empty queue.
   replies_.push_back(std::move(text));
   if (!write_in_flight_) do_write();
 }
 
 void LiveSession::do_write() {
   write_in_flight_ = true;
+  write_started_ = std::chrono::steady_clock::now();
   writing_ = std::move(replies_.front());
   replies_.pop_front();
   ws_.async_write(net::buffer(writing_), beast::bind_front_handler(&LiveSession::on_write, shared_from_this()));
@@ -142,7 +159,9 @@ void LiveSession::on_write(beast::error_code ec, std::size_t /*bytes*/) {
     timer_.cancel();
     return;
   }
-  if (!replies_.empty() && !closing_) do_write();
+  if (closing_) return;
+  if (!replies_.empty()) do_write();
+  resume_reading_if_drained();
 }
 
 void LiveSession::close(websocket::close_code code, const std::string& reason) {
@@ -150,14 +169,16 @@ void LiveSession::close(websocket::close_code code, const std::string& reason) {
   timer_.cancel();
   replies_.clear();
   context_.log->warn("live session {} closed: {}", id_, reason);
-  if (write_in_flight_) {
-    // A write that does not complete (the peer reads nothing) would hold a
-    // close frame back forever: drop the connection instead.
-    beast::error_code ignored;
-    beast::get_lowest_layer(ws_).socket().close(ignored);
-    return;
-  }
+  // Beast sends the close frame once the pending write ends; a client that
+  // reads nothing never lets it, so the socket is closed after kCloseGrace.
   ws_.async_close(websocket::close_reason(code, reason), [self = shared_from_this()](beast::error_code) {});
+  auto grace = std::make_shared<net::steady_timer>(ws_.get_executor());
+  grace->expires_after(kCloseGrace);
+  grace->async_wait([self = shared_from_this(), grace](beast::error_code ec) {
+    if (ec) return;
+    beast::error_code ignored;
+    beast::get_lowest_layer(self->ws_).socket().close(ignored);
+  });
 }
 
 }  // namespace flextune::server

@@ -37,13 +37,13 @@ bool is_read(const Request& request) {
 }
 
 Response route_api(const Request& request, Context& context, const RequestTarget& target,
-                   const std::vector<std::string>& s) {
+                   const std::vector<std::string>& s, const RunControl& control) {
   if (s.size() == 1 && s[0] == "health") return handle_health(request, context);
   if (s.size() == 1 && s[0] == "robots") return handle_robot_list(request, context);
   if (s.size() == 2 && s[0] == "robots") return handle_robot(request, context, s[1]);
-  if (s.size() == 1 && s[0] == "simulations") return handle_simulation(request, context, target);
-  if (s.size() == 1 && s[0] == "comparisons") return handle_comparison(request, context, target);
-  if (s.size() == 1 && s[0] == "sensitivity") return handle_sensitivity(request, context);
+  if (s.size() == 1 && s[0] == "simulations") return handle_simulation(request, context, target, control);
+  if (s.size() == 1 && s[0] == "comparisons") return handle_comparison(request, context, target, control);
+  if (s.size() == 1 && s[0] == "sensitivity") return handle_sensitivity(request, context, control);
   if (s.size() == 1 && s[0] == "modal") return handle_modal(request, context, target);
   if (s.size() == 1 && s[0] == "presets") return handle_preset_list(request, context);
   if (s.size() == 2 && s[0] == "identification") return handle_identification(request, context, target, s[1]);
@@ -89,7 +89,12 @@ Work work_kind(const Request& request) {
   return Work::io_thread;
 }
 
-Response handle_request(const Request& request, Context& context) {
+const RunControl& unlimited_run() {
+  static const RunControl never_stops;
+  return never_stops;
+}
+
+Response handle_request(const Request& request, Context& context, const RunControl& control) {
   const std::string instance(request.target());
   try {
     const auto target = parse_request_target(to_std(request.target()));
@@ -100,7 +105,7 @@ Response handle_request(const Request& request, Context& context) {
     if (needs_token(target->path, context.settings) && !has_valid_token(request, context.settings)) {
       throw token_refusal();
     }
-    if (const auto segments = api_segments(target->path)) return route_api(request, context, *target, *segments);
+    if (const auto segments = api_segments(target->path)) return route_api(request, context, *target, *segments, control);
     if (constexpr std::string_view kDocs = "/docs/"; target->path.starts_with(kDocs) && !context.settings.docs_dir.empty()) {
       Response response = serve_static_file(request, target->path.substr(kDocs.size() - 1), context.settings.docs_dir);
       // Shown by the browser as text, not offered as a download.
@@ -115,6 +120,15 @@ Response handle_request(const Request& request, Context& context) {
   } catch (const ValidationError& e) {
     return problem_response(http::status::unprocessable_entity, "the input failed validation", e.issues(), instance,
                             request.version());
+  } catch (const RunsStopped& e) {
+    // A sweep cut short answers nothing rather than part of its grid.
+    const std::string budget = format_number(control.budget_s());
+    return problem_response(http::status::service_unavailable,
+                            std::string(e.what()) + "; ask for fewer values, laws or samples",
+                            {{"(request)", "more than " + budget + " s of simulation",
+                              "must finish within the request budget of " + budget +
+                                  " s (flextune serve --request-budget)"}},
+                            instance, request.version());
   } catch (const std::exception& e) {
     context.log->error("internal error on {}: {}", instance, e.what());
     return problem_response(http::status::internal_server_error, "internal error; the server log has the details", {},

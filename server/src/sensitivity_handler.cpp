@@ -5,6 +5,7 @@
 //   {"scenario": "preset" | {...}, "mode": "sweep" | "minimum_tr5", "law": "MBC",
 //    "parameter": "model_error_percent.damping", "from": -20, "to": 20, "step": 10,
 //    "tr5_min_s": 0.005, "tr5_max_s": 1.0}
+#include <algorithm>
 #include <optional>
 #include <set>
 
@@ -13,6 +14,7 @@
 #include "flextune/server/handlers.hpp"
 #include "flextune/server/problem.hpp"
 #include "flextune/server/request_checks.hpp"
+#include "flextune/server/request_work.hpp"
 #include "flextune/stability_search.hpp"
 #include "flextune/sweep.hpp"
 #include "scenario_input.hpp"
@@ -101,8 +103,30 @@ SensitivityRequest parse_request(const nlohmann::json& body, Context& context) {
   return r;
 }
 
-nlohmann::json sweep_response(const SensitivityRequest& r, Context& context) {
-  const auto points = run_sweep(r.scenario, r.parameter, r.values, {r.law, context.settings.threads});
+/// Refuses a request whose runs together pass kMaxRequestSamples (request_work.hpp).
+void check_work(const SensitivityRequest& r, const StabilitySearchSettings& search) {
+  const double values = static_cast<double>(std::max<std::size_t>(r.values.size(), 1));
+  const double laws = r.mode == "minimum_tr5" || !r.law.empty() ? 1.0 : static_cast<double>(r.scenario.laws.size());
+  const double runs_per_value = r.mode == "minimum_tr5" ? max_search_simulations(search) : laws;
+  const std::string per_value = r.mode == "minimum_tr5"
+                                    ? std::to_string(max_search_simulations(search)) + " search runs"
+                                    : format_number(laws) + " laws";
+  check_request_work(values * runs_per_value * samples_per_run(r.scenario), r.values.empty() ? "scenario" : "step",
+                     runs_times_samples(format_number(values) + " values x " + per_value, r.scenario));
+}
+
+StabilitySearchSettings search_settings(const SensitivityRequest& r, Context& context, const RunControl& control) {
+  StabilitySearchSettings settings;
+  settings.tr5_min_s = r.tr5_min_s;
+  settings.tr5_max_s = r.tr5_max_s;
+  settings.control = &control;
+  settings.post = context.post_work;
+  return settings;
+}
+
+nlohmann::json sweep_response(const SensitivityRequest& r, Context& context, const RunControl& control) {
+  SweepOptions options{r.law, context.settings.threads, &control, context.post_work};
+  const auto points = run_sweep(r.scenario, r.parameter, r.values, options);
   nlohmann::json out = nlohmann::json::array();
   for (const auto& p : points) {
     nlohmann::json laws = nlohmann::json::array();
@@ -112,11 +136,9 @@ nlohmann::json sweep_response(const SensitivityRequest& r, Context& context) {
   return {{"mode", "sweep"}, {"parameter", r.parameter}, {"points", std::move(out)}};
 }
 
-nlohmann::json minimum_tr5_response(const SensitivityRequest& r, Context& context) {
+nlohmann::json minimum_tr5_response(const SensitivityRequest& r, Context& context, const RunControl& control) {
   const bool swept = !r.values.empty();
-  StabilitySearchSettings settings;
-  settings.tr5_min_s = r.tr5_min_s;
-  settings.tr5_max_s = r.tr5_max_s;
+  const StabilitySearchSettings settings = search_settings(r, context, control);
   const std::vector<StabilitySearchResult> results =
       minimum_settling_tr5_sweep(r.scenario, r.parameter, r.values, r.law, settings, context.settings.threads);
   nlohmann::json out = nlohmann::json::array();
@@ -137,10 +159,12 @@ nlohmann::json minimum_tr5_response(const SensitivityRequest& r, Context& contex
 
 }  // namespace
 
-Response handle_sensitivity(const Request& request, Context& context) {
+Response handle_sensitivity(const Request& request, Context& context, const RunControl& control) {
   if (request.method() != http::verb::post) throw method_not_allowed("POST");
   const SensitivityRequest r = parse_request(parse_json_body(request), context);
-  return json_response(request, r.mode == "sweep" ? sweep_response(r, context) : minimum_tr5_response(r, context));
+  check_work(r, search_settings(r, context, control));
+  return json_response(request, r.mode == "sweep" ? sweep_response(r, context, control)
+                                                  : minimum_tr5_response(r, context, control));
 }
 
 }  // namespace flextune::server

@@ -1,8 +1,10 @@
 #include "flextune/server/server.hpp"
 
 #include <csignal>
+#include <functional>
 
 #include <boost/asio/ip/address.hpp>
+#include <boost/asio/post.hpp>
 
 #include "flextune/server/listener.hpp"
 
@@ -14,15 +16,19 @@ Server::Server(ServerSettings settings)
     : context_(std::make_unique<Context>(std::move(settings))),
       io_(static_cast<int>(context_->settings.threads)),
       workers_(context_->settings.threads),
+      live_workers_(context_->settings.threads),
       signals_(io_) {
   const auto address = net::ip::make_address(context_->settings.host);
-  listener_ = std::make_shared<Listener>(io_, workers_, *context_, net::ip::tcp::endpoint(address, context_->settings.port));
+  listener_ = std::make_shared<Listener>(io_, WorkerPools{workers_, live_workers_}, *context_, net::ip::tcp::endpoint(address, context_->settings.port));
   port_ = listener_->local_endpoint().port();
+  // Sweeps run their extra tasks here rather than on threads of their own.
+  context_->post_work = [this](std::function<void()> task) { net::post(workers_, std::move(task)); };
 }
 
 Server::~Server() {
   stop();
   workers_.join();
+  live_workers_.join();
 }
 
 void Server::stop_on_signals() {
@@ -42,6 +48,7 @@ void Server::run() {
   // Simulations still running finish; their responses are dropped with the
   // io_context's remaining handlers.
   workers_.join();
+  live_workers_.join();
 }
 
 void Server::stop() {

@@ -8,19 +8,23 @@
 #include "flextune/server/handlers.hpp"
 #include "flextune/server/problem.hpp"
 #include "flextune/server/request_checks.hpp"
+#include "flextune/server/request_work.hpp"
 #include "flextune/server/series_decimation.hpp"
 #include "flextune/simulation.hpp"
 #include "scenario_input.hpp"
 
 namespace flextune::server {
 
-Response handle_simulation(const Request& request, Context& context, const RequestTarget& target) {
+Response handle_simulation(const Request& request, Context& context, const RequestTarget& target,
+                           const RunControl& control) {
   if (request.method() != http::verb::post) throw method_not_allowed("POST");
   const std::size_t points = query_size(target, "points", kDefaultSeriesPoints, 0, kMaxSeriesPoints);
   const OutputFormat format = output_format(request, target, "json, csv");
   const std::vector<api::SeriesColumn> columns = query_series_columns(target);
   const nlohmann::json body = parse_json_body(request);
   const Scenario scenario = scenario_from_request_json(body, context);
+  check_request_work(static_cast<double>(scenario.laws.size()) * samples_per_run(scenario), "laws",
+                     runs_times_samples(std::to_string(scenario.laws.size()) + " laws", scenario));
 
   // The same request again (a reload, an undo) is answered from the cache: a run is a pure
   // function of its scenario (the robot files are read once at start), the query and the format.
@@ -36,8 +40,9 @@ Response handle_simulation(const Request& request, Context& context, const Reque
 
   SimulationOptions options;
   options.record_series = points > 0;
+  options.max_series_points = points;  // thinned while it runs: memory follows `points`
+  options.control = &control;
   SimulationResult result = simulate(scenario, options);
-  decimate_result(result, points);
 
   std::string text;
   if (format == OutputFormat::csv) {

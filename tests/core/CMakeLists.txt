@@ -9,12 +9,13 @@ add_executable(flextune_core_tests
   test_metrics.cpp
   test_modal.cpp
   test_plant.cpp
+  test_run_bounds.cpp
   test_simulation.cpp
   test_sweep.cpp
   test_trajectory.cpp
   test_validation.cpp
 )
-target_link_libraries(flextune_core_tests PRIVATE flextune_core flextune_warnings GTest::gtest_main)
+target_link_libraries(flextune_core_tests PRIVATE flextune_core flextune_warnings GTest::gtest_main Boost::headers Threads::Threads)
 flextune_precompile(flextune_core_tests ${FLEXTUNE_PCH_CORE} <gtest/gtest.h>)
 # Test names get a "core." prefix so `ctest -R core` selects this suite.
 gtest_discover_tests(flextune_core_tests TEST_PREFIX "core." DISCOVERY_TIMEOUT 60)

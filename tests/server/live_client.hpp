@@ -35,6 +35,9 @@ class LiveClient {
   /// Closes without the closing handshake (an abrupt disconnect).
   void drop();
 
+  /// The server's close frame, once a read ended with websocket::error::closed.
+  [[nodiscard]] boost::beast::websocket::close_reason close_reason() const { return ws_.reason(); }
+
  private:
   boost::asio::io_context io_;
   boost::beast::websocket::stream<boost::beast::tcp_stream> ws_;

@@ -219,6 +219,24 @@ TEST_F(LivePlayerTest, AValidUpdateRestartsAndABadOneLeavesTheRunAlone) {
   EXPECT_EQ(player_.run_number(), 3);
 }
 
+TEST_F(LivePlayerTest, RefusesASessionWhoseLawsTogetherPassItsSampleBound) {
+  // 16 laws of 10000 samples: each within the law's 30000, 160000 in all.
+  json scenario = json::parse(preset_text("paper-table4"));
+  scenario["duration_s"] = 10;
+  json laws = json::array();
+  for (int i = 0; i < 16; ++i) laws.push_back(scenario["laws"][static_cast<std::size_t>(i % 3)]);
+  for (std::size_t i = 0; i < laws.size(); ++i) laws[i]["label"] = "law " + std::to_string(i);
+  scenario["laws"] = laws;
+  const auto replies = player_.handle(
+      parse_live_command(json{{"v", 1}, {"type", "start"}, {"scenario", scenario}}.dump()), at(0));
+  ASSERT_EQ(replies.size(), 1u);
+  EXPECT_EQ(replies[0]["errors"][0]["field"], "duration_s");
+  EXPECT_EQ(replies[0]["errors"][0]["limit"],
+            "must be at most 6 s in a live session of 16 laws with output_period_s = 0.001 (at most 96000 samples "
+            "per session)");
+  EXPECT_EQ(player_.state(), live::PlayerState::idle);
+}
+
 TEST_F(LivePlayerTest, RefusesALiveScenarioTooLongForItsBuffers) {
   json scenario = json::parse(preset_text("paper-table4"));
   scenario["duration_s"] = 40;

@@ -10,6 +10,7 @@
 
 #include "flextune/cvode_integrator.hpp"
 #include "flextune/metrics.hpp"
+#include "flextune/run_control.hpp"
 #include "flextune/scenario.hpp"
 
 namespace flextune {
@@ -72,6 +73,12 @@ struct SimulationOptions {
   /// Called for every recorded sample (may be empty), and for a diverged
   /// run's final sample (LawResult::series).
   std::function<void(const Sample&)> on_sample;
+  /// Kept of the series while the run records (SeriesDecimator: evenly
+  /// spread, the first and the last); 0: every sample.
+  std::size_t max_series_points = 0;
+  /// Shared by every run of one request: its deadline and its cancel flag
+  /// (null: none). A run it stops ends diverged, kind budget.
+  const RunControl* control = nullptr;
 };
 
 /// Runs law `law_index` of the scenario. Validates the scenario first.

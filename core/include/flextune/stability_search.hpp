@@ -13,6 +13,7 @@
 #include <string>
 #include <vector>
 
+#include "flextune/run_control.hpp"
 #include "flextune/scenario.hpp"
 #include "flextune/simulation.hpp"
 
@@ -25,6 +26,10 @@ struct StabilitySearchSettings {
   int scan_points = 12;       ///< geometric scan before the bisection
   double tail_s = 0.2;        ///< the tip must stay in the band this long at the end (s)
   unsigned threads = 0;       ///< threads for the scan (0: hardware)
+  /// The request's deadline and cancel flag (null: none); once it stops the
+  /// runs, the search throws RunsStopped.
+  const RunControl* control = nullptr;
+  TaskPoster post = {};       ///< the pool to run on (empty: threads of its own)
 };
 
 struct StabilitySearchResult {
@@ -51,7 +56,12 @@ struct BoundarySearchResult {
   bool non_monotone = false;
 };
 BoundarySearchResult find_lowest_passing(double lo, double hi, int scan_points, double relative_tolerance,
-                                         unsigned threads, const std::function<bool(double)>& passes);
+                                         unsigned threads, const std::function<bool(double)>& passes,
+                                         const TaskPoster& post = {});
+
+/// The most simulations find_minimum_settling_tr5 runs with `settings`:
+/// the scan, then the bisection of one scan interval down to the tolerance.
+int max_search_simulations(const StabilitySearchSettings& settings);
 
 /// True when the run meets the criterion above.
 bool settles(const LawResult& result, double duration_s, double tail_s);

@@ -8,6 +8,7 @@
 #include <string>
 #include <vector>
 
+#include "flextune/run_control.hpp"
 #include "flextune/scenario.hpp"
 #include "flextune/simulation.hpp"
 
@@ -36,6 +37,10 @@ std::vector<double> sweep_grid(double from, double to, double step);
 struct SweepOptions {
   std::string law;      ///< empty: every law
   unsigned threads = 0; ///< 0: one per hardware thread
+  /// The request's deadline and cancel flag (null: none): once it stops the
+  /// runs, the sweep throws RunsStopped instead of answering in part.
+  const RunControl* control = nullptr;
+  TaskPoster post = {}; ///< the pool to run on (empty: threads of its own)
 };
 
 struct SweepPoint {
@@ -44,12 +49,21 @@ struct SweepPoint {
 };
 
 /// Runs `scenario` at every value of `parameter` in `values`. Every point is
-/// validated before any runs.
+/// validated before any runs. Throws RunsStopped when options.control
+/// stopped it.
 std::vector<SweepPoint> run_sweep(const Scenario& scenario, const std::string& parameter,
                                   const std::vector<double>& values, const SweepOptions& options = {});
 
-/// Runs `jobs(i)` for i in [0, count) on a pool of `threads` threads
-/// (0: hardware); exceptions are rethrown after all jobs ended.
-void parallel_for(size_t count, unsigned threads, const std::function<void(size_t)>& job);
+/// Runs `job(i)` for i in [0, count) on `threads` threads (0: hardware);
+/// exceptions are rethrown after all jobs ended. With `post`, the calling
+/// thread is one of them and the others are tasks handed to `post`'s pool:
+/// the caller takes jobs too and waits only for jobs already started, so a
+/// pool whose every thread is such a caller still finishes (no deadlock),
+/// and no thread is created.
+void parallel_for(size_t count, unsigned threads, const std::function<void(size_t)>& job, const TaskPoster& post = {});
+
+/// Throws RunsStopped when `control` (may be null) has stopped its runs;
+/// `what` names the work ("the sweep stopped after 3 of 40 values").
+void throw_if_stopped(const RunControl* control, const std::string& what);
 
 }  // namespace flextune

@@ -13,6 +13,8 @@
 #include <spdlog/logger.h>
 
 #include "flextune/api/scenario_json.hpp"
+#include "flextune/run_control.hpp"
+#include "flextune/server/live_load.hpp"
 #include "flextune/server/preset_store.hpp"
 #include "flextune/server/result_cache.hpp"
 #include "flextune/server/simulation_slots.hpp"
@@ -33,6 +35,9 @@ struct ServerSettings {
   /// Wall-clock budget of each simulated law (s); a request asking for none
   /// or more gets this one.
   double simulation_budget_s = 10.0;
+  /// Wall-clock budget of a whole request (s): every law, scenario and sweep
+  /// point of one POST shares it (RunControl); 0: none.
+  double request_budget_s = 60.0;
   std::chrono::seconds io_timeout{30};  ///< each read and each write (s)
   bool log_requests = true;
   /// Allows a --host beyond loopback (then access_token is required); see access_token.hpp.
@@ -60,6 +65,10 @@ struct Context {
   SimulationSlots simulation_slots;
   SimulationSlots live_slots;  ///< places for live sessions (max_live_sessions)
   ResultCache simulation_cache;  ///< recent simulation responses (simulation_cache_bytes)
+  /// Hands a sweep's extra tasks to the server's worker pool (set by
+  /// Server); empty (a Context without a server): the sweep's own threads.
+  TaskPoster post_work;
+  live::LiveLoad live_load;  ///< live laws waiting and computing, for /health
   std::shared_ptr<spdlog::logger> log;
 };
 

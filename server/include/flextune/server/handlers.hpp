@@ -14,14 +14,16 @@ namespace flextune::server {
 Response handle_health(const Request& request, Context& context);
 Response handle_robot_list(const Request& request, Context& context);
 Response handle_robot(const Request& request, Context& context, const std::string& id);
-Response handle_simulation(const Request& request, Context& context, const RequestTarget& target);
+Response handle_simulation(const Request& request, Context& context, const RequestTarget& target,
+                           const RunControl& control);
 Response handle_modal(const Request& request, Context& context, const RequestTarget& target);
 Response handle_preset_list(const Request& request, Context& context);
 Response handle_preset_get(const Request& request, Context& context, const std::string& name);
 Response handle_preset_put(const Request& request, Context& context, const std::string& name);
 Response handle_preset_delete(const Request& request, Context& context, const std::string& name);
-Response handle_comparison(const Request& request, Context& context, const RequestTarget& target);
-Response handle_sensitivity(const Request& request, Context& context);
+Response handle_comparison(const Request& request, Context& context, const RequestTarget& target,
+                           const RunControl& control);
+Response handle_sensitivity(const Request& request, Context& context, const RunControl& control);
 
 /// A 200 (or `status`) response with a JSON body.
 Response json_response(const Request& request, const nlohmann::json& body, http::status status = http::status::ok);

@@ -2,7 +2,10 @@
 // do_write / on_write). The connection's strand runs every step; a request
 // that simulates is posted to the worker pool and its response posted back to
 // the strand. One request is handled at a time, so there is a single
-// outstanding write and the next read starts when it is done.
+// outstanding write and the next read starts when it is done. While a
+// request runs on the workers, the socket is watched: a client that leaves
+// (its FIN or RST) cancels the request's work (RunControl), which frees the
+// slot within milliseconds instead of at the end of the run.
 #pragma once
 
 #include <chrono>
@@ -19,12 +22,13 @@
 #include "flextune/server/context.hpp"
 #include "flextune/server/http.hpp"
 #include "flextune/server/simulation_slots.hpp"
+#include "flextune/server/worker_pools.hpp"
 
 namespace flextune::server {
 
 class HttpSession : public std::enable_shared_from_this<HttpSession> {
  public:
-  HttpSession(boost::asio::ip::tcp::socket&& socket, boost::asio::thread_pool& workers, Context& context);
+  HttpSession(boost::asio::ip::tcp::socket&& socket, WorkerPools pools, Context& context);
 
   void run();
 
@@ -34,6 +38,8 @@ class HttpSession : public std::enable_shared_from_this<HttpSession> {
   void dispatch_request();
   void upgrade_to_live();
   void run_on_workers(std::optional<SimulationSlots::Slot> slot);
+  void watch_for_departure(const std::shared_ptr<RunControl>& control);
+  void stop_watching();
   void send(Response&& response);
   template <class Message>
   void do_write(Message&& message);
@@ -44,7 +50,7 @@ class HttpSession : public std::enable_shared_from_this<HttpSession> {
 
   boost::beast::tcp_stream stream_;
   boost::beast::flat_buffer buffer_;
-  boost::asio::thread_pool& workers_;
+  WorkerPools pools_;
   Context& context_;
   std::optional<http::request_parser<http::string_body>> parser_;
   Request request_;

@@ -9,13 +9,14 @@
 #include <boost/asio/thread_pool.hpp>
 
 #include "flextune/server/context.hpp"
+#include "flextune/server/worker_pools.hpp"
 
 namespace flextune::server {
 
 class Listener : public std::enable_shared_from_this<Listener> {
  public:
   /// Opens, binds and listens; throws boost::system::system_error on failure.
-  Listener(boost::asio::io_context& io, boost::asio::thread_pool& workers, Context& context,
+  Listener(boost::asio::io_context& io, WorkerPools pools, Context& context,
            const boost::asio::ip::tcp::endpoint& endpoint);
 
   void run();
@@ -28,7 +29,7 @@ class Listener : public std::enable_shared_from_this<Listener> {
   void on_accept(boost::system::error_code ec, boost::asio::ip::tcp::socket socket);
 
   boost::asio::io_context& io_;
-  boost::asio::thread_pool& workers_;
+  WorkerPools pools_;
   Context& context_;
   boost::asio::ip::tcp::acceptor acceptor_;
 };

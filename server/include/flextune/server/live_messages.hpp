@@ -25,10 +25,13 @@ struct LiveLimits {
   static constexpr int kMinPointsPerFrame = 2;
   static constexpr int kMaxPointsPerFrame = 200;
   static constexpr int kDefaultPointsPerFrame = 20;
-  /// duration_s / output_period_s of a live scenario: bounds a session's
-  /// sample buffers (30 s at the default 1 ms; 120-byte samples, so at most
-  /// about 11 MB for three laws).
+  /// duration_s / output_period_s of a live scenario (30 s at the default
+  /// 1 ms), and that times its laws: a session's sample buffers hold at most
+  /// kMaxSamplesPerSession samples of 120 bytes (11.5 MB), whatever the
+  /// number of laws (32 sessions of 16 laws reached 1.9 GB when only the law
+  /// was bounded). Samples are dropped once sent.
   static constexpr double kMaxSamplesPerLaw = 30000;
+  static constexpr double kMaxSamplesPerSession = 96000;
   static constexpr std::size_t kMaxMessageBytes = std::size_t{1} << 20;
   static constexpr std::size_t kMaxIdLength = 64;
 };

@@ -1,17 +1,20 @@
 // One run of a live session: every law of a scenario computed on the worker
 // pool as fast as it goes, each into its own buffer, read by the session's
 // player at its own pace. The computation never waits for the reader, and
-// the buffers are bounded by the scenario (LiveLimits::kMaxSamplesPerLaw
-// output samples, plus a diverged law's final sample).
+// the buffers are bounded by the scenario (LiveLimits::kMaxSamplesPerSession
+// output samples over all its laws, plus a diverged law's final sample), and
+// a sample leaves its buffer when the reader takes it.
 #pragma once
 
 #include <atomic>
+#include <deque>
 #include <memory>
 #include <mutex>
 #include <vector>
 
 #include <boost/asio/thread_pool.hpp>
 
+#include "flextune/server/live_load.hpp"
 #include "flextune/simulation.hpp"
 
 namespace flextune::server::live {
@@ -27,8 +30,9 @@ const char* law_progress_name(LawProgress progress);
 
 class LiveRun {
  public:
-  /// Starts computing every law of `scenario` (already validated) on `workers`.
-  LiveRun(const Scenario& scenario, boost::asio::thread_pool& workers);
+  /// Starts computing every law of `scenario` (already validated) on
+  /// `workers`, counted in `load` while waiting and computing.
+  LiveRun(const Scenario& scenario, boost::asio::thread_pool& workers, LiveLoad& load);
   /// Cancels the computation; the workers drop their work within one sample.
   ~LiveRun();
   LiveRun(const LiveRun&) = delete;
@@ -52,8 +56,8 @@ class LiveRun {
 
  private:
   struct LawBuffer {
-    std::vector<Sample> samples;  ///< produced so far
-    std::size_t taken = 0;        ///< samples[0, taken) were given to the reader
+    std::deque<Sample> samples;   ///< produced and not yet taken
+    double produced_until_s = 0;  ///< the time of the last sample produced (s)
     bool done = false;
     LawResult result;
   };

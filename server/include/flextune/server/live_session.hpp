@@ -4,7 +4,10 @@
 // a single outstanding write: while it is in flight a tick sends nothing and
 // is counted, so the next frame covers the longer interval (coalescing) and
 // a slow client never grows a queue of frames. Replies to commands wait in
-// a short queue; a client that lets it overflow is closed.
+// a short queue; while it is full the session stops reading commands (TCP
+// then holds the client back), so a fast sender that reads gets every reply.
+// Only a client whose one write has not progressed for kWriteStall is
+// closed, with 1008 (policy violation) when the close frame can still go.
 #pragma once
 
 #include <chrono>
@@ -27,9 +30,14 @@ namespace flextune::server {
 
 class LiveSession : public std::enable_shared_from_this<LiveSession> {
  public:
-  /// Replies queued beyond the frame being written before the client is
-  /// considered not to be reading and closed.
+  /// Replies queued beyond the message being written at which the session
+  /// stops reading commands; it reads again below half of it.
   static constexpr std::size_t kMaxQueuedReplies = 64;
+  /// A write pending this long means the client does not read: closed.
+  static constexpr std::chrono::seconds kWriteStall{10};
+  /// After the 1008 close frame is queued, the socket is closed this much
+  /// later if the close handshake has not ended (the client may never read it).
+  static constexpr std::chrono::seconds kCloseGrace{2};
 
   LiveSession(boost::beast::tcp_stream&& stream, boost::asio::thread_pool& workers, Context& context,
               SimulationSlots::Slot slot);
@@ -47,6 +55,7 @@ class LiveSession : public std::enable_shared_from_this<LiveSession> {
   void do_write();
   void on_write(boost::beast::error_code ec, std::size_t bytes);
   void close(boost::beast::websocket::close_code code, const std::string& reason);
+  void resume_reading_if_drained();
 
   boost::beast::websocket::stream<boost::beast::tcp_stream> ws_;
   boost::beast::flat_buffer buffer_;
@@ -58,6 +67,8 @@ class LiveSession : public std::enable_shared_from_this<LiveSession> {
   std::deque<std::string> replies_;  ///< waiting to be written
   std::string writing_;              ///< the message being written; alive until on_write
   bool write_in_flight_ = false;
+  std::chrono::steady_clock::time_point write_started_{};
+  bool reading_paused_ = false;      ///< the reply queue was full: no read pending
   std::uint64_t coalesced_ = 0;      ///< ticks skipped since the last frame
   bool closing_ = false;
 };

@@ -18,7 +18,13 @@ enum class Work {
 /// Classifies a request without running it.
 Work work_kind(const Request& request);
 
-/// Answers any request: static files, or the API under /api/v1.
-Response handle_request(const Request& request, Context& context);
+/// A RunControl that never stops anything (a request run without a client
+/// to lose or a deadline: tests, fuzzers).
+const RunControl& unlimited_run();
+
+/// Answers any request: static files, or the API under /api/v1. The
+/// simulations it runs stop when `control` does (its client left, or its
+/// deadline passed).
+Response handle_request(const Request& request, Context& context, const RunControl& control = unlimited_run());
 
 }  // namespace flextune::server

@@ -1,5 +1,6 @@
 // The whole server: an io_context run by N threads, a worker pool of N
-// threads for simulations and file writes, the listener, and (optionally)
+// threads for simulations and file writes, another of N threads for live
+// runs (worker_pools.hpp), the listener, and (optionally)
 // SIGINT/SIGTERM handling for a clean shutdown.
 #pragma once
 
@@ -45,6 +46,7 @@ class Server {
   std::unique_ptr<Context> context_;
   boost::asio::io_context io_;
   boost::asio::thread_pool workers_;
+  boost::asio::thread_pool live_workers_;  ///< the laws of live runs (WorkerPools::live)
   std::shared_ptr<Listener> listener_;
   boost::asio::signal_set signals_;
   unsigned short port_ = 0;
