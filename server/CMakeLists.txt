@@ -39,6 +39,7 @@ add_library(flextune_server STATIC
   src/series_decimation.cpp
   src/simulation_handler.cpp
   src/static_files.cpp
+  src/transfer_coding.cpp
 )
 target_include_directories(flextune_server PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(flextune_server

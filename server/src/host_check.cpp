@@ -5,6 +5,8 @@
 #include <cctype>
 #include <string>
 
+#include "flextune/server/request_target.hpp"
+
 namespace flextune::server {
 
 std::string host_name_of(std::string_view host) {
@@ -36,12 +38,15 @@ bool is_wildcard(std::string_view bound_host) { return bound_host == "0.0.0.0" |
 std::optional<HttpError> host_refusal(const Request& request, const ServerSettings& settings) {
   const auto [first, last] = request.equal_range(http::field::host);
   const auto count = std::distance(first, last);
-  if (count == 0 && request.version() < 11) return std::nullopt;
-  if (count != 1) {
+  if (count > 1 || (count == 0 && request.version() >= 11)) {
     return HttpError(http::status::bad_request, count == 0 ? "the request has no Host" : "the request has more than one Host",
                      {{"Host", std::to_string(count) + " fields", "must be exactly one (RFC 9112 section 3.2)"}});
   }
-  const std::string_view value = to_std(first->value());
+  // An absolute-form target names the host itself, and its authority
+  // replaces Host (RFC 9112 section 3.2.2): that is the name to check.
+  const auto authority = absolute_form_authority(to_std(request.target()));
+  if (count == 0 && !authority) return std::nullopt;  // HTTP/1.0 without Host
+  const std::string_view value = authority ? *authority : to_std(first->value());
   const std::string name = host_name_of(value);
   static constexpr std::array<std::string_view, 3> kLoopback{"127.0.0.1", "localhost", "[::1]"};
   if (std::find(kLoopback.begin(), kLoopback.end(), name) != kLoopback.end()) return std::nullopt;
@@ -54,7 +59,7 @@ std::optional<HttpError> host_refusal(const Request& request, const ServerSettin
     if (is_wildcard(settings.host) || bound == name) return std::nullopt;
   }
   return HttpError(http::status::misdirected_request, "this server does not serve the host the request names",
-                   {{"Host", std::string(value),
+                   {{authority ? "target" : "Host", std::string(value),
                      "must be 127.0.0.1, localhost or [::1] (any port), the host of an --allow-origin origin, or with "
                      "--expose the --host it is bound to"}});
 }

@@ -10,6 +10,7 @@
 #include "flextune/server/problem.hpp"
 #include "flextune/server/request_log.hpp"
 #include "flextune/server/router.hpp"
+#include "flextune/server/transfer_coding.hpp"
 
 namespace flextune::server {
 
@@ -53,6 +54,11 @@ void HttpSession::on_read(beast::error_code ec, std::size_t /*bytes*/) {
       return send_problem_and_close(http::status::bad_request, "malformed HTTP request: " + ec.message(), {});
     }
     return do_close();
+  }
+  // Before the body is trusted: a framing this server does not decode left
+  // the rest of the body in buffer_ as if it were the next request.
+  if (auto refusal = transfer_coding_refusal(parser_->get())) {
+    return send_problem_and_close(refusal->status(), refusal->what(), refusal->issues());
   }
   started_ = std::chrono::steady_clock::now();
   request_ = parser_->release();

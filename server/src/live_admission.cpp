@@ -35,7 +35,9 @@ std::optional<HttpError> live_upgrade_refusal(const Request& request, const Serv
   const auto origin_field = request.find(http::field::origin);
   if (origin_field == request.end()) return std::nullopt;
   const std::string_view origin = to_std(origin_field->value());
-  const std::string_view host = to_std(request[http::field::host]);
+  // An absolute-form target's authority replaces Host (RFC 9112 section 3.2.2).
+  const std::string_view host =
+      absolute_form_authority(to_std(request.target())).value_or(to_std(request[http::field::host]));
   const bool same_origin = !host.empty() && origin_authority(origin) == host;
   const bool listed = std::find(settings.allowed_origins.begin(), settings.allowed_origins.end(), origin) !=
                       settings.allowed_origins.end();

@@ -28,6 +28,7 @@ std::string problem_type(http::status status) {
     case http::status::upgrade_required: return "urn:flextune:problem:upgrade-required";
     case http::status::too_many_requests: return "urn:flextune:problem:too-many-simulations";
     case http::status::service_unavailable: return "urn:flextune:problem:unavailable";
+    case http::status::not_implemented: return "urn:flextune:problem:not-implemented";
     default: return "urn:flextune:problem:internal-error";
   }
 }

@@ -8,6 +8,7 @@ add_executable(flextune_server_tests
   server_process.cpp
   test_handlers.cpp
   test_host_check.cpp
+  test_http_conformance.cpp
   test_identification.cpp
   test_live_protocol.cpp
   test_live_server.cpp

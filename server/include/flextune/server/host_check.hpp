@@ -22,7 +22,9 @@ std::string host_name_of(std::string_view host);
 /// be 127.0.0.1, localhost or [::1] (any port), the host of an
 /// --allow-origin origin, or, with --expose, the --host the server is
 /// bound to (any name when bound to every address: the token guards it
-/// then); 421 Misdirected Request otherwise.
+/// then); 421 Misdirected Request otherwise. For an absolute-form target
+/// ("http://host:port/path") the target's host is checked instead of Host's
+/// (RFC 9112 section 3.2.2), Host itself still counted.
 std::optional<HttpError> host_refusal(const Request& request, const ServerSettings& settings);
 
 }  // namespace flextune::server
