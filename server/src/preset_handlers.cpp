@@ -15,28 +15,15 @@ void require_valid_name(const std::string& name) {
   }
 }
 
-/// The description of a stored preset, for the list (empty when it has none).
-std::string description_of(const Preset& preset) {
-  try {
-    const auto document = api::parse_json_document(preset.content);
-    if (document.is_object() && document.contains("description") && document["description"].is_string()) {
-      return document["description"].get<std::string>();
-    }
-  } catch (const ValidationError&) {
-  }
-  return {};
-}
-
 }  // namespace
 
 Response handle_preset_list(const Request& request, Context& context) {
   if (request.method() != http::verb::get && request.method() != http::verb::head) throw method_not_allowed("GET, HEAD");
   nlohmann::json presets = nlohmann::json::array();
+  // From the store's memory: no file is read on this (I/O) thread.
   for (const auto& preset : context.presets.list()) {
-    presets.push_back({{"name", preset.name},
-                       {"builtin", preset.builtin},
-                       {"etag", preset.etag},
-                       {"description", description_of(preset)}});
+    presets.push_back(
+        {{"name", preset.name}, {"builtin", preset.builtin}, {"etag", preset.etag}, {"description", preset.description}});
   }
   return json_response(request, {{"presets", std::move(presets)}});
 }
@@ -61,6 +48,12 @@ Response handle_preset_get(const Request& request, Context& context, const std::
 
 Response handle_preset_put(const Request& request, Context& context, const std::string& name) {
   require_valid_name(name);
+  // Before parsing: the store refuses the same limit as stored (indented).
+  if (request.body().size() > kMaxPresetBytes) {
+    const std::string limit = std::to_string(kMaxPresetBytes);
+    throw HttpError(http::status::payload_too_large, "the preset is larger than " + limit + " bytes",
+                    {{"(body)", std::to_string(request.body().size()) + " bytes", "must be at most " + limit + " bytes (a preset)"}});
+  }
   const nlohmann::json document = parse_json_body(request);
   // Only a scenario that api accepts is ever stored (422 with every issue otherwise).
   (void)api::scenario_from_json(document, context.robots);

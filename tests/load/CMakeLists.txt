@@ -17,6 +17,7 @@ add_executable(flextune_fault_tests
   test_live_faults.cpp
   test_malformed_http.cpp
   test_numerical_faults.cpp
+  test_preset_io.cpp
   test_slow_clients.cpp
 )
 target_include_directories(flextune_fault_tests PRIVATE ${PROJECT_SOURCE_DIR}/tests/server)

@@ -14,6 +14,7 @@ add_executable(flextune_server_tests
   test_live_server.cpp
   test_live_sessions.cpp
   test_parts.cpp
+  test_preset_limits.cpp
   test_process.cpp
   test_sensitivity.cpp
   test_support.cpp
