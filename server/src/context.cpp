@@ -3,6 +3,7 @@
 #include <spdlog/sinks/stdout_sinks.h>
 
 #include "flextune/api/robot_directory.hpp"
+#include "flextune/server/router.hpp"
 
 namespace flextune::server {
 
@@ -12,6 +13,7 @@ Context::Context(ServerSettings server_settings)
       presets(settings.presets_dir, settings.data_dir.empty() ? std::filesystem::path() : settings.data_dir / "presets"),
       simulation_slots(settings.simulation_capacity()),
       live_slots(settings.max_live_sessions),
+      preset_write_slots(kMaxQueuedPresetWrites),
       simulation_cache(settings.simulation_cache_bytes),
       // Not registered with spdlog's registry, so several servers (tests) can coexist.
       log(std::make_shared<spdlog::logger>("http", std::make_shared<spdlog::sinks::stderr_sink_mt>())) {

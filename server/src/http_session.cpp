@@ -17,8 +17,9 @@ namespace flextune::server {
 namespace beast = boost::beast;
 namespace net = boost::asio;
 
-HttpSession::HttpSession(net::ip::tcp::socket&& socket, net::thread_pool& workers, Context& context)
-    : stream_(std::move(socket)), workers_(workers), context_(context) {
+HttpSession::HttpSession(net::ip::tcp::socket&& socket, net::thread_pool& workers, net::thread_pool& preset_io,
+                         Context& context)
+    : stream_(std::move(socket)), workers_(workers), preset_io_(preset_io), context_(context) {
   // A response's last segment would otherwise wait for the client's delayed ACK of the one
   // before (Nagle's algorithm, about 40 ms on Linux): the page's previews are 0.1 to 1 MB.
   beast::error_code ignored;
@@ -96,8 +97,17 @@ void HttpSession::dispatch_request() {
   switch (kind) {
     case Work::io_thread:
       return send(handle_request(request_, context_));
-    case Work::blocking:
-      return run_on_workers(std::nullopt);
+    case Work::preset_write: {
+      auto slot = context_.preset_write_slots.try_acquire();
+      if (!slot) {
+        const std::string capacity = std::to_string(context_.preset_write_slots.capacity());
+        HttpError busy(http::status::too_many_requests, capacity + " preset writes are already waiting; retry shortly",
+                       {{"queued preset writes", capacity, "must not exceed " + capacity}});
+        busy.headers.emplace_back(http::field::retry_after, "1");
+        return send(problem_for(request_, busy));
+      }
+      return run_preset_write(std::move(*slot));
+    }
     case Work::simulation: {
       auto slot = context_.simulation_slots.try_acquire();
       if (!slot) {
@@ -121,6 +131,16 @@ void HttpSession::run_on_workers(std::optional<SimulationSlots::Slot> slot) {
   net::post(workers_, [self = shared_from_this(), slot = std::move(slot)]() mutable {
     Response response = handle_request(self->request_, self->context_);
     slot.reset();  // free the slot before the (possibly slow) write
+    net::post(self->stream_.get_executor(),
+              [self, response = std::move(response)]() mutable { self->send(std::move(response)); });
+  });
+}
+
+void HttpSession::run_preset_write(SimulationSlots::Slot slot) {
+  // Its own pool: a write must not wait behind simulations on workers_.
+  net::post(preset_io_, [self = shared_from_this(), slot = std::optional(std::move(slot))]() mutable {
+    Response response = handle_request(self->request_, self->context_);
+    slot.reset();  // the next write may queue while this response is written
     net::post(self->stream_.get_executor(),
               [self, response = std::move(response)]() mutable { self->send(std::move(response)); });
   });

@@ -10,8 +10,9 @@ namespace flextune::server {
 namespace net = boost::asio;
 using tcp = net::ip::tcp;
 
-Listener::Listener(net::io_context& io, net::thread_pool& workers, Context& context, const tcp::endpoint& endpoint)
-    : io_(io), workers_(workers), context_(context), acceptor_(net::make_strand(io)) {
+Listener::Listener(net::io_context& io, net::thread_pool& workers, net::thread_pool& preset_io, Context& context,
+                   const tcp::endpoint& endpoint)
+    : io_(io), workers_(workers), preset_io_(preset_io), context_(context), acceptor_(net::make_strand(io)) {
   acceptor_.open(endpoint.protocol());
   acceptor_.set_option(net::socket_base::reuse_address(true));
   acceptor_.bind(endpoint);
@@ -37,7 +38,7 @@ void Listener::do_accept() {
 
 void Listener::on_accept(boost::system::error_code ec, tcp::socket socket) {
   if (ec == net::error::operation_aborted || !acceptor_.is_open()) return;
-  if (!ec) std::make_shared<HttpSession>(std::move(socket), workers_, context_)->run();
+  if (!ec) std::make_shared<HttpSession>(std::move(socket), workers_, preset_io_, context_)->run();
   do_accept();  // an error on one accept (EMFILE...) does not stop the server
 }
 

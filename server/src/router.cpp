@@ -85,7 +85,7 @@ Work work_kind(const Request& request) {
   // Identification fits (a dynamic log is ~10^4 rows) run off the I/O threads, with a slot.
   if (post && segments->size() == 2 && first == "identification") return Work::simulation;
   const bool changes = request.method() == http::verb::put || request.method() == http::verb::delete_;
-  if (changes && first == "presets") return Work::blocking;
+  if (changes && first == "presets") return Work::preset_write;
   return Work::io_thread;
 }
 

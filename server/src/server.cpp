@@ -16,13 +16,14 @@ Server::Server(ServerSettings settings)
       workers_(context_->settings.threads),
       signals_(io_) {
   const auto address = net::ip::make_address(context_->settings.host);
-  listener_ = std::make_shared<Listener>(io_, workers_, *context_, net::ip::tcp::endpoint(address, context_->settings.port));
+  listener_ = std::make_shared<Listener>(io_, workers_, preset_io_, *context_, net::ip::tcp::endpoint(address, context_->settings.port));
   port_ = listener_->local_endpoint().port();
 }
 
 Server::~Server() {
   stop();
   workers_.join();
+  preset_io_.join();
 }
 
 void Server::stop_on_signals() {
@@ -40,8 +41,9 @@ void Server::run() {
   io_.run();
   for (auto& t : threads) t.join();
   // Simulations still running finish; their responses are dropped with the
-  // io_context's remaining handlers.
+  // io_context's remaining handlers. A preset write in progress completes.
   workers_.join();
+  preset_io_.join();
 }
 
 void Server::stop() {

@@ -1,11 +1,13 @@
-// Presets under load (issue 12, item 8), against the real binary. The list
-// is kept in memory with descriptions cut, so 50 presets near the size
-// limit are listed in milliseconds and health is answered meanwhile (50
-// presets of 1 MB took 1.7 to 2.9 s per listing, 48 MiB each, health
-// stalling for seconds).
+// Presets under load (issue 12, items 7 and 8), against the real binary. A
+// preset write has its own thread and no longer waits behind simulations
+// (a 3 KB PUT took 5.7 s under load). The list is kept in memory with
+// descriptions cut, so 50 presets near the size limit are listed in
+// milliseconds and health is answered meanwhile (50 presets of 1 MB took
+// 1.7 to 2.9 s per listing, 48 MiB each, health stalling for seconds).
 #include <algorithm>
 #include <atomic>
 #include <chrono>
+#include <future>
 #include <iostream>
 #include <string>
 #include <thread>
@@ -27,6 +29,43 @@ using http::verb;
 
 double ms_since(std::chrono::steady_clock::time_point start) {
   return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+}
+
+TEST(Faults, APresetWriteAnswersAtOnceWhileEverySimulationWorkerIsBusy) {
+  TemporaryDirectory data;
+  // Two workers, both held by runs that the 4 s budget ends.
+  ServerProcess server(data.path(), {"--threads", "2", "--max-simulations", "2", "--budget", "4"});
+  const auto port = server.port();
+  json slow = json::parse(preset_text("paper-table4-sampled"));
+  slow["duration_s"] = 60;  // 60 s sampled at 10 kHz: far longer than the budget
+  slow["laws"] = json::array({slow["laws"][0]});
+  std::vector<std::future<Response>> runs;
+  for (int i = 0; i < 2; ++i) {
+    runs.push_back(std::async(std::launch::async, [port, body = slow.dump()] {
+      return send_request(port, make_request(verb::post, "/api/v1/simulations?points=0", body));
+    }));
+  }
+  bool busy = false;
+  for (int i = 0; i < 400 && !busy; ++i) {
+    busy = body_json(send(port, verb::get, "/api/v1/health"))["simulations_in_progress"] == 2;
+    if (!busy) std::this_thread::sleep_for(std::chrono::milliseconds(5));
+  }
+  ASSERT_TRUE(busy) << "the two runs never held both workers";
+  auto start = std::chrono::steady_clock::now();
+  const Response put = send(port, verb::put, "/api/v1/presets/under-load", preset_text("paper-table4"));
+  const double put_ms = ms_since(start);
+  start = std::chrono::steady_clock::now();
+  const Response removed = send(port, verb::delete_, "/api/v1/presets/under-load");
+  const double delete_ms = ms_since(start);
+  const bool still_busy = body_json(send(port, verb::get, "/api/v1/health"))["simulations_in_progress"] == 2;
+  EXPECT_EQ(put.result(), status::created) << put.body();
+  EXPECT_EQ(removed.result(), status::no_content) << removed.body();
+  EXPECT_LT(put_ms, 1000);
+  EXPECT_LT(delete_ms, 1000);
+  EXPECT_TRUE(still_busy) << "the runs ended before the writes: the test proves nothing";
+  for (auto& run : runs) EXPECT_EQ(run.get().result(), status::ok);
+  std::cout << "[preset-io] both simulation workers busy (4 s budget): PUT of a 1.6 KB preset " << put_ms
+            << " ms, DELETE " << delete_ms << " ms" << std::endl;
 }
 
 /// A valid scenario of about `bytes` bytes, most of it its description (ASCII

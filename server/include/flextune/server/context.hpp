@@ -59,6 +59,7 @@ struct Context {
   PresetStore presets;
   SimulationSlots simulation_slots;
   SimulationSlots live_slots;  ///< places for live sessions (max_live_sessions)
+  SimulationSlots preset_write_slots;  ///< preset PUTs and DELETEs running or queued (kMaxQueuedPresetWrites)
   ResultCache simulation_cache;  ///< recent simulation responses (simulation_cache_bytes)
   std::shared_ptr<spdlog::logger> log;
 };

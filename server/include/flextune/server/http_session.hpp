@@ -1,8 +1,9 @@
 // One HTTP/1.1 connection (Beast's advanced server: do_read / on_read,
 // do_write / on_write). The connection's strand runs every step; a request
 // that simulates is posted to the worker pool and its response posted back to
-// the strand. One request is handled at a time, so there is a single
-// outstanding write and the next read starts when it is done.
+// the strand, a preset write likewise through the preset pool. One request
+// is handled at a time, so there is a single outstanding write and the next
+// read starts when it is done.
 #pragma once
 
 #include <chrono>
@@ -24,7 +25,9 @@ namespace flextune::server {
 
 class HttpSession : public std::enable_shared_from_this<HttpSession> {
  public:
-  HttpSession(boost::asio::ip::tcp::socket&& socket, boost::asio::thread_pool& workers, Context& context);
+  /// `workers` run simulations, `preset_io` writes presets.
+  HttpSession(boost::asio::ip::tcp::socket&& socket, boost::asio::thread_pool& workers,
+              boost::asio::thread_pool& preset_io, Context& context);
 
   void run();
 
@@ -34,6 +37,7 @@ class HttpSession : public std::enable_shared_from_this<HttpSession> {
   void dispatch_request();
   void upgrade_to_live();
   void run_on_workers(std::optional<SimulationSlots::Slot> slot);
+  void run_preset_write(SimulationSlots::Slot slot);
   void send(Response&& response);
   template <class Message>
   void do_write(Message&& message);
@@ -45,6 +49,7 @@ class HttpSession : public std::enable_shared_from_this<HttpSession> {
   boost::beast::tcp_stream stream_;
   boost::beast::flat_buffer buffer_;
   boost::asio::thread_pool& workers_;
+  boost::asio::thread_pool& preset_io_;
   Context& context_;
   std::optional<http::request_parser<http::string_body>> parser_;
   Request request_;

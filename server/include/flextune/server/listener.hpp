@@ -15,8 +15,9 @@ namespace flextune::server {
 class Listener : public std::enable_shared_from_this<Listener> {
  public:
   /// Opens, binds and listens; throws boost::system::system_error on failure.
-  Listener(boost::asio::io_context& io, boost::asio::thread_pool& workers, Context& context,
-           const boost::asio::ip::tcp::endpoint& endpoint);
+  /// `workers` run simulations, `preset_io` writes presets.
+  Listener(boost::asio::io_context& io, boost::asio::thread_pool& workers, boost::asio::thread_pool& preset_io,
+           Context& context, const boost::asio::ip::tcp::endpoint& endpoint);
 
   void run();
   /// Closes the acceptor; sessions already running finish their request.
@@ -29,6 +30,7 @@ class Listener : public std::enable_shared_from_this<Listener> {
 
   boost::asio::io_context& io_;
   boost::asio::thread_pool& workers_;
+  boost::asio::thread_pool& preset_io_;
   Context& context_;
   boost::asio::ip::tcp::acceptor acceptor_;
 };

@@ -3,6 +3,8 @@
 // so a bad request can never take the server down.
 #pragma once
 
+#include <cstddef>
+
 #include "flextune/server/context.hpp"
 #include "flextune/server/http.hpp"
 
@@ -10,10 +12,15 @@ namespace flextune::server {
 
 /// Where a request must run.
 enum class Work {
-  io_thread,   ///< cheap: answered on the connection's strand
-  blocking,    ///< file writes with fsync: on the worker pool, no slot
-  simulation,  ///< on the worker pool, holding a simulation slot (429 when none)
+  io_thread,     ///< cheap: answered on the connection's strand
+  preset_write,  ///< a preset PUT or DELETE (fsync): on the preset pool, at most kMaxQueuedPresetWrites (429 beyond)
+  simulation,    ///< on the worker pool, holding a simulation slot (429 when none)
 };
+
+/// Preset writes running or waiting for the preset pool's one thread; one
+/// more gets 429. Each takes a few milliseconds (two fsyncs), so the last
+/// waits well under a second.
+inline constexpr std::size_t kMaxQueuedPresetWrites = 16;
 
 /// Classifies a request without running it.
 Work work_kind(const Request& request);

@@ -1,6 +1,7 @@
 // The whole server: an io_context run by N threads, a worker pool of N
-// threads for simulations and file writes, the listener, and (optionally)
-// SIGINT/SIGTERM handling for a clean shutdown.
+// threads for simulations, one thread for preset writes (so they never wait
+// behind simulations), the listener, and (optionally) SIGINT/SIGTERM
+// handling for a clean shutdown.
 #pragma once
 
 #include <memory>
@@ -45,6 +46,7 @@ class Server {
   std::unique_ptr<Context> context_;
   boost::asio::io_context io_;
   boost::asio::thread_pool workers_;
+  boost::asio::thread_pool preset_io_{1};  ///< preset PUT and DELETE (atomic writes with fsync), one at a time
   std::shared_ptr<Listener> listener_;
   boost::asio::signal_set signals_;
   unsigned short port_ = 0;
