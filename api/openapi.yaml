@@ -669,12 +669,20 @@ components:
     Health:
       type: object
       additionalProperties: false
-      required: [status, version, simulations_in_progress, max_concurrent_simulations]
+      required: [status, version, simulations_in_progress, max_concurrent_simulations, open_connections, max_connections]
       properties:
         status: {const: ok}
         version: {type: string}
         simulations_in_progress: {type: integer, minimum: 0}
         max_concurrent_simulations: {type: integer, minimum: 1}
+        open_connections:
+          type: integer
+          minimum: 0
+          description: HTTP and live connections open now (this one included; 0 when called without a connection).
+        max_connections:
+          type: integer
+          minimum: 1
+          description: The cap (flextune serve --max-connections); a connection over it is answered 503.
     RobotList:
       type: object
       additionalProperties: false
@@ -911,7 +919,8 @@ components:
       summary: "flextune identify modal docs/identification/paper-table1.csv --json: eq. 4 fitted to the paper's Table 1"
       value: {"base_robot": "scara-s600", "damping": {"inertia_kg_m2": [2.3418359805614104, 0.52638125], "q2_deg": 0.0}, "estimates": [{"name": "k1_N_m_per_rad", "sigma": 34490.5477489086, "value": 131141.7308823034}, {"name": "k2_N_m_per_rad", "sigma": 7958.053638655478, "value": 13126.141583650295}, {"name": "c1_N_m_s_per_rad", "sigma": 13.860802963050737, "value": 105.40451286689427}, {"name": "c2_N_m_s_per_rad", "sigma": 1.0986137214633518, "value": 3.6241422610228287}], "kind": "modal", "notes": ["identified: k1, k2 (eq. 4 fit), c1, c2 (c = 2 zeta sqrt(k a_jj) at q2 = 0 deg)", "kept from the base robot: lengths, masses, centres of mass, inertias (they give A(q2) in eq. 4), friction, limits; measured_modes replaced by the data"], "residual_Hz": {"count": 6, "max_abs": 11.880401915199599, "mean": -1.777708073283727, "mean_abs": 6.109294728974014, "rms": 7.551687252957745, "standard_deviation": 8.039980177040217}, "robot": {"id": "scara-s600-identified", "joints": [{"com_distance_m": 0.12, "damping_N_m_s_per_rad": 105.40451286689427, "dry_friction_N_m": 2.73, "inertia_kg_m2": 0.082, "length_m": 0.324489, "mass_kg": 12.0, "max_acceleration_deg_per_s2": 386.0, "max_velocity_deg_per_s": 386.0, "stiffness_N_m_per_rad": 131141.7308823034, "viscous_friction_N_m_s_per_rad": 23.12}, {"com_distance_m": 0.225, "damping_N_m_s_per_rad": 3.6241422610228287, "dry_friction_N_m": 3.61, "inertia_kg_m2": 0.212, "length_m": 0.275019, "mass_kg": 6.21, "max_acceleration_deg_per_s2": 720.0, "max_velocity_deg_per_s": 720.0, "stiffness_N_m_per_rad": 13126.141583650295, "viscous_friction_N_m_s_per_rad": 8.915}], "measured_modes": [{"damping_ratios": [0.0951, 0.0218], "frequencies_Hz": [20.33, 81.96], "q2_deg": 0.0}, {"frequencies_Hz": [24.0, 80.0], "q2_deg": 45.0}, {"frequencies_Hz": [31.98, 75.01], "q2_deg": 90.0}], "name": "Adept Cobra S600, axes 1 and 2 (modal identification)"}, "rows": [{"fitted_Hz": [21.44435805187126, 93.84040191519959], "measured_Hz": [20.33, 81.96], "q2_deg": 0.0}, {"fitted_Hz": [22.13144561025948, 77.49081453493753], "measured_Hz": [24.0, 80.0], "q2_deg": 45.0}, {"fitted_Hz": [23.765322001420934, 63.941409446608844], "measured_Hz": [31.98, 75.01], "q2_deg": 90.0}]}
     Health:
-      value: {status: ok, version: 0.1.0, simulations_in_progress: 0, max_concurrent_simulations: 4}
+      value: {status: ok, version: 0.1.0, simulations_in_progress: 0, max_concurrent_simulations: 4, open_connections: 1,
+              max_connections: 1000}
     RobotList:
       value:
         robots:

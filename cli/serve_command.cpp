@@ -1,5 +1,5 @@
 // flextune serve [--host 127.0.0.1] [--port 8080] [--data-dir DIR] [--threads N]
-//                [--expose --token TOKEN]
+//                [--max-connections N] [--expose --token TOKEN]
 // The HTTP server: the web page and the REST API under /api/v1.
 #include <chrono>
 #include <cstdlib>
@@ -11,6 +11,7 @@
 #include "commands.hpp"
 #include "flextune/errors.hpp"
 #include "flextune/server/access_token.hpp"
+#include "flextune/server/open_file_limit.hpp"
 #include "flextune/server/server.hpp"
 #include "preset_paths.hpp"
 
@@ -25,7 +26,24 @@ struct ServeOptions {
   std::size_t max_simulations = 0;
   bool quiet = false;
   int io_timeout_s = 30;
+  bool max_connections_given = false;
 };
+
+/// The connection cap within the open-file limit `open_files`: the
+/// default is lowered to fit it, a --max-connections beyond it refused.
+void fit_connections_to_file_limit(ServeOptions& o, std::uint64_t open_files, IssueCollector& issues) {
+  const std::uint64_t reserved = server::kMaxConnectionRefusals + server::kDescriptorsBesideConnections;
+  const std::uint64_t room = open_files > reserved ? open_files - reserved : 0;
+  std::size_t& cap = o.settings.max_connections;
+  if (cap <= room) return;
+  if (o.max_connections_given || room == 0) {
+    issues.add("--max-connections", std::to_string(cap),
+               "must be at most " + std::to_string(room) + ": the open-file limit " + std::to_string(open_files) +
+                   " less " + std::to_string(reserved) + " descriptors for refusals and files (raise it with ulimit -n)");
+    return;
+  }
+  cap = static_cast<std::size_t>(room);
+}
 
 /// $XDG_DATA_HOME/flextune, else ~/.local/share/flextune, else ./flextune-data.
 std::filesystem::path default_data_dir() {
@@ -40,6 +58,9 @@ int run(ServeOptions& o) {
   IssueCollector issues;
   if (o.threads > 64) issues.add("--threads", std::to_string(o.threads), "must be in [1, 64] (0: one per core)");
   if (o.max_simulations > 1024) issues.add("--max-simulations", std::to_string(o.max_simulations), "must be <= 1024");
+  // Before any connection: the soft limit is often 1024, far below the hard one.
+  const std::uint64_t open_files = server::raise_open_file_limit();
+  fit_connections_to_file_limit(o, open_files, issues);
   issues.throw_if_any();
   auto& s = o.settings;
   s.threads = o.threads ? o.threads : std::max(1u, std::thread::hardware_concurrency());
@@ -58,7 +79,8 @@ int run(ServeOptions& o) {
   std::cout << "FlexTune serving http://" << (s.host.find(':') != std::string::npos ? "[" + s.host + "]" : s.host)
             << ":" << server.port() << "/" << std::endl;
   std::cerr << "flextune serve: user presets in " << s.data_dir.string() << ", " << s.threads << " threads, "
-            << s.simulation_capacity() << " concurrent simulations at most; Ctrl-C stops" << std::endl;
+            << s.simulation_capacity() << " concurrent simulations and " << s.max_connections
+            << " connections at most (open-file limit " << open_files << "); Ctrl-C stops" << std::endl;
   server.run();
   std::cerr << "flextune serve: stopped" << std::endl;
   return 0;
@@ -81,6 +103,11 @@ Command add_serve_command(CLI::App& app) {
   sub->add_option("--max-live-sessions", options->settings.max_live_sessions,
                   "Live (WebSocket) sessions at once before 503")
       ->check(CLI::Range(std::size_t{1}, std::size_t{1024}));
+  sub->add_option("--max-connections", options->settings.max_connections,
+                  "HTTP and live connections open at once; one more is answered 503 (default 1000, lowered to fit "
+                  "the open-file limit)")
+      ->check(CLI::Range(std::size_t{1}, std::size_t{1} << 20))
+      ->each([options](const std::string&) { options->max_connections_given = true; });
   sub->add_option("--allow-origin", options->settings.allowed_origins,
                   "Another origin (http://host:port) whose pages may open live sessions; repeatable");
   sub->add_flag("--expose", options->settings.expose,

@@ -23,6 +23,7 @@ add_library(flextune_server STATIC
   src/live_session.cpp
   src/mime_types.cpp
   src/modal_handler.cpp
+  src/open_file_limit.cpp
   src/preconditions.cpp
   src/preset_handlers.cpp
   src/preset_store.cpp

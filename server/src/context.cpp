@@ -13,6 +13,8 @@ Context::Context(ServerSettings server_settings)
       presets(settings.presets_dir, settings.data_dir.empty() ? std::filesystem::path() : settings.data_dir / "presets"),
       simulation_slots(settings.simulation_capacity()),
       live_slots(settings.max_live_sessions),
+      connection_slots(settings.max_connections),
+      refusal_slots(kMaxConnectionRefusals),
       preset_write_slots(kMaxQueuedPresetWrites),
       simulation_cache(settings.simulation_cache_bytes),
       // Not registered with spdlog's registry, so several servers (tests) can coexist.

@@ -18,8 +18,13 @@ namespace beast = boost::beast;
 namespace net = boost::asio;
 
 HttpSession::HttpSession(net::ip::tcp::socket&& socket, net::thread_pool& workers, net::thread_pool& preset_io,
-                         Context& context)
-    : stream_(std::move(socket)), workers_(workers), preset_io_(preset_io), context_(context) {
+                         Context& context, SimulationSlots::Slot place, Admission admission)
+    : stream_(std::move(socket)),
+      workers_(workers),
+      preset_io_(preset_io),
+      context_(context),
+      place_(std::move(place)),
+      admission_(admission) {
   // A response's last segment would otherwise wait for the client's delayed ACK of the one
   // before (Nagle's algorithm, about 40 ms on Linux): the page's previews are 0.1 to 1 MB.
   beast::error_code ignored;
@@ -35,7 +40,10 @@ void HttpSession::do_read() {
   parser_.emplace();
   parser_->body_limit(kMaxRequestBodyBytes);
   request_ = {};
-  stream_.expires_after(context_.settings.io_timeout);
+  // A connection over the cap holds its descriptor briefly.
+  stream_.expires_after(admission_ == Admission::over_capacity
+                            ? std::min<std::chrono::steady_clock::duration>(context_.settings.io_timeout, kRefusalReadTimeout)
+                            : context_.settings.io_timeout);
   http::async_read(stream_, buffer_, *parser_, beast::bind_front_handler(&HttpSession::on_read, shared_from_this()));
 }
 
@@ -63,6 +71,7 @@ void HttpSession::on_read(beast::error_code ec, std::size_t /*bytes*/) {
   }
   started_ = std::chrono::steady_clock::now();
   request_ = parser_->release();
+  if (admission_ == Admission::over_capacity) return refuse_over_capacity();
   // Before anything else, the live endpoint's Origin check included (it trusts Host).
   if (auto refusal = host_refusal(request_, context_.settings)) return send(problem_for(request_, *refusal));
   if (targets_live_endpoint(request_)) return upgrade_to_live();
@@ -86,7 +95,17 @@ void HttpSession::upgrade_to_live() {
               std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - started_).count());
   // The connection now belongs to the live session; this HTTP session ends
   // when the last handler holding it returns.
-  std::make_shared<LiveSession>(std::move(stream_), workers_, context_, std::move(*slot))->run(std::move(request_));
+  std::make_shared<LiveSession>(std::move(stream_), workers_, context_, std::move(*slot), std::move(place_))
+      ->run(std::move(request_));
+}
+
+void HttpSession::refuse_over_capacity() {
+  request_.keep_alive(false);  // the place it used is needed by the next one over the cap
+  const std::string capacity = std::to_string(context_.connection_slots.capacity());
+  HttpError full(http::status::service_unavailable, "all " + capacity + " connections are open; retry shortly",
+                 {{"open connections", capacity, "must not exceed " + capacity + " (flextune serve --max-connections)"}});
+  full.headers.emplace_back(http::field::retry_after, "1");
+  send(problem_for(request_, full));
 }
 
 void HttpSession::dispatch_request() {

@@ -1,5 +1,7 @@
 #include "flextune/server/listener.hpp"
 
+#include <algorithm>
+
 #include <boost/asio/strand.hpp>
 #include <boost/beast/core/bind_handler.hpp>
 
@@ -12,7 +14,12 @@ using tcp = net::ip::tcp;
 
 Listener::Listener(net::io_context& io, net::thread_pool& workers, net::thread_pool& preset_io, Context& context,
                    const tcp::endpoint& endpoint)
-    : io_(io), workers_(workers), preset_io_(preset_io), context_(context), acceptor_(net::make_strand(io)) {
+    : io_(io),
+      workers_(workers),
+      preset_io_(preset_io),
+      context_(context),
+      acceptor_(net::make_strand(io)),
+      retry_timer_(acceptor_.get_executor()) {
   acceptor_.open(endpoint.protocol());
   acceptor_.set_option(net::socket_base::reuse_address(true));
   acceptor_.bind(endpoint);
@@ -25,6 +32,7 @@ void Listener::stop() {
   net::post(acceptor_.get_executor(), [self = shared_from_this()] {
     boost::system::error_code ec;
     self->acceptor_.close(ec);
+    self->retry_timer_.cancel();
   });
 }
 
@@ -38,8 +46,37 @@ void Listener::do_accept() {
 
 void Listener::on_accept(boost::system::error_code ec, tcp::socket socket) {
   if (ec == net::error::operation_aborted || !acceptor_.is_open()) return;
-  if (!ec) std::make_shared<HttpSession>(std::move(socket), workers_, preset_io_, context_)->run();
-  do_accept();  // an error on one accept (EMFILE...) does not stop the server
+  if (ec) return back_off(ec);  // an error on one accept (EMFILE...) does not stop the server
+  accept_delay_ = kFirstAcceptDelay;
+  start_session(std::move(socket));
+  do_accept();
+}
+
+void Listener::back_off(boost::system::error_code ec) {
+  // Logged once per run of failures, not once per retry.
+  if (accept_delay_ == kFirstAcceptDelay) {
+    context_.log->warn("accept failed ({}); retrying after {} ms, then less often, up to every {} ms", ec.message(),
+                       accept_delay_.count(), kLongestAcceptDelay.count());
+  }
+  retry_timer_.expires_after(accept_delay_);
+  accept_delay_ = std::min(2 * accept_delay_, kLongestAcceptDelay);
+  retry_timer_.async_wait([self = shared_from_this()](boost::system::error_code wait_ec) {
+    if (!wait_ec && self->acceptor_.is_open()) self->do_accept();
+  });
+}
+
+void Listener::start_session(tcp::socket socket) {
+  if (auto place = context_.connection_slots.try_acquire()) {
+    std::make_shared<HttpSession>(std::move(socket), workers_, preset_io_, context_, std::move(*place))->run();
+    return;
+  }
+  // Over the cap: read the request and answer 503, so the client learns why;
+  // beyond the few refusals at a time, closed unanswered (socket's destructor).
+  if (auto refusal = context_.refusal_slots.try_acquire()) {
+    std::make_shared<HttpSession>(std::move(socket), workers_, preset_io_, context_, std::move(*refusal),
+                                  HttpSession::Admission::over_capacity)
+        ->run();
+  }
 }
 
 }  // namespace flextune::server

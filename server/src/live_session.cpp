@@ -23,11 +23,12 @@ std::uint64_t next_session_id() {
 }  // namespace
 
 LiveSession::LiveSession(beast::tcp_stream&& stream, net::thread_pool& workers, Context& context,
-                         SimulationSlots::Slot slot)
+                         SimulationSlots::Slot slot, SimulationSlots::Slot connection_place)
     : ws_(std::move(stream)),
       timer_(ws_.get_executor()),
       context_(context),
       slot_(std::move(slot)),
+      connection_place_(std::move(connection_place)),
       player_(context, workers),
       id_(next_session_id()) {}
 

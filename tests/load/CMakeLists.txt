@@ -11,6 +11,7 @@ add_executable(flextune_fault_tests
   connection.cpp
   fault_support.cpp
   test_concurrency.cpp
+  test_connection_limits.cpp
   test_crash_restart.cpp
   test_disconnects.cpp
   test_exposure.cpp

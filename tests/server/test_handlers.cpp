@@ -61,6 +61,8 @@ TEST_F(Handlers, HealthSaysOkAndHowBusy) {
   EXPECT_EQ(body["status"], "ok");
   EXPECT_EQ(body["max_concurrent_simulations"], 4);  // 2 x 2 threads
   EXPECT_EQ(body["simulations_in_progress"], 0);
+  EXPECT_EQ(body["open_connections"], 0);  // called without a connection
+  EXPECT_EQ(body["max_connections"], 1000);
 }
 
 TEST_F(Handlers, RobotsListAndOne) {

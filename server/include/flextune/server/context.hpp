@@ -19,6 +19,14 @@
 
 namespace flextune::server {
 
+/// Connections over max_connections being read and answered 503 at once;
+/// each holds its descriptor for at most kRefusalReadTimeout.
+inline constexpr std::size_t kMaxConnectionRefusals = 64;
+inline constexpr std::chrono::seconds kRefusalReadTimeout{2};
+/// File descriptors the server needs beside its connections: the listener,
+/// stdio, the event loop's, files read (static, presets) and written.
+inline constexpr std::size_t kDescriptorsBesideConnections = 64;
+
 struct ServerSettings {
   std::string host = "127.0.0.1";  ///< address to bind; loopback unless told otherwise
   unsigned short port = 8080;      ///< 0: any free port (read it back with Server::port())
@@ -40,6 +48,12 @@ struct ServerSettings {
   /// Non-empty: every /api request needs "Authorization: Bearer <token>".
   std::string access_token;
   std::size_t max_live_sessions = 32;  ///< WebSocket live sessions at once; one more gets 503
+  /// HTTP and live connections open at once, each holding a file
+  /// descriptor. One more is read and answered 503 (at most
+  /// kMaxConnectionRefusals at a time, closed unanswered beyond); keep it
+  /// below the open-file limit less kMaxConnectionRefusals and
+  /// kDescriptorsBesideConnections (flextune serve checks).
+  std::size_t max_connections = 1000;
   /// Recent POST /simulations responses kept (bytes; 0: none), see result_cache.hpp.
   std::size_t simulation_cache_bytes = 64u << 20;
   /// Origins allowed to open a live session besides the page's own
@@ -59,6 +73,8 @@ struct Context {
   PresetStore presets;
   SimulationSlots simulation_slots;
   SimulationSlots live_slots;  ///< places for live sessions (max_live_sessions)
+  SimulationSlots connection_slots;  ///< places for open HTTP and live connections (max_connections)
+  SimulationSlots refusal_slots;     ///< connections over the cap being answered 503 (kMaxConnectionRefusals)
   SimulationSlots preset_write_slots;  ///< preset PUTs and DELETEs running or queued (kMaxQueuedPresetWrites)
   ResultCache simulation_cache;  ///< recent simulation responses (simulation_cache_bytes)
   std::shared_ptr<spdlog::logger> log;

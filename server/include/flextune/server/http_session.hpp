@@ -25,9 +25,16 @@ namespace flextune::server {
 
 class HttpSession : public std::enable_shared_from_this<HttpSession> {
  public:
-  /// `workers` run simulations, `preset_io` writes presets.
+  enum class Admission {
+    admitted,       ///< holds one of the connection places: served
+    over_capacity,  ///< every place taken: its request is read (kRefusalReadTimeout) and answered 503
+  };
+
+  /// `place` is held for the connection's life (handed to the live session
+  /// on an upgrade): a connection place, or for `over_capacity` a refusal's.
   HttpSession(boost::asio::ip::tcp::socket&& socket, boost::asio::thread_pool& workers,
-              boost::asio::thread_pool& preset_io, Context& context);
+              boost::asio::thread_pool& preset_io, Context& context, SimulationSlots::Slot place,
+              Admission admission = Admission::admitted);
 
   void run();
 
@@ -36,6 +43,7 @@ class HttpSession : public std::enable_shared_from_this<HttpSession> {
   void on_read(boost::beast::error_code ec, std::size_t bytes);
   void dispatch_request();
   void upgrade_to_live();
+  void refuse_over_capacity();
   void run_on_workers(std::optional<SimulationSlots::Slot> slot);
   void run_preset_write(SimulationSlots::Slot slot);
   void send(Response&& response);
@@ -51,6 +59,8 @@ class HttpSession : public std::enable_shared_from_this<HttpSession> {
   boost::asio::thread_pool& workers_;
   boost::asio::thread_pool& preset_io_;
   Context& context_;
+  SimulationSlots::Slot place_;
+  Admission admission_;
   std::optional<http::request_parser<http::string_body>> parser_;
   Request request_;
   std::shared_ptr<void> response_;  ///< the message being written; alive until on_write

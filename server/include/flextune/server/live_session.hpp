@@ -31,8 +31,10 @@ class LiveSession : public std::enable_shared_from_this<LiveSession> {
   /// considered not to be reading and closed.
   static constexpr std::size_t kMaxQueuedReplies = 64;
 
+  /// `slot` is a live-session place, `connection_place` the connection's
+  /// (ServerSettings::max_connections), both held until the session ends.
   LiveSession(boost::beast::tcp_stream&& stream, boost::asio::thread_pool& workers, Context& context,
-              SimulationSlots::Slot slot);
+              SimulationSlots::Slot slot, SimulationSlots::Slot connection_place);
 
   /// Accepts the upgrade `request` (already read by the HTTP session).
   void run(Request request);
@@ -53,6 +55,7 @@ class LiveSession : public std::enable_shared_from_this<LiveSession> {
   boost::asio::steady_timer timer_;
   Context& context_;
   SimulationSlots::Slot slot_;  ///< one of the server's live-session places, held for the connection
+  SimulationSlots::Slot connection_place_;  ///< one of the server's connection places
   live::LivePlayer player_;
   std::uint64_t id_;
   std::deque<std::string> replies_;  ///< waiting to be written
