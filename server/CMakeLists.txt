@@ -23,6 +23,7 @@ add_library(flextune_server STATIC
   src/live_session.cpp
   src/mime_types.cpp
   src/modal_handler.cpp
+  src/open_file_limit.cpp
   src/preconditions.cpp
   src/preset_handlers.cpp
   src/preset_store.cpp
@@ -40,6 +41,7 @@ add_library(flextune_server STATIC
   src/series_decimation.cpp
   src/simulation_handler.cpp
   src/static_files.cpp
+  src/transfer_coding.cpp
 )
 target_include_directories(flextune_server PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(flextune_server

@@ -1,5 +1,6 @@
-// GET /api/v1/health: liveness, and how busy the simulation workers are: the
-// REST slots, and the live runs' laws on their own pool (worker_pools.hpp).
+// GET /api/v1/health: liveness, how busy the simulation workers are (the
+// REST slots, and the live runs' laws on their own pool, worker_pools.hpp),
+// and how many connections are open against the cap.
 #include "flextune/server/handlers.hpp"
 #include "flextune/server/problem.hpp"
 
@@ -16,7 +17,9 @@ Response handle_health(const Request& request, Context& context) {
                                  {"live_laws_computing", context.live_load.laws_computing.load()},
                                  {"live_laws_waiting", context.live_load.laws_waiting.load()},
                                  {"live_workers", context.settings.threads},
-                                 {"request_budget_s", context.settings.request_budget_s}});
+                                 {"request_budget_s", context.settings.request_budget_s},
+                                 {"open_connections", context.connection_slots.in_use()},
+                                 {"max_connections", context.connection_slots.capacity()}});
 }
 
 }  // namespace flextune::server

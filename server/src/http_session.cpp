@@ -14,14 +14,16 @@
 #include "flextune/server/problem.hpp"
 #include "flextune/server/request_log.hpp"
 #include "flextune/server/router.hpp"
+#include "flextune/server/transfer_coding.hpp"
 
 namespace flextune::server {
 
 namespace beast = boost::beast;
 namespace net = boost::asio;
 
-HttpSession::HttpSession(net::ip::tcp::socket&& socket, WorkerPools pools, Context& context)
-    : stream_(std::move(socket)), pools_(pools), context_(context) {
+HttpSession::HttpSession(net::ip::tcp::socket&& socket, WorkerPools pools, Context& context, SimulationSlots::Slot place,
+                         Admission admission)
+    : stream_(std::move(socket)), pools_(pools), context_(context), place_(std::move(place)), admission_(admission) {
   // A response's last segment would otherwise wait for the client's delayed ACK of the one
   // before (Nagle's algorithm, about 40 ms on Linux): the page's previews are 0.1 to 1 MB.
   beast::error_code ignored;
@@ -37,7 +39,10 @@ void HttpSession::do_read() {
   parser_.emplace();
   parser_->body_limit(kMaxRequestBodyBytes);
   request_ = {};
-  stream_.expires_after(context_.settings.io_timeout);
+  // A connection over the cap holds its descriptor briefly.
+  stream_.expires_after(admission_ == Admission::over_capacity
+                            ? std::min<std::chrono::steady_clock::duration>(context_.settings.io_timeout, kRefusalReadTimeout)
+                            : context_.settings.io_timeout);
   http::async_read(stream_, buffer_, *parser_, beast::bind_front_handler(&HttpSession::on_read, shared_from_this()));
 }
 
@@ -58,8 +63,14 @@ void HttpSession::on_read(beast::error_code ec, std::size_t /*bytes*/) {
     }
     return do_close();
   }
+  // Before the body is trusted: a framing this server does not decode left
+  // the rest of the body in buffer_ as if it were the next request.
+  if (auto refusal = transfer_coding_refusal(parser_->get())) {
+    return send_problem_and_close(refusal->status(), refusal->what(), refusal->issues());
+  }
   started_ = std::chrono::steady_clock::now();
   request_ = parser_->release();
+  if (admission_ == Admission::over_capacity) return refuse_over_capacity();
   // Before anything else, the live endpoint's Origin check included (it trusts Host).
   if (auto refusal = host_refusal(request_, context_.settings)) return send(problem_for(request_, *refusal));
   if (targets_live_endpoint(request_)) return upgrade_to_live();
@@ -83,7 +94,17 @@ void HttpSession::upgrade_to_live() {
               std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - started_).count());
   // The connection now belongs to the live session; this HTTP session ends
   // when the last handler holding it returns.
-  std::make_shared<LiveSession>(std::move(stream_), pools_.live, context_, std::move(*slot))->run(std::move(request_));
+  std::make_shared<LiveSession>(std::move(stream_), pools_.live, context_, std::move(*slot), std::move(place_))
+      ->run(std::move(request_));
+}
+
+void HttpSession::refuse_over_capacity() {
+  request_.keep_alive(false);  // the place it used is needed by the next one over the cap
+  const std::string capacity = std::to_string(context_.connection_slots.capacity());
+  HttpError full(http::status::service_unavailable, "all " + capacity + " connections are open; retry shortly",
+                 {{"open connections", capacity, "must not exceed " + capacity + " (flextune serve --max-connections)"}});
+  full.headers.emplace_back(http::field::retry_after, "1");
+  send(problem_for(request_, full));
 }
 
 void HttpSession::dispatch_request() {
@@ -94,8 +115,17 @@ void HttpSession::dispatch_request() {
   switch (kind) {
     case Work::io_thread:
       return send(handle_request(request_, context_));
-    case Work::blocking:
-      return run_on_workers(std::nullopt);
+    case Work::preset_write: {
+      auto slot = context_.preset_write_slots.try_acquire();
+      if (!slot) {
+        const std::string capacity = std::to_string(context_.preset_write_slots.capacity());
+        HttpError busy(http::status::too_many_requests, capacity + " preset writes are already waiting; retry shortly",
+                       {{"queued preset writes", capacity, "must not exceed " + capacity}});
+        busy.headers.emplace_back(http::field::retry_after, "1");
+        return send(problem_for(request_, busy));
+      }
+      return run_preset_write(std::move(*slot));
+    }
     case Work::simulation: {
       auto slot = context_.simulation_slots.try_acquire();
       if (!slot) {
@@ -114,8 +144,7 @@ void HttpSession::dispatch_request() {
 }
 
 void HttpSession::run_on_workers(std::optional<SimulationSlots::Slot> slot) {
-  // The request's deadline covers the work of a simulation slot; preset
-  // writes have none (they end with their fsync).
+  // The request's deadline covers the work of its simulation slot.
   auto control = std::make_shared<RunControl>(slot ? context_.settings.request_budget_s : 0.0);
   watch_for_departure(control);
   // No read is pending while the work runs, so request_ is not touched
@@ -155,6 +184,17 @@ void HttpSession::stop_watching() {
   // Only the departure wait is pending on the socket here (no read, no write yet).
   beast::error_code ignored;
   stream_.socket().cancel(ignored);
+}
+
+
+void HttpSession::run_preset_write(SimulationSlots::Slot slot) {
+  // Its own pool: a write must not wait behind simulations on the request workers.
+  net::post(pools_.presets, [self = shared_from_this(), slot = std::optional(std::move(slot))]() mutable {
+    Response response = handle_request(self->request_, self->context_);
+    slot.reset();  // the next write may queue while this response is written
+    net::post(self->stream_.get_executor(),
+              [self, response = std::move(response)]() mutable { self->send(std::move(response)); });
+  });
 }
 
 void HttpSession::send(Response&& response) {

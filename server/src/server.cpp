@@ -19,7 +19,8 @@ Server::Server(ServerSettings settings)
       live_workers_(context_->settings.threads),
       signals_(io_) {
   const auto address = net::ip::make_address(context_->settings.host);
-  listener_ = std::make_shared<Listener>(io_, WorkerPools{workers_, live_workers_}, *context_, net::ip::tcp::endpoint(address, context_->settings.port));
+  listener_ = std::make_shared<Listener>(io_, WorkerPools{workers_, live_workers_, preset_io_}, *context_,
+                                        net::ip::tcp::endpoint(address, context_->settings.port));
   port_ = listener_->local_endpoint().port();
   // Sweeps run their extra tasks here rather than on threads of their own.
   context_->post_work = [this](std::function<void()> task) { net::post(workers_, std::move(task)); };
@@ -29,6 +30,7 @@ Server::~Server() {
   stop();
   workers_.join();
   live_workers_.join();
+  preset_io_.join();
 }
 
 void Server::stop_on_signals() {
@@ -46,9 +48,10 @@ void Server::run() {
   io_.run();
   for (auto& t : threads) t.join();
   // Simulations still running finish; their responses are dropped with the
-  // io_context's remaining handlers.
+  // io_context's remaining handlers. A preset write in progress completes.
   workers_.join();
   live_workers_.join();
+  preset_io_.join();
 }
 
 void Server::stop() {

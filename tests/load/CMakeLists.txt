@@ -11,12 +11,14 @@ add_executable(flextune_fault_tests
   connection.cpp
   fault_support.cpp
   test_concurrency.cpp
+  test_connection_limits.cpp
   test_crash_restart.cpp
   test_disconnects.cpp
   test_exposure.cpp
   test_live_faults.cpp
   test_malformed_http.cpp
   test_numerical_faults.cpp
+  test_preset_io.cpp
   test_request_bounds.cpp
   test_slow_clients.cpp
 )

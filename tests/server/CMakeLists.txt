@@ -8,11 +8,13 @@ add_executable(flextune_server_tests
   server_process.cpp
   test_handlers.cpp
   test_host_check.cpp
+  test_http_conformance.cpp
   test_identification.cpp
   test_live_protocol.cpp
   test_live_server.cpp
   test_live_sessions.cpp
   test_parts.cpp
+  test_preset_limits.cpp
   test_process.cpp
   test_sensitivity.cpp
   test_support.cpp

@@ -1,7 +1,8 @@
 // The whole server: an io_context run by N threads, a worker pool of N
-// threads for simulations and file writes, another of N threads for live
-// runs (worker_pools.hpp), the listener, and (optionally)
-// SIGINT/SIGTERM handling for a clean shutdown.
+// threads for simulations, another of N threads for live runs
+// (worker_pools.hpp), one thread for preset writes (so they never wait
+// behind simulations), the listener, and (optionally) SIGINT/SIGTERM
+// handling for a clean shutdown.
 #pragma once
 
 #include <memory>
@@ -47,6 +48,7 @@ class Server {
   boost::asio::io_context io_;
   boost::asio::thread_pool workers_;
   boost::asio::thread_pool live_workers_;  ///< the laws of live runs (WorkerPools::live)
+  boost::asio::thread_pool preset_io_{1};  ///< preset PUT and DELETE (atomic writes with fsync), one at a time
   std::shared_ptr<Listener> listener_;
   boost::asio::signal_set signals_;
   unsigned short port_ = 0;

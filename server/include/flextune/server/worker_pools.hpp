@@ -9,8 +9,9 @@
 namespace flextune::server {
 
 struct WorkerPools {
-  boost::asio::thread_pool& requests;  ///< REST simulations, sweeps, fits and preset writes
+  boost::asio::thread_pool& requests;  ///< REST simulations, sweeps and fits
   boost::asio::thread_pool& live;      ///< the laws of live runs
+  boost::asio::thread_pool& presets;   ///< preset PUT and DELETE (fsync), so they never wait behind simulations
 };
 
 }  // namespace flextune::server
