@@ -208,8 +208,10 @@ TEST(RequestBounds, ASweepRunsOnTheServersWorkersWithoutThreadsOfItsOwn) {
 
 /// A live start of `laws` copies of the paper's laws over the longest run a
 /// session allows at 1 ms (6 s for 16 laws, 30 s for 3), as fast as possible.
-json heavy_live_start(std::size_t laws) {
+json heavy_live_start(std::size_t laws, bool sampled = false) {
   json scenario = json::parse(preset_text("paper-table4"));
+  // Sampled at 10 kHz, CVODE stops at every tick: some 0.1 s of computing per law.
+  if (sampled) scenario["timing"] = {{"mode", "sampled"}, {"rate_Hz", 10000}};
   scenario["duration_s"] = std::min(30.0, 96000.0 / static_cast<double>(laws) * 1e-3);
   json all = json::array();
   for (std::size_t i = 0; i < laws; ++i) {
@@ -226,12 +228,15 @@ TEST(RequestBounds, LiveRunsDoNotQueueRestSimulationsAndHealthCountsThem) {
   ServerProcess server(data.path(), {"--threads", "2"});
   LiveClient first(server.port());
   LiveClient second(server.port());
-  first.send(heavy_live_start(16));
-  second.send(heavy_live_start(16));
-  std::this_thread::sleep_for(200ms);
+  first.send(heavy_live_start(16, true));
+  second.send(heavy_live_start(16, true));
+  first.read_until("started", 10s);
+  second.read_until("started", 10s);
   Connection c(server.port(), 30s);
   const json health = json::parse(c.round_trip(make_request(verb::get, "/api/v1/health")).body());
   EXPECT_EQ(health["live_sessions"], 2);
+  // 32 laws on the live pool's 2 threads: at most 2 computing, the rest waiting.
+  EXPECT_LE(health["live_laws_computing"].get<int>(), 2) << health;
   EXPECT_GE(health["live_laws_computing"].get<int>() + health["live_laws_waiting"].get<int>(), 16) << health;
   const auto started = Clock::now();
   const Response answer =
