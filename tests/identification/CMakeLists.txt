@@ -4,6 +4,7 @@
 add_executable(flextune_identification_tests
   test_butterworth.cpp
   test_fits.cpp
+  test_dynamic_statistics.cpp
   test_round_trip.cpp
 )
 target_include_directories(flextune_identification_tests PRIVATE ${PROJECT_SOURCE_DIR}/tests/core)

@@ -15,9 +15,18 @@ struct Prepared {
   const MotionRecord* record = nullptr;
   std::vector<Vec2> q, dq, ddq, torque;
   std::vector<Vec2> raw_torque;  ///< K v before filtering (N m)
+  /// sign(dq) (-1, 0, 1), and the same passed through the filter that the
+  /// torque passed: the filtered torque holds Fs times the filtered sign,
+  /// which differs from Fs sign(dq) for a few filter lengths around a
+  /// reversal (a bias of +0.4 % on Fs when fitted against the plain sign).
+  std::vector<Vec2> sign, filtered_sign;
 };
 
-double sign_above(double v, double min_speed) { return std::abs(v) < min_speed ? 0.0 : (v > 0 ? 1.0 : -1.0); }
+/// sign(v), 0 when |v| is below `min_speed` (and at v = 0 when min_speed is 0).
+double sign_above(double v, double min_speed) {
+  if (v == 0 || std::abs(v) < min_speed) return 0.0;
+  return v > 0 ? 1.0 : -1.0;
+}
 
 /// Checks the sampling of a motion and returns its period (s).
 double sample_period(const MotionRecord& r, const std::string& field, size_t min_samples) {
@@ -35,7 +44,10 @@ double sample_period(const MotionRecord& r, const std::string& field, size_t min
     const double step = r.t_s[i] - r.t_s[i - 1];
     // 1 % of the period: a logger's jitter, not a missing sample.
     if (std::abs(step - h) > 0.01 * h) {
-      throw ValidationError(field + ".t_s[" + std::to_string(i) + "]", format_number(r.t_s[i]),
+      const std::string where = i < r.line.size() ? "line " + std::to_string(r.line[i]) + ", column t_s (" + field +
+                                                        ", sample " + std::to_string(i) + ")"
+                                                  : field + ".t_s[" + std::to_string(i) + "]";
+      throw ValidationError(where, format_number(r.t_s[i]),
                             "samples must be uniform: step " + format_number(step) + " s against the mean " +
                                 format_number(h) + " s (1 % tolerance)");
     }
@@ -56,6 +68,8 @@ Prepared prepare(const MotionRecord& r, const Vec2& k, const DynamicSettings& s,
   p.ddq.resize(n);
   p.torque.resize(n);
   p.raw_torque.resize(n);
+  p.sign.resize(n);
+  p.filtered_sign.resize(n);
   for (int j = 0; j < kJoints; ++j) {
     std::vector<double> q(n), tau(n);
     for (size_t i = 0; i < n; ++i) {
@@ -66,7 +80,12 @@ Prepared prepare(const MotionRecord& r, const Vec2& k, const DynamicSettings& s,
     const auto tf = filtfilt(filter, tau);
     const auto dq = derivative(qf, h);
     const auto ddq = derivative(dq, h);
+    std::vector<double> sg(n);
+    for (size_t i = 0; i < n; ++i) sg[i] = sign_above(dq[i], 0.0);
+    const auto sgf = filtfilt(filter, sg);
     for (size_t i = 0; i < n; ++i) {
+      p.sign[i](j) = sg[i];
+      p.filtered_sign[i](j) = sgf[i];
       p.q[i](j) = qf[i];
       p.dq[i](j) = dq[i];
       p.ddq[i](j) = ddq[i];
@@ -75,6 +94,108 @@ Prepared prepare(const MotionRecord& r, const Vec2& k, const DynamicSettings& s,
     }
   }
   return p;
+}
+
+/// Step 3 for one joint: Fs_j, Fv_j from the low-speed motions.
+struct DryFrictionFit {
+  LinearLeastSquares fit;  ///< x = (Fs_j, Fv_j)
+};
+
+/// The rigid inertial and Coriolis torque of eq. 2 (N m) on prepared signals.
+Vec2 inertial_torque(const InertialConstants& c, const Prepared& p, size_t i) {
+  return mass_matrix(c, p.q[i](1)) * p.ddq[i] + coriolis_torque(c, p.q[i](1), p.dq[i]);
+}
+
+/// Gamma_j - inertial_j = Fs_j filtered sign(dq_j) + Fv_j dq_j over the
+/// low-speed samples faster than min_speed; `inertia` (when given) supplies
+/// the inertial torque, else it is neglected. sigma^2 from the unfiltered
+/// torque against the unfiltered sign.
+DryFrictionFit fit_dry_friction(const std::vector<Prepared>& prepared, int j, const DynamicSettings& s,
+                                const InertialConstants* inertia) {
+  std::vector<std::array<double, 5>> rows;  // filtered sign, dq, filtered torque, raw torque, sign
+  for (const auto& p : prepared) {
+    if (!p.record->low_speed) continue;
+    for (size_t i = 0; i < p.q.size(); ++i) {
+      if (sign_above(p.dq[i](j), s.min_speed_rad_per_s) == 0) continue;
+      const double rigid = inertia ? inertial_torque(*inertia, p, i)(j) : 0.0;
+      rows.push_back({p.filtered_sign[i](j), p.dq[i](j), p.torque[i](j) - rigid, p.raw_torque[i](j) - rigid,
+                      p.sign[i](j)});
+    }
+  }
+  const auto m = static_cast<Eigen::Index>(rows.size());
+  Eigen::MatrixXd w(m, 2), w_raw(m, 2);
+  Eigen::VectorXd y(m), y_raw(m);
+  for (Eigen::Index i = 0; i < m; ++i) {
+    const auto& r = rows[static_cast<size_t>(i)];
+    w.row(i) << r[0], r[1];
+    w_raw.row(i) << r[4], r[1];
+    y(i) = r[2];
+    y_raw(i) = r[3];
+  }
+  const std::string n = std::to_string(j + 1);
+  DryFrictionFit out{solve_linear_least_squares(w, y, {"Fs" + n, "Fv" + n}, "low_speed motions, joint " + n)};
+  use_residuals(out.fit, y_raw - w_raw * out.fit.x);
+  return out;
+}
+
+/// Step 4: alpha, beta, delta, Fv1, Fv2 from the fast motions with Fs given.
+struct FastFit {
+  LinearLeastSquares fit;
+  Eigen::MatrixXd w;             ///< the regressor (filtered signals)
+  Eigen::VectorXd y;             ///< filtered torque minus Fs times the filtered sign (N m)
+  Eigen::MatrixXd sign_columns;  ///< the filtered sign(dq_j) of each row, column j: y = torque - S Fs
+  std::vector<int> joint_of_row;
+  InertialConstants inertia;
+};
+
+FastFit fit_fast_motions(const std::vector<Prepared>& prepared, const Vec2& fs, const DynamicSettings& s) {
+  std::vector<Eigen::Matrix<double, 1, 5>> rows;
+  std::vector<double> rhs, rhs_raw;
+  std::vector<Eigen::RowVector2d> signs;
+  FastFit out;
+  for (const auto& p : prepared) {
+    if (p.record->low_speed) continue;
+    for (size_t i = 0; i < p.q.size(); ++i) {
+      const double c2 = std::cos(p.q[i](1)), s2 = std::sin(p.q[i](1));
+      const Vec2& dq = p.dq[i];
+      const Vec2& ddq = p.ddq[i];
+      if (sign_above(dq(0), s.min_speed_rad_per_s) != 0) {
+        Eigen::Matrix<double, 1, 5> r;
+        r << ddq(0), c2 * (2 * ddq(0) + ddq(1)) - s2 * (2 * dq(0) * dq(1) + dq(1) * dq(1)), ddq(1), dq(0), 0.0;
+        rows.push_back(r);
+        rhs.push_back(p.torque[i](0) - fs(0) * p.filtered_sign[i](0));
+        rhs_raw.push_back(p.raw_torque[i](0) - fs(0) * p.sign[i](0));
+        signs.emplace_back(p.filtered_sign[i](0), 0.0);
+        out.joint_of_row.push_back(0);
+      }
+      if (sign_above(dq(1), s.min_speed_rad_per_s) != 0) {
+        Eigen::Matrix<double, 1, 5> r;
+        r << 0.0, c2 * ddq(0) + s2 * dq(0) * dq(0), ddq(0) + ddq(1), 0.0, dq(1);
+        rows.push_back(r);
+        rhs.push_back(p.torque[i](1) - fs(1) * p.filtered_sign[i](1));
+        rhs_raw.push_back(p.raw_torque[i](1) - fs(1) * p.sign[i](1));
+        signs.emplace_back(0.0, p.filtered_sign[i](1));
+        out.joint_of_row.push_back(1);
+      }
+    }
+  }
+  const auto m = static_cast<Eigen::Index>(rows.size());
+  out.w.resize(m, 5);
+  out.y.resize(m);
+  out.sign_columns.resize(m, 2);
+  Eigen::VectorXd y_raw(m);
+  for (Eigen::Index i = 0; i < m; ++i) {
+    out.w.row(i) = rows[static_cast<size_t>(i)];
+    out.y(i) = rhs[static_cast<size_t>(i)];
+    y_raw(i) = rhs_raw[static_cast<size_t>(i)];
+    out.sign_columns.row(i) = signs[static_cast<size_t>(i)];
+  }
+  const std::vector<std::string> names{"alpha_kg_m2", "beta_kg_m2", "delta_kg_m2", "Fv1_N_m_s_per_rad",
+                                       "Fv2_N_m_s_per_rad"};
+  out.fit = solve_linear_least_squares(out.w, out.y, names, "fast motions");
+  use_residuals(out.fit, y_raw - out.w * out.fit.x);
+  out.inertia = {out.fit.x(0), out.fit.x(1), out.fit.x(2)};
+  return out;
 }
 
 }  // namespace
@@ -99,83 +220,51 @@ DynamicIdentification identify_dynamics(const DynamicMeasurements& m, const Dyna
   std::vector<Prepared> prepared;
   for (const auto& r : m.motions) prepared.push_back(prepare(r, m.torque_constant_N_m_per_A, s, "motion " + std::to_string(r.id)));
 
+  // Two passes: the low-speed fit leaves out the inertial torque, which
+  // does not bias Fs by symmetry on rest-to-rest or periodic moves but
+  // dominates its residuals (sigma_Fs came out 7 to 8 times too large), so
+  // the second pass subtracts the first pass's inertial torque from the
+  // low-speed torques, and the fast fit then uses the second pass's Fs.
   DynamicIdentification out;
-  // Step 3: dry friction, joint by joint, from the low-speed motions.
+  DryFrictionFit dry[kJoints];
+  FastFit fast;
+  for (int pass = 0; pass < 2; ++pass) {
+    const InertialConstants* inertia = pass == 0 ? nullptr : &fast.inertia;
+    for (int j = 0; j < kJoints; ++j) dry[j] = fit_dry_friction(prepared, j, s, inertia);
+    fast = fit_fast_motions(prepared, Vec2(dry[0].fit.x(0), dry[1].fit.x(0)), s);
+  }
   for (int j = 0; j < kJoints; ++j) {
-    std::vector<std::array<double, 4>> rows;  // sign, dq, filtered torque, raw torque
-    for (const auto& p : prepared) {
-      if (!p.record->low_speed) continue;
-      for (size_t i = 0; i < p.q.size(); ++i) {
-        const double sg = sign_above(p.dq[i](j), s.min_speed_rad_per_s);
-        if (sg != 0) rows.push_back({sg, p.dq[i](j), p.torque[i](j), p.raw_torque[i](j)});
-      }
-    }
-    const std::string field = "low_speed motions, joint " + std::to_string(j + 1);
-    Eigen::MatrixXd w(static_cast<Eigen::Index>(rows.size()), 2);
-    Eigen::VectorXd y(static_cast<Eigen::Index>(rows.size())), y_raw(static_cast<Eigen::Index>(rows.size()));
-    for (size_t i = 0; i < rows.size(); ++i) {
-      w.row(static_cast<Eigen::Index>(i)) << rows[i][0], rows[i][1];
-      y(static_cast<Eigen::Index>(i)) = rows[i][2];
-      y_raw(static_cast<Eigen::Index>(i)) = rows[i][3];
-    }
     const std::string n = std::to_string(j + 1);
-    const auto fit = solve_linear_least_squares(w, y, {"Fs" + n, "Fv" + n}, field, &y_raw);
+    const auto& fit = dry[j].fit;
     out.dry_friction_N_m(j) = fit.x(0);
     out.dry_friction_estimates.push_back({"Fs" + n + "_N_m", fit.x(0), std::sqrt(fit.covariance(0, 0))});
     out.dry_friction_estimates.push_back(
         {"Fv" + n + "_low_speed_N_m_s_per_rad", fit.x(1), std::sqrt(fit.covariance(1, 1))});
   }
 
-  // Step 4: alpha, beta, delta, Fv1, Fv2 from the fast motions.
-  std::vector<Eigen::Matrix<double, 1, 5>> rows;
-  std::vector<double> rhs, rhs_raw;
-  std::vector<int> joint_of_row;
-  for (const auto& p : prepared) {
-    if (p.record->low_speed) continue;
-    for (size_t i = 0; i < p.q.size(); ++i) {
-      const double c2 = std::cos(p.q[i](1)), s2 = std::sin(p.q[i](1));
-      const Vec2& dq = p.dq[i];
-      const Vec2& ddq = p.ddq[i];
-      const double sg1 = sign_above(dq(0), s.min_speed_rad_per_s);
-      const double sg2 = sign_above(dq(1), s.min_speed_rad_per_s);
-      if (sg1 != 0) {
-        Eigen::Matrix<double, 1, 5> r;
-        r << ddq(0), c2 * (2 * ddq(0) + ddq(1)) - s2 * (2 * dq(0) * dq(1) + dq(1) * dq(1)), ddq(1), dq(0), 0.0;
-        rows.push_back(r);
-        rhs.push_back(p.torque[i](0) - out.dry_friction_N_m(0) * sg1);
-        rhs_raw.push_back(p.raw_torque[i](0) - out.dry_friction_N_m(0) * sg1);
-        joint_of_row.push_back(0);
-      }
-      if (sg2 != 0) {
-        Eigen::Matrix<double, 1, 5> r;
-        r << 0.0, c2 * ddq(0) + s2 * dq(0) * dq(0), ddq(0) + ddq(1), 0.0, dq(1);
-        rows.push_back(r);
-        rhs.push_back(p.torque[i](1) - out.dry_friction_N_m(1) * sg2);
-        rhs_raw.push_back(p.raw_torque[i](1) - out.dry_friction_N_m(1) * sg2);
-        joint_of_row.push_back(1);
-      }
-    }
-  }
+  // The fast fit holds Fs fixed at the low-speed estimates: x = P (y - S Fs)
+  // with P = (W^T W)^-1 W^T and S the filtered sign columns, so Fs's error
+  // moves x by -P S dFs; Fs comes from other motions (independent noise),
+  // so cov(x) = sigma^2 (W^T W)^-1 + (P S) cov(Fs) (P S)^T. Leaving the
+  // second term out made sigma_Fv 7 to 16 times too small.
+  const auto& fit = fast.fit;
+  const Eigen::MatrixXd ps = fit.normal_inverse * (fast.w.transpose() * fast.sign_columns);
+  Eigen::Matrix2d cov_fs = Eigen::Matrix2d::Zero();
+  for (int j = 0; j < kJoints; ++j) cov_fs(j, j) = dry[j].fit.covariance(0, 0);
+  const Eigen::MatrixXd covariance = fit.covariance + ps * cov_fs * ps.transpose();
   const std::vector<std::string> names{"alpha_kg_m2", "beta_kg_m2", "delta_kg_m2", "Fv1_N_m_s_per_rad",
                                        "Fv2_N_m_s_per_rad"};
-  Eigen::MatrixXd w(static_cast<Eigen::Index>(rows.size()), 5);
-  Eigen::VectorXd y(static_cast<Eigen::Index>(rows.size())), y_raw(static_cast<Eigen::Index>(rows.size()));
-  for (size_t i = 0; i < rows.size(); ++i) {
-    w.row(static_cast<Eigen::Index>(i)) = rows[i];
-    y(static_cast<Eigen::Index>(i)) = rhs[i];
-    y_raw(static_cast<Eigen::Index>(i)) = rhs_raw[i];
-  }
-  const auto fit = solve_linear_least_squares(w, y, names, "fast motions", &y_raw);
   for (size_t i = 0; i < names.size(); ++i) {
     const auto k = static_cast<Eigen::Index>(i);
-    out.estimates.push_back({names[i], fit.x(k), std::sqrt(fit.covariance(k, k))});
+    out.estimates.push_back({names[i], fit.x(k), std::sqrt(covariance(k, k))});
   }
-  out.inertia = {fit.x(0), fit.x(1), fit.x(2)};
+  const auto& joint_of_row = fast.joint_of_row;
+  out.inertia = fast.inertia;
   out.viscous_friction_N_m_s = {fit.x(3), fit.x(4)};
   out.condition_number = fit.condition_number;
-  out.equations = rows.size();
+  out.equations = joint_of_row.size();
   std::vector<double> r1, r2, all;
-  for (size_t i = 0; i < rows.size(); ++i) {
+  for (size_t i = 0; i < joint_of_row.size(); ++i) {
     const double r = fit.residuals(static_cast<Eigen::Index>(i));
     (joint_of_row[i] == 0 ? r1 : r2).push_back(r);
     all.push_back(r);
@@ -183,7 +272,7 @@ DynamicIdentification identify_dynamics(const DynamicMeasurements& m, const Dyna
   out.residual_joint1 = residual_statistics(r1);
   out.residual_joint2 = residual_statistics(r2);
   out.residual = residual_statistics(all);
-  const Eigen::VectorXd filtered = y - w * fit.x;
+  const Eigen::VectorXd filtered = fast.y - fast.w * fit.x;
   out.filtered_residual = residual_statistics(std::span<const double>(filtered.data(), static_cast<size_t>(filtered.size())));
 
   for (const auto& p : prepared) {

@@ -31,8 +31,7 @@ ResidualStatistics residual_statistics(std::span<const double> r) {
 }
 
 LinearLeastSquares solve_linear_least_squares(const Eigen::MatrixXd& w, const Eigen::VectorXd& y,
-                                              const std::vector<std::string>& names, const std::string& field,
-                                              const Eigen::VectorXd* sigma_data) {
+                                              const std::vector<std::string>& names, const std::string& field) {
   const auto m = w.rows();
   const auto n = w.cols();
   if (m < n + 1) {
@@ -62,12 +61,19 @@ LinearLeastSquares solve_linear_least_squares(const Eigen::MatrixXd& w, const Ei
   LinearLeastSquares r;
   const Eigen::VectorXd xs = svd.solve(y);
   r.x = scale.asDiagonal() * xs;
-  r.residuals = (sigma_data ? *sigma_data : y) - w * r.x;
-  r.sigma2 = r.residuals.squaredNorm() / static_cast<double>(m - n);
   const Eigen::MatrixXd vs = svd.matrixV() * s.cwiseInverse().asDiagonal();
-  r.covariance = r.sigma2 * scale.asDiagonal() * (vs * vs.transpose()) * scale.asDiagonal();
+  r.normal_inverse = scale.asDiagonal() * (vs * vs.transpose()) * scale.asDiagonal();
   r.condition_number = s(0) / s(n - 1);
+  use_residuals(r, y - w * r.x);
   return r;
+}
+
+void use_residuals(LinearLeastSquares& fit, Eigen::VectorXd residuals) {
+  const auto m = residuals.size();
+  const auto n = fit.x.size();
+  fit.residuals = std::move(residuals);
+  fit.sigma2 = fit.residuals.squaredNorm() / static_cast<double>(m - n);
+  fit.covariance = fit.sigma2 * fit.normal_inverse;
 }
 
 Eigen::MatrixXd covariance_from_jacobian(const Eigen::MatrixXd& jacobian, double sum_of_squares) {

@@ -1,5 +1,6 @@
 #include "flextune/identification/measurement_generator.hpp"
 
+#include <array>
 #include <cmath>
 #include <limits>
 #include <random>
@@ -117,6 +118,106 @@ DynamicMeasurements generate_dynamic(const DynamicGeneratorSettings& s) {
       }
       r.t_s.push_back(sample.t_s);
       r.q_rad.push_back(q);
+      r.current_A.push_back(current);
+    }
+    out.motions.push_back(std::move(r));
+  }
+  return out;
+}
+
+namespace {
+
+/// q(t) = offset + sum_k amplitude_k (1 - cos(2 pi cycles_k t / T))^2 / 4
+/// for t in [0, T], the offset outside: whole cycles, so the joint starts
+/// and ends at rest where it began, with zero acceleration and jerk there
+/// (the torque has no step above the filter's band but the Coulomb steps at
+/// reversals). Each term swings by amplitude_k (rad).
+struct CosineMove {
+  struct Term {
+    double amplitude_rad;
+    int cycles;
+  };
+  double offset_rad = 0;
+  std::vector<Term> terms;
+
+  /// q, dq, ddq at t (rad, rad/s, rad/s^2) for a move of `duration_s`.
+  [[nodiscard]] Vec3 at(double t, double duration_s) const {
+    Vec3 out(offset_rad, 0, 0);
+    if (t <= 0 || t >= duration_s) return out;
+    for (const Term& k : terms) {
+      const double w = 2 * kPi * k.cycles / duration_s, c = std::cos(w * t), sn = std::sin(w * t);
+      out += k.amplitude_rad * Vec3((1 - c) * (1 - c) / 4, w * (1 - c) * sn / 2, w * w * (sn * sn + (1 - c) * c) / 2);
+    }
+    return out;
+  }
+};
+
+struct PrescribedMotion {
+  std::array<CosineMove, 2> joints;
+  double duration_s;
+  bool low_speed;
+};
+
+/// Rest logged before and after each move (s): the filter's edges then see a
+/// joint at rest, as in a real log.
+constexpr double kRest_s = 0.3;
+
+}  // namespace
+
+DynamicMeasurements generate_dynamic_rigid(const RigidDynamicGeneratorSettings& s) {
+  IssueCollector issues;
+  for (int j = 0; j < kJoints; ++j) {
+    issues.check_range("torque_constant_N_m_per_A[" + std::to_string(j) + "]", s.torque_constant_N_m_per_A(j), 0.0,
+                       1e6, false, true);
+  }
+  issues.check_range("current_noise_A", s.current_noise_A, 0.0, 1e3);
+  issues.check_range("encoder_resolution_rad", s.encoder_resolution_rad, 0.0, 0.1);
+  issues.check_range("sample_period_s", s.sample_period_s, 1e-5, 0.1);
+  issues.check_range("low_speed_duration_s", s.low_speed_duration_s, 1.0, 1000.0);
+  issues.check_range("fast_duration_s", s.fast_duration_s, 1.0, 1000.0);
+  issues.throw_if_any();
+
+  // Low speed: 2 cycles of 0.3 rad, peak speed 0.3 (2 pi 2 / T) 0.65
+  // (0.31 rad/s for T = 8 s); reversals at a quarter and three quarters of T
+  // at 0.3 (4 pi / T)^2 (0.74 rad/s^2) and at half T through a stop.
+  // Fast: both joints, 1 to 3 cycles in T (up to about 2 rad/s, content
+  // below 2 Hz: the central differences' bias on the inertia grows as
+  // (2 pi f h)^2, docs/identification.md).
+  const std::vector<PrescribedMotion> motions{
+      {{CosineMove{0.7, {{0.3, 2}}}, CosineMove{0.5, {}}}, s.low_speed_duration_s, true},
+      {{CosineMove{0.7, {}}, CosineMove{-0.2, {{0.3, 2}}}}, s.low_speed_duration_s, true},
+      {{CosineMove{0.3, {{0.8, 1}, {0.3, 3}}}, CosineMove{0.4, {{-0.9, 2}, {0.25, 3}}}}, s.fast_duration_s, false},
+      {{CosineMove{1.2, {{-0.7, 2}, {0.3, 3}}}, CosineMove{-0.5, {{0.8, 1}, {-0.3, 3}}}}, s.fast_duration_s, false},
+  };
+  std::mt19937_64 rng(s.seed);
+  std::normal_distribution<double> noise(0.0, 1.0);
+  DynamicMeasurements out;
+  out.torque_constant_N_m_per_A = s.torque_constant_N_m_per_A;
+  for (size_t m = 0; m < motions.size(); ++m) {
+    MotionRecord r;
+    r.id = static_cast<int>(m);
+    r.low_speed = motions[m].low_speed;
+    const double duration = motions[m].duration_s;
+    const auto samples = static_cast<size_t>(std::llround((duration + 2 * kRest_s) / s.sample_period_s)) + 1;
+    for (size_t i = 0; i < samples; ++i) {
+      const double t = static_cast<double>(i) * s.sample_period_s;
+      Vec2 q, dq, ddq;
+      for (int j = 0; j < kJoints; ++j) {
+        const Vec3 x = motions[m].joints[static_cast<size_t>(j)].at(t - kRest_s, duration);
+        q(j) = x(0);
+        dq(j) = x(1);
+        ddq(j) = x(2);
+      }
+      // min_speed 0: the true sign of the exact speed (a joint at rest has none).
+      const Vec2 torque = rigid_model_torque(s.inertia, s.dry_friction_N_m, s.viscous_friction_N_m_s, q, dq, ddq, 0.0);
+      Vec2 logged_q, current;
+      for (int j = 0; j < kJoints; ++j) {
+        const double res = s.encoder_resolution_rad;
+        logged_q(j) = res > 0 ? std::round(q(j) / res) * res : q(j);
+        current(j) = torque(j) / s.torque_constant_N_m_per_A(j) + s.current_noise_A * noise(rng);
+      }
+      r.t_s.push_back(t);
+      r.q_rad.push_back(logged_q);
       r.current_A.push_back(current);
     }
     out.motions.push_back(std::move(r));

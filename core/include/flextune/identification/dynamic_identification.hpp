@@ -7,20 +7,31 @@
 //     low-pass (so both sides of eq. 2 see the same filter), then speeds and
 //     accelerations by central differences;
 //  3. dry friction from the low-speed motions, joint by joint:
-//     Gamma_j = Fs_j sign(dq_j) + Fv_j dq_j (inertial terms neglected);
+//     Gamma_j = Fs_j F(sign(dq_j)) + Fv_j dq_j, with F(sign) the sign passed
+//     through the same filter as the torque (the filtered torque holds the
+//     filtered Coulomb step: against the plain sign, Fs came back biased
+//     wherever a motion reverses);
 //  4. the remaining parameters by linear least squares on eq. 2's regressor
 //     form over the fast motions, with Fs known:
-//       Gamma_1 - Fs1 sign(dq1) = alpha ddq1 + beta (cos q2 (2 ddq1 + ddq2)
+//       Gamma_1 - Fs1 F(sign(dq1)) = alpha ddq1 + beta (cos q2 (2 ddq1 + ddq2)
 //                                 - sin q2 (2 dq1 dq2 + dq2^2)) + delta ddq2 + Fv1 dq1
-//       Gamma_2 - Fs2 sign(dq2) = beta (cos q2 ddq1 + sin q2 dq1^2)
+//       Gamma_2 - Fs2 F(sign(dq2)) = beta (cos q2 ddq1 + sin q2 dq1^2)
 //                                 + delta (ddq1 + ddq2) + Fv2 dq2
 //     (alpha, beta, delta as in dynamics.hpp: the Lagrange model has 3
-//     inertial base parameters, not the 6 of m1 m2 Lc1 Lc2 I1 I2).
+//     inertial base parameters, not the 6 of m1 m2 Lc1 Lc2 I1 I2);
+//  5. steps 3 and 4 once more, step 3 with step 4's inertial torque taken
+//     off the low-speed torques: step 3 neglects it, which biases nothing on
+//     symmetric moves but filled its residuals (sigma_Fs 7 to 8 times too large).
 // The fits use the filtered torques, but sigma^2 = ||r||^2 / (m - n) takes
-// the residuals of the unfiltered torques: the filter narrows the noise's
-// band, so filtered residuals are correlated over ~fs / (2 fc) samples and
-// would understate the scatter of the estimates several times over (a
-// smooth regressor passes the filter, so W' (filtered noise) ~ W' (noise)).
+// the residuals of the unfiltered torques (against the unfiltered sign):
+// the filter narrows the noise's band, so filtered residuals are correlated
+// over ~fs / (2 fc) samples and would understate the scatter of the
+// estimates several times over (a smooth regressor passes the filter, so
+// W' (filtered noise) ~ W' (noise)). Torque content above the cut-off that
+// eq. 2 cannot follow (a step in acceleration, a joint's mode) counts as
+// noise there, so sigma is then on the safe side. The step-4 covariance adds
+// the error of the Fs it holds fixed: cov = sigma^2 (W'W)^-1 + P S cov(Fs)
+// S' P' with P = (W'W)^-1 W' and S the F(sign) columns.
 // Samples where a joint moves slower than `min_speed_rad_per_s` are left out
 // of that joint's equation: there sign(dq) is undefined and the friction is
 // static (any torque below Fs).
@@ -42,6 +53,9 @@ struct MotionRecord {
   std::vector<double> t_s;         ///< sample times (s), uniform
   std::vector<Vec2> q_rad;         ///< encoder angles (rad)
   std::vector<Vec2> current_A;     ///< motor currents (A)
+  /// The file line of each sample (1-based), when read from a file: errors
+  /// about a sample then name its line. Empty otherwise.
+  std::vector<size_t> line;
 };
 
 struct DynamicMeasurements {
@@ -70,9 +84,10 @@ struct DynamicIdentification {
   InertialConstants inertia;
   Vec2 dry_friction_N_m = Vec2::Zero();
   Vec2 viscous_friction_N_m_s = Vec2::Zero();
-  /// Step 3 per joint: Fs_j and the low-speed Fv_j (reported, not used).
+  /// Step 3 (second pass) per joint: Fs_j and the low-speed Fv_j (reported, not used).
   std::vector<Estimate> dry_friction_estimates;
-  /// Step 4: alpha_kg_m2, beta_kg_m2, delta_kg_m2, Fv1_N_m_s_per_rad, Fv2_N_m_s_per_rad.
+  /// Step 4 (second pass): alpha_kg_m2, beta_kg_m2, delta_kg_m2, Fv1_N_m_s_per_rad,
+  /// Fv2_N_m_s_per_rad; sigma includes Fs's error.
   std::vector<Estimate> estimates;
   double condition_number = 0;   ///< of the step-4 regressor with unit-norm columns
   size_t equations = 0;          ///< rows of the step-4 regressor

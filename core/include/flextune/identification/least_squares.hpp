@@ -36,6 +36,7 @@ ResidualStatistics residual_statistics(std::span<const double> residuals);
 struct LinearLeastSquares {
   Eigen::VectorXd x;
   Eigen::MatrixXd covariance;  ///< sigma^2 (W^T W)^-1
+  Eigen::MatrixXd normal_inverse;  ///< (W^T W)^-1: the covariance per unit sigma^2
   Eigen::VectorXd residuals;   ///< y - W x
   double sigma2 = 0;           ///< ||r||^2 / (m - n)
   double condition_number = 0; ///< of W with unit-norm columns (ratio of extreme singular values)
@@ -44,12 +45,14 @@ struct LinearLeastSquares {
 /// Solves by SVD. Throws ValidationError naming `field` when W has fewer
 /// rows than columns plus one, or is rank deficient (relative singular value
 /// below 1e-10): the data do not excite every parameter in `names`.
-/// `sigma_data`, when given, is the right-hand side whose residuals
-/// sigma_data - W x set sigma^2 (and `residuals`) instead of y's: the
-/// unfiltered torques, when y is low-pass filtered (see dynamic_identification.hpp).
 LinearLeastSquares solve_linear_least_squares(const Eigen::MatrixXd& w, const Eigen::VectorXd& y,
-                                              const std::vector<std::string>& names, const std::string& field,
-                                              const Eigen::VectorXd* sigma_data = nullptr);
+                                              const std::vector<std::string>& names, const std::string& field);
+
+/// Sets `residuals`, sigma^2 = ||r||^2 / (m - n) and the covariance from
+/// other residuals than y - W x: those of the unfiltered torques against an
+/// unfiltered model, when y and W are low-pass filtered (see
+/// dynamic_identification.hpp). `residuals` has one entry per row of W.
+void use_residuals(LinearLeastSquares& fit, Eigen::VectorXd residuals);
 
 /// sigma^2 (J^T J)^-1 for a Jacobian J of m residuals in n parameters.
 Eigen::MatrixXd covariance_from_jacobian(const Eigen::MatrixXd& jacobian, double sum_of_squares);

@@ -58,6 +58,34 @@ struct DynamicGeneratorSettings {
 /// the same at the robot's limits, then both joints together both ways.
 DynamicMeasurements generate_dynamic(const DynamicGeneratorSettings& settings);
 
+/// Eq. 2 itself (rigid arm, Coulomb + viscous friction) evaluated along
+/// prescribed rest-to-rest moves: no simulator, no flexibility, no controller, so
+/// the logged data differ from eq. 2 only by the stated noise and the
+/// encoder's quantisation. For the statistical round trip (many seeds in
+/// seconds) and for motions that reverse at low speed, which the simulated
+/// moves of generate_dynamic (rest to rest, one way) never do.
+struct RigidDynamicGeneratorSettings {
+  InertialConstants inertia{1.435051, 0.453392, 0.526381};  ///< true alpha, beta, delta (kg m^2): the paper's robot
+  Vec2 dry_friction_N_m{2.73, 3.61};           ///< true Fs (N m)
+  Vec2 viscous_friction_N_m_s{23.12, 8.915};   ///< true Fv (N m s/rad)
+  Vec2 torque_constant_N_m_per_A{5.0, 2.5};    ///< K_j of eq. 5 (N m/A)
+  double current_noise_A = 0.01;               ///< standard deviation of each current sample (A)
+  double encoder_resolution_rad = 2 * 3.14159265358979323846 / 1048576.0;  ///< 2^-20 rev
+  double sample_period_s = 2e-3;               ///< logging period (s)
+  double low_speed_duration_s = 8;             ///< each low-speed move (s)
+  double fast_duration_s = 4;                  ///< each fast move (s)
+  std::uint64_t seed = 1;
+};
+
+/// Four motions, each from rest to rest (zero speed, acceleration and jerk
+/// at both ends) with 0.3 s at rest before and after: joint 1 alone then
+/// joint 2 alone, two cycles of 0.3 (1 - cos)^2 / 4 rad (peak speed
+/// 0.31 rad/s for 8 s, three reversals), the other joint at rest; then two
+/// fast motions of both joints together, sums of such terms of 1 to 3
+/// cycles (speeds up to about 2 rad/s). The torque's sign(dq) is that of
+/// the exact speed (0 at rest).
+DynamicMeasurements generate_dynamic_rigid(const RigidDynamicGeneratorSettings& settings);
+
 struct ModalGeneratorSettings {
   RobotParameters robot;                      ///< the truth
   std::vector<double> q2_rad{0.0, 0.7853981633974483, 1.5707963267948966};  ///< Table 1's configurations
