@@ -1,6 +1,8 @@
 #include "flextune/identification/modal_identification.hpp"
 
+#include <algorithm>
 #include <cmath>
+#include <string>
 #include <limits>
 
 #include <unsupported/Eigen/NonLinearOptimization>
@@ -49,6 +51,14 @@ struct FrequencyResiduals {
 
 }  // namespace
 
+/// The configurations as eq. 4 sees them: cos q2 of each row (A depends on
+/// q2 only through it, so q2 and -q2 are one configuration).
+std::vector<double> configuration_cosines(const std::vector<MeasuredModes>& modes) {
+  std::vector<double> c;
+  for (const auto& m : modes) c.push_back(std::cos(m.q2_rad));
+  return c;
+}
+
 ModalIdentification identify_modal(const std::vector<MeasuredModes>& modes, const InertialConstants& inertia) {
   IssueCollector issues;
   if (modes.size() < 2) {
@@ -71,42 +81,115 @@ ModalIdentification identify_modal(const std::vector<MeasuredModes>& modes, cons
       }
     }
   }
+  if (modes.size() >= 2) {
+    // One configuration's two frequencies are met by two stiffness pairs
+    // (the modes' roles traded); only a second, different A(q2) tells them apart.
+    const auto c = configuration_cosines(modes);
+    const auto [lo, hi] = std::minmax_element(c.begin(), c.end());
+    if (std::isfinite(*lo) && std::isfinite(*hi) && !(*hi - *lo >= kMinConfigurationSeparation)) {
+      const auto deg = [&](const double* p) { return format_number(modes[static_cast<size_t>(p - c.data())].q2_rad / kDegToRad); };
+      issues.add("modes", std::to_string(modes.size()) + " rows with cos q2 from " + format_number(*lo) + " (q2 = " +
+                              deg(&*lo) + " deg) to " + format_number(*hi) + " (q2 = " + deg(&*hi) + " deg)",
+                 "needs 2 configurations whose cos q2 differ by at least " + format_number(kMinConfigurationSeparation) +
+                     " (e.g. q2 = 0 and " + format_number(std::acos(1 - kMinConfigurationSeparation) / kDegToRad) +
+                     " deg): at one configuration two stiffness pairs give the same frequencies");
+    }
+  }
   issues.throw_if_any();
 
   FrequencyResiduals residuals{&modes, inertia};
   Eigen::VectorXd f(residuals.values());
-  // Start: the best point of a grid over 10 .. 1e9 N m/rad per joint, 8 points a decade.
-  Eigen::VectorXd best(2);
-  double best_cost = std::numeric_limits<double>::infinity();
-  for (int a = 0; a <= 64; ++a) {
-    for (int b = 0; b <= 64; ++b) {
-      Eigen::VectorXd x(2);
-      x << std::log(10.0) * (1 + a / 8.0), std::log(10.0) * (1 + b / 8.0);
-      residuals(x, f);
-      if (f.squaredNorm() < best_cost) {
-        best_cost = f.squaredNorm();
-        best = x;
-      }
+  // Starts: every local minimum of a grid over 10 .. 1e9 N m/rad per joint,
+  // 8 points a decade; each refined by Levenberg-Marquardt. The best is the
+  // answer; another nearly as good makes the answer ambiguous (a warning).
+  constexpr int kGrid = 65;
+  const auto grid_x = [](int a, int b) {
+    Eigen::VectorXd x(2);
+    x << std::log(10.0) * (1 + a / 8.0), std::log(10.0) * (1 + b / 8.0);
+    return x;
+  };
+  std::vector<double> cost(kGrid * kGrid);
+  for (int a = 0; a < kGrid; ++a) {
+    for (int b = 0; b < kGrid; ++b) {
+      residuals(grid_x(a, b), f);
+      cost[static_cast<size_t>(a * kGrid + b)] = f.allFinite() ? f.squaredNorm() : std::numeric_limits<double>::infinity();
     }
   }
-  Eigen::LevenbergMarquardt<FrequencyResiduals> lm(residuals);
-  lm.parameters.xtol = 1e-14;
-  lm.parameters.ftol = 1e-14;
-  lm.parameters.maxfev = 2000;
-  Eigen::VectorXd x = best;
-  lm.minimize(x);
-  if (!x.allFinite()) throw ValidationError("modes", std::to_string(modes.size()) + " rows", "the stiffness fit failed");
+  struct Minimum {
+    Eigen::VectorXd x;
+    double cost;
+    int evaluations;
+  };
+  std::vector<Minimum> minima;
+  for (int a = 0; a < kGrid; ++a) {
+    for (int b = 0; b < kGrid; ++b) {
+      const double here = cost[static_cast<size_t>(a * kGrid + b)];
+      if (!std::isfinite(here)) continue;
+      bool lowest = true;
+      for (int da = -1; da <= 1 && lowest; ++da) {
+        for (int db = -1; db <= 1; ++db) {
+          const int na = a + da, nb = b + db;
+          if ((da == 0 && db == 0) || na < 0 || nb < 0 || na >= kGrid || nb >= kGrid) continue;
+          if (cost[static_cast<size_t>(na * kGrid + nb)] < here) {
+            lowest = false;
+            break;
+          }
+        }
+      }
+      if (!lowest) continue;
+      Eigen::LevenbergMarquardt<FrequencyResiduals> lm(residuals);
+      lm.parameters.xtol = 1e-14;
+      lm.parameters.ftol = 1e-14;
+      lm.parameters.maxfev = 2000;
+      Eigen::VectorXd x = grid_x(a, b);
+      lm.minimize(x);
+      if (!x.allFinite()) continue;
+      residuals(x, f);
+      if (!f.allFinite()) continue;
+      // The same minimum reached from two grid points: keep one (1e-4 in ln k is 0.01 % of k).
+      bool seen = false;
+      for (const auto& m : minima) seen = seen || (m.x - x).cwiseAbs().maxCoeff() < 1e-4;
+      if (!seen) minima.push_back({x, f.squaredNorm(), static_cast<int>(lm.nfev)});
+    }
+  }
+  if (minima.empty()) throw ValidationError("modes", std::to_string(modes.size()) + " rows", "the stiffness fit failed");
+  std::sort(minima.begin(), minima.end(), [](const Minimum& l, const Minimum& r) { return l.cost < r.cost; });
+  const Eigen::VectorXd x = minima.front().x;
 
   ModalIdentification out;
-  out.evaluations = static_cast<int>(lm.nfev);
+  for (const auto& m : minima) out.evaluations += m.evaluations;
   residuals(x, f);
   Eigen::MatrixXd jac(residuals.values(), 2);
   residuals.df(x, jac);
   const Vec2 k(std::exp(x(0)), std::exp(x(1)));
   // Covariance in ln k, then sigma_k = k sigma_ln k (first order).
-  const Eigen::MatrixXd cov = covariance_from_jacobian(jac, f.squaredNorm());
+  const double best_cost = f.squaredNorm();
+  const Eigen::MatrixXd cov = covariance_from_jacobian(jac, best_cost);
   out.k1 = {"k1_N_m_per_rad", k(0), k(0) * std::sqrt(std::max(0.0, cov(0, 0)))};
   out.k2 = {"k2_N_m_per_rad", k(1), k(1) * std::sqrt(std::max(0.0, cov(1, 1)))};
+  // J's columns are d f / d ln k (Hz per relative change of k): already on one scale.
+  const Eigen::JacobiSVD<Eigen::MatrixXd> svd(jac);
+  out.condition_number = svd.singularValues()(0) / std::max(svd.singularValues()(1), 1e-300);
+  if (out.condition_number > kMaxConditionNumber) {
+    out.warnings.push_back("the fit is ill-conditioned (condition number " + format_number(out.condition_number) +
+                           ", above " + format_number(kMaxConditionNumber) +
+                           "): the configurations hardly separate k1 from k2, so a small error in a frequency "
+                           "moves them far; measure at q2 further apart (0 and 90 deg)");
+  }
+  // sigma^2 = best cost / (m - n), as for the covariance; an alternative
+  // minimum within 9 sigma^2 of the best cost (3 sigma on one parameter) is
+  // one the data cannot tell from the answer.
+  const double dof = static_cast<double>(f.size() - 2);
+  const double sigma2 = dof > 0 ? best_cost / dof : 0.0;
+  for (size_t i = 1; i < minima.size(); ++i) {
+    if (minima[i].cost - best_cost <= kAmbiguityCostSigmas2 * sigma2) {
+      const Vec2 k_alt(std::exp(minima[i].x(0)), std::exp(minima[i].x(1)));
+      out.warnings.push_back("the data have two answers: k1 = " + format_number(k_alt(0)) + ", k2 = " +
+                             format_number(k_alt(1)) + " N m/rad fits them nearly as well (sum of squares " +
+                             format_number(minima[i].cost) + " against " + format_number(best_cost) +
+                             " Hz^2 for the answer); measure at q2 further apart (0 and 90 deg)");
+    }
+  }
   std::vector<double> r;
   for (size_t row = 0; row < modes.size(); ++row) {
     ModalFitRow fr;
