@@ -4,6 +4,7 @@
 add_executable(flextune_identification_tests
   test_butterworth.cpp
   test_fits.cpp
+  test_refused_data.cpp
   test_dynamic_statistics.cpp
   test_round_trip.cpp
 )

@@ -1,6 +1,8 @@
 #include "flextune/identification/geometric_identification.hpp"
 
+#include <algorithm>
 #include <cmath>
+#include <string>
 
 #include "flextune/errors.hpp"
 #include "flextune/kinematics.hpp"
@@ -28,6 +30,43 @@ double turning_sense(const std::vector<Vec2>& uv, const std::vector<TrackerPoint
     sum += turned * (points[i].q_rad(0) - points[i - 1].q_rad(0));
   }
   return sum >= 0 ? 1.0 : -1.0;
+}
+
+/// Checks that a circle's angle columns say what its set claims: joint
+/// `fixed` held still, joint `moving` turned, by as much as the tool turned
+/// about the fitted centre. Tolerances in geometric_identification.hpp.
+void check_circle_angles(const std::vector<TrackerPoint>& points, const std::vector<Vec2>& uv, const Vec2& centre,
+                         const std::string& set, int fixed, int moving, IssueCollector& issues) {
+  const auto column = [&](int j) { return set + ".q" + std::to_string(j + 1) + "_rad"; };
+  double lo = points.front().q_rad(fixed), hi = lo;
+  for (const auto& p : points) {
+    lo = std::min(lo, p.q_rad(fixed));
+    hi = std::max(hi, p.q_rad(fixed));
+  }
+  if (hi - lo > kMaxFixedJointSpread_rad) {
+    issues.add(column(fixed),
+               "spread " + format_number(hi - lo) + " rad (" + format_number(lo) + " to " + format_number(hi) + ")",
+               "the fixed joint must stay within " + format_number(kMaxFixedJointSpread_rad) + " rad on " + set);
+  }
+  const double span = points.back().q_rad(moving) - points.front().q_rad(moving);
+  if (!(std::abs(span) >= kMinMovingJointSpan_rad)) {
+    issues.add(column(moving), "span " + format_number(span) + " rad from the first point to the last",
+               "the moving joint must turn by at least " + format_number(kMinMovingJointSpan_rad) + " rad on " + set);
+    return;
+  }
+  double turned = 0;  // about the fitted centre, first point to last (rad)
+  for (size_t i = 1; i < uv.size(); ++i) {
+    const Vec2 a = uv[i - 1] - centre, b = uv[i] - centre;
+    turned += std::atan2(cross2(a, b), a.dot(b));
+  }
+  const double tolerance = kTurnedAngleTolerance_rad + kTurnedAngleTolerance_fraction * std::abs(span);
+  if (std::abs(std::abs(turned) - std::abs(span)) > tolerance) {
+    issues.add(column(moving), "span " + format_number(span) + " rad",
+               "must match the angle the tool turned about the fitted centre, " + format_number(std::abs(turned)) +
+                   " rad, within " + format_number(tolerance) + " rad (" +
+                   format_number(kTurnedAngleTolerance_rad) + " rad + " +
+                   format_number(100 * kTurnedAngleTolerance_fraction) + " %)");
+  }
 }
 
 }  // namespace
@@ -60,6 +99,9 @@ GeometricIdentification identify_geometry(const GeometricMeasurements& m) {
   }
   const auto uv2 = projected(g.plane, m.q2_circle);
   g.q2_circle = fit_circle(uv2, "q2_circle");
+  check_circle_angles(m.q1_circle, uv1, g.q1_circle.centre_m, "q1_circle", 1, 0, issues);
+  check_circle_angles(m.q2_circle, uv2, g.q2_circle.centre_m, "q2_circle", 0, 1, issues);
+  issues.throw_if_any();
 
   const Vec2 d = g.q2_circle.centre_m - g.q1_circle.centre_m;
   const double l1 = d.norm();

@@ -45,7 +45,7 @@ GeometricMeasurements generate_geometric(const GeometricGeneratorSettings& s) {
   GeometricMeasurements m;
   for (int i = 0; i < s.q1_points; ++i) {
     const double q1 = s.q1_from_rad + (s.q1_to_rad - s.q1_from_rad) * i / (s.q1_points - 1);
-    m.q1_circle.push_back(measure({q1, s.q2_fixed_rad}));
+    m.q1_circle.push_back(measure({q1, s.q2_fixed_rad + s.q2_drift_rad * i / (s.q1_points - 1)}));
   }
   for (int i = 0; i < s.q2_points; ++i) {
     const double q2 = s.q2_from_rad + (s.q2_to_rad - s.q2_from_rad) * i / (s.q2_points - 1);

@@ -50,8 +50,28 @@ struct GeometricIdentification {
   std::vector<double> circle_point_errors_m;
 };
 
+/// The angle columns of a circle must say what its set claims (a q1 circle
+/// whose q2 drifted by 0.05 rad gave L1 8 sigma off; a constant q1 column
+/// would be read as no motion at all by the frame fit):
+///  - the fixed joint's spread (max - min) at most kMaxFixedJointSpread_rad:
+///    a servo holds a joint within a few encoder counts (2^20 a turn:
+///    6e-6 rad), and a drift of 1e-3 rad moves L1 by -0.18 of its sigma on
+///    the paper's arcs (mean over 100 seeds, tests/identification/test_refused_data.cpp);
+///  - the moving joint's span (last point minus first) at least
+///    kMinMovingJointSpan_rad: a shorter arc does not fix a centre;
+///  - that span equal, within kTurnedAngleTolerance_rad +
+///    kTurnedAngleTolerance_fraction of it, to the angle the tool turned
+///    about the fitted centre: the encoder and the tracker must see the same
+///    motion (angles logged in degrees, a wrong set or a slipped tool
+///    break it; tracker noise on the paper's arcs does not).
+inline constexpr double kMaxFixedJointSpread_rad = 1e-3;
+inline constexpr double kMinMovingJointSpan_rad = 0.1;  // 5.7 deg
+inline constexpr double kTurnedAngleTolerance_rad = 0.01;
+inline constexpr double kTurnedAngleTolerance_fraction = 0.05;
+
 /// Throws ValidationError naming "q1_circle", "q2_circle" or "validation"
-/// when a set is too small or degenerate.
+/// when a set is too small or degenerate, or (naming the column, e.g.
+/// "q1_circle.q2_rad") when its angles break the rules above.
 GeometricIdentification identify_geometry(const GeometricMeasurements& measurements);
 
 /// Where eq. 1 puts the tool for angles q, in the tracker frame (m).

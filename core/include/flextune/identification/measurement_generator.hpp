@@ -40,6 +40,9 @@ struct GeometricGeneratorSettings {
   int q2_points = 14;
   double q2_from_rad = 0.2, q2_to_rad = 0.8981;  ///< 40 deg
   double q1_fixed_rad = 0.3;
+  /// q2 drifting during the q1 circle, linearly from q2_fixed_rad to
+  /// q2_fixed_rad + this (rad): a joint that did not hold. 0 by default.
+  double q2_drift_rad = 0;
   int validation_points = 5;  ///< uniform in q1 in [-1.5, 1.5], q2 in [-2, 2] rad
 };
 
