@@ -38,15 +38,18 @@ TEST(DynamicStatistics, StandardDeviationsMatchTheScatterOverFortySeeds) {
   // The cut-off is 40 Hz, not the default 10 Hz: this arm is rigid (no
   // 20 Hz mode to remove), and a low cut-off biases the inertial constants
   // by itself (the torque's harmonics from cos q2 and dq^2 are attenuated,
-  // the regressor's are not: +0.49, -0.70, +0.40 % at 3 Hz, about +0.1 %
-  // at 10 Hz, 0.01 to 0.02 % at 40 Hz on these moves without noise), and
+  // the regressor's are not: +0.40, -0.61, +0.32 % at 3 Hz, +0.085,
+  // -0.075, +0.070 % at 10 Hz, below 0.013 % at 40 Hz on these moves
+  // without noise), and
   // that bias is not what this test is about.
   constexpr int kSeeds = 40;
-  // Current noise 0.03 A (0.15 and 0.075 N m): with less, the residuals'
-  // part that is not noise (the Coulomb steps sampled against an estimated
-  // sign, the filter on the non-linear terms) is a larger share of sigma^2
-  // and sigma comes out up to 1.5 times the scatter on joint 2 (0.01 A:
-  // z sd 0.61 for delta, 0.67 for Fv2).
+  // Current noise 0.03 A (0.15 and 0.075 N m), not the generator's 0.01 A:
+  // at 40 Hz the encoder's quantisation, differentiated twice, is an error
+  // in the regressor's accelerations that enters the residuals (so sigma)
+  // more than the estimates; with 0.01 A it is a larger share of sigma^2 and
+  // z sd falls to 0.61 for delta and 0.67 for Fv2 (0.78 and 0.75 without
+  // quantisation). Seeds 1 to 40 also sit on the low side for joint 2: at
+  // 10 Hz and 0.01 A, seeds 41 to 160 give Fv2 sd 0.84 to 0.88.
   DynamicSettings settings;
   settings.cutoff_Hz = 40;
   RigidDynamicGeneratorSettings g;
@@ -86,10 +89,10 @@ TEST(DynamicStatistics, DryFrictionUnbiasedOnReversingLowSpeedMotions) {
     const double fs = id.dry_friction_estimates[static_cast<size_t>(2 * j)].value;
     const double bias = fs / g.dry_friction_N_m(j) - 1;
     std::printf("Fs%d = %.6f (true %.6f): %+.4f %%\n", j + 1, fs, g.dry_friction_N_m(j), 100 * bias);
-    EXPECT_LT(std::abs(bias), 1e-4) << "joint " << j + 1;  // measured: -0.0008 %, -0.0004 %
+    EXPECT_LT(std::abs(bias), 1e-4) << "joint " << j + 1;  // measured: -0.0006 %, -0.0003 %
   }
   // The rest at the default 10 Hz: the inertial constants carry the
-  // filter's own bias on the non-linear terms (about 0.1 %, see the test
+  // filter's own bias on the non-linear terms (0.07 to 0.085 %, see the test
   // above), the viscous friction almost none.
   for (size_t i = 0; i < 5; ++i) {
     const double bias = id.estimates[i].value / truth(g)[i] - 1;

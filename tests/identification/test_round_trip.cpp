@@ -176,7 +176,7 @@ TEST(RoundTrip, DynamicNearlyRigidRobotWithinThreeSigma) {
 TEST(RoundTrip, DynamicFlexibilityBiasesTheInertiaSlightly) {
   // On the paper's flexible robot eq. 2 is written with the motor angle q
   // while the links move with qe: the inertial constants come back a little
-  // high (0.13 to 0.21 % on seed 1, several of their sigmas), the friction
+  // high (0.15 to 0.19 % on seed 1, several of their sigmas), the friction
   // within 3 sigma. The 0.3 % bound is that measured bias with a margin, not
   // a noise figure: it catches a change in the pipeline. The bias is the
   // joints' doing: 100 times stiffer joints remove nine tenths of it.

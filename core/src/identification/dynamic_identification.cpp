@@ -18,7 +18,9 @@ struct Prepared {
   /// sign(dq) (-1, 0, 1), and the same passed through the filter that the
   /// torque passed: the filtered torque holds Fs times the filtered sign,
   /// which differs from Fs sign(dq) for a few filter lengths around a
-  /// reversal (a bias of +0.4 % on Fs when fitted against the plain sign).
+  /// reversal (fitted against the plain sign, Fs came back 0.16 % low on
+  /// generate_dynamic_rigid's reversing moves, 0.4 to 0.5 % high in issue
+  /// 13's data).
   std::vector<Vec2> sign, filtered_sign;
 };
 
@@ -81,7 +83,7 @@ Prepared prepare(const MotionRecord& r, const Vec2& k, const DynamicSettings& s,
     const auto dq = derivative(qf, h);
     const auto ddq = derivative(dq, h);
     std::vector<double> sg(n);
-    for (size_t i = 0; i < n; ++i) sg[i] = sign_above(dq[i], 0.0);
+    for (size_t i = 0; i < n; ++i) sg[i] = sign_above(dq[i], s.rest_speed_rad_per_s);
     const auto sgf = filtfilt(filter, sg);
     for (size_t i = 0; i < n; ++i) {
       p.sign[i](j) = sg[i];
@@ -96,21 +98,20 @@ Prepared prepare(const MotionRecord& r, const Vec2& k, const DynamicSettings& s,
   return p;
 }
 
-/// Step 3 for one joint: Fs_j, Fv_j from the low-speed motions.
-struct DryFrictionFit {
-  LinearLeastSquares fit;  ///< x = (Fs_j, Fv_j)
-};
+const std::vector<std::string> kFastNames{"alpha_kg_m2", "beta_kg_m2", "delta_kg_m2", "Fv1_N_m_s_per_rad",
+                                          "Fv2_N_m_s_per_rad"};
 
 /// The rigid inertial and Coriolis torque of eq. 2 (N m) on prepared signals.
 Vec2 inertial_torque(const InertialConstants& c, const Prepared& p, size_t i) {
   return mass_matrix(c, p.q[i](1)) * p.ddq[i] + coriolis_torque(c, p.q[i](1), p.dq[i]);
 }
 
+/// Step 3 for joint j, x = (Fs_j, Fv_j):
 /// Gamma_j - inertial_j = Fs_j filtered sign(dq_j) + Fv_j dq_j over the
 /// low-speed samples faster than min_speed; `inertia` (when given) supplies
 /// the inertial torque, else it is neglected. sigma^2 from the unfiltered
 /// torque against the unfiltered sign.
-DryFrictionFit fit_dry_friction(const std::vector<Prepared>& prepared, int j, const DynamicSettings& s,
+LinearLeastSquares fit_dry_friction(const std::vector<Prepared>& prepared, int j, const DynamicSettings& s,
                                 const InertialConstants* inertia) {
   std::vector<std::array<double, 5>> rows;  // filtered sign, dq, filtered torque, raw torque, sign
   for (const auto& p : prepared) {
@@ -133,9 +134,9 @@ DryFrictionFit fit_dry_friction(const std::vector<Prepared>& prepared, int j, co
     y_raw(i) = r[3];
   }
   const std::string n = std::to_string(j + 1);
-  DryFrictionFit out{solve_linear_least_squares(w, y, {"Fs" + n, "Fv" + n}, "low_speed motions, joint " + n)};
-  use_residuals(out.fit, y_raw - w_raw * out.fit.x);
-  return out;
+  auto fit = solve_linear_least_squares(w, y, {"Fs" + n, "Fv" + n}, "low_speed motions, joint " + n);
+  use_residuals(fit, y_raw - w_raw * fit.x);
+  return fit;
 }
 
 /// Step 4: alpha, beta, delta, Fv1, Fv2 from the fast motions with Fs given.
@@ -190,9 +191,7 @@ FastFit fit_fast_motions(const std::vector<Prepared>& prepared, const Vec2& fs, 
     y_raw(i) = rhs_raw[static_cast<size_t>(i)];
     out.sign_columns.row(i) = signs[static_cast<size_t>(i)];
   }
-  const std::vector<std::string> names{"alpha_kg_m2", "beta_kg_m2", "delta_kg_m2", "Fv1_N_m_s_per_rad",
-                                       "Fv2_N_m_s_per_rad"};
-  out.fit = solve_linear_least_squares(out.w, out.y, names, "fast motions");
+  out.fit = solve_linear_least_squares(out.w, out.y, kFastNames, "fast motions");
   use_residuals(out.fit, y_raw - out.w * out.fit.x);
   out.inertia = {out.fit.x(0), out.fit.x(1), out.fit.x(2)};
   return out;
@@ -214,6 +213,7 @@ DynamicIdentification identify_dynamics(const DynamicMeasurements& m, const Dyna
                        1e6, false, true);
   }
   issues.check_range("min_speed_rad_per_s", s.min_speed_rad_per_s, 0.0, 100.0, false, true);
+  issues.check_range("rest_speed_rad_per_s", s.rest_speed_rad_per_s, 0.0, s.min_speed_rad_per_s);
   if (m.motions.empty()) issues.add("motions", "0", "needs at least one low-speed and one fast motion");
   issues.throw_if_any();
 
@@ -226,16 +226,16 @@ DynamicIdentification identify_dynamics(const DynamicMeasurements& m, const Dyna
   // the second pass subtracts the first pass's inertial torque from the
   // low-speed torques, and the fast fit then uses the second pass's Fs.
   DynamicIdentification out;
-  DryFrictionFit dry[kJoints];
+  std::array<LinearLeastSquares, kJoints> dry;
   FastFit fast;
   for (int pass = 0; pass < 2; ++pass) {
     const InertialConstants* inertia = pass == 0 ? nullptr : &fast.inertia;
-    for (int j = 0; j < kJoints; ++j) dry[j] = fit_dry_friction(prepared, j, s, inertia);
-    fast = fit_fast_motions(prepared, Vec2(dry[0].fit.x(0), dry[1].fit.x(0)), s);
+    for (int j = 0; j < kJoints; ++j) dry[static_cast<size_t>(j)] = fit_dry_friction(prepared, j, s, inertia);
+    fast = fit_fast_motions(prepared, Vec2(dry[0].x(0), dry[1].x(0)), s);
   }
   for (int j = 0; j < kJoints; ++j) {
     const std::string n = std::to_string(j + 1);
-    const auto& fit = dry[j].fit;
+    const auto& fit = dry[static_cast<size_t>(j)];
     out.dry_friction_N_m(j) = fit.x(0);
     out.dry_friction_estimates.push_back({"Fs" + n + "_N_m", fit.x(0), std::sqrt(fit.covariance(0, 0))});
     out.dry_friction_estimates.push_back(
@@ -250,13 +250,11 @@ DynamicIdentification identify_dynamics(const DynamicMeasurements& m, const Dyna
   const auto& fit = fast.fit;
   const Eigen::MatrixXd ps = fit.normal_inverse * (fast.w.transpose() * fast.sign_columns);
   Eigen::Matrix2d cov_fs = Eigen::Matrix2d::Zero();
-  for (int j = 0; j < kJoints; ++j) cov_fs(j, j) = dry[j].fit.covariance(0, 0);
+  for (int j = 0; j < kJoints; ++j) cov_fs(j, j) = dry[static_cast<size_t>(j)].covariance(0, 0);
   const Eigen::MatrixXd covariance = fit.covariance + ps * cov_fs * ps.transpose();
-  const std::vector<std::string> names{"alpha_kg_m2", "beta_kg_m2", "delta_kg_m2", "Fv1_N_m_s_per_rad",
-                                       "Fv2_N_m_s_per_rad"};
-  for (size_t i = 0; i < names.size(); ++i) {
+  for (size_t i = 0; i < kFastNames.size(); ++i) {
     const auto k = static_cast<Eigen::Index>(i);
-    out.estimates.push_back({names[i], fit.x(k), std::sqrt(covariance(k, k))});
+    out.estimates.push_back({kFastNames[i], fit.x(k), std::sqrt(covariance(k, k))});
   }
   const auto& joint_of_row = fast.joint_of_row;
   out.inertia = fast.inertia;

@@ -67,6 +67,15 @@ struct DynamicSettings {
   int filter_order = 4;             ///< Butterworth order (2, 4, 6, 8)
   double cutoff_Hz = 10;            ///< cut-off: above the moves' content, below the 20 Hz first mode (Hz)
   double min_speed_rad_per_s = 0.05;  ///< slower samples are left out of a joint's equation (rad/s)
+  /// Below this speed a joint is at rest for the Coulomb column: sign 0
+  /// before filtering (rad/s). At rest the friction is static, not +-Fs,
+  /// and the estimated speed is encoder and filter noise whose sign is
+  /// random: on docs/identification/dynamic.csv, whose moves start and end
+  /// at rest, the filtered residual's sd is 0.084 N m with 0, 0.061 with
+  /// 1e-3. Larger values cut into real motion: 3e-3 biases Fs by -0.024 %,
+  /// 1e-2 by -0.16 % on generate_dynamic_rigid's reversing moves (1e-3:
+  /// -0.0006 %). In [0, min_speed_rad_per_s].
+  double rest_speed_rad_per_s = 1e-3;
 };
 
 /// Filtered signals and torques of one motion, for the plots.
