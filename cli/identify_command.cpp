@@ -3,6 +3,7 @@
 // Identification of the robot model from measurements (paper sections 2.3
 // and 2.4; docs/identification.md), and the synthetic data generator.
 #include <cstdio>
+#include <filesystem>
 #include <fstream>
 #include <iostream>
 #include <memory>
@@ -36,9 +37,19 @@ struct IdentifyOptions {
   double sample_period_s = 2e-3;
 };
 
-std::string read_text(const std::string& path) {
+/// The file at `path`, named `field` in errors (DATA, --base).
+std::string read_text(const std::string& path, const std::string& field = "DATA") {
   std::ifstream in(path, std::ios::binary);
-  if (!in) throw ValidationError("DATA", path, "cannot be opened for reading");
+  if (!in) throw ValidationError(field, path, "cannot be opened for reading");
+  // Refuse an oversized file before reading it (a 216 MB file took 6.2 s
+  // and 417 MiB to be refused after the read). A file whose size is not
+  // known (a pipe) is read and checked by the CSV reader.
+  std::error_code error;
+  const auto size = std::filesystem::file_size(path, error);
+  if (!error && size > api::IdentificationCsvLimits::kMaxBytes) {
+    throw ValidationError(field, path + ": " + std::to_string(size) + " bytes",
+                          "must be at most " + std::to_string(api::IdentificationCsvLimits::kMaxBytes) + " bytes");
+  }
   std::ostringstream s;
   s << in.rdbuf();
   return s.str();
@@ -55,7 +66,7 @@ RobotParameters base_robot(const IdentifyOptions& o) {
   const std::string path = o.base_path.empty() ? (robots_directory() / "scara-s600.json").string() : o.base_path;
   nlohmann::json j;
   try {
-    j = nlohmann::json::parse(read_text(path));
+    j = nlohmann::json::parse(read_text(path, "--base"));
   } catch (const nlohmann::json::parse_error& e) {
     throw ValidationError("--base", path, std::string("must be a JSON robot file: ") + e.what());
   }
@@ -116,6 +127,10 @@ void print_summary(const nlohmann::json& r) {
                   format_number(r["damping"]["inertia_kg_m2"][0].get<double>()).c_str(),
                   format_number(r["damping"]["inertia_kg_m2"][1].get<double>()).c_str());
     }
+  }
+  if (r.contains("warnings") && !r["warnings"].empty()) {
+    std::cout << "\nWarnings:\n";
+    for (const auto& w : r["warnings"]) std::cout << "  - " << w.get<std::string>() << '\n';
   }
   std::cout << "\nNotes:\n";
   for (const auto& n : r["notes"]) std::cout << "  - " << n.get<std::string>() << '\n';

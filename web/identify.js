@@ -239,7 +239,9 @@ function show(result) {
     body.append(tr);
   }
   $("statistics").replaceChildren();
-  $("notes").replaceChildren(...result.notes.map((n) => Object.assign(document.createElement("li"), { textContent: n })));
+  // A fit's own warnings (an ambiguous or ill-conditioned modal fit) first, named as such.
+  const lines = [...(result.warnings ?? []).map((w) => `Warning: ${w}`), ...result.notes];
+  $("notes").replaceChildren(...lines.map((n) => Object.assign(document.createElement("li"), { textContent: n })));
   $("motion-field").hidden = result.kind !== "dynamic";
   if (result.kind === "geometric") {
     const plane = document.createElement("p");

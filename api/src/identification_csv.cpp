@@ -41,6 +41,14 @@ std::vector<CsvRow> read_rows(std::string_view text, std::string_view header) {
     throw ValidationError("csv", std::to_string(text.size()) + " bytes",
                           "must be at most " + std::to_string(Limits::kMaxBytes) + " bytes");
   }
+  // A BOM is invisible in an editor and in an error message: the header
+  // line would print exactly as the expected one, so name it instead.
+  constexpr std::string_view kUtf8Bom = "\xEF\xBB\xBF";
+  if (text.starts_with(kUtf8Bom)) {
+    throw ValidationError("line 1 (header)", "a UTF-8 byte order mark (bytes EF BB BF) before the header",
+                          "the file must start with the header " + std::string(header) +
+                              ": save it as UTF-8 without BOM (or ASCII)");
+  }
   const auto expected = split(header);
   std::vector<CsvRow> rows;
   bool have_header = false;
@@ -183,6 +191,7 @@ identification::DynamicMeasurements dynamic_from_csv(std::string_view text, cons
                             "must be > the previous time of the motion, " + format_number(r.t_s.back()) + " s");
     }
     r.t_s.push_back(t);
+    r.line.push_back(row.line);
     r.q_rad.emplace_back(number_in(row, h, 3, -kMaxAbsAngle_rad, kMaxAbsAngle_rad),
                          number_in(row, h, 4, -kMaxAbsAngle_rad, kMaxAbsAngle_rad));
     r.current_A.emplace_back(number_in(row, h, 5, -kMaxAbsCurrent_A, kMaxAbsCurrent_A),

@@ -50,10 +50,13 @@ RobotParameters renamed(RobotParameters r, const RobotParameters& base, const st
   return r;
 }
 
-json finish(json result, const RobotParameters& robot, const RobotParameters& base, const std::vector<std::string>& notes) {
+/// `warnings`: an ill-conditioned or ambiguous fit, in words (empty: none).
+json finish(json result, const RobotParameters& robot, const RobotParameters& base, const std::vector<std::string>& notes,
+            const std::vector<std::string>& warnings = {}) {
   result["base_robot"] = base.id;
   result["robot"] = robot_to_json(robot);
   result["notes"] = notes;
+  result["warnings"] = warnings;
   return result;
 }
 
@@ -210,7 +213,7 @@ IdentificationOutput identify_modal_csv(std::string_view csv, const RobotParamet
     result["damping"] = {{"q2_deg", num(detail::radians_to_degrees(*r.damping_q2_rad))},
                          {"inertia_kg_m2", {num(r.damping_inertia_kg_m2[0]), num(r.damping_inertia_kg_m2[1])}}};
   }
-  return {finish(std::move(result), robot, base, notes), robot};
+  return {finish(std::move(result), robot, base, notes, r.warnings), robot};
 }
 
 }  // namespace flextune::api
