@@ -51,6 +51,8 @@ struct FrequencyResiduals {
 
 }  // namespace
 
+namespace {
+
 /// The configurations as eq. 4 sees them: cos q2 of each row (A depends on
 /// q2 only through it, so q2 and -q2 are one configuration).
 std::vector<double> configuration_cosines(const std::vector<MeasuredModes>& modes) {
@@ -58,6 +60,8 @@ std::vector<double> configuration_cosines(const std::vector<MeasuredModes>& mode
   for (const auto& m : modes) c.push_back(std::cos(m.q2_rad));
   return c;
 }
+
+}  // namespace
 
 ModalIdentification identify_modal(const std::vector<MeasuredModes>& modes, const InertialConstants& inertia) {
   IssueCollector issues;
@@ -87,9 +91,11 @@ ModalIdentification identify_modal(const std::vector<MeasuredModes>& modes, cons
     const auto c = configuration_cosines(modes);
     const auto [lo, hi] = std::minmax_element(c.begin(), c.end());
     if (std::isfinite(*lo) && std::isfinite(*hi) && !(*hi - *lo >= kMinConfigurationSeparation)) {
-      const auto deg = [&](const double* p) { return format_number(modes[static_cast<size_t>(p - c.data())].q2_rad / kDegToRad); };
+      const auto q2_deg = [&](auto row) {
+        return format_number(modes[static_cast<size_t>(row - c.begin())].q2_rad / kDegToRad);
+      };
       issues.add("modes", std::to_string(modes.size()) + " rows with cos q2 from " + format_number(*lo) + " (q2 = " +
-                              deg(&*lo) + " deg) to " + format_number(*hi) + " (q2 = " + deg(&*hi) + " deg)",
+                              q2_deg(lo) + " deg) to " + format_number(*hi) + " (q2 = " + q2_deg(hi) + " deg)",
                  "needs 2 configurations whose cos q2 differ by at least " + format_number(kMinConfigurationSeparation) +
                      " (e.g. q2 = 0 and " + format_number(std::acos(1 - kMinConfigurationSeparation) / kDegToRad) +
                      " deg): at one configuration two stiffness pairs give the same frequencies");
