@@ -1,5 +1,6 @@
 #include "flextune/identification/dynamic_identification.hpp"
 
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <span>
@@ -82,8 +83,10 @@ Prepared prepare(const MotionRecord& r, const Vec2& k, const DynamicSettings& s,
     const auto tf = filtfilt(filter, tau);
     const auto dq = derivative(qf, h);
     const auto ddq = derivative(dq, h);
+    // Never above the speed that leaves a joint's equation (a caller may lower that).
+    const double rest_speed = std::min(s.rest_speed_rad_per_s, s.min_speed_rad_per_s);
     std::vector<double> sg(n);
-    for (size_t i = 0; i < n; ++i) sg[i] = sign_above(dq[i], s.rest_speed_rad_per_s);
+    for (size_t i = 0; i < n; ++i) sg[i] = sign_above(dq[i], rest_speed);
     const auto sgf = filtfilt(filter, sg);
     for (size_t i = 0; i < n; ++i) {
       p.sign[i](j) = sg[i];
@@ -213,7 +216,7 @@ DynamicIdentification identify_dynamics(const DynamicMeasurements& m, const Dyna
                        1e6, false, true);
   }
   issues.check_range("min_speed_rad_per_s", s.min_speed_rad_per_s, 0.0, 100.0, false, true);
-  issues.check_range("rest_speed_rad_per_s", s.rest_speed_rad_per_s, 0.0, s.min_speed_rad_per_s);
+  issues.check_range("rest_speed_rad_per_s", s.rest_speed_rad_per_s, 0.0, 100.0);
   if (m.motions.empty()) issues.add("motions", "0", "needs at least one low-speed and one fast motion");
   issues.throw_if_any();
 

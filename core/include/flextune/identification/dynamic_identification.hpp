@@ -74,7 +74,7 @@ struct DynamicSettings {
   /// at rest, the filtered residual's sd is 0.084 N m with 0, 0.061 with
   /// 1e-3. Larger values cut into real motion: 3e-3 biases Fs by -0.024 %,
   /// 1e-2 by -0.16 % on generate_dynamic_rigid's reversing moves (1e-3:
-  /// -0.0006 %). In [0, min_speed_rad_per_s].
+  /// -0.0006 %). In [0, 100]; min_speed_rad_per_s caps it.
   double rest_speed_rad_per_s = 1e-3;
 };
 
