@@ -185,9 +185,17 @@ function dynamicQuality(result) {
 }
 
 function quality(result) {
-  if (result.kind === "geometric") return geometricQuality(result);
-  if (result.kind === "dynamic") return dynamicQuality(result);
-  return modalQuality(result);
+  const residuals = result.kind === "geometric" ? geometricQuality(result)
+    : result.kind === "dynamic" ? dynamicQuality(result) : modalQuality(result);
+  const warnings = result.warnings ?? [];
+  if (!warnings.length) return residuals;
+  // The fit's own warnings (two answers, an ill-conditioned fit) make the box a
+  // warning even when the residuals are small: small residuals are then no proof.
+  return {
+    warn: true,
+    title: residuals.warn ? residuals.title : "The fit matches the data, but read this before using it.",
+    lines: [...warnings.map((w) => `Warning: ${w}`), ...residuals.lines],
+  };
 }
 
 /// The plots of `result`, drawn at the current width of their column.
@@ -239,9 +247,8 @@ function show(result) {
     body.append(tr);
   }
   $("statistics").replaceChildren();
-  // A fit's own warnings (an ambiguous or ill-conditioned modal fit) first, named as such.
-  const lines = [...(result.warnings ?? []).map((w) => `Warning: ${w}`), ...result.notes];
-  $("notes").replaceChildren(...lines.map((n) => Object.assign(document.createElement("li"), { textContent: n })));
+  // A fit's own warnings (an ambiguous or ill-conditioned modal fit) are in the fit-quality box above.
+  $("notes").replaceChildren(...result.notes.map((n) => Object.assign(document.createElement("li"), { textContent: n })));
   $("motion-field").hidden = result.kind !== "dynamic";
   if (result.kind === "geometric") {
     const plane = document.createElement("p");

@@ -2,6 +2,7 @@
 
 #include <sys/socket.h>
 
+#include <array>
 #include <cerrno>
 
 #include <boost/asio/dispatch.hpp>
@@ -246,6 +247,22 @@ void HttpSession::send_problem_and_close(http::status status, const std::string&
 void HttpSession::do_close() {
   beast::error_code ec;
   stream_.socket().shutdown(net::ip::tcp::socket::shutdown_send, ec);
+  // A socket closed with unread bytes sends a reset, which can reach the
+  // client before it has read the answer: a 413 to a client still sending
+  // its body looked like a broken pipe. So what it still sends is read and
+  // dropped for a bounded while (a lingering close, as Apache's and nginx's).
+  stream_.expires_after(kLingerTime);
+  drain(0);
+}
+
+void HttpSession::drain(std::size_t drained) {
+  auto scratch = std::make_shared<std::array<char, 16384>>();
+  stream_.async_read_some(net::buffer(*scratch), [self = shared_from_this(), scratch, drained](beast::error_code ec,
+                                                                                               std::size_t bytes) {
+    // The end of the stream, the timeout or enough: the session ends and the socket closes.
+    if (ec || drained + bytes > kLingerBytes) return;
+    self->drain(drained + bytes);
+  });
 }
 
 }  // namespace flextune::server

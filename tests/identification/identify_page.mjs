@@ -26,6 +26,12 @@ const kCases = [
   { kind: "modal", file: "paper-table1.csv", first: "k1_N_m_per_rad", canvases: 3, warn: true,
     says: [/residuals up to 11\.9 Hz/, /14\.5 % of the measured frequency/, /q2 = 0 deg/,
       /does not follow the measurements/, /treat k and c with care/, /Threshold: 5 % of the measured frequency/] },
+  // Eq. 4 at q2 = 0 and 26 deg (`flextune modal`) with 0.5 Hz of Gaussian noise (Python's random, seed 1):
+  // the residuals are small, yet a second stiffness pair fits nearly as well (issue 13, item 4).
+  { kind: "modal", name: "modal-two-answers", first: "k1_N_m_per_rad", canvases: 3, warn: true,
+    content: "q2_deg,f1_Hz,f2_Hz,zeta1,zeta2\n0,21.30,91.80,0.0951,0.0218\n26,20.91,83.72,,\n",
+    says: [/^The fit matches the data, but read this before using it\./, /Warning: the data have two answers: k1 = 122538/,
+      /measure at q2 further apart/] },
 ];
 
 function layoutProblems() {
@@ -144,7 +150,9 @@ run_case("identify_page", async ({ server, page, shot, args, work_dir }) => {
     const before = await page.evaluate(layoutProblems);
     check(before.length === 0, `${tag}, empty page: ${before.join("; ")}`);
     for (const c of kCases) {
-      const quality = await identify(page, c.kind, path.join(args.docs, c.file));
+      let file = path.join(args.docs, c.file ?? "");
+      if (c.content) writeFileSync(file = path.join(work_dir, `${c.name}.csv`), c.content);
+      const quality = await identify(page, c.kind, file);
       const rows = await page.$$eval("#estimates tbody tr", (trs) => trs.map((tr) => [...tr.cells].map((td) => td.textContent)));
       console.log(`${tag} ${c.kind}: ${JSON.stringify(rows)}`);
       console.log(`${tag} ${c.kind}: fit quality: ${quality.text}`);
@@ -156,8 +164,8 @@ run_case("identify_page", async ({ server, page, shot, args, work_dir }) => {
       const problems = await page.evaluate(layoutProblems);
       if (c.kind === "geometric") problems.push(...await page.evaluate(circleProblems, geometric.circles));
       check(problems.length === 0, `${tag} ${c.kind}: ${problems.join("; ")}`);
-      await shot(`identify-${c.kind}-${tag}.png`, { fullPage: true });
-      if (c.warn) await shot(`identify-${c.kind}-${tag}-first-screen.png`);
+      await shot(`identify-${c.name ?? c.kind}-${tag}.png`, { fullPage: true });
+      if (c.warn) await shot(`identify-${c.name ?? c.kind}-${tag}-first-screen.png`);
     }
   }
 

@@ -119,5 +119,29 @@ TEST(Faults, BodiesOverTheLimitGet413WithoutBeingStored) {
   EXPECT_FALSE(std::filesystem::exists(data.path() / "presets" / "too-big.json"));
 }
 
+// The identify page uploads whole files: a client that writes its body over
+// the limit before it reads must still see the 413, not a reset (issue 13,
+// item 6). Closing with the unread body in the receive buffer sent a reset.
+TEST(Faults, AClientThatSendsItsWholeBodyOverTheLimitReadsThe413) {
+  TemporaryDirectory data;
+  ServerProcess server(data.path(), {"--threads", "2"});
+  const std::string body(3u << 20, 'x');
+  const std::string head = "POST /api/v1/identification/dynamic HTTP/1.1\r\nHost: 127.0.0.1\r\nContent-Type: text/csv\r\n"
+                           "Content-Length: " + std::to_string(body.size()) + "\r\n\r\n";
+  constexpr int kRounds = 20;
+  int answered = 0;
+  int body_sent = 0;
+  for (int round = 0; round < kRounds; ++round) {
+    Connection connection(server.port());
+    body_sent += connection.send_raw(head + body) ? 1 : 0;
+    const auto response = connection.read_response(std::chrono::seconds(10));
+    answered += response && response->result() == status::payload_too_large ? 1 : 0;
+  }
+  std::cout << "[413] " << answered << " of " << kRounds << " clients read the 413 after sending 3 MiB; " << body_sent
+            << " sent it whole" << std::endl;
+  EXPECT_EQ(answered, kRounds);
+  EXPECT_EQ(body_sent, kRounds);
+}
+
 }  // namespace
 }  // namespace flextune::server::test

@@ -41,6 +41,11 @@ class HttpSession : public std::enable_shared_from_this<HttpSession> {
 
   void run();
 
+  /// After its last answer a connection reads and drops what the client
+  /// still sends for at most this long and this much (do_close).
+  static constexpr std::chrono::seconds kLingerTime{2};
+  static constexpr std::size_t kLingerBytes = std::size_t{64} << 20;
+
  private:
   void do_read();
   void on_read(boost::beast::error_code ec, std::size_t bytes);
@@ -56,6 +61,7 @@ class HttpSession : public std::enable_shared_from_this<HttpSession> {
   void do_write(Message&& message);
   void on_write(bool close, boost::beast::error_code ec, std::size_t bytes);
   void do_close();
+  void drain(std::size_t drained);
   void send_problem_and_close(http::status status, const std::string& detail,
                               const std::vector<ValidationIssue>& issues);
 
