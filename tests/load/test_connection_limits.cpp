@@ -102,7 +102,28 @@ double ms_until_healthy(unsigned short port) {
 
 constexpr double kMostCpuShare = 0.25;  ///< of one core, while idle connections wait
 
+/// True in the AddressSanitizer + UBSan build (scripts/harden), whose server
+/// is built alike.
+constexpr bool kSanitizedBuild =
+#if defined(__SANITIZE_ADDRESS__)
+    true;
+#elif defined(__has_feature)
+#if __has_feature(address_sanitizer)
+    true;
+#else
+    false;
+#endif
+#else
+    false;
+#endif
+
 TEST(Faults, OutOfFileDescriptorsTheListenerWaitsInsteadOfSpinning) {
+  // UBSan's vptr check tests memory with a pipe (sanitizer_common's
+  // IsAccessibleMemoryRange), which it cannot open while the server is out
+  // of descriptors: the accept warning's formatting is then reported as a
+  // member call on an "invalid vptr" (CI run of 1161615). The Release suite
+  // runs this test.
+  if (kSanitizedBuild) GTEST_SKIP() << "needs free descriptors under the sanitizers";
   TemporaryDirectory data;
   ServerProcess server(data.path(), {"--threads", "2"});
   ASSERT_TRUE(health_ok(server.port()));
