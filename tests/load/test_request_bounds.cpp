@@ -151,7 +151,8 @@ TEST(RequestBounds, ARequestEndsAtItsWallClockBudget) {
   const double simulated_s = seconds_since(started);
   ASSERT_EQ(simulated.result(), status::ok) << simulated.body();
   EXPECT_LT(simulated_s, 2.0);
-  for (const auto& law : json::parse(simulated.body())["laws"]) {
+  const json simulated_body = json::parse(simulated.body());  // a range-for would not keep a temporary's member alive
+  for (const auto& law : simulated_body["laws"]) {
     EXPECT_EQ(law["divergence"]["kind"], "budget") << law["label"];
     EXPECT_NE(law["divergence"]["summary"].get<std::string>().find("the request's wall-clock budget of 1 s"),
               std::string::npos)
