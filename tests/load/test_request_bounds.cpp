@@ -152,12 +152,18 @@ TEST(RequestBounds, ARequestEndsAtItsWallClockBudget) {
   ASSERT_EQ(simulated.result(), status::ok) << simulated.body();
   EXPECT_LT(simulated_s, 2.0);
   const json simulated_body = json::parse(simulated.body());  // a range-for would not keep a temporary's member alive
+  // A law may end within the budget; the laws after the deadline are cut by it.
+  int cut = 0;
   for (const auto& law : simulated_body["laws"]) {
+    if (law["divergence"]["kind"] == "none") continue;
+    ++cut;
     EXPECT_EQ(law["divergence"]["kind"], "budget") << law["label"];
     EXPECT_NE(law["divergence"]["summary"].get<std::string>().find("the request's wall-clock budget of 1 s"),
               std::string::npos)
         << law["divergence"];
   }
+  EXPECT_GE(cut, 1);
+  EXPECT_EQ(simulated_body["laws"].back()["divergence"]["kind"], "budget");
   // A sweep answers 503 rather than part of its grid: 27 sampled runs of
   // some 0.4 s each.
   json sampled = paper_scenario(3, 20, 1e-3);
