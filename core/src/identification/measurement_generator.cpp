@@ -59,9 +59,11 @@ GeometricMeasurements generate_geometric(const GeometricGeneratorSettings& s) {
   return m;
 }
 
-DynamicMeasurements generate_dynamic(const DynamicGeneratorSettings& s) {
-  validate_robot_parameters(s.robot, "robot");
-  IssueCollector issues;
+namespace {
+
+/// The settings of the logged signals both dynamic generators share.
+template <class Settings>
+void check_logging(IssueCollector& issues, const Settings& s) {
   for (int j = 0; j < kJoints; ++j) {
     issues.check_range("torque_constant_N_m_per_A[" + std::to_string(j) + "]", s.torque_constant_N_m_per_A(j), 0.0,
                        1e6, false, true);
@@ -69,6 +71,14 @@ DynamicMeasurements generate_dynamic(const DynamicGeneratorSettings& s) {
   issues.check_range("current_noise_A", s.current_noise_A, 0.0, 1e3);
   issues.check_range("encoder_resolution_rad", s.encoder_resolution_rad, 0.0, 0.1);
   issues.check_range("sample_period_s", s.sample_period_s, 1e-5, 0.1);
+}
+
+}  // namespace
+
+DynamicMeasurements generate_dynamic(const DynamicGeneratorSettings& s) {
+  validate_robot_parameters(s.robot, "robot");
+  IssueCollector issues;
+  check_logging(issues, s);
   issues.throw_if_any();
 
   const std::vector<MoveSpec> moves{
@@ -166,13 +176,7 @@ constexpr double kRest_s = 0.3;
 
 DynamicMeasurements generate_dynamic_rigid(const RigidDynamicGeneratorSettings& s) {
   IssueCollector issues;
-  for (int j = 0; j < kJoints; ++j) {
-    issues.check_range("torque_constant_N_m_per_A[" + std::to_string(j) + "]", s.torque_constant_N_m_per_A(j), 0.0,
-                       1e6, false, true);
-  }
-  issues.check_range("current_noise_A", s.current_noise_A, 0.0, 1e3);
-  issues.check_range("encoder_resolution_rad", s.encoder_resolution_rad, 0.0, 0.1);
-  issues.check_range("sample_period_s", s.sample_period_s, 1e-5, 0.1);
+  check_logging(issues, s);
   issues.check_range("low_speed_duration_s", s.low_speed_duration_s, 1.0, 1000.0);
   issues.check_range("fast_duration_s", s.fast_duration_s, 1.0, 1000.0);
   issues.throw_if_any();
