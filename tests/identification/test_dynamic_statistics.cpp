@@ -35,25 +35,14 @@ TEST(DynamicStatistics, StandardDeviationsMatchTheScatterOverFortySeeds) {
   // scatter, z has mean 0 and standard deviation 1. For 40 draws the sample
   // mean has a standard error of 0.16 and the sample sd one of 0.11; the
   // rule of issue 13 allows mean within 0.5 and sd in [0.7, 1.4].
-  // The cut-off is 40 Hz, not the default 10 Hz: this arm is rigid (no
-  // 20 Hz mode to remove), and a low cut-off biases the inertial constants
-  // by itself (the torque's harmonics from cos q2 and dq^2 are attenuated,
-  // the regressor's are not: +0.40, -0.61, +0.32 % at 3 Hz, +0.085,
-  // -0.075, +0.070 % at 10 Hz, below 0.013 % at 40 Hz on these moves
-  // without noise), and
-  // that bias is not what this test is about.
+  // Default settings (10 Hz cut-off) and the generator's default noise
+  // (0.01 A, 2^-20 rev encoder). Before the rest guard and the per-joint
+  // weights: alpha, beta, delta means +1.4 sigma (the filter smeared the
+  // unknown Coulomb torque of a joint that starts or stops), delta z sd
+  // 0.58 (one pooled sigma for joints whose noise differs by 2).
   constexpr int kSeeds = 40;
-  // Current noise 0.03 A (0.15 and 0.075 N m), not the generator's 0.01 A:
-  // at 40 Hz the encoder's quantisation, differentiated twice, is an error
-  // in the regressor's accelerations that enters the residuals (so sigma)
-  // more than the estimates; with 0.01 A it is a larger share of sigma^2 and
-  // z sd falls to 0.61 for delta and 0.67 for Fv2 (0.78 and 0.75 without
-  // quantisation). Seeds 1 to 40 also sit on the low side for joint 2: at
-  // 10 Hz and 0.01 A, seeds 41 to 160 give Fv2 sd 0.84 to 0.88.
-  DynamicSettings settings;
-  settings.cutoff_Hz = 40;
+  const DynamicSettings settings;
   RigidDynamicGeneratorSettings g;
-  g.current_noise_A = 0.03;
   const std::vector<double> x_true = truth(g);
   std::vector<std::vector<double>> z(x_true.size());
   std::vector<std::string> names;
@@ -91,13 +80,13 @@ TEST(DynamicStatistics, DryFrictionUnbiasedOnReversingLowSpeedMotions) {
     std::printf("Fs%d = %.6f (true %.6f): %+.4f %%\n", j + 1, fs, g.dry_friction_N_m(j), 100 * bias);
     EXPECT_LT(std::abs(bias), 1e-4) << "joint " << j + 1;  // measured: -0.0006 %, -0.0003 %
   }
-  // The rest at the default 10 Hz: the inertial constants carry the
-  // filter's own bias on the non-linear terms (0.07 to 0.085 %, see the test
-  // above), the viscous friction almost none.
+  // The rest at the default 10 Hz: measured +0.0049, +0.0061, +0.0037 %
+  // (the central differences' error), +0.0014, +0.0013 % for Fv; without
+  // the rest guard the inertial constants were +0.085, -0.075, +0.070 %.
   for (size_t i = 0; i < 5; ++i) {
     const double bias = id.estimates[i].value / truth(g)[i] - 1;
     std::printf("%s: %+.4f %%\n", id.estimates[i].name.c_str(), 100 * bias);
-    EXPECT_LT(std::abs(bias), i < 3 ? 2e-3 : 1e-4) << id.estimates[i].name;
+    EXPECT_LT(std::abs(bias), 2e-4) << id.estimates[i].name;
   }
 }
 

@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "flextune/errors.hpp"
+#include "flextune/identification/dynamic_identification.hpp"
 #include "flextune/identification/geometric_identification.hpp"
 #include "flextune/identification/measurement_generator.hpp"
 #include "flextune/identification/modal_identification.hpp"
@@ -113,6 +114,27 @@ TEST(RefusedData, GeometricAngleColumnsMustShowTheMotion) {
   // The generated data pass: tracker noise changes the turned angle by far
   // less than the tolerance.
   EXPECT_EQ(refusal([&] { (void)identify_geometry(m); }), "");
+}
+
+}  // namespace
+}  // namespace flextune::identification
+
+namespace flextune::identification {
+namespace {
+
+TEST(RefusedData, DynamicMovesTooShortForTheFilterAreRefusedNamingWhy) {
+  // At 1 Hz the filters smear a start or a stop over 2.47 s, and no sample
+  // of these moves (4 s fast moves between rests, low-speed ones that come
+  // to a stop every 4 s) is that far from one. The message says so and
+  // what to change, instead of "not excited".
+  DynamicSettings s;
+  s.cutoff_Hz = 1;
+  const std::string message = refusal([&] { identify_dynamics(generate_dynamic_rigid({}), s); });
+  std::printf("%s\n", message.c_str());
+  EXPECT_NE(message.find("equations"), std::string::npos) << message;
+  EXPECT_NE(message.find("within the filter's reach of a joint at rest (2.466 s at cutoff_Hz = 1"), std::string::npos)
+      << message;
+  EXPECT_NE(message.find("raise cutoff_Hz"), std::string::npos) << message;
 }
 
 }  // namespace

@@ -176,10 +176,13 @@ TEST(RoundTrip, DynamicNearlyRigidRobotWithinThreeSigma) {
 TEST(RoundTrip, DynamicFlexibilityBiasesTheInertiaSlightly) {
   // On the paper's flexible robot eq. 2 is written with the motor angle q
   // while the links move with qe: the inertial constants come back a little
-  // high (0.15 to 0.19 % on seed 1, several of their sigmas), the friction
-  // within 3 sigma. The 0.3 % bound is that measured bias with a margin, not
-  // a noise figure: it catches a change in the pipeline. The bias is the
-  // joints' doing: 100 times stiffer joints remove nine tenths of it.
+  // off (alpha -0.020, beta +0.313, delta +0.151 % without noise, many of
+  // their sigmas), the friction within 3 sigma. The 0.4 % bound is that
+  // measured bias with a margin, not a noise figure: it catches a change in
+  // the pipeline. The bias is the joints' doing: 100 times stiffer joints
+  // remove nine tenths of it (+0.001, +0.003, +0.002 %). Which samples are
+  // fitted moves it between the constants: before issue 13's rest guard it
+  // was +0.147, +0.191, +0.178 %.
   DynamicGeneratorSettings d;
   d.robot = test::paper_robot_parameters();
   d.current_noise_A = 0;
@@ -192,7 +195,7 @@ TEST(RoundTrip, DynamicFlexibilityBiasesTheInertiaSlightly) {
   for (size_t i = 0; i < 3; ++i) {
     const double bias = flexible.estimates[i].value / truth[i] - 1;
     const double stiff_bias = stiff.estimates[i].value / truth[i] - 1;
-    EXPECT_LT(std::abs(bias), 3e-3) << flexible.estimates[i].name;
+    EXPECT_LT(std::abs(bias), 4e-3) << flexible.estimates[i].name;
     EXPECT_LT(std::abs(stiff_bias), 0.1 * std::abs(bias)) << flexible.estimates[i].name;
   }
   for (size_t i = 3; i < 5; ++i) {

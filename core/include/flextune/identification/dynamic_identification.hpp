@@ -3,16 +3,20 @@
 // moves.
 //
 //  1. torque from current, eq. 5: Gamma_j = K_j v_j (K_j = R_j g_j K_T, N m/A);
-//  2. per motion, angles and torques through the same zero-phase Butterworth
-//     low-pass (so both sides of eq. 2 see the same filter), then speeds and
-//     accelerations by central differences;
+//  2. per motion, the angles through a zero-phase Butterworth low-pass at
+//     four times the cut-off (at most 0.45 fs), speeds and accelerations by
+//     central differences, eq. 2's regressor columns from those; then the
+//     columns and the torques through the cut-off filter alike (parallel
+//     filtering: eq. 2 is non-linear in q2 and dq, so filtering the angles
+//     alone leaves the torque's harmonics attenuated and the regressor's not);
 //  3. dry friction from the low-speed motions, joint by joint:
 //     Gamma_j = Fs_j F(sign(dq_j)) + Fv_j dq_j, with F(sign) the sign passed
-//     through the same filter as the torque (the filtered torque holds the
+//     through the same filters as the torque (the filtered torque holds the
 //     filtered Coulomb step: against the plain sign, Fs came back biased
 //     wherever a motion reverses);
-//  4. the remaining parameters by linear least squares on eq. 2's regressor
-//     form over the fast motions, with Fs known:
+//  4. the remaining parameters by least squares on eq. 2's regressor form
+//     over the fast motions, with Fs known, weighted by joint (rows of joint
+//     j divided by the sigma_j of an unweighted fit's residuals):
 //       Gamma_1 - Fs1 F(sign(dq1)) = alpha ddq1 + beta (cos q2 (2 ddq1 + ddq2)
 //                                 - sin q2 (2 dq1 dq2 + dq2^2)) + delta ddq2 + Fv1 dq1
 //       Gamma_2 - Fs2 F(sign(dq2)) = beta (cos q2 ddq1 + sin q2 dq1^2)
@@ -30,8 +34,13 @@
 // W' (filtered noise) ~ W' (noise)). Torque content above the cut-off that
 // eq. 2 cannot follow (a step in acceleration, a joint's mode) counts as
 // noise there, so sigma is then on the safe side. The step-4 covariance adds
-// the error of the Fs it holds fixed: cov = sigma^2 (W'W)^-1 + P S cov(Fs)
-// S' P' with P = (W'W)^-1 W' and S the F(sign) columns.
+// the error of the Fs it holds fixed: cov = sigma^2 (W'D^2W)^-1 + P S cov(Fs)
+// S' P' with P = (W'D^2W)^-1 W'D^2, D the joint weights, S the F(sign) columns.
+// Samples near a rest are left out too: where a joint starts or stops its
+// estimated speed is below rest_speed while the true friction is +-Fs or
+// anything below, and the filters smear that unknown torque over their
+// impulse response (2.47 s / cutoff_Hz at order 4); a sample is taken when
+// the samples at rest weigh less than 1e-3 in its filtered value.
 // Samples where a joint moves slower than `min_speed_rad_per_s` are left out
 // of that joint's equation: there sign(dq) is undefined and the friction is
 // static (any torque below Fs).
