@@ -38,6 +38,12 @@ const char* player_state_name(PlayerState state) {
 
 LivePlayer::LivePlayer(Context& context, boost::asio::thread_pool& workers) : context_(context), workers_(workers) {}
 
+void LivePlayer::set_progress_listener(LiveRun::ProgressListener on_progress) { on_progress_ = std::move(on_progress); }
+
+void LivePlayer::progress_seen() {
+  if (run_) run_->progress_seen();
+}
+
 Scenario LivePlayer::scenario_for_live(const json& document) const {
   Scenario scenario = scenario_from_request_json(document, context_);
   const double samples = scenario.duration_s / scenario.output_period_s;
@@ -68,7 +74,7 @@ json LivePlayer::start_run(json document, Scenario scenario, const std::string& 
   ++run_number_;
   document_ = std::move(document);
   scenario_ = std::move(scenario);
-  run_ = std::make_unique<LiveRun>(*scenario_, workers_, context_.live_load);
+  run_ = std::make_unique<LiveRun>(*scenario_, workers_, context_.live_load, on_progress_);
   labels_.clear();
   for (const auto& law : started["laws"]) labels_.push_back(law["label"].get<std::string>());
   last_sample_.assign(scenario_->laws.size(), std::nullopt);

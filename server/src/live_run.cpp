@@ -31,8 +31,10 @@ const char* law_progress_name(LawProgress progress) {
   return "running";
 }
 
-LiveRun::LiveRun(const Scenario& scenario, boost::asio::thread_pool& workers, LiveLoad& load)
+LiveRun::LiveRun(const Scenario& scenario, boost::asio::thread_pool& workers, LiveLoad& load,
+                 ProgressListener on_progress)
     : state_(std::make_shared<State>()) {
+  state_->on_progress = std::move(on_progress);
   state_->laws.resize(scenario.laws.size());
   state_->duration_s = scenario.duration_s;
   const auto shared_scenario = std::make_shared<const Scenario>(scenario);
@@ -49,16 +51,26 @@ LiveRun::LiveRun(const Scenario& scenario, boost::asio::thread_pool& workers, Li
 
 LiveRun::~LiveRun() { state_->cancelled = true; }
 
+void LiveRun::State::notify() {
+  if (on_progress && !cancelled.load(std::memory_order_relaxed) && !progress_pending.exchange(true)) on_progress();
+}
+
+void LiveRun::progress_seen() { state_->progress_pending = false; }
+
 void LiveRun::compute_law(const std::shared_ptr<State>& state, const std::shared_ptr<const Scenario>& scenario,
                           std::size_t law_index) {
   std::vector<Sample> batch;
   batch.reserve(kBatch);
   const auto flush = [&] {
-    const std::lock_guard lock(state->mutex);
-    auto& law = state->laws[law_index];
-    law.samples.insert(law.samples.end(), batch.begin(), batch.end());
-    if (!batch.empty()) law.produced_until_s = batch.back().t_s;
+    if (batch.empty()) return;
+    {
+      const std::lock_guard lock(state->mutex);
+      auto& law = state->laws[law_index];
+      law.samples.insert(law.samples.end(), batch.begin(), batch.end());
+      law.produced_until_s = batch.back().t_s;
+    }
     batch.clear();
+    state->notify();
   };
   SimulationOptions options;
   options.record_series = false;
@@ -85,9 +97,12 @@ void LiveRun::compute_law(const std::shared_ptr<State>& state, const std::shared
                                 "on anything the motion did.";
   }
   flush();
-  const std::lock_guard lock(state->mutex);
-  state->laws[law_index].result = std::move(result);
-  state->laws[law_index].done = true;
+  {
+    const std::lock_guard lock(state->mutex);
+    state->laws[law_index].result = std::move(result);
+    state->laws[law_index].done = true;
+  }
+  state->notify();
 }
 
 std::size_t LiveRun::law_count() const { return state_->laws.size(); }

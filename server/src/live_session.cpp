@@ -3,6 +3,7 @@
 #include <atomic>
 
 #include <boost/asio/dispatch.hpp>
+#include <boost/asio/post.hpp>
 
 #include "flextune/server/live_messages.hpp"
 #include "flextune/server/live_replies.hpp"
@@ -49,6 +50,14 @@ void LiveSession::run(Request request) {
       [](websocket::response_type& response) { response.set(http::field::server, kServerName); }));
   ws_.read_message_max(live::LiveLimits::kMaxMessageBytes);
   ws_.text(true);
+  // The run's workers tell the session when samples exist (as Beast's
+  // chat-multi example hands messages to each session's strand); a worker
+  // must not touch the session itself, and the session may be gone.
+  player_.set_progress_listener([weak = weak_from_this(), executor = ws_.get_executor()] {
+    net::post(executor, [weak] {
+      if (const auto self = weak.lock()) self->on_progress();
+    });
+  });
   context_.log->info("live session {} opened", id_);
   ws_.async_accept(request, beast::bind_front_handler(&LiveSession::on_accept, shared_from_this()));
 }
@@ -83,11 +92,6 @@ void LiveSession::on_read(beast::error_code ec, std::size_t /*bytes*/) {
     try {
       const live::LiveCommand command = live::parse_live_command(text);
       for (const auto& reply : player_.handle(command, live::LivePlayer::Clock::now())) queue_reply(live::to_text(reply));
-      // A new run polls for its first frame at once rather than at the next
-      // regular tick.
-      if (player_.awaiting_first_frame()) {
-        timer_.cancel();
-      }
     } catch (const live::LiveMessageError& e) {
       queue_reply(live::to_text(live::error_message(e.id(), "Invalid message", "the message was ignored", e.issues())));
     }
@@ -109,18 +113,32 @@ void LiveSession::resume_reading_if_drained() {
 
 void LiveSession::schedule_tick() {
   if (closing_) return;
-  // A new run's first frame goes out as soon as its first samples exist
-  // (a 4 ms poll); then frames follow at the session's rate.
-  const auto period = player_.awaiting_first_frame() ? std::chrono::microseconds(4000)
-                                                     : std::chrono::microseconds(1'000'000 / player_.fps());
-  timer_.expires_after(period);
+  // Frames follow at the session's rate; a new run's first frame goes out
+  // when the run reports its first samples (on_progress), not at a tick.
+  timer_.expires_after(std::chrono::microseconds(1'000'000 / player_.fps()));
   timer_.async_wait(beast::bind_front_handler(&LiveSession::on_tick, shared_from_this()));
+}
+
+void LiveSession::on_progress() {
+  // After the first frame, frames follow at the session's rate: the
+  // listener is not re-armed, so the run's workers post nothing more.
+  if (closing_ || !player_.awaiting_first_frame()) return;
+  player_.progress_seen();
+  if (write_in_flight_ || !replies_.empty()) {
+    first_frame_due_ = true;  // sent when the queue drains (on_write)
+    return;
+  }
+  send_frame();
+}
+
+void LiveSession::send_frame() {
+  for (auto& message : player_.tick(live::LivePlayer::Clock::now(), coalesced_)) queue_reply(live::to_text(message));
+  coalesced_ = 0;
 }
 
 void LiveSession::on_tick(beast::error_code ec) {
   if (closing_) return;
-  if (ec == net::error::operation_aborted) return schedule_tick();  // cancelled to tick sooner
-  if (ec) return;
+  if (ec) return;  // cancelled: only by a session that closes
   if (write_in_flight_ && std::chrono::steady_clock::now() - write_started_ > kWriteStall) {
     return close(websocket::close_code::policy_error, "the client has not read a message for " +
                                                           std::to_string(kWriteStall.count()) + " s");
@@ -129,8 +147,7 @@ void LiveSession::on_tick(beast::error_code ec) {
     // The client has not taken the last message: fold this tick into the next.
     if (player_.state() == live::PlayerState::running) ++coalesced_;
   } else {
-    for (auto& message : player_.tick(live::LivePlayer::Clock::now(), coalesced_)) queue_reply(live::to_text(message));
-    coalesced_ = 0;
+    send_frame();
   }
   schedule_tick();
 }
@@ -161,7 +178,12 @@ void LiveSession::on_write(beast::error_code ec, std::size_t /*bytes*/) {
     return;
   }
   if (closing_) return;
-  if (!replies_.empty()) do_write();
+  if (!replies_.empty()) {
+    do_write();
+  } else if (first_frame_due_) {
+    first_frame_due_ = false;
+    if (player_.awaiting_first_frame()) send_frame();
+  }
   resume_reading_if_drained();
 }
 

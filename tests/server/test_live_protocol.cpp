@@ -1,6 +1,7 @@
 // The live protocol without sockets: message parsing (every rule named),
 // peak-keeping decimation, and the player's clock (speed, pause, stop,
 // update, restart) driven by a clock of the test's own.
+#include <atomic>
 #include <chrono>
 #include <thread>
 
@@ -182,6 +183,28 @@ TEST_F(LivePlayerTest, PlaysAtTheChosenSpeedAndPausesWithoutCountingThePause) {
   for (const auto& law : frames[1]["laws"]) EXPECT_EQ(law["status"], "ok") << law["label"];
   EXPECT_EQ(player_.state(), live::PlayerState::finished);
   EXPECT_TRUE(player_.tick(at(6.0)).empty());
+}
+
+TEST_F(LivePlayerTest, TellsItsListenerOfNewSamplesOnceUntilSeen) {
+  // The session is told instead of polling (issue 14 point 3); between two
+  // looks it is told once however many batches arrive, so a fast run does
+  // not flood its strand.
+  std::atomic<int> told{0};
+  player_.set_progress_listener([&told] { ++told; });
+  command(R"({"v": 1, "type": "start", "preset": "paper-table4"})");
+  wait_until_computed();
+  EXPECT_EQ(told.load(), 1);  // 3 laws x 2000 samples in batches of 16, never looked at
+  player_.progress_seen();
+  EXPECT_EQ(told.load(), 1);  // nothing new after the look: computed
+
+  command(R"({"v": 1, "type": "restart"})");
+  for (int i = 0; i < 2000 && !player_.computed(); ++i) {
+    player_.progress_seen();
+    std::this_thread::sleep_for(std::chrono::milliseconds(1));
+  }
+  ASSERT_TRUE(player_.computed());
+  // Told again for the new run, and again after each look that found more.
+  EXPECT_GE(told.load(), 3);
 }
 
 TEST_F(LivePlayerTest, AValidUpdateRestartsAndABadOneLeavesTheRunAlone) {

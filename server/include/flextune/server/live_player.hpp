@@ -28,6 +28,12 @@ class LivePlayer {
 
   LivePlayer(Context& context, boost::asio::thread_pool& workers);
 
+  /// Told (on a worker thread) when the current run has new samples or a
+  /// law ends; applies to the runs started after the call.
+  void set_progress_listener(LiveRun::ProgressListener on_progress);
+  /// Re-arms the listener: call it before tick() after being told.
+  void progress_seen();
+
   /// Applies a command; returns the replies to send (started, state or error).
   std::vector<nlohmann::json> handle(const LiveCommand& command, Clock::time_point now);
 
@@ -42,7 +48,8 @@ class LivePlayer {
   [[nodiscard]] int fps() const { return fps_; }
   [[nodiscard]] double playback_time_s() const { return playback_s_; }
   /// True while the current run plays and has sent no frame yet: the
-  /// session then ticks faster, so an update shows within a few ms.
+  /// session then sends one as soon as the run reports samples, so an
+  /// update shows without waiting for the next frame time.
   [[nodiscard]] bool awaiting_first_frame() const { return state_ == PlayerState::running && frames_in_run_ == 0; }
   /// True when the current run has finished computing (or there is none).
   [[nodiscard]] bool computed() const { return !run_ || run_->computed(); }
@@ -59,6 +66,7 @@ class LivePlayer {
   boost::asio::thread_pool& workers_;
   nlohmann::json document_;           ///< the scenario in force, as the client wrote it (merged)
   std::optional<Scenario> scenario_;  ///< the same, parsed and validated
+  LiveRun::ProgressListener on_progress_;
   std::unique_ptr<LiveRun> run_;
   int run_number_ = 0;
   std::uint64_t seq_ = 0;

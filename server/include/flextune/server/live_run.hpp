@@ -3,11 +3,14 @@
 // player at its own pace. The computation never waits for the reader, and
 // the buffers are bounded by the scenario (LiveLimits::kMaxSamplesPerSession
 // output samples over all its laws, plus a diverged law's final sample), and
-// a sample leaves its buffer when the reader takes it.
+// a sample leaves its buffer when the reader takes it. The reader is told
+// when there is something new (`on_progress`, once until it calls
+// progress_seen()), so it need not poll.
 #pragma once
 
 #include <atomic>
 #include <deque>
+#include <functional>
 #include <memory>
 #include <mutex>
 #include <vector>
@@ -30,9 +33,15 @@ const char* law_progress_name(LawProgress progress);
 
 class LiveRun {
  public:
+  /// Called on a worker thread when samples are added or a law ends, at
+  /// most once between two calls of progress_seen(). It must only hand the
+  /// news to the reader's own thread (Asio: net::post to its executor).
+  using ProgressListener = std::function<void()>;
+
   /// Starts computing every law of `scenario` (already validated) on
   /// `workers`, counted in `load` while waiting and computing.
-  LiveRun(const Scenario& scenario, boost::asio::thread_pool& workers, LiveLoad& load);
+  LiveRun(const Scenario& scenario, boost::asio::thread_pool& workers, LiveLoad& load,
+          ProgressListener on_progress = {});
   /// Cancels the computation; the workers drop their work within one sample.
   ~LiveRun();
   LiveRun(const LiveRun&) = delete;
@@ -47,6 +56,9 @@ class LiveRun {
   /// Moves into `out[i]` the samples of law i with t <= until_s not taken
   /// before, and returns each law's progress after the take.
   std::vector<LawProgress> take(double until_s, std::vector<std::vector<Sample>>& out);
+
+  /// Re-arms on_progress: call it before looking at the run after a call.
+  void progress_seen();
 
   /// True when every law has finished computing.
   [[nodiscard]] bool computed() const;
@@ -67,6 +79,10 @@ class LiveRun {
     std::vector<LawBuffer> laws;
     double duration_s = 0;
     std::atomic<bool> cancelled{false};
+    ProgressListener on_progress;
+    std::atomic<bool> progress_pending{false};  ///< told, and the reader has not looked since
+    /// Tells the reader, unless it was told and has not looked since.
+    void notify();
   };
   static void compute_law(const std::shared_ptr<State>& state, const std::shared_ptr<const Scenario>& scenario,
                           std::size_t law_index);

@@ -53,6 +53,10 @@ class LiveSession : public std::enable_shared_from_this<LiveSession> {
   void on_read(boost::beast::error_code ec, std::size_t bytes);
   void schedule_tick();
   void on_tick(boost::beast::error_code ec);
+  /// On the session's strand, posted by a worker: the run has news.
+  void on_progress();
+  /// Sends the player's frame for now (nothing when it has none).
+  void send_frame();
   void queue_reply(std::string text);
   void do_write();
   void on_write(boost::beast::error_code ec, std::size_t bytes);
@@ -73,6 +77,7 @@ class LiveSession : public std::enable_shared_from_this<LiveSession> {
   std::chrono::steady_clock::time_point write_started_{};
   bool reading_paused_ = false;      ///< the reply queue was full: no read pending
   std::uint64_t coalesced_ = 0;      ///< ticks skipped since the last frame
+  bool first_frame_due_ = false;     ///< the run reported samples while a write was in flight
   bool closing_ = false;
 };
 
