@@ -198,13 +198,8 @@ TEST_F(LivePlayerTest, TellsItsListenerOfNewSamplesOnceUntilSeen) {
   EXPECT_EQ(told.load(), 1);  // nothing new after the look: computed
 
   command(R"({"v": 1, "type": "restart"})");
-  for (int i = 0; i < 2000 && !player_.computed(); ++i) {
-    player_.progress_seen();
-    std::this_thread::sleep_for(std::chrono::milliseconds(1));
-  }
-  ASSERT_TRUE(player_.computed());
-  // Told again for the new run, and again after each look that found more.
-  EXPECT_GE(told.load(), 3);
+  wait_until_computed();
+  EXPECT_EQ(told.load(), 2);  // the new run has a listener of its own, told once
 }
 
 TEST_F(LivePlayerTest, AValidUpdateRestartsAndABadOneLeavesTheRunAlone) {
