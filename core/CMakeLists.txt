@@ -7,6 +7,7 @@ add_library(flextune_core
   src/dynamics.cpp
   src/errors.cpp
   src/feedforward_pd_controller.cpp
+  src/fixed_step_integrator.cpp
   src/gains.cpp
   src/identification/butterworth.cpp
   src/identification/circle_fit.cpp
@@ -25,6 +26,7 @@ add_library(flextune_core
   src/robot.cpp
   src/run_control.cpp
   src/scenario.cpp
+  src/sampled_integration.cpp
   src/series_decimation.cpp
   src/simulation.cpp
   src/stability_search.cpp

@@ -114,6 +114,8 @@ void read_scenario(const ObjectReader& r, const RobotResolver& resolve, Scenario
   r.read("divergence_tip_error_m", s.divergence_tip_error_m);
   r.read("wall_clock_budget_s", s.wall_clock_budget_s);
   if (const ObjectReader integrator = r.object("integrator", kIntegratorKeys); integrator.valid()) {
+    integrator.read_enum("method", kIntegrationMethodNames, s.integrator.method);
+    integrator.read("substeps_per_tick", s.integrator.substeps_per_tick);
     integrator.read("relative_tolerance", s.integrator.relative_tolerance);
     integrator.read("absolute_tolerance", s.integrator.absolute_tolerance);
     integrator.read("max_step_s", s.integrator.max_step_s);
@@ -201,7 +203,9 @@ json scenario_to_json(const Scenario& s) {
   j["output_period_s"] = number_or_null(s.output_period_s);
   j["divergence_tip_error_m"] = number_or_null(s.divergence_tip_error_m);
   j["wall_clock_budget_s"] = number_or_null(s.wall_clock_budget_s);
-  j["integrator"] = {{"relative_tolerance", number_or_null(s.integrator.relative_tolerance)},
+  j["integrator"] = {{"method", enum_to_name(kIntegrationMethodNames, s.integrator.method)},
+                     {"substeps_per_tick", s.integrator.substeps_per_tick},
+                     {"relative_tolerance", number_or_null(s.integrator.relative_tolerance)},
                      {"absolute_tolerance", number_or_null(s.integrator.absolute_tolerance)},
                      {"max_step_s", number_or_null(s.integrator.max_step_s)},
                      {"reinit_at_ticks", s.integrator.reinit_at_ticks},

@@ -183,7 +183,7 @@ bool CvodeIntegrator::interpolate(double t, std::span<double> y) const {
 
 void CvodeIntegrator::reinitialise() {
   // CVodeReInit zeroes CVODE's counters: keep the totals.
-  const CvodeStats now = current_stats();
+  const IntegratorStats now = current_stats();
   before_restarts_ = now;
   ++before_restarts_.restarts;
   check(CVodeReInit(handles_->cvode, t_, handles_->y), "CVodeReInit");
@@ -198,10 +198,10 @@ std::span<const double> CvodeIntegrator::state() const {
   return {N_VGetArrayPointer(handles_->y), static_cast<size_t>(system_.size)};
 }
 
-CvodeStats CvodeIntegrator::stats() const { return current_stats(); }
+IntegratorStats CvodeIntegrator::stats() const { return current_stats(); }
 
-CvodeStats CvodeIntegrator::current_stats() const {
-  CvodeStats s;
+IntegratorStats CvodeIntegrator::current_stats() const {
+  IntegratorStats s;
   CVodeGetNumSteps(handles_->cvode, &s.steps);
   CVodeGetNumRhsEvals(handles_->cvode, &s.rhs_evaluations);
   CVodeGetNumJacEvals(handles_->cvode, &s.jacobian_evaluations);

@@ -111,6 +111,14 @@ void validate_scenario(const Scenario& s) {
   issues.check_range("integrator.relative_tolerance", s.integrator.relative_tolerance, 1e-14, 1e-2);
   issues.check_range("integrator.absolute_tolerance", s.integrator.absolute_tolerance, 1e-16, 1e-2);
   issues.check_range("integrator.max_step_s", s.integrator.max_step_s, 0.0, 1.0);
+  if (s.integrator.substeps_per_tick < 0 || s.integrator.substeps_per_tick > L::kMaxSubstepsPerTick) {
+    issues.add("integrator.substeps_per_tick", std::to_string(s.integrator.substeps_per_tick),
+               "must be in [0, " + std::to_string(L::kMaxSubstepsPerTick) + "] (0: from the plant's stiffness)");
+  }
+  if (s.integrator.method == IntegrationMethod::fixed_step && s.timing.mode != TimingMode::sampled) {
+    issues.add("integrator.method", "fixed_step",
+               "needs timing.mode = sampled (continuous control has no tick for the fixed step to align with)");
+  }
   if (s.integrator.max_steps < 1 || s.integrator.max_steps > 100'000'000) {
     issues.add("integrator.max_steps", std::to_string(s.integrator.max_steps), "must be in [1, 100000000]");
   }

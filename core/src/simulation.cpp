@@ -6,13 +6,16 @@
 #include <cstdio>
 #include <deque>
 #include <limits>
+#include <memory>
 #include <optional>
 #include <vector>
 
 #include "flextune/algebraic_loop.hpp"
 #include "flextune/difference_jacobian.hpp"
 #include "flextune/errors.hpp"
+#include "flextune/fixed_step_integrator.hpp"
 #include "flextune/kinematics.hpp"
+#include "flextune/sampled_integration.hpp"
 #include "flextune/series_decimation.hpp"
 
 namespace flextune {
@@ -39,7 +42,7 @@ namespace {
 enum class Stop {
   tip_error,       ///< a recorded sample's tip error passed divergence_tip_error_m
   non_finite,      ///< a recorded sample's state or torque was not finite
-  integrator,      ///< CVODE failed, or took too many steps between two samples, or had no dense output
+  integrator,      ///< the integrator failed, or CVODE took too many steps between two samples, or had no dense output
   algebraic_loop,  ///< the torque/speed loop or the law's own loop had no solution
   step_budget,     ///< integrator.max_steps was spent
   wall_clock,      ///< wall_clock_budget_s was spent
@@ -80,7 +83,7 @@ using Clock = std::chrono::steady_clock;
 /// Copies the integrator's counters into the result on every way out of a run.
 struct StatsOnExit {
   LawResult& result;
-  const CvodeIntegrator& ode;
+  const Integrator& ode;
   ~StatsOnExit() { result.integrator_stats = ode.stats(); }
 };
 
@@ -176,7 +179,7 @@ class LawRun {
 
   /// Records a sample; returns false (and marks the run diverged) on a
   /// non-finite state, a tip error above the bound, or an exhausted budget.
-  bool record(double t, const PlantState& ps, const Vec2& torque, const Vec2& qe_estimate, const CvodeIntegrator& ode) {
+  bool record(double t, const PlantState& ps, const Vec2& torque, const Vec2& qe_estimate, const Integrator& ode) {
     const Sample sm = make_sample(t, ps, torque, qe_estimate);
     result_.end_time_s = t;
     const bool finite = ps.qe.allFinite() && ps.dqe.allFinite() && ps.q.allFinite() && ps.dq.allFinite() &&
@@ -263,7 +266,7 @@ class LawRun {
   }
 
   /// Ends the run after the integrator stopped at its current state.
-  bool stop_at_integrator(const CvodeIntegrator& ode, Stop stop, std::string reason, const Vec2& torque,
+  bool stop_at_integrator(const Integrator& ode, Stop stop, std::string reason, const Vec2& torque,
                           const Vec2& estimate) {
     keep_reached(ode.time(), ode.state(), torque, estimate);
     return stop_with_final_state(ode.time(), stop, std::move(reason));
@@ -390,7 +393,7 @@ class LawRun {
 
   /// Ends the run where the integrator failed: on the budget, when
   /// out_of_time() stopped it.
-  bool integrator_failed(const CvodeIntegrator& ode, const Vec2& torque, const Vec2& estimate) {
+  bool integrator_failed(const Integrator& ode, const Vec2& torque, const Vec2& estimate) {
     if (out_of_time_) return stop_at_integrator(ode, Stop::wall_clock, wall_clock_message(), torque, estimate);
     return stop_at_integrator(ode, Stop::integrator, ode.error(), torque, estimate);
   }
@@ -566,7 +569,20 @@ class LawRun {
         return 0;
       };
     }
-    CvodeIntegrator ode(system, y0, 0.0, cvode_settings());
+    // CVODE, or RK4 with a whole number of sub-steps per tick
+    // (sampled_integration.hpp for the choice, fixed_step_integrator.hpp for
+    // the kinks and the output instants inside a tick).
+    const SampledIntegration integration = choose_sampled_integration(s_.integrator, h, plant_);
+    result_.integrator_method = integration.method;
+    result_.substeps_per_tick = integration.substeps_per_tick;
+    std::unique_ptr<Integrator> integrator;
+    if (integration.method == IntegrationMethod::fixed_step) {
+      integrator = std::make_unique<FixedStepIntegrator>(system, y0, 0.0,
+                                                         FixedStepSettings{h / integration.substeps_per_tick});
+    } else {
+      integrator = std::make_unique<CvodeIntegrator>(system, y0, 0.0, cvode_settings());
+    }
+    Integrator& ode = *integrator;
     const StatsOnExit final_stats{result_, ode};
 
     std::deque<Vec2> pending(static_cast<size_t>(s_.timing.delay_samples), Vec2::Zero());

@@ -87,13 +87,16 @@ std::size_t law_index(const Scenario& scenario, const std::string& label) {
 TEST(Presets, TheUnstableLawsOfThePresetsAreClassifiedUnstable) {
   // DESIGN.md 6.2: sampled with Jm = 0, the rigid law at MBC's gains and
   // feedforward + PD at the paper's feed the motor speed back above xi + Fv.
-  // CVODE is what stops them (CV_TOO_MUCH_WORK), with the motion running away.
+  // CVODE is what stops them (CV_TOO_MUCH_WORK), with the motion running away;
+  // it is selected explicitly (the default for these presets is the fixed
+  // step, whose divergence tests/core/test_fixed_step*.cpp check).
   const SchemaValidator schemas(FLEXTUNE_SCHEMA_DIR);
   const auto resolve = robots_from_directory(kPresets / "robots");
   const std::vector<std::pair<std::string, std::string>> runs{{"rigid-at-mbc-gains", "Rigid tr5 0.0143 s"},
                                                               {"paper-table4-sampled", "Feedforward"}};
   for (const auto& [preset, label] : runs) {
-    const Scenario scenario = load_scenario_file(kPresets / (preset + ".json"), resolve);
+    Scenario scenario = load_scenario_file(kPresets / (preset + ".json"), resolve);
+    scenario.integrator.method = IntegrationMethod::cvode;
     const LawResult r = simulate_law(scenario, law_index(scenario, label));
     std::cout << preset << ", " << label << ": " << r.divergence_summary << " [" << r.diverged_reason << "]\n";
     ASSERT_EQ(r.status, RunStatus::diverged) << preset;

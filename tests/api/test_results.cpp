@@ -62,6 +62,8 @@ SimulationResult hand_made_result() {
   mbc.metrics.settling_time_5pct_s = 0.7;
   mbc.metrics.samples = 3;
   mbc.series = {sample(0), sample(1e-4), sample(2e-4)};
+  mbc.integrator_method = IntegrationMethod::fixed_step;
+  mbc.substeps_per_tick = 2;
   mbc.integrator_stats = {1000, 2500, 30, 4, 5};
   mbc.wall_time_s = 0.25;
   r.laws.push_back(mbc);
@@ -108,7 +110,7 @@ TEST(ResultJson, LawResultCarriesUnitSuffixedNames) {
   EXPECT_EQ(m["peak_deflection_rad"], json::array({1.5e-3, 2.5e-3}));
   EXPECT_EQ(m["settling_time_5pct_s"], 0.7);
   EXPECT_EQ(m["samples"], 3);
-  EXPECT_EQ(j["integrator"], json::parse(R"({"steps": 1000, "rhs_evaluations": 2500, "jacobian_evaluations": 30,
+  EXPECT_EQ(j["integrator"], json::parse(R"({"method": "fixed_step", "substeps_per_tick": 2, "steps": 1000, "rhs_evaluations": 2500, "jacobian_evaluations": 30,
                                              "error_test_failures": 4, "nonlinear_convergence_failures": 5})"));
   EXPECT_EQ(j["wall_time_s"], 0.25);
   EXPECT_EQ(j["settings"]["tr5_s"], 0.0143);

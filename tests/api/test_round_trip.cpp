@@ -66,6 +66,8 @@ void expect_same_scenario(const Scenario& a, const Scenario& b) {
   EXPECT_EQ(a.integrator.max_step_s, b.integrator.max_step_s);
   EXPECT_EQ(a.integrator.reinit_at_ticks, b.integrator.reinit_at_ticks);
   EXPECT_EQ(a.integrator.max_steps, b.integrator.max_steps);
+  EXPECT_EQ(a.integrator.method, b.integrator.method);
+  EXPECT_EQ(a.integrator.substeps_per_tick, b.integrator.substeps_per_tick);
 }
 
 /// Round trip through the object and through the text (what a file holds).
@@ -97,8 +99,8 @@ TEST(RoundTrip, EveryFieldSurvives) {
        "model_error_percent": {"damping": -10}, "model_coupling_com_distance_m": 0.12, "mbc_deflection_rate": "implicit"}
     ],
     "precision_band_m": 2e-6, "output_period_s": 0.0005, "divergence_tip_error_m": 0.02, "wall_clock_budget_s": 12.5,
-    "integrator": {"relative_tolerance": 1e-7, "absolute_tolerance": 1e-9, "max_step_s": 0.0001,
-                   "reinit_at_ticks": true, "max_steps": 123456}
+    "integrator": {"method": "fixed_step", "substeps_per_tick": 4, "relative_tolerance": 1e-7,
+                   "absolute_tolerance": 1e-9, "max_step_s": 0.0001, "reinit_at_ticks": true, "max_steps": 123456}
   })");
   expect_round_trip(scenario_from_json(document, paper_resolver()));
 }

@@ -279,5 +279,19 @@ TEST(ScenarioSemantics, MaxStepsRange) {
                          "200000000", "must be in [1, 100000000]"));
 }
 
+TEST(ScenarioSemantics, SubstepsPerTickRange) {
+  EXPECT_TRUE(only_issue(scenario_issues(with("/integrator/substeps_per_tick", -1)), "integrator.substeps_per_tick",
+                         "-1", "must be in [0, 10000] (0: from the plant's stiffness)"));
+  EXPECT_TRUE(only_issue(scenario_issues(with("/integrator/substeps_per_tick", 10001)),
+                         "integrator.substeps_per_tick", "10001", "must be in [0, 10000] (0: from the plant's stiffness)"));
+}
+
+TEST(ScenarioSemantics, FixedStepNeedsSampledTiming) {
+  EXPECT_TRUE(only_issue(scenario_issues(with("/integrator/method", "fixed_step", continuous())), "integrator.method",
+                         "fixed_step",
+                         "needs timing.mode = sampled (continuous control has no tick for the fixed step to align with)"));
+  EXPECT_NO_THROW((void)scenario_from_json(with("/integrator/method", "fixed_step"), paper_resolver()));  // sampled
+}
+
 }  // namespace
 }  // namespace flextune::api::test

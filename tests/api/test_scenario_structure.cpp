@@ -46,6 +46,8 @@ TEST(ScenarioJson, AMinimalDocumentTakesTheStructDefaults) {
   EXPECT_EQ(s.integrator.relative_tolerance, d.integrator.relative_tolerance);
   EXPECT_EQ(s.integrator.max_steps, d.integrator.max_steps);
   EXPECT_FALSE(s.integrator.reinit_at_ticks);
+  EXPECT_EQ(s.integrator.method, IntegrationMethod::automatic);
+  EXPECT_EQ(s.integrator.substeps_per_tick, 0);
 }
 
 /// The brief's complete example.
@@ -69,8 +71,8 @@ json full_scenario() {
        "mbc_deflection_rate": "implicit"}
     ],
     "precision_band_m": 1e-6, "output_period_s": 1e-4, "divergence_tip_error_m": 0.05, "wall_clock_budget_s": 30,
-    "integrator": {"relative_tolerance": 1e-8, "absolute_tolerance": 1e-10, "max_step_s": 0.001,
-                   "reinit_at_ticks": true, "max_steps": 3000000}
+    "integrator": {"method": "cvode", "substeps_per_tick": 3, "relative_tolerance": 1e-8,
+                   "absolute_tolerance": 1e-10, "max_step_s": 0.001, "reinit_at_ticks": true, "max_steps": 3000000}
   })");
 }
 
@@ -108,6 +110,8 @@ TEST(ScenarioJson, EveryFieldOfTheFullExampleIsMapped) {
   EXPECT_EQ(s.integrator.max_step_s, 0.001);
   EXPECT_TRUE(s.integrator.reinit_at_ticks);
   EXPECT_EQ(s.integrator.max_steps, 3000000);
+  EXPECT_EQ(s.integrator.method, IntegrationMethod::cvode);
+  EXPECT_EQ(s.integrator.substeps_per_tick, 3);
 }
 
 TEST(ScenarioJson, SampledTimingAndCartesianMovesAreMapped) {
@@ -307,6 +311,8 @@ TEST(ScenarioJson, WrongTypesNameTheExpectedType) {
       {"/integrator/reinit_at_ticks", 1, "integrator.reinit_at_ticks", "1", "must be a boolean"},
       {"/plant/dry_friction", "no", "plant.dry_friction", "\"no\"", "must be a boolean"},
       {"/integrator/reinit_at_ticks", "true", "integrator.reinit_at_ticks", "\"true\"", "must be a boolean"},
+      {"/integrator/method", "rk4", "integrator.method", "\"rk4\"", "must be one of: automatic, cvode, fixed_step"},
+      {"/integrator/substeps_per_tick", 1.5, "integrator.substeps_per_tick", "1.5", "must be an integer"},
   };
   for (const auto& c : cases) {
     json j = full_scenario();

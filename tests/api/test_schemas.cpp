@@ -131,8 +131,8 @@ json complete_scenario() {
        "model_coupling_com_distance_m": 0.12, "mbc_deflection_rate": "previous_torque"}
     ],
     "precision_band_m": 1e-6, "output_period_s": 1e-4, "divergence_tip_error_m": 0.05, "wall_clock_budget_s": 0,
-    "integrator": {"relative_tolerance": 1e-8, "absolute_tolerance": 1e-10, "max_step_s": 0,
-                   "reinit_at_ticks": false, "max_steps": 2000000}
+    "integrator": {"method": "fixed_step", "substeps_per_tick": 2, "relative_tolerance": 1e-8,
+                   "absolute_tolerance": 1e-10, "max_step_s": 0, "reinit_at_ticks": false, "max_steps": 2000000}
   })");
 }
 
@@ -269,6 +269,7 @@ TEST(Schemas, EnumNamesAreTheParsers) {
       {"measurement.velocity", names(kVelocityMeasurementNames)},
       {"laws[].law", names(kLawKindNames)},
       {"laws[].mbc_deflection_rate", names(kMbcDeflectionRateNames)},
+      {"integrator.method", names(kIntegrationMethodNames)},
   };
   EXPECT_EQ(w.enums, expected);
   EXPECT_EQ(walk_schema("result.schema.json").enums.at("laws[].law"), names(kLawKindNames));
@@ -311,6 +312,7 @@ TEST(Schemas, LimitsAreCoresScenarioLimits) {
   EXPECT_EQ(law["tr5_s"]["minimum"], L::kMinTr5_s);
   EXPECT_EQ(law["tr5_s"]["maximum"], L::kMaxTr5_s);
   EXPECT_EQ(p["laws"]["maxItems"], L::kMaxLaws);
+  EXPECT_EQ(p["integrator"]["properties"]["substeps_per_tick"]["maximum"], L::kMaxSubstepsPerTick);
 }
 
 // ---- documents against the schemas ----

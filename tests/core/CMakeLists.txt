@@ -4,6 +4,7 @@ add_executable(flextune_core_tests
   test_divergence.cpp
   test_cvode.cpp
   test_dynamics.cpp
+  test_fixed_step.cpp
   test_gains.cpp
   test_kinematics.cpp
   test_metrics.cpp
@@ -19,3 +20,15 @@ target_link_libraries(flextune_core_tests PRIVATE flextune_core flextune_warning
 flextune_precompile(flextune_core_tests ${FLEXTUNE_PCH_CORE} <gtest/gtest.h>)
 # Test names get a "core." prefix so `ctest -R core` selects this suite.
 gtest_discover_tests(flextune_core_tests TEST_PREFIX "core." DISCOVERY_TIMEOUT 60)
+
+# The fixed-step integrator against CVODE on the shipped presets (read
+# through the API layer, so built only with it). The "core." prefix puts it
+# in the core group.
+if(TARGET flextune_api)
+  add_executable(flextune_fixed_step_agreement_tests test_fixed_step_agreement.cpp)
+  target_link_libraries(flextune_fixed_step_agreement_tests PRIVATE flextune_api flextune_core flextune_warnings
+                        GTest::gtest_main)
+  target_compile_definitions(flextune_fixed_step_agreement_tests PRIVATE
+                             FLEXTUNE_PRESET_DIR="${PROJECT_SOURCE_DIR}/presets")
+  gtest_discover_tests(flextune_fixed_step_agreement_tests TEST_PREFIX "core." DISCOVERY_TIMEOUT 60)
+endif()

@@ -212,10 +212,10 @@ TEST(Cvode, StatisticsSurviveRestarts) {
   const std::vector<double> y0{1.0};
   CvodeIntegrator ode(exponential_decay(), y0, 0.0, {});
   ASSERT_TRUE(ode.advance(1.0, 1.0));
-  const CvodeStats before = ode.stats();
+  const IntegratorStats before = ode.stats();
   ode.reinitialise();
   ASSERT_TRUE(ode.advance(2.0, 2.0));
-  const CvodeStats after = ode.stats();
+  const IntegratorStats after = ode.stats();
   EXPECT_GT(after.steps, before.steps);  // totals, not counters zeroed by CVodeReInit
   EXPECT_GE(after.rhs_evaluations, before.rhs_evaluations);
   EXPECT_EQ(after.restarts, before.restarts + 1);

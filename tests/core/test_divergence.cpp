@@ -64,7 +64,11 @@ TEST(Divergence, AnOkRunHasNoDivergenceAndNoExtraSample) {
 }
 
 TEST(Divergence, RigidAtMbcGainsIsUnstableThoughTheSolverStopsIt) {
-  const LawResult r = simulate_law(rigid_at_mbc_gains(), 0);
+  // CVODE explicitly: this is about a solver failure classified from the
+  // state (the fixed step's own divergence: test_fixed_step.cpp).
+  Scenario s = rigid_at_mbc_gains();
+  s.integrator.method = IntegrationMethod::cvode;
+  const LawResult r = simulate_law(s, 0);
   print("rigid tr5 0.0143 s, 10 kHz", r);
   ASSERT_EQ(r.status, RunStatus::diverged);
   EXPECT_EQ(r.divergence_kind, DivergenceKind::unstable);

@@ -153,6 +153,9 @@ TEST(RunControl, TheRequestsDeadlineIsSharedByEveryLaw) {
 TEST(RunControl, AStoppedSweepThrowsInsteadOfAnsweringInPart) {
   Scenario s = test::paper_scenario(LawKind::mbc, 0.0143);
   s.duration_s = 2;
+  // CVODE: its runs take about 0.1 s each, so the 20 outlast the deadline
+  // (the fixed step's take about a tenth of that and could all finish).
+  s.integrator.method = IntegrationMethod::cvode;
   const RunControl control(0.2);
   SweepOptions options;
   options.control = &control;

@@ -155,7 +155,10 @@ TEST(Simulation, DelayChangesTheRunAndReinitialisationDoesNot) {
   // The paper's friction, sampled at 10 kHz. rtol 1e-12: the reinitialisation
   // changes only the integration error, which over 12000 torque jumps is
   // ~5e-8 m at rtol 1e-10 and ~4e-9 m at rtol 1e-12.
+  // CVODE explicitly: the fixed step has no history to restart, so with it
+  // reinit_at_ticks would change nothing and this could not fail.
   Scenario base = rigid_scenario();
+  base.integrator.method = IntegrationMethod::cvode;
   base.integrator.relative_tolerance = 1e-12;
   base.integrator.absolute_tolerance = 1e-14;
   Scenario delayed = base;

@@ -49,12 +49,23 @@ struct MeasurementSettings {
   VelocityMeasurement velocity = VelocityMeasurement::exact;
 };
 
+/// Which integrator runs the plant (docs/model.md, "Integration").
+enum class IntegrationMethod {
+  automatic,   ///< fixed_step for sampled timing when the plant rule (sampled_integration.hpp) allows it, else cvode
+  cvode,       ///< SUNDIALS CVODE (BDF), stopping at every control tick
+  fixed_step,  ///< classical RK4 with substeps_per_tick sub-steps per control tick; sampled timing only
+};
+
 struct IntegratorSettings {
-  double relative_tolerance = 1e-8;
-  double absolute_tolerance = 1e-10;  ///< on every state (rad, rad/s)
-  double max_step_s = 0;              ///< 0: no limit (s)
-  bool reinit_at_ticks = false;       ///< restart the BDF history at every control tick
-  long max_steps = 2'000'000;         ///< total internal steps before the run is declared diverged
+  IntegrationMethod method = IntegrationMethod::automatic;
+  /// fixed_step: RK4 sub-steps per control tick; 0: from the plant's
+  /// stiffness (sampled_integration.hpp). In [0, ScenarioLimits::kMaxSubstepsPerTick].
+  int substeps_per_tick = 0;
+  double relative_tolerance = 1e-8;   ///< CVODE only
+  double absolute_tolerance = 1e-10;  ///< CVODE only: on every state (rad, rad/s)
+  double max_step_s = 0;              ///< 0: no limit; fixed_step takes at least tick / max_step_s sub-steps (s)
+  bool reinit_at_ticks = false;       ///< CVODE only: restart the BDF history at every control tick
+  long max_steps = 2'000'000;         ///< total steps (CVODE) or sub-steps (RK4) before the run is declared diverged
 };
 
 /// How MBC obtains the deflection rate dd^/dt (see mbc_controller.hpp).
@@ -111,6 +122,7 @@ struct ScenarioLimits {
   static constexpr double kMinTr5_s = 1e-4;
   static constexpr double kMaxTr5_s = 100.0;
   static constexpr size_t kMaxLaws = 16;
+  static constexpr int kMaxSubstepsPerTick = 10000;
 };
 
 /// Checks every range; throws ValidationError with every issue found.

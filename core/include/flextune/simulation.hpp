@@ -55,7 +55,9 @@ struct LawResult {
   /// sample at the last finite state the integrator reached (between two
   /// output samples), which the metrics leave out.
   std::vector<Sample> series;
-  CvodeStats integrator_stats;
+  IntegrationMethod integrator_method = IntegrationMethod::cvode;  ///< what ran: cvode or fixed_step
+  int substeps_per_tick = 0;        ///< RK4 sub-steps per control tick (fixed_step); 0 with cvode
+  IntegratorStats integrator_stats;
   double wall_time_s = 0;
 };
 

@@ -46,6 +46,12 @@ inline constexpr std::array<EnumName<MbcDeflectionRate>, 3> kMbcDeflectionRateNa
     {"previous_torque", MbcDeflectionRate::previous_torque},
 }};
 
+inline constexpr std::array<EnumName<IntegrationMethod>, 3> kIntegrationMethodNames{{
+    {"automatic", IntegrationMethod::automatic},
+    {"cvode", IntegrationMethod::cvode},
+    {"fixed_step", IntegrationMethod::fixed_step},
+}};
+
 /// The JSON name of `value`; empty when the table lacks it (a programming error).
 template <class E, std::size_t N>
 std::string_view enum_to_name(const std::array<EnumName<E>, N>& table, E value) {

@@ -36,8 +36,10 @@ inline constexpr std::array<std::string_view, 9> kLawKeys{"law",       "label", 
                                                            "model_error_percent", "model_coupling_com_distance_m",
                                                            "mbc_deflection_rate"};
 inline constexpr std::array<std::string_view, 2> kGainsKeys{"kp", "kd"};
-inline constexpr std::array<std::string_view, 5> kIntegratorKeys{"relative_tolerance", "absolute_tolerance",
-                                                                  "max_step_s", "reinit_at_ticks", "max_steps"};
+inline constexpr std::array<std::string_view, 7> kIntegratorKeys{"method",           "substeps_per_tick",
+                                                                  "relative_tolerance", "absolute_tolerance",
+                                                                  "max_step_s",       "reinit_at_ticks",
+                                                                  "max_steps"};
 
 /// The keys of the object found at `location` in a document. Locations are
 /// written like the fields of validation messages with "[]" for "any
