@@ -1,7 +1,8 @@
-// The floor under any sampled simulation: CVODE stopping at every 10 kHz tick
+// The floor under any sampled simulation with CVODE: CVODE stopping at every 10 kHz tick
 // for 2 s on a trivial linear 6-state ODE (dy/dt = -100 y, analytic
 // Jacobian), so that each tick costs exactly one BDF step and no model.
-// No model-specific work can make a sampled run cheaper than this.
+// No sampled run with CVODE can be cheaper than this (the fixed-step RK4 of
+// fixed_step_integrator.hpp is not bound by it).
 #include <benchmark/benchmark.h>
 
 #include <vector>

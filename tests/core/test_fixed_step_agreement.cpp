@@ -124,7 +124,8 @@ TEST_P(FixedStepAgreement, EveryLawAgreesWithCvode) {
     const LawResult exact =
         simulate_law(with_cvode(preset, kReferenceRelativeTolerance, kReferenceAbsoluteTolerance), law);
     const std::vector<double> d = sample_differences(exact, fixed);
-    const std::string fixed_text = outcome(fixed) + ", " + std::to_string(fixed.substeps_per_tick) + " sub-steps";
+    const std::string fixed_text = outcome(fixed) + ", " + std::to_string(fixed.substeps_per_tick) + " sub-steps, " +
+                                   std::to_string(fixed.integrator_stats.kinks) + " kinks";
     std::string horizon_text = "whole run";
     if (exact.status == RunStatus::ok) {
       ASSERT_EQ(fixed.status, RunStatus::ok) << label << ": " << fixed.diverged_reason;
@@ -157,6 +158,72 @@ TEST_P(FixedStepAgreement, EveryLawAgreesWithCvode) {
     std::printf("| %s | %s | %s | %s | %.2g | %s |\n", name.c_str(), fixed.label.c_str(), outcome(exact).c_str(),
                 fixed_text.c_str(), largest(d), horizon_text.c_str());
   }
+}
+
+Scenario preset_scenario(const std::string& name) {
+  const auto robots = api::robots_from_directory(std::filesystem::path(FLEXTUNE_PRESET_DIR) / "robots");
+  return api::load_scenario_file(std::filesystem::path(FLEXTUNE_PRESET_DIR) / (name + ".json"), robots);
+}
+
+/// The default run with `substeps` sub-steps per tick against the reference (rad).
+double error_with_substeps(const Scenario& s, const LawResult& reference, int substeps) {
+  Scenario fixed = s;
+  fixed.integrator.method = IntegrationMethod::fixed_step;
+  fixed.integrator.substeps_per_tick = substeps;
+  const LawResult r = simulate_law(fixed, 0);
+  EXPECT_EQ(r.status, RunStatus::ok) << r.diverged_reason;
+  return largest(sample_differences(reference, r));
+}
+
+TEST(FixedStepSubSteps, TheRulesCountIsTheFewestThatMeetTheBound) {
+  // The paper's rigid law (tr5 = 0.3846 s), Jm = 0, no dry friction, 2 s
+  // (presets/paper-table4.json sampled): the numbers behind kStepRadius.
+  Scenario s = preset_scenario("paper-table4");
+  s.laws = {s.laws.at(1)};
+  s.timing.mode = TimingMode::sampled;
+  for (const double rate_Hz : {10000.0, 1000.0}) {
+    s.timing.rate_Hz = rate_Hz;
+    const LawResult reference =
+        simulate_law(with_cvode(s, kReferenceRelativeTolerance, kReferenceAbsoluteTolerance), 0);
+    ASSERT_EQ(reference.status, RunStatus::ok);
+    if (rate_Hz == 10000.0) {
+      // Why the reference is not at rtol 1e-12: CVODE there is this far off.
+      const LawResult at_1e12 = simulate_law(with_cvode(s, 1e-12, 1e-13), 0);
+      std::printf("rigid law at %g Hz, CVODE rtol 1e-12: %.2g rad\n", rate_Hz,
+                  largest(sample_differences(reference, at_1e12)));
+    }
+    const int rule = simulate_law(s, 0).substeps_per_tick;
+    for (int n = rule / 8 > 0 ? rule / 8 : 1; n <= rule; n *= 2) {
+      std::printf("rigid law at %g Hz, %d sub-steps: %.2g rad\n", rate_Hz, n, error_with_substeps(s, reference, n));
+    }
+    EXPECT_LE(error_with_substeps(s, reference, rule), kAgreement_rad) << rate_Hz << " Hz";
+    EXPECT_GT(error_with_substeps(s, reference, rule / 2), kAgreement_rad) << rate_Hz << " Hz";
+  }
+}
+
+TEST(FixedStepSubSteps, TheIllConditionedRunIsFourthOrderBeforeItsHorizon) {
+  // presets/paper-table4-sampled.json's MBC (dry friction compensated with
+  // Fs sign(dq)) at 1 ms, before its ill-conditioning has amplified much:
+  // halving the sub-step divides the error by about 16. (Its first kinks
+  // come later; test_fixed_step.cpp checks the order across one.)
+  Scenario s = preset_scenario("paper-table4-sampled");
+  s.laws = {s.laws.at(0)};
+  s.duration_s = 0.002;
+  const LawResult reference =
+      simulate_law(with_cvode(s, kReferenceRelativeTolerance, kReferenceAbsoluteTolerance), 0);
+  const LawResult looser = simulate_law(with_cvode(s, kHorizonRelativeTolerance, kHorizonAbsoluteTolerance), 0);
+  const auto at_1ms = [&](const LawResult& r) { return sample_differences(reference, r).at(1); };
+  std::printf("MBC with dry friction at 1 ms: CVODE rtol 1e-13 vs 1e-14 %.2g rad", at_1ms(looser));
+  std::vector<double> errors;
+  for (int n : {2, 4, 8}) {
+    Scenario fixed = s;
+    fixed.integrator.method = IntegrationMethod::fixed_step;
+    fixed.integrator.substeps_per_tick = n;
+    errors.push_back(at_1ms(simulate_law(fixed, 0)));
+    std::printf("; %d sub-steps %.2g rad", n, errors.back());
+  }
+  std::printf("\n");
+  for (size_t i = 1; i < errors.size(); ++i) EXPECT_GT(errors[i - 1] / errors[i], 10.0);
 }
 
 INSTANTIATE_TEST_SUITE_P(Presets, FixedStepAgreement, ::testing::ValuesIn(preset_names()),
