@@ -1001,7 +1001,7 @@ components:
               peak_deflection_rad: [0.00012874637663040644, 0.0006576632995429765]
               settling_time_5pct_s: 0.673
               samples: 1001
-            integrator: {steps: 462, rhs_evaluations: 630, jacobian_evaluations: 10, error_test_failures: 33,
+            integrator: {method: cvode, substeps_per_tick: 0, steps: 462, rhs_evaluations: 630, jacobian_evaluations: 10, error_test_failures: 33,
                          nonlinear_convergence_failures: 1}
             wall_time_s: 0.002079097
             settings:

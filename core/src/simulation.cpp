@@ -380,7 +380,7 @@ class LawRun {
   }
 
   /// Asked by every right-hand-side evaluation: true once the budget is
-  /// spent, and the evaluation then fails (< 0), which ends the CVODE call
+  /// spent, and the evaluation then fails (< 0), which ends the integrator call
   /// in progress. Without it a single call could outlast the budget many
   /// times: one creeping with tiny steps, or a stiff joint (1e9 N m/rad)
   /// chattering on a dry-friction kink, restarted at each of up to 10000
@@ -663,7 +663,7 @@ class LawRun {
   Vec2 reached_torque_ = Vec2::Zero();    ///< the torque held there (sampled timing) (N m)
   Vec2 reached_estimate_ = Vec2::Zero();  ///< the law's link estimate there (sampled timing) (rad)
   long evaluations_ = 0;     ///< right-hand-side evaluations, for out_of_time()
-  bool out_of_time_ = false; ///< the budget ran out inside a CVODE call
+  bool out_of_time_ = false; ///< the budget ran out inside an integrator call
   LawResult result_;
 };
 
