@@ -37,7 +37,8 @@ TEST(Faults, APresetWriteAnswersAtOnceWhileEverySimulationWorkerIsBusy) {
   ServerProcess server(data.path(), {"--threads", "2", "--max-simulations", "2", "--budget", "4"});
   const auto port = server.port();
   json slow = json::parse(preset_text("paper-table4-sampled"));
-  slow["duration_s"] = 60;  // 60 s sampled at 10 kHz: far longer than the budget
+  slow["duration_s"] = 60;  // 60 s sampled at 10 kHz with CVODE: far longer than the budget
+  slow["integrator"] = {{"method", "cvode"}};  // (the default fixed step takes about 0.4 s)
   slow["laws"] = json::array({slow["laws"][0]});
   std::vector<std::future<Response>> runs;
   for (int i = 0; i < 2; ++i) {

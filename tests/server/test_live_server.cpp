@@ -113,10 +113,12 @@ ServerSettings one_slot_settings(const std::filesystem::path& data) {
 }
 
 /// Starts a run that holds the server's only slot until the budget ends it
-/// (60 s sampled at 10 kHz takes far longer) and returns once it holds it.
+/// (60 s sampled at 10 kHz with CVODE takes far longer: about 5 s; the
+/// default fixed step would finish in 0.4 s) and returns once it holds it.
 std::future<Response> hold_the_only_slot(unsigned short port, const std::string& authorization = "") {
   json slow = json::parse(preset_text("paper-table4-sampled"));
   slow["duration_s"] = 60;
+  slow["integrator"] = {{"method", "cvode"}};
   slow["laws"] = json::array({slow["laws"][0]});
   auto run = std::async(std::launch::async, [port, authorization, body = slow.dump()] {
     return send_request(port, with_authorization(make_request(verb::post, "/api/v1/simulations?points=0", body), authorization));
