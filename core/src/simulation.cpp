@@ -448,12 +448,13 @@ class LawRun {
     };
     // No analytic Jacobian: the closed loop contains the law and, for Jm = 0,
     // an implicitly solved speed. See difference_jacobian.hpp for why not
-    // CVODE's own difference quotients. Typical magnitudes: 1 rad and 1 rad/s
+    // CVODE's own difference quotients, and how the increments stay inside
+    // the domain where that loop has a solution. Typical magnitudes: 1 rad and 1 rad/s
     // for the plant, 1e-6 rad for a law's deflection estimate.
     std::vector<double> magnitude(static_cast<size_t>(np + nc), 1.0);
     std::fill(magnitude.begin() + np, magnitude.end(), 1e-6);
     system.jacobian = [&](double t, std::span<const double> y, std::span<double> jac) {
-      return central_difference_jacobian(system.rhs, t, y, magnitude, jac);
+      return difference_jacobian(system.rhs, t, y, magnitude, jac);
     };
     CvodeIntegrator ode(system, y0, 0.0, cvode_settings());
     const StatsOnExit final_stats{result_, ode};

@@ -3,11 +3,13 @@ add_executable(flextune_core_tests
   test_controllers.cpp
   test_divergence.cpp
   test_cvode.cpp
+  test_difference_jacobian.cpp
   test_dynamics.cpp
   test_gains.cpp
   test_kinematics.cpp
   test_metrics.cpp
   test_modal.cpp
+  test_near_stability_boundary.cpp
   test_plant.cpp
   test_run_bounds.cpp
   test_simulation.cpp

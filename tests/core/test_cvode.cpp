@@ -232,7 +232,7 @@ TEST(Cvode, CentralDifferenceJacobian) {
   };
   const std::vector<double> y{1.5, 0.7, 2e-12}, magnitude{1.0, 1.0, 1e-5};
   std::vector<double> jac(9);
-  ASSERT_EQ(central_difference_jacobian(f, 0.0, y, magnitude, jac), 0);
+  ASSERT_EQ(difference_jacobian(f, 0.0, y, magnitude, jac), 0);
   const double expected[9] = {2 * y[0] * y[1], y[0] * y[0], 0,
                               0, std::cos(y[1]), 0,
                               -1e-5 * y[2] / (y[0] * y[0]), 0, 1e-5 / y[0]};
@@ -241,7 +241,7 @@ TEST(Cvode, CentralDifferenceJacobian) {
   EXPECT_NEAR(jac[8], 1e-5 / 1.5, 1e-12);  // the small column is accurate too (relative 1e-7)
   // A failing right-hand side is passed through.
   const RightHandSide failing = [](double, std::span<const double>, std::span<double>) { return 7; };
-  EXPECT_EQ(central_difference_jacobian(failing, 0.0, y, magnitude, jac), 7);
+  EXPECT_EQ(difference_jacobian(failing, 0.0, y, magnitude, jac), 7);
 }
 
 }  // namespace
