@@ -123,6 +123,7 @@ int difference_jacobian(const RightHandSide& rhs, double t, std::span<const doub
         central[c] = 1;
       } else if (k == settings.max_halvings) {
         if (s.plus != 0 && s.minus != 0) return s.plus;  // no valid side: CVODE cuts its step
+        if (!settings.one_sided_at_boundary) return s.plus != 0 ? s.plus : s.minus;
         const double side = s.plus == 0 ? 1.0 : -1.0;
         if (const int status = one_sided_column(shifted, c, side, base_step[c], h, f0, jacobian); status < 0) {
           return status;

@@ -453,8 +453,17 @@ class LawRun {
     // for the plant, 1e-6 rad for a law's deflection estimate.
     std::vector<double> magnitude(static_cast<size_t>(np + nc), 1.0);
     std::fill(magnitude.begin() + np, magnitude.end(), 1e-6);
+    // No one-sided columns: a state whose loop has no solution within 2^-10
+    // of the base increment on one side is at the loop's fold, an impasse
+    // where the Jm = 0 model has no continuation (an unstable run reaching
+    // it). One-sided columns let CVODE creep towards the fold instead of
+    // failing there: MBC with -10 % damping at tr5 = 0.00809 s took 6,629
+    // steps in 5 s of CPU for 8e-10 s of simulated time (then hit its
+    // budget); without them it ends after 270 steps in 12 ms, diverged.
+    DifferenceJacobianSettings jacobian_settings;
+    jacobian_settings.one_sided_at_boundary = false;
     system.jacobian = [&](double t, std::span<const double> y, std::span<double> jac) {
-      return difference_jacobian(system.rhs, t, y, magnitude, jac);
+      return difference_jacobian(system.rhs, t, y, magnitude, jac, jacobian_settings);
     };
     CvodeIntegrator ode(system, y0, 0.0, cvode_settings());
     const StatsOnExit final_stats{result_, ode};

@@ -55,6 +55,10 @@ TEST(DifferenceJacobian, NextToADomainBoundaryIsOneSidedAndCorrect) {
   EXPECT_NEAR(jac[1], 1.0, 1e-8);
   EXPECT_NEAR(jac[2], 0.0, 1e-12);
   EXPECT_NEAR(jac[3], 1.0, 1e-8);
+  // Without one-sided columns the failing side's status is returned.
+  DifferenceJacobianSettings two_sided_only;
+  two_sided_only.one_sided_at_boundary = false;
+  EXPECT_EQ(difference_jacobian(bounded_rhs(1.0 + 1e-10), 0.0, y, magnitude, jac, two_sided_only), 1);
 }
 
 TEST(DifferenceJacobian, ABoundaryWithinTheBaseStepIsAvoidedByASmallerCentralStep) {

@@ -30,8 +30,9 @@
 //     increment is halved, at most `max_halvings` times; if only one side
 //     is valid at the smallest increment, a second-order one-sided
 //     difference on that side is used, over the largest increment (from
-//     half the base down) whose two points are valid. A status < 0 (abort)
-//     is returned at once.
+//     half the base down) whose two points are valid (unless
+//     `one_sided_at_boundary` is false; see simulation.cpp for why the
+//     closed loop turns it off). A status < 0 (abort) is returned at once.
 //  2. Kinks and folds: with both sides valid, half the difference of the
 //     forward and backward quotients estimates the central quotient's error.
 //     When that error, scaled by the base increment, exceeds
@@ -63,6 +64,9 @@ struct DifferenceJacobianSettings {
   /// Accepted error of a central quotient times the base increment, against
   /// the row's scale (dimensionless).
   double kink_tolerance = 1e-3;
+  /// false: a state with only one valid side at the smallest increment is a
+  /// failure (the status of the failing side) instead of a one-sided column.
+  bool one_sided_at_boundary = true;
 };
 
 /// Fills `jacobian` (row-major n x n) with d rhs / dy at (t, y). Returns 0,
