@@ -60,9 +60,10 @@ double error_ratio(double error, double row_scale, double tolerance) {
 /// Column `state` of `jacobian` by a one-sided difference on `side` (+1 or
 /// -1), where the other side is outside the domain. Second order,
 /// (-3 f0 + 4 f(y + h) - f(y + 2 h)) / (2 h) with h signed by `side`, at the
-/// largest h from base / 2 down to `smallest` whose two points are valid: a
-/// first-order quotient at the smallest increment (about 1e-9 relative)
-/// would lose 1e-7 to round-off. If none is, first order at `smallest`
+/// largest h from base / 2 down to `smallest` whose two points are valid:
+/// about 1e-9 relative accuracy (round-off 4 eps / h), where a first-order
+/// quotient at the smallest increment (1.6e-8 relative) loses about 1e-8 to
+/// truncation and as much to round-off. If none is, first order at `smallest`
 /// (valid there: the caller saw it). Returns 0 or a status < 0.
 int one_sided_column(ShiftedEvaluations& shifted, size_t state, double side, double base, double smallest,
                      const std::vector<double>& f0, std::span<double> jacobian) {

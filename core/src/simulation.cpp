@@ -424,6 +424,21 @@ class LawRun {
     return sol;
   }
 
+  /// Steps between two samples after which a continuous run checks whether
+  /// its motion has run away (a settling run takes about one step per 1 ms
+  /// sample). An unstable MBC run can approach the fold of its Jm = 0
+  /// torque/speed loop, where the motor speed has no continuation, with ever
+  /// smaller steps: stiffness -10 % at tr5 = 0.005 s crept 72,177 steps in
+  /// 5 s with its tip error past 0.5 m, where max_steps_per_call (100,000)
+  /// would end it only later.
+  static constexpr long kCreepingSteps = 1000;
+
+  /// The last state kept shows the motion running away (runaway_evidence).
+  bool running_away() const {
+    const std::optional<FinalState> f = final_state();
+    return f && !runaway_evidence(*f).empty();
+  }
+
   void run_continuous() {
     const int np = plant_.state_size();
     const int nc = controller_->state_size();
@@ -453,13 +468,13 @@ class LawRun {
     // for the plant, 1e-6 rad for a law's deflection estimate.
     std::vector<double> magnitude(static_cast<size_t>(np + nc), 1.0);
     std::fill(magnitude.begin() + np, magnitude.end(), 1e-6);
-    // No one-sided columns: a state whose loop has no solution within 2^-10
+    // No one-sided columns: a state whose loop has no solution within 2^-6
     // of the base increment on one side is at the loop's fold, an impasse
     // where the Jm = 0 model has no continuation (an unstable run reaching
     // it). One-sided columns let CVODE creep towards the fold instead of
-    // failing there: MBC with -10 % damping at tr5 = 0.00809 s took 6,629
-    // steps in 5 s of CPU for 8e-10 s of simulated time (then hit its
-    // budget); without them it ends after 270 steps in 12 ms, diverged.
+    // failing there: MBC with -10 % damping at tr5 = 0.00809 s took 12,438
+    // steps in 5 s for 8e-10 s of simulated time (then hit its wall-clock
+    // budget); without them it ends after 265 steps in 6 ms, diverged.
     DifferenceJacobianSettings jacobian_settings;
     jacobian_settings.one_sided_at_boundary = false;
     system.jacobian = [&](double t, std::span<const double> y, std::span<double> jac) {
@@ -508,6 +523,13 @@ class LawRun {
         // A copy per step, for the classification and final sample of a
         // run that diverges later (with or without a series alike).
         keep_reached(ode.time(), ode.state(), unused, unused);
+        if (steps_since_sample % kCreepingSteps == 0 && running_away()) {
+          stop_at_integrator(ode, Stop::integrator,
+                             "CVODE: crept " + std::to_string(steps_since_sample) +
+                                 " steps without reaching the next sample while the motion ran away",
+                             unused, unused);
+          return;
+        }
       }
       if (std::abs(t - ode.time()) <= 1e-12) {
         std::copy(ode.state().begin(), ode.state().end(), y.begin());  // no step taken yet, or a step ends here

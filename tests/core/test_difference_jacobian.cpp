@@ -44,7 +44,7 @@ RightHandSide bounded_rhs(double bound) {
 
 TEST(DifferenceJacobian, NextToADomainBoundaryIsOneSidedAndCorrect) {
   // y0 = 1 lies 1e-10 below the boundary: y0 + step fails for every
-  // increment down to 2^-10 of the base (about 1e-9), so the column is the
+  // increment down to 2^-6 of the base (about 1.6e-8), so the column is the
   // second-order backward difference over half the base increment, whose
   // error is step^2 f''' / 3 ~ 1e-13 plus round-off ~ 4 eps |f| / step ~ 1e-9.
   const std::vector<double> y{1.0, 0.5}, magnitude{1.0, 1.0};

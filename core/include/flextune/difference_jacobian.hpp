@@ -58,9 +58,14 @@ struct DifferenceJacobianSettings {
   /// differences have error O(step^2), so 1e-6 balances truncation (1e-12)
   /// against round-off in the right-hand side.
   double relative_step = 1e-6;
-  /// Halvings of the base increment, at most: the smallest is 2^-10 of it
-  /// (about 1e-9 relative), where round-off is still ~1e-7 relative.
-  int max_halvings = 10;
+  /// Halvings of the base increment, at most: the smallest is 2^-6 of it,
+  /// about 1.6e-8 relative, near sqrt(eps), below which round-off outgrows
+  /// what a smaller increment gains. More halvings buy nothing in Table 5:
+  /// with 10, the damping -10 % search (`flextune sensitivity
+  /// --min-stable-tr5`) finds the same 0.0728032 s in 1.25 s of CPU instead
+  /// of 0.57 s, the unstable runs below the boundary creeping closer to the
+  /// loop's fold before they fail.
+  int max_halvings = 6;
   /// Accepted error of a central quotient times the base increment, against
   /// the row's scale (dimensionless).
   double kink_tolerance = 1e-3;
