@@ -43,5 +43,22 @@ TEST(NearStabilityBoundary, MbcDampingErrorSettlesInANormalNumberOfSteps) {
   }
 }
 
+TEST(NearStabilityBoundary, AnUnstableRunCreepingTowardsTheLoopsFoldEndsPromptly) {
+  // Stiffness -10 % at tr5 = 0.005 s runs away within 3 ms and then
+  // approaches the fold of its torque/speed loop with ever smaller steps
+  // (72,177 of them in 5 s before the creeping check); it must end as
+  // unstable, as it did when the Jacobian failed there (4,964 steps).
+  Scenario s = damping_row(0.005);
+  s.laws[0].model_error = ModelErrorPercent{};
+  s.laws[0].model_error->stiffness = -10;
+  const LawResult r = simulate_law(s, 0, SimulationOptions{false, {}});
+  std::cout << "stiffness -10 %, tr5 0.005 s: " << run_status_name(r.status) << " at " << r.end_time_s << " s, "
+            << r.integrator_stats.steps << " steps: " << r.divergence_summary << "\n";
+  ASSERT_EQ(r.status, RunStatus::diverged);
+  EXPECT_EQ(r.divergence_kind, DivergenceKind::unstable);
+  EXPECT_LT(r.end_time_s, 0.003);
+  EXPECT_LT(r.integrator_stats.steps, 10000);
+}
+
 }  // namespace
 }  // namespace flextune

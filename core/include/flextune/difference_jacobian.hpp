@@ -62,9 +62,9 @@ struct DifferenceJacobianSettings {
   /// about 1.6e-8 relative, near sqrt(eps), below which round-off outgrows
   /// what a smaller increment gains. More halvings buy nothing in Table 5:
   /// with 10, the damping -10 % search (`flextune sensitivity
-  /// --min-stable-tr5`) finds the same 0.0728032 s in 1.25 s of CPU instead
-  /// of 0.57 s, the unstable runs below the boundary creeping closer to the
-  /// loop's fold before they fail.
+  /// --min-stable-tr5`) found the same 0.0728032 s in 1.25 s of CPU instead
+  /// of 0.57 s (measured before simulation.cpp's creeping check), the
+  /// unstable runs below the boundary creeping closer to the loop's fold.
   int max_halvings = 6;
   /// Accepted error of a central quotient times the base increment, against
   /// the row's scale (dimensionless).
