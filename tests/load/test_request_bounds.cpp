@@ -99,11 +99,13 @@ TEST(RequestBounds, ARequestOverTheWorkBoundIsRefusedBeforeItRuns) {
       << issue;
 }
 
-/// 16 laws, sampled at 10 kHz: CVODE stops at every tick, some 6 s of
-/// computing in all on this machine.
+/// 16 laws, sampled at 10 kHz with CVODE, which stops at every tick: some
+/// 6 s of computing in all on this machine (the fixed step, the sampled
+/// default, would take about a tenth of that).
 json abandoned_scenario(double duration_s) {
   json scenario = paper_scenario(3, duration_s, 1e-3);
   scenario["timing"] = {{"mode", "sampled"}, {"rate_Hz", 10000}};
+  scenario["integrator"] = {{"method", "cvode"}};
   for (int i = 0; i < 13; ++i) {
     json law = scenario["laws"][static_cast<std::size_t>(i % 3)];
     law["label"] = "copy " + std::to_string(i);
@@ -164,10 +166,12 @@ TEST(RequestBounds, ARequestEndsAtItsWallClockBudget) {
   }
   EXPECT_GE(cut, 1);
   EXPECT_EQ(simulated_body["laws"].back()["divergence"]["kind"], "budget");
-  // A sweep answers 503 rather than part of its grid: 27 sampled runs of
-  // some 0.4 s each.
+  // A sweep answers 503 rather than part of its grid: 27 sampled runs,
+  // with CVODE, whose rigid runs take some 2 s each (the fixed step ran the
+  // whole grid in 0.77 s on the CI machine, inside the budget).
   json sampled = paper_scenario(3, 20, 1e-3);
   sampled["timing"] = {{"mode", "sampled"}, {"rate_Hz", 10000}};
+  sampled["integrator"] = {{"method", "cvode"}};
   const json sweep = {{"scenario", sampled},
                       {"parameter", "model_error_percent.damping"},
                       {"from", -20},
@@ -217,8 +221,12 @@ TEST(RequestBounds, ASweepRunsOnTheServersWorkersWithoutThreadsOfItsOwn) {
 /// session allows at 1 ms (6 s for 16 laws, 30 s for 3), as fast as possible.
 json heavy_live_start(std::size_t laws, bool sampled = false) {
   json scenario = json::parse(preset_text("paper-table4"));
-  // Sampled at 10 kHz, CVODE stops at every tick: some 0.1 s of computing per law.
-  if (sampled) scenario["timing"] = {{"mode", "sampled"}, {"rate_Hz", 10000}};
+  // Sampled at 10 kHz with CVODE, which stops at every tick: some 0.1 s of
+  // computing per law.
+  if (sampled) {
+    scenario["timing"] = {{"mode", "sampled"}, {"rate_Hz", 10000}};
+    scenario["integrator"] = {{"method", "cvode"}};
+  }
   scenario["duration_s"] = std::min(30.0, 96000.0 / static_cast<double>(laws) * 1e-3);
   json all = json::array();
   for (std::size_t i = 0; i < laws; ++i) {
