@@ -30,11 +30,10 @@ RegressorRow regressor_row(int joint, double q2, const Vec2& dq, const Vec2& ddq
 struct Prepared {
   const MotionRecord* record = nullptr;
   std::vector<Vec2> q, dq;  ///< angles and speeds from the derivative filter (rad, rad/s)
-  /// Per joint and sample, eq. 2's regressor from those signals (`raw`) and
-  /// the same columns through the torque's filter (`regressor`): the
-  /// parallel filtering that keeps the non-linear columns consistent with
-  /// the filtered torque.
-  std::array<std::vector<RegressorRow>, kJoints> regressor, raw_regressor;
+  /// Per joint and sample, eq. 2's regressor from those signals, through
+  /// the torque's filter column by column: the parallel filtering that keeps
+  /// the non-linear columns consistent with the filtered torque.
+  std::array<std::vector<RegressorRow>, kJoints> regressor;
   std::vector<Vec2> torque;      ///< K v through the derivative filter, then the torque filter (N m)
   std::vector<Vec2> raw_torque;  ///< K v before filtering (N m)
   /// sign(dq) (-1, 0, 1), and the same passed through the filters that the
@@ -205,9 +204,8 @@ Prepared prepare(const MotionRecord& r, const Vec2& k, const DynamicSettings& s,
     }
   }
   for (int j = 0; j < kJoints; ++j) {
-    auto& raw = p.raw_regressor[static_cast<size_t>(j)];
+    std::vector<RegressorRow> raw(n);
     auto& filtered = p.regressor[static_cast<size_t>(j)];
-    raw.resize(n);
     filtered.resize(n);
     for (size_t i = 0; i < n; ++i) raw[i] = regressor_row(j, p.q[i](1), p.dq[i], ddq[i]);
     for (int c = 0; c < RegressorRow::ColsAtCompileTime; ++c) {
