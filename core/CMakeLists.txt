@@ -22,6 +22,7 @@ add_library(flextune_core
   src/metrics.cpp
   src/modal.cpp
   src/plant.cpp
+  src/prepared_law.cpp
   src/rigid_controller.cpp
   src/robot.cpp
   src/run_control.cpp

@@ -15,6 +15,7 @@
 #include "flextune/errors.hpp"
 #include "flextune/fixed_step_integrator.hpp"
 #include "flextune/kinematics.hpp"
+#include "flextune/prepared_law.hpp"
 #include "flextune/sampled_integration.hpp"
 #include "flextune/series_decimation.hpp"
 
@@ -87,39 +88,22 @@ struct StatsOnExit {
   ~StatsOnExit() { result.integrator_stats = ode.stats(); }
 };
 
-/// The robot as simulated: the scenario's, without Coulomb friction when
-/// plant.dry_friction is off.
-RobotParameters effective_robot(const Scenario& s) {
-  RobotParameters robot = s.robot;
-  if (!s.plant.dry_friction) {
-    for (auto& j : robot.joints) j.dry_friction_N_m = 0;
-  }
-  return robot;
-}
-
 /// Everything one law's run needs, built once from the scenario.
 class LawRun {
  public:
   LawRun(const Scenario& scenario, size_t law_index, const SimulationOptions& options)
       : s_(scenario),
         options_(options),
-        robot_(effective_robot(scenario)),
-        plant_(robot_, scenario.plant),
-        move_(resolve_move(scenario, robot_)),
-        law_(scenario.laws[law_index]),
-        error_(resolve_model_error(scenario, law_)),
-        model_(make_model()),
-        gains_(resolve_gains(law_, model_, move_, "laws[" + std::to_string(law_index) + "]")),
-        controller_(make_controller(law_.kind, model_, gains_, move_, implicit_deflection_rate())),
+        prepared_(prepare_law(scenario, law_index)),
         goal_tip_(forward_kinematics(robot_.lengths_m(), move_.goal())),
         metrics_(goal_tip_, (goal_tip_ - forward_kinematics(robot_.lengths_m(), move_.start())).norm(),
                  scenario.precision_band_m),
         started_(Clock::now()),
         series_(static_cast<std::size_t>(output_count()), options.max_series_points) {
     result_.settings = law_;
-    result_.label = law_.label.empty() ? law_name(law_.kind) : law_.label;
+    result_.label = prepared_.label;
     result_.gains = gains_;
-    result_.model_error = error_;
+    result_.model_error = prepared_.error;
   }
 
   [[nodiscard]] const Gains& gains() const { return gains_; }
@@ -137,21 +121,6 @@ class LawRun {
   }
 
  private:
-  ControllerModel make_model() const {
-    ControllerModel m = make_controller_model(robot_, error_, law_.model_coupling_com_distance_m);
-    // A discontinuous sign(dq) in a continuous-time right-hand side with dq a
-    // state (Jm > 0) would make BDF chatter: use the plant's regularisation.
-    if (s_.timing.mode == TimingMode::continuous && !plant_.reduced_order()) {
-      m.sign_velocity_scale = s_.plant.dry_friction_velocity_scale_rad_per_s;
-    }
-    return m;
-  }
-
-  bool implicit_deflection_rate() const {
-    if (law_.mbc_deflection_rate == MbcDeflectionRate::automatic) return s_.timing.mode == TimingMode::continuous;
-    return law_.mbc_deflection_rate == MbcDeflectionRate::implicit;
-  }
-
   CvodeSettings cvode_settings() const {
     CvodeSettings c;
     c.relative_tolerance = s_.integrator.relative_tolerance;
@@ -676,14 +645,14 @@ class LawRun {
 
   const Scenario& s_;
   const SimulationOptions& options_;
-  RobotModel robot_;
-  FlexibleJointPlant plant_;
-  QuinticMove move_;
-  LawSettings law_;
-  ModelErrorPercent error_;
-  ControllerModel model_;
-  Gains gains_;
-  std::unique_ptr<Controller> controller_;
+  PreparedLaw prepared_;
+  // Short names for the prepared law's parts.
+  const RobotModel& robot_ = prepared_.robot;
+  const FlexibleJointPlant& plant_ = prepared_.plant;
+  const QuinticMove& move_ = prepared_.move;
+  const LawSettings& law_ = prepared_.law;
+  const Gains& gains_ = prepared_.gains;
+  const Controller* controller_ = prepared_.controller.get();
   Vec2 goal_tip_;
   MetricsAccumulator metrics_;
   Clock::time_point started_;

@@ -1,0 +1,39 @@
+// One law of a scenario made ready to run or to analyse: the robot as
+// simulated, its plant, the resolved move, and the law's model errors, model,
+// gains and controller, built once from a validated scenario. The simulation
+// (simulation.cpp) and the linear analysis (linearization.hpp) take it, so
+// both see the same law with the same gains (issue 14 point 1's seam).
+#pragma once
+
+#include <memory>
+#include <string>
+
+#include "flextune/controller.hpp"
+#include "flextune/plant.hpp"
+#include "flextune/robot.hpp"
+#include "flextune/scenario.hpp"
+#include "flextune/trajectory.hpp"
+
+namespace flextune {
+
+struct PreparedLaw {
+  RobotModel robot;             ///< as simulated: Coulomb friction zeroed when plant.dry_friction is off
+  FlexibleJointPlant plant;
+  QuinticMove move;
+  LawSettings law;
+  ModelErrorPercent error;      ///< the law's own errors, or the scenario's
+  ControllerModel model;
+  Gains gains;                  ///< explicit, or from tr5_s with `model`
+  bool implicit_deflection_rate = true;  ///< MBC: the implicit dd^/dt (see mbc_controller.hpp)
+  std::unique_ptr<Controller> controller;
+  std::string label;            ///< the law's label, or its name
+};
+
+/// The robot of a scenario as simulated (no Coulomb friction when
+/// plant.dry_friction is off).
+RobotParameters effective_robot(const Scenario& scenario);
+
+/// Law `law_index` of `scenario`, which the caller has validated.
+PreparedLaw prepare_law(const Scenario& scenario, size_t law_index);
+
+}  // namespace flextune

@@ -1,0 +1,49 @@
+#include "flextune/prepared_law.hpp"
+
+#include <utility>
+
+namespace flextune {
+namespace {
+
+ControllerModel law_model(const Scenario& s, const RobotModel& robot, const FlexibleJointPlant& plant,
+                          const LawSettings& law, const ModelErrorPercent& error) {
+  ControllerModel m = make_controller_model(robot, error, law.model_coupling_com_distance_m);
+  // A discontinuous sign(dq) in a continuous-time right-hand side with dq a
+  // state (Jm > 0) would make BDF chatter: use the plant's regularisation.
+  if (s.timing.mode == TimingMode::continuous && !plant.reduced_order()) {
+    m.sign_velocity_scale = s.plant.dry_friction_velocity_scale_rad_per_s;
+  }
+  return m;
+}
+
+bool uses_implicit_deflection_rate(const Scenario& s, const LawSettings& law) {
+  if (law.mbc_deflection_rate == MbcDeflectionRate::automatic) return s.timing.mode == TimingMode::continuous;
+  return law.mbc_deflection_rate == MbcDeflectionRate::implicit;
+}
+
+}  // namespace
+
+RobotParameters effective_robot(const Scenario& s) {
+  RobotParameters robot = s.robot;
+  if (!s.plant.dry_friction) {
+    for (auto& j : robot.joints) j.dry_friction_N_m = 0;
+  }
+  return robot;
+}
+
+PreparedLaw prepare_law(const Scenario& s, size_t law_index) {
+  RobotModel robot(effective_robot(s));
+  FlexibleJointPlant plant(robot, s.plant);
+  QuinticMove move = resolve_move(s, robot);
+  const LawSettings& law = s.laws[law_index];
+  const ModelErrorPercent error = resolve_model_error(s, law);
+  ControllerModel model = law_model(s, robot, plant, law, error);
+  const Gains gains = resolve_gains(law, model, move, "laws[" + std::to_string(law_index) + "]");
+  const bool implicit = uses_implicit_deflection_rate(s, law);
+  auto controller = make_controller(law.kind, model, gains, move, implicit);
+  std::string label = law.label.empty() ? law_name(law.kind) : law.label;
+  return PreparedLaw{std::move(robot), std::move(plant), std::move(move), law, error, std::move(model), gains,
+                     implicit, std::move(controller), std::move(label)};
+}
+
+}  // namespace flextune
