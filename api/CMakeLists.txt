@@ -9,6 +9,7 @@ add_library(flextune_api STATIC
   src/identification_json.cpp
   src/json_reader.cpp
   src/json_writer.cpp
+  src/linear_model_json.cpp
   src/result_csv.cpp
   src/result_json.cpp
   src/robot_directory.cpp

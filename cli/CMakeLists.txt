@@ -2,7 +2,9 @@
 add_subdirectory(reproduction)
 
 add_executable(flextune
+  analyze_command.cpp
   identify_command.cpp
+  law_selection.cpp
   main.cpp
   modal_command.cpp
   preset_paths.cpp

@@ -16,5 +16,6 @@ Command add_serve_command(CLI::App& app);
 Command add_sensitivity_command(CLI::App& app);
 Command add_reproduce_command(CLI::App& app);
 Command add_identify_command(CLI::App& app);
+Command add_analyze_command(CLI::App& app);
 
 }  // namespace flextune::cli

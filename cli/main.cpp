@@ -20,6 +20,7 @@ int main(int argc, char** argv) {
   const flextune::cli::Command sensitivity = flextune::cli::add_sensitivity_command(app);
   const flextune::cli::Command reproduce = flextune::cli::add_reproduce_command(app);
   const flextune::cli::Command identify = flextune::cli::add_identify_command(app);
+  const flextune::cli::Command analyze = flextune::cli::add_analyze_command(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -32,6 +33,7 @@ int main(int argc, char** argv) {
     if (app.got_subcommand("sensitivity")) return sensitivity();
     if (app.got_subcommand("reproduce")) return reproduce();
     if (app.got_subcommand("identify")) return identify();
+    if (app.got_subcommand("analyze")) return analyze();
   } catch (const flextune::ValidationError& e) {
     for (const auto& issue : e.issues()) std::cerr << "flextune: invalid input: " << issue.message() << '\n';
     return 2;

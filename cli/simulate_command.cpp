@@ -12,6 +12,7 @@
 #include "flextune/api/scenario_file.hpp"
 #include "flextune/errors.hpp"
 #include "flextune/simulation.hpp"
+#include "law_selection.hpp"
 #include "preset_paths.hpp"
 
 namespace flextune::cli {
@@ -24,19 +25,6 @@ struct SimulateOptions {
   std::string robots_dir;
   bool json = false;
 };
-
-/// Keeps the laws whose label or law name is `name`.
-void select_law(Scenario& scenario, const std::string& name) {
-  std::vector<LawSettings> kept;
-  std::string known;
-  for (const auto& law : scenario.laws) {
-    const std::string label = law.label.empty() ? law_name(law.kind) : law.label;
-    if (label == name || law_name(law.kind) == name) kept.push_back(law);
-    known += (known.empty() ? "" : ", ") + label;
-  }
-  if (kept.empty()) throw ValidationError("--law", name, "no such law in the scenario; laws: " + known);
-  scenario.laws = std::move(kept);
-}
 
 const char* timing_text(const Scenario& s) {
   return s.timing.mode == TimingMode::continuous ? "continuous" : "sampled";

@@ -18,6 +18,7 @@ add_library(flextune_core
   src/identification/modal_identification.cpp
   src/identification/plane_fit.cpp
   src/kinematics.cpp
+  src/linearization.cpp
   src/mbc_controller.cpp
   src/metrics.cpp
   src/modal.cpp

@@ -11,6 +11,7 @@ if(TARGET flextune_server)
   add_subdirectory(load)  # load and faults against the real binary (docs/reliability.md)
 endif()
 if(TARGET flextune)
+  add_subdirectory(analysis)  # flextune analyze (docs/analysis.md)
   add_subdirectory(reproduction)
   add_subdirectory(web)  # the dashboard: node unit tests and browser tests
 endif()

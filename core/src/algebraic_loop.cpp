@@ -115,4 +115,15 @@ LoopSolution solve_motor_speed_loop(const FlexibleJointPlant& plant, const Contr
   return sol;
 }
 
+LoopSolution evaluate_continuous_law(const FlexibleJointPlant& plant, const Controller& controller, double t,
+                                     std::span<const double> y, std::span<const double> xc) {
+  const PlantState ps = plant.unpack(y);
+  if (plant.reduced_order()) return solve_motor_speed_loop(plant, controller, t, y, xc, ps.dqe);
+  LoopSolution sol;
+  sol.measurement = {t, ps.q, ps.dq};
+  sol.output = controller.compute(sol.measurement, xc);
+  sol.converged = sol.output.ok;
+  return sol;
+}
+
 }  // namespace flextune

@@ -382,18 +382,7 @@ class LawRun {
   /// steps on the paper's MBC run).
   LoopSolution evaluate_continuous(double t, std::span<const double> y) const {
     const auto np = static_cast<size_t>(plant_.state_size());
-    const auto yp = y.first(np);
-    const auto xc = y.subspan(np);
-    LoopSolution sol;
-    if (plant_.reduced_order()) {
-      sol = solve_motor_speed_loop(plant_, *controller_, t, yp, xc, plant_.unpack(yp).dqe);
-    } else {
-      const PlantState ps = plant_.unpack(yp);
-      sol.measurement = {t, ps.q, ps.dq};
-      sol.output = controller_->compute(sol.measurement, xc);
-      sol.converged = sol.output.ok;
-    }
-    return sol;
+    return evaluate_continuous_law(plant_, *controller_, t, y.first(np), y.subspan(np));
   }
 
   /// Steps between two samples after which a continuous run checks whether

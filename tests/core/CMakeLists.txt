@@ -8,6 +8,7 @@ add_executable(flextune_core_tests
   test_fixed_step.cpp
   test_gains.cpp
   test_kinematics.cpp
+  test_linearization.cpp
   test_metrics.cpp
   test_modal.cpp
   test_near_stability_boundary.cpp

@@ -28,4 +28,11 @@ LoopSolution solve_motor_speed_loop(const FlexibleJointPlant& plant, const Contr
                                     std::span<const double> plant_state, std::span<const double> controller_state,
                                     const Vec2& guess);
 
+/// The law's answer at one instant of continuous timing, as every
+/// continuous-time consumer (the simulation, the linear analysis) evaluates
+/// it: with Jm = 0 the torque/speed loop above, started from the link speed;
+/// with Jm > 0 the law at the measured motor speed, a state.
+LoopSolution evaluate_continuous_law(const FlexibleJointPlant& plant, const Controller& controller, double t_s,
+                                     std::span<const double> plant_state, std::span<const double> controller_state);
+
 }  // namespace flextune

@@ -1,0 +1,85 @@
+// The closed loop of one law linearised about a pose at rest (issue 15,
+// docs/analysis.md): its poles, their frequency and damping, and which
+// states each one lives in.
+//
+// Continuous timing: x = [plant; law state], dx/dt = f(x) with the Jm = 0
+// torque/speed loop solved as the simulation solves it
+// (solve_motor_speed_loop); A = df/dx by central differences.
+//
+// Sampled timing: the state at a control tick's left limit,
+//   z = [plant; law state; held torque; torques in the delay line;
+//        previous encoder angle (backward-difference speed only)],
+// mapped to the next tick as the simulation does: measure, compute, advance
+// the law's state, push the torque through the delay line, then hold it over
+// the tick. The plant's hold is the exact zero-order-hold discretisation of
+// its linearisation, [Phi Gamma] = expm([[Ap Bp]; [0 0]] h), and the
+// one-tick map's Jacobian by central differences is the transition matrix.
+//
+// Linearising at rest needs two modelling choices, both stated in the
+// result and in docs/analysis.md:
+//  - Coulomb friction is left out, in the plant and in the laws' models: at
+//    rest it is not differentiable (sign(0), or a dead zone where the motor
+//    sticks and its mode vanishes). Leaving it out is the small-signal
+//    model of a motor that slips; viscous friction stays.
+//  - Encoder quantisation is left out (it is not differentiable either).
+#pragma once
+
+#include <complex>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include <Eigen/Dense>
+
+#include "flextune/scenario.hpp"
+
+namespace flextune {
+
+/// Where to linearise: a pose at rest, by default the move's goal.
+struct LinearizationPoint {
+  std::optional<Vec2> pose_rad;          ///< this pose (rad)
+  std::optional<double> q2_rad;          ///< the goal with this elbow angle (rad)
+  std::optional<double> move_time_s;     ///< the move's desired pose at this time (s), frozen at rest
+};
+
+/// A state's share of a pole (participation factor |v_i w_i|, the shares
+/// of one pole summing to 1: unit-free, unlike the eigenvector).
+struct StateShare {
+  int state = 0;
+  double share = 0;
+};
+
+struct Pole {
+  std::complex<double> s;     ///< continuous-time pole (1/s); sampled: log(z) / h
+  std::complex<double> z;     ///< sampled: the eigenvalue of the transition matrix; 0 when continuous
+  bool at_origin = false;     ///< sampled: z = 0 exactly (a pure delay); s is then not defined and set to 0
+  double frequency_Hz = 0;    ///< natural frequency |s| / (2 pi) (Hz)
+  double damping_ratio = 0;   ///< -Re(s) / |s| (1 for a real stable pole, negative when unstable)
+  bool stable = true;         ///< Re(s) < 0 (continuous) or |z| < 1 (sampled)
+  std::vector<StateShare> dominant_states;  ///< the states with a share >= 0.1, largest first
+};
+
+struct LinearModel {
+  std::string law_label;
+  bool sampled = false;
+  double tick_s = 0;           ///< sampled: the control tick (s); 0 when continuous
+  Vec2 pose_rad = Vec2::Zero();
+  Eigen::MatrixXd matrix;      ///< continuous: A (dx/dt = A x); sampled: the one-tick transition matrix
+  std::vector<std::string> state_names;  ///< with units, e.g. "qe1 (rad)"
+  std::vector<Pole> poles;     ///< least stable first (largest Re(s), or |z|)
+  bool stable = true;
+  /// Continuous: the largest Re(s) (1/s). Sampled: the largest |z|.
+  double stability_measure = 0;
+  double equilibrium_residual = 0;  ///< |f(x0)| (continuous) or |x1 - x0| (sampled) at the pose: ~0 at rest
+  std::vector<std::string> modelling;  ///< the choices the linearisation made, one sentence each
+};
+
+/// Linearises law `law_index` of `scenario` about `point`. Validates the
+/// scenario; throws ValidationError for an out-of-range law or point.
+LinearModel linearize_law(const Scenario& scenario, size_t law_index, const LinearizationPoint& point = {});
+
+/// Poles of a state or transition matrix, sorted least stable first, with
+/// their participation factors (shared by linearize_law and its tests).
+std::vector<Pole> poles_of(const Eigen::MatrixXd& matrix, bool sampled, double tick_s);
+
+}  // namespace flextune

@@ -1,0 +1,335 @@
+#include "flextune/linearization.hpp"
+
+#include <algorithm>
+#include <iterator>
+#include <cmath>
+#include <numeric>
+#include <utility>
+
+#include <unsupported/Eigen/MatrixFunctions>
+
+#include "flextune/algebraic_loop.hpp"
+#include "flextune/errors.hpp"
+#include "flextune/prepared_law.hpp"
+
+namespace flextune {
+namespace {
+
+using Eigen::MatrixXd;
+using Eigen::VectorXd;
+
+/// Central-difference increments on every state (rad, rad/s, N m), tried in
+/// turn. The friction-free closed loop is smooth and, at rest, nearly
+/// linear, so the truncation error is negligible; the loop's Newton solve
+/// (converged to 1e-12 relative) then limits the entries to about 1e-6
+/// relative. Near the fold of MBC's Jm = 0 torque/speed loop (where an
+/// eigenvalue of A^ kd / xi^ nears 1, issue 14 point 7) the loop has no
+/// solution 1e-6 away from rest: the smaller increments stay inside it.
+constexpr double kIncrements[] = {1e-6, 1e-8, 1e-10};
+constexpr double kIncrement = kIncrements[0];
+/// A state's share of a pole worth naming (participation factor).
+constexpr double kNamedShare = 0.1;
+/// The instant the law is evaluated at: its reference is a move of zero
+/// length at the pose, constant at every time (s).
+constexpr double kAnalysisTime_s = 1.0;
+
+std::vector<std::string> plant_state_names(bool reduced) {
+  std::vector<std::string> names{"qe1 (rad)", "qe2 (rad)", "dqe1 (rad/s)", "dqe2 (rad/s)", "q1 (rad)", "q2 (rad)"};
+  if (!reduced) names.insert(names.end(), {"dq1 (rad/s)", "dq2 (rad/s)"});
+  return names;
+}
+
+std::vector<std::string> law_state_names(LawKind kind, int size) {
+  if (kind == LawKind::mbc) {
+    std::vector<std::string> names{"d^1 (rad)", "d^2 (rad)"};
+    if (size == 4) names.insert(names.end(), {"previous G1 (N m)", "previous G2 (N m)"});
+    return names;
+  }
+  std::vector<std::string> names;
+  for (int i = 0; i < size; ++i) names.push_back("law state " + std::to_string(i + 1));
+  return names;
+}
+
+Vec2 resolve_pose(const LinearizationPoint& point, const QuinticMove& move) {
+  const int given = int(point.pose_rad.has_value()) + int(point.q2_rad.has_value()) + int(point.move_time_s.has_value());
+  if (given > 1) throw ValidationError("point", std::to_string(given) + " given", "give at most one of pose, q2 and time");
+  if (point.pose_rad) {
+    for (int i = 0; i < 2; ++i) {
+      if (!std::isfinite((*point.pose_rad)(i)) || std::abs((*point.pose_rad)(i)) > 4 * kPi) {
+        throw ValidationError("point.pose_rad[" + std::to_string(i) + "]", format_number((*point.pose_rad)(i)),
+                              "must be a finite angle within +-4 pi rad");
+      }
+    }
+    return *point.pose_rad;
+  }
+  if (point.q2_rad) {
+    if (!std::isfinite(*point.q2_rad) || std::abs(*point.q2_rad) > 4 * kPi) {
+      throw ValidationError("point.q2_rad", format_number(*point.q2_rad), "must be a finite angle within +-4 pi rad");
+    }
+    return {move.goal()(0), *point.q2_rad};
+  }
+  if (point.move_time_s) {
+    const double t = *point.move_time_s;
+    if (!std::isfinite(t) || t < 0 || t > move.end_time_s()) {
+      throw ValidationError("point.move_time_s", format_number(t), "must lie within the move, 0 to " + format_number(move.end_time_s()) + " s");
+    }
+    return move.at(t).q_rad;
+  }
+  return move.goal();
+}
+
+/// Column j of the Jacobian of `map` at x0 by central differences.
+template <class Map>
+MatrixXd central_differences(const Map& map, const VectorXd& x0, double increment) {
+  const auto n = x0.size();
+  const VectorXd f0 = map(x0);
+  MatrixXd jac(f0.size(), n);
+  for (Eigen::Index j = 0; j < n; ++j) {
+    VectorXd plus = x0, minus = x0;
+    plus(j) += increment;
+    minus(j) -= increment;
+    jac.col(j) = (map(plus) - map(minus)) / (2 * increment);
+  }
+  return jac;
+}
+
+/// The law and the plant as linearised: the scenario without Coulomb
+/// friction, and a law whose reference stands still at the pose.
+struct AnalysedLaw {
+  PreparedLaw prepared;
+  Vec2 pose = Vec2::Zero();
+  std::unique_ptr<Controller> controller;
+};
+
+AnalysedLaw analysed_law(const Scenario& scenario, size_t law_index, const LinearizationPoint& point) {
+  Scenario without_coulomb = scenario;
+  without_coulomb.plant.dry_friction = false;
+  AnalysedLaw a{prepare_law(without_coulomb, law_index), Vec2::Zero(), nullptr};
+  a.pose = resolve_pose(point, a.prepared.move);
+  const QuinticMove still(a.pose, a.pose, Vec2::Ones(), Vec2::Ones());
+  const PreparedLaw& p = a.prepared;
+  a.controller = make_controller(p.law.kind, p.model, p.gains, still, p.implicit_deflection_rate);
+  return a;
+}
+
+VectorXd rest_state(const FlexibleJointPlant& plant, const Controller& controller, const Vec2& pose) {
+  const int np = plant.state_size();
+  VectorXd x = VectorXd::Zero(np + controller.state_size());
+  plant.pack(plant.at_rest(pose), std::span<double>(x.data(), static_cast<size_t>(np)));
+  controller.initial_state(std::span<double>(x.data() + np, static_cast<size_t>(controller.state_size())));
+  return x;
+}
+
+[[noreturn]] void no_loop_solution() {
+  throw ValidationError("point", "the pose", "the law's torque/speed loop has no solution near the pose");
+}
+
+void linearize_continuous(const AnalysedLaw& a, LinearModel& model) {
+  const FlexibleJointPlant& plant = a.prepared.plant;
+  const Controller& law = *a.controller;
+  const int np = plant.state_size();
+  const int n = np + law.state_size();
+  const auto rhs = [&](const VectorXd& x) {
+    const std::span<const double> y(x.data(), static_cast<size_t>(np));
+    const std::span<const double> xc(x.data() + np, static_cast<size_t>(n - np));
+    const LoopSolution sol = evaluate_continuous_law(plant, law, kAnalysisTime_s, y, xc);
+    if (!sol.converged) no_loop_solution();
+    VectorXd dx(n);
+    plant.derivative(y, sol.output.torque_N_m, std::span<double>(dx.data(), static_cast<size_t>(np)));
+    law.state_derivative(sol.measurement, xc, sol.output.torque_N_m,
+                         std::span<double>(dx.data() + np, static_cast<size_t>(n - np)));
+    return dx;
+  };
+  const VectorXd x0 = rest_state(plant, law, a.pose);
+  model.equilibrium_residual = rhs(x0).norm();
+  for (const double increment : kIncrements) {
+    try {
+      model.matrix = central_differences(rhs, x0, increment);
+      return;
+    } catch (const ValidationError&) {
+      if (increment == kIncrements[std::size(kIncrements) - 1]) throw;
+    }
+  }
+}
+
+/// Where each part of the sampled state z sits.
+struct TickLayout {
+  int plant = 0, law = 0, delay = 0;
+  bool previous_q = false;
+  [[nodiscard]] int held() const { return plant + law; }
+  [[nodiscard]] int delayed(int k) const { return held() + 2 + 2 * k; }
+  [[nodiscard]] int previous() const { return delayed(delay); }
+  [[nodiscard]] int size() const { return previous() + (previous_q ? 2 : 0); }
+};
+
+void linearize_sampled(const Scenario& s, const AnalysedLaw& a, LinearModel& model) {
+  const FlexibleJointPlant& plant = a.prepared.plant;
+  const Controller& law = *a.controller;
+  const double h = 1.0 / s.timing.rate_Hz;
+  const TickLayout at{plant.state_size(), law.state_size(), s.timing.delay_samples,
+                      s.measurement.velocity == VelocityMeasurement::backward_difference};
+  const int np = at.plant;
+  const VectorXd rest = rest_state(plant, law, a.pose);
+  const VectorXd y0 = rest.head(np);
+  const auto y_span = [np](const VectorXd& y) { return std::span<const double>(y.data(), static_cast<size_t>(np)); };
+
+  // The torque at rest, then the plant linearised there and held over a tick.
+  VectorXd z0 = VectorXd::Zero(at.size());
+  z0.head(rest.size()) = rest;
+  const Measurement m0{kAnalysisTime_s, a.pose, Vec2::Zero()};
+  const ControlOutput out0 = law.compute(m0, std::span<const double>(rest.data() + np, static_cast<size_t>(at.law)));
+  if (!out0.ok) no_loop_solution();
+  const Vec2 u0 = out0.torque_N_m;
+  for (int k = 0; k <= at.delay; ++k) z0.segment<2>(at.held() + 2 * k) = u0;
+  if (at.previous_q) z0.segment<2>(at.previous()) = a.pose;
+
+  // [Ap Bp] by central differences of the plant's right-hand side, not
+  // plant.jacobian: exactly at rest the Jm = 0 dead zone's slope there is
+  // that of a sticking motor (0) even without Coulomb friction, while a
+  // perturbation of either sign slips (slope 1).
+  const auto plant_rhs = [&](const VectorXd& yu) {
+    VectorXd dy(np);
+    plant.derivative(y_span(yu), yu.tail<2>(), std::span<double>(dy.data(), static_cast<size_t>(np)));
+    return dy;
+  };
+  VectorXd yu0(np + 2);
+  yu0 << y0, u0;
+  MatrixXd ab = MatrixXd::Zero(np + 2, np + 2);
+  ab.topRows(np) = central_differences(plant_rhs, yu0, kIncrement);
+  const MatrixXd hold = (ab * h).exp();
+  const MatrixXd phi = hold.topLeftCorner(np, np);
+  const MatrixXd gamma = hold.topRightCorner(np, 2);
+
+  const auto tick = [&](const VectorXd& z) {
+    const VectorXd y = z.head(np);
+    std::vector<double> xc(z.data() + np, z.data() + np + at.law);
+    const Vec2 held = z.segment<2>(at.held());
+    PlantState ps = plant.unpack(y_span(y));
+    if (plant.reduced_order()) ps.dq = plant.motor_speed(y_span(y), held);
+    Measurement m{kAnalysisTime_s, ps.q, ps.dq};
+    if (at.previous_q) m.dq_rad_per_s = (ps.q - z.segment<2>(at.previous())) / h;
+    const ControlOutput out = law.compute(m, xc);
+    if (!out.ok) no_loop_solution();
+    law.advance_state(m, xc, out.torque_N_m, h);
+    // The delay line: the oldest torque is applied now, the new one queues.
+    const Vec2 applied = at.delay > 0 ? Vec2(z.segment<2>(at.delayed(0))) : out.torque_N_m;
+    VectorXd next(at.size());
+    next.head(np) = y0 + phi * (y - y0) + gamma * (applied - u0);
+    for (int i = 0; i < at.law; ++i) next(np + i) = xc[static_cast<size_t>(i)];
+    next.segment<2>(at.held()) = applied;
+    for (int k = 0; k + 1 < at.delay; ++k) next.segment<2>(at.delayed(k)) = z.segment<2>(at.delayed(k + 1));
+    if (at.delay > 0) next.segment<2>(at.delayed(at.delay - 1)) = out.torque_N_m;
+    if (at.previous_q) next.segment<2>(at.previous()) = m.q_rad;
+    return next;
+  };
+  model.equilibrium_residual = (tick(z0) - z0).norm();
+  model.matrix = central_differences(tick, z0, kIncrement);
+
+  model.state_names.insert(model.state_names.end(), {"held G1 (N m)", "held G2 (N m)"});
+  for (int k = 0; k < at.delay; ++k) {
+    for (int j = 1; j <= 2; ++j) {
+      model.state_names.push_back("G" + std::to_string(j) + " due in " + std::to_string(k + 1) + " ticks (N m)");
+    }
+  }
+  if (at.previous_q) model.state_names.insert(model.state_names.end(), {"previous q1 (rad)", "previous q2 (rad)"});
+}
+
+}  // namespace
+
+std::vector<Pole> poles_of(const MatrixXd& matrix, bool sampled, double tick_s) {
+  const Eigen::ComplexEigenSolver<MatrixXd> eigen(matrix);
+  if (eigen.info() != Eigen::Success) {
+    throw ValidationError("matrix", std::to_string(matrix.rows()) + " states", "its eigenvalues did not converge");
+  }
+  const Eigen::VectorXcd& values = eigen.eigenvalues();
+  const Eigen::MatrixXcd& vectors = eigen.eigenvectors();
+  const auto n = values.size();
+  // Participation factors need the left eigenvectors (rows of V^-1); a
+  // defective matrix (a delay line's Jordan block) has no inverse, and then
+  // the right eigenvector's squared moduli stand in.
+  const Eigen::FullPivLU<Eigen::MatrixXcd> lu(vectors);
+  const bool invertible = lu.isInvertible() && lu.rcond() > 1e-12;
+  const Eigen::MatrixXcd left = invertible ? Eigen::MatrixXcd(lu.inverse()) : Eigen::MatrixXcd();
+
+  std::vector<Pole> poles;
+  for (Eigen::Index j = 0; j < n; ++j) {
+    // Real eigenvalues come out of the complex solver with round-off
+    // imaginary parts (1e-14 of a 1e6 1/s pole): make them real.
+    std::complex<double> value = values(j);
+    if (std::abs(value.imag()) <= 1e-12 * std::abs(value)) value = {value.real(), 0.0};
+    Pole p;
+    if (sampled) {
+      p.z = value;
+      p.stable = std::abs(p.z) < 1;
+      p.at_origin = std::abs(p.z) == 0;
+      p.s = p.at_origin ? std::complex<double>(0, 0) : std::log(p.z) / tick_s;
+    } else {
+      p.s = value;
+      p.stable = p.s.real() < 0;
+    }
+    const double magnitude = std::abs(p.s);
+    p.frequency_Hz = magnitude / (2 * kPi);
+    p.damping_ratio = magnitude > 0 ? -p.s.real() / magnitude : 1.0;
+    std::vector<double> shares(static_cast<size_t>(n));
+    for (Eigen::Index i = 0; i < n; ++i) {
+      shares[static_cast<size_t>(i)] = invertible ? std::abs(vectors(i, j) * left(j, i)) : std::norm(vectors(i, j));
+    }
+    const double total = std::accumulate(shares.begin(), shares.end(), 0.0);
+    for (Eigen::Index i = 0; i < n; ++i) {
+      const double share = total > 0 ? shares[static_cast<size_t>(i)] / total : 0;
+      if (share >= kNamedShare) p.dominant_states.push_back({static_cast<int>(i), share});
+    }
+    std::sort(p.dominant_states.begin(), p.dominant_states.end(),
+              [](const StateShare& a, const StateShare& b) { return a.share > b.share; });
+    poles.push_back(std::move(p));
+  }
+  const auto measure = [sampled](const Pole& p) { return sampled ? std::abs(p.z) : p.s.real(); };
+  std::stable_sort(poles.begin(), poles.end(), [&](const Pole& a, const Pole& b) {
+    if (measure(a) != measure(b)) return measure(a) > measure(b);
+    return a.s.imag() > b.s.imag();
+  });
+  return poles;
+}
+
+LinearModel linearize_law(const Scenario& scenario, size_t law_index, const LinearizationPoint& point) {
+  validate_scenario(scenario);
+  if (law_index >= scenario.laws.size()) {
+    throw ValidationError("law", std::to_string(law_index),
+                          "law index out of range (" + std::to_string(scenario.laws.size()) + " laws)");
+  }
+  const AnalysedLaw a = analysed_law(scenario, law_index, point);
+  const FlexibleJointPlant& plant = a.prepared.plant;
+  LinearModel model;
+  model.law_label = a.prepared.label;
+  model.pose_rad = a.pose;
+  model.sampled = scenario.timing.mode == TimingMode::sampled;
+  model.tick_s = model.sampled ? 1.0 / scenario.timing.rate_Hz : 0.0;
+  model.state_names = plant_state_names(plant.reduced_order());
+  const auto law_names = law_state_names(a.prepared.law.kind, a.controller->state_size());
+  model.state_names.insert(model.state_names.end(), law_names.begin(), law_names.end());
+  if (model.sampled) {
+    linearize_sampled(scenario, a, model);
+  } else {
+    linearize_continuous(a, model);
+  }
+  if (!model.matrix.allFinite()) no_loop_solution();
+  model.poles = poles_of(model.matrix, model.sampled, model.tick_s);
+  model.stable = std::all_of(model.poles.begin(), model.poles.end(), [](const Pole& p) { return p.stable; });
+  model.stability_measure = model.poles.empty() ? 0.0
+                            : model.sampled     ? std::abs(model.poles.front().z)
+                                                : model.poles.front().s.real();
+
+  const bool coulomb = scenario.plant.dry_friction && scenario.robot.joints[0].dry_friction_N_m +
+                                                              scenario.robot.joints[1].dry_friction_N_m > 0;
+  model.modelling.push_back(coulomb ? "Coulomb friction left out, in the plant and in the law's model: at rest it "
+                                      "has no derivative (the small-signal model of motors that slip)"
+                                    : "no Coulomb friction (the scenario's choice)");
+  if (model.sampled) {
+    model.modelling.push_back("zero-order hold: the plant linearised at the pose and discretised exactly over a "
+                              "tick (matrix exponential)");
+  }
+  if (scenario.measurement.encoder_resolution_rad > 0) model.modelling.push_back("encoder quantisation left out");
+  return model;
+}
+
+}  // namespace flextune
