@@ -18,3 +18,8 @@ target_compile_definitions(flextune_live_benchmark PRIVATE FLEXTUNE_PRESET_DIR="
                            FLEXTUNE_WEB_DIR="${PROJECT_SOURCE_DIR}/web" FLEXTUNE_DOCS_DIR="${PROJECT_SOURCE_DIR}/docs" FLEXTUNE_BINARY="$<TARGET_FILE:flextune>")
 target_link_libraries(flextune_live_benchmark PRIVATE flextune_server CLI11::CLI11 flextune_warnings)
 add_dependencies(flextune_live_benchmark flextune)
+
+# Stability maps from the linearised loop (docs/benchmarks.md, "Stability map").
+add_executable(flextune_stability_map_benchmark stability_map_benchmark.cpp)
+target_compile_definitions(flextune_stability_map_benchmark PRIVATE FLEXTUNE_PRESETS_DIR="${PROJECT_SOURCE_DIR}/presets")
+target_link_libraries(flextune_stability_map_benchmark PRIVATE flextune_api benchmark::benchmark_main flextune_warnings)

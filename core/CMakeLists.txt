@@ -19,6 +19,7 @@ add_library(flextune_core
   src/identification/plane_fit.cpp
   src/kinematics.cpp
   src/linearization.cpp
+  src/loop_response.cpp
   src/mbc_controller.cpp
   src/metrics.cpp
   src/modal.cpp
@@ -29,6 +30,7 @@ add_library(flextune_core
   src/run_control.cpp
   src/scenario.cpp
   src/sampled_integration.cpp
+  src/stability_map.cpp
   src/series_decimation.cpp
   src/simulation.cpp
   src/stability_search.cpp

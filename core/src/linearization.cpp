@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <iterator>
+#include <limits>
 #include <cmath>
 #include <numeric>
 #include <utility>
@@ -124,32 +125,87 @@ VectorXd rest_state(const FlexibleJointPlant& plant, const Controller& controlle
   throw ValidationError("point", "the pose", "the law's torque/speed loop has no solution near the pose");
 }
 
-void linearize_continuous(const AnalysedLaw& a, LinearModel& model) {
-  const FlexibleJointPlant& plant = a.prepared.plant;
-  const Controller& law = *a.controller;
-  const int np = plant.state_size();
-  const int n = np + law.state_size();
-  const auto rhs = [&](const VectorXd& x) {
-    const std::span<const double> y(x.data(), static_cast<size_t>(np));
-    const std::span<const double> xc(x.data() + np, static_cast<size_t>(n - np));
-    const LoopSolution sol = evaluate_continuous_law(plant, law, kAnalysisTime_s, y, xc);
-    if (!sol.converged) no_loop_solution();
-    VectorXd dx(n);
-    plant.derivative(y, sol.output.torque_N_m, std::span<double>(dx.data(), static_cast<size_t>(np)));
-    law.state_derivative(sol.measurement, xc, sol.output.torque_N_m,
-                         std::span<double>(dx.data() + np, static_cast<size_t>(n - np)));
-    return dx;
-  };
-  const VectorXd x0 = rest_state(plant, law, a.pose);
-  model.equilibrium_residual = rhs(x0).norm();
+/// The law with a torque `extra` added to what it issues, as seen by the
+/// plant (for the loop broken at a motor's torque): its own model still
+/// sees the torque it computed.
+class LawWithAddedTorque final : public Controller {
+ public:
+  LawWithAddedTorque(const Controller& law, const Vec2& extra) : law_(law), extra_(extra) {}
+  [[nodiscard]] LawKind kind() const override { return law_.kind(); }
+  [[nodiscard]] Vec2 dry_friction_feedback() const override { return law_.dry_friction_feedback(); }
+  [[nodiscard]] int state_size() const override { return law_.state_size(); }
+  void initial_state(std::span<double> state) const override { law_.initial_state(state); }
+  [[nodiscard]] ControlOutput compute(const Measurement& m, std::span<const double> state) const override {
+    ControlOutput out = law_.compute(m, state);
+    out.torque_N_m += extra_;
+    return out;
+  }
+  bool implicit_form(const Measurement& m, std::span<const double> state, const Vec2& w,
+                     ImplicitLawEvaluation& out) const override {
+    if (!law_.implicit_form(m, state, w, out)) return false;
+    out.torque_N_m += extra_;
+    return true;
+  }
+  void state_derivative(const Measurement& m, std::span<const double> state, const Vec2& torque,
+                        std::span<double> dstate) const override {
+    law_.state_derivative(m, state, torque - extra_, dstate);
+  }
+
+ private:
+  const Controller& law_;
+  Vec2 extra_;
+};
+
+/// The map to linearise, over [x; d] when a joint's torque is an input
+/// (d, N m, added on that joint) and to [dx/dt or x_next; z] with z the
+/// torque the loop delivers on that joint without d. Without an input joint
+/// (-1) it is over x alone, to dx/dt or x_next.
+struct Augmentation {
+  int joint = -1;
+  [[nodiscard]] bool on() const { return joint >= 0; }
+  [[nodiscard]] Vec2 added(const VectorXd& xa, int n) const {
+    Vec2 d = Vec2::Zero();
+    if (on()) d(joint) = xa(n);
+    return d;
+  }
+};
+
+/// The Jacobian of `map` at x0, with the smaller increments tried where the
+/// loop has no solution at the larger one.
+template <class Map>
+MatrixXd jacobian_with_retries(const Map& map, const VectorXd& x0) {
   for (const double increment : kIncrements) {
     try {
-      model.matrix = central_differences(rhs, x0, increment);
-      return;
+      return central_differences(map, x0, increment);
     } catch (const ValidationError&) {
       if (increment == kIncrements[std::size(kIncrements) - 1]) throw;
     }
   }
+  return {};
+}
+
+MatrixXd linearize_continuous(const AnalysedLaw& a, LinearModel& model, Augmentation input) {
+  const FlexibleJointPlant& plant = a.prepared.plant;
+  const int np = plant.state_size();
+  const int n = np + a.controller->state_size();
+  const auto map = [&](const VectorXd& xa) {
+    const std::span<const double> y(xa.data(), static_cast<size_t>(np));
+    const std::span<const double> xc(xa.data() + np, static_cast<size_t>(n - np));
+    const Vec2 extra = input.added(xa, n);
+    const LawWithAddedTorque law(*a.controller, extra);
+    const LoopSolution sol = evaluate_continuous_law(plant, law, kAnalysisTime_s, y, xc);
+    if (!sol.converged) no_loop_solution();
+    VectorXd out(xa.size());
+    plant.derivative(y, sol.output.torque_N_m, std::span<double>(out.data(), static_cast<size_t>(np)));
+    law.state_derivative(sol.measurement, xc, sol.output.torque_N_m,
+                         std::span<double>(out.data() + np, static_cast<size_t>(n - np)));
+    if (input.on()) out(n) = sol.output.torque_N_m(input.joint) - extra(input.joint);
+    return out;
+  };
+  VectorXd x0 = VectorXd::Zero(n + (input.on() ? 1 : 0));
+  x0.head(n) = rest_state(plant, *a.controller, a.pose);
+  model.equilibrium_residual = map(x0).head(n).norm();
+  return jacobian_with_retries(map, x0);
 }
 
 /// Where each part of the sampled state z sits.
@@ -162,7 +218,7 @@ struct TickLayout {
   [[nodiscard]] int size() const { return previous() + (previous_q ? 2 : 0); }
 };
 
-void linearize_sampled(const Scenario& s, const AnalysedLaw& a, LinearModel& model) {
+MatrixXd linearize_sampled(const Scenario& s, const AnalysedLaw& a, LinearModel& model, Augmentation input) {
   const FlexibleJointPlant& plant = a.prepared.plant;
   const Controller& law = *a.controller;
   const double h = 1.0 / s.timing.rate_Hz;
@@ -200,6 +256,7 @@ void linearize_sampled(const Scenario& s, const AnalysedLaw& a, LinearModel& mod
   const MatrixXd phi = hold.topLeftCorner(np, np);
   const MatrixXd gamma = hold.topRightCorner(np, 2);
 
+  const int n = at.size();
   const auto tick = [&](const VectorXd& z) {
     const VectorXd y = z.head(np);
     std::vector<double> xc(z.data() + np, z.data() + np + at.law);
@@ -211,19 +268,24 @@ void linearize_sampled(const Scenario& s, const AnalysedLaw& a, LinearModel& mod
     const ControlOutput out = law.compute(m, xc);
     if (!out.ok) no_loop_solution();
     law.advance_state(m, xc, out.torque_N_m, h);
-    // The delay line: the oldest torque is applied now, the new one queues.
+    // The delay line: the oldest torque is applied now, the new one queues;
+    // an input torque adds to it at the plant.
     const Vec2 applied = at.delay > 0 ? Vec2(z.segment<2>(at.delayed(0))) : out.torque_N_m;
-    VectorXd next(at.size());
-    next.head(np) = y0 + phi * (y - y0) + gamma * (applied - u0);
+    const Vec2 at_plant = applied + input.added(z, n);
+    VectorXd next(z.size());
+    next.head(np) = y0 + phi * (y - y0) + gamma * (at_plant - u0);
     for (int i = 0; i < at.law; ++i) next(np + i) = xc[static_cast<size_t>(i)];
-    next.segment<2>(at.held()) = applied;
+    next.segment<2>(at.held()) = at_plant;
     for (int k = 0; k + 1 < at.delay; ++k) next.segment<2>(at.delayed(k)) = z.segment<2>(at.delayed(k + 1));
     if (at.delay > 0) next.segment<2>(at.delayed(at.delay - 1)) = out.torque_N_m;
     if (at.previous_q) next.segment<2>(at.previous()) = m.q_rad;
+    if (input.on()) next(n) = applied(input.joint);
     return next;
   };
-  model.equilibrium_residual = (tick(z0) - z0).norm();
-  model.matrix = central_differences(tick, z0, kIncrement);
+  VectorXd za = VectorXd::Zero(n + (input.on() ? 1 : 0));
+  za.head(n) = z0;
+  model.equilibrium_residual = (tick(za).head(n) - z0).norm();
+  const MatrixXd jac = central_differences(tick, za, kIncrement);
 
   model.state_names.insert(model.state_names.end(), {"held G1 (N m)", "held G2 (N m)"});
   for (int k = 0; k < at.delay; ++k) {
@@ -232,6 +294,7 @@ void linearize_sampled(const Scenario& s, const AnalysedLaw& a, LinearModel& mod
     }
   }
   if (at.previous_q) model.state_names.insert(model.state_names.end(), {"previous q1 (rad)", "previous q2 (rad)"});
+  return jac;
 }
 
 }  // namespace
@@ -291,15 +354,29 @@ std::vector<Pole> poles_of(const MatrixXd& matrix, bool sampled, double tick_s) 
   return poles;
 }
 
-LinearModel linearize_law(const Scenario& scenario, size_t law_index, const LinearizationPoint& point) {
+namespace {
+
+/// The closed loop's model (without its poles) and the Jacobian of its map,
+/// augmented with the input and output of `input`'s joint when it has one.
+struct Linearized {
+  LinearModel model;
+  MatrixXd augmented;
+};
+
+Linearized linearize(const Scenario& scenario, size_t law_index, const LinearizationPoint& point,
+                     Augmentation input) {
   validate_scenario(scenario);
   if (law_index >= scenario.laws.size()) {
     throw ValidationError("law", std::to_string(law_index),
                           "law index out of range (" + std::to_string(scenario.laws.size()) + " laws)");
   }
+  if (input.on() && input.joint > 1) {
+    throw ValidationError("joint", std::to_string(input.joint + 1), "must be 1 or 2");
+  }
   const AnalysedLaw a = analysed_law(scenario, law_index, point);
   const FlexibleJointPlant& plant = a.prepared.plant;
-  LinearModel model;
+  Linearized out;
+  LinearModel& model = out.model;
   model.law_label = a.prepared.label;
   model.pose_rad = a.pose;
   model.sampled = scenario.timing.mode == TimingMode::sampled;
@@ -307,18 +384,19 @@ LinearModel linearize_law(const Scenario& scenario, size_t law_index, const Line
   model.state_names = plant_state_names(plant.reduced_order());
   const auto law_names = law_state_names(a.prepared.law.kind, a.controller->state_size());
   model.state_names.insert(model.state_names.end(), law_names.begin(), law_names.end());
-  if (model.sampled) {
-    linearize_sampled(scenario, a, model);
-  } else {
-    linearize_continuous(a, model);
-  }
-  if (!model.matrix.allFinite()) no_loop_solution();
+  out.augmented = model.sampled ? linearize_sampled(scenario, a, model, input) : linearize_continuous(a, model, input);
+  if (!out.augmented.allFinite()) no_loop_solution();
+  const auto n = static_cast<Eigen::Index>(model.state_names.size());
+  model.matrix = out.augmented.topLeftCorner(n, n);
+  return out;
+}
+
+void describe(const Scenario& scenario, LinearModel& model) {
   model.poles = poles_of(model.matrix, model.sampled, model.tick_s);
   model.stable = std::all_of(model.poles.begin(), model.poles.end(), [](const Pole& p) { return p.stable; });
   model.stability_measure = model.poles.empty() ? 0.0
                             : model.sampled     ? std::abs(model.poles.front().z)
                                                 : model.poles.front().s.real();
-
   const bool coulomb = scenario.plant.dry_friction && scenario.robot.joints[0].dry_friction_N_m +
                                                               scenario.robot.joints[1].dry_friction_N_m > 0;
   model.modelling.push_back(coulomb ? "Coulomb friction left out, in the plant and in the law's model: at rest it "
@@ -329,7 +407,40 @@ LinearModel linearize_law(const Scenario& scenario, size_t law_index, const Line
                               "tick (matrix exponential)");
   }
   if (scenario.measurement.encoder_resolution_rad > 0) model.modelling.push_back("encoder quantisation left out");
-  return model;
+}
+
+}  // namespace
+
+LinearModel linearize_law(const Scenario& scenario, size_t law_index, const LinearizationPoint& point) {
+  Linearized l = linearize(scenario, law_index, point, Augmentation{});
+  describe(scenario, l.model);
+  return std::move(l.model);
+}
+
+TorqueLoop linearize_torque_loop(const Scenario& scenario, size_t law_index, int joint,
+                                 const LinearizationPoint& point) {
+  if (joint < 0 || joint > 1) throw ValidationError("joint", std::to_string(joint + 1), "must be 1 or 2");
+  Linearized l = linearize(scenario, law_index, point, Augmentation{joint});
+  const auto n = l.model.matrix.rows();
+  TorqueLoop loop;
+  loop.joint = joint;
+  loop.input = l.augmented.block(0, n, n, 1);
+  loop.output = l.augmented.block(n, 0, 1, n);
+  loop.feedthrough = l.augmented(n, n);
+  describe(scenario, l.model);
+  loop.model = std::move(l.model);
+  return loop;
+}
+
+double linear_stability_measure(const Scenario& scenario, size_t law_index, const LinearizationPoint& point) {
+  const Linearized l = linearize(scenario, law_index, point, Augmentation{});
+  const Eigen::EigenSolver<MatrixXd> eigen(l.model.matrix, false);
+  if (eigen.info() != Eigen::Success) {
+    throw ValidationError("matrix", std::to_string(l.model.matrix.rows()) + " states", "its eigenvalues did not converge");
+  }
+  double worst = -std::numeric_limits<double>::infinity();
+  for (const auto& v : eigen.eigenvalues()) worst = std::max(worst, l.model.sampled ? std::abs(v) : v.real());
+  return worst;
 }
 
 }  // namespace flextune

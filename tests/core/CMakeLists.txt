@@ -9,12 +9,14 @@ add_executable(flextune_core_tests
   test_gains.cpp
   test_kinematics.cpp
   test_linearization.cpp
+  test_loop_response.cpp
   test_metrics.cpp
   test_modal.cpp
   test_near_stability_boundary.cpp
   test_plant.cpp
   test_run_bounds.cpp
   test_simulation.cpp
+  test_stability_map.cpp
   test_sweep.cpp
   test_trajectory.cpp
   test_validation.cpp

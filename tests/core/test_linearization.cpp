@@ -14,20 +14,11 @@
 #include "flextune/errors.hpp"
 #include "flextune/linearization.hpp"
 #include "flextune/simulation.hpp"
+#include "feedforward_pd_by_hand.hpp"
 #include "paper_robot.hpp"
 
 namespace flextune {
 namespace {
-
-/// Feedforward + PD with explicit gains on the paper's robot, no Coulomb friction.
-Scenario feedforward_pd(const Vec2& kp, const Vec2& kd, double motor_inertia_kg_m2, TimingMode mode) {
-  Scenario s = test::paper_scenario(LawKind::feedforward_pd, 0.1);
-  s.plant.dry_friction = false;
-  s.plant.motor_inertia_kg_m2 = Vec2::Constant(motor_inertia_kg_m2);
-  s.timing.mode = mode;
-  s.laws[0].gains = Gains{kp, kd};
-  return s;
-}
 
 /// The distance from `s` to the nearest pole of `model` (1/s).
 double nearest(const LinearModel& model, std::complex<double> s) {
@@ -36,58 +27,12 @@ double nearest(const LinearModel& model, std::complex<double> s) {
   return best;
 }
 
-/// The closed loop of feedforward + PD at rest, written out by hand: the
-/// motor PD Gm = -Kp dq_angle - Kd dq on the plant of eq. 3 linearised at
-/// rest (the mass matrix frozen at the pose, no Coriolis term at rest).
-Eigen::MatrixXd feedforward_pd_by_hand(const Scenario& s, const Vec2& kp, const Vec2& kd) {
-  const RobotModel robot(s.robot);
-  const Vec2 k = robot.stiffness(), xi = robot.damping(), fv = robot.viscous_friction();
-  const Mat2 m_inv = mass_matrix(inertial_constants(s.robot), s.move.goal(1)).inverse();
-  const bool reduced = s.plant.motor_inertia_kg_m2(0) == 0;
-  const int n = reduced ? 6 : 8;
-  Eigen::MatrixXd a = Eigen::MatrixXd::Zero(n, n);
-  // Rows of the link acceleration: M^-1 (K (q - qe) + Xi (dq - dqe)), with dq
-  // a state (Jm > 0) or the algebraic speed (Jm = 0) as a row over the states.
-  Eigen::MatrixXd tau = Eigen::MatrixXd::Zero(2, n);  // elastic torque over the states
-  Eigen::MatrixXd dq = Eigen::MatrixXd::Zero(2, n);   // motor speed over the states
-  for (int i = 0; i < 2; ++i) {
-    if (reduced) {
-      // (Xi + Fv) dq = Gm - K (q - qe) + Xi dqe with Gm = -Kp q - Kd dq.
-      const double d = xi(i) + fv(i) + kd(i);
-      dq(i, 4 + i) = -(kp(i) + k(i)) / d;
-      dq(i, i) = k(i) / d;
-      dq(i, 2 + i) = xi(i) / d;
-    } else {
-      dq(i, 6 + i) = 1;
-    }
-    tau(i, 4 + i) += k(i);
-    tau(i, i) -= k(i);
-    tau(i, 2 + i) -= xi(i);
-  }
-  tau += xi.asDiagonal() * dq;
-  for (int i = 0; i < 2; ++i) {
-    a(i, 2 + i) = 1;
-    a.row(4 + i) = dq.row(i);
-  }
-  a.middleRows(2, 2) = m_inv * tau;
-  if (!reduced) {
-    for (int i = 0; i < 2; ++i) {
-      // Jm ddq = Gm - tau_e - Fv dq.
-      Eigen::RowVectorXd gm = Eigen::RowVectorXd::Zero(n);
-      gm(4 + i) = -kp(i);
-      gm(6 + i) = -kd(i);
-      a.row(6 + i) = (gm - tau.row(i) - fv(i) * dq.row(i)) / s.plant.motor_inertia_kg_m2(i);
-    }
-  }
-  return a;
-}
-
 TEST(Linearization, FeedforwardPdMatchesItsClosedFormWithAndWithoutMotorInertia) {
   const Vec2 kp{20000, 2000}, kd{30, 5};
   for (double jm : {0.0, 1e-3}) {
-    const Scenario s = feedforward_pd(kp, kd, jm, TimingMode::continuous);
+    const Scenario s = test::feedforward_pd(kp, kd, jm, TimingMode::continuous);
     const LinearModel model = linearize_law(s, 0);
-    const Eigen::MatrixXd expected = feedforward_pd_by_hand(s, kp, kd);
+    const Eigen::MatrixXd expected = test::feedforward_pd_by_hand(s, kp, kd);
     ASSERT_EQ(model.matrix.rows(), expected.rows()) << jm;
     const double scale = expected.cwiseAbs().maxCoeff();
     EXPECT_LT((model.matrix - expected).cwiseAbs().maxCoeff(), 1e-6 * scale) << "Jm " << jm << "\n"
@@ -128,7 +73,7 @@ TEST(Linearization, SampledFeedforwardPdWithoutMotorInertiaHasTheSpeedLoopPole) 
   const Vec2 expected = -kd.cwiseQuotient(robot.damping() + robot.viscous_friction());
   Vec2 previous = Vec2::Constant(std::numeric_limits<double>::infinity());
   for (double rate : {1e4, 1e5, 1e6}) {
-    Scenario s = feedforward_pd({20000, 2000}, kd, 0.0, TimingMode::sampled);
+    Scenario s = test::feedforward_pd({20000, 2000}, kd, 0.0, TimingMode::sampled);
     s.timing.rate_Hz = rate;
     const LinearModel model = linearize_law(s, 0);
     EXPECT_FALSE(model.stable) << rate;
@@ -145,7 +90,7 @@ TEST(Linearization, SampledFeedforwardPdWithoutMotorInertiaHasTheSpeedLoopPole) 
     }
   }
   // Simulated, the same law diverges at once.
-  Scenario s = feedforward_pd({20000, 2000}, kd, 0.0, TimingMode::sampled);
+  Scenario s = test::feedforward_pd({20000, 2000}, kd, 0.0, TimingMode::sampled);
   EXPECT_EQ(simulate_law(s, 0, SimulationOptions{false, {}}).status, RunStatus::diverged);
 }
 
@@ -154,10 +99,10 @@ TEST(Linearization, TheZeroOrderHoldLoopTendsToTheContinuousOneAsTheRateGrows) {
   // a sampled counterpart log(z) / h that converges at first order in h.
   const Vec2 kp{20000, 2000}, kd{30, 5};
   // Jm = 1e-2 kg m^2 puts the motor modes near (xi + Fv + Kd) / Jm = 1e4 1/s.
-  const LinearModel continuous = linearize_law(feedforward_pd(kp, kd, 1e-2, TimingMode::continuous), 0);
+  const LinearModel continuous = linearize_law(test::feedforward_pd(kp, kd, 1e-2, TimingMode::continuous), 0);
   std::vector<double> worst;
   for (double rate : {1e4, 1e5, 1e6}) {
-    Scenario s = feedforward_pd(kp, kd, 1e-2, TimingMode::sampled);
+    Scenario s = test::feedforward_pd(kp, kd, 1e-2, TimingMode::sampled);
     s.timing.rate_Hz = rate;
     const LinearModel sampled = linearize_law(s, 0);
     double w = 0;

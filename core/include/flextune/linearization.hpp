@@ -78,6 +78,28 @@ struct LinearModel {
 /// scenario; throws ValidationError for an out-of-range law or point.
 LinearModel linearize_law(const Scenario& scenario, size_t law_index, const LinearizationPoint& point = {});
 
+/// The closed loop with a torque input on joint `joint` (0 or 1): an
+/// additive motor torque d (N m) after the law and its delay line, and as
+/// output z the torque the loop itself delivers there (N m, without d):
+///   continuous: dx/dt = A x + B d,  z = C x + D d;
+///   sampled:    x_next = Phi x + Gamma d (d held over the tick),  z = C x + D d.
+/// The law's own model (MBC's spring model) still sees the torque it
+/// computed. Broken there, the loop gain is L = -T / (1 + T) with T the
+/// transfer from d to z (loop_response.hpp).
+struct TorqueLoop {
+  LinearModel model;               ///< A (or Phi), with its poles
+  int joint = 0;
+  Eigen::VectorXd input;           ///< B (or Gamma), per N m
+  Eigen::RowVectorXd output;       ///< C
+  double feedthrough = 0;          ///< D
+};
+TorqueLoop linearize_torque_loop(const Scenario& scenario, size_t law_index, int joint,
+                                 const LinearizationPoint& point = {});
+
+/// linearize_law's stability measure alone (eigenvalues only: for maps):
+/// the largest Re(s) (1/s) or, sampled, the largest |z|.
+double linear_stability_measure(const Scenario& scenario, size_t law_index, const LinearizationPoint& point = {});
+
 /// Poles of a state or transition matrix, sorted least stable first, with
 /// their participation factors (shared by linearize_law and its tests).
 std::vector<Pole> poles_of(const Eigen::MatrixXd& matrix, bool sampled, double tick_s);
