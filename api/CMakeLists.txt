@@ -2,6 +2,7 @@
 # structs (and results become JSON, CSV and tables). The CLI, the server and
 # the presets all go through it.
 add_library(flextune_api STATIC
+  src/analysis_json.cpp
   src/comparison_table.cpp
   src/degrees.cpp
   src/document.cpp

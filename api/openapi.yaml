@@ -252,6 +252,45 @@ paths:
         "422": {$ref: "#/components/responses/ValidationFailed"}
         "429": {$ref: "#/components/responses/TooManySimulations"}
         "500": {$ref: "#/components/responses/InternalError"}
+  /analysis:
+    post:
+      tags: [analysis]
+      operationId: analyzeLoop
+      summary: Each law's closed loop linearised about a pose at rest; margins, stability maps, root loci
+      description: |
+        docs/analysis.md. The closed loop of every law (or `law`) is
+        linearised about the move's goal at rest (or `point`): its poles with
+        frequency, damping and the states they live in. Coulomb friction and
+        encoder quantisation are left out (`modelling` says so). With
+        `frequency_response`, the loop broken at each joint's motor torque
+        (the other closed): L = -T / (1 + T) from 0.1 Hz to 5 kHz
+        (continuous) or the Nyquist frequency (sampled), with gain, phase
+        and disk margins when the closed loop is stable. `map` (one law):
+        the least stable pole's Re(s) (1/s) or |z| over a grid of two
+        settings, at most 200 x 200; `locus` (one law): the poles along one
+        setting, at most 2000 values. Settings: those of /sensitivity.
+      requestBody:
+        required: true
+        content:
+          application/json:
+            schema: {$ref: "#/components/schemas/AnalysisRequest"}
+            examples:
+              first-screen: {$ref: "#/components/examples/AnalysisRequest"}
+              damping-map: {$ref: "#/components/examples/AnalysisMapRequest"}
+      responses:
+        "200":
+          description: The linearised loops, and the map and locus asked for.
+          content:
+            application/json:
+              schema: {$ref: "#/components/schemas/AnalysisResult"}
+        "400": {$ref: "#/components/responses/BadRequest"}
+        "404": {$ref: "#/components/responses/NotFound"}
+        "405": {$ref: "#/components/responses/MethodNotAllowed"}
+        "413": {$ref: "#/components/responses/BodyTooLarge"}
+        "415": {$ref: "#/components/responses/UnsupportedMediaType"}
+        "422": {$ref: "#/components/responses/ValidationFailed"}
+        "429": {$ref: "#/components/responses/TooManySimulations"}
+        "500": {$ref: "#/components/responses/InternalError"}
   /modal:
     get:
       tags: [analysis]
@@ -861,6 +900,148 @@ components:
               simulations: {type: integer}
               non_monotone: {type: boolean}
               at_minimum: {$ref: "#/components/schemas/LawResult"}
+    MapAxis:
+      type: object
+      additionalProperties: false
+      required: [parameter, from, to, points]
+      properties:
+        parameter: {type: string, description: "A setting of /sensitivity, e.g. tr5_s or model_error_percent.damping."}
+        from: {type: number}
+        to: {type: number}
+        points: {type: integer, minimum: 2, description: "At most 200 on a map axis, 2000 on a locus."}
+        log: {type: boolean, default: false, description: "Log-spaced (from and to > 0)."}
+    AnalysisRequest:
+      type: object
+      additionalProperties: false
+      required: [scenario]
+      properties:
+        scenario:
+          oneOf:
+            - {type: string, pattern: "^[a-z0-9-]{1,64}$"}
+            - {$ref: "#/components/schemas/Scenario"}
+        law: {type: string, description: "A law's label or name; required with map or locus when the scenario has several."}
+        point:
+          description: Where to linearise, at rest (at most one key); default the move's goal.
+          type: object
+          additionalProperties: false
+          properties:
+            q2_rad: {type: number, description: The goal with this elbow angle (rad).}
+            move_time_s: {type: number, description: The move's desired pose at this time (s).}
+            pose_rad: {type: array, items: {type: number}, minItems: 2, maxItems: 2}
+        frequency_response:
+          oneOf:
+            - {type: boolean}
+            - type: object
+              additionalProperties: false
+              properties:
+                joints: {type: array, items: {enum: [1, 2]}, minItems: 1, maxItems: 2}
+                from_Hz: {type: number, default: 0.1}
+                to_Hz: {type: number, default: 0, description: "0: 5 kHz (continuous) or the Nyquist frequency (sampled)."}
+                points: {type: integer, minimum: 10, maximum: 5000, default: 400}
+        map:
+          type: object
+          additionalProperties: false
+          required: [x, y]
+          properties:
+            x: {$ref: "#/components/schemas/MapAxis"}
+            y: {$ref: "#/components/schemas/MapAxis"}
+        locus: {$ref: "#/components/schemas/MapAxis"}
+        matrix: {type: boolean, default: false, description: Include the state (or one-tick transition) matrix.}
+    ComplexOrNull:
+      description: "[real, imaginary], or null."
+      oneOf:
+        - type: array
+          items: {$ref: "#/components/schemas/NumberOrNull"}
+          minItems: 2
+          maxItems: 2
+        - {type: "null"}
+    LinearisedLaw:
+      type: object
+      required: [law, timing, tick_s, pose_rad, stable, stability_measure, equilibrium_residual, modelling, states, poles, loops]
+      properties:
+        law: {type: string}
+        timing: {enum: [continuous, sampled]}
+        tick_s: {$ref: "#/components/schemas/NumberOrNull"}
+        pose_rad: {type: array, items: {$ref: "#/components/schemas/NumberOrNull"}}
+        stable: {type: boolean}
+        stability_measure:
+          description: "The largest Re(s) (1/s), or sampled the largest |z|."
+          $ref: "#/components/schemas/NumberOrNull"
+        equilibrium_residual: {$ref: "#/components/schemas/NumberOrNull"}
+        modelling: {type: array, items: {type: string}}
+        states: {type: array, items: {type: string}}
+        poles:
+          type: array
+          items:
+            type: object
+            required: [s, z, at_origin, frequency_Hz, damping_ratio, stable, dominant_states]
+            properties:
+              s: {$ref: "#/components/schemas/ComplexOrNull"}
+              z: {$ref: "#/components/schemas/ComplexOrNull"}
+              at_origin: {type: boolean}
+              frequency_Hz: {$ref: "#/components/schemas/NumberOrNull"}
+              damping_ratio: {$ref: "#/components/schemas/NumberOrNull"}
+              stable: {type: boolean}
+              dominant_states:
+                type: array
+                items:
+                  type: object
+                  properties:
+                    state: {type: string}
+                    share: {$ref: "#/components/schemas/NumberOrNull"}
+        matrix: {type: array, items: {type: array, items: {$ref: "#/components/schemas/NumberOrNull"}}}
+        loops:
+          type: array
+          items:
+            type: object
+            required: [joint, timing, frequencies_Hz, magnitude_dB, phase_deg, margins]
+            properties:
+              joint: {enum: [1, 2]}
+              timing: {enum: [continuous, sampled]}
+              frequencies_Hz: {type: array, items: {$ref: "#/components/schemas/NumberOrNull"}}
+              magnitude_dB: {type: array, items: {$ref: "#/components/schemas/NumberOrNull"}}
+              phase_deg: {type: array, items: {$ref: "#/components/schemas/NumberOrNull"}}
+              margins:
+                type: object
+                description: Null margins where there is no crossover, or the closed loop is unstable.
+                properties:
+                  closed_loop_stable: {type: boolean}
+                  gain_margin_dB: {$ref: "#/components/schemas/NumberOrNull"}
+                  phase_crossover_Hz: {$ref: "#/components/schemas/NumberOrNull"}
+                  phase_margin_deg: {$ref: "#/components/schemas/NumberOrNull"}
+                  gain_crossover_Hz: {$ref: "#/components/schemas/NumberOrNull"}
+                  phase_crossovers_Hz: {type: array, items: {$ref: "#/components/schemas/NumberOrNull"}}
+                  gain_crossovers_Hz: {type: array, items: {$ref: "#/components/schemas/NumberOrNull"}}
+                  disk_margin: {$ref: "#/components/schemas/NumberOrNull"}
+                  disk_margin_Hz: {$ref: "#/components/schemas/NumberOrNull"}
+                  disk_gain_margin_dB: {$ref: "#/components/schemas/NumberOrNull"}
+                  disk_phase_margin_deg: {$ref: "#/components/schemas/NumberOrNull"}
+    AnalysisResult:
+      type: object
+      required: [scenario, laws]
+      properties:
+        scenario: {type: string}
+        laws: {type: array, items: {$ref: "#/components/schemas/LinearisedLaw"}}
+        map:
+          type: object
+          required: [law, x, y, timing, boundary, measure]
+          properties:
+            law: {type: string}
+            x: {type: object}
+            y: {type: object}
+            timing: {enum: [continuous, sampled]}
+            boundary: {type: number, description: "0 (continuous: Re(s)) or 1 (sampled: |z|); stable below it."}
+            measure:
+              description: Rows over y, each over x; null where the loop has no solution at rest.
+              type: array
+              items: {type: array, items: {$ref: "#/components/schemas/NumberOrNull"}}
+        locus:
+          type: object
+          required: [parameter, values, points]
+          properties:
+            parameter: {type: string}
+            values: {type: array, items: {$ref: "#/components/schemas/NumberOrNull"}}
+            points: {type: array, items: {type: object}}
   responses:
     BadRequest:
       description: Malformed JSON, a bad query parameter or a bad name.
@@ -925,6 +1106,15 @@ components:
         application/problem+json:
           schema: {$ref: "#/components/schemas/Problem"}
   examples:
+    AnalysisRequest:
+      value: {scenario: paper-claim, frequency_response: {joints: [1], points: 200}}
+    AnalysisMapRequest:
+      value:
+        scenario: paper-claim
+        law: MBC
+        map:
+          x: {parameter: tr5_s, from: 0.005, to: 0.2, points: 100, log: true}
+          y: {parameter: model_error_percent.damping, from: -20, to: 20, points: 100}
     ModalIdentification:
       summary: "flextune identify modal docs/identification/paper-table1.csv --json: eq. 4 fitted to the paper's Table 1"
       value: {"base_robot": "scara-s600", "damping": {"inertia_kg_m2": [2.3418359805614104, 0.52638125], "q2_deg": 0.0}, "estimates": [{"name": "k1_N_m_per_rad", "sigma": 34490.5477489086, "value": 131141.7308823034}, {"name": "k2_N_m_per_rad", "sigma": 7958.053638655478, "value": 13126.141583650295}, {"name": "c1_N_m_s_per_rad", "sigma": 13.860802963050737, "value": 105.40451286689427}, {"name": "c2_N_m_s_per_rad", "sigma": 1.0986137214633518, "value": 3.6241422610228287}], "kind": "modal", "notes": ["identified: k1, k2 (eq. 4 fit), c1, c2 (c = 2 zeta sqrt(k a_jj) at q2 = 0 deg)", "kept from the base robot: lengths, masses, centres of mass, inertias (they give A(q2) in eq. 4), friction, limits; measured_modes replaced by the data"], "residual_Hz": {"count": 6, "max_abs": 11.880401915199599, "mean": -1.777708073283727, "mean_abs": 6.109294728974014, "rms": 7.551687252957745, "standard_deviation": 8.039980177040217}, "robot": {"id": "scara-s600-identified", "joints": [{"com_distance_m": 0.12, "damping_N_m_s_per_rad": 105.40451286689427, "dry_friction_N_m": 2.73, "inertia_kg_m2": 0.082, "length_m": 0.324489, "mass_kg": 12.0, "max_acceleration_deg_per_s2": 386.0, "max_velocity_deg_per_s": 386.0, "stiffness_N_m_per_rad": 131141.7308823034, "viscous_friction_N_m_s_per_rad": 23.12}, {"com_distance_m": 0.225, "damping_N_m_s_per_rad": 3.6241422610228287, "dry_friction_N_m": 3.61, "inertia_kg_m2": 0.212, "length_m": 0.275019, "mass_kg": 6.21, "max_acceleration_deg_per_s2": 720.0, "max_velocity_deg_per_s": 720.0, "stiffness_N_m_per_rad": 13126.141583650295, "viscous_friction_N_m_s_per_rad": 8.915}], "measured_modes": [{"damping_ratios": [0.0951, 0.0218], "frequencies_Hz": [20.33, 81.96], "q2_deg": 0.0}, {"frequencies_Hz": [24.0, 80.0], "q2_deg": 45.0}, {"frequencies_Hz": [31.98, 75.01], "q2_deg": 90.0}], "name": "Adept Cobra S600, axes 1 and 2 (modal identification)"}, "rows": [{"fitted_Hz": [21.44435805187126, 93.84040191519959], "measured_Hz": [20.33, 81.96], "q2_deg": 0.0}, {"fitted_Hz": [22.13144561025948, 77.49081453493753], "measured_Hz": [24.0, 80.0], "q2_deg": 45.0}, {"fitted_Hz": [23.765322001420934, 63.941409446608844], "measured_Hz": [31.98, 75.01], "q2_deg": 90.0}], "warnings": []}

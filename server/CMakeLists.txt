@@ -6,6 +6,7 @@ find_package(Threads REQUIRED)
 
 add_library(flextune_server STATIC
   src/access_token.cpp
+  src/analysis_handler.cpp
   src/atomic_file.cpp
   src/comparison_handler.cpp
   src/content_hash.cpp

@@ -129,9 +129,9 @@ std::complex<double> loop_gain_at(const TorqueLoop& loop, double frequency_Hz) {
 LoopResponse loop_response(const Scenario& scenario, size_t law_index, int joint, const LinearizationPoint& point,
                            const FrequencyGrid& grid) {
   IssueCollector issues;
-  issues.check_range("frequencies.points", grid.points, 10, 5000);
-  issues.check_range("frequencies.from_Hz", grid.from_Hz, 1e-4, 1e6, false, true);
-  issues.check_range("frequencies.to_Hz", grid.to_Hz, 0, 1e6);
+  issues.check_range("frequency_response.points", grid.points, 10, 5000);
+  issues.check_range("frequency_response.from_Hz", grid.from_Hz, 1e-4, 1e6, false, true);
+  issues.check_range("frequency_response.to_Hz", grid.to_Hz, 0, 1e6);
   issues.throw_if_any();
   const TorqueLoop loop = linearize_torque_loop(scenario, law_index, joint, point);
   LoopResponse r;
@@ -141,10 +141,10 @@ LoopResponse loop_response(const Scenario& scenario, size_t law_index, int joint
   const double top = r.sampled ? 0.5 / r.tick_s : kContinuousTop_Hz;
   const double to = grid.to_Hz > 0 ? grid.to_Hz : top;
   if (to <= grid.from_Hz) {
-    throw ValidationError("frequencies.to_Hz", format_number(to), "must be above frequencies.from_Hz = " + format_number(grid.from_Hz));
+    throw ValidationError("frequency_response.to_Hz", format_number(to), "must be above frequency_response.from_Hz = " + format_number(grid.from_Hz));
   }
   if (r.sampled && to > top * (1 + 1e-12)) {
-    throw ValidationError("frequencies.to_Hz", format_number(to), "must be <= the Nyquist frequency " + format_number(top) + " Hz");
+    throw ValidationError("frequency_response.to_Hz", format_number(to), "must be <= the Nyquist frequency " + format_number(top) + " Hz");
   }
   const int n = grid.points;
   double previous_phase = 0;

@@ -44,6 +44,7 @@ Response route_api(const Request& request, Context& context, const RequestTarget
   if (s.size() == 1 && s[0] == "simulations") return handle_simulation(request, context, target, control);
   if (s.size() == 1 && s[0] == "comparisons") return handle_comparison(request, context, target, control);
   if (s.size() == 1 && s[0] == "sensitivity") return handle_sensitivity(request, context, control);
+  if (s.size() == 1 && s[0] == "analysis") return handle_analysis(request, context, control);
   if (s.size() == 1 && s[0] == "modal") return handle_modal(request, context, target);
   if (s.size() == 1 && s[0] == "presets") return handle_preset_list(request, context);
   if (s.size() == 2 && s[0] == "identification") return handle_identification(request, context, target, s[1]);
@@ -79,7 +80,8 @@ Work work_kind(const Request& request) {
   if (!segments || segments->empty()) return Work::io_thread;
   const std::string& first = (*segments)[0];
   const bool post = request.method() == http::verb::post;
-  if (post && segments->size() == 1 && (first == "simulations" || first == "comparisons" || first == "sensitivity")) {
+  if (post && segments->size() == 1 && (first == "simulations" || first == "comparisons" || first == "sensitivity" ||
+                                        first == "analysis")) {
     return Work::simulation;
   }
   // Identification fits (a dynamic log is ~10^4 rows) run off the I/O threads, with a slot.

@@ -114,7 +114,7 @@ TEST(LoopResponse, AnUnstableLoopHasNoMarginsAndABadGridIsRefused) {
     (void)loop_response(s, 0, 0, {}, above_nyquist);
     FAIL() << "a grid above the Nyquist frequency was accepted";
   } catch (const ValidationError& e) {
-    EXPECT_EQ(e.issues().front().field, "frequencies.to_Hz");
+    EXPECT_EQ(e.issues().front().field, "frequency_response.to_Hz");
   }
   EXPECT_THROW((void)loop_response(s, 0, 2), ValidationError);
   FrequencyGrid few;

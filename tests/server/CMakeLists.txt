@@ -16,6 +16,7 @@ add_executable(flextune_server_tests
   test_parts.cpp
   test_preset_limits.cpp
   test_process.cpp
+  test_analysis.cpp
   test_sensitivity.cpp
   test_support.cpp
 )

@@ -24,6 +24,7 @@ Response handle_preset_delete(const Request& request, Context& context, const st
 Response handle_comparison(const Request& request, Context& context, const RequestTarget& target,
                            const RunControl& control);
 Response handle_sensitivity(const Request& request, Context& context, const RunControl& control);
+Response handle_analysis(const Request& request, Context& context, const RunControl& control);
 
 /// A 200 (or `status`) response with a JSON body.
 Response json_response(const Request& request, const nlohmann::json& body, http::status status = http::status::ok);
