@@ -891,7 +891,7 @@ components:
           items:
             type: object
             additionalProperties: false
-            required: [value, found, tr5_s, largest_unsettled_tr5_s, simulations, non_monotone, at_minimum]
+            required: [value, found, tr5_s, largest_unsettled_tr5_s, simulations, non_monotone, poles_checked, at_minimum]
             properties:
               value: {$ref: "#/components/schemas/NumberOrNull"}
               found: {type: boolean, description: "false: unsettled even at tr5_max_s."}
@@ -899,6 +899,9 @@ components:
               largest_unsettled_tr5_s: {type: number}
               simulations: {type: integer}
               non_monotone: {type: boolean}
+              poles_checked:
+                type: boolean
+                description: "true: a tr5 passed only if the loop linearised at the goal is stable too (no Coulomb friction; docs/analysis.md)."
               at_minimum: {$ref: "#/components/schemas/LawResult"}
     MapAxis:
       type: object

@@ -205,17 +205,35 @@ std::string write_report(const Scenario& paper, const Scenario& paper_table5, co
      << "The smallest tr5 in [" << num(search.tr5_min_s) << ", " << num(search.tr5_max_s)
      << "] s at which MBC settles (geometric scan of " << search.scan_points << " points, then bisection to "
      << num(search.relative_tolerance * 100) << " %), with eq. 9 gains. The paper does not give the sign of its "
-     << "errors; both are run. A tr5 at the lower end means even the fastest gains of the bracket settle.\n\n"
-     << "| defect | tr5 (s) paper | FlexTune | Kp | Kd | 1 um at (s) paper | FlexTune | runs |\n"
-     << "|---|---|---|---|---|---|---|---|\n";
+     << "errors; both are run. A tr5 at the lower end means even the fastest gains of the bracket settle. "
+     << "A tr5 settles when the tip stays within 1 um of the goal for the last " << num(search.tail_s)
+     << " s and, without Coulomb friction, the loop linearised at the goal is stable (so a mode growing "
+        "slowly from far below 1 um does not pass in a short run; `docs/analysis.md`). The *linear* column "
+        "is the smallest tr5 at which that linearised loop is stable, from its poles alone (bisection to "
+        "0.01 %).\n\n"
+     << "| defect | tr5 (s) paper | FlexTune | linear | Kp | Kd | 1 um at (s) paper | FlexTune | runs |\n"
+     << "|---|---|---|---|---|---|---|---|---|\n";
+  double worst_linear_gap = 0;  // the largest relative gap between the search and the linear boundary
+  std::string worst_linear_row;
   for (const auto& row : table5) {
     const auto& p = paper_row(row.defect);
     const auto& r = row.search;
     md << "| " << row.defect << " | " << num(p.tr5_s) << " | " << (r.found ? num(r.tr5_s) : "> " + num(search.tr5_max_s))
-       << " | " << num(r.at_minimum.gains.kp(0), 6) << " | " << num(r.at_minimum.gains.kd(0), 5) << " | "
+       << " | " << (row.linear_tr5_s ? num(*row.linear_tr5_s) : "> " + num(search.tr5_max_s)) << " | "
+       << num(r.at_minimum.gains.kp(0), 6) << " | " << num(r.at_minimum.gains.kd(0), 5) << " | "
        << num(p.time_to_1um_s) << " | " << seconds(r.at_minimum.metrics.time_to_goal_precision_s) << " | "
        << r.simulations << " |\n";
+    if (r.found && row.linear_tr5_s) {
+      const double gap = std::abs(r.tr5_s / *row.linear_tr5_s - 1);
+      if (gap >= worst_linear_gap) {
+        worst_linear_gap = gap;
+        worst_linear_row = row.defect;
+      }
+    }
   }
+  md << "\nThe search and the linear boundary differ by at most " << num(worst_linear_gap * 100, 2) << " % ("
+     << worst_linear_row << "): on every row the limit is the loop at rest at the goal losing stability, not "
+        "the motion.\n";
   auto worst = [&](const std::string& prefix) {
     double t = 0;
     for (const auto& row : table5) {

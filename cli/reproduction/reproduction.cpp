@@ -81,13 +81,13 @@ Findings evaluate_findings(const Scenario& configured, double tail_s, bool recor
 
 std::vector<Table5Row> table5_defects() {
   return {
-      {"none", "", 0, {}},
-      {"inertia -12 %", "model_error_percent.inertia", -12, {}},
-      {"inertia +12 %", "model_error_percent.inertia", 12, {}},
-      {"stiffness -10 %", "model_error_percent.stiffness", -10, {}},
-      {"stiffness +10 %", "model_error_percent.stiffness", 10, {}},
-      {"damping -10 %", "model_error_percent.damping", -10, {}},
-      {"damping +10 %", "model_error_percent.damping", 10, {}},
+      {"none", "", 0, {}, {}},
+      {"inertia -12 %", "model_error_percent.inertia", -12, {}, {}},
+      {"inertia +12 %", "model_error_percent.inertia", 12, {}, {}},
+      {"stiffness -10 %", "model_error_percent.stiffness", -10, {}, {}},
+      {"stiffness +10 %", "model_error_percent.stiffness", 10, {}, {}},
+      {"damping -10 %", "model_error_percent.damping", -10, {}, {}},
+      {"damping +10 %", "model_error_percent.damping", 10, {}, {}},
   };
 }
 
@@ -106,8 +106,11 @@ void run_table5(const Scenario& configured, std::vector<Table5Row>& rows, const 
   StabilitySearchSettings one_thread = settings;
   one_thread.threads = 1;  // the rows run in parallel instead
   parallel_for(rows.size(), threads, [&](size_t i) {
-    rows[i].search = find_minimum_settling_tr5(mbc_only(configured, rows[i].parameter, rows[i].error_percent), 0,
-                                               one_thread);
+    const Scenario row = mbc_only(configured, rows[i].parameter, rows[i].error_percent);
+    rows[i].search = find_minimum_settling_tr5(row, 0, one_thread);
+    StabilitySearchSettings fine = one_thread;
+    fine.relative_tolerance = 1e-4;
+    rows[i].linear_tr5_s = find_minimum_linearly_stable_tr5(row, 0, fine);
   });
 }
 

@@ -55,6 +55,9 @@ struct Table5Row {
   std::string parameter;   ///< sweep parameter name, empty for "none"
   double error_percent = 0;
   StabilitySearchResult search;
+  /// The smallest tr5 at which the loop linearised at the goal is stable
+  /// (find_minimum_linearly_stable_tr5, to 0.01 %); none when none in the bracket is.
+  std::optional<double> linear_tr5_s;
 };
 
 /// The defects of the paper's Table 5 on both sides (the paper gives no sign).

@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "flextune/errors.hpp"
+#include "flextune/linearization.hpp"
 #include "flextune/sweep.hpp"
 
 namespace flextune {
@@ -14,6 +15,35 @@ namespace flextune {
 bool settles(const LawResult& r, double duration_s, double tail_s) {
   return r.status == RunStatus::ok && r.metrics.time_to_goal_precision_s &&
          *r.metrics.time_to_goal_precision_s <= duration_s - tail_s;
+}
+
+namespace {
+
+/// The one law of `s` at `tr5`, linearised at the goal: stable?
+bool linearly_stable_at(const Scenario& s, double tr5) {
+  Scenario at = s;
+  at.laws[0].tr5_s = tr5;
+  at.laws[0].gains.reset();
+  try {
+    const double measure = linear_stability_measure(at, 0);
+    return at.timing.mode == TimingMode::sampled ? measure < 1 : measure < 0;
+  } catch (const ValidationError&) {
+    return false;  // the torque/speed loop has no solution next to rest: no equilibrium to settle at
+  }
+}
+
+}  // namespace
+
+std::optional<double> find_minimum_linearly_stable_tr5(const Scenario& base, size_t law_index,
+                                                       const StabilitySearchSettings& settings) {
+  if (law_index >= base.laws.size()) {
+    throw ValidationError("law", std::to_string(law_index), "law index out of range (" + std::to_string(base.laws.size()) + " laws)");
+  }
+  Scenario s = base;
+  s.laws = {base.laws[law_index]};
+  return find_lowest_passing(settings.tr5_min_s, settings.tr5_max_s, settings.scan_points, settings.relative_tolerance,
+                             1, [&](double tr5) { return linearly_stable_at(s, tr5); })
+      .lowest_passing;
 }
 
 StabilitySearchResult find_minimum_settling_tr5(const Scenario& base, size_t law_index,
@@ -47,6 +77,10 @@ StabilitySearchResult find_minimum_settling_tr5(const Scenario& base, size_t law
     at.laws[0].tr5_s = tr5;
     return simulate_law(at, 0, options);
   };
+  // Coulomb friction: the linearisation's motors slip, the simulated ones stick at rest.
+  const bool coulomb = s.plant.dry_friction && s.robot.joints[0].dry_friction_N_m + s.robot.joints[1].dry_friction_N_m > 0;
+  const bool check_poles = settings.check_poles && !coulomb;
+  const auto linear_stable = [&](double tr5) { return linearly_stable_at(s, tr5); };
   // Keep the run at every evaluated tr5 so the result can report the one at
   // the minimum without simulating it again.
   std::mutex runs_mutex;
@@ -55,7 +89,7 @@ StabilitySearchResult find_minimum_settling_tr5(const Scenario& base, size_t law
       settings.tr5_min_s, settings.tr5_max_s, settings.scan_points, settings.relative_tolerance, settings.threads,
       [&](double tr5) {
         LawResult r = run(tr5);
-        const bool ok = settles(r, s.duration_s, settings.tail_s);
+        const bool ok = settles(r, s.duration_s, settings.tail_s) && (!check_poles || linear_stable(tr5));
         const std::lock_guard lock(runs_mutex);
         runs.emplace(tr5, std::move(r));
         return ok;
@@ -65,6 +99,7 @@ StabilitySearchResult find_minimum_settling_tr5(const Scenario& base, size_t law
   StabilitySearchResult result;
   result.simulations = boundary.evaluations;
   result.non_monotone = boundary.non_monotone;
+  result.poles_checked = check_poles;
   result.largest_unsettled_tr5_s = boundary.highest_failing;
   if (boundary.lowest_passing) {
     result.found = true;

@@ -150,6 +150,7 @@ nlohmann::json minimum_tr5_response(const SensitivityRequest& r, Context& contex
                    {"largest_unsettled_tr5_s", res.largest_unsettled_tr5_s},
                    {"simulations", res.simulations},
                    {"non_monotone", res.non_monotone},
+                   {"poles_checked", res.poles_checked},
                    {"at_minimum", api::law_result_to_json(res.at_minimum, false)}});
   }
   return {{"mode", "minimum_tr5"},

@@ -15,6 +15,7 @@ add_executable(flextune_core_tests
   test_near_stability_boundary.cpp
   test_plant.cpp
   test_run_bounds.cpp
+  test_search_with_poles.cpp
   test_simulation.cpp
   test_stability_map.cpp
   test_sweep.cpp

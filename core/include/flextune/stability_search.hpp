@@ -5,7 +5,16 @@
 // within the precision band of the goal for at least the last `tail_s`
 // seconds of the run (time_to_goal_precision_s <= duration_s - tail_s).
 // Staying within 1 um over the tail excludes a growing or sustained
-// oscillation of any amplitude that matters for the band.
+// oscillation of any amplitude that matters for the band, but not one that
+// grows slowly from far below it: -10 % stiffness at tr5 = 0.02734 s has a
+// 254 Hz mode growing at +2.2 1/s, and +10 % damping at 0.006996 s one at
+// 101 Hz growing at +1.5 1/s; both stay inside 1 um for 2 s and would
+// leave it in a longer run (issue 15 point 5). So where the plant has no
+// Coulomb friction the search also requires the loop linearised at the
+// goal to be stable (linearization.hpp): the entries then no longer depend
+// on the simulated duration. With Coulomb friction the linearisation (which
+// leaves it out) is not the small-signal model of motors that stick at
+// rest, and the check is not made (StabilitySearchResult::poles_checked).
 #pragma once
 
 #include <functional>
@@ -30,6 +39,8 @@ struct StabilitySearchSettings {
   /// runs, the search throws RunsStopped.
   const RunControl* control = nullptr;
   TaskPoster post = {};       ///< the pool to run on (empty: threads of its own)
+  /// Also require the linearised loop at the goal to be stable (see above).
+  bool check_poles = true;
 };
 
 struct StabilitySearchResult {
@@ -39,6 +50,7 @@ struct StabilitySearchResult {
   LawResult at_minimum;         ///< the run at tr5_s (metrics only)
   int simulations = 0;
   bool non_monotone = false;    ///< the scan saw an unsettled tr5 above the smallest settled one
+  bool poles_checked = false;   ///< the criterion included the linearised loop's stability
 };
 
 /// The search itself, on any predicate: a geometric scan of `scan_points`
@@ -70,6 +82,12 @@ bool settles(const LawResult& result, double duration_s, double tail_s);
 /// dropped; explicit gains of that law are replaced by eq. 9 / eq. 10).
 StabilitySearchResult find_minimum_settling_tr5(const Scenario& scenario, size_t law_index,
                                                 const StabilitySearchSettings& settings = {});
+
+/// The smallest tr5 in the bracket at which law `law_index`'s loop,
+/// linearised at the goal, is stable: the same scan and bisection, on the
+/// poles alone (no simulation). Nothing when no scanned tr5 is stable.
+std::optional<double> find_minimum_linearly_stable_tr5(const Scenario& scenario, size_t law_index,
+                                                       const StabilitySearchSettings& settings = {});
 
 /// One search per value of `parameter` (sweep.hpp) on the single law that
 /// `law` selects, or one search on the scenario as is when `values` is empty;
