@@ -1,7 +1,8 @@
-// flextune analyze SCENARIO.json [--law NAME] [--q2 DEG | --at-time S] [--json] [--matrix]
+// flextune analyze SCENARIO.json [--law NAME] [--q2 DEG | --at-time S] [--margins] [--json] [--matrix]
 // Each law's closed loop linearised about a pose at rest (core
 // linearization.hpp, docs/analysis.md): stable or not, and its poles with
-// frequency, damping and the states they live in.
+// frequency, damping and the states they live in; with --margins the loop
+// broken at each joint's motor torque and its gain, phase and disk margins.
 #include <cmath>
 #include <cstdio>
 #include <iostream>
@@ -9,11 +10,13 @@
 #include <string>
 
 #include "commands.hpp"
+#include "flextune/api/analysis_json.hpp"
 #include "flextune/api/linear_model_json.hpp"
 #include "flextune/api/robot_directory.hpp"
 #include "flextune/api/scenario_file.hpp"
 #include "flextune/errors.hpp"
 #include "flextune/linearization.hpp"
+#include "flextune/loop_response.hpp"
 #include "law_selection.hpp"
 #include "preset_paths.hpp"
 
@@ -28,6 +31,7 @@ struct AnalyzeOptions {
   double at_time_s = NAN;
   bool json = false;
   bool matrix = false;
+  bool margins = false;
 };
 
 std::string complex_text(std::complex<double> v, bool pair) {
@@ -70,6 +74,29 @@ void print_model(const LinearModel& m) {
   }
 }
 
+std::string optional_text(const std::optional<double>& value, const char* unit) {
+  return value ? format_number(std::round(*value * 1000) / 1000) + unit : "none";
+}
+
+void print_margins(const LoopResponse& r) {
+  const Margins& m = r.margins;
+  std::cout << "  loop broken at joint " << r.joint + 1 << "'s motor torque: ";
+  if (!m.closed_loop_stable) {
+    std::cout << "no margins (the closed loop is unstable)\n";
+    return;
+  }
+  std::cout << (m.gain_margin_dB ? "gain margin " + optional_text(m.gain_margin_dB, " dB") + " at " +
+                                       optional_text(m.phase_crossover_Hz, " Hz")
+                                 : std::string("no phase crossover"))
+            << ", "
+            << (m.phase_margin_deg ? "phase margin " + optional_text(m.phase_margin_deg, " deg") + " at " +
+                                         optional_text(m.gain_crossover_Hz, " Hz")
+                                   : std::string("no gain crossover"))
+            << ", disk margin "
+            << optional_text(m.disk_margin, "") << " (gain +-" << optional_text(m.disk_gain_margin_dB, " dB")
+            << " and phase +-" << optional_text(m.disk_phase_margin_deg, " deg") << " at once)\n";
+}
+
 int run(const AnalyzeOptions& o) {
   const auto robots = api::robots_from_directory(o.robots_dir.empty() ? robots_directory() : std::filesystem::path(o.robots_dir));
   Scenario scenario = api::load_scenario_file(o.scenario_path, robots);
@@ -81,11 +108,19 @@ int run(const AnalyzeOptions& o) {
   nlohmann::json laws = nlohmann::json::array();
   for (size_t i = 0; i < scenario.laws.size(); ++i) {
     const LinearModel model = linearize_law(scenario, i, point);
+    std::vector<LoopResponse> loops;
+    if (o.margins) {
+      for (int joint = 0; joint < 2; ++joint) loops.push_back(loop_response(scenario, i, joint, point));
+    }
     if (o.json) {
-      laws.push_back(api::linear_model_to_json(model, o.matrix));
+      nlohmann::json law = api::linear_model_to_json(model, o.matrix);
+      law["loops"] = nlohmann::json::array();
+      for (const auto& loop : loops) law["loops"].push_back(api::loop_response_to_json(loop));
+      laws.push_back(std::move(law));
     } else {
       if (i > 0) std::cout << "\n";
       print_model(model);
+      for (const auto& loop : loops) print_margins(loop);
       if (o.matrix) {
         const Eigen::IOFormat rows(Eigen::FullPrecision, 0, " ", "\n", "    ", "");
         std::cout << "  " << (model.sampled ? "transition matrix" : "state matrix") << " (states in the order "
@@ -109,7 +144,9 @@ Command add_analyze_command(CLI::App& app) {
   auto* q2 = sub->add_option("--q2", options->q2_deg, "Linearise at the goal with this elbow angle q2 (deg)");
   sub->add_option("--at-time", options->at_time_s, "Linearise at the move's desired pose at this time (s), at rest")
       ->excludes(q2);
-  sub->add_flag("--json", options->json, "Print JSON instead of tables");
+  sub->add_flag("--margins", options->margins,
+                "Also break the loop at each joint's motor torque: gain, phase and disk margins");
+  sub->add_flag("--json", options->json, "Print JSON instead of tables (with --margins, the frequency responses too)");
   sub->add_flag("--matrix", options->matrix, "Also print the state (or one-tick transition) matrix");
   return [options] { return run(*options); };
 }

@@ -2,7 +2,8 @@
 # the commands of docs/analysis.md): the linearised closed loops say what
 # the simulation shows (MBC and the slow rigid law stable, the fast rigid law
 # and feedforward + PD unstable when sampled), the JSON carries the same
-# verdicts, and a point outside the move exits with status 2 naming it.
+# verdicts, a point outside the move exits with status 2 naming it, and
+# --margins prints each loop's margins.
 # cmake -DFLEXTUNE=<binary> -DPRESETS=<presets dir> -P cli_analyze.cmake
 execute_process(COMMAND ${FLEXTUNE} analyze ${PRESETS}/paper-claim.json RESULT_VARIABLE rc OUTPUT_VARIABLE out
                 ERROR_VARIABLE err)
@@ -45,3 +46,18 @@ execute_process(COMMAND ${FLEXTUNE} analyze ${PRESETS}/paper-claim.json --at-tim
 if(NOT rc EQUAL 2 OR NOT err MATCHES "point.move_time_s = 100: must lie within the move")
   message(FATAL_ERROR "analyze --at-time 100: exit ${rc}, stderr: ${err}")
 endif()
+
+# --margins: the slow rigid law's loops have margins (its sampled phase
+# crossover is at the Nyquist frequency, the held torques' alternation);
+# an unstable loop has none.
+execute_process(COMMAND ${FLEXTUNE} analyze ${PRESETS}/paper-claim.json --margins RESULT_VARIABLE rc OUTPUT_VARIABLE out
+                ERROR_VARIABLE err)
+if(NOT rc EQUAL 0)
+  message(FATAL_ERROR "analyze --margins: exit ${rc}\n${out}\n${err}")
+endif()
+foreach(expect "Rigid, tr5 0.3846 s[^\n]*\n(  [^\n]*\n)*  loop broken at joint 1's motor torque: gain margin 4\\.9 dB at 5000 Hz"
+        "no margins \\(the closed loop is unstable\\)")
+  if(NOT out MATCHES "${expect}")
+    message(FATAL_ERROR "analyze --margins: the output lacks '${expect}'\n${out}")
+  endif()
+endforeach()
