@@ -100,6 +100,24 @@ TEST(LoopResponse, TheGainMarginPutsAPoleOnTheBoundaryAtThePhaseCrossover) {
   EXPECT_GE(checked, 3);
 }
 
+TEST(LoopResponse, MbcsLoopBrokenAtJointOneIsItselfUnstable) {
+  // Why MBC's margins are negative on a stable closed loop (docs/analysis.md):
+  // the broken loop, u = d, has the state matrix A - B C / (1 + D).
+  for (TimingMode mode : {TimingMode::continuous, TimingMode::sampled}) {
+    Scenario s = test::paper_scenario(LawKind::mbc, 0.0143);
+    s.plant.dry_friction = false;
+    s.timing.mode = mode;
+    const TorqueLoop loop = linearize_torque_loop(s, 0, 0);
+    ASSERT_TRUE(loop.model.stable);
+    const Eigen::MatrixXd open = loop.model.matrix - loop.input * loop.output / (1 + loop.feedthrough);
+    double worst = -std::numeric_limits<double>::infinity();
+    for (const auto& e : open.eigenvalues()) worst = std::max(worst, mode == TimingMode::sampled ? std::abs(e) : e.real());
+    std::cout << (mode == TimingMode::sampled ? "sampled, largest open-loop |z| " : "continuous, largest open-loop Re(s) ")
+              << worst << "\n";
+    EXPECT_GT(worst, mode == TimingMode::sampled ? 1.5 : 1.0);
+  }
+}
+
 TEST(LoopResponse, AnUnstableLoopHasNoMarginsAndABadGridIsRefused) {
   Scenario s = test::paper_scenario(LawKind::rigid, 0.0143);
   s.plant.dry_friction = false;
