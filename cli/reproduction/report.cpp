@@ -13,6 +13,7 @@
 #include "flextune/modal.hpp"
 #include "plots.hpp"
 #include "flextune/sweep.hpp"
+#include "linear_checks.hpp"
 #include "reproduction.hpp"
 
 namespace flextune::reproduction {
@@ -282,6 +283,34 @@ std::string write_report(const Scenario& paper, const Scenario& paper_table5, co
   md << "\nThe extended arm matches; the trend with q2 does not (the model's first mode rises less and its second "
         "falls more than measured). A stiffness pair fitted to all three configurations by least squares on eq. 4 "
         "is the identification issue's work.\n";
+
+  const auto rigid = rigid_law_both_timings(configure(paper, configurations[1]), configure(paper, configurations[5]),
+                                            0.0143);
+  const KdBound kd = feedforward_kd_bound(configure(paper, configurations[5]), options.threads);
+  Vec2 paper_kd = Vec2::Zero();
+  for (size_t i = 0; i < paper.laws.size(); ++i) {
+    if (paper.laws[i].kind == LawKind::feedforward_pd) paper_kd = resolve_law_gains(paper, i).kd;
+  }
+  md << "\n## 5. The linear analysis beside the simulation\n\n"
+     << "Each law's closed loop linearised at rest at the goal (`docs/analysis.md`, `flextune analyze`) against "
+        "the simulation of the same settings. Section 3's *linear* column does the same for Table 5.\n\n"
+     << "The rigid law at tr5 = 0.0143 s, no motor inertia, no dry friction (" << configurations[1].id << " and "
+     << configurations[5].id << "):\n\n| timing | linearised | least stable pole | simulated |\n|---|---|---|---|\n";
+  for (const auto& v : rigid) {
+    md << "| " << v.timing << " | " << (v.linear_stable ? "stable" : "unstable") << " | "
+       << (v.timing == "continuous" ? "Re(s) = " + num(v.linear_measure, 4) + " 1/s" : "|z| = " + num(v.linear_measure, 4))
+       << " | " << law_outcome(v.run) << " |\n";
+  }
+  md << "\nFeedforward + PD with no motor inertia, sampled at 10 kHz (" << configurations[5].id
+     << "), with Kd set on both joints (Kp as the law has it): the smallest Kd at which the loop is unstable. "
+        "DESIGN.md 6.2: with Jm = 0 the measured motor speed follows the torque held over the previous tick, and "
+        "the PD answers it with -Kd dq, so the loop alternates unless Kd < xi + Fv on every joint as the rate "
+        "grows.\n\n| | Kd (N m s/rad) |\n|---|---|\n"
+     << "| min over the joints of xi + Fv (the limit as the rate grows) | " << num(kd.closed_form, 5) << " |\n"
+     << "| linearised at the goal | " << (kd.linear ? num(*kd.linear, 5) : "none in [1, 1000]") << " |\n"
+     << "| simulated (" << kd.simulations << " runs) | " << (kd.simulated ? num(*kd.simulated, 5) : "none in [1, 1000]")
+     << " |\n\nThe paper's feedforward + PD gains have Kd = " << num(paper_kd(0), 4) << " and " << num(paper_kd(1), 4)
+     << " N m s/rad.\n";
 
   const std::string text = md.str();
   std::filesystem::create_directories(options.out_dir);

@@ -3,7 +3,6 @@
 #include "flextune/sweep.hpp"
 
 namespace flextune::reproduction {
-namespace {
 
 LawSettings law_at(const Scenario& s, LawKind kind) {
   for (const auto& l : s.laws) {
@@ -11,6 +10,8 @@ LawSettings law_at(const Scenario& s, LawKind kind) {
   }
   throw std::runtime_error(std::string("the paper scenario has no ") + law_name(kind) + " law");
 }
+
+namespace {
 
 bool reaches_before(const LawResult& a, const LawResult& b) {
   const auto& ta = a.metrics.time_to_goal_precision_s;

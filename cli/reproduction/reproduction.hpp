@@ -30,6 +30,9 @@ std::vector<Configuration> study_configurations();
 /// The paper's Table 4 scenario with `c` applied.
 Scenario configure(const Scenario& paper, const Configuration& c);
 
+/// The first law of `kind` in the paper's scenario; throws when it has none.
+LawSettings law_at(const Scenario& s, LawKind kind);
+
 /// The paper's qualitative findings, evaluated for one configuration.
 struct Findings {
   LawResult mbc;          ///< MBC at Table 4's gains
