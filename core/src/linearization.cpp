@@ -347,8 +347,19 @@ std::vector<Pole> poles_of(const MatrixXd& matrix, bool sampled, double tick_s) 
     poles.push_back(std::move(p));
   }
   const auto measure = [sampled](const Pole& p) { return sampled ? std::abs(p.z) : p.s.real(); };
+  // A conjugate pair's measures differ in the last bits: rounded to 40 bits
+  // of mantissa (about 1e-12 relative) they tie, and the pole with the
+  // positive imaginary part comes first.
+  const auto key = [&](const Pole& p) {
+    const double m = measure(p);
+    if (m == 0 || !std::isfinite(m)) return m;
+    int exponent = 0;
+    (void)std::frexp(m, &exponent);
+    const double quantum = std::ldexp(1.0, exponent - 40);
+    return std::round(m / quantum) * quantum;
+  };
   std::stable_sort(poles.begin(), poles.end(), [&](const Pole& a, const Pole& b) {
-    if (measure(a) != measure(b)) return measure(a) > measure(b);
+    if (key(a) != key(b)) return key(a) > key(b);
     return a.s.imag() > b.s.imag();
   });
   return poles;

@@ -37,6 +37,7 @@ run() {
 }
 run "$examples/run_preset.sh" paper-table4
 run "$examples/sweep_damping_error.sh"
+run "$examples/analyze_first_screen.sh" paper-claim
 run "$examples/export_comparison.sh" "$scratch/exports-sh"
 run python3 "$examples/flextune_client.py" "$scratch/exports-py"
 # The exports exist and are what they claim to be.
