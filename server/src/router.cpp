@@ -36,25 +36,68 @@ bool is_read(const Request& request) {
   return request.method() == http::verb::get || request.method() == http::verb::head;
 }
 
-Response route_api(const Request& request, Context& context, const RequestTarget& target,
-                   const std::vector<std::string>& s, const RunControl& control) {
-  if (s.size() == 1 && s[0] == "health") return handle_health(request, context);
-  if (s.size() == 1 && s[0] == "robots") return handle_robot_list(request, context);
-  if (s.size() == 2 && s[0] == "robots") return handle_robot(request, context, s[1]);
-  if (s.size() == 1 && s[0] == "simulations") return handle_simulation(request, context, target, control);
-  if (s.size() == 1 && s[0] == "comparisons") return handle_comparison(request, context, target, control);
-  if (s.size() == 1 && s[0] == "sensitivity") return handle_sensitivity(request, context, control);
-  if (s.size() == 1 && s[0] == "analysis") return handle_analysis(request, context, control);
-  if (s.size() == 1 && s[0] == "modal") return handle_modal(request, context, target);
-  if (s.size() == 1 && s[0] == "presets") return handle_preset_list(request, context);
-  if (s.size() == 2 && s[0] == "identification") return handle_identification(request, context, target, s[1]);
-  if (s.size() == 2 && s[0] == "presets") {
-    if (is_read(request)) return handle_preset_get(request, context, s[1]);
-    if (request.method() == http::verb::put) return handle_preset_put(request, context, s[1]);
-    if (request.method() == http::verb::delete_) return handle_preset_delete(request, context, s[1]);
-    throw method_not_allowed("GET, HEAD, PUT, DELETE");
+/// What a handler is given: the request, its parsed target and the path's segments below /api/v1.
+struct RouteCall {
+  const Request& request;
+  Context& context;
+  const RequestTarget& target;
+  const std::vector<std::string>& segments;
+  const RunControl& control;
+};
+
+/// One API resource: its first path segment and segment count, where a
+/// POST and a PUT or DELETE on it must run (work_kind), and its handler.
+/// The one table both the router and work_kind read.
+struct Route {
+  std::string_view first;
+  std::size_t segments;
+  Work post;
+  Work write;
+  Response (*handle)(const RouteCall& call);
+};
+
+Response presets_item(const RouteCall& c) {
+  const std::string& name = c.segments[1];
+  if (is_read(c.request)) return handle_preset_get(c.request, c.context, name);
+  if (c.request.method() == http::verb::put) return handle_preset_put(c.request, c.context, name);
+  if (c.request.method() == http::verb::delete_) return handle_preset_delete(c.request, c.context, name);
+  throw method_not_allowed("GET, HEAD, PUT, DELETE");
+}
+
+constexpr Work kIo = Work::io_thread;
+constexpr Work kRun = Work::simulation;  // on the worker pool, with a slot
+
+const Route kRoutes[] = {
+    {"health", 1, kIo, kIo, [](const RouteCall& c) { return handle_health(c.request, c.context); }},
+    {"robots", 1, kIo, kIo, [](const RouteCall& c) { return handle_robot_list(c.request, c.context); }},
+    {"robots", 2, kIo, kIo, [](const RouteCall& c) { return handle_robot(c.request, c.context, c.segments[1]); }},
+    {"simulations", 1, kRun, kIo,
+     [](const RouteCall& c) { return handle_simulation(c.request, c.context, c.target, c.control); }},
+    {"comparisons", 1, kRun, kIo,
+     [](const RouteCall& c) { return handle_comparison(c.request, c.context, c.target, c.control); }},
+    {"sensitivity", 1, kRun, kIo, [](const RouteCall& c) { return handle_sensitivity(c.request, c.context, c.control); }},
+    {"analysis", 1, kRun, kIo, [](const RouteCall& c) { return handle_analysis(c.request, c.context, c.control); }},
+    {"modal", 1, kIo, kIo, [](const RouteCall& c) { return handle_modal(c.request, c.context, c.target); }},
+    {"presets", 1, kIo, kIo, [](const RouteCall& c) { return handle_preset_list(c.request, c.context); }},
+    // Identification fits (a dynamic log is ~10^4 rows) run off the I/O threads, with a slot.
+    {"identification", 2, kRun, kIo,
+     [](const RouteCall& c) { return handle_identification(c.request, c.context, c.target, c.segments[1]); }},
+    {"presets", 2, kIo, Work::preset_write, presets_item},
+};
+
+const Route* find_route(const std::vector<std::string>& segments) {
+  if (segments.empty()) return nullptr;
+  for (const Route& r : kRoutes) {
+    if (r.segments == segments.size() && r.first == segments[0]) return &r;
   }
-  throw HttpError(http::status::not_found, "no API resource at " + target.path);
+  return nullptr;
+}
+
+Response route_api(const Request& request, Context& context, const RequestTarget& target,
+                   const std::vector<std::string>& segments, const RunControl& control) {
+  const Route* route = find_route(segments);
+  if (!route) throw HttpError(http::status::not_found, "no API resource at " + target.path);
+  return route->handle(RouteCall{request, context, target, segments, control});
 }
 
 }  // namespace
@@ -77,17 +120,10 @@ Work work_kind(const Request& request) {
   const auto target = parse_request_target(to_std(request.target()));
   if (!target) return Work::io_thread;
   const auto segments = api_segments(target->path);
-  if (!segments || segments->empty()) return Work::io_thread;
-  const std::string& first = (*segments)[0];
-  const bool post = request.method() == http::verb::post;
-  if (post && segments->size() == 1 && (first == "simulations" || first == "comparisons" || first == "sensitivity" ||
-                                        first == "analysis")) {
-    return Work::simulation;
-  }
-  // Identification fits (a dynamic log is ~10^4 rows) run off the I/O threads, with a slot.
-  if (post && segments->size() == 2 && first == "identification") return Work::simulation;
-  const bool changes = request.method() == http::verb::put || request.method() == http::verb::delete_;
-  if (changes && first == "presets") return Work::preset_write;
+  const Route* route = segments ? find_route(*segments) : nullptr;
+  if (!route) return Work::io_thread;
+  if (request.method() == http::verb::post) return route->post;
+  if (request.method() == http::verb::put || request.method() == http::verb::delete_) return route->write;
   return Work::io_thread;
 }
 

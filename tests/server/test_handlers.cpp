@@ -89,6 +89,22 @@ TEST_F(Handlers, WrongMethodIs405WithAllow) {
   EXPECT_EQ(call(verb::post, "/api/v1/presets/x", "{}")[http::field::allow], "GET, HEAD, PUT, DELETE");
 }
 
+TEST_F(Handlers, WorkKindsComeFromTheRouteTable) {
+  // The router and work_kind read one table: each computing POST runs on the
+  // worker pool with a slot, preset writes on the preset pool, the rest on the I/O thread.
+  for (const char* path : {"/api/v1/simulations", "/api/v1/comparisons", "/api/v1/sensitivity", "/api/v1/analysis",
+                           "/api/v1/identification/modal"}) {
+    EXPECT_EQ(work_kind(make_request(verb::post, path, "{}")), Work::simulation) << path;
+  }
+  EXPECT_EQ(work_kind(make_request(verb::put, "/api/v1/presets/a", "{}")), Work::preset_write);
+  EXPECT_EQ(work_kind(make_request(verb::delete_, "/api/v1/presets/a", "")), Work::preset_write);
+  for (const auto& [method, path] : std::vector<std::pair<verb, const char*>>{
+           {verb::get, "/api/v1/analysis"}, {verb::get, "/api/v1/presets/a"}, {verb::post, "/api/v1/presets"},
+           {verb::put, "/api/v1/simulations"}, {verb::post, "/api/v1/nothing-here"}, {verb::get, "/index.html"}}) {
+    EXPECT_EQ(work_kind(make_request(method, path, "")), Work::io_thread) << path;
+  }
+}
+
 TEST_F(Handlers, UnknownApiPathIs404) {
   expect_problem(call(verb::get, "/api/v1/nothing-here"), status::not_found);
   expect_problem(call(verb::get, "/api/v1/robots/scara-s600/extra"), status::not_found);
