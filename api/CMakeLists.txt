@@ -17,6 +17,7 @@ add_library(flextune_api STATIC
   src/robot_json.cpp
   src/scenario_file.cpp
   src/scenario_json.cpp
+  src/sensitivity_json.cpp
   src/series_columns.cpp
   src/value_text.cpp
 )

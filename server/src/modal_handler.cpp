@@ -1,8 +1,7 @@
 // GET /api/v1/modal?q2=DEG[&robot=ID]: the natural frequencies (paper eq. 4)
 // of a robot with the motors locked, at elbow angle q2.
-#include <cmath>
-
 #include "flextune/api/robot_json.hpp"
+#include "flextune/api/sensitivity_json.hpp"
 #include "flextune/modal.hpp"
 #include "flextune/robot.hpp"
 #include "flextune/server/handlers.hpp"
@@ -37,16 +36,7 @@ Response handle_modal(const Request& request, Context& context, const RequestTar
   const RobotModel robot(parameters);
   const ModalResult modal =
       natural_frequencies(inertial_constants(robot.parameters()), robot.stiffness(), *q2_deg * kDegToRad);
-  const auto finite_or_null = [](double v) { return std::isfinite(v) ? nlohmann::json(v) : nlohmann::json(nullptr); };
-  nlohmann::json shapes = nlohmann::json::array();
-  for (const auto& shape : modal.mode_shapes) shapes.push_back({finite_or_null(shape(0)), finite_or_null(shape(1))});
-  return json_response(request, {
-                                    {"robot", robot_id},
-                                    {"q2_deg", *q2_deg},
-                                    {"frequencies_Hz",
-                                     {finite_or_null(modal.frequencies_Hz[0]), finite_or_null(modal.frequencies_Hz[1])}},
-                                    {"mode_shapes", std::move(shapes)},
-                                });
+  return json_response(request, api::modal_result_to_json(robot_id, *q2_deg, modal));
 }
 
 }  // namespace flextune::server

@@ -9,7 +9,7 @@
 #include <optional>
 #include <set>
 
-#include "flextune/api/result_json.hpp"
+#include "flextune/api/sensitivity_json.hpp"
 #include "flextune/errors.hpp"
 #include "flextune/server/handlers.hpp"
 #include "flextune/server/problem.hpp"
@@ -126,36 +126,15 @@ StabilitySearchSettings search_settings(const SensitivityRequest& r, Context& co
 
 nlohmann::json sweep_response(const SensitivityRequest& r, Context& context, const RunControl& control) {
   SweepOptions options{r.law, context.settings.threads, &control, context.post_work};
-  const auto points = run_sweep(r.scenario, r.parameter, r.values, options);
-  nlohmann::json out = nlohmann::json::array();
-  for (const auto& p : points) {
-    nlohmann::json laws = nlohmann::json::array();
-    for (const auto& law : p.result.laws) laws.push_back(api::law_result_to_json(law, false));
-    out.push_back({{"value", p.value}, {"laws", std::move(laws)}});
-  }
-  return {{"mode", "sweep"}, {"parameter", r.parameter}, {"points", std::move(out)}};
+  return api::sweep_result_to_json(r.parameter, run_sweep(r.scenario, r.parameter, r.values, options));
 }
 
 nlohmann::json minimum_tr5_response(const SensitivityRequest& r, Context& context, const RunControl& control) {
-  const bool swept = !r.values.empty();
   const StabilitySearchSettings settings = search_settings(r, context, control);
   const std::vector<StabilitySearchResult> results =
       minimum_settling_tr5_sweep(r.scenario, r.parameter, r.values, r.law, settings, context.settings.threads);
-  nlohmann::json out = nlohmann::json::array();
-  for (std::size_t i = 0; i < results.size(); ++i) {
-    const auto& res = results[i];
-    out.push_back({{"value", swept ? nlohmann::json(r.values[i]) : nlohmann::json(nullptr)},
-                   {"found", res.found},
-                   {"tr5_s", res.found ? nlohmann::json(res.tr5_s) : nlohmann::json(nullptr)},
-                   {"largest_unsettled_tr5_s", res.largest_unsettled_tr5_s},
-                   {"simulations", res.simulations},
-                   {"non_monotone", res.non_monotone},
-                   {"poles_checked", res.poles_checked},
-                   {"at_minimum", api::law_result_to_json(res.at_minimum, false)}});
-  }
-  return {{"mode", "minimum_tr5"},
-          {"parameter", swept ? nlohmann::json(r.parameter) : nlohmann::json(nullptr)},
-          {"rows", std::move(out)}};
+  return api::minimum_tr5_result_to_json(r.values.empty() ? std::nullopt : std::optional<std::string>(r.parameter),
+                                         r.values, results);
 }
 
 }  // namespace
