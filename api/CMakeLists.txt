@@ -3,6 +3,7 @@
 # the presets all go through it.
 add_library(flextune_api STATIC
   src/analysis_json.cpp
+  src/comparison_json.cpp
   src/comparison_table.cpp
   src/degrees.cpp
   src/document.cpp

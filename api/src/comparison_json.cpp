@@ -1,0 +1,101 @@
+#include "flextune/api/comparison_json.hpp"
+
+#include <cstdio>
+
+#include "flextune/api/comparison_table.hpp"
+#include "flextune/api/enum_names.hpp"
+#include "flextune/api/json_writer.hpp"
+#include "flextune/api/result_json.hpp"
+#include "flextune/api/scenario_json.hpp"
+
+namespace flextune::api {
+namespace {
+
+constexpr double kMetresToMillimetres = 1e3;
+constexpr double kRadiansToMilliradians = 1e3;
+
+nlohmann::json scaled_pair(const Vec2& v, double scale = 1.0) { return pair_json(Vec2(v * scale)); }
+
+std::string csv_number(const nlohmann::json& value) {
+  if (!value.is_number()) return "";
+  char text[32];
+  std::snprintf(text, sizeof text, "%.17g", value.get<double>());
+  return text;
+}
+
+std::string csv_text(const std::string& text) {
+  if (text.find_first_of(",\"\r\n") == std::string::npos) return text;
+  std::string quoted = "\"";
+  for (const char c : text) quoted += c == '"' ? std::string("\"\"") : std::string(1, c);
+  return quoted + "\"";
+}
+
+}  // namespace
+
+nlohmann::json comparison_rows_json(const std::vector<ComparedScenario>& compared) {
+  nlohmann::json rows = nlohmann::json::array();
+  for (const auto& c : compared) {
+    for (const auto& law : c.result.laws) {
+      const auto& m = law.metrics;
+      rows.push_back({
+          {"scenario", c.result.scenario_name},
+          {"label", law.label},
+          {"law", std::string(enum_to_name(kLawKindNames, law.settings.kind))},
+          {"status", run_status_name(law.status)},
+          {"max_abs_ex_mm", number_or_null(m.max_abs_ex_m * kMetresToMillimetres)},
+          {"max_abs_ey_mm", number_or_null(m.max_abs_ey_m * kMetresToMillimetres)},
+          {"kp", scaled_pair(law.gains.kp)},
+          {"kd", scaled_pair(law.gains.kd)},
+          {"time_to_precision_s", number_or_null(m.time_to_precision_s)},
+          {"time_to_goal_precision_s", number_or_null(m.time_to_goal_precision_s)},
+          {"final_tip_error_m", number_or_null(m.final_tip_error_m)},
+          {"peak_deflection_mrad", scaled_pair(m.peak_deflection_rad, kRadiansToMilliradians)},
+          {"settling_time_5pct_s", number_or_null(m.settling_time_5pct_s)},
+      });
+    }
+  }
+  return rows;
+}
+
+std::string comparison_rows_csv(const nlohmann::json& rows) {
+  std::string csv =
+      "scenario,label,law,status,max_abs_ex_mm,max_abs_ey_mm,kp1,kp2,kd1,kd2,time_to_precision_s,"
+      "time_to_goal_precision_s,final_tip_error_m,peak_deflection1_mrad,peak_deflection2_mrad,settling_time_5pct_s\r\n";
+  for (const auto& r : rows) {
+    csv += csv_text(r["scenario"]) + "," + csv_text(r["label"]) + "," + csv_text(r["law"]) + "," +
+           csv_text(r["status"]) + "," + csv_number(r["max_abs_ex_mm"]) + "," + csv_number(r["max_abs_ey_mm"]) + "," +
+           csv_number(r["kp"][0]) + "," + csv_number(r["kp"][1]) + "," + csv_number(r["kd"][0]) + "," +
+           csv_number(r["kd"][1]) + "," + csv_number(r["time_to_precision_s"]) + "," +
+           csv_number(r["time_to_goal_precision_s"]) + "," +
+           csv_number(r["final_tip_error_m"]) + "," + csv_number(r["peak_deflection_mrad"][0]) + "," +
+           csv_number(r["peak_deflection_mrad"][1]) + "," + csv_number(r["settling_time_5pct_s"]) + "\r\n";
+  }
+  return csv;
+}
+
+std::string comparison_markdown(const std::vector<ComparedScenario>& compared) {
+  std::string markdown;
+  for (const auto& c : compared) {
+    if (!markdown.empty()) markdown += "\n";
+    markdown += "### " + c.result.scenario_name + "\n\n" +
+                comparison_table_markdown(c.result, c.scenario.precision_band_m);
+  }
+  return markdown;
+}
+
+nlohmann::json comparison_bundle_json(const std::vector<ComparedScenario>& compared, bool with_series) {
+  nlohmann::json scenarios = nlohmann::json::array();
+  nlohmann::json results = nlohmann::json::array();
+  for (const auto& c : compared) {
+    scenarios.push_back(scenario_to_json(c.scenario));
+    results.push_back(simulation_result_to_json(c.result, with_series));
+  }
+  return {{"kind", "flextune-comparison-bundle"},
+          {"version", 1},
+          {"scenarios", std::move(scenarios)},
+          {"results", std::move(results)},
+          {"table", comparison_rows_json(compared)},
+          {"markdown", comparison_markdown(compared)}};
+}
+
+}  // namespace flextune::api
