@@ -59,6 +59,9 @@ const page = {
   views_pending: false,
   arms_drawn_at: -Infinity,
   preview_request: null, // {scenario, points} of the preview shown (the samples export asks again)
+  analysis: null,        // the linear-analysis section (js/linear_analysis_page.js), once loaded
+  analysis_module: null, // its module
+  analysis_loading: false,
 };
 
 const colors = {
@@ -79,7 +82,11 @@ const controls = new Controls($("scenario-controls"), { on_change: (patch, phase
 const preview = new PreviewRunner((scenario, points, columns) => simulate_laws_in_parallel(scenario, points, columns, post_simulation), {
   on_result: (result, info) => on_preview_result(result, info),
   on_error: (error) => on_preview_error(error),
-  on_busy: (busy) => document.body.classList.toggle("computing", busy),
+  on_busy: (busy) => {
+    document.body.classList.toggle("computing", busy);
+    // The linear analysis waits for the preview's slots (js/linear_analysis_view.js).
+    if (!busy) page.analysis?.pump();
+  },
 });
 const client = new LiveClient(live_url(window.location), {
   on_open: () => on_open(),
@@ -144,6 +151,7 @@ function load_scenario(name, scenario, preset = null, { keep_history = false } =
   if (!keep_history) history.clear();
   controls.render(page.state, law_colors_of_state());
   sensitivity.set_laws(page.state.laws());
+  page.analysis?.set_laws(page.state.laws());
   show_story(preset?.description ?? scenario.description ?? "");
   show_errors(null);
   save_settings();
@@ -262,6 +270,50 @@ function run_preview(changed_at = performance.now(), points = kPreviewPoints, sc
   page.mode = "preview";
   sync_play_button();
   preview.request(scenario, changed_at, points, drawn_columns());
+  // The linear analysis follows the same settings (its own runner: latest wins, one request out).
+  page.analysis?.request(scenario);
+}
+
+/**
+ * Loads the linear-analysis section once the first run is drawn: the first
+ * screen neither fetches its modules nor waits for its request.
+ */
+async function start_linear_analysis() {
+  if (page.analysis_loading) return;
+  page.analysis_loading = true;
+  try {
+    const module = await import("./js/linear_analysis_page.js");
+    page.analysis_module = module;
+    page.analysis = module.start_linear_analysis({
+      scenario: () => page.state.scenario(),
+      state: () => page.state,
+      gains: (i) => page.result_laws?.[i]?.gains ?? null,
+      color: (i) => law_color(i),
+      on_pick: (pick) => load_map_cell(pick),
+      on_error: () => {},
+      idle: () => !preview.busy(),
+    });
+    page.analysis.set_laws(page.state.laws());
+    page.analysis.request(page.state.scenario());
+  } catch (error) {
+    show_errors(`The linear analysis could not start: ${error.message}`);
+  }
+}
+
+/** A click on a stability map's cell: its settings become the page's (one undo step), and the run follows. */
+function load_map_cell(pick) {
+  try {
+    for (const [parameter, value] of pick.settings) {
+      page.analysis_module.apply_setting(page.state, pick.law_index, parameter, value, page.result_laws?.[pick.law_index]?.gains ?? null);
+    }
+  } catch (error) {
+    show_errors(`Cannot load the map's cell: ${error.message}`);
+    return;
+  }
+  controls.render(page.state, law_colors_of_state());
+  sensitivity.set_laws(page.state.laws());
+  page.analysis.set_laws(page.state.laws());
+  on_settings_changed("commit", "map-cell");
 }
 
 function on_preview_result(result, info) {
@@ -291,6 +343,7 @@ function on_preview_result(result, info) {
     "Press Play to watch it in real time.";
   if (info.requested_at.length) $("run-info").dataset.latencyMs = (drawn_at - info.requested_at[info.requested_at.length - 1]).toFixed(1);
   $("pin").disabled = false;
+  start_linear_analysis();
 }
 
 function on_preview_error(error) {
@@ -636,6 +689,12 @@ window.flextune = {
   },
   draws: () => charts.draws_,
   x_range: () => charts.x_range(),
+  analysis: () => {
+    const views = page.analysis?.views;
+    if (!views) return null;
+    return { result: views.analysis.result(), scenario: views.analysis.scenario_shown(), requests: views.analysis.requests(), drawn: views.poles.drawn(),
+      margins: views.bode.printed(), map: views.map.map(), map_box: views.map.box() };
+  },
   scales: () => charts.charts().map((c) => ({ id: c.id, x: [c.plot.scales.x.min, c.plot.scales.x.max],
     y: [c.plot.scales.y.min, c.plot.scales.y.max], cursor_left: c.plot.cursor.left })),
 };

@@ -94,3 +94,13 @@ export async function post_simulation(scenario, points = 2000, columns = null) {
   });
   return response.json();
 }
+
+/**
+ * Each law's closed loop linearised about a pose at rest (docs/analysis.md):
+ * poles, and as asked the loops broken at a joint's motor torque with their
+ * margins, a stability map or a root locus. `body` as api/openapi.yaml's
+ * AnalysisRequest; `signal` aborts it.
+ */
+export async function post_analysis(body, signal = undefined) {
+  return (await request("/analysis", { method: "POST", headers: kJsonHeaders, body: JSON.stringify(body), signal })).json();
+}
