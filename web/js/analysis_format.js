@@ -38,6 +38,8 @@ export function dominant_states_text(pole) {
   const names = (pole.dominant_states ?? []).map((d) => state_name(d.state));
   if (names.length === 0) return "";
   if (names.every((n) => /^held G\d$/.test(n)) && names.length > 1) return "the held torques";
+  // "previous G": the torque of the previous tick (MBC's deflection-rate estimate uses it).
+  if (names.every((n) => /^(held|previous) G\d$/.test(n)) && names.length > 1) return "the held and previous torques";
   if (names.length === 1 && /^held G(\d)$/.test(names[0])) return `joint ${names[0].slice(-1)}'s held torque`;
   if (names.length === 1) return names[0];
   return `${names.slice(0, -1).join(", ")} and ${names[names.length - 1]}`;

@@ -23,10 +23,15 @@ export function boundary_distance(measure, timing) {
   return Math.asinh(measure / 10);
 }
 
-/** The colour of a cell: blue (stable) to white (the boundary) to red (unstable); grey for null. */
+/**
+ * The colour of a cell: blue (stable) to white (the boundary) to red (unstable); null for no solution.
+ * `extent` is [the most stable distance's size, the most unstable's]: each side has its own scale,
+ * since a sampled map's stable cells lie within 0.03 of log10 |z| = 0 and its unstable ones up to 1.3.
+ */
 export function map_color(distance, extent) {
   if (distance === null) return null;
-  const f = Math.max(-1, Math.min(1, distance / (extent || 1)));
+  const [stable_end, unstable_end] = Array.isArray(extent) ? extent : [extent, extent];
+  const f = Math.max(-1, Math.min(1, distance / ((distance < 0 ? stable_end : unstable_end) || 1)));
   // A floor of 0.25 keeps a cell next to the boundary visibly tinted.
   const t = 0.25 + 0.75 * Math.abs(f);
   const mix = (a, b) => Math.round(a + (b - a) * t);
@@ -126,7 +131,7 @@ export class StabilityMapView {
     this.status_(`Computing ${x.axis.points} × ${y.axis.points} linearisations of ${label}…`);
     const t0 = performance.now();
     try {
-      const result = await post_analysis(map_body(scenario, label, x.axis, y.axis), this.abort_.signal);
+      const result = await with_retries(() => post_analysis(map_body(scenario, label, x.axis, y.axis), this.abort_.signal));
       this.map_ = result.map;
       this.law_index_ = index;
       this.draw();
@@ -167,7 +172,8 @@ export class StabilityMapView {
     const cw = box.width / nx;
     const ch = box.height / ny;
     const distances = map.measure.map((row) => row.map((v) => boundary_distance(v === null ? null : v, map.timing)));
-    const extent = Math.max(1e-9, ...distances.flat().filter((d) => d !== null).map(Math.abs));
+    const known = distances.flat().filter((d) => d !== null);
+    const extent = [Math.max(1e-9, ...known.filter((d) => d < 0).map((d) => -d)), Math.max(1e-9, ...known.filter((d) => d >= 0))];
     this.extent_ = extent;
     for (let j = 0; j < ny; ++j) {
       for (let i = 0; i < nx; ++i) {
@@ -190,17 +196,17 @@ export class StabilityMapView {
     }
     // The boundary: cell edges between a stable and an unstable cell.
     const unstable = (i, j) => map.measure[j][i] !== null && map.measure[j][i] >= map.boundary;
-    const known = (i, j) => map.measure[j][i] !== null;
+    const solved = (i, j) => map.measure[j][i] !== null;
     ctx.strokeStyle = "#111";
     ctx.lineWidth = 2.5;
     ctx.beginPath();
     for (let j = 0; j < ny; ++j) {
       for (let i = 0; i < nx; ++i) {
-        if (!known(i, j)) continue;
+        if (!solved(i, j)) continue;
         const x = box.left + i * cw;
         const y = box.top + (ny - 1 - j) * ch;
-        if (i + 1 < nx && known(i + 1, j) && unstable(i, j) !== unstable(i + 1, j)) { ctx.moveTo(x + cw, y); ctx.lineTo(x + cw, y + ch); }
-        if (j + 1 < ny && known(i, j + 1) && unstable(i, j) !== unstable(i, j + 1)) { ctx.moveTo(x, y); ctx.lineTo(x + cw, y); }
+        if (i + 1 < nx && solved(i + 1, j) && unstable(i, j) !== unstable(i + 1, j)) { ctx.moveTo(x + cw, y); ctx.lineTo(x + cw, y + ch); }
+        if (j + 1 < ny && solved(i, j + 1) && unstable(i, j) !== unstable(i, j + 1)) { ctx.moveTo(x, y); ctx.lineTo(x + cw, y); }
       }
     }
     ctx.stroke();
@@ -214,18 +220,19 @@ export class StabilityMapView {
 
   draw_axes_(ctx, map, box) {
     ctx.fillStyle = "#333";
-    const ticks = (n) => [...new Set([0, Math.round((n - 1) / 4), Math.round((n - 1) / 2), Math.round((3 * (n - 1)) / 4), n - 1])];
-    const nx = map.x.values.length;
-    const ny = map.y.values.length;
-    for (const i of ticks(nx)) {
-      const label = format_number(map.x.values[i], 3);
-      const x = box.left + (i + 0.5) * (box.width / nx);
-      ctx.fillText(label, Math.min(Math.max(x - ctx.measureText(label).width / 2, box.left - 20), box.left + box.width - ctx.measureText(label).width), box.top + box.height + 14);
+    ctx.strokeStyle = "#333";
+    ctx.lineWidth = 1;
+    for (const v of axis_ticks(map.x)) {
+      const label = format_number(v, 3);
+      const x = box.left + axis_fraction(map.x, v) * box.width;
+      ctx.beginPath(); ctx.moveTo(x, box.top + box.height); ctx.lineTo(x, box.top + box.height + 4); ctx.stroke();
+      ctx.fillText(label, Math.min(Math.max(x - ctx.measureText(label).width / 2, box.left - 20), box.left + box.width - ctx.measureText(label).width), box.top + box.height + 15);
     }
-    for (const j of ticks(ny)) {
-      const label = format_number(map.y.values[j], 3);
-      const y = box.top + (ny - 1 - j + 0.5) * (box.height / ny);
-      ctx.fillText(label, box.left - ctx.measureText(label).width - 5, y + 4);
+    for (const v of axis_ticks(map.y)) {
+      const label = format_number(v, 3);
+      const y = box.top + (1 - axis_fraction(map.y, v)) * box.height;
+      ctx.beginPath(); ctx.moveTo(box.left - 4, y); ctx.lineTo(box.left, y); ctx.stroke();
+      ctx.fillText(label, box.left - ctx.measureText(label).width - 6, y + 4);
     }
     const xname = axis_title(map.x);
     ctx.fillText(xname, box.left + box.width / 2 - ctx.measureText(xname).width / 2, box.top + box.height + 32);
@@ -273,9 +280,9 @@ export class StabilityMapView {
     const quantity = map.timing === "sampled" ? "|z| of the least stable pole" : "Re(s) of the least stable pole (1/s)";
     const boundary = map.timing === "sampled" ? "|z| = 1" : "Re(s) = 0";
     const back = (d) => (map.timing === "sampled" ? 10 ** d : 10 * Math.sinh(d));
-    const ends = [-extent, 0, extent].map((d) => format_number(back(d), 3));
-    const bar = el("span", { class: "map-bar", style: `background: linear-gradient(90deg, ${map_color(-extent, extent)}, ` +
-      `${map_color(-1e-9, extent)} 49.5%, ${map_color(1e-9, extent)} 50.5%, ${map_color(extent, extent)})` });
+    const ends = [-extent[0], 0, extent[1]].map((d) => format_number(back(d), 3));
+    const bar = el("span", { class: "map-bar", style: `background: linear-gradient(90deg, ${map_color(-extent[0], extent)}, ` +
+      `${map_color(-1e-12, extent)} 49.5%, ${map_color(1e-12, extent)} 50.5%, ${map_color(extent[1], extent)})` });
     this.e_.legend.replaceChildren(
       el("span", { text: `Colour: ${quantity}: stable ${ends[0]} ` }), bar, el("span", { text: ` ${ends[2]} unstable. ` }),
       el("span", { text: `Black line: the stability boundary (${boundary}). ` }),
@@ -304,8 +311,9 @@ export class StabilityMapView {
     const v = map.measure[j][i];
     const what = v === null ? "no solution" : `${map.timing === "sampled" ? "|z|" : "Re(s)"} = ${format_number(v, 4)}` +
       `${map.timing === "sampled" ? "" : " 1/s"}: ${v < map.boundary ? "stable" : "unstable"}`;
-    tooltip.textContent = `${axis_title(map.x)} = ${format_number(map.x.values[i], 4)}, ${axis_title(map.y)} = ` +
-      `${format_number(map.y.values[j], 4)}: ${what}. Click to load.`;
+    const named = (axis, value) => `${axis_title(axis, false).replace(/ \((.*)\)$/, "")} = ${format_number(value, 4)}` +
+      `${map_parameter(axis.parameter)?.unit ? ` ${map_parameter(axis.parameter).unit}` : ""}`;
+    tooltip.textContent = `${named(map.x, map.x.values[i])}, ${named(map.y, map.y.values[j])}: ${what}. Click to load these settings.`;
     tooltip.hidden = false;
     const rect = this.e_.canvas.getBoundingClientRect();
     const holder = this.e_.canvas.parentElement.getBoundingClientRect();
@@ -329,9 +337,47 @@ export class StabilityMapView {
   }
 }
 
-function axis_title(axis) {
+/** Round values inside an axis's range: 1, 2, 5 per decade on a log axis, a 1-2-5 step on a linear one (about 5). */
+export function axis_ticks(axis) {
+  const { from, to } = axis;
+  const ticks = [];
+  if (axis.log) {
+    const decades = Math.log10(to / from);
+    const mantissas = decades > 4 ? [1] : decades > 1.5 ? [1, 2, 5] : [1, 1.5, 2, 3, 5, 7];
+    for (let e = Math.floor(Math.log10(from)); e <= Math.ceil(Math.log10(to)); ++e) {
+      for (const m of mantissas) {
+        const v = Number((m * 10 ** e).toPrecision(6));
+        if (v >= from * (1 - 1e-9) && v <= to * (1 + 1e-9)) ticks.push(v);
+      }
+    }
+    return ticks;
+  }
+  const raw = (to - from) / 5;
+  const p = 10 ** Math.floor(Math.log10(raw));
+  const f = raw / p;
+  const step = (f < 1.5 ? 1 : f < 3.5 ? 2 : f < 7.5 ? 5 : 10) * p;
+  for (let v = Math.ceil(from / step - 1e-9) * step; v <= to + step * 1e-9; v += step) ticks.push(Number(v.toPrecision(10)));
+  return ticks;
+}
+
+/**
+ * `send()`, again after 0.3, 0.6 and 1.2 s while the server's simulation slots are full (429: a
+ * preview or a playback holds them; they free within about a second).
+ */
+async function with_retries(send) {
+  for (let attempt = 0; ; ++attempt) {
+    try {
+      return await send();
+    } catch (error) {
+      if (error.status !== 429 || attempt >= 3) throw error;
+      await new Promise((done) => setTimeout(done, 300 * 2 ** attempt));
+    }
+  }
+}
+
+function axis_title(axis, with_scale = true) {
   const p = map_parameter(axis.parameter);
   const short = { "tr5_s": "t_r5%", "plant.motor_inertia_kg_m2": "motor inertia", "timing.rate_Hz": "rate", "gains.kp": "Kp", "gains.kd": "Kd" };
   const name = short[axis.parameter] ?? `${axis.parameter.split(".")[1]} error`;
-  return `${name}${p?.unit ? ` (${p.unit})` : ""}${axis.log ? ", log" : ""}`;
+  return `${name}${p?.unit ? ` (${p.unit})` : ""}${axis.log && with_scale ? ", log" : ""}`;
 }

@@ -17,6 +17,12 @@ async function wait_analysis(page, generation = 0, timeout = 15000) {
   return Number(await page.$eval("#verdicts", (v) => v.dataset.generation));
 }
 
+/** Scrolls the page so that `selector` is at the top of the window (for a screenshot). */
+async function scroll_to(page, selector) {
+  await page.$eval(selector, (e) => e.scrollIntoView({ block: "start" }));
+  await page.waitForTimeout(100);
+}
+
 /** The first number of a text ("-0.253 dB at 570 Hz" -> -0.253). */
 function first_number(text) {
   const match = String(text).replace(/−/g, "-").match(/-?\d+(\.\d+)?(e-?\d+)?/);
@@ -85,7 +91,7 @@ run_case("linear_analysis", async ({ server, page, shot }) => {
   await page.selectOption("#pole-scale", "log");
   state = await page.evaluate(() => window.flextune.analysis());
   check(state.drawn.every((d, i) => d.off_scale === 0 && d.poles === laws[i].poles.length), `log scale: ${JSON.stringify(state.drawn)}`);
-  await page.locator("#linear").scrollIntoViewIfNeeded();
+  await scroll_to(page, "#linear");
   await shot("linear-analysis-log-1440x900.png");
   await page.selectOption("#pole-scale", "linear");
 
@@ -98,7 +104,7 @@ run_case("linear_analysis", async ({ server, page, shot }) => {
   check(same_shown(first_number(printed["Rigid, tr5 0.3846 s"][3].replace("α", "")), slow.disk_margin), `disk margin printed ${printed["Rigid, tr5 0.3846 s"][3]}, sent ${slow.disk_margin}`);
   check(/closed loop unstable: no margins/.test(printed.Rigid.join(" ")), `Rigid's margins: ${printed.Rigid}`);
   check(await page.$$eval("#bode-magnitude canvas, #bode-phase canvas", (c) => c.length) >= 2, "no Bode charts");
-  await page.locator("#linear").scrollIntoViewIfNeeded();
+  await scroll_to(page, "#linear");
   await shot("linear-analysis-1440x900.png");
 
   // Joint 2: one request for that joint's loop only.
@@ -143,7 +149,7 @@ run_case("linear_analysis", async ({ server, page, shot }) => {
   check(map.law === "MBC" && map.x.values.length === 40 && map.y.values.length === 40, `map ${map.law} ${map.x.values.length} x ${map.y.values.length}`);
   check(cells.some((v) => v !== null && v < map.boundary) && cells.some((v) => v !== null && v >= map.boundary),
     "the map has no cells on one side of the boundary");
-  await page.locator("#map-title").scrollIntoViewIfNeeded();
+  await scroll_to(page, "#map-title");
   await shot("stability-map-1440x900.png");
   // An unstable cell: small t_r5% with a large damping error.
   const [i, j] = [3, 36];
@@ -167,17 +173,17 @@ run_case("linear_analysis", async ({ server, page, shot }) => {
   await wait_analysis(page, generation);
   await page.waitForFunction(() => document.querySelector('#verdicts li[data-label="MBC"]')?.dataset.stable === "false", null, { timeout: 10000 });
   console.log(`after the click: ${await page.textContent('#verdicts li[data-label="MBC"]')}`);
-  await page.locator("#map-title").scrollIntoViewIfNeeded();
+  await scroll_to(page, "#map-title");
   await shot("stability-map-clicked-1440x900.png");
 
   // 1024x768: nothing sticks out, and the views are readable.
   await page.setViewportSize({ width: 1024, height: 768 });
   await page.waitForTimeout(300);
   await check_no_sideways_scroll(page, "1024x768");
-  await page.locator("#linear").scrollIntoViewIfNeeded();
+  await scroll_to(page, "#linear");
   await shot("linear-analysis-1024x768.png");
-  await page.locator("#bode-magnitude").scrollIntoViewIfNeeded();
+  await scroll_to(page, "#bode-joint");
   await shot("bode-1024x768.png");
-  await page.locator("#map-title").scrollIntoViewIfNeeded();
+  await scroll_to(page, "#map-title");
   await shot("stability-map-1024x768.png");
 }, 58);
