@@ -124,8 +124,20 @@ export class PolePlot {
 
   draw() {
     const canvas = this.e_.canvas;
+    const sampled = this.laws_.some((l) => l.timing === "sampled");
+    const s_option = this.e_.scale.querySelector('option[value="s-log"]');
+    if (s_option) s_option.hidden = s_option.disabled = !sampled;
+    if (!sampled && this.e_.scale.value === "s-log") this.e_.scale.value = "log";
+    this.e_.include_all.disabled = this.e_.scale.value !== "linear";
+    const layout = pole_layout(this.laws_, { scale: this.e_.scale.value, include_all: this.e_.include_all.checked, cutoff_Hz: 1000 });
+    this.layout_ = layout;
+    const margin = { left: 54, right: 12, top: 12, bottom: 36 };
+    const [x0, x1, y0, y1] = layout.window;
     const width = Math.max(260, Math.min(620, canvas.parentElement.clientWidth || 480));
-    const height = Math.round(Math.min(width * 0.8, 420));
+    // As tall as the window's aspect needs (equal scales), within 220 to 420 px: a wide, flat s-plane
+    // window leaves no empty band above and below.
+    const plot_width = width - margin.left - margin.right;
+    const height = Math.round(Math.max(220, Math.min(width * 0.8, 420, plot_width * (y1 - y0) / (x1 - x0) + margin.top + margin.bottom)));
     const dpr = window.devicePixelRatio || 1;
     if (canvas.width !== Math.round(width * dpr) || canvas.height !== Math.round(height * dpr)) {
       canvas.width = Math.round(width * dpr);
@@ -136,16 +148,7 @@ export class PolePlot {
     const ctx = canvas.getContext("2d");
     ctx.setTransform(dpr, 0, 0, dpr, 0, 0);
     ctx.clearRect(0, 0, width, height);
-    const sampled = this.laws_.some((l) => l.timing === "sampled");
-    const s_option = this.e_.scale.querySelector('option[value="s-log"]');
-    if (s_option) s_option.hidden = s_option.disabled = !sampled;
-    if (!sampled && this.e_.scale.value === "s-log") this.e_.scale.value = "log";
-    this.e_.include_all.disabled = this.e_.scale.value !== "linear";
-    const layout = pole_layout(this.laws_, { scale: this.e_.scale.value, include_all: this.e_.include_all.checked, cutoff_Hz: 1000 });
-    this.layout_ = layout;
     // Equal scales on both axes (a circle stays round, damping angles stay true).
-    const margin = { left: 54, right: 12, top: 12, bottom: 36 };
-    const [x0, x1, y0, y1] = layout.window;
     const k = Math.min((width - margin.left - margin.right) / (x1 - x0), (height - margin.top - margin.bottom) / (y1 - y0));
     const ox = margin.left + ((width - margin.left - margin.right) - k * (x1 - x0)) / 2;
     const oy = margin.top + ((height - margin.top - margin.bottom) - k * (y1 - y0)) / 2;
