@@ -5,10 +5,11 @@
 // most one request out at once and the latest settings winning (the
 // PreviewRunner's rule), so a dragged slider never queues a backlog; a reply
 // to older settings than the one shown is dropped. A request waits while
-// `idle()` is false (the page's preview is out): an analysis takes one of the
-// server's simulation slots, and a sampled preview already takes all four
-// (two requests of two halves), so sending one then would make the server
-// refuse the preview or the analysis (429). pump() sends what waits.
+// `idle()` is false (the page's previews hold the server's slots): an
+// analysis takes one of its four simulation slots, and two sampled previews
+// take all four (each two requests of half the laws), so sending one then
+// would make the server refuse the preview or the analysis (429). pump()
+// sends what waits.
 import { el } from "./dom.js";
 import { format_number } from "./format.js";
 import { analysis_body } from "./analysis_request.js";

@@ -93,6 +93,16 @@ export class PreviewRunner {
 }
 
 /**
+ * How many requests (each a server simulation slot) simulate_laws_in_parallel
+ * sends for `scenario`: one, or `concurrency` for sampled timing with several laws.
+ */
+export function requests_per_preview(scenario, concurrency = 2) {
+  const laws = scenario.laws ?? [];
+  const sampled = (scenario.timing?.mode ?? "sampled") === "sampled";
+  return laws.length < 2 || concurrency < 2 || !sampled ? 1 : Math.min(concurrency, laws.length);
+}
+
+/**
  * Simulates a scenario's laws in `concurrency` requests of contiguous laws
  * sent together, and puts the results back together in law order: the
  * server runs one request on one worker, so a scenario whose laws are slow
@@ -104,8 +114,7 @@ export class PreviewRunner {
  */
 export async function simulate_laws_in_parallel(scenario, points, columns, post, concurrency = 2) {
   const laws = scenario.laws ?? [];
-  const sampled = (scenario.timing?.mode ?? "sampled") === "sampled";
-  if (laws.length < 2 || concurrency < 2 || !sampled) return post(scenario, points, columns);
+  if (requests_per_preview(scenario, concurrency) === 1) return post(scenario, points, columns);
   const groups = Math.min(concurrency, laws.length);
   const size = Math.ceil(laws.length / groups);
   const starts = Array.from({ length: groups }, (_, g) => g * size).filter((start) => start < laws.length);

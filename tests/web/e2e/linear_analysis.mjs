@@ -50,6 +50,9 @@ run_case("linear_analysis", async ({ server, page, shot }) => {
   const done = (r) => {
     if (r.url().includes("/api/v1/analysis")) in_flight -= 1;
   };
+  // The analysis must never take the slots a preview needs: no preview is refused (429).
+  const refused = [];
+  page.on("response", (r) => { if (r.status() === 429) refused.push(r.url()); });
   page.on("requestfinished", done);
   page.on("requestfailed", done);
   await page.setViewportSize({ width: 1440, height: 900 });
@@ -175,6 +178,8 @@ run_case("linear_analysis", async ({ server, page, shot }) => {
   console.log(`after the click: ${await page.textContent('#verdicts li[data-label="MBC"]')}`);
   await scroll_to(page, "#map-title");
   await shot("stability-map-clicked-1440x900.png");
+
+  check(refused.length === 0, `requests refused with 429: ${refused.join(", ")}`);
 
   // 1024x768: nothing sticks out, and the views are readable.
   await page.setViewportSize({ width: 1024, height: 768 });
