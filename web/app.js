@@ -695,6 +695,7 @@ window.flextune = {
     const views = page.analysis?.views;
     if (!views) return null;
     return { result: views.analysis.result(), scenario: views.analysis.scenario_shown(), requests: views.analysis.requests(), drawn: views.poles.drawn(),
+      pole_positions: views.poles.positions(),
       margins: views.bode.printed(), map: views.map.map(), map_box: views.map.box() };
   },
   scales: () => charts.charts().map((c) => ({ id: c.id, x: [c.plot.scales.x.min, c.plot.scales.x.max],

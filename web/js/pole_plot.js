@@ -122,6 +122,12 @@ export class PolePlot {
       off_scale: (this.layout_?.points ?? []).filter((p) => p.law === i && p.off_scale).length }));
   }
 
+  /** Where each drawn pole is on the canvas (CSS px), with its law and index, for the tests. */
+  positions() {
+    if (!this.layout_ || !this.map_) return [];
+    return this.layout_.points.map((p) => ({ law: p.law, pole: p.pole, x: this.map_.px(p.x), y: this.map_.py(p.y), off_scale: p.off_scale }));
+  }
+
   draw() {
     const canvas = this.e_.canvas;
     const sampled = this.laws_.some((l) => l.timing === "sampled");
@@ -261,7 +267,10 @@ export class PolePlot {
       ctx.stroke();
       ctx.fillStyle = boundary ? "#1b1b1b" : "#666";
       const text = boundary ? "|z| = 1 (unit circle)" : ring.label;
-      ctx.fillText(text, px(ring.r * Math.SQRT1_2) + 3, py(ring.r * Math.SQRT1_2) - 3);
+      // Labels below the positive real axis, where the fewest poles are: a z-plane's slow poles sit
+      // near z = 1 (angle 0), an s-plane's unstable ones near Im(s) = +-pi/h.
+      const angle = layout.plane === "z" ? -0.95 : -0.4;
+      ctx.fillText(text, px(ring.r * Math.cos(angle)) + 3, py(ring.r * Math.sin(angle)) + 11);
     }
     ctx.strokeStyle = "#999";
     ctx.beginPath();

@@ -94,8 +94,16 @@ run_case("linear_analysis", async ({ server, page, shot }) => {
   await page.selectOption("#pole-scale", "log");
   state = await page.evaluate(() => window.flextune.analysis());
   check(state.drawn.every((d, i) => d.off_scale === 0 && d.poles === laws[i].poles.length), `log scale: ${JSON.stringify(state.drawn)}`);
+  // Hovering Rigid's unstable pole tells its z, s, frequency, damping and states.
   await scroll_to(page, "#linear");
+  const unstable_at = state.pole_positions.find((p) => p.law === 1 && laws[1].poles[p.pole].z[0] < -20);
+  await page.hover("#pole-plot", { position: { x: unstable_at.x, y: unstable_at.y } });
+  await page.waitForSelector("#pole-tooltip:not([hidden])", { timeout: 3000 });
+  const tip = await page.textContent("#pole-tooltip");
+  console.log(`tooltip: ${tip}`);
+  check(/Rigid: z = -26\.97.*s = .*Hz.*ζ.*UNSTABLE.*held torques/.test(tip), `the tooltip: ${tip}`);
   await shot("linear-analysis-log-1440x900.png");
+  await page.mouse.move(0, 0);
   await page.selectOption("#pole-scale", "linear");
 
   // The margins printed are the server's (3 significant digits), for the stable slow rigid law.
