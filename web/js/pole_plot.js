@@ -203,6 +203,17 @@ export class PolePlot {
         ctx.stroke();
       }
     }
+    if (layout.scale === "linear" && layout.off_scale > 0) {
+      // Said on the plot too, not only under it: the arrows are easy to take for poles at the border.
+      const text = `${layout.off_scale} pole${layout.off_scale > 1 ? "s" : ""} off-scale ` +
+        `(${layout.plane === "z" ? `|z| > ${kZLinearLimit}` : "> 1 kHz"}): arrows at the border`;
+      ctx.font = "bold 11px system-ui, sans-serif";
+      const w = ctx.measureText(text).width;
+      ctx.fillStyle = "#ffffffd0";
+      ctx.fillRect(px(x0) + 4, py(y0) - 20, w + 8, 16);
+      ctx.fillStyle = kUnstable;
+      ctx.fillText(text, px(x0) + 8, py(y0) - 8);
+    }
     this.write_note_(layout, sampled);
     canvas.setAttribute("aria-label", `Pole plot (${layout.plane}-plane, ${layout.scale} scale): ` +
       this.drawn().map((d) => `${d.label} ${d.poles} poles`).join(", "));
