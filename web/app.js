@@ -19,7 +19,7 @@ import { MetricsTable } from "./js/metrics_table.js";
 import { modelling_line } from "./js/modelling_line.js";
 import { ModalView } from "./js/modal_view.js";
 import { PresetPicker } from "./js/presets.js";
-import { PreviewRunner, requests_per_preview, simulate_laws_in_parallel } from "./js/preview.js";
+import { PreviewRunner, simulate_laws_in_parallel } from "./js/preview.js";
 import { get_preset, post_comparison, post_simulation } from "./js/rest_api.js";
 import { RunData, pose_at, run_from_result } from "./js/run_data.js";
 import { ScenarioState } from "./js/scenario_state.js";
@@ -84,8 +84,6 @@ const preview = new PreviewRunner((scenario, points, columns) => simulate_laws_i
   on_error: (error) => on_preview_error(error),
   on_busy: (busy) => {
     document.body.classList.toggle("computing", busy);
-    // The linear analysis waits for the preview's slots (js/linear_analysis_view.js).
-    if (!busy) page.analysis?.pump();
   },
 });
 const client = new LiveClient(live_url(window.location), {
@@ -291,9 +289,8 @@ async function start_linear_analysis() {
       color: (i) => law_color(i),
       on_pick: (pick) => load_map_cell(pick),
       on_error: () => {},
-      // The server has 4 simulation slots: two previews out of one request each leave room for an
-      // analysis; two of two requests each (sampled, several laws) do not, so it waits for them.
-      idle: () => !preview.busy() || requests_per_preview(page.state.scenario()) === 1,
+      // Analyses have server slots of their own (Work::analysis), so one goes out beside the previews.
+      idle: () => true,
     });
     page.analysis.set_laws(page.state.laws());
     page.analysis.request(page.state.scenario());

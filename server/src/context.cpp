@@ -12,6 +12,7 @@ Context::Context(ServerSettings server_settings)
       robots(api::robots_from_directory(settings.presets_dir / "robots")),
       presets(settings.presets_dir, settings.data_dir.empty() ? std::filesystem::path() : settings.data_dir / "presets"),
       simulation_slots(settings.simulation_capacity()),
+      analysis_slots(settings.simulation_capacity()),
       live_slots(settings.max_live_sessions),
       connection_slots(settings.max_connections),
       refusal_slots(kMaxConnectionRefusals),

@@ -127,14 +127,17 @@ void HttpSession::dispatch_request() {
       }
       return run_preset_write(std::move(*slot));
     }
-    case Work::simulation: {
-      auto slot = context_.simulation_slots.try_acquire();
+    case Work::simulation:
+    case Work::analysis: {
+      SimulationSlots& slots = kind == Work::simulation ? context_.simulation_slots : context_.analysis_slots;
+      const std::string what = kind == Work::simulation ? "simulation" : "analysis";
+      auto slot = slots.try_acquire();
       if (!slot) {
         Response busy = problem_response(
             http::status::too_many_requests,
-            "all " + std::to_string(context_.simulation_slots.capacity()) + " simulation slots are busy; retry shortly",
-            {{"concurrent simulations", std::to_string(context_.simulation_slots.capacity()),
-              "must not exceed " + std::to_string(context_.simulation_slots.capacity())}},
+            "all " + std::to_string(slots.capacity()) + " " + what + " slots are busy; retry shortly",
+            {{"concurrent " + what + "s", std::to_string(slots.capacity()),
+              "must not exceed " + std::to_string(slots.capacity())}},
             std::string(request_.target()), request_.version());
         busy.set(http::field::retry_after, "1");
         return send(std::move(busy));

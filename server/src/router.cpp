@@ -76,7 +76,8 @@ const Route kRoutes[] = {
     {"comparisons", 1, kRun, kIo,
      [](const RouteCall& c) { return handle_comparison(c.request, c.context, c.target, c.control); }},
     {"sensitivity", 1, kRun, kIo, [](const RouteCall& c) { return handle_sensitivity(c.request, c.context, c.control); }},
-    {"analysis", 1, kRun, kIo, [](const RouteCall& c) { return handle_analysis(c.request, c.context, c.control); }},
+    {"analysis", 1, Work::analysis, kIo,
+     [](const RouteCall& c) { return handle_analysis(c.request, c.context, c.control); }},
     {"modal", 1, kIo, kIo, [](const RouteCall& c) { return handle_modal(c.request, c.context, c.target); }},
     {"presets", 1, kIo, kIo, [](const RouteCall& c) { return handle_preset_list(c.request, c.context); }},
     // Identification fits (a dynamic log is ~10^4 rows) run off the I/O threads, with a slot.

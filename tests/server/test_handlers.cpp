@@ -92,10 +92,12 @@ TEST_F(Handlers, WrongMethodIs405WithAllow) {
 TEST_F(Handlers, WorkKindsComeFromTheRouteTable) {
   // The router and work_kind read one table: each computing POST runs on the
   // worker pool with a slot, preset writes on the preset pool, the rest on the I/O thread.
-  for (const char* path : {"/api/v1/simulations", "/api/v1/comparisons", "/api/v1/sensitivity", "/api/v1/analysis",
+  for (const char* path : {"/api/v1/simulations", "/api/v1/comparisons", "/api/v1/sensitivity",
                            "/api/v1/identification/modal"}) {
     EXPECT_EQ(work_kind(make_request(verb::post, path, "{}")), Work::simulation) << path;
   }
+  // Analyses have slots of their own, so the page's previews cannot crowd them out.
+  EXPECT_EQ(work_kind(make_request(verb::post, "/api/v1/analysis", "{}")), Work::analysis);
   EXPECT_EQ(work_kind(make_request(verb::put, "/api/v1/presets/a", "{}")), Work::preset_write);
   EXPECT_EQ(work_kind(make_request(verb::delete_, "/api/v1/presets/a", "")), Work::preset_write);
   for (const auto& [method, path] : std::vector<std::pair<verb, const char*>>{

@@ -5,11 +5,10 @@
 // most one request out at once and the latest settings winning (the
 // PreviewRunner's rule), so a dragged slider never queues a backlog; a reply
 // to older settings than the one shown is dropped. A request waits while
-// `idle()` is false (the page's previews hold the server's slots): an
-// analysis takes one of its four simulation slots, and two sampled previews
-// take all four (each two requests of half the laws), so sending one then
-// would make the server refuse the preview or the analysis (429). pump()
-// sends what waits.
+// `idle()` is false; the page's is always true, since the server gives
+// analyses slots of their own beside the previews' simulation slots (a
+// sampled preview of several laws holds two of those, and two may be out).
+// pump() sends what waits.
 import { el } from "./dom.js";
 import { format_number } from "./format.js";
 import { analysis_body } from "./analysis_request.js";

@@ -77,6 +77,7 @@ struct Context {
   api::RobotResolver robots;
   PresetStore presets;
   SimulationSlots simulation_slots;
+  SimulationSlots analysis_slots;  ///< POST /analysis running or queued (simulation_capacity())
   SimulationSlots live_slots;  ///< places for live sessions (max_live_sessions)
   SimulationSlots connection_slots;  ///< places for open HTTP and live connections (max_connections)
   SimulationSlots refusal_slots;     ///< connections over the cap being answered 503 (kMaxConnectionRefusals)

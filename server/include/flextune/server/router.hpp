@@ -15,6 +15,10 @@ enum class Work {
   io_thread,     ///< cheap: answered on the connection's strand
   preset_write,  ///< a preset PUT or DELETE (fsync): on the preset pool, at most kMaxQueuedPresetWrites (429 beyond)
   simulation,    ///< on the worker pool, holding a simulation slot (429 when none)
+  /// on the worker pool, holding an analysis slot (429 when none): a linear
+  /// analysis takes milliseconds, so the page asks for one with every
+  /// settings change beside its previews, which may hold every simulation slot
+  analysis,
 };
 
 /// Preset writes running or waiting for the preset pool's one thread; one
