@@ -15,15 +15,6 @@ constexpr double kKdLow = 1, kKdHigh = 1000;  // N m s/rad
 constexpr int kKdScan = 12;
 constexpr double kKdTolerance = 1e-3;         // relative
 
-bool linearly_stable(const Scenario& s) {
-  try {
-    const double m = linear_stability_measure(s, 0);
-    return s.timing.mode == TimingMode::sampled ? m < 1 : m < 0;
-  } catch (const ValidationError&) {
-    return false;
-  }
-}
-
 }  // namespace
 
 std::vector<VerdictPair> rigid_law_both_timings(const Scenario& continuous, const Scenario& sampled, double tr5_s) {
@@ -38,7 +29,7 @@ std::vector<VerdictPair> rigid_law_both_timings(const Scenario& continuous, cons
     v.timing = s.timing.mode == TimingMode::sampled ? "sampled at " + format_number(s.timing.rate_Hz / 1000) + " kHz"
                                                     : "continuous";
     v.linear_measure = linear_stability_measure(s, 0);
-    v.linear_stable = linearly_stable(s);
+    v.linear_stable = linearly_stable(s, 0);
     v.run = simulate_law(s, 0, SimulationOptions{false, {}});
     out.push_back(std::move(v));
   }
@@ -55,7 +46,7 @@ KdBound feedforward_kd_bound(const Scenario& configured, unsigned threads) {
   const auto at = [&](double kd) { return with_parameter(s, "gains.kd", kd, label); };
   // The lowest Kd that is unstable: the "passing" predicate of the boundary search.
   b.linear = find_lowest_passing(kKdLow, kKdHigh, kKdScan, kKdTolerance, threads,
-                                 [&](double kd) { return !linearly_stable(at(kd)); })
+                                 [&](double kd) { return !linearly_stable(at(kd), 0); })
                  .lowest_passing;
   const BoundarySearchResult simulated = find_lowest_passing(
       kKdLow, kKdHigh, kKdScan, kKdTolerance, threads,

@@ -408,8 +408,7 @@ void describe(const Scenario& scenario, LinearModel& model) {
   model.stability_measure = model.poles.empty() ? 0.0
                             : model.sampled     ? std::abs(model.poles.front().z)
                                                 : model.poles.front().s.real();
-  const bool coulomb = scenario.plant.dry_friction && scenario.robot.joints[0].dry_friction_N_m +
-                                                              scenario.robot.joints[1].dry_friction_N_m > 0;
+  const bool coulomb = simulates_coulomb_friction(scenario);
   model.modelling.push_back(coulomb ? "Coulomb friction left out, in the plant and in the law's model: at rest it "
                                       "has no derivative (the small-signal model of motors that slip)"
                                     : "no Coulomb friction (the scenario's choice)");
@@ -452,6 +451,20 @@ double linear_stability_measure(const Scenario& scenario, size_t law_index, cons
   double worst = -std::numeric_limits<double>::infinity();
   for (const auto& v : eigen.eigenvalues()) worst = std::max(worst, l.model.sampled ? std::abs(v) : v.real());
   return worst;
+}
+
+bool linearly_stable(const Scenario& scenario, size_t law_index, const LinearizationPoint& point) {
+  try {
+    const double measure = linear_stability_measure(scenario, law_index, point);
+    return scenario.timing.mode == TimingMode::sampled ? measure < 1 : measure < 0;
+  } catch (const ValidationError&) {
+    return false;
+  }
+}
+
+bool simulates_coulomb_friction(const Scenario& scenario) {
+  return scenario.plant.dry_friction &&
+         scenario.robot.joints[0].dry_friction_N_m + scenario.robot.joints[1].dry_friction_N_m > 0;
 }
 
 }  // namespace flextune

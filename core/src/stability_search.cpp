@@ -24,12 +24,7 @@ bool linearly_stable_at(const Scenario& s, double tr5) {
   Scenario at = s;
   at.laws[0].tr5_s = tr5;
   at.laws[0].gains.reset();
-  try {
-    const double measure = linear_stability_measure(at, 0);
-    return at.timing.mode == TimingMode::sampled ? measure < 1 : measure < 0;
-  } catch (const ValidationError&) {
-    return false;  // the torque/speed loop has no solution next to rest: no equilibrium to settle at
-  }
+  return linearly_stable(at, 0);
 }
 
 }  // namespace
@@ -78,8 +73,7 @@ StabilitySearchResult find_minimum_settling_tr5(const Scenario& base, size_t law
     return simulate_law(at, 0, options);
   };
   // Coulomb friction: the linearisation's motors slip, the simulated ones stick at rest.
-  const bool coulomb = s.plant.dry_friction && s.robot.joints[0].dry_friction_N_m + s.robot.joints[1].dry_friction_N_m > 0;
-  const bool check_poles = settings.check_poles && !coulomb;
+  const bool check_poles = settings.check_poles && !simulates_coulomb_friction(s);
   const auto linear_stable = [&](double tr5) { return linearly_stable_at(s, tr5); };
   // Keep the run at every evaluated tr5 so the result can report the one at
   // the minimum without simulating it again.

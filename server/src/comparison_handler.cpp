@@ -34,14 +34,7 @@ std::vector<Scenario> scenarios_of(const nlohmann::json& body, Context& context)
   }
   std::vector<Scenario> scenarios;
   for (std::size_t i = 0; i < items.size(); ++i) {
-    const std::string field = "scenarios[" + std::to_string(i) + "]";
-    if (items[i].is_string()) {
-      scenarios.push_back(scenario_from_preset(items[i].get<std::string>(), context, field));
-    } else if (items[i].is_object()) {
-      scenarios.push_back(scenario_from_request_json(items[i], context, field + "."));
-    } else {
-      throw ValidationError(field, items[i].dump(), "must be a preset name or a scenario object");
-    }
+    scenarios.push_back(scenario_from_request_value(items[i], context, "scenarios[" + std::to_string(i) + "]"));
   }
   return scenarios;
 }

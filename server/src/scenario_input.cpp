@@ -26,6 +26,12 @@ Scenario scenario_from_request_json(const nlohmann::json& document, Context& con
   return scenario;
 }
 
+Scenario scenario_from_request_value(const nlohmann::json& value, Context& context, const std::string& field) {
+  if (value.is_string()) return scenario_from_preset(value.get<std::string>(), context, field);
+  if (value.is_object()) return scenario_from_request_json(value, context, field + ".");
+  throw ValidationError(field, value.dump().substr(0, 80), "must be a preset name or a scenario object");
+}
+
 Scenario scenario_from_preset(const std::string& name, Context& context, const std::string& field) {
   const auto preset = context.presets.find(name);
   if (!preset) {

@@ -20,6 +20,10 @@ Scenario scenario_from_request_json(const nlohmann::json& document, Context& con
 /// The scenario of a stored preset (404 when there is none).
 Scenario scenario_from_preset(const std::string& name, Context& context, const std::string& field);
 
+/// A request's scenario field `field`: a preset name or a scenario object
+/// (ValidationError naming `field` for anything else).
+Scenario scenario_from_request_value(const nlohmann::json& value, Context& context, const std::string& field);
+
 /// Sets the budget to the server's when the scenario asks for none or more.
 void apply_wall_clock_budget(Scenario& scenario, const Context& context);
 

@@ -76,14 +76,7 @@ SensitivityRequest parse_request(const nlohmann::json& body, Context& context) {
   r.parameter = body.value("parameter", std::string());
   r.tr5_min_s = body.value("tr5_min_s", r.tr5_min_s);
   r.tr5_max_s = body.value("tr5_max_s", r.tr5_max_s);
-  const auto& scenario = body["scenario"];
-  if (scenario.is_string()) {
-    r.scenario = scenario_from_preset(scenario.get<std::string>(), context, "scenario");
-  } else if (scenario.is_object()) {
-    r.scenario = scenario_from_request_json(scenario, context, "scenario.");
-  } else {
-    throw ValidationError("scenario", scenario.dump().substr(0, 80), "must be a preset name or a scenario object");
-  }
+  r.scenario = scenario_from_request_value(body["scenario"], context, "scenario");
 
   if (r.parameter.empty()) {
     if (r.mode == "sweep") throw ValidationError("parameter", "(absent)", "is required with mode sweep");

@@ -49,3 +49,22 @@ export function read_number(input) {
   input.setAttribute("aria-invalid", ok ? "false" : "true");
   return ok ? value : null;
 }
+
+/**
+ * Sizes `canvas` to `width` x `height` CSS pixels at the screen's pixel
+ * ratio (resizing only when that changed, which also clears it) and returns
+ * its 2-D context, cleared, with one unit per CSS pixel.
+ */
+export function hidpi_context(canvas, width, height) {
+  const dpr = window.devicePixelRatio || 1;
+  if (canvas.width !== Math.round(width * dpr) || canvas.height !== Math.round(height * dpr)) {
+    canvas.width = Math.round(width * dpr);
+    canvas.height = Math.round(height * dpr);
+    canvas.style.width = `${width}px`;
+    canvas.style.height = `${height}px`;
+  }
+  const ctx = canvas.getContext("2d");
+  ctx.setTransform(dpr, 0, 0, dpr, 0, 0);
+  ctx.clearRect(0, 0, width, height);
+  return ctx;
+}

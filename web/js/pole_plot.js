@@ -9,7 +9,7 @@
 // stability boundary) and its lines of constant damping stay straight.
 // Hovering shows a pole's s or z, frequency, damping and states; a table
 // under the plot lists every pole. pole_layout is the geometry (no DOM).
-import { el } from "./dom.js";
+import { el, hidpi_context } from "./dom.js";
 import { format_number } from "./format.js";
 import { dominant_states_text, pole_position_text, pole_value, format_complex } from "./analysis_format.js";
 
@@ -144,16 +144,7 @@ export class PolePlot {
     // window leaves no empty band above and below.
     const plot_width = width - margin.left - margin.right;
     const height = Math.round(Math.max(220, Math.min(width * 0.8, 420, plot_width * (y1 - y0) / (x1 - x0) + margin.top + margin.bottom)));
-    const dpr = window.devicePixelRatio || 1;
-    if (canvas.width !== Math.round(width * dpr) || canvas.height !== Math.round(height * dpr)) {
-      canvas.width = Math.round(width * dpr);
-      canvas.height = Math.round(height * dpr);
-      canvas.style.width = `${width}px`;
-      canvas.style.height = `${height}px`;
-    }
-    const ctx = canvas.getContext("2d");
-    ctx.setTransform(dpr, 0, 0, dpr, 0, 0);
-    ctx.clearRect(0, 0, width, height);
+    const ctx = hidpi_context(canvas, width, height);
     // Equal scales on both axes (a circle stays round, damping angles stay true).
     const k = Math.min((width - margin.left - margin.right) / (x1 - x0), (height - margin.top - margin.bottom) / (y1 - y0));
     const ox = margin.left + ((width - margin.left - margin.right) - k * (x1 - x0)) / 2;

@@ -6,7 +6,7 @@
 // `on_pick` (the page loads them as its settings, so the preview re-runs).
 // Maps are computed on request only ("Compute map"). The colour and grid
 // rules are map_color / cell_at (no DOM).
-import { el } from "./dom.js";
+import { el, hidpi_context } from "./dom.js";
 import { format_number } from "./format.js";
 import { current_setting, kMapParameters, map_axis, map_body, map_parameter } from "./analysis_request.js";
 import { post_analysis } from "./rest_api.js";
@@ -156,14 +156,7 @@ export class StabilityMapView {
     if (!map) return;
     const width = Math.max(300, Math.min(640, canvas.parentElement.clientWidth || 560));
     const height = Math.round(Math.min(width * 0.75, 440));
-    const dpr = window.devicePixelRatio || 1;
-    canvas.width = Math.round(width * dpr);
-    canvas.height = Math.round(height * dpr);
-    canvas.style.width = `${width}px`;
-    canvas.style.height = `${height}px`;
-    const ctx = canvas.getContext("2d");
-    ctx.setTransform(dpr, 0, 0, dpr, 0, 0);
-    ctx.clearRect(0, 0, width, height);
+    const ctx = hidpi_context(canvas, width, height);
     ctx.font = "11px system-ui, sans-serif";
     const box = { left: 64, top: 10, width: width - 64 - 12, height: height - 10 - 44 };
     this.geometry_ = box;

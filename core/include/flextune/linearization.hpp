@@ -100,6 +100,15 @@ TorqueLoop linearize_torque_loop(const Scenario& scenario, size_t law_index, int
 /// the largest Re(s) (1/s) or, sampled, the largest |z|.
 double linear_stability_measure(const Scenario& scenario, size_t law_index, const LinearizationPoint& point = {});
 
+/// True when linear_stability_measure is below the boundary (0, or 1 when
+/// sampled); false too where the torque/speed loop has no solution next to
+/// rest (no equilibrium to settle at).
+bool linearly_stable(const Scenario& scenario, size_t law_index, const LinearizationPoint& point = {});
+
+/// True when the scenario simulates Coulomb friction (plant.dry_friction on
+/// and some joint's Fs > 0): what the linearisation leaves out.
+bool simulates_coulomb_friction(const Scenario& scenario);
+
 /// Poles of a state or transition matrix, sorted least stable first, with
 /// their participation factors (shared by linearize_law and its tests).
 std::vector<Pole> poles_of(const Eigen::MatrixXd& matrix, bool sampled, double tick_s);
