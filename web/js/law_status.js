@@ -32,8 +32,8 @@ export function divergence_words(law) {
 export function law_status(law, duration_s) {
   const status = law?.status ?? "running";
   if (status === "diverged") {
-    const at = format_instant(law.end_time_s);
-    return { state: "diverged", text: `diverged at ${at}`, detail: divergence_words(law), technical: law.diverged_reason ?? "",
+    const text = Number.isFinite(law.end_time_s) ? `diverged at ${format_instant(law.end_time_s)}` : "diverged";
+    return { state: "diverged", text, detail: divergence_words(law), technical: law.diverged_reason ?? "",
       settled_at_s: null };
   }
   if (status === "running" || !law.metrics) {

@@ -91,7 +91,12 @@ export class LawStrip {
 
   fill_(r) {
     const { entry, cells, row } = r;
-    const law = entry.result_law ?? { status: entry.run?.law(entry.index)?.status ?? "running" };
+    // While a live run plays, a diverged law's frames carry its status only: its last held sample
+    // (the last finite state the server sent) is where it diverged.
+    const held = entry.run?.law(entry.index);
+    const last_t = held?.t?.length ? held.t[held.t.length - 1] : undefined;
+    const law = entry.result_law ??
+      { status: held?.status ?? "running", end_time_s: held?.status === "diverged" ? last_t : undefined };
     // Frames come 50 times a second: touch the DOM only when something shown changed.
     const signature = JSON.stringify([law.status, law.end_time_s, law.metrics, law.divergence, entry.duration_s]);
     if (signature === r.signature) return;

@@ -119,6 +119,8 @@ test("law statuses: settled with its time, not settled, diverged with the reason
   const diverged = law_status({ status: "diverged", end_time_s: 0.000927, diverged_reason: "CVODE: CV_TOO_MUCH_WORK mxstep",
     divergence: { kind: "unstable", summary: "Unstable: the tip error grew 1000-fold." }, metrics: {} }, 2);
   assert.equal(diverged.text, "diverged at 0.927 ms");
+  // A frame before its law's end time is known says no "at –".
+  assert.equal(law_status({ status: "diverged" }, 2).text, "diverged");
   assert.equal(diverged.detail, "Unstable: the tip error grew 1000-fold.");
   assert.match(diverged.technical, /CV_TOO_MUCH_WORK/);
   assert.equal(law_status({ status: "running" }, 2).state, "running");
