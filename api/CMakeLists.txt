@@ -15,6 +15,7 @@ add_library(flextune_api STATIC
   src/result_csv.cpp
   src/result_json.cpp
   src/robot_directory.cpp
+  src/law_registry_json.cpp
   src/robot_json.cpp
   src/scenario_file.cpp
   src/scenario_json.cpp

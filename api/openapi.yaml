@@ -32,6 +32,8 @@ servers:
 tags:
   - name: server
     description: Liveness.
+  - name: laws
+    description: The control laws (the law registry, core/include/flextune/law_registry.hpp).
   - name: robots
     description: Robot parameter files (presets/robots).
   - name: simulations
@@ -72,6 +74,24 @@ paths:
               schema: {$ref: "#/components/schemas/RobotList"}
               examples:
                 paper: {$ref: "#/components/examples/RobotList"}
+        "405": {$ref: "#/components/responses/MethodNotAllowed"}
+  /laws:
+    get:
+      tags: [laws]
+      operationId: listLaws
+      summary: The control laws the server can run (the law registry)
+      description: >-
+        Every law a scenario's laws[].law may name, with its label, where it
+        comes from, its gain rule from tr5_s (eq9: kp, kd on an acceleration;
+        eq10: Kp, Kd on a torque), what it measures, and its own parameters
+        (laws[].parameters) with units, defaults and limits. noise: a
+        non-zero value needs sampled timing.
+      responses:
+        "200":
+          description: The law registry.
+          content:
+            application/json:
+              schema: {$ref: "#/components/schemas/LawList"}
         "405": {$ref: "#/components/responses/MethodNotAllowed"}
   /robots/{id}:
     get:
@@ -746,6 +766,43 @@ components:
             properties:
               id: {type: string}
               name: {type: string}
+    LawList:
+      type: object
+      additionalProperties: false
+      required: [laws]
+      properties:
+        laws:
+          type: array
+          items:
+            type: object
+            additionalProperties: false
+            required: [name, label, summary, source, gain_rule, gain_units, sensors, parameters]
+            properties:
+              name: {enum: [mbc, rigid, feedforward_pd, composite, torque_feedback]}
+              label: {type: string}
+              summary: {type: string}
+              source: {type: string}
+              gain_rule: {enum: [eq9, eq10]}
+              gain_units:
+                type: object
+                additionalProperties: false
+                required: [kp, kd]
+                properties: {kp: {type: string}, kd: {type: string}}
+              sensors: {enum: [motor, motor_and_link, motor_and_torque]}
+              parameters:
+                type: array
+                items:
+                  type: object
+                  additionalProperties: false
+                  required: [name, unit, default, min, max, description, noise]
+                  properties:
+                    name: {type: string}
+                    unit: {type: string, description: "empty for a ratio"}
+                    default: {type: number}
+                    min: {type: number}
+                    max: {type: number}
+                    description: {type: string}
+                    noise: {type: boolean}
     Modal:
       type: object
       additionalProperties: false
@@ -806,7 +863,7 @@ components:
       properties:
         scenario: {type: string}
         label: {type: string}
-        law: {enum: [mbc, rigid, feedforward_pd]}
+        law: {enum: [mbc, rigid, feedforward_pd, composite, torque_feedback]}
         status: {enum: [ok, diverged]}
         max_abs_ex_mm: {$ref: "#/components/schemas/NumberOrNull"}
         max_abs_ey_mm: {$ref: "#/components/schemas/NumberOrNull"}

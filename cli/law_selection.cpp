@@ -11,7 +11,7 @@ void select_law(Scenario& scenario, const std::string& name) {
   std::vector<LawSettings> kept;
   std::string known;
   for (const auto& law : scenario.laws) {
-    const std::string label = law.label.empty() ? law_name(law.kind) : law.label;
+    const std::string label = law_label(law);
     if (label == name || law_name(law.kind) == name) kept.push_back(law);
     known += (known.empty() ? "" : ", ") + label;
   }

@@ -1,6 +1,7 @@
 # The simulation engine: no I/O, no JSON.
 add_library(flextune_core
   src/algebraic_loop.cpp
+  src/composite_controller.cpp
   src/controller.cpp
   src/cvode_integrator.cpp
   src/difference_jacobian.cpp
@@ -18,6 +19,7 @@ add_library(flextune_core
   src/identification/modal_identification.cpp
   src/identification/plane_fit.cpp
   src/kinematics.cpp
+  src/law_registry.cpp
   src/linearization.cpp
   src/loop_response.cpp
   src/mbc_controller.cpp
@@ -35,6 +37,7 @@ add_library(flextune_core
   src/simulation.cpp
   src/stability_search.cpp
   src/sweep.cpp
+  src/torque_feedback_controller.cpp
   src/trajectory.cpp
 )
 target_include_directories(flextune_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)

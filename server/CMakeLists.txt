@@ -33,6 +33,7 @@ add_library(flextune_server STATIC
   src/request_log.cpp
   src/request_target.cpp
   src/request_work.cpp
+  src/law_handler.cpp
   src/robot_handlers.cpp
   src/result_cache.cpp
   src/router.cpp

@@ -45,6 +45,22 @@ void read_model_error(const ObjectReader& r, ModelErrorPercent& e) {
   r.read("friction", e.friction);
 }
 
+/// laws[i].parameters: an object of numbers; names and ranges are checked by
+/// validate_scenario against the law's registry entry.
+void read_law_parameters(const ObjectReader& r, LawSettings& law) {
+  const json* parameters = r.find("parameters");
+  if (parameters == nullptr) return;
+  const std::string path = r.field("parameters");
+  if (!parameters->is_object()) {
+    r.issues().add(path, detail::json_text(*parameters), "must be an object of numbers, by parameter name");
+    return;
+  }
+  for (const auto& [name, value] : parameters->items()) {
+    double number = 0;
+    if (detail::read_number(r.issues(), value, detail::child_path(path, name), number)) law.parameters[name] = number;
+  }
+}
+
 void read_law(const ObjectReader& r, LawSettings& law) {
   r.read_enum("law", kLawKindNames, law.kind, Presence::required);
   r.read("label", law.label);
@@ -64,6 +80,7 @@ void read_law(const ObjectReader& r, LawSettings& law) {
   }
   r.read("model_coupling_com_distance_m", law.model_coupling_com_distance_m);
   r.read_enum("mbc_deflection_rate", kMbcDeflectionRateNames, law.mbc_deflection_rate);
+  read_law_parameters(r, law);
   // Given but unreadable: already reported, so not "needs tr5_s or gains" too.
   if ((r.find("tr5_s") && !law.tr5_s) || (r.find("gains") && !law.gains)) r.issues().suppress_later(r.path());
 }
@@ -171,6 +188,11 @@ json law_settings_to_json(const LawSettings& law) {
   if (law.model_error) j["model_error_percent"] = model_error_json(*law.model_error);
   j["model_coupling_com_distance_m"] = number_or_null(law.model_coupling_com_distance_m);
   j["mbc_deflection_rate"] = enum_to_name(kMbcDeflectionRateNames, law.mbc_deflection_rate);
+  if (!law.parameters.empty()) {
+    json parameters = json::object();
+    for (const auto& [name, value] : law.parameters) parameters[name] = number_or_null(value);
+    j["parameters"] = parameters;
+  }
   return j;
 }
 

@@ -39,7 +39,7 @@ std::vector<VerdictPair> rigid_law_both_timings(const Scenario& continuous, cons
 KdBound feedforward_kd_bound(const Scenario& configured, unsigned threads) {
   Scenario s = configured;
   s.laws = {law_at(configured, LawKind::feedforward_pd)};
-  const std::string label = s.laws[0].label.empty() ? law_name(s.laws[0].kind) : s.laws[0].label;
+  const std::string label = law_label(s.laws[0]);
   KdBound b;
   const RobotModel robot(s.robot);
   b.closed_form = (robot.damping() + robot.viscous_friction()).minCoeff();

@@ -37,18 +37,22 @@ LoopSolution solve_motor_speed_loop(const FlexibleJointPlant& plant, const Contr
   const Vec2 gain = (xi + fv).cwiseInverse();
 
   LoopSolution sol;
-  sol.measurement.t_s = t;
-  sol.measurement.q_rad = s.q;
+  sol.measurement = plant.measurement(t, s);  // dq: the loop's unknown
+  const auto at_speed = [&](const Vec2& dq) {
+    Measurement m = sol.measurement;
+    m.dq_rad_per_s = dq;
+    return m;
+  };
   // Unknowns x = [dq; w]: w is the law's internal unknown when it has one.
   ImplicitLawEvaluation probe;
-  const bool implicit = controller.implicit_form({t, s.q, Vec2::Zero()}, xc, Vec2::Zero(), probe);
+  const bool implicit = controller.implicit_form(at_speed(Vec2::Zero()), xc, Vec2::Zero(), probe);
   Vec4 x = Vec4::Zero();
   if (guess.allFinite()) x.head<2>() = guess;
   if (implicit) {
     // Start the law's unknown from one Newton step at the guessed speed
     // (skipped where that step is singular; the joint iteration is not).
     ImplicitLawEvaluation e;
-    controller.implicit_form({t, s.q, x.head<2>()}, xc, Vec2::Zero(), e);
+    controller.implicit_form(at_speed(x.head<2>()), xc, Vec2::Zero(), e);
     const double det = e.residual_unknown_jacobian.determinant();
     if (std::isfinite(det) && std::abs(det) > 1e-12) {
       const Vec2 w = -e.residual_unknown_jacobian.inverse() * e.residual;
@@ -57,7 +61,7 @@ LoopSolution solve_motor_speed_loop(const FlexibleJointPlant& plant, const Contr
   }
 
   for (sol.iterations = 1; sol.iterations <= 40; ++sol.iterations) {
-    const Measurement m{t, s.q, x.head<2>()};
+    const Measurement m = at_speed(x.head<2>());
     Vec2 torque, law_residual = Vec2::Zero();
     Mat2 dg_ddq, dg_dw = Mat2::Zero(), dres_ddq = Mat2::Zero(), dres_dw = Mat2::Identity();
     ControlOutput out;
@@ -120,7 +124,7 @@ LoopSolution evaluate_continuous_law(const FlexibleJointPlant& plant, const Cont
   const PlantState ps = plant.unpack(y);
   if (plant.reduced_order()) return solve_motor_speed_loop(plant, controller, t, y, xc, ps.dqe);
   LoopSolution sol;
-  sol.measurement = {t, ps.q, ps.dq};
+  sol.measurement = plant.measurement(t, ps);
   sol.output = controller.compute(sol.measurement, xc);
   sol.converged = sol.output.ok;
   return sol;

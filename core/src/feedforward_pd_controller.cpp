@@ -20,4 +20,8 @@ ControlOutput FeedforwardPdController::compute(const Measurement& m, std::span<c
   return out;
 }
 
+std::unique_ptr<Controller> make_feedforward_pd_law(const LawInputs& in) {
+  return std::make_unique<FeedforwardPdController>(in.model, in.gains, in.move);
+}
+
 }  // namespace flextune

@@ -1,5 +1,7 @@
 #include "flextune/linearization.hpp"
 
+#include "flextune/law_registry.hpp"
+
 #include <algorithm>
 #include <iterator>
 #include <limits>
@@ -109,7 +111,13 @@ AnalysedLaw analysed_law(const Scenario& scenario, size_t law_index, const Linea
   a.pose = resolve_pose(point, a.prepared.move);
   const QuinticMove still(a.pose, a.pose, Vec2::Ones(), Vec2::Ones());
   const PreparedLaw& p = a.prepared;
-  a.controller = make_controller(p.law.kind, p.model, p.gains, still, p.implicit_deflection_rate);
+  // Noise would make the rest state no equilibrium: the analysis is of the noise-free loop.
+  std::vector<double> parameters = p.parameters;
+  const auto specs = law_descriptor(p.law.kind).parameters;
+  for (size_t i = 0; i < specs.size(); ++i) {
+    if (specs[i].noise) parameters[i] = 0;
+  }
+  a.controller = make_controller(p.law.kind, p.model, p.gains, still, p.implicit_deflection_rate, parameters);
   return a;
 }
 
@@ -232,7 +240,7 @@ MatrixXd linearize_sampled(const Scenario& s, const AnalysedLaw& a, LinearModel&
   // The torque at rest, then the plant linearised there and held over a tick.
   VectorXd z0 = VectorXd::Zero(at.size());
   z0.head(rest.size()) = rest;
-  const Measurement m0{kAnalysisTime_s, a.pose, Vec2::Zero()};
+  const Measurement m0 = plant.measurement(kAnalysisTime_s, plant.at_rest(a.pose));
   const ControlOutput out0 = law.compute(m0, std::span<const double>(rest.data() + np, static_cast<size_t>(at.law)));
   if (!out0.ok) no_loop_solution();
   const Vec2 u0 = out0.torque_N_m;
@@ -263,7 +271,7 @@ MatrixXd linearize_sampled(const Scenario& s, const AnalysedLaw& a, LinearModel&
     const Vec2 held = z.segment<2>(at.held());
     PlantState ps = plant.unpack(y_span(y));
     if (plant.reduced_order()) ps.dq = plant.motor_speed(y_span(y), held);
-    Measurement m{kAnalysisTime_s, ps.q, ps.dq};
+    Measurement m = plant.measurement(kAnalysisTime_s, ps);
     if (at.previous_q) m.dq_rad_per_s = (ps.q - z.segment<2>(at.previous())) / h;
     const ControlOutput out = law.compute(m, xc);
     if (!out.ok) no_loop_solution();

@@ -195,4 +195,15 @@ double FlexibleJointPlant::energy(const PlantState& s) const {
          0.5 * s.dq.dot(settings_.motor_inertia_kg_m2.cwiseProduct(s.dq)) + 0.5 * d.dot(k_.cwiseProduct(d));
 }
 
+Measurement FlexibleJointPlant::measurement(double t_s, const PlantState& s) const {
+  Measurement m;
+  m.t_s = t_s;
+  m.q_rad = s.q;
+  m.dq_rad_per_s = s.dq;
+  m.link_q_rad = s.qe;
+  m.link_dq_rad_per_s = s.dqe;
+  m.joint_torque_N_m = robot_.stiffness().cwiseProduct(s.q - s.qe);
+  return m;
+}
+
 }  // namespace flextune

@@ -40,10 +40,10 @@ PreparedLaw prepare_law(const Scenario& s, size_t law_index) {
   ControllerModel model = law_model(s, robot, plant, law, error);
   const Gains gains = resolve_gains(law, model, move, "laws[" + std::to_string(law_index) + "]");
   const bool implicit = uses_implicit_deflection_rate(s, law);
-  auto controller = make_controller(law.kind, model, gains, move, implicit);
-  std::string label = law.label.empty() ? law_name(law.kind) : law.label;
-  return PreparedLaw{std::move(robot), std::move(plant), std::move(move), law, error, std::move(model), gains,
-                     implicit, std::move(controller), std::move(label)};
+  std::vector<double> parameters = resolve_law_parameters(law);
+  auto controller = make_controller(law.kind, model, gains, move, implicit, parameters);
+  return PreparedLaw{std::move(robot), std::move(plant), std::move(move), law,  error, std::move(model), gains,
+                     std::move(parameters), implicit, std::move(controller), law_label(law)};
 }
 
 }  // namespace flextune

@@ -26,4 +26,8 @@ ControlOutput RigidController::compute(const Measurement& m, std::span<const dou
   return out;
 }
 
+std::unique_ptr<Controller> make_rigid_law(const LawInputs& in) {
+  return std::make_unique<RigidController>(in.model, in.gains, in.move);
+}
+
 }  // namespace flextune

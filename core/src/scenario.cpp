@@ -1,13 +1,35 @@
 #include "flextune/scenario.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <string>
 
 #include "flextune/errors.hpp"
 #include "flextune/gains.hpp"
+#include "flextune/law_registry.hpp"
 
 namespace flextune {
 namespace {
+
+void check_law_parameters(IssueCollector& issues, const std::string& path, const LawSettings& law, TimingMode mode) {
+  const auto specs = law_descriptor(law.kind).parameters;
+  for (const auto& [name, value] : law.parameters) {
+    const std::string field = path + ".parameters." + name;
+    const auto spec = std::find_if(specs.begin(), specs.end(), [&](const auto& p) { return p.name == name; });
+    if (spec == specs.end()) {
+      std::string known;
+      for (const auto& p : specs) known += (known.empty() ? "" : ", ") + std::string(p.name);
+      issues.add(field, value,
+                 std::string("is not a parameter of ") + law_name(law.kind) +
+                     (known.empty() ? " (it has none)" : "; it has: " + known));
+      continue;
+    }
+    issues.check_range(field, value, spec->min, spec->max);
+    if (spec->noise && value != 0 && mode != TimingMode::sampled) {
+      issues.add(field, value, "must be 0 with continuous timing (noise needs timing.mode = sampled)");
+    }
+  }
+}
 
 std::string index_field(const std::string& base, int i) { return base + "[" + std::to_string(i) + "]"; }
 
@@ -97,6 +119,7 @@ void validate_scenario(const Scenario& s) {
       issues.add(p + ".mbc_deflection_rate", "previous_torque", "needs timing.mode = sampled");
     }
     issues.check_range(p + ".model_coupling_com_distance_m", law.model_coupling_com_distance_m, 0.0, 10.0);
+    check_law_parameters(issues, p, law, s.timing.mode);
   }
   issues.check_range("precision_band_m", s.precision_band_m, 0.0, 1.0, false, true);
   issues.check_range("output_period_s", s.output_period_s, L::kMinOutputPeriod_s, 1.0);
@@ -163,7 +186,7 @@ Gains resolve_gains(const LawSettings& law, const ControllerModel& model, const 
                     const std::string& field) {
   if (law.gains) return *law.gains;
   const double tr5 = law.tr5_s.value_or(0.0);
-  if (law.kind != LawKind::feedforward_pd) return computed_torque_gains(tr5);
+  if (law_descriptor(law.kind).gain_rule == GainRule::computed_torque) return computed_torque_gains(tr5);
   FeedforwardGainInputs in = feedforward_gain_inputs(model.inertia, move);
   if (law.a11_kg_m2) in.a11_kg_m2 = *law.a11_kg_m2;
   if (law.c11_N_m_s) in.c11_N_m_s = *law.c11_N_m_s;
@@ -176,6 +199,17 @@ Gains resolve_gains(const LawSettings& law, const ControllerModel& model, const 
                               format_number(10 * in.a11_kg_m2 / in.c11_N_m_s) + " s");
   }
   return gains;
+}
+
+std::string law_label(const LawSettings& law) { return law.label.empty() ? law_name(law.kind) : law.label; }
+
+std::vector<double> resolve_law_parameters(const LawSettings& law) {
+  std::vector<double> values;
+  for (const auto& spec : law_descriptor(law.kind).parameters) {
+    const auto given = law.parameters.find(spec.name);
+    values.push_back(given == law.parameters.end() ? spec.default_value : given->second);
+  }
+  return values;
 }
 
 }  // namespace flextune

@@ -520,7 +520,7 @@ class LawRun {
                       double h) const {
     PlantState ps = plant_.unpack(y);
     if (plant_.reduced_order()) ps.dq = plant_.motor_speed(y, applied_torque);
-    Measurement m{t, ps.q, ps.dq};
+    Measurement m = plant_.measurement(t, ps);
     const double res = s_.measurement.encoder_resolution_rad;
     if (res > 0) m.q_rad = (ps.q / res).array().round().matrix() * res;
     if (s_.measurement.velocity == VelocityMeasurement::backward_difference) m.dq_rad_per_s = (m.q_rad - previous_q) / h;

@@ -15,7 +15,7 @@ std::string chosen_law(const Scenario& scenario, const std::string& law) {
     throw ValidationError("law", "(none)", "name one of the scenario's " + std::to_string(scenario.laws.size()) +
                                                " laws");
   }
-  return scenario.laws[0].label.empty() ? law_name(scenario.laws[0].kind) : scenario.laws[0].label;
+  return law_label(scenario.laws[0]);
 }
 
 /// The scenario at one cell; validation errors of the settings themselves

@@ -16,8 +16,6 @@
 namespace flextune {
 namespace {
 
-std::string law_label(const LawSettings& law) { return law.label.empty() ? law_name(law.kind) : law.label; }
-
 void set_error(ModelErrorPercent& e, const std::string& which, double value) {
   if (which == "inertia") e.inertia = value;
   if (which == "stiffness") e.stiffness = value;

@@ -153,7 +153,7 @@ std::vector<size_t> chosen_laws(const Scenario& s, const std::string& law) {
   std::vector<size_t> chosen;
   std::string labels;
   for (size_t i = 0; i < s.laws.size(); ++i) {
-    const std::string label = s.laws[i].label.empty() ? law_name(s.laws[i].kind) : s.laws[i].label;
+    const std::string label = law_label(s.laws[i]);
     if (law.empty() || label == law || law_name(s.laws[i].kind) == law) chosen.push_back(i);
     labels += (labels.empty() ? "" : ", ") + label;
   }
@@ -183,8 +183,7 @@ Response handle_analysis(const Request& request, Context& context, const RunCont
     throw_if_stopped(&control, "the analysis stopped");
   }
   out["laws"] = std::move(models);
-  const std::string law = r.scenario.laws[laws[0]].label.empty() ? law_name(r.scenario.laws[laws[0]].kind)
-                                                                   : r.scenario.laws[laws[0]].label;
+  const std::string law = law_label(r.scenario.laws[laws[0]]);
   if (r.map) {
     const MapOptions options{context.settings.threads, context.post_work, &control};
     out["map"] = api::stability_map_to_json(stability_map(r.scenario, law, r.map->first, r.map->second, r.point, options));

@@ -84,7 +84,7 @@ json started_message(int run, const std::string& in_reply_to, const json& docume
     const LawSettings& law = scenario.laws[i];
     const Gains gains = resolve_law_gains(scenario, i);
     const ModelErrorPercent error = resolve_model_error(scenario, law);
-    laws.push_back({{"label", law.label.empty() ? law_name(law.kind) : law.label},
+    laws.push_back({{"label", law_label(law)},
                     {"law", api::enum_to_name(api::kLawKindNames, law.kind)},
                     {"gains", {{"kp", pair_json(gains.kp)}, {"kd", pair_json(gains.kd)}}},
                     {"tr5_s", number_or_null(law.tr5_s)},

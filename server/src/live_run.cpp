@@ -89,7 +89,7 @@ void LiveRun::compute_law(const std::shared_ptr<State>& state, const std::shared
     // The scenario was validated, so this is a failure of the run itself:
     // report it as a divergence rather than lose the law.
     result.settings = scenario->laws[law_index];
-    result.label = result.settings.label.empty() ? law_name(result.settings.kind) : result.settings.label;
+    result.label = law_label(result.settings);
     result.status = RunStatus::diverged;
     result.diverged_reason = e.what();
     result.divergence_kind = DivergenceKind::solver;

@@ -70,6 +70,7 @@ constexpr Work kRun = Work::simulation;  // on the worker pool, with a slot
 const Route kRoutes[] = {
     {"health", 1, kIo, kIo, [](const RouteCall& c) { return handle_health(c.request, c.context); }},
     {"robots", 1, kIo, kIo, [](const RouteCall& c) { return handle_robot_list(c.request, c.context); }},
+    {"laws", 1, kIo, kIo, [](const RouteCall& c) { return handle_law_list(c.request, c.context); }},
     {"robots", 2, kIo, kIo, [](const RouteCall& c) { return handle_robot(c.request, c.context, c.segments[1]); }},
     {"simulations", 1, kRun, kIo,
      [](const RouteCall& c) { return handle_simulation(c.request, c.context, c.target, c.control); }},

@@ -343,8 +343,8 @@ TEST(ScenarioJson, BadEnumNamesListTheChoices) {
       {"/move/elbow", "up", "move.elbow", "\"up\"", "must be one of: negative, positive"},
       {"/measurement/velocity", "estimated", "measurement.velocity", "\"estimated\"",
        "must be one of: exact, backward_difference"},
-      {"/laws/1/law", "pid", "laws[1].law", "\"pid\"", "must be one of: mbc, rigid, feedforward_pd"},
-      {"/laws/1/law", "MBC", "laws[1].law", "\"MBC\"", "must be one of: mbc, rigid, feedforward_pd"},
+      {"/laws/1/law", "pid", "laws[1].law", "\"pid\"", "must be one of: mbc, rigid, feedforward_pd, composite, torque_feedback"},
+      {"/laws/1/law", "MBC", "laws[1].law", "\"MBC\"", "must be one of: mbc, rigid, feedforward_pd, composite, torque_feedback"},
       {"/laws/2/mbc_deflection_rate", "explicit", "laws[2].mbc_deflection_rate", "\"explicit\"",
        "must be one of: automatic, implicit, previous_torque"},
   };

@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include "../api/schema_validator.hpp"
+#include "flextune/law_registry.hpp"
 #include "flextune/server/result_cache.hpp"
 #include "flextune/server/router.hpp"
 #include "test_support.hpp"
@@ -63,6 +64,38 @@ TEST_F(Handlers, HealthSaysOkAndHowBusy) {
   EXPECT_EQ(body["simulations_in_progress"], 0);
   EXPECT_EQ(body["open_connections"], 0);  // called without a connection
   EXPECT_EQ(body["max_connections"], 1000);
+}
+
+TEST_F(Handlers, LawsListTheRegistryAndEachRuns) {
+  const Response r = call(verb::get, "/api/v1/laws");
+  ASSERT_EQ(r.result(), status::ok);
+  const json body = body_json(r);
+  ASSERT_EQ(body["laws"].size(), kLawRegistry.size());
+  for (size_t i = 0; i < kLawRegistry.size(); ++i) {
+    const json& law = body["laws"][i];
+    EXPECT_EQ(law["name"], std::string(kLawRegistry[i].name));
+    EXPECT_EQ(law["parameters"].size(), kLawRegistry[i].parameters.size());
+  }
+  const json& feedback = body["laws"][static_cast<size_t>(LawKind::torque_feedback)];
+  EXPECT_EQ(feedback["gain_rule"], "eq10");
+  EXPECT_EQ(feedback["gain_units"]["kp"], "N m/rad");
+  EXPECT_EQ(feedback["parameters"][1]["name"], "torque_noise_N_m");
+  EXPECT_EQ(feedback["parameters"][1]["noise"], true);
+  // Every listed law, with its listed parameters at their defaults, runs.
+  json scenario = json::parse(small_scenario(0.2));
+  scenario["laws"] = json::array();
+  for (const json& law : body["laws"]) {
+    json parameters = json::object();
+    for (const json& p : law["parameters"]) parameters[p["name"].get<std::string>()] = p["default"];
+    scenario["laws"].push_back({{"law", law["name"]}, {"tr5_s", law["gain_rule"] == "eq9" ? 0.0143 : 0.103},
+                                {"parameters", parameters}});
+  }
+  const Response run = call(verb::post, "/api/v1/simulations?points=0", scenario.dump());
+  ASSERT_EQ(run.result(), status::ok) << run.body();
+  const json result = body_json(run);
+  ASSERT_EQ(result["laws"].size(), kLawRegistry.size());
+  for (const json& law : result["laws"]) EXPECT_EQ(law["status"], "ok") << law["law"];
+  expect_problem(call(verb::post, "/api/v1/laws", "{}"), status::method_not_allowed);
 }
 
 TEST_F(Handlers, RobotsListAndOne) {

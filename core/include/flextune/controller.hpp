@@ -8,6 +8,7 @@
 #include <memory>
 #include <span>
 #include <string>
+#include <string_view>
 
 #include "flextune/dynamics.hpp"
 #include "flextune/robot.hpp"
@@ -51,6 +52,12 @@ struct Measurement {
   double t_s = 0;
   Vec2 q_rad = Vec2::Zero();
   Vec2 dq_rad_per_s = Vec2::Zero();
+  /// Link side, for the laws that read it (LawSensors): the true link angle
+  /// and speed, as link encoders would give them, without quantisation.
+  Vec2 link_q_rad = Vec2::Zero();
+  Vec2 link_dq_rad_per_s = Vec2::Zero();
+  /// The spring torque k (q - qe) a joint torque sensor reads, noise-free (N m).
+  Vec2 joint_torque_N_m = Vec2::Zero();
 };
 
 struct ControlOutput {
@@ -77,9 +84,37 @@ struct ImplicitLawEvaluation {
   Vec2 link_estimate_rad = Vec2::Zero();
 };
 
-enum class LawKind { mbc, rigid, feedforward_pd };
+/// The laws, in the order of kLawRegistry (law_registry.hpp).
+enum class LawKind { mbc, rigid, feedforward_pd, composite, torque_feedback };
 
+/// The JSON name of a law ("mbc", ...), from the registry.
 const char* law_name(LawKind kind);
+
+/// How a law's gains follow from t_r5% (the paper's eqs. 9 and 10).
+enum class GainRule {
+  computed_torque,  ///< eq. 9: kp = wd^2 (1/s^2), kd = 2 wd (1/s), on an acceleration
+  feedforward,      ///< eq. 10: Kp = a11 wd^2 (N m/rad), Kd = 2 a11 wd - c11 (N m s/rad), on a torque
+};
+
+/// What a law reads from the robot besides time and its reference.
+enum class LawSensors {
+  motor,             ///< motor angle and speed (the encoders)
+  motor_and_link,    ///< plus the link angle and speed (link-side encoders)
+  motor_and_torque,  ///< plus the joint torque k (q - qe) (joint torque sensors)
+};
+
+/// One numeric parameter of a law, beyond its gains (JSON: laws[i].parameters).
+struct LawParameterSpec {
+  std::string_view name;         ///< JSON key
+  std::string_view unit;         ///< "" for a ratio
+  double default_value;
+  double min;                    ///< inclusive
+  double max;                    ///< inclusive
+  std::string_view description;
+  /// A noise level: a non-zero value needs sampled timing (a continuous-time
+  /// right-hand side must be smooth), and the linear analysis sets it to 0.
+  bool noise = false;
+};
 
 class Controller {
  public:
@@ -117,9 +152,22 @@ class Controller {
                              double /*h_s*/) const {}
 };
 
-/// `implicit_deflection_rate` selects MBC's implicit dd^/dt (continuous
-/// timing) or the previous-torque one (sampled timing); see mbc_controller.hpp.
+/// What a law's factory receives (law_registry.hpp).
+struct LawInputs {
+  const ControllerModel& model;
+  const Gains& gains;
+  const QuinticMove& move;
+  /// MBC: the implicit dd^/dt (continuous timing) or the previous-torque one
+  /// (sampled timing); see mbc_controller.hpp.
+  bool implicit_deflection_rate = true;
+  /// The law's parameters in the order of its LawParameterSpec list, validated.
+  std::span<const double> parameters = {};
+};
+
+/// The law `kind` built by its registered factory, with its default
+/// parameters unless `parameters` are given.
 std::unique_ptr<Controller> make_controller(LawKind kind, const ControllerModel& model, const Gains& gains,
-                                            const QuinticMove& move, bool implicit_deflection_rate = true);
+                                            const QuinticMove& move, bool implicit_deflection_rate = true,
+                                            std::span<const double> parameters = {});
 
 }  // namespace flextune

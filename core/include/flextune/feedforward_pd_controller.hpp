@@ -19,4 +19,6 @@ class FeedforwardPdController final : public Controller {
   QuinticMove move_;
 };
 
+std::unique_ptr<Controller> make_feedforward_pd_law(const LawInputs& in);
+
 }  // namespace flextune

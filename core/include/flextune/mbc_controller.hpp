@@ -46,4 +46,6 @@ class MbcController final : public Controller {
   DeflectionRate rate_;
 };
 
+std::unique_ptr<Controller> make_mbc_law(const LawInputs& in);
+
 }  // namespace flextune

@@ -15,6 +15,7 @@
 
 #include <span>
 
+#include "flextune/controller.hpp"
 #include "flextune/dynamics.hpp"
 #include "flextune/robot.hpp"
 
@@ -71,6 +72,10 @@ class FlexibleJointPlant {
 
   /// Total mechanical energy: link kinetic + motor kinetic + spring (J).
   [[nodiscard]] double energy(const PlantState& s) const;
+
+  /// What the sensors read at time t in state s, noise-free: motor angle and
+  /// speed, link angle and speed, spring torque k (q - qe).
+  [[nodiscard]] Measurement measurement(double t_s, const PlantState& s) const;
 
   /// Elastic torque K (q - qe) + Xi (dq - dqe) transmitted by the joints (N m).
   [[nodiscard]] Vec2 elastic_torque(const PlantState& s) const;

@@ -7,6 +7,7 @@
 
 #include <memory>
 #include <string>
+#include <vector>
 
 #include "flextune/controller.hpp"
 #include "flextune/plant.hpp"
@@ -24,6 +25,7 @@ struct PreparedLaw {
   ModelErrorPercent error;      ///< the law's own errors, or the scenario's
   ControllerModel model;
   Gains gains;                  ///< explicit, or from tr5_s with `model`
+  std::vector<double> parameters;  ///< the law's parameters in its registry order, defaults filled in
   bool implicit_deflection_rate = true;  ///< MBC: the implicit dd^/dt (see mbc_controller.hpp)
   std::unique_ptr<Controller> controller;
   std::string label;            ///< the law's label, or its name

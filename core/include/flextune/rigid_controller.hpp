@@ -22,4 +22,6 @@ class RigidController final : public Controller {
   QuinticMove move_;
 };
 
+std::unique_ptr<Controller> make_rigid_law(const LawInputs& in);
+
 }  // namespace flextune

@@ -5,6 +5,7 @@
 // the field (using the JSON path of api/schemas/scenario.schema.json).
 #pragma once
 
+#include <map>
 #include <optional>
 #include <string>
 #include <vector>
@@ -87,7 +88,16 @@ struct LawSettings {
   /// > 0: the controller's model uses this Lc in the coupling terms (m).
   double model_coupling_com_distance_m = 0;
   MbcDeflectionRate mbc_deflection_rate = MbcDeflectionRate::automatic;  ///< MBC only
+  /// The law's own parameters by name (law_registry.hpp); absent ones take their defaults.
+  std::map<std::string, double, std::less<>> parameters;
 };
+
+/// The law's label, or its JSON name when it has none.
+std::string law_label(const LawSettings& law);
+
+/// The law's parameters in its registry order, defaults filled in (validated
+/// settings: unknown names are a validation error).
+std::vector<double> resolve_law_parameters(const LawSettings& law);
 
 struct Scenario {
   std::string name;

@@ -9,6 +9,7 @@
 #include <string>
 #include <string_view>
 
+#include "flextune/law_registry.hpp"
 #include "flextune/scenario.hpp"
 
 namespace flextune::api {
@@ -35,11 +36,12 @@ inline constexpr std::array<EnumName<VelocityMeasurement>, 2> kVelocityMeasureme
     {"exact", VelocityMeasurement::exact},
     {"backward_difference", VelocityMeasurement::backward_difference},
 }};
-inline constexpr std::array<EnumName<LawKind>, 3> kLawKindNames{{
-    {"mbc", LawKind::mbc},
-    {"rigid", LawKind::rigid},
-    {"feedforward_pd", LawKind::feedforward_pd},
-}};
+/// From the law registry: a law registered there is parsed and written.
+inline constexpr auto kLawKindNames = [] {
+  std::array<EnumName<LawKind>, kLawRegistry.size()> table{};
+  for (std::size_t i = 0; i < kLawRegistry.size(); ++i) table[i] = {kLawRegistry[i].name, kLawRegistry[i].kind};
+  return table;
+}();
 inline constexpr std::array<EnumName<MbcDeflectionRate>, 3> kMbcDeflectionRateNames{{
     {"automatic", MbcDeflectionRate::automatic},
     {"implicit", MbcDeflectionRate::implicit},

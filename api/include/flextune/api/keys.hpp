@@ -31,10 +31,10 @@ inline constexpr std::array<std::string_view, 8> kMoveKeys{"space",        "star
 inline constexpr std::array<std::string_view, 3> kTimingKeys{"mode", "rate_Hz", "delay_samples"};
 inline constexpr std::array<std::string_view, 2> kMeasurementKeys{"encoder_resolution_rad", "velocity"};
 inline constexpr std::array<std::string_view, 4> kModelErrorKeys{"inertia", "stiffness", "damping", "friction"};
-inline constexpr std::array<std::string_view, 9> kLawKeys{"law",       "label",     "tr5_s",
-                                                           "gains",     "a11_kg_m2", "c11_N_m_s",
-                                                           "model_error_percent", "model_coupling_com_distance_m",
-                                                           "mbc_deflection_rate"};
+inline constexpr std::array<std::string_view, 10> kLawKeys{"law",       "label",     "tr5_s",
+                                                            "gains",     "a11_kg_m2", "c11_N_m_s",
+                                                            "model_error_percent", "model_coupling_com_distance_m",
+                                                            "mbc_deflection_rate", "parameters"};
 inline constexpr std::array<std::string_view, 2> kGainsKeys{"kp", "kd"};
 inline constexpr std::array<std::string_view, 7> kIntegratorKeys{"method",           "substeps_per_tick",
                                                                   "relative_tolerance", "absolute_tolerance",

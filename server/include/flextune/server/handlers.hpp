@@ -13,6 +13,7 @@ namespace flextune::server {
 
 Response handle_health(const Request& request, Context& context);
 Response handle_robot_list(const Request& request, Context& context);
+Response handle_law_list(const Request& request, Context& context);
 Response handle_robot(const Request& request, Context& context, const std::string& id);
 Response handle_simulation(const Request& request, Context& context, const RequestTarget& target,
                            const RunControl& control);

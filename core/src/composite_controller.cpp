@@ -1,0 +1,39 @@
+#include "flextune/composite_controller.hpp"
+
+#include <cmath>
+#include <utility>
+
+namespace flextune {
+
+CompositeController::CompositeController(ControllerModel model, Gains gains, QuinticMove move,
+                                         double deflection_damping_ratio)
+    : model_(std::move(model)),
+      gains_(std::move(gains)),
+      move_(std::move(move)),
+      deflection_damping_(deflection_damping_ratio * model_.damping) {}
+
+ControlOutput CompositeController::compute(const Measurement& m, std::span<const double> /*state*/) const {
+  const JointReference r = move_.at(m.t_s);
+  const Vec2& qe = m.link_q_rad;
+  const Vec2& dqe = m.link_dq_rad_per_s;
+  const Vec2 v = r.ddq_rad_per_s2 + gains_.kp.cwiseProduct(r.q_rad - qe) + gains_.kd.cwiseProduct(r.dq_rad_per_s - dqe);
+  ControlOutput out;
+  out.torque_N_m = mass_matrix(model_.inertia, qe(1)) * v + coriolis_torque(model_.inertia, qe(1), dqe) +
+                   friction_torque(model_.dry_friction, model_.viscous_friction, m.dq_rad_per_s,
+                                   model_.sign_velocity_scale) -
+                   deflection_damping_.cwiseProduct(m.dq_rad_per_s - dqe);
+  // The slow part reads the link only; the motor speed enters through the
+  // friction compensation and the fast term.
+  out.torque_speed_jacobian = friction_torque_velocity_jacobian(model_.dry_friction, model_.viscous_friction,
+                                                                m.dq_rad_per_s, model_.sign_velocity_scale) -
+                              Mat2(deflection_damping_.asDiagonal());
+  out.link_estimate_rad = qe;
+  out.ok = out.torque_N_m.allFinite();
+  return out;
+}
+
+std::unique_ptr<Controller> make_composite_law(const LawInputs& in) {
+  return std::make_unique<CompositeController>(in.model, in.gains, in.move, in.parameters[0]);
+}
+
+}  // namespace flextune

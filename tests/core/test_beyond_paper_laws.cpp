@@ -1,0 +1,236 @@
+// The law registry and the laws beyond the paper (issue 16): the registry's
+// consistency, every registered law on the paper's move with both timings,
+// and each new law against a known answer.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <set>
+#include <string>
+
+#include "flextune/errors.hpp"
+#include "flextune/gains.hpp"
+#include "flextune/law_registry.hpp"
+#include "flextune/scenario.hpp"
+#include "flextune/simulation.hpp"
+#include "paper_robot.hpp"
+
+namespace flextune {
+namespace {
+
+double max_tip_error(const LawResult& r) { return std::max(r.metrics.max_abs_ex_m, r.metrics.max_abs_ey_m); }
+
+QuinticMove paper_move() {
+  return QuinticMove(test::paper_start(), test::paper_goal(), {test::kVmax1, test::kVmax2},
+                     {test::kAmax1, test::kAmax2});
+}
+
+TEST(LawRegistry, NamesKindsAndParametersAreConsistent) {
+  std::set<std::string> names, labels;
+  for (size_t i = 0; i < kLawRegistry.size(); ++i) {
+    const LawDescriptor& law = kLawRegistry[i];
+    EXPECT_EQ(static_cast<size_t>(law.kind), i);
+    EXPECT_TRUE(names.insert(std::string(law.name)).second) << law.name;
+    EXPECT_TRUE(labels.insert(std::string(law.label)).second) << law.label;
+    EXPECT_EQ(find_law(law.name), &law);
+    EXPECT_EQ(std::string(law_name(law.kind)), law.name);
+    EXPECT_FALSE(law.summary.empty());
+    EXPECT_FALSE(law.source.empty());
+    std::set<std::string> parameters;
+    for (const auto& p : law.parameters) {
+      EXPECT_TRUE(parameters.insert(std::string(p.name)).second) << p.name;
+      EXPECT_LE(p.min, p.default_value) << p.name;
+      EXPECT_LE(p.default_value, p.max) << p.name;
+      EXPECT_FALSE(p.description.empty()) << p.name;
+    }
+  }
+  EXPECT_EQ(find_law("no_such_law"), nullptr);
+}
+
+/// Sampled control needs a plant each law's class is stable on (DESIGN.md
+/// 6.2): with Jm = 0 a law feeding the motor speed back with a gain above
+/// xi + Fv is unstable at any rate (rigid, feedforward + PD, torque
+/// feedback at their usual gains), and MBC's spring model assumes Jm = 0.
+/// A law added to the registry must say here where it runs.
+double sampled_motor_inertia_kg_m2(LawKind kind) {
+  switch (kind) {
+    case LawKind::mbc:
+    case LawKind::composite: return 0;
+    case LawKind::rigid:
+    case LawKind::feedforward_pd:
+    case LawKind::torque_feedback: return 0.05;
+  }
+  return -1;
+}
+
+TEST(LawRegistry, EveryLawSettlesOnThePaperMoveWithBothTimings) {
+  for (const auto& law : kLawRegistry) {
+    for (const TimingMode mode : {TimingMode::continuous, TimingMode::sampled}) {
+      // Computed-torque gains rigid control settles with on either plant.
+      Scenario s = test::paper_scenario(law.kind, law.gain_rule == GainRule::computed_torque ? 0.05 : 0.103);
+      s.plant.dry_friction = false;
+      s.timing.mode = mode;
+      if (mode == TimingMode::sampled) {
+        const double jm = sampled_motor_inertia_kg_m2(law.kind);
+        ASSERT_GE(jm, 0) << law.name << ": say in sampled_motor_inertia_kg_m2 where it runs sampled";
+        s.plant.motor_inertia_kg_m2 = Vec2::Constant(jm);
+      }
+      const LawResult r = simulate_law(s, 0, {false, {}});
+      ASSERT_EQ(r.status, RunStatus::ok) << law.name << " " << r.diverged_reason;
+      // Settled at the goal: the paper's 1 um band at the tip.
+      EXPECT_LT(r.metrics.final_tip_error_m, 1e-6) << law.name;
+      EXPECT_EQ(r.label, law.name);
+    }
+  }
+}
+
+TEST(LawRegistry, ParametersAreValidatedByName) {
+  Scenario s = test::paper_scenario(LawKind::composite, 0.0143);
+  s.laws[0].parameters["no_such_parameter"] = 1;
+  s.laws.push_back(s.laws[0]);
+  s.laws[1].parameters = {{"deflection_damping_ratio", -1}};
+  LawSettings mbc;
+  mbc.kind = LawKind::mbc;
+  mbc.tr5_s = 0.0143;
+  mbc.parameters["torque_gain"] = 2;
+  s.laws.push_back(mbc);
+  LawSettings noisy;
+  noisy.kind = LawKind::torque_feedback;
+  noisy.tr5_s = 0.103;
+  noisy.parameters["torque_noise_N_m"] = 0.1;
+  s.laws.push_back(noisy);
+  s.timing.mode = TimingMode::continuous;
+  try {
+    validate_scenario(s);
+    FAIL() << "accepted";
+  } catch (const ValidationError& e) {
+    std::map<std::string, std::string> by_field;
+    for (const auto& issue : e.issues()) by_field[issue.field] = issue.value + " " + issue.limit;
+    ASSERT_EQ(by_field.size(), 4u);
+    EXPECT_NE(by_field["laws[0].parameters.no_such_parameter"].find("it has: deflection_damping_ratio"),
+              std::string::npos);
+    EXPECT_NE(by_field["laws[1].parameters.deflection_damping_ratio"].find("-1"), std::string::npos);
+    EXPECT_NE(by_field["laws[2].parameters.torque_gain"].find("(it has none)"), std::string::npos);
+    EXPECT_NE(by_field["laws[3].parameters.torque_noise_N_m"].find("timing.mode = sampled"), std::string::npos);
+  }
+  s.timing.mode = TimingMode::sampled;
+  s.laws = {noisy};
+  EXPECT_NO_THROW(validate_scenario(s));
+  EXPECT_EQ(resolve_law_parameters(s.laws[0]), (std::vector<double>{2.0, 0.1, 1.0}));  // defaults filled in
+}
+
+TEST(CompositeLaw, IsComputedTorqueOnTheLinkPlusDeflectionRateDamping) {
+  const RobotModel robot(test::paper_robot_parameters());
+  const ControllerModel model = make_controller_model(robot, {});
+  const QuinticMove move = paper_move();
+  const Gains g = computed_torque_gains(0.05);
+  const double lambda = 3;
+  const auto law = make_controller(LawKind::composite, model, g, move, true, std::vector<double>{lambda});
+  Measurement m{0.3, {1.9, -1.3}, {1.2, 0.4}};
+  m.link_q_rad = {1.899, -1.302};
+  m.link_dq_rad_per_s = {1.1, 0.45};
+  const JointReference r = move.at(0.3);
+  const Vec2 v = r.ddq_rad_per_s2 + g.kp.cwiseProduct(r.q_rad - m.link_q_rad) +
+                 g.kd.cwiseProduct(r.dq_rad_per_s - m.link_dq_rad_per_s);
+  const Vec2 expected = mass_matrix(model.inertia, m.link_q_rad(1)) * v +
+                        coriolis_torque(model.inertia, m.link_q_rad(1), m.link_dq_rad_per_s) +
+                        model.dry_friction.cwiseProduct(Vec2(1, 1)) + model.viscous_friction.cwiseProduct(m.dq_rad_per_s) -
+                        lambda * model.damping.cwiseProduct(m.dq_rad_per_s - m.link_dq_rad_per_s);
+  const ControlOutput out = law->compute(m, {});
+  EXPECT_LT((out.torque_N_m - expected).norm(), 1e-9 * expected.norm());
+  // The torque/speed Jacobian the Jm = 0 loop uses: Fv^ - Kv, without the Fs^ jump.
+  const Mat2 expected_jacobian = Mat2(model.viscous_friction.asDiagonal()) - lambda * Mat2(model.damping.asDiagonal());
+  EXPECT_LT((out.torque_speed_jacobian - expected_jacobian).norm(), 1e-12);
+}
+
+TEST(CompositeLaw, WithoutTheFastTermTracksExactlyWhenTheMotorHasNoInertia) {
+  // With Jm = 0 the motor passes its torque (less friction) straight to the
+  // link, so computed torque on the measured link angles is an exact
+  // linearisation: the only error is the integrator's (as for exact MBC).
+  Scenario s = test::paper_scenario(LawKind::composite, 0.0143);
+  for (auto& j : s.robot.joints) j.dry_friction_N_m = 0;
+  s.timing.mode = TimingMode::continuous;
+  s.duration_s = 1.2;
+  s.integrator.relative_tolerance = 1e-10;
+  s.integrator.absolute_tolerance = 1e-12;
+  s.laws[0].parameters["deflection_damping_ratio"] = 0;
+  const LawResult exact = simulate_law(s, 0, {false, {}});
+  ASSERT_EQ(exact.status, RunStatus::ok) << exact.diverged_reason;
+  EXPECT_LT(max_tip_error(exact), 1e-8);
+  // The fast term then only perturbs the exact loop: the error grows with lambda.
+  s.laws[0].parameters["deflection_damping_ratio"] = 1;
+  const LawResult damped = simulate_law(s, 0, {false, {}});
+  ASSERT_EQ(damped.status, RunStatus::ok) << damped.diverged_reason;
+  EXPECT_GT(max_tip_error(damped), 100 * max_tip_error(exact));
+}
+
+TEST(TorqueFeedbackLaw, IsTheTorqueLoopAroundAMotorPd) {
+  const RobotModel robot(test::paper_robot_parameters());
+  const ControllerModel model = make_controller_model(robot, {});
+  const QuinticMove move = paper_move();
+  const Gains g{{4000, 900}, {180, 40}};
+  const double kt = 4;
+  const auto law = make_controller(LawKind::torque_feedback, model, g, move, true, std::vector<double>{kt, 0, 1});
+  Measurement m{0.3, {1.9, -1.3}, {1.2, 0.4}};
+  m.joint_torque_N_m = {35, -12};
+  const JointReference r = move.at(0.3);
+  const Vec2 tau_ff = mass_matrix(model.inertia, r.q_rad(1)) * r.ddq_rad_per_s2 +
+                      coriolis_torque(model.inertia, r.q_rad(1), r.dq_rad_per_s);
+  const Vec2 theta_d = r.q_rad + tau_ff.cwiseQuotient(model.stiffness);
+  const Vec2 u = tau_ff + g.kp.cwiseProduct(theta_d - m.q_rad) + g.kd.cwiseProduct(r.dq_rad_per_s - m.dq_rad_per_s);
+  const Vec2 sign_dqd{r.dq_rad_per_s(0) > 0 ? 1.0 : -1.0, r.dq_rad_per_s(1) > 0 ? 1.0 : -1.0};
+  const Vec2 expected = u + kt * (u - m.joint_torque_N_m) + model.dry_friction.cwiseProduct(sign_dqd) +
+                        model.viscous_friction.cwiseProduct(r.dq_rad_per_s);
+  const ControlOutput out = law->compute(m, {});
+  EXPECT_LT((out.torque_N_m - expected).norm(), 1e-9 * expected.norm());
+  EXPECT_LT((out.torque_speed_jacobian + (1 + kt) * Mat2(g.kd.asDiagonal())).norm(), 1e-12);
+}
+
+TEST(TorqueFeedbackLaw, SensorNoiseIsStandardNormalOverManySeeds) {
+  // 200 seeds x 500 ticks x 2 joints: mean 0 and variance 1 within a few
+  // standard errors, no correlation between the joints or between ticks.
+  const int seeds = 200, ticks = 500;
+  double sum = 0, sum2 = 0, cross = 0, lag = 0;
+  long n = 0;
+  for (int seed = 1; seed <= seeds; ++seed) {
+    double previous = 0;
+    for (int k = 0; k < ticks; ++k) {
+      const double t = k * 1e-4;
+      const double a = sensor_noise(static_cast<std::uint64_t>(seed), t, 0);
+      const double b = sensor_noise(static_cast<std::uint64_t>(seed), t, 1);
+      sum += a + b;
+      sum2 += a * a + b * b;
+      cross += a * b;
+      if (k > 0) lag += a * previous;
+      previous = a;
+      n += 2;
+    }
+  }
+  const double mean = sum / double(n), variance = sum2 / double(n) - mean * mean;
+  const double pairs = double(n) / 2;
+  EXPECT_LT(std::abs(mean), 4 / std::sqrt(double(n)));
+  EXPECT_LT(std::abs(variance - 1), 4 * std::sqrt(2.0 / double(n)));
+  EXPECT_LT(std::abs(cross / pairs), 4 / std::sqrt(pairs));
+  EXPECT_LT(std::abs(lag / (pairs - seeds)), 4 / std::sqrt(pairs - seeds));
+  EXPECT_EQ(sensor_noise(7, 0.25, 1), sensor_noise(7, 0.25, 1));  // a pure function of its arguments
+}
+
+TEST(TorqueFeedbackLaw, TheSameSeedGivesTheSameRun) {
+  Scenario s = test::paper_scenario(LawKind::torque_feedback, 0.103);
+  s.duration_s = 1.0;
+  s.plant.motor_inertia_kg_m2 = Vec2::Constant(0.05);  // see sampled_motor_inertia_kg_m2
+  s.laws[0].parameters = {{"torque_noise_N_m", 0.5}, {"noise_seed", 11}};
+  s.laws.push_back(s.laws[0]);
+  s.laws.push_back(s.laws[0]);
+  s.laws[2].parameters["noise_seed"] = 12;
+  s.laws.push_back(s.laws[0]);
+  s.laws[3].parameters = {};
+  const SimulationResult r = simulate(s, {false, {}});
+  for (const auto& law : r.laws) ASSERT_EQ(law.status, RunStatus::ok) << law.diverged_reason;
+  EXPECT_EQ(r.laws[0].metrics.max_abs_ex_m, r.laws[1].metrics.max_abs_ex_m);
+  EXPECT_EQ(r.laws[0].metrics.final_tip_error_m, r.laws[1].metrics.final_tip_error_m);
+  EXPECT_NE(r.laws[0].metrics.final_tip_error_m, r.laws[2].metrics.final_tip_error_m);
+  EXPECT_NE(r.laws[0].metrics.final_tip_error_m, r.laws[3].metrics.final_tip_error_m);  // the noise shows
+}
+
+}  // namespace
+}  // namespace flextune
