@@ -11,6 +11,7 @@
 #include "flextune/api/robot_directory.hpp"
 #include "flextune/api/scenario_file.hpp"
 #include "flextune/errors.hpp"
+#include "flextune/law_registry.hpp"
 #include "flextune/simulation.hpp"
 #include "law_selection.hpp"
 #include "preset_paths.hpp"
@@ -76,7 +77,7 @@ Command add_simulate_command(CLI::App& app) {
   CLI::App* sub = app.add_subcommand("simulate", "Run the laws of a scenario and print the Table 4 columns");
   sub->add_option("scenario", options->scenario_path, "Scenario JSON file (see docs/scenario-format.md)")
       ->required();
-  sub->add_option("--law", options->law, "Run only the law with this label or law name (mbc, rigid, feedforward_pd)");
+  sub->add_option("--law", options->law, "Run only the law with this label or law name (" + law_name_list() + ")");
   sub->add_option("--csv", options->csv_path, "Write the time series of every law to this CSV file");
   sub->add_flag("--json", options->json, "Print the metrics as JSON instead of a table");
   sub->add_option("--robots", options->robots_dir, "Folder of robot files <id>.json (default: presets/robots)");

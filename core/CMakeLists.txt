@@ -18,6 +18,7 @@ add_library(flextune_core
   src/identification/measurement_generator.cpp
   src/identification/modal_identification.cpp
   src/identification/plane_fit.cpp
+  src/input_shaper.cpp
   src/kinematics.cpp
   src/law_registry.cpp
   src/linearization.cpp

@@ -29,6 +29,12 @@ const LawDescriptor* find_law(std::string_view name) {
   return nullptr;
 }
 
+std::string law_name_list() {
+  std::string names;
+  for (const auto& law : kLawRegistry) names += (names.empty() ? "" : ", ") + std::string(law.name);
+  return names;
+}
+
 const char* law_name(LawKind kind) { return law_descriptor(kind).name.data(); }
 
 std::unique_ptr<Controller> make_controller(LawKind kind, const ControllerModel& model, const Gains& gains,

@@ -39,6 +39,8 @@ PreparedLaw prepare_law(const Scenario& s, size_t law_index) {
   const ModelErrorPercent error = resolve_model_error(s, law);
   ControllerModel model = law_model(s, robot, plant, law, error);
   const Gains gains = resolve_gains(law, model, move, "laws[" + std::to_string(law_index) + "]");
+  // The gain rule sees the move as given; the law follows it shaped.
+  if (law.input_shaper.kind != ShaperKind::none) move = move.shaped(shaper_for_law(law.input_shaper, model, move.start()));
   const bool implicit = uses_implicit_deflection_rate(s, law);
   std::vector<double> parameters = resolve_law_parameters(law);
   auto controller = make_controller(law.kind, model, gains, move, implicit, parameters);

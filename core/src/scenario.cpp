@@ -120,6 +120,8 @@ void validate_scenario(const Scenario& s) {
     }
     issues.check_range(p + ".model_coupling_com_distance_m", law.model_coupling_com_distance_m, 0.0, 10.0);
     check_law_parameters(issues, p, law, s.timing.mode);
+    issues.check_range(p + ".input_shaper.vibration_tolerance", law.input_shaper.vibration_tolerance, 0.0, 0.2, false,
+                       true);
   }
   issues.check_range("precision_band_m", s.precision_band_m, 0.0, 1.0, false, true);
   issues.check_range("output_period_s", s.output_period_s, L::kMinOutputPeriod_s, 1.0);

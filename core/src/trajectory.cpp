@@ -1,6 +1,8 @@
 #include "flextune/trajectory.hpp"
 
+#include <algorithm>
 #include <cmath>
+#include <utility>
 #include <string>
 
 #include "flextune/errors.hpp"
@@ -39,7 +41,28 @@ QuinticMove::QuinticMove(const Vec2& start, const Vec2& goal, const Vec2& vmax, 
   }
 }
 
+QuinticMove QuinticMove::shaped(std::vector<ShaperImpulse> impulses) const {
+  QuinticMove m = *this;
+  m.impulses_ = std::move(impulses);
+  m.shaper_delay_s_ = 0;
+  for (const auto& i : m.impulses_) m.shaper_delay_s_ = std::max(m.shaper_delay_s_, i.delay_s);
+  return m;
+}
+
 JointReference QuinticMove::at(double t) const {
+  if (impulses_.empty()) return unshaped_at(t);
+  JointReference r;
+  r.q_rad.setZero();
+  for (const auto& i : impulses_) {
+    const JointReference part = unshaped_at(t - i.delay_s);
+    r.q_rad += i.amplitude * part.q_rad;
+    r.dq_rad_per_s += i.amplitude * part.dq_rad_per_s;
+    r.ddq_rad_per_s2 += i.amplitude * part.ddq_rad_per_s2;
+  }
+  return r;
+}
+
+JointReference QuinticMove::unshaped_at(double t) const {
   JointReference r;
   if (duration_s_ <= 0) {  // a move of zero length
     r.q_rad = goal_;

@@ -4,11 +4,14 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <iostream>
 #include <set>
 #include <string>
 
 #include "flextune/errors.hpp"
 #include "flextune/gains.hpp"
+#include "flextune/input_shaper.hpp"
+#include "flextune/modal.hpp"
 #include "flextune/law_registry.hpp"
 #include "flextune/scenario.hpp"
 #include "flextune/simulation.hpp"
@@ -230,6 +233,120 @@ TEST(TorqueFeedbackLaw, TheSameSeedGivesTheSameRun) {
   EXPECT_EQ(r.laws[0].metrics.final_tip_error_m, r.laws[1].metrics.final_tip_error_m);
   EXPECT_NE(r.laws[0].metrics.final_tip_error_m, r.laws[2].metrics.final_tip_error_m);
   EXPECT_NE(r.laws[0].metrics.final_tip_error_m, r.laws[3].metrics.final_tip_error_m);  // the noise shows
+}
+
+// ---- input shaping ----
+
+TEST(InputShaper, ZvAndZvdImpulsesForAGivenFrequencyAndDamping) {
+  // Singer and Seering: w = 2 pi 20 rad/s, zeta = 0.1 -> K = exp(-0.1 pi / sqrt(0.99)) = 0.72925,
+  // damped period 2 pi / (w sqrt(1 - zeta^2)) = 0.050252 s.
+  const ShaperMode mode{2 * kPi * 20, 0.1};
+  const double k = std::exp(-0.1 * kPi / std::sqrt(0.99)), td = 1 / (20 * std::sqrt(0.99));
+  EXPECT_NEAR(k, 0.72925, 5e-6);
+  const auto zv = design_shaper(ShaperKind::zv, mode);
+  ASSERT_EQ(zv.size(), 2u);
+  EXPECT_NEAR(zv[0].amplitude, 1 / (1 + k), 1e-15);
+  EXPECT_NEAR(zv[1].amplitude, k / (1 + k), 1e-15);
+  EXPECT_NEAR(zv[1].delay_s, td / 2, 1e-15);
+  const auto zvd = design_shaper(ShaperKind::zvd, mode);
+  ASSERT_EQ(zvd.size(), 3u);
+  EXPECT_NEAR(zvd[1].amplitude, 2 * k / ((1 + k) * (1 + k)), 1e-15);
+  EXPECT_NEAR(zvd[2].delay_s, td, 1e-15);
+  // Zero residual vibration at the design frequency; ZVD also flat there.
+  EXPECT_LT(residual_vibration(zv, mode), 1e-12);
+  EXPECT_LT(residual_vibration(zvd, mode), 1e-12);
+  const auto at = [&](const std::vector<ShaperImpulse>& s, double ratio) {
+    return residual_vibration(s, {mode.frequency_rad_per_s * ratio, mode.damping_ratio});
+  };
+  const double slope_zvd = (at(zvd, 1.001) - at(zvd, 0.999)) / 0.002;
+  EXPECT_LT(std::abs(slope_zvd), 1e-3);
+  // Robustness: at a 20 % frequency error ZVD leaves less vibration than ZV.
+  EXPECT_LT(at(zvd, 1.2), at(zv, 1.2));
+  EXPECT_LT(at(zvd, 0.8), at(zv, 0.8));
+  EXPECT_NEAR(residual_vibration({}, mode), 1.0, 0);  // an unshaped step: all the vibration
+}
+
+TEST(InputShaper, ExtraInsensitiveMeetsItsToleranceOverItsRange) {
+  // EI: vibration about V at the design frequency and below V over a band
+  // wider than ZVD's, for damping ratios up to those of this robot's model (0.06, 0.18 at q2 = 0).
+  for (const double zeta : {0.0, 0.02, 0.1, 0.2}) {
+    for (const double v : {0.02, 0.05, 0.1}) {
+      const ShaperMode mode{2 * kPi * 30, zeta};
+      const auto ei = design_shaper(ShaperKind::ei, mode, v);
+      double sum = 0;
+      for (const auto& i : ei) sum += i.amplitude;
+      EXPECT_NEAR(sum, 1.0, 1e-12);
+      EXPECT_NEAR(residual_vibration(ei, mode), v, 0.01) << zeta << " " << v;
+      for (const double ratio : {0.9, 0.95, 1.05, 1.1}) {
+        EXPECT_LE(residual_vibration(ei, {mode.frequency_rad_per_s * ratio, zeta}), v + 0.01) << ratio;
+      }
+    }
+  }
+}
+
+TEST(InputShaper, TwoModesConvolveAndTheReferenceSumsShiftedMoves) {
+  const auto a = design_shaper(ShaperKind::zv, {2 * kPi * 20, 0.05});
+  const auto b = design_shaper(ShaperKind::zv, {2 * kPi * 80, 0.02});
+  const auto both = convolve(a, b);
+  ASSERT_EQ(both.size(), 4u);
+  EXPECT_NEAR(shaper_delay_s(both), a[1].delay_s + b[1].delay_s, 1e-15);
+  EXPECT_LT(residual_vibration(both, {2 * kPi * 20, 0.05}), 1e-12);
+  EXPECT_LT(residual_vibration(both, {2 * kPi * 80, 0.02}), 1e-12);
+  const QuinticMove move = paper_move();
+  const QuinticMove shaped = move.shaped(both);
+  EXPECT_NEAR(shaped.end_time_s(), move.end_time_s() + shaper_delay_s(both), 1e-15);
+  for (const double t : {0.0, 0.1, 0.4, 0.83, 2.0}) {
+    Vec2 q = Vec2::Zero();
+    for (const auto& i : both) q += i.amplitude * move.at(t - i.delay_s).q_rad;
+    EXPECT_LT((shaped.at(t).q_rad - q).norm(), 1e-14) << t;
+  }
+  EXPECT_LT((shaped.at(shaped.end_time_s()).q_rad - move.goal()).norm(), 1e-14);
+}
+
+TEST(InputShaper, ModelModesAreThoseOfEquation4WithModalDamping) {
+  // The robot file's measured modes at q2 = 0: 20.33 and 81.96 Hz, damping
+  // ratios 0.0951 and 0.0218 (paper Table 1); the identified model gives
+  // 20.66 and 91.1 Hz (test_modal.cpp), so the same frequencies here.
+  const RobotModel robot(test::paper_robot_parameters());
+  const ControllerModel model = make_controller_model(robot, {});
+  const auto modes = model_modes(model, {0, 0});
+  const ModalResult modal = natural_frequencies(model.inertia, model.stiffness, 0);
+  EXPECT_NEAR(modes[0].frequency_rad_per_s / (2 * kPi), modal.frequencies_Hz[0], 1e-12);
+  EXPECT_NEAR(modes[1].frequency_rad_per_s / (2 * kPi), modal.frequencies_Hz[1], 1e-12);
+  EXPECT_NEAR(modes[0].frequency_rad_per_s / (2 * kPi), 20.33, 0.02 * 20.33);
+  std::cout << "model damping ratios at q2 = 0: " << modes[0].damping_ratio << ", " << modes[1].damping_ratio << "\n";
+  for (const auto& m : modes) {
+    EXPECT_GT(m.damping_ratio, 0.005);
+    EXPECT_LT(m.damping_ratio, 0.2);
+  }
+}
+
+TEST(InputShaper, ShapingAFastMoveCutsTheDeflection) {
+  // On a 0.106 s move (limits 20 rad/s, 400 rad/s^2) feedforward + PD at the
+  // paper's gains excites the 20 Hz mode; shaping the reference on the
+  // model's modes lowers the peak deflection, ZVD more than ZV. (On the
+  // paper's own 0.82 s move the quintic excites the modes little and the
+  // shapers change the errors by under 1 %: docs/model.md section 4.)
+  Scenario s = test::paper_scenario(LawKind::feedforward_pd, 0.103);
+  s.plant.dry_friction = false;
+  s.timing.mode = TimingMode::continuous;
+  s.move.max_velocity_rad_per_s = {20, 20};
+  s.move.max_acceleration_rad_per_s2 = {400, 400};
+  s.laws.push_back(s.laws[0]);
+  s.laws.push_back(s.laws[0]);
+  s.laws[1].label = "zv";
+  s.laws[1].input_shaper.kind = ShaperKind::zv;
+  s.laws[2].label = "zvd";
+  s.laws[2].input_shaper.kind = ShaperKind::zvd;
+  const SimulationResult r = simulate(s, {false, {}});
+  for (const auto& law : r.laws) ASSERT_EQ(law.status, RunStatus::ok) << law.label << " " << law.diverged_reason;
+  const auto peak = [&](size_t i) { return r.laws[i].metrics.peak_deflection_rad.maxCoeff(); };
+  std::cout << "peak deflection (mrad): unshaped " << 1e3 * peak(0) << ", zv " << 1e3 * peak(1) << ", zvd "
+            << 1e3 * peak(2) << "\n";
+  EXPECT_LT(peak(1), 0.9 * peak(0));
+  EXPECT_LT(peak(2), 0.75 * peak(0));
+  EXPECT_LT(peak(2), peak(1));
+  for (const auto& law : r.laws) EXPECT_LT(law.metrics.final_tip_error_m, 1e-6) << law.label;
 }
 
 }  // namespace

@@ -56,5 +56,7 @@ inline constexpr std::array<LawDescriptor, 5> kLawRegistry{{
 const LawDescriptor& law_descriptor(LawKind kind);
 /// nullptr when no law has this JSON name.
 const LawDescriptor* find_law(std::string_view name);
+/// "mbc, rigid, ...": every law's JSON name, for help texts and messages.
+std::string law_name_list();
 
 }  // namespace flextune

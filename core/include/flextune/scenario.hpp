@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "flextune/controller.hpp"
+#include "flextune/input_shaper.hpp"
 #include "flextune/kinematics.hpp"
 #include "flextune/plant.hpp"
 #include "flextune/robot.hpp"
@@ -88,6 +89,8 @@ struct LawSettings {
   /// > 0: the controller's model uses this Lc in the coupling terms (m).
   double model_coupling_com_distance_m = 0;
   MbcDeflectionRate mbc_deflection_rate = MbcDeflectionRate::automatic;  ///< MBC only
+  /// Input shaping of the law's reference (input_shaper.hpp); none by default.
+  InputShaperSettings input_shaper;
   /// The law's own parameters by name (law_registry.hpp); absent ones take their defaults.
   std::map<std::string, double, std::less<>> parameters;
 };

@@ -4,6 +4,8 @@
 // so that the slowest joint just reaches its velocity or acceleration limit.
 #pragma once
 
+#include <vector>
+
 #include "flextune/types.hpp"
 
 namespace flextune {
@@ -15,6 +17,13 @@ struct JointReference {
   Vec2 ddq_rad_per_s2 = Vec2::Zero();
 };
 
+/// One impulse of an input shaper (input_shaper.hpp): the reference is
+/// sum amplitude * move(t - delay_s).
+struct ShaperImpulse {
+  double amplitude = 1;
+  double delay_s = 0;  ///< (s)
+};
+
 class QuinticMove {
  public:
   /// Throws ValidationError when a limit is not positive or the duration is
@@ -23,10 +32,16 @@ class QuinticMove {
   QuinticMove(const Vec2& start_rad, const Vec2& goal_rad, const Vec2& max_velocity_rad_per_s,
               const Vec2& max_acceleration_rad_per_s2, double start_time_s = 0.0, double duration_s = 0.0);
 
+  /// The reference at t: the move, or with shaping the sum of its shifted copies.
   [[nodiscard]] JointReference at(double t_s) const;
   [[nodiscard]] double duration_s() const { return duration_s_; }
   [[nodiscard]] double start_time_s() const { return start_time_s_; }
-  [[nodiscard]] double end_time_s() const { return start_time_s_ + duration_s_; }
+  /// When the reference reaches the goal: the move's end plus the shaper's delay (s).
+  [[nodiscard]] double end_time_s() const { return start_time_s_ + duration_s_ + shaper_delay_s_; }
+
+  /// This move with its reference shaped by `impulses` (amplitudes summing to 1).
+  [[nodiscard]] QuinticMove shaped(std::vector<ShaperImpulse> impulses) const;
+  [[nodiscard]] const std::vector<ShaperImpulse>& shaper() const { return impulses_; }
   [[nodiscard]] const Vec2& start() const { return start_; }
   [[nodiscard]] const Vec2& goal() const { return goal_; }
 
@@ -39,6 +54,10 @@ class QuinticMove {
   Vec2 goal_;
   double start_time_s_;
   double duration_s_;
+  std::vector<ShaperImpulse> impulses_;  ///< empty: unshaped
+  double shaper_delay_s_ = 0;
+
+  [[nodiscard]] JointReference unshaped_at(double t_s) const;
 };
 
 }  // namespace flextune

@@ -48,6 +48,17 @@ inline constexpr std::array<EnumName<MbcDeflectionRate>, 3> kMbcDeflectionRateNa
     {"previous_torque", MbcDeflectionRate::previous_torque},
 }};
 
+inline constexpr std::array<EnumName<ShaperKind>, 4> kShaperKindNames{{
+    {"none", ShaperKind::none},
+    {"zv", ShaperKind::zv},
+    {"zvd", ShaperKind::zvd},
+    {"ei", ShaperKind::ei},
+}};
+inline constexpr std::array<EnumName<ShaperModes>, 2> kShaperModesNames{{
+    {"both", ShaperModes::both},
+    {"first", ShaperModes::first},
+}};
+
 inline constexpr std::array<EnumName<IntegrationMethod>, 3> kIntegrationMethodNames{{
     {"automatic", IntegrationMethod::automatic},
     {"cvode", IntegrationMethod::cvode},

@@ -1,0 +1,96 @@
+#include "flextune/input_shaper.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include "flextune/modal.hpp"
+
+namespace flextune {
+namespace {
+
+/// exp(-zeta pi / sqrt(1 - zeta^2)): the decay over half a damped period.
+double half_period_decay(double zeta) { return std::exp(-zeta * kPi / std::sqrt(1 - zeta * zeta)); }
+
+double damped_period_s(const ShaperMode& m) {
+  return 2 * kPi / (m.frequency_rad_per_s * std::sqrt(1 - m.damping_ratio * m.damping_ratio));
+}
+
+}  // namespace
+
+std::vector<ShaperImpulse> design_shaper(ShaperKind kind, const ShaperMode& mode, double v) {
+  const double zeta = std::clamp(mode.damping_ratio, 0.0, 0.9);  // underdamped: the shapers' premise
+  const double td = damped_period_s({mode.frequency_rad_per_s, zeta});
+  const double k = half_period_decay(zeta);
+  switch (kind) {
+    case ShaperKind::none: return {};
+    case ShaperKind::zv: return {{1 / (1 + k), 0}, {k / (1 + k), td / 2}};
+    case ShaperKind::zvd: {
+      const double d = (1 + k) * (1 + k);
+      return {{1 / d, 0}, {2 * k / d, td / 2}, {k * k / d, td}};
+    }
+    case ShaperKind::ei: {
+      // Singhose, Seering and Singer (1994), fits in V and zeta.
+      const double z2 = zeta * zeta, z3 = z2 * zeta;
+      const double a1 = 0.24968 + 0.24961 * v + 0.80008 * zeta + 1.23328 * v * zeta + 0.49599 * z2 + 3.17316 * v * z2;
+      const double a3 = 0.25149 + 0.21474 * v - 0.83249 * zeta + 1.41498 * v * zeta + 0.85181 * z2 - 4.90094 * v * z2;
+      const double t2 = (0.49990 + 0.46159 * v * zeta + 4.26169 * v * z2 + 1.75601 * v * z3 + 8.57843 * v * v * zeta -
+                         108.644 * v * v * z2 + 336.989 * v * v * z3) *
+                        td;
+      return {{a1, 0}, {1 - a1 - a3, t2}, {a3, td}};
+    }
+  }
+  return {};
+}
+
+std::vector<ShaperImpulse> convolve(const std::vector<ShaperImpulse>& a, const std::vector<ShaperImpulse>& b) {
+  std::vector<ShaperImpulse> out;
+  for (const auto& x : a) {
+    for (const auto& y : b) out.push_back({x.amplitude * y.amplitude, x.delay_s + y.delay_s});
+  }
+  std::sort(out.begin(), out.end(), [](const auto& l, const auto& r) { return l.delay_s < r.delay_s; });
+  return out;
+}
+
+std::array<ShaperMode, 2> model_modes(const ControllerModel& model, const Vec2& pose) {
+  const ModalResult modal = natural_frequencies(model.inertia, model.stiffness, pose(1));
+  const Mat2 a = mass_matrix(model.inertia, pose(1));
+  std::array<ShaperMode, 2> modes{};
+  for (size_t i = 0; i < 2; ++i) {
+    const Vec2& phi = modal.mode_shapes[i];
+    const double w = 2 * kPi * modal.frequencies_Hz[i];
+    modes[i].frequency_rad_per_s = w;
+    modes[i].damping_ratio = phi.dot(model.damping.cwiseProduct(phi)) / (2 * w * phi.dot(a * phi));
+  }
+  return modes;
+}
+
+std::vector<ShaperImpulse> shaper_for_law(const InputShaperSettings& s, const ControllerModel& model,
+                                          const Vec2& start_pose) {
+  if (s.kind == ShaperKind::none) return {};
+  const auto modes = model_modes(model, start_pose);
+  std::vector<ShaperImpulse> impulses = design_shaper(s.kind, modes[0], s.vibration_tolerance);
+  if (s.modes == ShaperModes::both) impulses = convolve(impulses, design_shaper(s.kind, modes[1], s.vibration_tolerance));
+  return impulses;
+}
+
+double residual_vibration(const std::vector<ShaperImpulse>& impulses, const ShaperMode& m) {
+  if (impulses.empty()) return 1;
+  const double zeta = m.damping_ratio, w = m.frequency_rad_per_s, wd = w * std::sqrt(1 - zeta * zeta);
+  const double t_last = shaper_delay_s(impulses);
+  double c = 0, s = 0;
+  for (const auto& i : impulses) {
+    // Each impulse's vibration, decayed to the last impulse (the common reference time).
+    const double weight = i.amplitude * std::exp(-zeta * w * (t_last - i.delay_s));
+    c += weight * std::cos(wd * i.delay_s);
+    s += weight * std::sin(wd * i.delay_s);
+  }
+  return std::hypot(c, s);
+}
+
+double shaper_delay_s(const std::vector<ShaperImpulse>& impulses) {
+  double t = 0;
+  for (const auto& i : impulses) t = std::max(t, i.delay_s);
+  return t;
+}
+
+}  // namespace flextune
