@@ -20,7 +20,8 @@ import { modelling_line } from "./js/modelling_line.js";
 import { ModalView } from "./js/modal_view.js";
 import { PresetPicker } from "./js/presets.js";
 import { PreviewRunner, simulate_laws_in_parallel } from "./js/preview.js";
-import { get_preset, post_comparison, post_simulation } from "./js/rest_api.js";
+import { preview_columns, shown_charts } from "./js/preview_columns.js";
+import { drop_early_replies, early_replies_used, get_preset, post_comparison, post_simulation } from "./js/rest_api.js";
 import { RunData, pose_at, run_from_result } from "./js/run_data.js";
 import { ScenarioState } from "./js/scenario_state.js";
 import { SensitivityView } from "./js/sensitivity_view.js";
@@ -201,10 +202,7 @@ function on_settings_changed(phase, key) {
  * export asks the server again for every column of the same samples.
  */
 function drawn_columns() {
-  const columns = new Set(kChartKinds.filter((k) => charts.shown().includes(k.id)).map((k) => k.quantity));
-  // The top views' poses (and the tip path's points) at the cursor.
-  for (const c of ["qd1_rad", "qd2_rad", "qe1_rad", "qe2_rad", "qe_est1_rad", "qe_est2_rad", "x_m", "y_m", "xd_m", "yd_m"]) columns.add(c);
-  return [...columns];
+  return preview_columns(charts.shown());
 }
 
 function save_settings(scenario = page.state.scenario()) {
@@ -239,7 +237,7 @@ function restore_view() {
     const view = JSON.parse(localStorage.getItem(kViewKey) ?? "null");
     if (!view) return;
     if (Array.isArray(view.hidden)) page.hidden = new Set(view.hidden.filter((k) => typeof k === "string"));
-    if (Array.isArray(view.charts)) charts.set_shown(view.charts.filter((id) => kChartKinds.some((k) => k.id === id)));
+    if (Array.isArray(view.charts)) charts.set_shown(shown_charts(view));
     if (typeof view.log === "boolean") {
       $("log-scale").checked = view.log;
       charts.set_log(view.log);
@@ -317,7 +315,11 @@ function load_map_cell(pick) {
 
 function on_preview_result(result, info) {
   if (page.mode !== "preview") return;
-  if (performance.getEntriesByName("flextune-first-result").length === 0) performance.mark("flextune-first-result");
+  if (performance.getEntriesByName("flextune-first-result").length === 0) {
+    performance.mark("flextune-first-result");
+    // The first screen's requests are out: what index.html sent early and the page did not ask for is not needed.
+    drop_early_replies();
+  }
   show_errors(null);
   const t0 = performance.now();
   const run = run_from_result(result);
@@ -687,6 +689,7 @@ window.flextune = {
     return law ? { t: [...law.t], ...Object.fromEntries(names.map((n) => [n, [...(law.columns.get(n) ?? [])]])) } : null;
   },
   draws: () => charts.draws_,
+  early_replies_used: () => early_replies_used(),
   x_range: () => charts.x_range(),
   analysis: () => {
     const views = page.analysis?.views;

@@ -11,8 +11,43 @@ export class ApiError extends Error {
   }
 }
 
+let early_used = 0;  // requests answered by index.html's early replies
+
+/**
+ * fetch, or the reply to the same request that index.html's first script
+ * sent before the modules loaded (window.__flextune_early: {replies: Map of
+ * "METHOD URL\nbody" -> Promise<Response>, ready: Promise, resolved once
+ * every early request is out}). Only a byte-identical request (method, URL,
+ * body) takes one, and only once: what the server sent is what the page
+ * asked for. An early request that failed is sent again.
+ */
+async function fetch_or_early(url, options) {
+  const early = globalThis.__flextune_early;
+  if (early) {
+    await early.ready;
+    const key = `${options.method ?? "GET"} ${url}\n${options.body ?? ""}`;
+    const reply = early.replies.get(key);
+    if (reply) {
+      early.replies.delete(key);
+      early_used += 1;
+      return reply.catch(() => fetch(url, options));
+    }
+  }
+  return fetch(url, options);
+}
+
+/** Forgets the early replies not taken (the first screen asked for something else). */
+export function drop_early_replies() {
+  globalThis.__flextune_early?.replies.clear();
+}
+
+/** How many requests the early replies answered (the tests read it). */
+export function early_replies_used() {
+  return early_used;
+}
+
 async function request(path, options = {}) {
-  const response = await fetch(`${kApi}${path}`, options);
+  const response = await fetch_or_early(`${kApi}${path}`, options);
   if (!response.ok && response.status !== 304) {
     let problem = {};
     try {
