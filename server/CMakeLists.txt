@@ -42,6 +42,7 @@ add_library(flextune_server STATIC
   src/series_decimation.cpp
   src/simulation_handler.cpp
   src/static_files.cpp
+  src/versioned_page.cpp
   src/transfer_coding.cpp
 )
 target_include_directories(flextune_server PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)

@@ -15,10 +15,12 @@ std::uint64_t fnv1a_64(std::string_view bytes) {
   return hash;
 }
 
-std::string content_etag(std::string_view bytes) {
-  char text[24];
-  std::snprintf(text, sizeof text, "\"%016llx\"", static_cast<unsigned long long>(fnv1a_64(bytes)));
+std::string content_version(std::string_view bytes) {
+  char text[20];
+  std::snprintf(text, sizeof text, "%016llx", static_cast<unsigned long long>(fnv1a_64(bytes)));
   return text;
 }
+
+std::string content_etag(std::string_view bytes) { return "\"" + content_version(bytes) + "\""; }
 
 }  // namespace flextune::server

@@ -153,7 +153,9 @@ Response handle_request(const Request& request, Context& context, const RunContr
       }
       return response;
     }
-    return serve_static_file(request, target->path, context.settings.web_dir);
+    const auto version = target->query.find("v");
+    return serve_static_file(request, target->path, context.settings.web_dir,
+                             version == target->query.end() ? std::string_view() : version->second);
   } catch (const HttpError& e) {
     return problem_for(request, e);
   } catch (const ValidationError& e) {

@@ -8,12 +8,27 @@
 #include "flextune/server/mime_types.hpp"
 #include "flextune/server/preconditions.hpp"
 #include "flextune/server/problem.hpp"
+#include "flextune/server/versioned_page.hpp"
 
 namespace flextune::server {
 namespace {
 
 /// Static files are small; refuse to load anything bigger into memory (bytes).
 constexpr std::uintmax_t kMaxStaticFileBytes = 16u << 20;
+
+/// A URL whose version is its content's never changes: a year (the most
+/// RFC 9111 advises) without revalidation, not even on reload.
+constexpr const char* kImmutable = "public, max-age=31536000, immutable";
+/// Anything else is revalidated on every use: the files change while
+/// developing, and a 304 is cheap.
+constexpr const char* kRevalidate = "no-cache";
+
+bool is_html(const std::filesystem::path& file) {
+  return mime_type_for(file.filename().string()).starts_with("text/html");
+}
+
+/// The URL path of the folder of a page ("/a/b.html" -> "/a/", "/" -> "/").
+std::string url_folder(const std::string& decoded_path) { return decoded_path.substr(0, decoded_path.rfind('/') + 1); }
 
 bool has_unsafe_parts(const std::string& path) {
   if (path.empty() || path.front() != '/') return true;
@@ -54,7 +69,7 @@ std::filesystem::path resolve_static_path(const std::string& decoded_path, const
 }
 
 Response serve_static_file(const Request& request, const std::string& decoded_path,
-                           const std::filesystem::path& web_root) {
+                           const std::filesystem::path& web_root, std::string_view asked_version) {
   if (request.method() != http::verb::get && request.method() != http::verb::head) throw method_not_allowed("GET, HEAD");
   const std::filesystem::path file = resolve_static_path(decoded_path, web_root);
   std::error_code ec;
@@ -67,11 +82,14 @@ Response serve_static_file(const Request& request, const std::string& decoded_pa
   content << in.rdbuf();
   if (!in) throw HttpError(http::status::not_found, "cannot read " + decoded_path);
 
+  // A page names its scripts and styles by version, and is itself never cached unrevalidated.
+  std::string body = is_html(file) ? versioned_page(content.view(), web_root, url_folder(decoded_path)) : std::move(content).str();
+
   Response response(http::status::ok, request.version());
-  const std::string etag = content_etag(content.view());
+  const std::string etag = content_etag(body);
   response.set(http::field::etag, etag);
-  // Revalidate on every use: the files change while developing, and a 304 is cheap.
-  response.set(http::field::cache_control, "no-cache");
+  const bool current_version = !asked_version.empty() && !is_html(file) && asked_version == content_version(body);
+  response.set(http::field::cache_control, current_version ? kImmutable : kRevalidate);
   response.set("X-Content-Type-Options", "nosniff");
   if (const auto it = request.find(http::field::if_none_match);
       it != request.end() && etag_list_matches(to_std(it->value()), etag)) {
@@ -79,7 +97,7 @@ Response serve_static_file(const Request& request, const std::string& decoded_pa
     return response;
   }
   response.set(http::field::content_type, std::string(mime_type_for(file.filename().string())));
-  response.body() = std::move(content).str();
+  response.body() = std::move(body);
   response.prepare_payload();
   return response;
 }

@@ -8,7 +8,7 @@ add_test(NAME web.unit COMMAND ${FLEXTUNE_NODE} --test ${CMAKE_CURRENT_SOURCE_DI
 set_tests_properties(web.unit PROPERTIES TIMEOUT 60)
 
 # One test per case, each under 60 s; screenshots go to the build folder.
-set(flextune_web_cases first_screen samples_every tuning_preview charts_measure exports preset_roundtrip reconnect
+set(flextune_web_cases first_screen samples_every tuning_preview charts_measure exports preset_roundtrip reconnect load_requests
     analysis_views linear_analysis)
 foreach(web_case IN LISTS flextune_web_cases)
   add_test(NAME web.e2e_${web_case}
