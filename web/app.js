@@ -315,10 +315,12 @@ function load_map_cell(pick) {
 
 function on_preview_result(result, info) {
   if (page.mode !== "preview") return;
+  let request_ms = info.ms;
   if (performance.getEntriesByName("flextune-first-result").length === 0) {
     performance.mark("flextune-first-result");
     // The first screen's requests are out: what index.html sent early and the page did not ask for is not needed.
     drop_early_replies();
+    request_ms = first_preview_request_ms(info.ms);
   }
   show_errors(null);
   const t0 = performance.now();
@@ -332,19 +334,29 @@ function on_preview_result(result, info) {
   charts.draw_now();
   const drawn_at = performance.now();
   if (performance.getEntriesByName("flextune-first-draw").length === 0) performance.mark("flextune-first-draw");
-  page.timings.push({ request_ms: info.ms, hold_ms: t1 - t0, views_ms: t2 - t1, draw_ms: drawn_at - t2 });
+  page.timings.push({ request_ms, hold_ms: t1 - t0, views_ms: t2 - t1, draw_ms: drawn_at - t2 });
   if (page.timings.length > 200) page.timings.shift();
   for (const t of info.requested_at) {
     page.latencies_ms.push(drawn_at - t);
     if (page.latencies_ms.length > 1000) page.latencies_ms.shift();
   }
   const scenario = info.scenario;
-  $("run-info").textContent = `Whole run computed in ${format_number(info.ms, 3)} ms: move of ` +
+  $("run-info").textContent = `Whole run computed in ${format_number(request_ms, 3)} ms: move of ` +
     `${format_number(result.move_duration_s, 4)} s, ${format_number(scenario.duration_s ?? 2, 4)} s simulated. ` +
     "Press Play to watch it in real time.";
   if (info.requested_at.length) $("run-info").dataset.latencyMs = (drawn_at - info.requested_at[info.requested_at.length - 1]).toFixed(1);
   $("pin").disabled = false;
   start_linear_analysis();
+}
+
+/**
+ * How long the first preview's requests took from sent to replied (ms), by
+ * the browser's resource timing: index.html may have sent them before the
+ * page asked, so the page's own clock would start too late.
+ */
+function first_preview_request_ms(page_ms) {
+  const requests = performance.getEntriesByType("resource").filter((e) => new URL(e.name).pathname === "/api/v1/simulations");
+  return requests.length ? Math.max(...requests.map((e) => e.responseEnd - e.startTime)) : page_ms;
 }
 
 function on_preview_error(error) {
