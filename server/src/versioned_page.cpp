@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <array>
 #include <fstream>
+#include <map>
 #include <optional>
 #include <sstream>
 #include <system_error>
@@ -45,15 +46,28 @@ bool is_plain_url_path(std::string_view path) {
   });
 }
 
-/// "?v=<version>" of the file at URL path `url_path` ("/js/a.js"), or nullopt
-/// when no file inside the root answers it.
-std::optional<std::string> version_query(const std::string& url_path, const fs::path& web_root) {
-  const fs::path file = resolve_static_path(url_path, web_root);
-  if (file.empty()) return std::nullopt;
-  const auto bytes = file_bytes(file);
-  if (!bytes) return std::nullopt;
-  return "?v=" + content_version(*bytes);
-}
+/// The "?v=<version>" of each file one page names, by URL path: a module the
+/// page preloads is also in its import map, and is read and hashed once.
+class VersionQueries {
+ public:
+  explicit VersionQueries(const fs::path& web_root) : web_root_(web_root) {}
+
+  /// "?v=<version>" of the file at `url_path` ("/js/a.js"), or nullopt when
+  /// no file inside the root answers it.
+  const std::optional<std::string>& of(const std::string& url_path) {
+    const auto [it, added] = queries_.try_emplace(url_path);
+    if (added) {
+      const fs::path file = resolve_static_path(url_path, web_root_);
+      const auto bytes = file.empty() ? std::nullopt : file_bytes(file);
+      if (bytes) it->second = "?v=" + content_version(*bytes);
+    }
+    return it->second;
+  }
+
+ private:
+  const fs::path& web_root_;
+  std::map<std::string, std::optional<std::string>> queries_;
+};
 
 /// The URL path a reference of the page names, when it is a local script or
 /// stylesheet ("js/a.js" in "/" -> "/js/a.js"); nullopt for anything else.
@@ -78,7 +92,7 @@ std::size_t next_reference_value(std::string_view html, std::size_t from) {
   return std::string_view::npos;
 }
 
-std::string versioned_references(std::string_view html, const fs::path& web_root, std::string_view page_url_dir) {
+std::string versioned_references(std::string_view html, VersionQueries& versions, std::string_view page_url_dir) {
   std::string out;
   out.reserve(html.size() + 4096);
   std::size_t copied = 0;
@@ -87,7 +101,7 @@ std::string versioned_references(std::string_view html, const fs::path& web_root
     const auto end = html.find('"', start);
     if (end == std::string_view::npos) break;
     const auto path = local_asset_path(html.substr(start, end - start), page_url_dir);
-    if (const auto query = path ? version_query(*path, web_root) : std::nullopt) {
+    if (const auto query = path ? versions.of(*path) : std::nullopt) {
       out.append(html.substr(copied, end - copied));
       out.append(*query);
       copied = end;
@@ -105,9 +119,7 @@ std::size_t import_map_position(std::string_view html) {
   return first != std::string_view::npos ? first : html.find("</head>");
 }
 
-}  // namespace
-
-std::string module_import_map(const fs::path& web_root) {
+std::string import_map_of(const fs::path& web_root, VersionQueries& versions) {
   std::vector<std::string> urls;
   std::error_code ec;
   for (fs::recursive_directory_iterator it(web_root, ec), end; !ec && it != end; it.increment(ec)) {
@@ -125,7 +137,7 @@ std::string module_import_map(const fs::path& web_root) {
   std::string map = "{\"imports\": {";
   const char* separator = "\n";
   for (const std::string& url : urls) {
-    const auto query = version_query(url, web_root);
+    const auto& query = versions.of(url);
     if (!query) continue;
     map += separator;
     map += "  \"" + url + "\": \"" + url + *query + "\"";
@@ -135,11 +147,19 @@ std::string module_import_map(const fs::path& web_root) {
   return map;
 }
 
+}  // namespace
+
+std::string module_import_map(const fs::path& web_root) {
+  VersionQueries versions(web_root);
+  return import_map_of(web_root, versions);
+}
+
 std::string versioned_page(std::string_view html, const fs::path& web_root, std::string_view page_url_dir) {
-  std::string page = versioned_references(html, web_root, page_url_dir);
+  VersionQueries versions(web_root);
+  std::string page = versioned_references(html, versions, page_url_dir);
   const std::size_t at = import_map_position(page);
   if (at == std::string::npos) return page;
-  page.insert(at, "<script type=\"importmap\">" + module_import_map(web_root) + "</script>\n  ");
+  page.insert(at, "<script type=\"importmap\">" + import_map_of(web_root, versions) + "</script>\n  ");
   return page;
 }
 
