@@ -2,7 +2,8 @@
 // headless chromium driven by playwright-core, against a real
 // `flextune serve` on a free port of 127.0.0.1. Prints one JSON object:
 //   cold_load_ms: navigation start to the first drawn charts, fresh profile (targets: <= 700)
-//   warm_reload_ms: the same after a reload, files revalidated by ETag (<= 300)
+//   warm_reload_ms: the same after a reload: the page revalidated by ETag, its scripts and styles from the
+//     browser's cache (content-versioned, immutable), the preview from the server's result cache (<= 300)
 //   preview_p95_ms: a slider's input event to the redrawn charts, paper-table4 (continuous), p95 (<= 50)
 //   playback_redraws_per_s, playback_main_thread_busy: at 1x, redraws per second and the main
 //     thread's busy fraction over the run (CDP Performance.getMetrics TaskDuration) (>= 50, < 0.5)
@@ -75,7 +76,7 @@ async function main() {
     result.cold_load_ms = await first_draw_ms(page);
     result.cold_breakdown_ms = await marks(page);
     result.first_preset = await page.$eval("#preset", (s) => s.value);
-    // Warm: the same page again (ETag revalidation of every file, the same first preview).
+    // Warm: the same page again (the page revalidated, its versioned files from the cache, the same first preview).
     await page.reload({ waitUntil: "load" });
     result.warm_reload_ms = await first_draw_ms(page);
     result.warm_breakdown_ms = await marks(page);
