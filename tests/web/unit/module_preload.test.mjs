@@ -23,6 +23,6 @@ test("index.html preloads exactly the modules app.js needs", () => {
     queue.push(...imports_of(file));
   }
   const html = readFileSync(path.join(web, "index.html"), "utf8");
-  const preloaded = new Set([...html.matchAll(/<link rel="modulepreload" href="([^"]+)">/g)].map((m) => path.normalize(m[1])));
+  const preloaded = new Set([...html.matchAll(/<link rel="modulepreload"(?: fetchpriority="low")? href="([^"]+)">/g)].map((m) => path.normalize(m[1])));
   assert.deepEqual([...preloaded].sort(), [...needed].sort());
 });
