@@ -8,6 +8,7 @@
 //   playback_redraws_per_s, playback_main_thread_busy: at 1x, redraws per second and the main
 //     thread's busy fraction over the run (CDP Performance.getMetrics TaskDuration) (>= 50, < 0.5)
 // Usage: node bench/web_dashboard.mjs --flextune build/cli/flextune [--web-dir web] [--drags 200]
+//   --loads-only N: instead, N cold loads and reloads, each in a fresh profile, and their medians.
 // Bounded: every wait has a limit, the drag count is fixed, and the server stops at the end.
 import { spawn } from "node:child_process";
 import { mkdtempSync, rmSync } from "node:fs";
@@ -24,6 +25,7 @@ function parse_args(argv) {
   const args = { flextune: path.join(root, "build/cli/flextune"), web_dir: path.join(root, "web"), drags: 200 };
   for (let i = 0; i < argv.length; i += 2) args[argv[i].replace(/^--/, "").replace(/-/g, "_")] = argv[i + 1];
   args.drags = Number(args.drags);
+  args.loads_only = Number(args.loads_only ?? 0);
   return args;
 }
 
@@ -58,28 +60,64 @@ async function marks(page) {
     .map((name) => [name.replace("flextune-", ""), Math.round(performance.getEntriesByName(name)[0]?.startTime ?? NaN)])));
 }
 
+const launch = (profile_dir) => chromium.launchPersistentContext(profile_dir, {
+  executablePath: "/usr/bin/chromium", headless: true, viewport: { width: 1440, height: 900 },
+  args: ["--headless", "--no-sandbox", "--disable-gpu", "--disable-quic", "--no-first-run", "--disable-background-networking",
+    "--disable-component-update", "--disable-sync"],
+});
+
+/** The cold load and the reload of the page into `result`. */
+async function measure_loads(page, url, result) {
+  // Cold: a fresh profile, nothing cached.
+  await page.goto(url, { waitUntil: "load" });
+  result.cold_load_ms = await first_draw_ms(page);
+  result.cold_breakdown_ms = await marks(page);
+  result.first_preset = await page.$eval("#preset", (s) => s.value);
+  // Warm: the same page again (the page revalidated, its versioned files from the cache, the same first preview).
+  await page.reload({ waitUntil: "load" });
+  result.warm_reload_ms = await first_draw_ms(page);
+  result.warm_breakdown_ms = await marks(page);
+}
+
+/** `count` cold loads and reloads, each with a fresh profile: every time and the medians (ms). */
+async function loads_only(url, work, count) {
+  const runs = [];
+  for (let i = 0; i < count; ++i) {
+    const context = await launch(path.join(work, `profile-${i}`));
+    try {
+      const run = {};
+      await measure_loads(context.pages()[0] ?? await context.newPage(), url, run);
+      runs.push(run);
+    } finally {
+      await context.close();
+    }
+  }
+  const times = (key) => runs.map((r) => Math.round(r[key]));
+  return { cold_load_ms: times("cold_load_ms"), warm_reload_ms: times("warm_reload_ms"),
+    cold_median_ms: percentile(times("cold_load_ms"), 50), warm_median_ms: percentile(times("warm_reload_ms"), 50),
+    cold_breakdown_ms: runs.map((r) => r.cold_breakdown_ms), warm_breakdown_ms: runs.map((r) => r.warm_breakdown_ms) };
+}
+
 async function main() {
   const args = parse_args(process.argv.slice(2));
   const work = mkdtempSync(path.join(tmpdir(), "flextune-bench-web-"));
   const server = await start_server(args.flextune, args.web_dir, path.join(work, "data"));
   const guard = setTimeout(() => { server.child.kill("SIGKILL"); process.exit(2); }, 240000);
-  const context = await chromium.launchPersistentContext(path.join(work, "profile"), {
-    executablePath: "/usr/bin/chromium", headless: true, viewport: { width: 1440, height: 900 },
-    args: ["--headless", "--no-sandbox", "--disable-gpu", "--disable-quic", "--no-first-run", "--disable-background-networking",
-      "--disable-component-update", "--disable-sync"],
-  });
+  if (args.loads_only > 0) {
+    try {
+      console.log(JSON.stringify(await loads_only(server.url, work, args.loads_only)));
+    } finally {
+      server.child.kill("SIGTERM");
+      clearTimeout(guard);
+      rmSync(work, { recursive: true, force: true });
+    }
+    return;
+  }
+  const context = await launch(path.join(work, "profile"));
   const result = {};
   try {
     const page = context.pages()[0] ?? await context.newPage();
-    // Cold: a fresh profile, nothing cached.
-    await page.goto(server.url, { waitUntil: "load" });
-    result.cold_load_ms = await first_draw_ms(page);
-    result.cold_breakdown_ms = await marks(page);
-    result.first_preset = await page.$eval("#preset", (s) => s.value);
-    // Warm: the same page again (the page revalidated, its versioned files from the cache, the same first preview).
-    await page.reload({ waitUntil: "load" });
-    result.warm_reload_ms = await first_draw_ms(page);
-    result.warm_breakdown_ms = await marks(page);
+    await measure_loads(page, server.url, result);
 
     // The preview: slider steps on the continuous paper preset, one input event every 40 ms (a drag).
     await page.selectOption("#preset", "paper-table4");
