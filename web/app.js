@@ -20,7 +20,8 @@ import { modelling_line } from "./js/modelling_line.js";
 import { ModalView } from "./js/modal_view.js";
 import { PresetPicker } from "./js/presets.js";
 import { PreviewRunner, simulate_laws_in_parallel } from "./js/preview.js";
-import { get_preset, post_comparison, post_simulation } from "./js/rest_api.js";
+import { preview_columns, shown_charts } from "./js/preview_columns.js";
+import { drop_early_replies, early_replies_used, get_preset, post_comparison, post_simulation } from "./js/rest_api.js";
 import { RunData, pose_at, run_from_result } from "./js/run_data.js";
 import { ScenarioState } from "./js/scenario_state.js";
 import { SensitivityView } from "./js/sensitivity_view.js";
@@ -201,10 +202,7 @@ function on_settings_changed(phase, key) {
  * export asks the server again for every column of the same samples.
  */
 function drawn_columns() {
-  const columns = new Set(kChartKinds.filter((k) => charts.shown().includes(k.id)).map((k) => k.quantity));
-  // The top views' poses (and the tip path's points) at the cursor.
-  for (const c of ["qd1_rad", "qd2_rad", "qe1_rad", "qe2_rad", "qe_est1_rad", "qe_est2_rad", "x_m", "y_m", "xd_m", "yd_m"]) columns.add(c);
-  return [...columns];
+  return preview_columns(charts.shown());
 }
 
 function save_settings(scenario = page.state.scenario()) {
@@ -239,7 +237,7 @@ function restore_view() {
     const view = JSON.parse(localStorage.getItem(kViewKey) ?? "null");
     if (!view) return;
     if (Array.isArray(view.hidden)) page.hidden = new Set(view.hidden.filter((k) => typeof k === "string"));
-    if (Array.isArray(view.charts)) charts.set_shown(view.charts.filter((id) => kChartKinds.some((k) => k.id === id)));
+    if (Array.isArray(view.charts)) charts.set_shown(shown_charts(view));
     if (typeof view.log === "boolean") {
       $("log-scale").checked = view.log;
       charts.set_log(view.log);
@@ -317,7 +315,13 @@ function load_map_cell(pick) {
 
 function on_preview_result(result, info) {
   if (page.mode !== "preview") return;
-  if (performance.getEntriesByName("flextune-first-result").length === 0) performance.mark("flextune-first-result");
+  let request_ms = info.ms;
+  if (performance.getEntriesByName("flextune-first-result").length === 0) {
+    performance.mark("flextune-first-result");
+    // The first screen's requests are out: what index.html sent early and the page did not ask for is not needed.
+    drop_early_replies();
+    request_ms = first_preview_request_ms(info.ms);
+  }
   show_errors(null);
   const t0 = performance.now();
   const run = run_from_result(result);
@@ -330,19 +334,29 @@ function on_preview_result(result, info) {
   charts.draw_now();
   const drawn_at = performance.now();
   if (performance.getEntriesByName("flextune-first-draw").length === 0) performance.mark("flextune-first-draw");
-  page.timings.push({ request_ms: info.ms, hold_ms: t1 - t0, views_ms: t2 - t1, draw_ms: drawn_at - t2 });
+  page.timings.push({ request_ms, hold_ms: t1 - t0, views_ms: t2 - t1, draw_ms: drawn_at - t2 });
   if (page.timings.length > 200) page.timings.shift();
   for (const t of info.requested_at) {
     page.latencies_ms.push(drawn_at - t);
     if (page.latencies_ms.length > 1000) page.latencies_ms.shift();
   }
   const scenario = info.scenario;
-  $("run-info").textContent = `Whole run computed in ${format_number(info.ms, 3)} ms: move of ` +
+  $("run-info").textContent = `Whole run computed in ${format_number(request_ms, 3)} ms: move of ` +
     `${format_number(result.move_duration_s, 4)} s, ${format_number(scenario.duration_s ?? 2, 4)} s simulated. ` +
     "Press Play to watch it in real time.";
   if (info.requested_at.length) $("run-info").dataset.latencyMs = (drawn_at - info.requested_at[info.requested_at.length - 1]).toFixed(1);
   $("pin").disabled = false;
   start_linear_analysis();
+}
+
+/**
+ * How long the first preview's requests took from sent to replied (ms), by
+ * the browser's resource timing: index.html may have sent them before the
+ * page asked, so the page's own clock would start too late.
+ */
+function first_preview_request_ms(page_ms) {
+  const requests = performance.getEntriesByType("resource").filter((e) => new URL(e.name).pathname === "/api/v1/simulations");
+  return requests.length ? Math.max(...requests.map((e) => e.responseEnd - e.startTime)) : page_ms;
 }
 
 function on_preview_error(error) {
@@ -687,6 +701,7 @@ window.flextune = {
     return law ? { t: [...law.t], ...Object.fromEntries(names.map((n) => [n, [...(law.columns.get(n) ?? [])]])) } : null;
   },
   draws: () => charts.draws_,
+  early_replies_used: () => early_replies_used(),
   x_range: () => charts.x_range(),
   analysis: () => {
     const views = page.analysis?.views;
