@@ -2,6 +2,7 @@
 // (no DOM). The scenario is the JSON of docs/scenario-format.md; edits go
 // through the set_* methods, each of which returns the JSON Merge Patch that
 // brings the server's copy to the same state.
+import { copy_label, effective_label, kMaxPageLaws, unique_label } from "./law_list.js";
 import { apply_merge_patch, compose_merge_patches } from "./merge_patch.js";
 
 /** Defaults of docs/scenario-format.md for the fields the controls show (SI units). */
@@ -113,6 +114,56 @@ export class ScenarioState {
     if (mode === "manual") return this.set_law_gains(i, gains);
     const laws = this.laws();
     return this.set_law_tr5(i, laws[i].tr5_s ?? 0.1);
+  }
+
+  /**
+   * Law i's own parameter `name` (registry units) takes `value`; the others
+   * keep theirs (absent ones: the registry's defaults).
+   */
+  set_law_parameter(i, name, value) {
+    const laws = this.laws();
+    laws[i].parameters = { ...laws[i].parameters, [name]: value };
+    return this.apply_({ laws });
+  }
+
+  /**
+   * The laws' labels as the server names them: a law's own, or
+   * `registry_label(law name)` (the server's default) when it has none.
+   */
+  law_labels(registry_label = (name) => name) {
+    return this.laws().map((law) => effective_label(law, registry_label));
+  }
+
+  /**
+   * Appends `law` (a laws[] entry) with its label made unique among the
+   * laws' (`registry_label` as for law_labels); returns the patch, or null
+   * when the page holds `max` laws already.
+   */
+  add_law(law, registry_label = (name) => name, max = kMaxPageLaws) {
+    const laws = this.laws();
+    if (laws.length >= max) return null;
+    const added = structuredClone(law);
+    added.label = unique_label(effective_label(added, registry_label), this.law_labels(registry_label));
+    laws.push(added);
+    return this.apply_({ laws });
+  }
+
+  /** Inserts a copy of law i after it, labelled "<label> (copy)" (unique); null at `max` laws. */
+  duplicate_law(i, registry_label = (name) => name, max = kMaxPageLaws) {
+    const laws = this.laws();
+    if (laws.length >= max || !laws[i]) return null;
+    const copy = structuredClone(laws[i]);
+    copy.label = copy_label(effective_label(laws[i], registry_label), this.law_labels(registry_label));
+    laws.splice(i + 1, 0, copy);
+    return this.apply_({ laws });
+  }
+
+  /** Removes law i; null when it is the only one (a scenario has at least one law). */
+  remove_law(i) {
+    const laws = this.laws();
+    if (laws.length <= 1 || !laws[i]) return null;
+    laws.splice(i, 1);
+    return this.apply_({ laws });
   }
 
   /**
