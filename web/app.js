@@ -13,6 +13,7 @@ import { download, export_bundle_json, export_png, export_table_csv } from "./js
 import { format_number } from "./js/format.js";
 import { SettingsHistory } from "./js/history.js";
 import { law_color, overlay_law_color } from "./js/law_colors.js";
+import { fetch_law_registry } from "./js/law_registry.js";
 import { LawStrip } from "./js/law_strip.js";
 import { LiveClient, live_url } from "./js/live_client.js";
 import { MetricsTable } from "./js/metrics_table.js";
@@ -78,7 +79,8 @@ const strip = new LawStrip($("law-strip"), { on_toggle: (key) => toggle_law(key)
   on_zoom: (t_s) => charts.set_x_range([0, Math.max(3 * t_s, 1e-4)]) });
 const table = new MetricsTable($("metrics"), $("metrics-note"));
 const history = new SettingsHistory();
-const controls = new Controls($("scenario-controls"), { on_change: (patch, phase, key) => on_settings_changed(phase, key) });
+const controls = new Controls($("scenario-controls"), { on_change: (patch, phase, key) => on_settings_changed(phase, key),
+  on_laws_changed: (key) => on_law_list_changed(key) });
 const preview = new PreviewRunner((scenario, points, columns) => simulate_laws_in_parallel(scenario, points, columns, post_simulation), {
   on_result: (result, info) => on_preview_result(result, info),
   on_error: (error) => on_preview_error(error),
@@ -309,10 +311,15 @@ function load_map_cell(pick) {
     show_errors(`Cannot load the map's cell: ${error.message}`);
     return;
   }
+  on_law_list_changed("map-cell");
+}
+
+/** ScenarioState changed beyond one control (laws added or removed, a map's cell): every law control is built again. */
+function on_law_list_changed(key) {
   controls.render(page.state, law_colors_of_state());
   sensitivity.set_laws(page.state.laws());
-  page.analysis.set_laws(page.state.laws());
-  on_settings_changed("commit", "map-cell");
+  page.analysis?.set_laws(page.state.laws());
+  on_settings_changed("commit", key);
 }
 
 function on_preview_result(result, info) {
@@ -705,6 +712,8 @@ async function main() {
   performance.mark("flextune-main");
   restore_view();
   build_chart_picker();
+  // The law list names the law boxes; the first run does not wait for it (the boxes are built again when it comes).
+  fetch_law_registry().then((registry) => controls.set_registry(registry));
   const saved = restore_settings();
   // The list and the default preset are fetched together: the first preview waits for both.
   const [listed, first] = await Promise.allSettled([presets.refresh(kDefaultPreset),

@@ -1,14 +1,22 @@
 // The scenario controls, each a slider with its number box: per law its
 // t_r5% (log scale; moving it switches the law to gains from t_r5%), its
-// manual gains and its own model errors; the shared model errors; the motor
-// inertia; the timing; the move. Every edit goes through ScenarioState and
-// hands its patch to `on_change(patch, phase, key)`: phase "drag" while a
-// slider moves, "commit" when a value is final; `key` names the control
-// (the undo history merges a burst of edits of one control).
+// manual gains, its own parameters and its own model errors; the shared
+// model errors; the motor inertia; the timing; the move. The law boxes
+// follow the law registry (GET /api/v1/laws: labels, gain rule and units,
+// parameters), and laws can be added, duplicated and removed. Every edit
+// goes through ScenarioState and hands its patch to `on_change(patch,
+// phase, key)`: phase "drag" while a slider moves, "commit" when a value is
+// final; `key` names the control (the undo history merges a burst of edits
+// of one control). A change of the law list calls `on_laws_changed(key)`
+// instead, after which the page renders the controls again.
 import { el, select_field } from "./dom.js";
 import { format_pair } from "./format.js";
 import { forward_kinematics, inverse_kinematics, reachability } from "./kinematics.js";
-import { kLawNames } from "./scenario_state.js";
+import { add_law_row, law_box_actions } from "./law_list_controls.js";
+import { law_parameter_fields } from "./law_parameter_fields.js";
+import { kMaxPageLaws, new_law } from "./law_list.js";
+import { LawRegistry, unit_text } from "./law_registry.js";
+import { compose_merge_patches } from "./merge_patch.js";
 import { slider_field } from "./slider_field.js";
 
 const kDeg = 180 / Math.PI;
@@ -17,19 +25,31 @@ const kDeg = 180 / Math.PI;
 const kErrorKeys = [["inertia", "Inertia"], ["stiffness", "Stiffness"], ["damping", "Damping"], ["friction", "Friction"]];
 const kErrorSpec = { unit: "%", range: [-50, 50], limits: [-90, 200] };
 
-/** Gain slider ranges per law: the computed-torque laws' gains are in 1/s^2 and 1/s, feedforward + PD's in N m/rad. */
-function gain_specs(law) {
-  const ff = law === "feedforward_pd";
+/**
+ * Gain slider ranges of a law by its gain rule: the eq. 9 (computed-torque)
+ * laws' gains are in 1/s^2 and 1/s, the eq. 10 laws' in N m/rad and N m s/rad;
+ * units from the registry (none when it could not be read).
+ */
+function gain_specs(descriptor) {
+  const eq10 = descriptor.gain_rule === "eq10";
+  const units = descriptor.gain_units ?? {};
   return {
-    kp: { unit: ff ? "N m/rad" : "1/s²", range: ff ? [10, 1e6] : [1, 1e7], limits: [0, 1e12], log: true },
-    kd: { unit: ff ? "N m s/rad" : "1/s", range: ff ? [0.1, 1e4] : [0.1, 1e5], limits: [0, 1e9], log: true },
+    kp: { unit: unit_text(units.kp), range: eq10 ? [10, 1e6] : [1, 1e7], limits: [0, 1e12], log: true },
+    kd: { unit: unit_text(units.kd), range: eq10 ? [0.1, 1e4] : [0.1, 1e5], limits: [0, 1e9], log: true },
   };
 }
+
+/** " (eq. 9)", or "" when the law's gain rule is unknown (no registry). */
+function equation_text(eq) {
+  return eq ? ` (eq. ${eq})` : "";
+}
+
+let structure_edits = 0;  // each change of the law list is its own undo step (a unique history key)
 
 export class Controls {
   /**
    * @param {HTMLElement} root the element the controls go in
-   * @param {{on_change: (patch: object, phase: string, key: string) => void}} handlers
+   * @param {{on_change: (patch: object, phase: string, key: string) => void, on_laws_changed: (key: string) => void}} handlers
    */
   constructor(root, handlers) {
     this.root_ = root;
@@ -38,6 +58,28 @@ export class Controls {
     this.lengths_ = [0.324489, 0.275019];
     this.law_parts_ = [];
     this.colors_ = [];
+    // Until GET /api/v1/laws answers: every law under its own label or JSON name, no parameters.
+    this.registry_ = new LawRegistry([]);
+    this.registry_known_ = false;
+    this.laws_section_node_ = null;
+    this.last_gains_ = null;  // the laws of the last show_gains, shown again when the law boxes are rebuilt
+  }
+
+  /** The law registry arrived (or its fallback): the law boxes are built again from it. */
+  set_registry(registry) {
+    this.registry_ = registry;
+    this.registry_known_ = true;
+    if (!this.state_ || !this.laws_section_node_) return;
+    const section = this.laws_section_();
+    this.laws_section_node_.replaceWith(section);
+    this.laws_section_node_ = section;
+    this.sync_noise_();
+    if (this.last_gains_) this.show_gains(this.last_gains_);
+  }
+
+  /** The registry in use (the page's other views name laws by it). */
+  registry() {
+    return this.registry_;
   }
 
   /** Link lengths (m) of the robot, for the move's kinematics. */
@@ -50,23 +92,27 @@ export class Controls {
   render(state, colors) {
     this.state_ = state;
     this.colors_ = colors;
-    this.root_.replaceChildren(this.laws_section_(), this.errors_section_(), this.plant_section_(), this.timing_section_(),
+    this.last_gains_ = null;
+    this.laws_section_node_ = this.laws_section_();
+    this.root_.replaceChildren(this.laws_section_node_, this.errors_section_(), this.plant_section_(), this.timing_section_(),
       this.move_section_());
+    this.sync_noise_();
     this.update_reach_();
   }
 
   /** The gains each law uses (from a result or `started`): shown under its t_r5%. */
   show_gains(laws) {
+    this.last_gains_ = laws;
     laws.forEach((law, i) => {
       const parts = this.law_parts_[i];
       if (!parts || !law.gains) return;
       parts.gains = law.gains;
       const manual = this.state_.gain_mode(i) === "manual";
-      const eq = this.state_.laws()[i]?.law === "feedforward_pd" ? 10 : 9;
+      const eq = equation_text(this.registry_.equation(this.state_.laws()[i]?.law));
       parts.derived.textContent = manual
         ? `Gains given: Kp = ${format_pair(law.gains.kp, 6)}, Kd = ${format_pair(law.gains.kd, 6)}. ` +
-          `t_r5% is not used; move it to take the gains from t_r5% (eq. ${eq}).`
-        : `Gains from t_r5% (eq. ${eq}): Kp = ${format_pair(law.gains.kp, 6)}, Kd = ${format_pair(law.gains.kd, 6)}.`;
+          `t_r5% is not used; move it to take the gains from t_r5%${eq}.`
+        : `Gains from t_r5%${eq}: Kp = ${format_pair(law.gains.kp, 6)}, Kd = ${format_pair(law.gains.kd, 6)}.`;
       parts.derived.dataset.mode = manual ? "manual" : "tr5";
       parts.tr5.row.classList.toggle("unused", manual);
       if (!manual) {
@@ -80,34 +126,78 @@ export class Controls {
   }
 
   laws_section_() {
-    const section = el("fieldset", { class: "group" }, [el("legend", { text: "Control laws" })]);
+    const section = el("fieldset", { class: "group laws" }, [el("legend", { text: "Control laws" })]);
+    if (this.registry_known_ && !this.registry_.available()) {
+      section.append(el("p", { id: "law-registry-status", class: "note error", role: "status",
+        text: `The law list could not be read (${this.registry_.problem()}): the laws are named by their JSON names, ` +
+          "without their own parameters; the runs are not affected." }));
+    }
     this.law_parts_ = this.state_.laws().map((law, i) => {
-      const box = el("fieldset", { class: "law", "data-law-index": String(i) });
+      const box = el("fieldset", { class: "law", "data-law-index": String(i), "data-law": law.law });
       const parts = this.fill_law_(box, i);
       section.append(box);
       return parts;
     });
+    section.append(this.add_law_row_());
     return section;
+  }
+
+  /** The laws the Add picker offers: the registry's, or without one the kinds on the page. */
+  addable_laws_() {
+    const kinds = this.registry_.available() && this.registry_.laws().length
+      ? this.registry_.laws().map((law) => law.name)
+      : [...new Set(this.state_.laws().map((law) => law.law))];
+    return kinds.map((name) => {
+      const law = this.registry_.describe(name);
+      return [name, law.label, law.summary];
+    });
+  }
+
+  add_law_row_() {
+    return add_law_row({ options: this.addable_laws_(), count: this.state_.laws().length, max: kMaxPageLaws,
+      on_add: (name) => this.change_laws_(this.state_.add_law(new_law(this.registry_.describe(name)), this.label_of_), "law-add") });
+  }
+
+  /** The server's default label of a law without one. */
+  label_of_ = (name) => this.registry_.label(name);
+
+  change_laws_(patch, what) {
+    if (!patch) return;
+    structure_edits += 1;
+    this.handlers_.on_laws_changed?.(`${what}-${structure_edits}`);
   }
 
   fill_law_(box, i) {
     const law = this.state_.laws()[i];
     const prefix = `law-${i}`;
-    const name = kLawNames[law.law] ?? law.law;
+    const descriptor = this.registry_.describe(law.law);
+    const name = descriptor.label;
+    const label = law.label || name;
+    const count = this.state_.laws().length;
+    const actions = law_box_actions({ prefix, label, count, max: kMaxPageLaws,
+      on_duplicate: () => this.change_laws_(this.state_.duplicate_law(i, this.label_of_), "law-duplicate"),
+      on_remove: () => this.change_laws_(this.state_.remove_law(i), "law-remove") });
     const legend = el("legend", {}, [el("span", { class: "swatch", style: `--swatch:${this.colors_[i]}` }),
-      document.createTextNode(law.label && law.label !== name ? `${law.label} (${name})` : name)]);
+      // The registry's name after a label that does not say it ("Feedforward (Feedforward + PD)", not "Composite 2 (Composite)").
+      el("span", { class: "law-name", text: label.startsWith(name) ? label : `${label} (${name})` }), actions]);
+    // What the law does, cut to two lines; the whole sentence and its source in the tooltip.
+    const head = el("p", { class: "law-summary", text: descriptor.summary || law.law,
+      title: descriptor.source ? `${descriptor.summary} (${descriptor.source})` : descriptor.summary });
+    const parameters = law_parameter_fields({ prefix, descriptor, values: law.parameters ?? {},
+      on_change: (parameter, value, phase) =>
+        this.emit_(this.state_.set_law_parameter(i, parameter, value), phase, `${prefix}-param-${parameter}`) });
     const tr5 = slider_field({ id: `${prefix}-tr5`, label: "t_r5%", unit: "s", value: law.tr5_s ?? 0.1, range: [0.002, 1],
       limits: [0.0001, 100], log: true }, (value, phase) => {
       const was_manual = this.state_.gain_mode(i) === "manual";
       this.emit_(this.state_.set_law_tr5(i, value), phase, `${prefix}-tr5`);
       if (was_manual) {
-        this.law_parts_[i].derived.textContent = `Gains from t_r5% (eq. ${law.law === "feedforward_pd" ? 10 : 9}): computing…`;
+        this.law_parts_[i].derived.textContent = `Gains from t_r5%${equation_text(this.registry_.equation(law.law))}: computing…`;
         this.law_parts_[i].derived.dataset.mode = "tr5";
         this.law_parts_[i].tr5.row.classList.remove("unused");
       }
     });
     const derived = el("output", { id: `${prefix}-derived`, for: `${prefix}-tr5`, class: "derived", "aria-live": "polite" });
-    const specs = gain_specs(law.law);
+    const specs = gain_specs(descriptor);
     const seed = law.gains ?? { kp: [1, 1], kd: [1, 1] };
     const fields = {};
     const manual = el("details", { class: "manual-gains" }, [el("summary", { text: "Gains (manual)" })]);
@@ -141,8 +231,27 @@ export class Controls {
     });
     const own_row = el("div", { class: "check" }, [own_box,
       el("label", { for: `${prefix}-own-errors`, text: "Own model errors (instead of the shared ones)" })]);
-    box.replaceChildren(legend, tr5.row, derived, manual, own_row, errors);
-    return { derived, tr5, fields, gains: law.gains ?? null };
+    box.replaceChildren(legend, head, tr5.row, derived, ...parameters.rows, manual, own_row, errors);
+    return { derived, tr5, fields, gains: law.gains ?? null, parameters };
+  }
+
+  /** Sets every noise parameter to 0 (continuous timing refuses noise); returns the patch ({} when none was set). */
+  zero_noise_() {
+    let patch = {};
+    this.state_.laws().forEach((law, i) => {
+      for (const parameter of this.registry_.describe(law.law).parameters) {
+        if (!parameter.noise || !law.parameters?.[parameter.name]) continue;
+        patch = compose_merge_patches(patch, this.state_.set_law_parameter(i, parameter.name, 0));
+        this.law_parts_[i]?.parameters.set(parameter.name, 0);
+      }
+    });
+    return patch;
+  }
+
+  /** Noise parameters are editable with sampled timing only. */
+  sync_noise_() {
+    const sampled = this.state_.get("timing.mode") === "sampled";
+    for (const parts of this.law_parts_) parts.parameters.sync_timing(sampled);
   }
 
   errors_section_() {
@@ -190,12 +299,16 @@ export class Controls {
     };
     sync();
     mode.select.addEventListener("change", () => {
-      // Continuous timing requires delay 0 (docs/scenario-format.md).
-      const patch = mode.select.value === "continuous"
+      // Continuous timing requires delay 0 and no sensor noise (docs/scenario-format.md).
+      let patch = mode.select.value === "continuous"
         ? this.state_.set("timing", { ...this.state_.get("timing"), mode: "continuous", delay_samples: 0 })
         : this.state_.set("timing", { mode: "sampled", rate_Hz: this.state_.get("timing.rate_Hz"), delay_samples: this.state_.get("timing.delay_samples") });
-      if (mode.select.value === "continuous") delay.set(0);
+      if (mode.select.value === "continuous") {
+        delay.set(0);
+        patch = compose_merge_patches(patch, this.zero_noise_());
+      }
       sync();
+      this.sync_noise_();
       this.emit_(patch, "commit", "timing-mode");
     });
     section.append(duration.row, mode.row, rate.row, delay.row);

@@ -22,9 +22,6 @@ export const kScenarioDefaults = Object.freeze({
   "precision_band_m": 1e-6,
 });
 
-/** The law names of the scenario format and their display names. */
-export const kLawNames = Object.freeze({ mbc: "MBC", rigid: "Rigid", feedforward_pd: "Feedforward + PD" });
-
 /** Builds {a: {b: value}} from "a.b". */
 export function patch_for_path(path, value) {
   const keys = path.split(".");

@@ -41,7 +41,7 @@ export function parse_setting(text, [min, max], label) {
  * @param {object} spec {id, label, unit, value, range: [lo, hi] of the slider, limits: [min, max] accepted,
  *   log, hint, integer}
  * @param {(value: number, phase: "drag" | "commit") => void} on_change
- * Returns {row, range, number, set(value), set_disabled(bool)}.
+ * Returns {row, range, number, set(value), set_disabled(bool), set_hint(text)}.
  */
 export function slider_field(spec, on_change) {
   const { id, label, unit, range: [lo, hi], limits = spec.range, log = false } = spec;
@@ -55,6 +55,7 @@ export function slider_field(spec, on_change) {
   const row = el("div", { class: "slider-field" }, [el("label", { for: id, text: title }), range, number, message]);
   let current = spec.value;
   let timer = null;
+  let hint = spec.hint ?? "";
   const show = (v) => {
     current = v;
     number.value = input_text(v, 6);
@@ -67,7 +68,7 @@ export function slider_field(spec, on_change) {
     current = value;
     number.value = input_text(value, 6);
     number.setAttribute("aria-invalid", "false");
-    message.textContent = spec.hint ?? "";
+    message.textContent = hint;
     return value;
   };
   range.addEventListener("input", () => on_change(from_slider(), "drag"));
@@ -84,7 +85,7 @@ export function slider_field(spec, on_change) {
     }
     number.setAttribute("aria-invalid", "false");
     row.classList.remove("invalid");
-    message.textContent = spec.hint ?? "";
+    message.textContent = hint;
     const value = spec.integer ? Math.round(parsed.value) : parsed.value;
     range.value = String(slider_position(value, lo, hi, log));
     if (value !== current) {
@@ -98,7 +99,7 @@ export function slider_field(spec, on_change) {
       commit();
     } else if (event.key === "Escape") {
       show(current);
-      message.textContent = spec.hint ?? "";
+      message.textContent = hint;
     }
   });
   number.addEventListener("blur", () => { if (timer !== null || number.value !== input_text(current, 6)) commit(); });
@@ -114,5 +115,10 @@ export function slider_field(spec, on_change) {
     row, range, number,
     set: (v) => show(v),
     set_disabled: (disabled) => { range.disabled = disabled; number.disabled = disabled; },
+    // A hint that changes with other settings (why the field is disabled, say).
+    set_hint: (text) => {
+      hint = text;
+      if (number.getAttribute("aria-invalid") !== "true") message.textContent = text;
+    },
   };
 }
