@@ -63,6 +63,7 @@ export class Controls {
     this.registry_known_ = false;
     this.laws_section_node_ = null;
     this.last_gains_ = null;  // the laws of the last show_gains, shown again when the law boxes are rebuilt
+    this.focus_after_render_ = null;  // id of the control a keyboard user lands on after a change of the law list
   }
 
   /** The law registry arrived (or its fallback): the law boxes are built again from it. */
@@ -98,6 +99,8 @@ export class Controls {
       this.move_section_());
     this.sync_noise_();
     this.update_reach_();
+    if (this.focus_after_render_) document.getElementById(this.focus_after_render_)?.focus();
+    this.focus_after_render_ = null;
   }
 
   /** The gains each law uses (from a result or `started`): shown under its t_r5%. */
@@ -155,15 +158,18 @@ export class Controls {
 
   add_law_row_() {
     return add_law_row({ options: this.addable_laws_(), count: this.state_.laws().length, max: kMaxPageLaws,
-      on_add: (name) => this.change_laws_(this.state_.add_law(new_law(this.registry_.describe(name)), this.label_of_), "law-add") });
+      on_add: (name) => this.change_laws_(this.state_.add_law(new_law(this.registry_.describe(name)), this.label_of_), "law-add",
+        `law-${this.state_.laws().length - 1}-tr5-slider`) });
   }
 
   /** The server's default label of a law without one. */
   label_of_ = (name) => this.registry_.label(name);
 
-  change_laws_(patch, what) {
+  /** After an edit of the law list: the page renders the controls again, and the focus goes to `focus_id` (the law's t_r5%). */
+  change_laws_(patch, what, focus_id) {
     if (!patch) return;
     structure_edits += 1;
+    this.focus_after_render_ = focus_id;
     this.handlers_.on_laws_changed?.(`${what}-${structure_edits}`);
   }
 
@@ -175,8 +181,9 @@ export class Controls {
     const label = law.label || name;
     const count = this.state_.laws().length;
     const actions = law_box_actions({ prefix, label, count, max: kMaxPageLaws,
-      on_duplicate: () => this.change_laws_(this.state_.duplicate_law(i, this.label_of_), "law-duplicate"),
-      on_remove: () => this.change_laws_(this.state_.remove_law(i), "law-remove") });
+      on_duplicate: () => this.change_laws_(this.state_.duplicate_law(i, this.label_of_), "law-duplicate", `law-${i + 1}-tr5-slider`),
+      on_remove: () => this.change_laws_(this.state_.remove_law(i), "law-remove",
+        `law-${Math.min(i, this.state_.laws().length - 1)}-tr5-slider`) });
     const legend = el("legend", {}, [el("span", { class: "swatch", style: `--swatch:${this.colors_[i]}` }),
       // The registry's name after a label that does not say it ("Feedforward (Feedforward + PD)", not "Composite 2 (Composite)").
       el("span", { class: "law-name", text: label.startsWith(name) ? label : `${label} (${name})` }), actions]);

@@ -3,7 +3,8 @@
 // torque-feedback law are added, reach the preview request with the paper's
 // t_r5% and their default parameters, and are drawn sample for sample as the
 // server sent them; a law's own parameter reaches the request (and undo
-// takes it back); a law is duplicated and removed; the page stops at 8 laws;
+// takes it back); the torque noise needs sampled timing; a law is duplicated
+// and removed; the page stops at 8 laws and plays them;
 // with the registry unreachable the page still runs and says so.
 import { check, run_case } from "./harness.mjs";
 import { commit_value, load_preset, open_dashboard, wait_preview } from "./steps.mjs";
@@ -11,6 +12,18 @@ import { commit_value, load_preset, open_dashboard, wait_preview } from "./steps
 /** The laws' labels of the law boxes, in order. */
 async function box_labels(page) {
   return page.$$eval("#scenario-controls fieldset.law > legend .law-name", (names) => names.map((n) => n.textContent));
+}
+
+/**
+ * Law `label` as the last preview request sent it (a sampled preview is split
+ * into one request per group of laws, web/js/preview.js).
+ */
+function last_sent(requests, label) {
+  for (let k = requests.length - 1; k >= 0; --k) {
+    const law = requests[k].laws.find((l) => l.label === label);
+    if (law) return { law, timing: requests[k].timing };
+  }
+  return null;
 }
 
 run_case("law_list", async ({ server, page, shot }) => {
@@ -47,6 +60,8 @@ run_case("law_list", async ({ server, page, shot }) => {
     await page.click("#law-add");
     await wait_preview(page);
   }
+  const focused = await page.evaluate(() => document.activeElement?.id);
+  check(focused === "law-4-tr5-slider", `after Add the focus is on ${focused}, not the new law's t_r5%`);
   let sent = requests[requests.length - 1].laws;
   check(sent.length === 5, `the preview after two adds carries ${sent.length} laws`);
   check(sent[3].law === "composite" && sent[3].tr5_s === 0.0143 && sent[3].parameters?.deflection_damping_ratio === 1,
@@ -120,6 +135,20 @@ run_case("law_list", async ({ server, page, shot }) => {
   sent = requests[requests.length - 1].laws;
   check(JSON.stringify(sent.map((l) => l.label)) === JSON.stringify(["MBC", "Rigid", "Feedforward", "Composite", "Torque feedback"]),
     `after Remove: ${sent.map((l) => l.label)}`);
+
+  // Sampled timing: the torque noise can be set; switching back to continuous sets it to 0 (the server refuses noise there).
+  await page.selectOption("#timing-mode", "sampled");
+  await wait_preview(page);
+  check(!(await page.isDisabled("#law-4-param-torque_noise_N_m")), "the torque noise is disabled with sampled timing");
+  await commit_value(page, "#law-4-param-torque_noise_N_m", 0.01);
+  await wait_preview(page);
+  check(last_sent(requests, "Torque feedback").law.parameters.torque_noise_N_m === 0.01, "the torque noise did not reach the request");
+  await page.selectOption("#timing-mode", "continuous");
+  await wait_preview(page);
+  const back = last_sent(requests, "Torque feedback");
+  check(back.timing.mode === "continuous" && back.law.parameters.torque_noise_N_m === 0 && await page.isHidden("#errors"),
+    `back to continuous: ${JSON.stringify(back.timing)}, noise ${back.law.parameters.torque_noise_N_m}`);
+  check(await page.isDisabled("#law-4-param-torque_noise_N_m"), "the torque noise is editable again with continuous timing");
 
   // Up to 8 laws: Add and Duplicate are disabled there, and the labels stay unique.
   for (let n = 5; n < 8; ++n) {
