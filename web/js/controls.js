@@ -78,11 +78,6 @@ export class Controls {
     if (this.last_gains_) this.show_gains(this.last_gains_);
   }
 
-  /** The registry in use (the page's other views name laws by it). */
-  registry() {
-    return this.registry_;
-  }
-
   /** Link lengths (m) of the robot, for the move's kinematics. */
   set_lengths(lengths_m) {
     this.lengths_ = lengths_m;
