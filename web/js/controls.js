@@ -181,10 +181,14 @@ export class Controls {
         `law-${Math.min(i, this.state_.laws().length - 1)}-tr5-slider`) });
     const legend = el("legend", {}, [el("span", { class: "swatch", style: `--swatch:${this.colors_[i]}` }),
       // The registry's name after a label that does not say it ("Feedforward (Feedforward + PD)", not "Composite 2 (Composite)").
-      el("span", { class: "law-name", text: label.startsWith(name) ? label : `${label} (${name})` }), actions]);
-    // What the law does, cut to two lines; the whole sentence and its source in the tooltip.
-    const head = el("p", { class: "law-summary", text: descriptor.summary || law.law,
-      title: descriptor.source ? `${descriptor.summary} (${descriptor.source})` : descriptor.summary });
+      el("span", { class: "law-name", text: label.startsWith(name) ? label : `${label} (${name})` })]);
+    // Duplicate and Remove at the right, what the law does beside and under them (its source in the tooltip;
+    // no summary without the registry).
+    const head = el("div", { class: "law-head" }, [actions]);
+    if (descriptor.summary) {
+      head.append(el("p", { class: "law-summary", text: descriptor.summary,
+        title: descriptor.source ? `${descriptor.summary} (source: ${descriptor.source})` : descriptor.summary }));
+    }
     const parameters = law_parameter_fields({ prefix, descriptor, values: law.parameters ?? {},
       on_change: (parameter, value, phase) =>
         this.emit_(this.state_.set_law_parameter(i, parameter, value), phase, `${prefix}-param-${parameter}`) });

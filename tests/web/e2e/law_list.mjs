@@ -182,4 +182,6 @@ run_case("law_list", async ({ server, page, shot }) => {
   check(/could not be read/.test(status), `the registry status: ${status}`);
   const fallback = await box_labels(page);
   check(fallback[0] === "MBC (mbc)" && fallback.length === 8, `the boxes without the registry: ${fallback}`);
+  await page.$eval("#law-registry-status", (e) => e.scrollIntoView({ block: "start" }));
+  await shot("law-list-no-registry.png");
 }, 85);
