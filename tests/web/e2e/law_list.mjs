@@ -6,6 +6,7 @@
 // takes it back); the torque noise needs sampled timing; a law is duplicated
 // and removed; the page stops at 8 laws and plays them;
 // with the registry unreachable the page still runs and says so.
+import { readFileSync } from "node:fs";
 import { check, run_case } from "./harness.mjs";
 import { commit_value, load_preset, open_dashboard, wait_preview } from "./steps.mjs";
 
@@ -85,10 +86,25 @@ run_case("law_list", async ({ server, page, shot }) => {
       `chart ${chart.id}, ${label}: ${chart.drawn[i]} drawn, the server sent ${served[label]}`));
   }
   console.log(`drawn as sent: ${Object.entries(served).map(([l, n]) => `${l} ${n}`).join("; ")} in ${charts.length} charts`);
+  // The samples CSV has the same rows per law.
+  await page.click("details.menu summary >> text=Export");
+  const [download] = await Promise.all([page.waitForEvent("download"), page.click("#export-csv")]);
+  const csv = readFileSync(await download.path(), "utf8").trim().split("\n").filter((line) => !line.startsWith("#"));
+  const law_column = csv[0].split(",").indexOf("law");
+  for (const [label, count] of Object.entries(served)) {
+    const rows = csv.slice(1).filter((r) => r.split(",")[law_column] === label).length;
+    check(rows === count, `CSV rows of ${label}: ${rows}, the server sent ${count}`);
+  }
+  await page.click("details.menu summary >> text=Export");
   const rows = await page.$$eval("#law-strip tbody tr", (r) => r.length);
   const table_rows = await page.$$eval("#metrics tbody tr", (r) => r.length);
   const arms = await page.$$eval("#arms canvas", (c) => c.length);
   check(rows === 5 && table_rows === 5 && arms === 5, `strip ${rows}, table ${table_rows}, top views ${arms} for 5 laws`);
+  // One colour per law everywhere: its box, the strip, the table, the top view (web/js/law_colors.js, by place).
+  const swatches = await page.evaluate(() => ["#scenario-controls fieldset.law > legend", "#law-strip tbody th", "#metrics tbody th",
+    "#arms figcaption"].map((where) => [...document.querySelectorAll(`${where} .swatch`)].map((s) => s.style.getPropertyValue("--swatch"))));
+  check(swatches.every((list) => JSON.stringify(list) === JSON.stringify(swatches[0])) && new Set(swatches[0]).size === 5,
+    `the laws' colours: ${JSON.stringify(swatches)}`);
   const pickers = await page.evaluate(() => ["#sens-law", "#map-law"].map((s) => document.querySelectorAll(`${s} option`).length));
   check(pickers.every((n) => n === 5), `the sensitivity and map pickers list ${pickers} laws`);
   // The linear analysis follows the list too (its request goes out beside the preview's).
