@@ -13,6 +13,7 @@
 #include "flextune/modal.hpp"
 #include "plots.hpp"
 #include "flextune/sweep.hpp"
+#include "beyond_paper.hpp"
 #include "linear_checks.hpp"
 #include "reproduction.hpp"
 
@@ -311,6 +312,8 @@ std::string write_report(const Scenario& paper, const Scenario& paper_table5, co
      << "| simulated (" << kd.simulations << " runs) | " << (kd.simulated ? num(*kd.simulated, 5) : "none in [1, 1000]")
      << " |\n\nThe paper's feedforward + PD gains have Kd = " << num(paper_kd(0), 4) << " and " << num(paper_kd(1), 4)
      << " N m s/rad.\n";
+
+  write_beyond_paper_section(md, paper_table5, search, options.threads);
 
   const std::string text = md.str();
   std::filesystem::create_directories(options.out_dir);
