@@ -14,6 +14,7 @@ import { format_pair } from "./format.js";
 import { forward_kinematics, inverse_kinematics, reachability } from "./kinematics.js";
 import { add_law_row, law_box_actions } from "./law_list_controls.js";
 import { law_parameter_fields } from "./law_parameter_fields.js";
+import { law_shaper_field } from "./law_shaper_field.js";
 import { kMaxPageLaws, new_law } from "./law_list.js";
 import { LawRegistry, unit_text } from "./law_registry.js";
 import { compose_merge_patches } from "./merge_patch.js";
@@ -192,6 +193,8 @@ export class Controls {
     const parameters = law_parameter_fields({ prefix, descriptor, values: law.parameters ?? {},
       on_change: (parameter, value, phase) =>
         this.emit_(this.state_.set_law_parameter(i, parameter, value), phase, `${prefix}-param-${parameter}`) });
+    const shaper = law_shaper_field({ prefix, value: law.input_shaper?.type ?? "none",
+      on_change: (type) => this.emit_(this.state_.set_law_shaper(i, type), "commit", `${prefix}-shaper`) });
     const tr5 = slider_field({ id: `${prefix}-tr5`, label: "t_r5%", unit: "s", value: law.tr5_s ?? 0.1, range: [0.002, 1],
       limits: [0.0001, 100], log: true }, (value, phase) => {
       const was_manual = this.state_.gain_mode(i) === "manual";
@@ -237,7 +240,7 @@ export class Controls {
     });
     const own_row = el("div", { class: "check" }, [own_box,
       el("label", { for: `${prefix}-own-errors`, text: "Own model errors (instead of the shared ones)" })]);
-    box.replaceChildren(legend, head, tr5.row, derived, ...parameters.rows, manual, own_row, errors);
+    box.replaceChildren(legend, head, tr5.row, derived, ...parameters.rows, shaper.row, manual, own_row, errors);
     return { derived, tr5, fields, gains: law.gains ?? null, parameters };
   }
 

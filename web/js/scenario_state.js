@@ -124,6 +124,17 @@ export class ScenarioState {
   }
 
   /**
+   * Law i's input shaper: "none" removes it; "zv", "zvd" or "ei" keeps the
+   * law's other shaper settings (modes, vibration_tolerance) if it had any.
+   */
+  set_law_shaper(i, type) {
+    const laws = this.laws();
+    if (type === "none") delete laws[i].input_shaper;
+    else laws[i].input_shaper = { ...laws[i].input_shaper, type };
+    return this.apply_({ laws });
+  }
+
+  /**
    * The laws' labels as the server names them: a law's own, or
    * `registry_label(law name)` (the server's default) when it has none.
    */

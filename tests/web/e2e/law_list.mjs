@@ -132,6 +132,15 @@ run_case("law_list", async ({ server, page, shot }) => {
   await page.keyboard.press("Control+z");
   await wait_preview(page);
   check(Number(await page.$eval("#law-3-param-deflection_damping_ratio", (i) => i.value)) === stepped, "Ctrl+Z did not take 2.5 back");
+  // An input shaper on the composite law reaches the request; None takes it off.
+  await page.selectOption("#law-3-shaper", "zvd");
+  await wait_preview(page);
+  sent = requests[requests.length - 1].laws;
+  check(sent[3].input_shaper?.type === "zvd", `ZVD chosen, sent ${JSON.stringify(sent[3].input_shaper)}`);
+  await page.selectOption("#law-3-shaper", "none");
+  await wait_preview(page);
+  sent = requests[requests.length - 1].laws;
+  check(sent[3].input_shaper === undefined, `None chosen, sent ${JSON.stringify(sent[3].input_shaper)}`);
   await shot("law-list-1440.png");
   await page.setViewportSize({ width: 1024, height: 768 });
   await page.evaluate(() => new Promise((r) => requestAnimationFrame(() => requestAnimationFrame(r))));

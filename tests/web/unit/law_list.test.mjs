@@ -114,6 +114,20 @@ test("set_law_parameter sets one parameter and keeps the others", () => {
   assert.deepEqual(state.laws()[0].parameters, { anything: 1 }, "a law without parameters gets the object");
 });
 
+test("set_law_shaper sets, keeps and removes a law's input shaper", () => {
+  const state = three_laws();
+  const before = state.scenario();
+  const patch = state.set_law_shaper(2, "zvd");
+  assert.deepEqual(state.laws()[2].input_shaper, { type: "zvd" });
+  assert.deepEqual(apply_merge_patch(before, patch), state.scenario());
+  state.set_law_shaper(2, "none");
+  assert.equal(state.laws()[2].input_shaper, undefined);
+  const first_mode = new ScenarioState({ robot: "scara-s600", move: { start: [0, 0], goal: [1, 1] }, laws: [
+    { law: "rigid", label: "Rigid", tr5_s: 0.3846, input_shaper: { type: "zv", modes: "first" } }] });
+  first_mode.set_law_shaper(0, "ei");
+  assert.deepEqual(first_mode.laws()[0].input_shaper, { type: "ei", modes: "first" }, "the other settings stay");
+});
+
 test("the registry: labels, equations, slider spans; the fallback names laws by their JSON names", async () => {
   assert.equal(registry.label("composite"), "Composite");
   assert.equal(registry.equation("torque_feedback"), 10);

@@ -1,0 +1,27 @@
+// A law box's input-shaper choice (laws[i].input_shaper, docs/model.md
+// section 4): none, ZV, ZVD or EI, timed by the server on both modes of the
+// law's own model at the start pose. The shaper delays the reference by up
+// to a period of the first mode, which the charts show. DOM only.
+import { select_field } from "./dom.js";
+
+export const kShaperChoices = Object.freeze([
+  ["none", "None"],
+  ["zv", "ZV (zero vibration)"],
+  ["zvd", "ZVD (zero vibration and derivative)"],
+  ["ei", "EI (extra-insensitive, 5 %)"],
+]);
+
+const kShaperTooltip = "Shapes this law's reference on the modes of its own model at the start pose " +
+  "(Singer and Seering): less residual vibration, and a delay of up to one period of the first mode. " +
+  "A model error is a frequency error of the shaper.";
+
+/**
+ * @param {{prefix: string, value: string, on_change: (type: string) => void}} spec
+ *   prefix of the ids (law-<i>); value the law's input_shaper.type (absent: "none")
+ */
+export function law_shaper_field({ prefix, value = "none", on_change }) {
+  const field = select_field(`${prefix}-shaper`, "Input shaper", kShaperChoices, value);
+  field.row.querySelector("label").title = kShaperTooltip;
+  field.select.addEventListener("change", () => on_change(field.select.value));
+  return field;
+}
