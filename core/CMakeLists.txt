@@ -26,6 +26,7 @@ add_library(flextune_core
   src/mbc_controller.cpp
   src/metrics.cpp
   src/modal.cpp
+  src/notch_filter.cpp
   src/plant.cpp
   src/prepared_law.cpp
   src/rigid_controller.cpp

@@ -81,6 +81,11 @@ void read_law(const ObjectReader& r, LawSettings& law) {
   r.read("model_coupling_com_distance_m", law.model_coupling_com_distance_m);
   r.read_enum("mbc_deflection_rate", kMbcDeflectionRateNames, law.mbc_deflection_rate);
   read_law_parameters(r, law);
+  if (const ObjectReader notch = r.object("notch", kNotchKeys); notch.valid()) {
+    notch.read("frequency_Hz", law.notch.frequency_Hz, Presence::required);
+    notch.read("depth_dB", law.notch.depth_dB);
+    notch.read("width", law.notch.width);
+  }
   if (const ObjectReader shaper = r.object("input_shaper", kInputShaperKeys); shaper.valid()) {
     shaper.read_enum("type", kShaperKindNames, law.input_shaper.kind, Presence::required);
     shaper.read_enum("modes", kShaperModesNames, law.input_shaper.modes);
@@ -193,6 +198,9 @@ json law_settings_to_json(const LawSettings& law) {
   if (law.model_error) j["model_error_percent"] = model_error_json(*law.model_error);
   j["model_coupling_com_distance_m"] = number_or_null(law.model_coupling_com_distance_m);
   j["mbc_deflection_rate"] = enum_to_name(kMbcDeflectionRateNames, law.mbc_deflection_rate);
+  j["notch"] = {{"frequency_Hz", pair_json(law.notch.frequency_Hz)},
+                {"depth_dB", number_or_null(law.notch.depth_dB)},
+                {"width", number_or_null(law.notch.width)}};
   j["input_shaper"] = {{"type", enum_to_name(kShaperKindNames, law.input_shaper.kind)},
                        {"modes", enum_to_name(kShaperModesNames, law.input_shaper.modes)},
                        {"vibration_tolerance", number_or_null(law.input_shaper.vibration_tolerance)}};

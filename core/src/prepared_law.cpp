@@ -31,6 +31,16 @@ RobotParameters effective_robot(const Scenario& s) {
   return robot;
 }
 
+std::unique_ptr<Controller> build_law_controller(const Scenario& s, const LawSettings& law,
+                                                 const ControllerModel& model, const Gains& gains,
+                                                 const QuinticMove& move, bool implicit_deflection_rate,
+                                                 std::span<const double> parameters) {
+  auto controller = make_controller(law.kind, model, gains, move, implicit_deflection_rate, parameters);
+  if (law.notch.frequency_Hz.maxCoeff() <= 0) return controller;
+  const double period_s = s.timing.mode == TimingMode::sampled ? 1.0 / s.timing.rate_Hz : 0.0;
+  return with_notch(std::move(controller), law.notch, period_s);
+}
+
 PreparedLaw prepare_law(const Scenario& s, size_t law_index) {
   RobotModel robot(effective_robot(s));
   FlexibleJointPlant plant(robot, s.plant);
@@ -43,7 +53,7 @@ PreparedLaw prepare_law(const Scenario& s, size_t law_index) {
   if (law.input_shaper.kind != ShaperKind::none) move = move.shaped(shaper_for_law(law.input_shaper, model, move.start()));
   const bool implicit = uses_implicit_deflection_rate(s, law);
   std::vector<double> parameters = resolve_law_parameters(law);
-  auto controller = make_controller(law.kind, model, gains, move, implicit, parameters);
+  auto controller = build_law_controller(s, law, model, gains, move, implicit, parameters);
   return PreparedLaw{std::move(robot), std::move(plant), std::move(move), law,  error, std::move(model), gains,
                      std::move(parameters), implicit, std::move(controller), law_label(law)};
 }

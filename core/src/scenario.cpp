@@ -11,6 +11,21 @@
 namespace flextune {
 namespace {
 
+void check_notch(IssueCollector& issues, const std::string& path, const NotchSettings& n, const ControlTiming& timing) {
+  for (int j = 0; j < 2; ++j) {
+    const std::string field = path + ".frequency_Hz[" + std::to_string(j) + "]";
+    issues.check_range(field, n.frequency_Hz(j), 0.0, 1e4);
+    // The bilinear transform maps the Nyquist frequency to infinity.
+    if (timing.mode == TimingMode::sampled && std::isfinite(timing.rate_Hz) && n.frequency_Hz(j) >= timing.rate_Hz / 2) {
+      issues.add(field, n.frequency_Hz(j), "must be below half the control rate, " + format_number(timing.rate_Hz / 2) + " Hz");
+    }
+  }
+  if (n.frequency_Hz.maxCoeff() > 0) {
+    issues.check_range(path + ".depth_dB", n.depth_dB, -60.0, 0.0, true, false);
+    issues.check_range(path + ".width", n.width, 0.0, 2.0, false, true);
+  }
+}
+
 void check_law_parameters(IssueCollector& issues, const std::string& path, const LawSettings& law, TimingMode mode) {
   const auto specs = law_descriptor(law.kind).parameters;
   for (const auto& [name, value] : law.parameters) {
@@ -120,6 +135,7 @@ void validate_scenario(const Scenario& s) {
     }
     issues.check_range(p + ".model_coupling_com_distance_m", law.model_coupling_com_distance_m, 0.0, 10.0);
     check_law_parameters(issues, p, law, s.timing.mode);
+    check_notch(issues, p + ".notch", law.notch, s.timing);
     issues.check_range(p + ".input_shaper.vibration_tolerance", law.input_shaper.vibration_tolerance, 0.0, 0.2, false,
                        true);
   }

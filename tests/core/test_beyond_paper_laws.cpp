@@ -6,12 +6,14 @@
 #include <cmath>
 #include <iostream>
 #include <set>
+#include <utility>
 #include <string>
 
 #include "flextune/errors.hpp"
 #include "flextune/gains.hpp"
 #include "flextune/input_shaper.hpp"
 #include "flextune/modal.hpp"
+#include "flextune/notch_filter.hpp"
 #include "flextune/law_registry.hpp"
 #include "flextune/scenario.hpp"
 #include "flextune/simulation.hpp"
@@ -347,6 +349,133 @@ TEST(InputShaper, ShapingAFastMoveCutsTheDeflection) {
   EXPECT_LT(peak(2), 0.75 * peak(0));
   EXPECT_LT(peak(2), peak(1));
   for (const auto& law : r.laws) EXPECT_LT(law.metrics.final_tip_error_m, 1e-6) << law.label;
+}
+
+// ---- notch filter ----
+
+/// A law whose torque is a sine of `f_Hz` on both joints, for driving the filter alone.
+class SineTorque final : public Controller {
+ public:
+  explicit SineTorque(double f_Hz) : w_(2 * kPi * f_Hz) {}
+  [[nodiscard]] LawKind kind() const override { return LawKind::rigid; }
+  [[nodiscard]] ControlOutput compute(const Measurement& m, std::span<const double>) const override {
+    ControlOutput out;
+    out.torque_N_m = Vec2::Constant(std::sin(w_ * m.t_s));
+    return out;
+  }
+
+ private:
+  double w_;
+};
+
+TEST(NotchFilter, GainAtTheCentreIsTheDepthAndOneFarFromIt) {
+  for (const double depth : {-6.0, -20.0, -40.0}) {
+    EXPECT_NEAR(notch_gain(25, depth, 0.5, 25), std::pow(10.0, depth / 20), 1e-12);
+    EXPECT_NEAR(notch_gain(25, depth, 0.5, 0), 1.0, 1e-12);
+    EXPECT_NEAR(notch_gain(25, depth, 0.5, 1e6), 1.0, 1e-6);
+    // Prewarped: the biquad keeps the centre gain exactly, even with the
+    // centre at a fifth of the rate (200 Hz at 1 kHz, 2 kHz at 10 kHz).
+    for (const auto& [f, h] : {std::pair{25.0, 1e-4}, std::pair{200.0, 1e-3}, std::pair{2000.0, 1e-4}}) {
+      const BiquadCoefficients c = notch_biquad(f, depth, 0.5, h);
+      EXPECT_NEAR(biquad_gain(c, f, h), std::pow(10.0, depth / 20), 1e-9) << f;
+      EXPECT_NEAR(biquad_gain(c, 0, h), 1.0, 1e-12);
+    }
+  }
+}
+
+TEST(NotchFilter, AttenuatesASineAtItsCentreInBothTimings) {
+  const double f = 30, depth = -20;
+  NotchSettings notch;
+  notch.frequency_Hz = {f, 0};  // joint 2 unfiltered
+  notch.depth_dB = depth;
+  // Sampled at 10 kHz: steady-state amplitude over the last 0.2 s of 2 s.
+  {
+    const double h = 1e-4;
+    const auto law = with_notch(std::make_unique<SineTorque>(f), notch, h);
+    std::vector<double> state(static_cast<size_t>(law->state_size()));
+    law->initial_state(state);
+    Vec2 peak = Vec2::Zero();
+    for (int k = 0; k < 20000; ++k) {
+      Measurement m;
+      m.t_s = k * h;
+      const ControlOutput out = law->compute(m, state);
+      law->advance_state(m, state, out.torque_N_m, h);
+      if (k >= 18000) peak = peak.cwiseMax(out.torque_N_m.cwiseAbs());
+    }
+    EXPECT_NEAR(peak(0), std::pow(10.0, depth / 20), 2e-3);
+    EXPECT_NEAR(peak(1), 1.0, 1e-6);
+  }
+  // Continuous: the filter's state equations integrated by RK4 at 10 us.
+  {
+    const auto law = with_notch(std::make_unique<SineTorque>(f), notch, 0);
+    const size_t n = static_cast<size_t>(law->state_size());
+    std::vector<double> x(n);
+    law->initial_state(x);
+    const auto rate = [&](double t, const std::vector<double>& s) {
+      Measurement m;
+      m.t_s = t;
+      std::vector<double> d(n);
+      law->state_derivative(m, s, law->compute(m, s).torque_N_m, d);
+      return d;
+    };
+    const double h = 1e-5;
+    double peak = 0;
+    for (int k = 0; k < 200000; ++k) {
+      const double t = k * h;
+      const auto k1 = rate(t, x);
+      std::vector<double> y(n);
+      for (size_t i = 0; i < n; ++i) y[i] = x[i] + h / 2 * k1[i];
+      const auto k2 = rate(t + h / 2, y);
+      for (size_t i = 0; i < n; ++i) y[i] = x[i] + h / 2 * k2[i];
+      const auto k3 = rate(t + h / 2, y);
+      for (size_t i = 0; i < n; ++i) y[i] = x[i] + h * k3[i];
+      const auto k4 = rate(t + h, y);
+      for (size_t i = 0; i < n; ++i) x[i] += h / 6 * (k1[i] + 2 * k2[i] + 2 * k3[i] + k4[i]);
+      Measurement m;
+      m.t_s = t + h;
+      if (k >= 180000) peak = std::max(peak, std::abs(law->compute(m, x).torque_N_m(0)));
+    }
+    EXPECT_NEAR(peak, std::pow(10.0, depth / 20), 2e-3);
+  }
+}
+
+TEST(NotchFilter, ALawBehindANotchSettlesAndAgreesAcrossTimings) {
+  // Rigid computed torque on a plant with motor inertia (where it runs
+  // sampled too, see sampled_motor_inertia_kg_m2) behind a notch at either
+  // mode of the model at the goal: it settles, and continuous and sampled
+  // timing reach 1 um within a few ticks' worth of each other. (With Jm = 0,
+  // MBC's torque/speed loop is algebraic and any filter in it diverges: see
+  // docs/model.md section 4.)
+  const RobotModel robot(test::paper_robot_parameters());
+  const auto modes = model_modes(make_controller_model(robot, {}), test::paper_goal());
+  for (const auto& mode : modes) {
+    std::array<double, 2> reached{};
+    for (const TimingMode timing : {TimingMode::continuous, TimingMode::sampled}) {
+      Scenario s = test::paper_scenario(LawKind::rigid, 0.05);
+      s.plant.dry_friction = false;
+      s.plant.motor_inertia_kg_m2 = Vec2::Constant(0.05);
+      s.timing.mode = timing;
+      s.laws[0].notch.frequency_Hz = Vec2::Constant(mode.frequency_rad_per_s / (2 * kPi));
+      const LawResult r = simulate_law(s, 0, {false, {}});
+      ASSERT_EQ(r.status, RunStatus::ok) << r.diverged_reason;
+      EXPECT_LT(r.metrics.final_tip_error_m, 1e-6);
+      ASSERT_TRUE(r.metrics.time_to_goal_precision_s.has_value());
+      reached[timing == TimingMode::sampled] = *r.metrics.time_to_goal_precision_s;
+    }
+    EXPECT_NEAR(reached[0], reached[1], 0.05) << mode.frequency_rad_per_s;
+  }
+  Scenario bad = test::paper_scenario(LawKind::mbc, 0.05);
+  bad.laws[0].notch.frequency_Hz = {6000, 0};  // above half of 10 kHz
+  bad.laws[0].notch.depth_dB = 3;
+  try {
+    validate_scenario(bad);
+    FAIL() << "accepted";
+  } catch (const ValidationError& e) {
+    ASSERT_EQ(e.issues().size(), 2u);
+    EXPECT_EQ(e.issues()[0].field, "laws[0].notch.frequency_Hz[0]");
+    EXPECT_NE(e.issues()[0].limit.find("5000 Hz"), std::string::npos);
+    EXPECT_EQ(e.issues()[1].field, "laws[0].notch.depth_dB");
+  }
 }
 
 }  // namespace

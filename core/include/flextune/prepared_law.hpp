@@ -35,6 +35,13 @@ struct PreparedLaw {
 /// plant.dry_friction is off).
 RobotParameters effective_robot(const Scenario& scenario);
 
+/// The controller of `law` in `scenario`: the registered law with its
+/// parameters, behind its notch filter when it has one.
+std::unique_ptr<Controller> build_law_controller(const Scenario& scenario, const LawSettings& law,
+                                                 const ControllerModel& model, const Gains& gains,
+                                                 const QuinticMove& move, bool implicit_deflection_rate,
+                                                 std::span<const double> parameters);
+
 /// Law `law_index` of `scenario`, which the caller has validated.
 PreparedLaw prepare_law(const Scenario& scenario, size_t law_index);
 

@@ -12,6 +12,7 @@
 
 #include "flextune/controller.hpp"
 #include "flextune/input_shaper.hpp"
+#include "flextune/notch_filter.hpp"
 #include "flextune/kinematics.hpp"
 #include "flextune/plant.hpp"
 #include "flextune/robot.hpp"
@@ -91,6 +92,8 @@ struct LawSettings {
   MbcDeflectionRate mbc_deflection_rate = MbcDeflectionRate::automatic;  ///< MBC only
   /// Input shaping of the law's reference (input_shaper.hpp); none by default.
   InputShaperSettings input_shaper;
+  /// A notch filter on the law's torque (notch_filter.hpp); off where frequency_Hz is 0.
+  NotchSettings notch;
   /// The law's own parameters by name (law_registry.hpp); absent ones take their defaults.
   std::map<std::string, double, std::less<>> parameters;
 };

@@ -133,14 +133,21 @@ run_case("law_list", async ({ server, page, shot }) => {
   await wait_preview(page);
   check(Number(await page.$eval("#law-3-param-deflection_damping_ratio", (i) => i.value)) === stepped, "Ctrl+Z did not take 2.5 back");
   // An input shaper on the composite law reaches the request; None takes it off.
+  // (The request follows the change after a moment: wait for it rather than for the page to look idle.)
+  const shaper_sent = async (expected) => {
+    const deadline = Date.now() + 15000;
+    while (Date.now() < deadline) {
+      if (requests.at(-1).laws[3]?.input_shaper?.type === expected) return true;
+      await page.waitForTimeout(50);
+    }
+    return false;
+  };
   await page.selectOption("#law-3-shaper", "zvd");
+  check(await shaper_sent("zvd"), `ZVD chosen, sent ${JSON.stringify(requests.at(-1).laws[3].input_shaper)}`);
   await wait_preview(page);
-  sent = requests[requests.length - 1].laws;
-  check(sent[3].input_shaper?.type === "zvd", `ZVD chosen, sent ${JSON.stringify(sent[3].input_shaper)}`);
   await page.selectOption("#law-3-shaper", "none");
+  check(await shaper_sent(undefined), `None chosen, sent ${JSON.stringify(requests.at(-1).laws[3].input_shaper)}`);
   await wait_preview(page);
-  sent = requests[requests.length - 1].laws;
-  check(sent[3].input_shaper === undefined, `None chosen, sent ${JSON.stringify(sent[3].input_shaper)}`);
   await shot("law-list-1440.png");
   await page.setViewportSize({ width: 1024, height: 768 });
   await page.evaluate(() => new Promise((r) => requestAnimationFrame(() => requestAnimationFrame(r))));

@@ -31,10 +31,12 @@ inline constexpr std::array<std::string_view, 8> kMoveKeys{"space",        "star
 inline constexpr std::array<std::string_view, 3> kTimingKeys{"mode", "rate_Hz", "delay_samples"};
 inline constexpr std::array<std::string_view, 2> kMeasurementKeys{"encoder_resolution_rad", "velocity"};
 inline constexpr std::array<std::string_view, 4> kModelErrorKeys{"inertia", "stiffness", "damping", "friction"};
-inline constexpr std::array<std::string_view, 11> kLawKeys{"law",       "label",     "tr5_s",
+inline constexpr std::array<std::string_view, 12> kLawKeys{"law",       "label",     "tr5_s",
                                                             "gains",     "a11_kg_m2", "c11_N_m_s",
                                                             "model_error_percent", "model_coupling_com_distance_m",
-                                                            "mbc_deflection_rate", "parameters", "input_shaper"};
+                                                            "mbc_deflection_rate", "parameters", "input_shaper",
+                                                            "notch"};
+inline constexpr std::array<std::string_view, 3> kNotchKeys{"frequency_Hz", "depth_dB", "width"};
 inline constexpr std::array<std::string_view, 3> kInputShaperKeys{"type", "modes", "vibration_tolerance"};
 inline constexpr std::array<std::string_view, 2> kGainsKeys{"kp", "kd"};
 inline constexpr std::array<std::string_view, 7> kIntegratorKeys{"method",           "substeps_per_tick",
@@ -58,7 +60,7 @@ inline constexpr std::array<ObjectKeys, 3> kRobotObjects{{
 }};
 
 /// An inline robot ("robot": {...}) uses kRobotObjects below "robot".
-inline constexpr std::array<ObjectKeys, 11> kScenarioObjects{{
+inline constexpr std::array<ObjectKeys, 12> kScenarioObjects{{
     {"", kScenarioKeys},
     {"plant", kPlantKeys},
     {"move", kMoveKeys},
@@ -69,6 +71,7 @@ inline constexpr std::array<ObjectKeys, 11> kScenarioObjects{{
     {"laws[].gains", kGainsKeys},
     {"laws[].model_error_percent", kModelErrorKeys},
     {"laws[].input_shaper", kInputShaperKeys},
+    {"laws[].notch", kNotchKeys},
     {"integrator", kIntegratorKeys},
 }};
 
