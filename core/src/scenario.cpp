@@ -28,7 +28,9 @@ void check_notch(IssueCollector& issues, const std::string& path, const NotchSet
 
 void check_law_parameters(IssueCollector& issues, const std::string& path, const LawSettings& law, TimingMode mode) {
   const auto specs = law_descriptor(law.kind).parameters;
-  for (const auto& [name, value] : law.parameters) {
+  for (const auto& given : law.parameters) {
+    const std::string& name = given.first;
+    const double value = given.second;
     const std::string field = path + ".parameters." + name;
     const auto spec = std::find_if(specs.begin(), specs.end(), [&](const auto& p) { return p.name == name; });
     if (spec == specs.end()) {
