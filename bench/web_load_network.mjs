@@ -7,37 +7,27 @@
 // to the first byte (server), when it was done; and the page's script start.
 // Usage: node bench/web_load_network.mjs --flextune build/cli/flextune [--web-dir web]
 // Bounded: every wait has a limit and the server stops at the end.
-import { spawn } from "node:child_process";
-import { mkdtempSync, rmSync } from "node:fs";
-import { createRequire } from "node:module";
+import { mkdirSync, mkdtempSync, rmSync } from "node:fs";
 import { tmpdir } from "node:os";
 import path from "node:path";
 import { fileURLToPath } from "node:url";
 
-const root = path.resolve(path.dirname(fileURLToPath(import.meta.url)), "..");
-const require = createRequire(path.join(root, "tests/web/package.json"));
-const { chromium } = require("playwright-core");
+import { launch_browser, start_server } from "../tests/web/e2e/harness.mjs";
 
+const root = path.resolve(path.dirname(fileURLToPath(import.meta.url)), "..");
 const args = { flextune: path.join(root, "build/cli/flextune"), web_dir: path.join(root, "web") };
 const argv = process.argv.slice(2);
 for (let i = 0; i < argv.length; i += 2) args[argv[i].replace(/^--/, "").replace(/-/g, "_")] = argv[i + 1];
 
 const work = mkdtempSync(path.join(tmpdir(), "flextune-network-"));
-const server = spawn(args.flextune, ["serve", "--host", "127.0.0.1", "--port", "0", "--data-dir", path.join(work, "data"),
-  "--web-dir", args.web_dir, "--threads", "2", "--quiet"], { stdio: ["ignore", "pipe", "ignore"] });
-const guard = setTimeout(() => { server.kill("SIGKILL"); process.exit(2); }, 60000);
-const url = await new Promise((resolve, reject) => {
-  let out = "";
-  server.stdout.on("data", (d) => { out += d; const m = out.match(/FlexTune serving (http:\/\/127\.0\.0\.1:\d+\/)/); if (m) resolve(m[1]); });
-  server.once("exit", (code) => reject(new Error(`server exited ${code}`)));
-});
-const context = await chromium.launchPersistentContext(path.join(work, "profile"), {
-  executablePath: "/usr/bin/chromium", headless: true, viewport: { width: 1440, height: 900 },
-  args: ["--headless", "--no-sandbox", "--disable-gpu", "--disable-quic", "--no-first-run", "--disable-background-networking",
-    "--disable-component-update", "--disable-sync"],
-});
+mkdirSync(path.join(work, "data"));
+const guard = setTimeout(() => process.exit(2), 60000);
+const server = await start_server({ flextune: args.flextune, web_dir: args.web_dir, data_dir: path.join(work, "data") });
+const url = server.url;
+const context = await launch_browser(work);
 try {
   const page = context.pages()[0] ?? await context.newPage();
+  await page.setViewportSize({ width: 1440, height: 900 });
   const cdp = await context.newCDPSession(page);
   await cdp.send("Network.enable");
   const requests = new Map();  // request id -> what the events told
@@ -65,7 +55,7 @@ try {
   console.log(marks.join("\n"));
 } finally {
   await context.close();
-  server.kill("SIGTERM");
+  await server.stop();
   clearTimeout(guard);
   rmSync(work, { recursive: true, force: true });
 }
