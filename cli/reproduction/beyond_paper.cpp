@@ -8,17 +8,12 @@
 #include "flextune/law_registry.hpp"
 #include "flextune/simulation.hpp"
 #include "flextune/sweep.hpp"
+#include "report_number.hpp"
 #include "reproduction.hpp"
 
 namespace flextune::reproduction {
 namespace {
 
-std::string num(double v, int digits = 4) {
-  if (!std::isfinite(v)) return "-";
-  char b[64];
-  std::snprintf(b, sizeof b, "%.*g", digits, v);
-  return b;
-}
 
 /// The t_r5% each gain rule's law is shown at: MBC's Table 4 response time
 /// for eq. 9, feedforward + PD's for eq. 10 (s).

@@ -15,6 +15,7 @@
 #include "flextune/sweep.hpp"
 #include "beyond_paper.hpp"
 #include "linear_checks.hpp"
+#include "report_number.hpp"
 #include "reproduction.hpp"
 
 namespace flextune::reproduction {
@@ -34,12 +35,6 @@ struct PaperTable5Row {
 constexpr PaperTable5Row kPaperTable5[] = {
     {"none", 0.0143, 0.913}, {"inertia", 0.0154, 0.923}, {"stiffness", 0.0286, 0.932}, {"damping", 0.0358, 0.942}};
 
-std::string num(double v, int digits = 4) {
-  if (!std::isfinite(v)) return "-";
-  char b[64];
-  std::snprintf(b, sizeof b, "%.*g", digits, v);
-  return b;
-}
 std::string seconds(const std::optional<double>& t) { return t ? num(*t) : "never"; }
 const char* mark(bool ok) { return ok ? "yes" : "**no**"; }
 
