@@ -778,7 +778,7 @@ components:
             additionalProperties: false
             required: [name, label, summary, source, gain_rule, gain_units, sensors, parameters]
             properties:
-              name: {enum: [mbc, rigid, feedforward_pd, composite, torque_feedback]}
+              name: {enum: [mbc, rigid, feedforward_pd, composite, torque_feedback, flatness]}
               label: {type: string}
               summary: {type: string}
               source: {type: string}
@@ -863,7 +863,7 @@ components:
       properties:
         scenario: {type: string}
         label: {type: string}
-        law: {enum: [mbc, rigid, feedforward_pd, composite, torque_feedback]}
+        law: {enum: [mbc, rigid, feedforward_pd, composite, torque_feedback, flatness]}
         status: {enum: [ok, diverged]}
         max_abs_ex_mm: {$ref: "#/components/schemas/NumberOrNull"}
         max_abs_ey_mm: {$ref: "#/components/schemas/NumberOrNull"}

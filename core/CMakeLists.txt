@@ -40,6 +40,8 @@ add_library(flextune_core
   src/stability_search.cpp
   src/sweep.cpp
   src/torque_feedback_controller.cpp
+  src/flatness_controller.cpp
+  src/rigid_torque_derivatives.cpp
   src/trajectory.cpp
 )
 target_include_directories(flextune_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)

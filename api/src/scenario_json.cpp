@@ -114,6 +114,7 @@ void read_scenario(const ObjectReader& r, const RobotResolver& resolve, Scenario
     move.read("duration_s", s.move.duration_s);
     move.read("max_velocity_rad_per_s", s.move.max_velocity_rad_per_s);
     move.read("max_acceleration_rad_per_s2", s.move.max_acceleration_rad_per_s2);
+    move.read_enum("profile", kMoveProfileNames, s.move.profile);
   }
   r.read("duration_s", s.duration_s);
   if (const ObjectReader timing = r.object("timing", kTimingKeys); timing.valid()) {
@@ -227,7 +228,8 @@ json scenario_to_json(const Scenario& s) {
                {"start_time_s", number_or_null(s.move.start_time_s)},
                {"duration_s", number_or_null(s.move.duration_s)},
                {"max_velocity_rad_per_s", pair_json(s.move.max_velocity_rad_per_s)},
-               {"max_acceleration_rad_per_s2", pair_json(s.move.max_acceleration_rad_per_s2)}};
+               {"max_acceleration_rad_per_s2", pair_json(s.move.max_acceleration_rad_per_s2)},
+               {"profile", enum_to_name(kMoveProfileNames, s.move.profile)}};
   j["duration_s"] = number_or_null(s.duration_s);
   j["timing"] = {{"mode", enum_to_name(kTimingModeNames, s.timing.mode)},
                  {"rate_Hz", number_or_null(s.timing.rate_Hz)},

@@ -169,7 +169,7 @@ std::string write_report(const Scenario& paper, const Scenario& paper_table5, co
   // When the desired tip itself enters the band of the goal: no law that
   // tracks the move can be within 1 um of the goal earlier.
   const RobotModel chosen_robot(chosen_scenario.robot);
-  const QuinticMove move = resolve_move(chosen_scenario, chosen_robot);
+  const PointToPointMove move = resolve_move(chosen_scenario, chosen_robot);
   const Vec2 goal_tip = forward_kinematics(chosen_robot.lengths_m(), move.goal());
   double reference_in_band_s = 0;
   for (double t = 0; t <= move.end_time_s(); t += 1e-4) {

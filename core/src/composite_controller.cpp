@@ -5,7 +5,7 @@
 
 namespace flextune {
 
-CompositeController::CompositeController(ControllerModel model, Gains gains, QuinticMove move,
+CompositeController::CompositeController(ControllerModel model, Gains gains, PointToPointMove move,
                                          double deflection_damping_ratio)
     : model_(std::move(model)),
       gains_(std::move(gains)),

@@ -4,7 +4,7 @@
 
 namespace flextune {
 
-FeedforwardPdController::FeedforwardPdController(ControllerModel model, Gains gains, QuinticMove move)
+FeedforwardPdController::FeedforwardPdController(ControllerModel model, Gains gains, PointToPointMove move)
     : model_(std::move(model)), gains_(std::move(gains)), move_(std::move(move)) {}
 
 ControlOutput FeedforwardPdController::compute(const Measurement& m, std::span<const double> /*state*/) const {

@@ -10,7 +10,7 @@ Gains computed_torque_gains(double tr5_s) {
   return {Vec2::Constant(wd * wd), Vec2::Constant(2 * wd)};
 }
 
-FeedforwardGainInputs feedforward_gain_inputs(const InertialConstants& inertia, const QuinticMove& move,
+FeedforwardGainInputs feedforward_gain_inputs(const InertialConstants& inertia, const PointToPointMove& move,
                                               int samples) {
   FeedforwardGainInputs in;
   const int n = std::max(samples, 2);

@@ -38,7 +38,7 @@ std::string law_name_list() {
 const char* law_name(LawKind kind) { return law_descriptor(kind).name.data(); }
 
 std::unique_ptr<Controller> make_controller(LawKind kind, const ControllerModel& model, const Gains& gains,
-                                            const QuinticMove& move, bool implicit_deflection_rate,
+                                            const PointToPointMove& move, bool implicit_deflection_rate,
                                             std::span<const double> parameters) {
   const LawDescriptor& law = law_descriptor(kind);
   std::vector<double> defaults;

@@ -53,7 +53,7 @@ std::vector<std::string> law_state_names(LawKind kind, int size) {
   return names;
 }
 
-Vec2 resolve_pose(const LinearizationPoint& point, const QuinticMove& move) {
+Vec2 resolve_pose(const LinearizationPoint& point, const PointToPointMove& move) {
   const int given = int(point.pose_rad.has_value()) + int(point.q2_rad.has_value()) + int(point.move_time_s.has_value());
   if (given > 1) throw ValidationError("point", std::to_string(given) + " given", "give at most one of pose, q2 and time");
   if (point.pose_rad) {
@@ -109,7 +109,7 @@ AnalysedLaw analysed_law(const Scenario& scenario, size_t law_index, const Linea
   without_coulomb.plant.dry_friction = false;
   AnalysedLaw a{prepare_law(without_coulomb, law_index), Vec2::Zero(), nullptr};
   a.pose = resolve_pose(point, a.prepared.move);
-  const QuinticMove still(a.pose, a.pose, Vec2::Ones(), Vec2::Ones());
+  const PointToPointMove still(a.pose, a.pose, Vec2::Ones(), Vec2::Ones());
   const PreparedLaw& p = a.prepared;
   // Noise would make the rest state no equilibrium: the analysis is of the noise-free loop.
   std::vector<double> parameters = p.parameters;

@@ -5,7 +5,7 @@
 
 namespace flextune {
 
-MbcController::MbcController(ControllerModel model, Gains gains, QuinticMove move, DeflectionRate rate)
+MbcController::MbcController(ControllerModel model, Gains gains, PointToPointMove move, DeflectionRate rate)
     : model_(std::move(model)), gains_(std::move(gains)), move_(std::move(move)), rate_(rate) {}
 
 void MbcController::initial_state(std::span<double> state) const {

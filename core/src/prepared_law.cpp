@@ -33,7 +33,7 @@ RobotParameters effective_robot(const Scenario& s) {
 
 std::unique_ptr<Controller> build_law_controller(const Scenario& s, const LawSettings& law,
                                                  const ControllerModel& model, const Gains& gains,
-                                                 const QuinticMove& move, bool implicit_deflection_rate,
+                                                 const PointToPointMove& move, bool implicit_deflection_rate,
                                                  std::span<const double> parameters) {
   auto controller = make_controller(law.kind, model, gains, move, implicit_deflection_rate, parameters);
   if (law.notch.frequency_Hz.maxCoeff() <= 0) return controller;
@@ -44,7 +44,7 @@ std::unique_ptr<Controller> build_law_controller(const Scenario& s, const LawSet
 PreparedLaw prepare_law(const Scenario& s, size_t law_index) {
   RobotModel robot(effective_robot(s));
   FlexibleJointPlant plant(robot, s.plant);
-  QuinticMove move = resolve_move(s, robot);
+  PointToPointMove move = resolve_move(s, robot);
   const LawSettings& law = s.laws[law_index];
   const ModelErrorPercent error = resolve_model_error(s, law);
   ControllerModel model = law_model(s, robot, plant, law, error);

@@ -5,7 +5,7 @@
 
 namespace flextune {
 
-RigidController::RigidController(ControllerModel model, Gains gains, QuinticMove move)
+RigidController::RigidController(ControllerModel model, Gains gains, PointToPointMove move)
     : model_(std::move(model)), gains_(std::move(gains)), move_(std::move(move)) {}
 
 ControlOutput RigidController::compute(const Measurement& m, std::span<const double> /*state*/) const {

@@ -168,7 +168,7 @@ void validate_scenario(const Scenario& s) {
   issues.throw_if_any();
 }
 
-QuinticMove resolve_move(const Scenario& s, const RobotModel& robot) {
+PointToPointMove resolve_move(const Scenario& s, const RobotModel& robot) {
   Vec2 start = s.move.start, goal = s.move.goal;
   if (s.move.space == MoveSpace::cartesian) {
     IssueCollector issues;
@@ -195,14 +195,14 @@ QuinticMove resolve_move(const Scenario& s, const RobotModel& robot) {
     if (s.move.max_velocity_rad_per_s(i) > 0) vmax(i) = s.move.max_velocity_rad_per_s(i);
     if (s.move.max_acceleration_rad_per_s2(i) > 0) amax(i) = s.move.max_acceleration_rad_per_s2(i);
   }
-  return QuinticMove(start, goal, vmax, amax, s.move.start_time_s, s.move.duration_s);
+  return PointToPointMove(start, goal, vmax, amax, s.move.start_time_s, s.move.duration_s, s.move.profile);
 }
 
 ModelErrorPercent resolve_model_error(const Scenario& s, const LawSettings& law) {
   return law.model_error ? *law.model_error : s.model_error;
 }
 
-Gains resolve_gains(const LawSettings& law, const ControllerModel& model, const QuinticMove& move,
+Gains resolve_gains(const LawSettings& law, const ControllerModel& model, const PointToPointMove& move,
                     const std::string& field) {
   if (law.gains) return *law.gains;
   const double tr5 = law.tr5_s.value_or(0.0);

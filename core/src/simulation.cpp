@@ -638,7 +638,7 @@ class LawRun {
   // Short names for the prepared law's parts.
   const RobotModel& robot_ = prepared_.robot;
   const FlexibleJointPlant& plant_ = prepared_.plant;
-  const QuinticMove& move_ = prepared_.move;
+  const PointToPointMove& move_ = prepared_.move;
   const LawSettings& law_ = prepared_.law;
   const Gains& gains_ = prepared_.gains;
   const Controller* controller_ = prepared_.controller.get();
@@ -683,7 +683,7 @@ Gains resolve_law_gains(const Scenario& scenario, size_t law_index) {
 SimulationResult simulate(const Scenario& scenario, const SimulationOptions& options) {
   validate_scenario(scenario);
   const RobotModel robot(scenario.robot);
-  const QuinticMove move = resolve_move(scenario, robot);
+  const PointToPointMove move = resolve_move(scenario, robot);
   SimulationResult r;
   r.scenario_name = scenario.name;
   r.move_duration_s = move.duration_s();

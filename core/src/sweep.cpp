@@ -73,7 +73,7 @@ Scenario with_parameter(const Scenario& base, const std::string& parameter, doub
   } else if (parameter == "gains.kp" || parameter == "gains.kd") {
     // Start from the gains the law would use, then set one of them.
     const RobotModel robot(s.robot);
-    const QuinticMove move = resolve_move(s, robot);
+    const PointToPointMove move = resolve_move(s, robot);
     for (size_t i = 0; i < s.laws.size(); ++i) {
       auto& l = s.laws[i];
       const ControllerModel model =

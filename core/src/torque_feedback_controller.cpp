@@ -27,7 +27,7 @@ double sensor_noise(std::uint64_t seed, double t_s, int joint) {
   return std::sqrt(-2 * std::log(u1)) * std::cos(2 * kPi * u2);
 }
 
-TorqueFeedbackController::TorqueFeedbackController(ControllerModel model, Gains gains, QuinticMove move,
+TorqueFeedbackController::TorqueFeedbackController(ControllerModel model, Gains gains, PointToPointMove move,
                                                    double torque_gain, double noise_N_m, std::uint64_t seed)
     : model_(std::move(model)),
       gains_(std::move(gains)),

@@ -9,20 +9,46 @@
 
 namespace flextune {
 
-double QuinticMove::minimum_duration(const Vec2& d, const Vec2& vmax, const Vec2& amax) {
-  // Peak of s' is 15/8 at tau = 1/2; peak of s'' is 10/sqrt(3) at
-  // tau = 1/2 -+ sqrt(3)/6. Hence v_peak = 15/8 |d| / T, a_peak = 10/sqrt(3) |d| / T^2.
+namespace {
+
+/// s(tau) and its first four derivatives with respect to tau.
+struct ProfileValues {
+  double s = 0, ds = 0, dds = 0, d3s = 0, d4s = 0;
+};
+
+ProfileValues profile_at(MoveProfile profile, double tau) {
+  const double t2 = tau * tau, t3 = t2 * tau, t4 = t3 * tau;
+  if (profile == MoveProfile::quintic) {
+    return {t3 * (10 - 15 * tau + 6 * t2), 30 * t2 * (1 - 2 * tau + t2), 60 * tau * (1 - 3 * tau + 2 * t2),
+            60 * (1 - 6 * tau + 6 * t2), 360 * (2 * tau - 1)};
+  }
+  const double u = 1 - tau;  // s' = 140 tau^3 (1 - tau)^3
+  return {t4 * (35 - 84 * tau + 70 * t2 - 20 * t3), 140 * t3 * u * u * u, 420 * t2 * u * u * (1 - 2 * tau),
+          840 * tau * (1 - 6 * tau + 10 * t2 - 5 * t3), 840 * (1 - 12 * tau + 30 * t2 - 20 * t3)};
+}
+
+/// Peaks of |s'| and |s''| over [0, 1]: s' peaks at tau = 1/2; the quintic's
+/// s'' at tau = 1/2 -+ sqrt(3)/6, the septic's at tau = 1/2 -+ 1/sqrt(20).
+double peak_speed(MoveProfile p) { return p == MoveProfile::quintic ? 15.0 / 8.0 : 35.0 / 16.0; }
+double peak_acceleration(MoveProfile p) {
+  return p == MoveProfile::quintic ? 10.0 / std::sqrt(3.0) : 84.0 / (5.0 * std::sqrt(5.0));
+}
+
+}  // namespace
+
+double PointToPointMove::minimum_duration(const Vec2& d, const Vec2& vmax, const Vec2& amax, MoveProfile profile) {
+  // v_peak = peak_speed |d| / T and a_peak = peak_acceleration |d| / T^2.
   double t = 0;
   for (int i = 0; i < 2; ++i) {
     const double a = std::abs(d(i));
-    t = std::max(t, std::max(15.0 / 8.0 * a / vmax(i), std::sqrt(10.0 / std::sqrt(3.0) * a / amax(i))));
+    t = std::max(t, std::max(peak_speed(profile) * a / vmax(i), std::sqrt(peak_acceleration(profile) * a / amax(i))));
   }
   return t;
 }
 
-QuinticMove::QuinticMove(const Vec2& start, const Vec2& goal, const Vec2& vmax, const Vec2& amax,
-                         double start_time_s, double duration_s)
-    : start_(start), goal_(goal), start_time_s_(start_time_s), duration_s_(duration_s) {
+PointToPointMove::PointToPointMove(const Vec2& start, const Vec2& goal, const Vec2& vmax, const Vec2& amax,
+                                   double start_time_s, double duration_s, MoveProfile profile)
+    : start_(start), goal_(goal), start_time_s_(start_time_s), duration_s_(duration_s), profile_(profile) {
   IssueCollector issues;
   for (int i = 0; i < 2; ++i) {
     const std::string j = "[" + std::to_string(i) + "]";
@@ -32,7 +58,7 @@ QuinticMove::QuinticMove(const Vec2& start, const Vec2& goal, const Vec2& vmax, 
     if (!std::isfinite(goal(i))) issues.add("move.goal" + j, goal(i), "must be a finite number");
   }
   issues.throw_if_any();
-  const double t_min = minimum_duration(goal - start, vmax, amax);
+  const double t_min = minimum_duration(goal - start, vmax, amax, profile_);
   if (duration_s_ <= 0) {
     duration_s_ = t_min;
   } else if (duration_s_ < t_min * (1 - 1e-12)) {
@@ -41,15 +67,15 @@ QuinticMove::QuinticMove(const Vec2& start, const Vec2& goal, const Vec2& vmax, 
   }
 }
 
-QuinticMove QuinticMove::shaped(std::vector<ShaperImpulse> impulses) const {
-  QuinticMove m = *this;
+PointToPointMove PointToPointMove::shaped(std::vector<ShaperImpulse> impulses) const {
+  PointToPointMove m = *this;
   m.impulses_ = std::move(impulses);
   m.shaper_delay_s_ = 0;
   for (const auto& i : m.impulses_) m.shaper_delay_s_ = std::max(m.shaper_delay_s_, i.delay_s);
   return m;
 }
 
-JointReference QuinticMove::at(double t) const {
+JointReference PointToPointMove::at(double t) const {
   if (impulses_.empty()) return unshaped_at(t);
   JointReference r;
   r.q_rad.setZero();
@@ -58,25 +84,29 @@ JointReference QuinticMove::at(double t) const {
     r.q_rad += i.amplitude * part.q_rad;
     r.dq_rad_per_s += i.amplitude * part.dq_rad_per_s;
     r.ddq_rad_per_s2 += i.amplitude * part.ddq_rad_per_s2;
+    r.d3q_rad_per_s3 += i.amplitude * part.d3q_rad_per_s3;
+    r.d4q_rad_per_s4 += i.amplitude * part.d4q_rad_per_s4;
   }
   return r;
 }
 
-JointReference QuinticMove::unshaped_at(double t) const {
+JointReference PointToPointMove::unshaped_at(double t) const {
   JointReference r;
   if (duration_s_ <= 0) {  // a move of zero length
     r.q_rad = goal_;
     return r;
   }
-  const double tau = std::clamp((t - start_time_s_) / duration_s_, 0.0, 1.0);
-  const double t2 = tau * tau, t3 = t2 * tau;
-  const double s = t3 * (10 - 15 * tau + 6 * t2);
-  const double ds = 30 * t2 * (1 - 2 * tau + t2) / duration_s_;
-  const double dds = 60 * tau * (1 - 3 * tau + 2 * t2) / (duration_s_ * duration_s_);
+  const double tau_raw = (t - start_time_s_) / duration_s_;
+  const double tau = std::clamp(tau_raw, 0.0, 1.0);
+  ProfileValues p = profile_at(profile_, tau);
+  if (tau_raw <= 0 || tau_raw >= 1) p = {p.s, 0, 0, 0, 0};  // at rest before and after the move
   const Vec2 d = goal_ - start_;
-  r.q_rad = start_ + s * d;
-  r.dq_rad_per_s = ds * d;
-  r.ddq_rad_per_s2 = dds * d;
+  const double inv_t = 1 / duration_s_;
+  r.q_rad = start_ + p.s * d;
+  r.dq_rad_per_s = p.ds * inv_t * d;
+  r.ddq_rad_per_s2 = p.dds * inv_t * inv_t * d;
+  r.d3q_rad_per_s3 = p.d3s * inv_t * inv_t * inv_t * d;
+  r.d4q_rad_per_s4 = p.d4s * inv_t * inv_t * inv_t * inv_t * d;
   return r;
 }
 

@@ -78,7 +78,7 @@ json hello_message(std::uint64_t session_id) {
 json started_message(int run, const std::string& in_reply_to, const json& document, const Scenario& scenario,
                      const PlaybackSpeed& speed, bool paused) {
   const RobotModel robot(scenario.robot);
-  const QuinticMove move = resolve_move(scenario, robot);
+  const PointToPointMove move = resolve_move(scenario, robot);
   json laws = json::array();
   for (std::size_t i = 0; i < scenario.laws.size(); ++i) {
     const LawSettings& law = scenario.laws[i];

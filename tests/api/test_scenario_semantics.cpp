@@ -85,7 +85,7 @@ TEST(ScenarioSemantics, MoveDurationRange) {
 TEST(ScenarioSemantics, MoveDurationNoShorterThanTheLimitsAllow) {
   // resolve_move: the paper's move needs T = 0.8204 s at the robot's limits.
   const RobotParameters robot = robot_from_json(paper_robot_json());
-  const double t_min = QuinticMove::minimum_duration(
+  const double t_min = PointToPointMove::minimum_duration(
       Vec2(2.356194490192345 - 1.5707963267948966, -1.0 + 1.5707963267948966),
       {robot.joints[0].max_velocity_rad_per_s, robot.joints[1].max_velocity_rad_per_s},
       {robot.joints[0].max_acceleration_rad_per_s2, robot.joints[1].max_acceleration_rad_per_s2});

@@ -341,10 +341,11 @@ TEST(ScenarioJson, BadEnumNamesListTheChoices) {
       {"/timing/mode", "sampeld", "timing.mode", "\"sampeld\"", "must be one of: continuous, sampled"},
       {"/move/space", "task", "move.space", "\"task\"", "must be one of: joint, cartesian"},
       {"/move/elbow", "up", "move.elbow", "\"up\"", "must be one of: negative, positive"},
+      {"/move/profile", "cubic", "move.profile", "\"cubic\"", "must be one of: quintic, septic"},
       {"/measurement/velocity", "estimated", "measurement.velocity", "\"estimated\"",
        "must be one of: exact, backward_difference"},
-      {"/laws/1/law", "pid", "laws[1].law", "\"pid\"", "must be one of: mbc, rigid, feedforward_pd, composite, torque_feedback"},
-      {"/laws/1/law", "MBC", "laws[1].law", "\"MBC\"", "must be one of: mbc, rigid, feedforward_pd, composite, torque_feedback"},
+      {"/laws/1/law", "pid", "laws[1].law", "\"pid\"", "must be one of: mbc, rigid, feedforward_pd, composite, torque_feedback, flatness"},
+      {"/laws/1/law", "MBC", "laws[1].law", "\"MBC\"", "must be one of: mbc, rigid, feedforward_pd, composite, torque_feedback, flatness"},
       {"/laws/2/mbc_deflection_rate", "explicit", "laws[2].mbc_deflection_rate", "\"explicit\"",
        "must be one of: automatic, implicit, previous_torque"},
   };

@@ -120,7 +120,7 @@ json complete_scenario() {
               "dry_friction": false},
     "move": {"space": "joint", "start": [1.5707963267948966, -1.5707963267948966], "goal": [2.356194490192345, -1.0],
              "elbow": "negative", "start_time_s": 0, "duration_s": 1.0,
-             "max_velocity_rad_per_s": [0, 0], "max_acceleration_rad_per_s2": [0, 0]},
+             "max_velocity_rad_per_s": [0, 0], "max_acceleration_rad_per_s2": [0, 0], "profile": "quintic"},
     "duration_s": 2.0,
     "timing": {"mode": "sampled", "rate_Hz": 10000, "delay_samples": 1},
     "measurement": {"encoder_resolution_rad": 1e-6, "velocity": "backward_difference"},
@@ -266,6 +266,7 @@ TEST(Schemas, EnumNamesAreTheParsers) {
   const auto w = walk_schema("scenario.schema.json");
   const std::map<std::string, json> expected{
       {"move.space", names(kMoveSpaceNames)},
+      {"move.profile", names(kMoveProfileNames)},
       {"move.elbow", names(kElbowNames)},
       {"timing.mode", names(kTimingModeNames)},
       {"measurement.velocity", names(kVelocityMeasurementNames)},

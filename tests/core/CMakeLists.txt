@@ -7,6 +7,7 @@ add_executable(flextune_core_tests
   test_difference_jacobian.cpp
   test_dynamics.cpp
   test_fixed_step.cpp
+  test_flatness_law.cpp
   test_gains.cpp
   test_kinematics.cpp
   test_linearization.cpp

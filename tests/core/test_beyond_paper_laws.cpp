@@ -24,8 +24,8 @@ namespace {
 
 double max_tip_error(const LawResult& r) { return std::max(r.metrics.max_abs_ex_m, r.metrics.max_abs_ey_m); }
 
-QuinticMove paper_move() {
-  return QuinticMove(test::paper_start(), test::paper_goal(), {test::kVmax1, test::kVmax2},
+PointToPointMove paper_move() {
+  return PointToPointMove(test::paper_start(), test::paper_goal(), {test::kVmax1, test::kVmax2},
                      {test::kAmax1, test::kAmax2});
 }
 
@@ -62,7 +62,8 @@ double sampled_motor_inertia_kg_m2(LawKind kind) {
     case LawKind::composite: return 0;
     case LawKind::rigid:
     case LawKind::feedforward_pd:
-    case LawKind::torque_feedback: return 0.05;
+    case LawKind::torque_feedback:
+    case LawKind::flatness: return 0.05;
   }
   return -1;
 }
@@ -126,7 +127,7 @@ TEST(LawRegistry, ParametersAreValidatedByName) {
 TEST(CompositeLaw, IsComputedTorqueOnTheLinkPlusDeflectionRateDamping) {
   const RobotModel robot(test::paper_robot_parameters());
   const ControllerModel model = make_controller_model(robot, {});
-  const QuinticMove move = paper_move();
+  const PointToPointMove move = paper_move();
   const Gains g = computed_torque_gains(0.05);
   const double lambda = 3;
   const auto law = make_controller(LawKind::composite, model, g, move, true, std::vector<double>{lambda});
@@ -171,7 +172,7 @@ TEST(CompositeLaw, WithoutTheFastTermTracksExactlyWhenTheMotorHasNoInertia) {
 TEST(TorqueFeedbackLaw, IsTheTorqueLoopAroundAMotorPd) {
   const RobotModel robot(test::paper_robot_parameters());
   const ControllerModel model = make_controller_model(robot, {});
-  const QuinticMove move = paper_move();
+  const PointToPointMove move = paper_move();
   const Gains g{{4000, 900}, {180, 40}};
   const double kt = 4;
   const auto law = make_controller(LawKind::torque_feedback, model, g, move, true, std::vector<double>{kt, 0, 1});
@@ -294,8 +295,8 @@ TEST(InputShaper, TwoModesConvolveAndTheReferenceSumsShiftedMoves) {
   EXPECT_NEAR(shaper_delay_s(both), a[1].delay_s + b[1].delay_s, 1e-15);
   EXPECT_LT(residual_vibration(both, {2 * kPi * 20, 0.05}), 1e-12);
   EXPECT_LT(residual_vibration(both, {2 * kPi * 80, 0.02}), 1e-12);
-  const QuinticMove move = paper_move();
-  const QuinticMove shaped = move.shaped(both);
+  const PointToPointMove move = paper_move();
+  const PointToPointMove shaped = move.shaped(both);
   EXPECT_NEAR(shaped.end_time_s(), move.end_time_s() + shaper_delay_s(both), 1e-15);
   for (const double t : {0.0, 0.1, 0.4, 0.83, 2.0}) {
     Vec2 q = Vec2::Zero();

@@ -12,8 +12,8 @@
 namespace flextune {
 namespace {
 
-QuinticMove paper_move() {
-  return QuinticMove(test::paper_start(), test::paper_goal(), {test::kVmax1, test::kVmax2},
+PointToPointMove paper_move() {
+  return PointToPointMove(test::paper_start(), test::paper_goal(), {test::kVmax1, test::kVmax2},
                      {test::kAmax1, test::kAmax2});
 }
 
@@ -47,7 +47,7 @@ TEST(Controllers, ModelErrorsScaleTheModel) {
 TEST(Controllers, RigidComputedTorque) {
   const RobotModel robot(test::paper_robot_parameters());
   const ControllerModel model = make_controller_model(robot, {});
-  const QuinticMove move = paper_move();
+  const PointToPointMove move = paper_move();
   const Gains g = computed_torque_gains(0.3846);
   const auto law = make_controller(LawKind::rigid, model, g, move);
   EXPECT_EQ(law->kind(), LawKind::rigid);
@@ -68,7 +68,7 @@ TEST(Controllers, RigidComputedTorque) {
 TEST(Controllers, FeedforwardPd) {
   const RobotModel robot(test::paper_robot_parameters());
   const ControllerModel model = make_controller_model(robot, {});
-  const QuinticMove move = paper_move();
+  const PointToPointMove move = paper_move();
   Gains g;
   g.kp = {4441.0, 1000.0};
   g.kd = {184.0, 20.0};
@@ -87,7 +87,7 @@ TEST(Controllers, FeedforwardPd) {
 }
 
 /// Residual of MBC's equations for a torque the law returned.
-Vec2 mbc_residual(const ControllerModel& model, const Gains& g, const QuinticMove& move, const Measurement& m,
+Vec2 mbc_residual(const ControllerModel& model, const Gains& g, const PointToPointMove& move, const Measurement& m,
                   const Vec2& d_hat, const Vec2& torque, const Vec2& torque_for_rate) {
   const JointReference r = move.at(m.t_s);
   const Vec2 friction = model.dry_friction.cwiseProduct(sign_of(m.dq_rad_per_s)) +
@@ -104,7 +104,7 @@ TEST(Controllers, MbcImplicitSolvesItsAlgebraicLoop) {
   ModelErrorPercent e;
   e.damping = -3;
   const ControllerModel model = make_controller_model(robot, e);
-  const QuinticMove move = paper_move();
+  const PointToPointMove move = paper_move();
   const Gains g = computed_torque_gains(0.0143);
   const auto law = make_controller(LawKind::mbc, model, g, move, true);
   ASSERT_EQ(law->state_size(), 2);
@@ -135,7 +135,7 @@ TEST(Controllers, MbcImplicitSolvesItsAlgebraicLoop) {
 TEST(Controllers, MbcPreviousTorqueUsesTheLastIssuedTorque) {
   const RobotModel robot(test::paper_robot_parameters());
   const ControllerModel model = make_controller_model(robot, {});
-  const QuinticMove move = paper_move();
+  const PointToPointMove move = paper_move();
   const Gains g = computed_torque_gains(0.0143);
   const auto law = make_controller(LawKind::mbc, model, g, move, false);
   ASSERT_EQ(law->state_size(), 4);
@@ -150,7 +150,7 @@ TEST(Controllers, MbcSpringModelAdvancesExactlyOverAHold) {
   // xi^ dd^/dt + k^ d^ = Ge^ with Ge^ constant: d(h) = d_inf + (d0 - d_inf) exp(-k^ h / xi^).
   const RobotModel robot(test::paper_robot_parameters());
   const ControllerModel model = make_controller_model(robot, {});
-  const QuinticMove move = paper_move();
+  const PointToPointMove move = paper_move();
   const auto law = make_controller(LawKind::mbc, model, computed_torque_gains(0.0143), move, true);
   const Measurement m{0.1, {1.7, -1.5}, {0.6, 0.3}};
   const Vec2 torque{40.0, 6.0};
@@ -190,7 +190,7 @@ constexpr double kSlopeTolerance = 1e-6;
 
 TEST(Controllers, TorqueSpeedJacobianMatchesDifferences) {
   const RobotModel robot(test::paper_robot_parameters());
-  const QuinticMove move = paper_move();
+  const PointToPointMove move = paper_move();
   const Vec2 q{2.0, -1.2}, dq{1.5, 0.8};  // dq far from 0: the sign term is constant
   for (double sign_scale : {0.0, 2.0}) {   // exact sign, and tanh(v / 2 rad/s) (a slope that matters)
     ControllerModel model = make_controller_model(robot, {});
@@ -229,7 +229,7 @@ TEST(Controllers, MbcImplicitFormIsConsistentWithCompute) {
   e.damping = -3;
   e.inertia = 5;
   const ControllerModel model = make_controller_model(robot, e);
-  const QuinticMove move = paper_move();
+  const PointToPointMove move = paper_move();
   const auto law = make_controller(LawKind::mbc, model, computed_torque_gains(0.0143), move, true);
   const std::vector<double> state{1.2e-4, -3e-4};
   const Measurement m{0.4, {2.0, -1.2}, {1.5, 0.8}};

@@ -44,7 +44,7 @@ TEST(Gains, Equation10WithPaperInputs) {
 
 TEST(Gains, FeedforwardInputsOnPaperMove) {
   const InertialConstants inertia = inertial_constants(test::paper_robot_parameters());
-  const QuinticMove move(test::paper_start(), test::paper_goal(), {test::kVmax1, test::kVmax2},
+  const PointToPointMove move(test::paper_start(), test::paper_goal(), {test::kVmax1, test::kVmax2},
                          {test::kAmax1, test::kAmax2});
   const FeedforwardGainInputs in = feedforward_gain_inputs(inertia, move);
 
@@ -76,7 +76,7 @@ TEST(Gains, Equation10RefusesANegativeDerivativeGain) {
   // Kd = 2 a11 wd - c11 < 0 once tr5 > 10 a11 / c11 (about 16.8 s here).
   Scenario s = test::paper_scenario(LawKind::feedforward_pd, 100.0);
   const RobotModel robot(s.robot);
-  const QuinticMove move = resolve_move(s, robot);
+  const PointToPointMove move = resolve_move(s, robot);
   const ControllerModel model = make_controller_model(robot, {});
   try {
     (void)resolve_gains(s.laws[0], model, move, "laws[0]");

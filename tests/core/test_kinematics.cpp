@@ -92,7 +92,7 @@ TEST(Kinematics, CartesianMoveResolvesThroughInverseKinematics) {
   s.move.goal = forward_kinematics(kLengths, test::paper_goal());
   s.move.elbow = Elbow::negative;
   const RobotModel robot(s.robot);
-  const QuinticMove move = resolve_move(s, robot);
+  const PointToPointMove move = resolve_move(s, robot);
   EXPECT_LT((move.start() - test::paper_start()).norm(), 1e-12);
   EXPECT_LT((move.goal() - test::paper_goal()).norm(), 1e-12);
 }
@@ -127,7 +127,7 @@ TEST(Kinematics, CartesianMoveAcrossPlusMinusPiTakesTheShortWay) {
   s.move.start = {0.45 * std::cos(2.4), 0.45 * std::sin(2.4)};
   s.move.goal = {0.45 * std::cos(2.8), 0.45 * std::sin(2.8)};
   const RobotModel robot(s.robot);
-  const QuinticMove move = resolve_move(s, robot);
+  const PointToPointMove move = resolve_move(s, robot);
   EXPECT_NEAR(move.goal()(0) - move.start()(0), 0.4, 1e-9);
   EXPECT_LT((forward_kinematics(kLengths, move.goal()) - s.move.goal).norm(), 1e-12);
 }

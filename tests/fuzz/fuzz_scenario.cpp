@@ -35,7 +35,7 @@ void require_named_issues(const ValidationError& e, std::string_view where) {
 
 void check_gains(const Scenario& s) {
   const RobotModel robot(s.robot);
-  const QuinticMove move = resolve_move(s, robot);
+  const PointToPointMove move = resolve_move(s, robot);
   for (std::size_t i = 0; i < s.laws.size(); ++i) {
     const LawSettings& law = s.laws[i];
     const ControllerModel model =

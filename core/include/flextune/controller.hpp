@@ -85,7 +85,7 @@ struct ImplicitLawEvaluation {
 };
 
 /// The laws, in the order of kLawRegistry (law_registry.hpp).
-enum class LawKind { mbc, rigid, feedforward_pd, composite, torque_feedback };
+enum class LawKind { mbc, rigid, feedforward_pd, composite, torque_feedback, flatness };
 
 /// The JSON name of a law ("mbc", ...), from the registry.
 const char* law_name(LawKind kind);
@@ -156,7 +156,7 @@ class Controller {
 struct LawInputs {
   const ControllerModel& model;
   const Gains& gains;
-  const QuinticMove& move;
+  const PointToPointMove& move;
   /// MBC: the implicit dd^/dt (continuous timing) or the previous-torque one
   /// (sampled timing); see mbc_controller.hpp.
   bool implicit_deflection_rate = true;
@@ -167,7 +167,7 @@ struct LawInputs {
 /// The law `kind` built by its registered factory, with its default
 /// parameters unless `parameters` are given.
 std::unique_ptr<Controller> make_controller(LawKind kind, const ControllerModel& model, const Gains& gains,
-                                            const QuinticMove& move, bool implicit_deflection_rate = true,
+                                            const PointToPointMove& move, bool implicit_deflection_rate = true,
                                             std::span<const double> parameters = {});
 
 }  // namespace flextune

@@ -9,14 +9,14 @@ namespace flextune {
 
 class FeedforwardPdController final : public Controller {
  public:
-  FeedforwardPdController(ControllerModel model, Gains gains, QuinticMove move);
+  FeedforwardPdController(ControllerModel model, Gains gains, PointToPointMove move);
   [[nodiscard]] LawKind kind() const override { return LawKind::feedforward_pd; }
   [[nodiscard]] ControlOutput compute(const Measurement& m, std::span<const double> state) const override;
 
  private:
   ControllerModel model_;
   Gains gains_;
-  QuinticMove move_;
+  PointToPointMove move_;
 };
 
 std::unique_ptr<Controller> make_feedforward_pd_law(const LawInputs& in);

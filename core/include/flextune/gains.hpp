@@ -19,7 +19,7 @@ struct FeedforwardGainInputs {
   double a11_kg_m2 = 0;   ///< max_t A11(q2(t)) (kg m^2)
   double c11_N_m_s = 0;   ///< max_t |2 h(q2(t)) dq2(t)| (N m s/rad)
 };
-FeedforwardGainInputs feedforward_gain_inputs(const InertialConstants& inertia, const QuinticMove& move,
+FeedforwardGainInputs feedforward_gain_inputs(const InertialConstants& inertia, const PointToPointMove& move,
                                               int samples = 2001);
 
 /// eq. 10 with zeta = 1.

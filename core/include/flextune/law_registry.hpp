@@ -14,6 +14,7 @@
 #include "flextune/composite_controller.hpp"
 #include "flextune/controller.hpp"
 #include "flextune/feedforward_pd_controller.hpp"
+#include "flextune/flatness_controller.hpp"
 #include "flextune/mbc_controller.hpp"
 #include "flextune/rigid_controller.hpp"
 #include "flextune/torque_feedback_controller.hpp"
@@ -33,7 +34,7 @@ struct LawDescriptor {
 };
 
 /// Every law, in LawKind order (a static_assert in law_registry.cpp checks it).
-inline constexpr std::array<LawDescriptor, 5> kLawRegistry{{
+inline constexpr std::array<LawDescriptor, 6> kLawRegistry{{
     {LawKind::mbc, "mbc", "MBC",
      "Computed torque on the link angles estimated from the motor encoders through the spring model",
      "Farah et al., eqs. 7, 8, 11, 12", GainRule::computed_torque, LawSensors::motor, {}, make_mbc_law},
@@ -51,6 +52,10 @@ inline constexpr std::array<LawDescriptor, 5> kLawRegistry{{
      "Motor PD on the deflection-compensated reference with joint-torque feedback",
      "Albu-Schaeffer, Ott and Hirzinger 2007 (DLR)", GainRule::feedforward, LawSensors::motor_and_torque,
      kTorqueFeedbackParameters, make_torque_feedback_law},
+    {LawKind::flatness, "flatness", "Flatness",
+     "Link reference and its derivatives up to the fourth give the motor reference and torque; plus a motor PD",
+     "De Luca 1998, 2000 (flatness-based feedforward for elastic joints)", GainRule::feedforward, LawSensors::motor,
+     kFlatnessParameters, make_flatness_law},
 }};
 
 const LawDescriptor& law_descriptor(LawKind kind);

@@ -22,7 +22,7 @@ enum class DeflectionRate { implicit, previous_torque };
 
 class MbcController final : public Controller {
  public:
-  MbcController(ControllerModel model, Gains gains, QuinticMove move, DeflectionRate rate);
+  MbcController(ControllerModel model, Gains gains, PointToPointMove move, DeflectionRate rate);
   [[nodiscard]] LawKind kind() const override { return LawKind::mbc; }
   /// [d^1, d^2] (rad), plus the last issued torque [G1, G2] (N m) for previous_torque.
   [[nodiscard]] int state_size() const override { return rate_ == DeflectionRate::implicit ? 2 : 4; }
@@ -42,7 +42,7 @@ class MbcController final : public Controller {
   [[nodiscard]] Vec2 elastic_torque_estimate(const Measurement& m, const Vec2& torque) const;
   ControllerModel model_;
   Gains gains_;
-  QuinticMove move_;
+  PointToPointMove move_;
   DeflectionRate rate_;
 };
 

@@ -20,7 +20,7 @@ namespace flextune {
 struct PreparedLaw {
   RobotModel robot;             ///< as simulated: Coulomb friction zeroed when plant.dry_friction is off
   FlexibleJointPlant plant;
-  QuinticMove move;
+  PointToPointMove move;
   LawSettings law;
   ModelErrorPercent error;      ///< the law's own errors, or the scenario's
   ControllerModel model;
@@ -39,7 +39,7 @@ RobotParameters effective_robot(const Scenario& scenario);
 /// parameters, behind its notch filter when it has one.
 std::unique_ptr<Controller> build_law_controller(const Scenario& scenario, const LawSettings& law,
                                                  const ControllerModel& model, const Gains& gains,
-                                                 const QuinticMove& move, bool implicit_deflection_rate,
+                                                 const PointToPointMove& move, bool implicit_deflection_rate,
                                                  std::span<const double> parameters);
 
 /// Law `law_index` of `scenario`, which the caller has validated.

@@ -9,7 +9,7 @@ namespace flextune {
 
 class RigidController final : public Controller {
  public:
-  RigidController(ControllerModel model, Gains gains, QuinticMove move);
+  RigidController(ControllerModel model, Gains gains, PointToPointMove move);
   [[nodiscard]] LawKind kind() const override { return LawKind::rigid; }
   [[nodiscard]] Vec2 dry_friction_feedback() const override {
     return model_.sign_velocity_scale > 0 ? Vec2::Zero() : model_.dry_friction;
@@ -19,7 +19,7 @@ class RigidController final : public Controller {
  private:
   ControllerModel model_;
   Gains gains_;
-  QuinticMove move_;
+  PointToPointMove move_;
 };
 
 std::unique_ptr<Controller> make_rigid_law(const LawInputs& in);

@@ -32,6 +32,7 @@ struct MoveSettings {
   double duration_s = 0;      ///< 0: the shortest the limits allow (s)
   Vec2 max_velocity_rad_per_s = Vec2::Zero();      ///< 0: robot's limit
   Vec2 max_acceleration_rad_per_s2 = Vec2::Zero(); ///< 0: robot's limit
+  MoveProfile profile = MoveProfile::quintic;
 };
 
 enum class TimingMode { continuous, sampled };
@@ -146,11 +147,11 @@ void validate_scenario(const Scenario& scenario);
 
 /// The joint-space move of a scenario (Cartesian goals through inverse
 /// kinematics); throws ValidationError when a point is out of reach.
-QuinticMove resolve_move(const Scenario& scenario, const RobotModel& robot);
+PointToPointMove resolve_move(const Scenario& scenario, const RobotModel& robot);
 
 /// The gains a law will use (explicit, or from tr5 with eq. 9 / eq. 10).
 /// `field` names the law in errors (e.g. "laws[2]").
-Gains resolve_gains(const LawSettings& law, const ControllerModel& model, const QuinticMove& move,
+Gains resolve_gains(const LawSettings& law, const ControllerModel& model, const PointToPointMove& move,
                     const std::string& field = "laws[0]");
 
 /// The model errors a law will use.

@@ -1,6 +1,13 @@
-// Synchronised quintic point-to-point move (paper section 3.3):
-//   s(tau) = 10 tau^3 - 15 tau^4 + 6 tau^5, tau = (t - t0) / T,
-//   T = max_i max(15/8 |dq_i| / vmax_i, sqrt(10/sqrt(3) |dq_i| / amax_i)),
+// Synchronised point-to-point move, q(t) = start + s(tau) (goal - start),
+// tau = (t - t0) / T, with one of two rest-to-rest profiles:
+//   quintic (paper section 3.3): s = 10 tau^3 - 15 tau^4 + 6 tau^5,
+//     peak s' = 15/8, peak |s''| = 10/sqrt(3); the jerk jumps (to 60/T^3) at
+//     both ends;
+//   septic: s = 35 tau^4 - 84 tau^5 + 70 tau^6 - 20 tau^7, peak s' = 35/16,
+//     peak |s''| = 84/(5 sqrt 5); velocity, acceleration and jerk are zero at
+//     both ends, so the jerk is continuous and the fourth derivative bounded
+//     (it jumps to 840/T^4): what a flatness-based feedforward needs.
+// T = max_i max(peak s' |dq_i| / vmax_i, sqrt(peak |s''| |dq_i| / amax_i)),
 // so that the slowest joint just reaches its velocity or acceleration limit.
 #pragma once
 
@@ -15,7 +22,11 @@ struct JointReference {
   Vec2 q_rad = Vec2::Zero();
   Vec2 dq_rad_per_s = Vec2::Zero();
   Vec2 ddq_rad_per_s2 = Vec2::Zero();
+  Vec2 d3q_rad_per_s3 = Vec2::Zero();  ///< jerk
+  Vec2 d4q_rad_per_s4 = Vec2::Zero();  ///< snap (the fourth derivative)
 };
+
+enum class MoveProfile { quintic, septic };
 
 /// One impulse of an input shaper (input_shaper.hpp): the reference is
 /// sum amplitude * move(t - delay_s).
@@ -24,13 +35,14 @@ struct ShaperImpulse {
   double delay_s = 0;  ///< (s)
 };
 
-class QuinticMove {
+class PointToPointMove {
  public:
   /// Throws ValidationError when a limit is not positive or the duration is
   /// shorter than the limits allow. `duration_s` <= 0 means "as fast as the
   /// limits allow".
-  QuinticMove(const Vec2& start_rad, const Vec2& goal_rad, const Vec2& max_velocity_rad_per_s,
-              const Vec2& max_acceleration_rad_per_s2, double start_time_s = 0.0, double duration_s = 0.0);
+  PointToPointMove(const Vec2& start_rad, const Vec2& goal_rad, const Vec2& max_velocity_rad_per_s,
+                   const Vec2& max_acceleration_rad_per_s2, double start_time_s = 0.0, double duration_s = 0.0,
+                   MoveProfile profile = MoveProfile::quintic);
 
   /// The reference at t: the move, or with shaping the sum of its shifted copies.
   [[nodiscard]] JointReference at(double t_s) const;
@@ -40,20 +52,23 @@ class QuinticMove {
   [[nodiscard]] double end_time_s() const { return start_time_s_ + duration_s_ + shaper_delay_s_; }
 
   /// This move with its reference shaped by `impulses` (amplitudes summing to 1).
-  [[nodiscard]] QuinticMove shaped(std::vector<ShaperImpulse> impulses) const;
+  [[nodiscard]] PointToPointMove shaped(std::vector<ShaperImpulse> impulses) const;
   [[nodiscard]] const std::vector<ShaperImpulse>& shaper() const { return impulses_; }
   [[nodiscard]] const Vec2& start() const { return start_; }
   [[nodiscard]] const Vec2& goal() const { return goal_; }
+  [[nodiscard]] MoveProfile profile() const { return profile_; }
 
   /// Shortest duration meeting the limits.
   static double minimum_duration(const Vec2& displacement_rad, const Vec2& max_velocity_rad_per_s,
-                                 const Vec2& max_acceleration_rad_per_s2);
+                                 const Vec2& max_acceleration_rad_per_s2,
+                                 MoveProfile profile = MoveProfile::quintic);
 
  private:
   Vec2 start_;
   Vec2 goal_;
   double start_time_s_;
   double duration_s_;
+  MoveProfile profile_;
   std::vector<ShaperImpulse> impulses_;  ///< empty: unshaped
   double shaper_delay_s_ = 0;
 

@@ -110,7 +110,7 @@ DynamicMeasurements generate_dynamic(const DynamicGeneratorSettings& s) {
     scenario.laws = {law};
     // The move's length is known only once resolved: simulate 0.3 s past its end.
     const RobotModel model(s.robot);
-    const QuinticMove move = resolve_move(scenario, model);
+    const PointToPointMove move = resolve_move(scenario, model);
     scenario.duration_s = 0.1 + move.duration_s() + 0.3;
     const LawResult run = simulate_law(scenario, 0);
     if (run.status != RunStatus::ok) {

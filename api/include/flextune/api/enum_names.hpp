@@ -20,6 +20,10 @@ struct EnumName {
   E value;
 };
 
+inline constexpr std::array<EnumName<MoveProfile>, 2> kMoveProfileNames{{
+    {"quintic", MoveProfile::quintic},
+    {"septic", MoveProfile::septic},
+}};
 inline constexpr std::array<EnumName<MoveSpace>, 2> kMoveSpaceNames{{
     {"joint", MoveSpace::joint},
     {"cartesian", MoveSpace::cartesian},

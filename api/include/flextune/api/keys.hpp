@@ -25,9 +25,10 @@ inline constexpr std::array<std::string_view, 15> kScenarioKeys{
     "precision_band_m", "output_period_s", "divergence_tip_error_m", "wall_clock_budget_s", "integrator"};
 inline constexpr std::array<std::string_view, 3> kPlantKeys{"motor_inertia_kg_m2",
                                                              "dry_friction_velocity_scale_rad_per_s", "dry_friction"};
-inline constexpr std::array<std::string_view, 8> kMoveKeys{"space",        "start",      "goal",
+inline constexpr std::array<std::string_view, 9> kMoveKeys{"space",        "start",      "goal",
                                                             "elbow",        "start_time_s", "duration_s",
-                                                            "max_velocity_rad_per_s", "max_acceleration_rad_per_s2"};
+                                                            "max_velocity_rad_per_s", "max_acceleration_rad_per_s2",
+                                                            "profile"};
 inline constexpr std::array<std::string_view, 3> kTimingKeys{"mode", "rate_Hz", "delay_samples"};
 inline constexpr std::array<std::string_view, 2> kMeasurementKeys{"encoder_resolution_rad", "velocity"};
 inline constexpr std::array<std::string_view, 4> kModelErrorKeys{"inertia", "stiffness", "damping", "friction"};
