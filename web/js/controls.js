@@ -14,9 +14,11 @@ import { format_pair } from "./format.js";
 import { forward_kinematics, inverse_kinematics, reachability } from "./kinematics.js";
 import { add_law_row, law_box_actions } from "./law_list_controls.js";
 import { law_parameter_fields } from "./law_parameter_fields.js";
+import { law_notch_field, start_modes_Hz } from "./law_notch_field.js";
 import { law_shaper_field } from "./law_shaper_field.js";
 import { kMaxPageLaws, new_law } from "./law_list.js";
 import { LawRegistry, unit_text } from "./law_registry.js";
+import { get_modal } from "./rest_api.js";
 import { compose_merge_patches } from "./merge_patch.js";
 import { slider_field } from "./slider_field.js";
 
@@ -195,6 +197,8 @@ export class Controls {
         this.emit_(this.state_.set_law_parameter(i, parameter, value), phase, `${prefix}-param-${parameter}`) });
     const shaper = law_shaper_field({ prefix, value: law.input_shaper?.type ?? "none",
       on_change: (type) => this.emit_(this.state_.set_law_shaper(i, type), "commit", `${prefix}-shaper`) });
+    const notch = law_notch_field({ prefix, value: law.notch, modes: () => start_modes_Hz(this.state_.scenario(), this.lengths_, get_modal),
+      on_change: (value, phase, key) => this.emit_(this.state_.set_law_notch(i, value), phase, key) });
     const tr5 = slider_field({ id: `${prefix}-tr5`, label: "t_r5%", unit: "s", value: law.tr5_s ?? 0.1, range: [0.002, 1],
       limits: [0.0001, 100], log: true }, (value, phase) => {
       const was_manual = this.state_.gain_mode(i) === "manual";
@@ -240,7 +244,7 @@ export class Controls {
     });
     const own_row = el("div", { class: "check" }, [own_box,
       el("label", { for: `${prefix}-own-errors`, text: "Own model errors (instead of the shared ones)" })]);
-    box.replaceChildren(legend, head, tr5.row, derived, ...parameters.rows, shaper.row, manual, own_row, errors);
+    box.replaceChildren(legend, head, tr5.row, derived, ...parameters.rows, shaper.row, notch.row, manual, own_row, errors);
     return { derived, tr5, fields, gains: law.gains ?? null, parameters };
   }
 

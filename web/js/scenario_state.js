@@ -134,6 +134,14 @@ export class ScenarioState {
     return this.apply_({ laws });
   }
 
+  /** Law i's notch filter ({frequency_Hz, depth_dB, width}, laws[].notch); null removes it. */
+  set_law_notch(i, notch) {
+    const laws = this.laws();
+    if (notch === null) delete laws[i].notch;
+    else laws[i].notch = structuredClone(notch);
+    return this.apply_({ laws });
+  }
+
   /**
    * The laws' labels as the server names them: a law's own, or
    * `registry_label(law name)` (the server's default) when it has none.

@@ -26,25 +26,31 @@ export function slider_position(v, lo, hi, log) {
 
 /**
  * The number typed, or {error} naming the value and the limit. `limits`
- * [min, max] are the scenario format's (the slider's range may be narrower).
+ * [min, max] are the scenario format's (the slider's range may be narrower);
+ * `open` [min excluded, max excluded] for a limit the format excludes, as
+ * the notch's depth in [-60, 0).
  */
-export function parse_setting(text, [min, max], label) {
+export function parse_setting(text, [min, max], label, [open_min, open_max] = [false, false]) {
   const trimmed = text.trim();
   if (trimmed === "") return { error: `${label}: a number is needed` };
   const value = Number(trimmed);
   if (!Number.isFinite(value)) return { error: `${label} = "${trimmed}": not a number` };
-  if (value < min || value > max) return { error: `${label} = ${trimmed}: must be in [${min}, ${max}]` };
+  const below = open_min ? value <= min : value < min;
+  const above = open_max ? value >= max : value > max;
+  if (below || above) {
+    return { error: `${label} = ${trimmed}: must be in ${open_min ? "(" : "["}${min}, ${max}${open_max ? ")" : "]"}` };
+  }
   return { value };
 }
 
 /**
  * @param {object} spec {id, label, unit, value, range: [lo, hi] of the slider, limits: [min, max] accepted,
- *   log, hint, integer}
+ *   open: [min excluded, max excluded] (default neither), log, hint, integer}
  * @param {(value: number, phase: "drag" | "commit") => void} on_change
  * Returns {row, range, number, set(value), set_disabled(bool), set_hint(text)}.
  */
 export function slider_field(spec, on_change) {
-  const { id, label, unit, range: [lo, hi], limits = spec.range, log = false } = spec;
+  const { id, label, unit, range: [lo, hi], limits = spec.range, open = [false, false], log = false } = spec;
   const hint_id = `slider-hint-${++counter}`;
   const title = unit ? `${label} (${unit})` : label;
   const range = el("input", { type: "range", id: `${id}-slider`, min: "0", max: String(kSteps), step: "1",
@@ -76,7 +82,7 @@ export function slider_field(spec, on_change) {
   const commit = () => {
     clearTimeout(timer);
     timer = null;
-    const parsed = parse_setting(number.value, limits, title);
+    const parsed = parse_setting(number.value, limits, title, open);
     if (parsed.error) {
       number.setAttribute("aria-invalid", "true");
       message.textContent = parsed.error;
@@ -98,7 +104,10 @@ export function slider_field(spec, on_change) {
       event.preventDefault();
       commit();
     } else if (event.key === "Escape") {
+      // Back to the value in use: no longer a refused one.
       show(current);
+      number.setAttribute("aria-invalid", "false");
+      row.classList.remove("invalid");
       message.textContent = hint;
     }
   });
@@ -108,7 +117,7 @@ export function slider_field(spec, on_change) {
     // Only a complete, valid value goes out after the pause; a partial one waits for Enter or blur.
     timer = setTimeout(() => {
       timer = null;
-      if (!parse_setting(number.value, limits, title).error) commit();
+      if (!parse_setting(number.value, limits, title, open).error) commit();
     }, kTypingPauseMs);
   });
   return {
