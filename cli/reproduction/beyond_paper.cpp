@@ -1,5 +1,6 @@
 #include "beyond_paper.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <string>
@@ -72,7 +73,8 @@ void write_beyond_paper_section(std::ostream& md, const Scenario& configured, co
      << "Every law of the registry (`GET /api/v1/laws`, docs/model.md section 4) at its default parameters, and "
         "feedforward + PD with its reference shaped by a ZVD input shaper on both modes of its model, on the paper's "
         "move with the modelling choices of section 2. The composite law and torque feedback read sensors the "
-        "paper's laws do without: the link angles and speeds, and the joint torques.\n\n"
+        "paper's laws do without: the link angles and speeds, and the joint torques. The flatness law feeds forward "
+        "the link reference's derivatives up to the fourth.\n\n"
      << "Exact model, eq. 9 laws at t_r5% = " << num(shown_tr5_s(GainRule::computed_torque))
      << " s and eq. 10 laws at " << num(shown_tr5_s(GainRule::feedforward)) << " s:\n\n"
      << "| law | max \\|ex\\| (mm) | max \\|ey\\| (mm) | Kp | Kd | 1 um at (s) | final tip error (m) | peak deflection "
@@ -84,6 +86,21 @@ void write_beyond_paper_section(std::ostream& md, const Scenario& configured, co
        << num(m.final_tip_error_m, 2) << " | " << num(m.peak_deflection_rad(0) * 1e3, 3) << " / "
        << num(m.peak_deflection_rad(1) * 1e3, 3) << " |\n";
   }
+
+  // The flatness law on the move it is made for: the septic keeps the jerk,
+  // hence the feedforward's deflection rate, continuous.
+  Scenario septic = configured;
+  septic.move.profile = MoveProfile::septic;
+  septic.laws = {laws[static_cast<size_t>(LawKind::flatness)], laws[static_cast<size_t>(LawKind::feedforward_pd)]};
+  const SimulationResult on_septic = simulate(septic, {false, {}});
+  const auto max_tip_mm = [](const LawResult& r) {
+    return num(std::max(r.metrics.max_abs_ex_m, r.metrics.max_abs_ey_m) * 1e3, 3);
+  };
+  md << "\nThe flatness law feeds the quintic's jerk forward, and that jerk jumps at both ends of the move. On the "
+        "septic move (`move.profile`, continuous jerk, "
+     << num(on_septic.move_duration_s, 4) << " s instead of " << num(exact.move_duration_s, 4)
+     << " s for the same limits), its largest tip error is " << max_tip_mm(on_septic.laws[0]) << " mm, against "
+     << max_tip_mm(on_septic.laws[1]) << " mm for feedforward + PD at the same gains.\n";
 
   md << "\nThe smallest settling t_r5% (s) of each law with each of Table 5's defects (section 3's search and "
         "criterion, in ["
@@ -124,7 +141,7 @@ void write_beyond_paper_section(std::ostream& md, const Scenario& configured, co
         "but MBC settles at every t_r5% down to the bracket's floor with every defect, so the search does not rank "
         "them; sampled timing is where the motor-side laws meet their limits (section 5). None of them uses the model's damping the way MBC's spring model "
      << "does: the rigid law and feedforward + PD ignore the spring, the composite law measures the link (its fast "
-        "term uses xi^ only as a gain), torque feedback measures the spring's torque.\n";
+        "term uses xi^ only as a gain), torque feedback measures the spring's torque, and the flatness law uses xi^ only in its feedforward.\n";
 }
 
 }  // namespace flextune::reproduction

@@ -101,12 +101,14 @@ JointReference PointToPointMove::unshaped_at(double t) const {
   ProfileValues p = profile_at(profile_, tau);
   if (tau_raw <= 0 || tau_raw >= 1) p = {p.s, 0, 0, 0, 0};  // at rest before and after the move
   const Vec2 d = goal_ - start_;
-  const double inv_t = 1 / duration_s_;
+  // Divided by T and T^2, not multiplied by 1/T: the quintic's rounding
+  // stays the one the reproduction report's numbers were made with.
+  const double t2 = duration_s_ * duration_s_;
   r.q_rad = start_ + p.s * d;
-  r.dq_rad_per_s = p.ds * inv_t * d;
-  r.ddq_rad_per_s2 = p.dds * inv_t * inv_t * d;
-  r.d3q_rad_per_s3 = p.d3s * inv_t * inv_t * inv_t * d;
-  r.d4q_rad_per_s4 = p.d4s * inv_t * inv_t * inv_t * inv_t * d;
+  r.dq_rad_per_s = p.ds / duration_s_ * d;
+  r.ddq_rad_per_s2 = p.dds / t2 * d;
+  r.d3q_rad_per_s3 = p.d3s / (t2 * duration_s_) * d;
+  r.d4q_rad_per_s4 = p.d4s / (t2 * t2) * d;
   return r;
 }
 

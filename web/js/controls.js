@@ -334,6 +334,15 @@ export class Controls {
       this.state_.get("move.space"));
     const elbow = select_field("move-elbow", "Elbow", [["negative", "negative (q2 < 0)"], ["positive", "positive (q2 > 0)"]],
       this.state_.get("move.elbow"));
+    // The septic keeps the jerk continuous, which the flatness law's
+    // feedforward needs (docs/model.md section 5); the quintic is the paper's.
+    const profile = select_field("move-profile", "Profile",
+      [["quintic", "quintic (the paper's)"], ["septic", "septic (continuous jerk)"]], this.state_.get("move.profile"));
+    profile.row.querySelector("label").title = "quintic: s = 10 t^3 - 15 t^4 + 6 t^5, the paper's move, whose jerk " +
+      "jumps at both ends; septic: s = 35 t^4 - 84 t^5 + 70 t^6 - 20 t^7, slower for the same limits, with a continuous " +
+      "jerk and a bounded fourth derivative, for the flatness law.";
+    profile.select.addEventListener("change",
+      () => this.emit_(this.state_.set("move.profile", profile.select.value), "commit", "move-profile"));
     const points = el("div", { class: "points" });
     const reach = el("output", { id: "move-reach", "aria-live": "polite", class: "reach" });
     this.move_parts_ = { space, elbow, points, reach };
@@ -346,7 +355,7 @@ export class Controls {
       this.update_reach_();
     });
     elbow.select.addEventListener("change", () => this.emit_(this.state_.set("move.elbow", elbow.select.value), "commit", "move-elbow"));
-    section.append(space.row, elbow.row, points, reach);
+    section.append(space.row, elbow.row, profile.row, points, reach);
     return section;
   }
 

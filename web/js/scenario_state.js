@@ -12,6 +12,7 @@ export const kScenarioDefaults = Object.freeze({
   "plant.dry_friction": true,
   "move.space": "joint",
   "move.elbow": "negative",
+  "move.profile": "quintic",
   "timing.mode": "sampled",
   "timing.rate_Hz": 10000,
   "timing.delay_samples": 0,
