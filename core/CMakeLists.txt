@@ -36,6 +36,7 @@ add_library(flextune_core
   src/sampled_integration.cpp
   src/stability_map.cpp
   src/series_decimation.cpp
+  src/shaper_robustness.cpp
   src/simulation.cpp
   src/stability_search.cpp
   src/sweep.cpp

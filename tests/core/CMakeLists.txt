@@ -17,6 +17,7 @@ add_executable(flextune_core_tests
   test_plant.cpp
   test_run_bounds.cpp
   test_search_with_poles.cpp
+  test_shaper_robustness.cpp
   test_simulation.cpp
   test_stability_map.cpp
   test_sweep.cpp
