@@ -21,6 +21,7 @@ add_library(flextune_api STATIC
   src/scenario_json.cpp
   src/sensitivity_json.cpp
   src/series_columns.cpp
+  src/shaper_json.cpp
   src/value_text.cpp
 )
 target_include_directories(flextune_api PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)

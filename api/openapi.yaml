@@ -311,6 +311,44 @@ paths:
         "422": {$ref: "#/components/responses/ValidationFailed"}
         "429": {$ref: "#/components/responses/TooManySimulations"}
         "500": {$ref: "#/components/responses/InternalError"}
+  /shapers:
+    post:
+      tags: [analysis]
+      operationId: reportShapers
+      summary: Each input shaper's modes, impulses, delay and robustness to a frequency error
+      description: |
+        docs/model.md section 4 (input shaping). For every law of the scenario
+        (the body, as /simulations takes it) with an `input_shaper`: the two
+        modes (paper eq. 4, motors locked) it is timed on, from the law's own
+        model with its model errors at the move's start pose, and the same
+        modes of the robot as simulated (no errors); its impulses and total
+        delay; and Singer and Seering's residual vibration V (a ratio, 1 = an
+        unshaped step's) against the ratio actual / design frequency at the
+        101 points `frequency_ratios` (0.5 to 1.5 by 0.01) for each mode with
+        the design damping ratio, plus V on each plant mode (its own
+        frequency and damping). Laws without a shaper are left out (`index`
+        is the law's place in the scenario). V is null where a mode is not
+        underdamped. Fixed size, milliseconds: runs on an analysis slot.
+      requestBody:
+        required: true
+        content:
+          application/json:
+            schema: {$ref: "#/components/schemas/Scenario"}
+            examples:
+              zv-with-stiffness-error: {$ref: "#/components/examples/ShapedScenario"}
+      responses:
+        "200":
+          description: The shaped laws' reports.
+          content:
+            application/json:
+              schema: {$ref: "#/components/schemas/ShaperReports"}
+        "400": {$ref: "#/components/responses/BadRequest"}
+        "405": {$ref: "#/components/responses/MethodNotAllowed"}
+        "413": {$ref: "#/components/responses/BodyTooLarge"}
+        "415": {$ref: "#/components/responses/UnsupportedMediaType"}
+        "422": {$ref: "#/components/responses/ValidationFailed"}
+        "429": {$ref: "#/components/responses/TooManySimulations"}
+        "500": {$ref: "#/components/responses/InternalError"}
   /modal:
     get:
       tags: [analysis]
@@ -1102,6 +1140,69 @@ components:
             parameter: {type: string}
             values: {type: array, items: {$ref: "#/components/schemas/NumberOrNull"}}
             points: {type: array, items: {type: object}}
+    ShaperMode:
+      type: object
+      additionalProperties: false
+      required: [frequency_Hz, damping_ratio]
+      properties:
+        frequency_Hz: {$ref: "#/components/schemas/NumberOrNull"}
+        damping_ratio: {$ref: "#/components/schemas/NumberOrNull"}
+    ShaperReports:
+      type: object
+      additionalProperties: false
+      required: [scenario, frequency_ratios, laws]
+      properties:
+        scenario: {type: string}
+        frequency_ratios:
+          description: Actual / design frequency, 0.5 to 1.5 by 0.01 (101 values); the x of every `vibration`.
+          type: array
+          minItems: 101
+          maxItems: 101
+          items: {type: number}
+        laws:
+          type: array
+          items:
+            type: object
+            additionalProperties: false
+            required: [index, label, law, type, modes, vibration_tolerance, start_pose_rad, delay_s, impulses, mode_reports]
+            properties:
+              index: {type: integer, minimum: 0, description: "The law's place in the scenario's laws (0-based)."}
+              label: {type: string}
+              law: {type: string, description: "The law's JSON name (GET /laws)."}
+              type: {enum: [zv, zvd, ei]}
+              modes: {enum: [both, first], description: "Whether the shaper is timed on both modes or the first."}
+              vibration_tolerance: {$ref: "#/components/schemas/NumberOrNull"}
+              start_pose_rad: {$ref: "#/components/schemas/Pair"}
+              delay_s: {$ref: "#/components/schemas/NumberOrNull", description: "The last impulse's time: the delay the shaper adds (s)."}
+              impulses:
+                type: array
+                items:
+                  type: object
+                  additionalProperties: false
+                  required: [amplitude, delay_s]
+                  properties:
+                    amplitude: {$ref: "#/components/schemas/NumberOrNull"}
+                    delay_s: {$ref: "#/components/schemas/NumberOrNull"}
+              mode_reports:
+                type: array
+                minItems: 2
+                maxItems: 2
+                items:
+                  type: object
+                  additionalProperties: false
+                  required: [mode, design, plant, plant_frequency_ratio, plant_vibration, vibration]
+                  properties:
+                    mode: {type: integer, enum: [1, 2]}
+                    design: {$ref: "#/components/schemas/ShaperMode", description: "The mode of the law's model the shaper is timed on."}
+                    plant: {$ref: "#/components/schemas/ShaperMode", description: "The same mode of the robot as simulated."}
+                    plant_frequency_ratio: {$ref: "#/components/schemas/NumberOrNull", description: "Plant / design frequency."}
+                    plant_vibration: {$ref: "#/components/schemas/NumberOrNull", description: "V on the plant's mode (ratio)."}
+                    vibration:
+                      description: V (ratio) at each of `frequency_ratios`, with the design damping ratio.
+                      type: array
+                      minItems: 101
+                      maxItems: 101
+                      items: {$ref: "#/components/schemas/NumberOrNull"}
   responses:
     BadRequest:
       description: Malformed JSON, a bad query parameter or a bad name.
@@ -1166,6 +1267,16 @@ components:
         application/problem+json:
           schema: {$ref: "#/components/schemas/Problem"}
   examples:
+    ShapedScenario:
+      summary: Feedforward + PD shaped by ZV on both modes, its model's stiffness 10 % high
+      value:
+        name: zv-stiffness-error
+        robot: scara-s600
+        move: {space: joint, start: [1.5707963267948966, -1.5707963267948966], goal: [2.356194490192345, -1.0]}
+        timing: {mode: continuous}
+        model_error_percent: {stiffness: 10}
+        laws:
+          - {law: feedforward_pd, label: "Feedforward + PD, ZV", tr5_s: 0.103, input_shaper: {type: zv}}
     AnalysisRequest:
       value: {scenario: paper-claim, frequency_response: {joints: [1], points: 200}}
     AnalysisMapRequest:
