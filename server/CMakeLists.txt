@@ -38,6 +38,7 @@ add_library(flextune_server STATIC
   src/result_cache.cpp
   src/router.cpp
   src/scenario_input.cpp
+  src/shaper_handler.cpp
   src/server.cpp
   src/sensitivity_handler.cpp
   src/series_decimation.cpp

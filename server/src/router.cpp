@@ -79,6 +79,8 @@ const Route kRoutes[] = {
     {"sensitivity", 1, kRun, kIo, [](const RouteCall& c) { return handle_sensitivity(c.request, c.context, c.control); }},
     {"analysis", 1, Work::analysis, kIo,
      [](const RouteCall& c) { return handle_analysis(c.request, c.context, c.control); }},
+    // A shaper's report takes milliseconds, like an analysis, and the page asks for one with every change.
+    {"shapers", 1, Work::analysis, kIo, [](const RouteCall& c) { return handle_shapers(c.request, c.context); }},
     {"modal", 1, kIo, kIo, [](const RouteCall& c) { return handle_modal(c.request, c.context, c.target); }},
     {"presets", 1, kIo, kIo, [](const RouteCall& c) { return handle_preset_list(c.request, c.context); }},
     // Identification fits (a dynamic log is ~10^4 rows) run off the I/O threads, with a slot.

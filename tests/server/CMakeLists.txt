@@ -18,6 +18,7 @@ add_executable(flextune_server_tests
   test_process.cpp
   test_analysis.cpp
   test_sensitivity.cpp
+  test_shapers.cpp
   test_static_versions.cpp
   test_support.cpp
 )

@@ -131,10 +131,11 @@ TEST_F(Handlers, WorkKindsComeFromTheRouteTable) {
   }
   // Analyses have slots of their own, so the page's previews cannot crowd them out.
   EXPECT_EQ(work_kind(make_request(verb::post, "/api/v1/analysis", "{}")), Work::analysis);
+  EXPECT_EQ(work_kind(make_request(verb::post, "/api/v1/shapers", "{}")), Work::analysis);
   EXPECT_EQ(work_kind(make_request(verb::put, "/api/v1/presets/a", "{}")), Work::preset_write);
   EXPECT_EQ(work_kind(make_request(verb::delete_, "/api/v1/presets/a", "")), Work::preset_write);
   for (const auto& [method, path] : std::vector<std::pair<verb, const char*>>{
-           {verb::get, "/api/v1/analysis"}, {verb::get, "/api/v1/presets/a"}, {verb::post, "/api/v1/presets"},
+           {verb::get, "/api/v1/analysis"}, {verb::get, "/api/v1/shapers"}, {verb::get, "/api/v1/presets/a"}, {verb::post, "/api/v1/presets"},
            {verb::put, "/api/v1/simulations"}, {verb::post, "/api/v1/nothing-here"}, {verb::get, "/index.html"}}) {
     EXPECT_EQ(work_kind(make_request(method, path, "")), Work::io_thread) << path;
   }

@@ -26,6 +26,7 @@ Response handle_comparison(const Request& request, Context& context, const Reque
                            const RunControl& control);
 Response handle_sensitivity(const Request& request, Context& context, const RunControl& control);
 Response handle_analysis(const Request& request, Context& context, const RunControl& control);
+Response handle_shapers(const Request& request, Context& context);
 
 /// A 200 (or `status`) response with a JSON body.
 Response json_response(const Request& request, const nlohmann::json& body, http::status status = http::status::ok);
