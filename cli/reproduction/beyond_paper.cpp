@@ -10,6 +10,7 @@
 #include "flextune/sweep.hpp"
 #include "report_number.hpp"
 #include "reproduction.hpp"
+#include "shaper_table.hpp"
 
 namespace flextune::reproduction {
 namespace {
@@ -125,6 +126,8 @@ void write_beyond_paper_section(std::ostream& md, const Scenario& configured, co
         "them; sampled timing is where the motor-side laws meet their limits (section 5). None of them uses the model's damping the way MBC's spring model "
      << "does: the rigid law and feedforward + PD ignore the spring, the composite law measures the link (its fast "
         "term uses xi^ only as a gain), torque feedback measures the spring's torque.\n";
+
+  write_shaper_table(md, configured);
 }
 
 }  // namespace flextune::reproduction
