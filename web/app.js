@@ -22,11 +22,12 @@ import { ModalView } from "./js/modal_view.js";
 import { PresetPicker } from "./js/presets.js";
 import { PreviewRunner, simulate_laws_in_parallel } from "./js/preview.js";
 import { preview_columns, shown_charts } from "./js/preview_columns.js";
-import { drop_early_replies, early_replies_used, get_preset, post_comparison, post_simulation } from "./js/rest_api.js";
+import { drop_early_replies, early_replies_used, get_preset, post_comparison, post_shapers, post_simulation } from "./js/rest_api.js";
 import { RunData, pose_at, run_from_result } from "./js/run_data.js";
 import { ScenarioState } from "./js/scenario_state.js";
 import { SensitivityView } from "./js/sensitivity_view.js";
 import { reference_label } from "./js/settings_diff.js";
+import { ShaperRobustnessView } from "./js/shaper_robustness.js";
 import { TipPathChart } from "./js/tip_path_chart.js";
 
 const $ = (id) => document.getElementById(id);
@@ -100,6 +101,8 @@ const presets = new PresetPicker(
   { on_load: (name, scenario, preset) => load_scenario(name, scenario, preset), current_scenario: () => page.state.scenario() });
 new ModalView({ from: $("modal-from"), to: $("modal-to"), step: $("modal-step"), run: $("modal-run"),
   status: $("modal-status"), chart: $("modal-chart"), table: $("modal-table") });
+// Each shaped law's delay and robustness, under its shaper select (rebuilt with the law boxes).
+const shapers = new ShaperRobustnessView(post_shapers, (i) => $(`law-${i}-shaper-robustness`), () => page.state?.laws().length ?? 0);
 const sensitivity = new SensitivityView({ law: $("sens-law"), tr5_min: $("sens-tr5-min"), tr5_max: $("sens-tr5-max"),
   run: $("sens-run"), status: $("sens-status"), table: $("sens-table") }, () => page.state.scenario());
 
@@ -268,8 +271,9 @@ function run_preview(changed_at = performance.now(), points = kPreviewPoints, sc
   page.mode = "preview";
   sync_play_button();
   preview.request(scenario, changed_at, points, drawn_columns());
-  // The linear analysis follows the same settings (its own runner: latest wins, one request out).
+  // The linear analysis and the shapers' reports follow the same settings (own runners: latest wins, one request out).
   page.analysis?.request(scenario);
+  shapers.request(scenario);
 }
 
 /**
@@ -710,6 +714,7 @@ window.flextune = {
   draws: () => charts.draws_,
   early_replies_used: () => early_replies_used(),
   x_range: () => charts.x_range(),
+  shapers: () => shapers.state(),
   analysis: () => {
     const views = page.analysis?.views;
     if (!views) return null;

@@ -1,8 +1,10 @@
 // A law box's input-shaper choice (laws[i].input_shaper, docs/model.md
 // section 4): none, ZV, ZVD or EI, timed by the server on both modes of the
 // law's own model at the start pose. The shaper delays the reference by up
-// to a period of the first mode, which the charts show. DOM only.
-import { select_field } from "./dom.js";
+// to a period of the first mode, which the charts show. Under the select, a
+// place (hidden until a shaper is chosen) where shaper_robustness.js shows
+// the delay and the robustness to a frequency error. DOM only.
+import { el, select_field } from "./dom.js";
 
 export const kShaperChoices = Object.freeze([
   ["none", "None"],
@@ -23,5 +25,7 @@ export function law_shaper_field({ prefix, value = "none", on_change }) {
   const field = select_field(`${prefix}-shaper`, "Input shaper", kShaperChoices, value);
   field.row.querySelector("label").title = kShaperTooltip;
   field.select.addEventListener("change", () => on_change(field.select.value));
-  return field;
+  const robustness = el("div", { id: `${prefix}-shaper-robustness`, class: "shaper-robustness", hidden: true, "aria-live": "polite" });
+  field.row.append(robustness);
+  return { ...field, robustness };
 }

@@ -139,3 +139,12 @@ export async function post_simulation(scenario, points = 2000, columns = null) {
 export async function post_analysis(body, signal = undefined) {
   return (await request("/analysis", { method: "POST", headers: kJsonHeaders, body: JSON.stringify(body), signal })).json();
 }
+
+/**
+ * For each law of `scenario` with an input shaper: the modes it is timed on
+ * and the plant's, its impulses, delay and residual vibration against the
+ * frequency error (api/openapi.yaml's ShaperReports); `signal` aborts it.
+ */
+export async function post_shapers(scenario, signal = undefined) {
+  return (await request("/shapers", { method: "POST", headers: kJsonHeaders, body: JSON.stringify(scenario), signal })).json();
+}
