@@ -15,6 +15,7 @@
 #include "flextune/modal.hpp"
 #include "flextune/notch_filter.hpp"
 #include "flextune/law_registry.hpp"
+#include "flextune/linearization.hpp"
 #include "flextune/scenario.hpp"
 #include "flextune/simulation.hpp"
 #include "paper_robot.hpp"
@@ -477,6 +478,46 @@ TEST(NotchFilter, ALawBehindANotchSettlesAndAgreesAcrossTimings) {
     EXPECT_NE(e.issues()[0].limit.find("5000 Hz"), std::string::npos);
     EXPECT_EQ(e.issues()[1].field, "laws[0].notch.depth_dB");
   }
+}
+
+TEST(LawRegistry, EveryLawLinearisesAndTheLinearVerdictIsTheSimulations) {
+  // At rest at the goal the linear model's stability must match what the
+  // run does: every law settles on the reduced-order plant with continuous
+  // timing, and the motor-speed-feedback laws diverge sampled with Jm = 0
+  // (DESIGN.md 6.2) while MBC and the composite law settle.
+  for (const auto& law : kLawRegistry) {
+    for (const TimingMode mode : {TimingMode::continuous, TimingMode::sampled}) {
+      Scenario s = test::paper_scenario(law.kind, law.gain_rule == GainRule::computed_torque ? 0.05 : 0.103);
+      s.plant.dry_friction = false;
+      s.timing.mode = mode;
+      const LinearModel linear = linearize_law(s, 0);
+      const LawResult run = simulate_law(s, 0, {false, {}});
+      const bool settled = run.status == RunStatus::ok && run.metrics.final_tip_error_m < 1e-6;
+      EXPECT_EQ(linear.stable, settled) << law.name << (mode == TimingMode::sampled ? " sampled" : " continuous")
+                                        << ": largest " << linear.stability_measure;
+      if (mode == TimingMode::continuous) {
+        EXPECT_TRUE(linear.stable) << law.name;
+      }
+    }
+  }
+}
+
+TEST(NotchFilter, AddsTwoStatesPerJointToTheLinearModel) {
+  Scenario s = test::paper_scenario(LawKind::rigid, 0.05);
+  s.plant.dry_friction = false;
+  s.plant.motor_inertia_kg_m2 = Vec2::Constant(0.05);
+  s.timing.mode = TimingMode::continuous;
+  const LinearModel plain = linearize_law(s, 0);
+  s.laws[0].notch.frequency_Hz = {22.8, 62.2};
+  const LinearModel notched = linearize_law(s, 0);
+  EXPECT_EQ(notched.matrix.rows(), plain.matrix.rows() + 4);
+  EXPECT_EQ(notched.state_names.size(), plain.state_names.size() + 4);
+  EXPECT_TRUE(plain.stable);
+  // And its verdict is the run's: this loop settles behind the notch.
+  EXPECT_TRUE(notched.stable);
+  const LawResult run = simulate_law(s, 0, {false, {}});
+  EXPECT_EQ(run.status, RunStatus::ok);
+  EXPECT_LT(run.metrics.final_tip_error_m, 1e-6);
 }
 
 }  // namespace
