@@ -337,7 +337,7 @@ export class Controls {
     // The septic keeps the jerk continuous, which the flatness law's
     // feedforward needs (docs/model.md section 5); the quintic is the paper's.
     const profile = select_field("move-profile", "Profile",
-      [["quintic", "quintic (the paper's)"], ["septic", "septic (continuous jerk)"]], this.state_.get("move.profile"));
+      [["quintic", "quintic (paper)"], ["septic", "septic"]], this.state_.get("move.profile"));
     profile.row.querySelector("label").title = "quintic: s = 10 t^3 - 15 t^4 + 6 t^5, the paper's move, whose jerk " +
       "jumps at both ends; septic: s = 35 t^4 - 84 t^5 + 70 t^6 - 20 t^7, slower for the same limits, with a continuous " +
       "jerk and a bounded fourth derivative, for the flatness law.";

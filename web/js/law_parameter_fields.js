@@ -8,9 +8,15 @@ import { slider_field } from "./slider_field.js";
 
 const kNoiseNeedsSampled = "0 while the timing is continuous: noise needs sampled timing (Timing: Control)";
 
-/** "deflection_damping_ratio" as a label: "Deflection damping ratio". */
-export function parameter_label(name) {
-  const words = name.replace(/_N_m$/, "").replace(/_/g, " ");
+/**
+ * "deflection_damping_ratio" as a label: "Deflection damping ratio". The
+ * name's unit suffix ("_N_m" for "N m", "_kg_m2" for "kg m^2") is dropped:
+ * the field shows the unit beside it.
+ */
+export function parameter_label(name, unit = "") {
+  const suffix = unit ? `_${unit.replace(/\^/g, "").replace(/ /g, "_")}` : "";
+  const bare = suffix && name.endsWith(suffix) ? name.slice(0, -suffix.length) : name;
+  const words = bare.replace(/_/g, " ");
   return words.charAt(0).toUpperCase() + words.slice(1);
 }
 
@@ -28,7 +34,7 @@ export function parameter_hint(parameter) {
 export function law_parameter_fields({ prefix, descriptor, values = {}, on_change }) {
   const fields = descriptor.parameters.map((parameter) => {
     const hint = parameter_hint(parameter);
-    const field = slider_field({ id: `${prefix}-param-${parameter.name}`, label: parameter_label(parameter.name),
+    const field = slider_field({ id: `${prefix}-param-${parameter.name}`, label: parameter_label(parameter.name, parameter.unit),
       unit: unit_text(parameter.unit), value: values[parameter.name] ?? parameter.default,
       range: parameter_slider_range(parameter), limits: [parameter.min, parameter.max],
       integer: parameter_is_integer(parameter), hint },

@@ -51,8 +51,10 @@ run_case("law_list", async ({ server, page, shot }) => {
   check(/link angles estimated/.test(summary.text) && /Farah et al/.test(summary.title), `MBC's summary: ${JSON.stringify(summary)}`);
   check(/eq\. 10/.test(await page.textContent("#law-2-derived")), "Feedforward's gains are not said to come from eq. 10");
   const offered = await page.$$eval("#law-add-kind option", (o) => o.map((x) => x.value));
-  check(JSON.stringify(offered) === JSON.stringify(["mbc", "rigid", "feedforward_pd", "composite", "torque_feedback"]),
-    `the Add picker offers ${offered}`);
+  const registry = await (await fetch(`${server.url}api/v1/laws`)).json();
+  const registered = registry.laws.map((l) => l.name);
+  check(registered.length >= 6 && JSON.stringify(offered) === JSON.stringify(registered),
+    `the Add picker offers ${offered}, the registry has ${registered}`);
   check(/up to 8 laws/.test(await page.textContent("#law-add-note")), "the Add control does not state the cap");
 
   // Add a composite and a torque-feedback law.

@@ -149,3 +149,12 @@ test("the registry: labels, equations, slider spans; the fallback names laws by 
   const refused = await fetch_law_registry(async () => ({ ok: false, status: 404, json: async () => ({}) }));
   assert.match(refused.problem(), /404/);
 });
+
+test("a parameter's label drops the unit suffix its field shows beside it", async () => {
+  const { parameter_label } = await import("../../../web/js/law_parameter_fields.js");
+  assert.equal(parameter_label("deflection_damping_ratio", ""), "Deflection damping ratio");
+  assert.equal(parameter_label("torque_noise_N_m", "N m"), "Torque noise");
+  assert.equal(parameter_label("motor_inertia_kg_m2", "kg m^2"), "Motor inertia");
+  // A name without that suffix keeps every word.
+  assert.equal(parameter_label("torque_gain", "N m"), "Torque gain");
+});
