@@ -88,6 +88,7 @@ const preview = new PreviewRunner((scenario, points, columns) => simulate_laws_i
   on_error: (error) => on_preview_error(error),
   on_busy: (busy) => {
     document.body.classList.toggle("computing", busy);
+    if (!busy) page.analysis?.pump();
   },
 });
 const client = new LiveClient(live_url(window.location), {
@@ -293,8 +294,11 @@ async function start_linear_analysis() {
       color: (i) => law_color(i),
       on_pick: (pick) => load_map_cell(pick),
       on_error: () => {},
-      // Analyses have server slots of their own (Work::analysis), so one goes out beside the previews.
-      idle: () => true,
+      // Analyses have server slots of their own (Work::analysis), but the
+      // machine's cores are the previews' too: an analysis sent beside a
+      // preview tripled the preview's reply time on 2 cores (20 -> 60-73 ms,
+      // docs/benchmarks.md), so it waits until no preview is out.
+      idle: () => !preview.busy(),
     });
     page.analysis.set_laws(page.state.laws());
     page.analysis.request(page.state.scenario());

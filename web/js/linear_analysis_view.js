@@ -5,9 +5,8 @@
 // most one request out at once and the latest settings winning (the
 // PreviewRunner's rule), so a dragged slider never queues a backlog; a reply
 // to older settings than the one shown is dropped. A request waits while
-// `idle()` is false; the page's is always true, since the server gives
-// analyses slots of their own beside the previews' simulation slots (a
-// sampled preview of several laws holds two of those, and two may be out).
+// `idle()` is false: the page's is false while a preview is out, since the
+// server's analysis slots share its cores with the previews' simulations.
 // pump() sends what waits.
 import { el } from "./dom.js";
 import { format_number } from "./format.js";
