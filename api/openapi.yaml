@@ -1164,7 +1164,7 @@ components:
           items:
             type: object
             additionalProperties: false
-            required: [index, label, law, type, modes, vibration_tolerance, start_pose_rad, delay_s, impulses, mode_reports]
+            required: [index, label, law, type, modes, vibration_tolerance, pose, tuning_pose_rad, delay_s, impulses, mode_reports]
             properties:
               index: {type: integer, minimum: 0, description: "The law's place in the scenario's laws (0-based)."}
               label: {type: string}
@@ -1172,7 +1172,8 @@ components:
               type: {enum: [zv, zvd, ei]}
               modes: {enum: [both, first], description: "Whether the shaper is timed on both modes or the first."}
               vibration_tolerance: {$ref: "#/components/schemas/NumberOrNull"}
-              start_pose_rad: {$ref: "#/components/schemas/Pair"}
+              pose: {enum: [start, goal], description: "Where the shaper is tuned (input_shaper.pose)."}
+              tuning_pose_rad: {$ref: "#/components/schemas/Pair"}
               delay_s: {$ref: "#/components/schemas/NumberOrNull", description: "The last impulse's time: the delay the shaper adds (s)."}
               impulses:
                 type: array

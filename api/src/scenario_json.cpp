@@ -90,6 +90,7 @@ void read_law(const ObjectReader& r, LawSettings& law) {
     shaper.read_enum("type", kShaperKindNames, law.input_shaper.kind, Presence::required);
     shaper.read_enum("modes", kShaperModesNames, law.input_shaper.modes);
     shaper.read("vibration_tolerance", law.input_shaper.vibration_tolerance);
+    shaper.read_enum("pose", kShaperPoseNames, law.input_shaper.pose);
   }
   // Given but unreadable: already reported, so not "needs tr5_s or gains" too.
   if ((r.find("tr5_s") && !law.tr5_s) || (r.find("gains") && !law.gains)) r.issues().suppress_later(r.path());
@@ -204,7 +205,8 @@ json law_settings_to_json(const LawSettings& law) {
                 {"width", number_or_null(law.notch.width)}};
   j["input_shaper"] = {{"type", enum_to_name(kShaperKindNames, law.input_shaper.kind)},
                        {"modes", enum_to_name(kShaperModesNames, law.input_shaper.modes)},
-                       {"vibration_tolerance", number_or_null(law.input_shaper.vibration_tolerance)}};
+                       {"vibration_tolerance", number_or_null(law.input_shaper.vibration_tolerance)},
+                       {"pose", enum_to_name(kShaperPoseNames, law.input_shaper.pose)}};
   if (!law.parameters.empty()) {
     json parameters = json::object();
     for (const auto& [name, value] : law.parameters) parameters[name] = number_or_null(value);

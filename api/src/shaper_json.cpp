@@ -39,7 +39,8 @@ nlohmann::json law_json(const LawShaperReport& r) {
           {"type", enum_to_name(kShaperKindNames, r.settings.kind)},
           {"modes", enum_to_name(kShaperModesNames, r.settings.modes)},
           {"vibration_tolerance", number_or_null(r.settings.vibration_tolerance)},
-          {"start_pose_rad", pair_json(r.start_pose_rad)},
+          {"pose", enum_to_name(kShaperPoseNames, r.settings.pose)},
+          {"tuning_pose_rad", pair_json(r.tuning_pose_rad)},
           {"delay_s", number_or_null(r.delay_s)},
           {"impulses", std::move(impulses)},
           {"mode_reports", std::move(modes)}};

@@ -68,7 +68,7 @@ void write_shaper_table(std::ostream& md, const Scenario& configured) {
     }
   }
   const LawShaperReport exact_zv = law_shaper_report(shaped(configured, ShaperKind::zv), 0);
-  const Vec2& pose = exact_zv.start_pose_rad;
+  const Vec2& pose = exact_zv.tuning_pose_rad;
   md << "\n### Input shapers: delay and robustness to a frequency error\n\n"
      << "ZV, ZVD and EI (accepting V = " << num(kTolerance * 100) << " % at its design frequencies) timed on both modes of the exact model at the paper's "
      << "start pose q = (" << num(pose(0), 4) << ", " << num(pose(1), 4) << ") rad, where the modes are "

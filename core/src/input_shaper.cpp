@@ -64,10 +64,14 @@ std::array<ShaperMode, 2> model_modes(const ControllerModel& model, const Vec2& 
   return modes;
 }
 
+Vec2 shaper_tuning_pose(const InputShaperSettings& s, const PointToPointMove& move) {
+  return s.pose == ShaperPose::goal ? move.goal() : move.start();
+}
+
 std::vector<ShaperImpulse> shaper_for_law(const InputShaperSettings& s, const ControllerModel& model,
-                                          const Vec2& start_pose) {
+                                          const Vec2& tuning_pose) {
   if (s.kind == ShaperKind::none) return {};
-  const auto modes = model_modes(model, start_pose);
+  const auto modes = model_modes(model, tuning_pose);
   std::vector<ShaperImpulse> impulses = design_shaper(s.kind, modes[0], s.vibration_tolerance);
   if (s.modes == ShaperModes::both) impulses = convolve(impulses, design_shaper(s.kind, modes[1], s.vibration_tolerance));
   return impulses;

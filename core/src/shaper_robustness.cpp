@@ -78,12 +78,12 @@ LawShaperReport law_shaper_report(const Scenario& scenario, size_t law_index) {
   report.label = prepared.label;
   report.kind = prepared.law.kind;
   report.settings = prepared.law.input_shaper;
-  report.start_pose_rad = prepared.move.start();
+  report.tuning_pose_rad = shaper_tuning_pose(prepared.law.input_shaper, prepared.move);
   report.impulses = prepared.move.shaper();
   report.delay_s = shaper_delay_s(report.impulses);
-  const auto design = model_modes(prepared.model, report.start_pose_rad);
+  const auto design = model_modes(prepared.model, report.tuning_pose_rad);
   // The plant as simulated is the model without errors (same coupling distance as the robot's own).
-  const auto plant = model_modes(make_controller_model(prepared.robot, ModelErrorPercent{}), report.start_pose_rad);
+  const auto plant = model_modes(make_controller_model(prepared.robot, ModelErrorPercent{}), report.tuning_pose_rad);
   const std::vector<double> ratios = robustness_ratios();
   for (size_t i = 0; i < 2; ++i) {
     ShaperModeReport& m = report.modes[i];

@@ -129,7 +129,7 @@ json complete_scenario() {
       {"law": "feedforward_pd", "label": "FF", "tr5_s": 0.103, "gains": {"kp": [4441, 4441], "kd": [184, 184]},
        "a11_kg_m2": 1.9117, "c11_N_m_s": 1.14, "model_error_percent": {"inertia": 0, "stiffness": 0, "damping": -10, "friction": 0},
        "model_coupling_com_distance_m": 0.12, "mbc_deflection_rate": "previous_torque", "parameters": {},
-       "input_shaper": {"type": "zvd", "modes": "both", "vibration_tolerance": 0.05},
+       "input_shaper": {"type": "zvd", "modes": "both", "vibration_tolerance": 0.05, "pose": "start"},
        "notch": {"frequency_Hz": [20, 0], "depth_dB": -20, "width": 0.5}}
     ],
     "precision_band_m": 1e-6, "output_period_s": 1e-4, "divergence_tip_error_m": 0.05, "wall_clock_budget_s": 0,
@@ -274,6 +274,7 @@ TEST(Schemas, EnumNamesAreTheParsers) {
       {"laws[].mbc_deflection_rate", names(kMbcDeflectionRateNames)},
       {"laws[].input_shaper.type", names(kShaperKindNames)},
       {"laws[].input_shaper.modes", names(kShaperModesNames)},
+      {"laws[].input_shaper.pose", names(kShaperPoseNames)},
       {"integrator.method", names(kIntegrationMethodNames)},
   };
   EXPECT_EQ(w.enums, expected);

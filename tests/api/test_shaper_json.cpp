@@ -21,7 +21,7 @@ LawShaperReport hand_made_report() {
   r.kind = LawKind::feedforward_pd;
   r.settings.kind = ShaperKind::zv;
   r.settings.modes = ShaperModes::first;
-  r.start_pose_rad = Vec2(0.5, -1.0);
+  r.tuning_pose_rad = Vec2(0.5, -1.0);
   r.impulses = {{0.6, 0}, {0.4, 0.01}};
   r.delay_s = 0.01;
   r.modes[0] = {{2 * kPi * 50, 0.02}, {2 * kPi * 55, 0.021}, 1.1, 0.15, std::vector<double>(101, 0.25)};
@@ -44,7 +44,8 @@ TEST(ShaperJson, WritesEveryFieldInItsUnits) {
   EXPECT_EQ(law["type"], "zv");
   EXPECT_EQ(law["modes"], "first");
   EXPECT_DOUBLE_EQ(law["vibration_tolerance"].get<double>(), 0.05);
-  EXPECT_EQ(law["start_pose_rad"], nlohmann::json::array({0.5, -1.0}));
+  EXPECT_EQ(law["tuning_pose_rad"], nlohmann::json::array({0.5, -1.0}));
+  EXPECT_EQ(law["pose"], "start");
   EXPECT_DOUBLE_EQ(law["delay_s"].get<double>(), 0.01);
   ASSERT_EQ(law["impulses"].size(), 2u);
   EXPECT_DOUBLE_EQ(law["impulses"][1]["amplitude"].get<double>(), 0.4);

@@ -14,6 +14,7 @@
 #include "flextune/input_shaper.hpp"
 #include "flextune/modal.hpp"
 #include "flextune/notch_filter.hpp"
+#include "flextune/prepared_law.hpp"
 #include "flextune/law_registry.hpp"
 #include "flextune/linearization.hpp"
 #include "flextune/scenario.hpp"
@@ -518,6 +519,31 @@ TEST(NotchFilter, AddsTwoStatesPerJointToTheLinearModel) {
   const LawResult run = simulate_law(s, 0, {false, {}});
   EXPECT_EQ(run.status, RunStatus::ok);
   EXPECT_LT(run.metrics.final_tip_error_m, 1e-6);
+}
+
+TEST(InputShaper, TunedAtTheGoalCancelsTheGoalsModesWhereTheStartsDoNot) {
+  // The paper's move goes from q2 = -90 deg to -57.3 deg, and the modes move
+  // with q2: a ZV shaper is exact only at the pose it is tuned at.
+  Scenario s = test::paper_scenario(LawKind::feedforward_pd, 0.103);
+  s.laws[0].input_shaper.kind = ShaperKind::zv;
+  s.laws.push_back(s.laws[0]);
+  s.laws[1].input_shaper.pose = ShaperPose::goal;
+  const PreparedLaw at_start = prepare_law(s, 0);
+  const PreparedLaw at_goal = prepare_law(s, 1);
+  const auto goal_modes = model_modes(at_goal.model, test::paper_goal());
+  const auto start_modes = model_modes(at_start.model, test::paper_start());
+  EXPECT_EQ(shaper_tuning_pose(s.laws[1].input_shaper, at_goal.move), test::paper_goal());
+  for (size_t m = 0; m < 2; ++m) {
+    EXPECT_LT(residual_vibration(at_goal.move.shaper(), goal_modes[m]), 1e-12) << m;
+    EXPECT_LT(residual_vibration(at_start.move.shaper(), start_modes[m]), 1e-12) << m;
+    std::cout << "mode " << m + 1 << ": " << start_modes[m].frequency_rad_per_s / (2 * kPi) << " Hz at the start, "
+              << goal_modes[m].frequency_rad_per_s / (2 * kPi) << " Hz at the goal; the start's ZV leaves V = "
+              << residual_vibration(at_start.move.shaper(), goal_modes[m]) << " there\n";
+  }
+  // The start-tuned shaper leaves vibration at the goal's modes.
+  EXPECT_GT(residual_vibration(at_start.move.shaper(), goal_modes[0]) +
+                residual_vibration(at_start.move.shaper(), goal_modes[1]),
+            0.05);
 }
 
 }  // namespace

@@ -195,8 +195,12 @@ export class Controls {
     const parameters = law_parameter_fields({ prefix, descriptor, values: law.parameters ?? {},
       on_change: (parameter, value, phase) =>
         this.emit_(this.state_.set_law_parameter(i, parameter, value), phase, `${prefix}-param-${parameter}`) });
-    const shaper = law_shaper_field({ prefix, value: law.input_shaper?.type ?? "none",
-      on_change: (type) => this.emit_(this.state_.set_law_shaper(i, type), "commit", `${prefix}-shaper`) });
+    const shaper = law_shaper_field({ prefix, value: law.input_shaper?.type ?? "none", pose: law.input_shaper?.pose ?? "start",
+      on_change: (type) => {
+        shaper.tuned_at.row.hidden = type === "none";
+        this.emit_(this.state_.set_law_shaper(i, type), "commit", `${prefix}-shaper`);
+      },
+      on_pose_change: (pose) => this.emit_(this.state_.set_law_shaper_pose(i, pose), "commit", `${prefix}-shaper-pose`) });
     const notch = law_notch_field({ prefix, value: law.notch, modes: () => start_modes_Hz(this.state_.scenario(), this.lengths_, get_modal),
       on_change: (value, phase, key) => this.emit_(this.state_.set_law_notch(i, value), phase, key) });
     const tr5 = slider_field({ id: `${prefix}-tr5`, label: "t_r5%", unit: "s", value: law.tr5_s ?? 0.1, range: [0.002, 1],

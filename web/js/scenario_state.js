@@ -135,6 +135,13 @@ export class ScenarioState {
     return this.apply_({ laws });
   }
 
+  /** Law i's shaper tuning pose ("start" or "goal", laws[].input_shaper.pose); the law has a shaper. */
+  set_law_shaper_pose(i, pose) {
+    const laws = this.laws();
+    laws[i].input_shaper = { ...laws[i].input_shaper, pose };
+    return this.apply_({ laws });
+  }
+
   /** Law i's notch filter ({frequency_Hz, depth_dB, width}, laws[].notch); null removes it. */
   set_law_notch(i, notch) {
     const laws = this.laws();

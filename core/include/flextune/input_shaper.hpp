@@ -26,10 +26,14 @@ namespace flextune {
 
 enum class ShaperKind { none, zv, zvd, ei };
 enum class ShaperModes { both, first };
+/// Where the shaper is tuned: the modes at the start pose, or at the goal
+/// pose, where the residual vibration the shaper is for rings.
+enum class ShaperPose { start, goal };
 
 struct InputShaperSettings {
   ShaperKind kind = ShaperKind::none;
   ShaperModes modes = ShaperModes::both;
+  ShaperPose pose = ShaperPose::start;
   /// EI only: the residual vibration accepted at the design frequency, in (0, 0.2]
   /// where Singhose's fits hold (a ratio, 0.05 = 5 %).
   double vibration_tolerance = 0.05;
@@ -52,9 +56,12 @@ std::vector<ShaperImpulse> convolve(const std::vector<ShaperImpulse>& a, const s
 /// phi' Xi^ phi / (2 w phi' A^ phi) of each mode shape phi (classical damping assumed).
 std::array<ShaperMode, 2> model_modes(const ControllerModel& model, const Vec2& pose_rad);
 
-/// The shaper for a law: `settings` on the model's modes at the start pose.
+/// The link pose the shaper is tuned at: the move's start or goal (settings.pose).
+Vec2 shaper_tuning_pose(const InputShaperSettings& settings, const PointToPointMove& move);
+
+/// The shaper for a law: `settings` on the model's modes at `tuning_pose_rad`.
 std::vector<ShaperImpulse> shaper_for_law(const InputShaperSettings& settings, const ControllerModel& model,
-                                          const Vec2& start_pose_rad);
+                                          const Vec2& tuning_pose_rad);
 
 /// Residual vibration of an impulse sequence applied to a mode (Singer and
 /// Seering's V, a ratio: 1 = as much vibration as an unshaped step).

@@ -128,6 +128,17 @@ test("set_law_shaper sets, keeps and removes a law's input shaper", () => {
   assert.deepEqual(first_mode.laws()[0].input_shaper, { type: "ei", modes: "first" }, "the other settings stay");
 });
 
+test("set_law_shaper_pose tunes a law's shaper at the goal and keeps its type", () => {
+  const state = three_laws();
+  state.set_law_shaper(1, "zv");
+  const before = state.scenario();
+  const patch = state.set_law_shaper_pose(1, "goal");
+  assert.deepEqual(state.laws()[1].input_shaper, { type: "zv", pose: "goal" });
+  assert.deepEqual(apply_merge_patch(before, patch), state.scenario());
+  state.set_law_shaper(1, "zvd");
+  assert.deepEqual(state.laws()[1].input_shaper, { type: "zvd", pose: "goal" }, "a new type keeps the pose");
+});
+
 test("the registry: labels, equations, slider spans; the fallback names laws by their JSON names", async () => {
   assert.equal(registry.label("composite"), "Composite");
   assert.equal(registry.equation("torque_feedback"), 10);

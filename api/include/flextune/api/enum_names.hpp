@@ -58,6 +58,10 @@ inline constexpr std::array<EnumName<ShaperKind>, 4> kShaperKindNames{{
     {"zvd", ShaperKind::zvd},
     {"ei", ShaperKind::ei},
 }};
+inline constexpr std::array<EnumName<ShaperPose>, 2> kShaperPoseNames{{
+    {"start", ShaperPose::start},
+    {"goal", ShaperPose::goal},
+}};
 inline constexpr std::array<EnumName<ShaperModes>, 2> kShaperModesNames{{
     {"both", ShaperModes::both},
     {"first", ShaperModes::first},

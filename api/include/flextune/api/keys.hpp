@@ -38,7 +38,7 @@ inline constexpr std::array<std::string_view, 12> kLawKeys{"law",       "label",
                                                             "mbc_deflection_rate", "parameters", "input_shaper",
                                                             "notch"};
 inline constexpr std::array<std::string_view, 3> kNotchKeys{"frequency_Hz", "depth_dB", "width"};
-inline constexpr std::array<std::string_view, 3> kInputShaperKeys{"type", "modes", "vibration_tolerance"};
+inline constexpr std::array<std::string_view, 4> kInputShaperKeys{"type", "modes", "vibration_tolerance", "pose"};
 inline constexpr std::array<std::string_view, 2> kGainsKeys{"kp", "kd"};
 inline constexpr std::array<std::string_view, 7> kIntegratorKeys{"method",           "substeps_per_tick",
                                                                   "relative_tolerance", "absolute_tolerance",
