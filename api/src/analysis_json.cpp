@@ -5,12 +5,6 @@
 namespace flextune::api {
 namespace {
 
-nlohmann::json numbers(const std::vector<double>& values) {
-  nlohmann::json out = nlohmann::json::array();
-  for (const double v : values) out.push_back(number_or_null(v));
-  return out;
-}
-
 nlohmann::json complex_json(std::complex<double> value) {
   return nlohmann::json::array({number_or_null(value.real()), number_or_null(value.imag())});
 }

@@ -13,6 +13,12 @@ nlohmann::json number_or_null(const std::optional<double>& value) {
   return value ? number_or_null(*value) : nlohmann::json(nullptr);
 }
 
+nlohmann::json numbers(const std::vector<double>& values) {
+  nlohmann::json out = nlohmann::json::array();
+  for (const double v : values) out.push_back(number_or_null(v));
+  return out;
+}
+
 nlohmann::json pair_json(const Vec2& value) {
   return nlohmann::json::array({number_or_null(value(0)), number_or_null(value(1))});
 }

@@ -7,12 +7,6 @@
 namespace flextune::api {
 namespace {
 
-nlohmann::json numbers(const std::vector<double>& values) {
-  nlohmann::json out = nlohmann::json::array();
-  for (const double v : values) out.push_back(number_or_null(v));
-  return out;
-}
-
 nlohmann::json mode_json(const ShaperMode& mode) {
   return {{"frequency_Hz", number_or_null(mode.frequency_rad_per_s / (2 * kPi))},
           {"damping_ratio", number_or_null(mode.damping_ratio)}};

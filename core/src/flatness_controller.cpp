@@ -23,6 +23,7 @@ FlatnessReference FlatnessController::reference_at(double t_s) const {
   const Vec2 deflection = (g.torque_N_m - tau.cwiseProduct(g1) + tau.cwiseProduct(tau).cwiseProduct(g2)).cwiseProduct(inv_k);
   const Vec2 deflection_rate = (g1 - tau.cwiseProduct(g2)).cwiseProduct(inv_k);
   FlatnessReference out;
+  out.deflection_rad = deflection;
   out.motor_rad = r.q_rad + deflection;
   out.motor_rad_per_s = r.dq_rad_per_s + deflection_rate;
   out.motor_rad_per_s2 = r.ddq_rad_per_s2 + g2.cwiseProduct(inv_k);
@@ -39,7 +40,7 @@ ControlOutput FlatnessController::compute(const Measurement& m, std::span<const 
                    gains_.kd.cwiseProduct(ref.motor_rad_per_s - m.dq_rad_per_s);
   out.torque_speed_jacobian = -Mat2(gains_.kd.asDiagonal());
   // The link angle as the law believes it: the motor angle less the planned deflection.
-  out.link_estimate_rad = m.q_rad - (ref.motor_rad - move_.at(m.t_s).q_rad);
+  out.link_estimate_rad = m.q_rad - ref.deflection_rad;
   out.ok = out.torque_N_m.allFinite();
   return out;
 }

@@ -39,6 +39,7 @@ inline constexpr std::array<LawParameterSpec, 1> kFlatnessParameters{{
 /// feedforward torque, at one instant.
 struct FlatnessReference {
   Vec2 motor_rad = Vec2::Zero();
+  Vec2 deflection_rad = Vec2::Zero();  ///< d_d = theta_d - qd
   Vec2 motor_rad_per_s = Vec2::Zero();
   Vec2 motor_rad_per_s2 = Vec2::Zero();
   Vec2 torque_N_m = Vec2::Zero();  ///< Ge_d + Jm^ theta_d'' + friction (N m)

@@ -6,6 +6,7 @@
 
 #include <array>
 #include <optional>
+#include <vector>
 
 #include <nlohmann/json.hpp>
 
@@ -17,6 +18,8 @@ namespace flextune::api {
 nlohmann::json number_or_null(double value);
 /// `value` when present and finite, otherwise null ("never" in metrics).
 nlohmann::json number_or_null(const std::optional<double>& value);
+/// [v0, v1, ...], each finite or null.
+nlohmann::json numbers(const std::vector<double>& values);
 /// [v0, v1], each finite or null.
 nlohmann::json pair_json(const Vec2& value);
 nlohmann::json pair_json(const std::array<double, 2>& value);
