@@ -115,11 +115,15 @@ run_case("shaper_robustness", async ({ page, server, shot }) => {
   await page.$eval("#law-1-shaper-robustness", (e) => e.scrollIntoView({ block: "center" }));
   await shot("shaper-robustness-1024.png");
 
+  // "Tuned at" shows only with a shaper: on the unshaped law 0, not; on ZV's, yes.
+  check(await page.isHidden("#law-0-shaper-pose") && await page.isVisible("#law-1-shaper-pose"),
+    "the shaper's Tuned at shows on a law without a shaper, or hides on one with");
   // None on the ZV law: its chart goes, the others stay.
   await page.selectOption("#law-1-shaper", "none");
   await wait_preview(page);
   state = await wait_shown(page, (s) => s.result.laws.length === 2 && Object.keys(s.drawn).length === 2);
   check(await page.isHidden("#law-1-shaper-robustness"), "ZV set to None still shows a report");
+  check(await page.isHidden("#law-1-shaper-pose"), "ZV set to None still shows Tuned at");
   check(await page.isVisible("#law-2-shaper-robustness canvas") && await page.isVisible("#law-3-shaper-robustness canvas"),
     "ZVD's or EI's chart went with ZV's");
   check(JSON.stringify(state.result.laws.map((l) => l.index)) === "[2,3]", `reported laws ${state.result.laws.map((l) => l.index)}`);
