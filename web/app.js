@@ -11,7 +11,7 @@ import { ChartBoard, kChartKinds } from "./js/charts.js";
 import { Controls } from "./js/controls.js";
 import { download, export_bundle_json, export_png, export_table_csv } from "./js/export.js";
 import { format_number } from "./js/format.js";
-import { SettingsHistory } from "./js/history.js";
+import { SettingsHistory, history_key } from "./js/history.js";
 import { law_color, overlay_law_color } from "./js/law_colors.js";
 import { fetch_law_registry } from "./js/law_registry.js";
 import { LawStrip } from "./js/law_strip.js";
@@ -191,7 +191,7 @@ function on_settings_changed(phase, key) {
   // One copy of the scenario per change, for the history, the storage, the line and the preview
   // (a dragged slider changes it dozens of times a second).
   const scenario = page.state.scenario();
-  history.record(page.snapshot, key);
+  history.record(page.snapshot, history_key(key, phase));
   page.snapshot = JSON.stringify(scenario);
   save_settings(scenario);
   sync_history_buttons();

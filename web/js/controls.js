@@ -6,7 +6,7 @@
 // parameters), and laws can be added, duplicated and removed. Every edit
 // goes through ScenarioState and hands its patch to `on_change(patch,
 // phase, key)`: phase "drag" while a slider moves, "commit" when a value is
-// final; `key` names the control (the undo history merges a burst of edits
+// final, "typed" when it is final and came from a number box; `key` names the control (the undo history merges a burst of edits
 // of one control). A change of the law list calls `on_laws_changed(key)`
 // instead, after which the page renders the controls again.
 import { el, select_field } from "./dom.js";

@@ -2,6 +2,16 @@
 // snapshots (JSON text); a burst of changes to one control (a slider being
 // dragged, a held arrow key) is one step: a change with the same key
 // within `merge_ms` of the previous one does not push a new step.
+
+/**
+ * The history key of an edit of control `key` in `phase`: a typed value is
+ * a step apart from the slider steps just before it (and they from it), so
+ * Ctrl+Z after typing takes back the typed value only.
+ */
+export function history_key(key, phase) {
+  return phase === "typed" && key !== null ? `${key}:typed` : key;
+}
+
 export class SettingsHistory {
   /** @param {{limit?: number, merge_ms?: number, now?: () => number}} options */
   constructor(options = {}) {

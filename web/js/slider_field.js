@@ -1,6 +1,6 @@
 // A setting as a slider with its number box. The slider sends every step
-// while dragged ("drag") and once when let go ("commit"); the box commits on
-// Enter, on leaving it, or after a pause in typing, and only a complete
+// while dragged ("drag") and once when let go ("commit"); the box commits
+// ("typed") on Enter, on leaving it, or after a pause in typing, and only a complete
 // value inside the limits: "0.0" on the way to "0.02", or an empty box,
 // is never sent. DOM only; the value rule is slider_value / slider_position.
 import { el } from "./dom.js";
@@ -46,7 +46,7 @@ export function parse_setting(text, [min, max], label, [open_min, open_max] = [f
 /**
  * @param {object} spec {id, label, unit, value, range: [lo, hi] of the slider, limits: [min, max] accepted,
  *   open: [min excluded, max excluded] (default neither), log, hint, integer}
- * @param {(value: number, phase: "drag" | "commit") => void} on_change
+ * @param {(value: number, phase: "drag" | "commit" | "typed") => void} on_change
  * Returns {row, range, number, set(value), set_disabled(bool), set_hint(text)}.
  */
 export function slider_field(spec, on_change) {
@@ -96,7 +96,7 @@ export function slider_field(spec, on_change) {
     range.value = String(slider_position(value, lo, hi, log));
     if (value !== current) {
       current = value;
-      on_change(value, "commit");
+      on_change(value, "typed");
     }
   };
   number.addEventListener("keydown", (event) => {

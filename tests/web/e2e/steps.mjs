@@ -5,11 +5,13 @@ export const kLawColors = ["#0072b2", "#d55e00", "#009e73", "#cc79a7"];  // web/
 
 /** Opens the page (fresh settings unless `keep`) and waits for the first whole-run preview to be drawn. */
 export async function open_dashboard(page, url, { keep = false } = {}) {
-  await page.goto(url, { waitUntil: "load", timeout: 15000 });
   if (!keep) {
+    // Cleared on a page of the same origin that runs no script: the dashboard itself saves its
+    // settings once started, which could land after a clear made on it and survive the reload.
+    await page.goto(`${url}api/v1/laws`, { waitUntil: "load", timeout: 15000 });
     await page.evaluate(() => localStorage.clear());
-    await page.reload({ waitUntil: "load", timeout: 15000 });
   }
+  await page.goto(url, { waitUntil: "load", timeout: 15000 });
   await page.waitForSelector("#connection.online", { timeout: 15000 });
   await wait_preview(page);
 }

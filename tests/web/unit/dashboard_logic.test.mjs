@@ -3,7 +3,7 @@
 // settings, the modelling line, and chart zoom arithmetic.
 import { test } from "node:test";
 import assert from "node:assert/strict";
-import { SettingsHistory } from "../../../web/js/history.js";
+import { SettingsHistory, history_key } from "../../../web/js/history.js";
 import { PreviewRunner } from "../../../web/js/preview.js";
 import { divergence_words, format_instant, law_status } from "../../../web/js/law_status.js";
 import { law_differences, reference_label } from "../../../web/js/settings_diff.js";
@@ -44,6 +44,18 @@ test("the history merges a burst of one control into one step, and undoes and re
   assert.equal(h.redo("A"), "B");
   h.record("B", "x");
   assert.equal(h.can_redo(), false, "a new change drops the redo steps");
+});
+
+test("a typed value is its own undo step after slider steps of the same control", () => {
+  let now = 0;
+  const h = new SettingsHistory({ now: () => now, merge_ms: 800 });
+  h.record("A", history_key("zeta", "commit"));              // arrow-key steps of the slider
+  now = 100; h.record("A1", history_key("zeta", "commit"));  // merged with the first
+  now = 200; h.record("B", history_key("zeta", "typed"));    // typed 2.5 at once after: a new step
+  now = 300; h.record("B1", history_key("zeta", "typed"));   // the rest of the typing: merged
+  assert.equal(h.undo("C"), "B", "Ctrl+Z takes back the typed value only");
+  assert.equal(h.undo("B"), "A");
+  assert.equal(history_key(null, "typed"), null, "an edit without a key never merges");
 });
 
 test("the history keeps a bounded number of steps", () => {
