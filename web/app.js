@@ -22,7 +22,7 @@ import { ModalView } from "./js/modal_view.js";
 import { PresetPicker } from "./js/presets.js";
 import { PreviewRunner, simulate_laws_in_parallel } from "./js/preview.js";
 import { preview_columns, shown_charts } from "./js/preview_columns.js";
-import { drop_early_replies, early_replies_used, get_preset, post_comparison, post_shapers, post_simulation } from "./js/rest_api.js";
+import { drop_early_replies, early_replies_used, fetch_or_early, get_preset, post_comparison, post_shapers, post_simulation } from "./js/rest_api.js";
 import { RunData, pose_at, run_from_result } from "./js/run_data.js";
 import { ScenarioState } from "./js/scenario_state.js";
 import { SensitivityView } from "./js/sensitivity_view.js";
@@ -39,6 +39,9 @@ const kViewKey = "flextune.view.v1";          // local storage: {hidden: [keys],
 // for zooming in. 2000 samples of the 21 columns of three laws are 2.4 MB of JSON, 400 are 0.5 MB.
 const kPreviewPoints = 2000;
 const kDragPreviewPoints = 400;
+// The linear analysis waits this long after a slider's last drag step (ms): a drag sends a preview
+// every 40 ms or so, and an analysis sent in a gap between two shares the cores with the next.
+const kAnalysisAfterDragMs = 250;
 
 const page = {
   state: null,           // ScenarioState being edited
@@ -65,6 +68,8 @@ const page = {
   analysis: null,        // the linear-analysis section (js/linear_analysis_page.js), once loaded
   analysis_module: null, // its module
   analysis_loading: false,
+  last_drag_at: -Infinity, // performance.now() of a slider's last drag step; -Infinity once it is let go
+  analysis_timer: null,    // pumps the analysis when a drag has rested
 };
 
 const colors = {
@@ -197,6 +202,13 @@ function on_settings_changed(phase, key) {
   sync_history_buttons();
   refresh_modelling_line(scenario);
   if (page.mode === "playback") stop_playback();
+  if (phase === "drag") {
+    page.last_drag_at = now;
+    clearTimeout(page.analysis_timer);
+    page.analysis_timer = setTimeout(() => page.analysis?.pump(), kAnalysisAfterDragMs);
+  } else {
+    page.last_drag_at = -Infinity;
+  }
   run_preview(now, phase === "drag" ? kDragPreviewPoints : kPreviewPoints, scenario);
 }
 
@@ -297,8 +309,9 @@ async function start_linear_analysis() {
       // Analyses have server slots of their own (Work::analysis), but the
       // machine's cores are the previews' too: an analysis sent beside a
       // preview tripled the preview's reply time on 2 cores (20 -> 60-73 ms,
-      // docs/benchmarks.md), so it waits until no preview is out.
-      idle: () => !preview.busy(),
+      // docs/benchmarks.md), so it waits until no preview is out, and
+      // during a drag until the slider has rested kAnalysisAfterDragMs.
+      idle: () => !preview.busy() && performance.now() - page.last_drag_at >= kAnalysisAfterDragMs,
     });
     page.analysis.set_laws(page.state.laws());
     page.analysis.request(page.state.scenario());
@@ -736,12 +749,13 @@ async function main() {
   performance.mark("flextune-main");
   restore_view();
   build_chart_picker();
-  // The law list names the law boxes; the first run does not wait for it (the boxes are built again when it comes).
-  fetch_law_registry().then((registry) => controls.set_registry(registry));
   const saved = restore_settings();
-  // The list and the default preset are fetched together: the first preview waits for both.
-  const [listed, first] = await Promise.allSettled([presets.refresh(kDefaultPreset),
+  // The law list (it names the law boxes), the preset list and the default preset are fetched together,
+  // all sent early by index.html: the law boxes are built once, after all three (building them before
+  // the law list and again after it cost about 45 ms of the first screen, bench/web_dashboard.mjs).
+  const [registry, listed, first] = await Promise.allSettled([fetch_law_registry(fetch_or_early), presets.refresh(kDefaultPreset),
     saved ? Promise.resolve(null) : get_preset(kDefaultPreset)]);
+  controls.set_registry(registry.value);  // fetch_law_registry never rejects: a fallback when the list cannot be read
   const list = listed.status === "fulfilled" ? listed.value : [];
   if (listed.status === "rejected") show_errors(`Cannot read the presets: ${listed.reason.message}`);
   if (saved) {

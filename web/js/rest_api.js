@@ -21,7 +21,7 @@ let early_used = 0;  // requests answered by index.html's early replies
  * body) takes one, and only once: what the server sent is what the page
  * asked for. An early request that failed is sent again.
  */
-async function fetch_or_early(url, options) {
+export async function fetch_or_early(url, options = {}) {
   const early = globalThis.__flextune_early;
   if (early) {
     await early.ready;

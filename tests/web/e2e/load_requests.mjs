@@ -28,14 +28,14 @@ async function check_first_screen(page, where, expected_early) {
 
 run_case("load_requests", async ({ server, page, shot }) => {
   await page.setViewportSize({ width: 1440, height: 900 });
-  // A fresh profile: the presets, paper-claim and its two previews, all early.
+  // A fresh profile: the law list, the presets, paper-claim and its two previews, all early.
   await page.goto(server.url, { waitUntil: "load" });
-  await check_first_screen(page, "cold", 4);
+  await check_first_screen(page, "cold", 5);
   await shot("load-cold-1440x900.png");
 
-  // A reload: the saved settings' two previews and the presets early, every script and style from the cache.
+  // A reload: the saved settings' two previews, the law list and the presets early, every script and style from the cache.
   await page.reload({ waitUntil: "load" });
-  await check_first_screen(page, "reload", 3);
+  await check_first_screen(page, "reload", 4);
   const files = (await resources(page)).filter((r) => /\.(js|css)(\?|$)/.test(r.path));
   const asked = files.filter((r) => r.transfer_bytes > 0).map((r) => r.path);
   console.log(`reload: ${files.length} scripts and styles, ${asked.length} from the server`);

@@ -13,7 +13,8 @@ import { fileURLToPath } from "node:url";
 import vm from "node:vm";
 import { simulate_laws_in_parallel } from "../../../web/js/preview.js";
 import { preview_columns, shown_charts } from "../../../web/js/preview_columns.js";
-import { early_replies_used, get_preset, list_presets, post_simulation } from "../../../web/js/rest_api.js";
+import { fetch_law_registry } from "../../../web/js/law_registry.js";
+import { early_replies_used, fetch_or_early, get_preset, list_presets, post_simulation } from "../../../web/js/rest_api.js";
 
 const root = path.resolve(path.dirname(fileURLToPath(import.meta.url)), "../../..");
 const preset = (name) => JSON.parse(readFileSync(path.join(root, "presets", `${name}.json`), "utf8"));
@@ -34,7 +35,7 @@ function recording_fetch(log) {
   return async (url, options = {}) => {
     log.push(`${options.method ?? "GET"} ${url}\n${options.body ?? ""}`);
     const name = url.match(/^\/api\/v1\/presets\/([a-z0-9-]+)$/)?.[1];
-    const body = name ? preset(name) : url === "/api/v1/presets" ? { presets: [] }
+    const body = name ? preset(name) : url === "/api/v1/presets" ? { presets: [] } : url === "/api/v1/laws" ? { laws: [] }
       : { laws: JSON.parse(options.body).laws.map((l) => ({ label: l.label ?? l.law })) };
     const response = (text) => ({ ok: true, status: 200, headers: new Map([["ETag", "\"e\""]]), json: async () => JSON.parse(text),
       clone: () => response(text) });
@@ -57,7 +58,7 @@ async function run_early_script(stored) {
   return { sent, early: window.__flextune_early };
 }
 
-/** The requests app.js's start makes on a profile: the presets, the default preset when nothing is saved, the first preview. */
+/** The requests app.js's start makes on a profile: the law list, the presets, the default preset when nothing is saved, the first preview. */
 async function page_requests(stored) {
   const sent = [];
   const saved_fetch = globalThis.fetch;
@@ -68,6 +69,7 @@ async function page_requests(stored) {
     let saved = parsed(kSettingsKey);
     if (!(saved && typeof saved.name === "string" && saved.scenario && Array.isArray(saved.scenario.laws))) saved = null;
     const view = parsed(kViewKey);
+    await fetch_law_registry(fetch_or_early);
     await list_presets();
     const scenario = saved ? saved.scenario : (await get_preset(kDefaultPreset)).scenario;
     await simulate_laws_in_parallel(structuredClone(scenario), 2000, preview_columns(shown_charts(view)), post_simulation);
@@ -105,6 +107,7 @@ test("the page takes each early reply once, for the same request only, and fetch
   globalThis.__flextune_early = early;
   try {
     const before = early_replies_used();
+    await fetch_law_registry(fetch_or_early);
     await list_presets();
     await list_presets();  // taken already: fetched
     const { scenario } = await get_preset(kDefaultPreset);
