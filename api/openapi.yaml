@@ -246,7 +246,9 @@ paths:
         `parameter` it does so for each of at most 11 values.
         Parameters: model_error_percent.inertia | .stiffness | .damping |
         .friction (%), tr5_s (s), gains.kp, gains.kd, plant.motor_inertia_kg_m2
-        (kg m^2), timing.rate_Hz (Hz), timing.delay_samples.
+        (kg m^2), timing.rate_Hz (Hz), timing.delay_samples, or
+        parameters.<name>: a law's own parameter (GET /api/v1/laws), set on
+        the swept laws that have it (422 when none has it).
       requestBody:
         required: true
         content:

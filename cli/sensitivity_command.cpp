@@ -128,7 +128,8 @@ Command add_sensitivity_command(CLI::App& app) {
   sub->add_option("scenario", o->scenario_path, "Scenario JSON file")->required();
   std::string names;
   for (const auto& n : sweep_parameter_names()) names += (names.empty() ? "" : ", ") + n;
-  sub->add_option("--param", o->parameter, "Setting to sweep: " + names);
+  sub->add_option("--param", o->parameter,
+                  "Setting to sweep: " + names + ", or parameters.<name> for a law's own parameter (GET /api/v1/laws, docs/model.md)");
   sub->add_option("--from", o->from, "First value");
   sub->add_option("--to", o->to, "Last value");
   sub->add_option("--step", o->step, "Step");

@@ -305,6 +305,7 @@ async function start_linear_analysis() {
       gains: (i) => page.result_laws?.[i]?.gains ?? null,
       color: (i) => law_color(i),
       on_pick: (pick) => load_map_cell(pick),
+      describe: (law_name) => controls.registry().describe(law_name),
       on_error: () => {},
       // Analyses have server slots of their own (Work::analysis), but the
       // machine's cores are the previews' too: an analysis sent beside a

@@ -12,6 +12,7 @@
 #include <thread>
 
 #include "flextune/errors.hpp"
+#include "flextune/law_registry.hpp"
 
 namespace flextune {
 namespace {
@@ -26,7 +27,36 @@ void set_error(ModelErrorPercent& e, const std::string& which, double value) {
 std::string known_parameters() {
   std::string text;
   for (const auto& name : sweep_parameter_names()) text += (text.empty() ? "" : ", ") + name;
-  return text;
+  return text + ", or parameters.<name> for a law's own parameter (GET /api/v1/laws)";
+}
+
+constexpr std::string_view kLawParameterPrefix = "parameters.";
+
+bool law_has_parameter(const LawSettings& law, std::string_view name) {
+  for (const auto& spec : law_descriptor(law.kind).parameters) {
+    if (spec.name == name) return true;
+  }
+  return false;
+}
+
+/// Sets a law's own parameter `name` on the laws that have it; names the laws' parameters when none has it.
+void set_law_parameter(std::vector<LawSettings>& laws, const std::string& parameter, double value) {
+  const std::string name = parameter.substr(kLawParameterPrefix.size());
+  std::string offered;
+  bool set = false;
+  for (auto& law : laws) {
+    if (law_has_parameter(law, name)) {
+      law.parameters[name] = value;
+      set = true;
+    }
+    for (const auto& spec : law_descriptor(law.kind).parameters) {
+      offered += (offered.empty() ? "" : ", ") + std::string(kLawParameterPrefix) + std::string(spec.name);
+    }
+  }
+  if (!set) {
+    throw ValidationError("parameter", parameter,
+                          "no law swept has this parameter; theirs: " + (offered.empty() ? std::string("none") : offered));
+  }
 }
 
 }  // namespace
@@ -40,7 +70,8 @@ const std::vector<std::string>& sweep_parameter_names() {
 }
 
 Scenario with_parameter(const Scenario& base, const std::string& parameter, double value, const std::string& law) {
-  bool known = false;
+  const bool own_parameter = parameter.rfind(kLawParameterPrefix, 0) == 0;
+  bool known = own_parameter;
   for (const auto& name : sweep_parameter_names()) known = known || name == parameter;
   if (!known) throw ValidationError("parameter", parameter, "unknown; one of: " + known_parameters());
   if (!std::isfinite(value)) throw ValidationError(parameter, format_number(value), "must be a finite number");
@@ -58,7 +89,9 @@ Scenario with_parameter(const Scenario& base, const std::string& parameter, doub
   }
 
   const std::string error_prefix = "model_error_percent.";
-  if (parameter.rfind(error_prefix, 0) == 0) {
+  if (own_parameter) {
+    set_law_parameter(s.laws, parameter, value);
+  } else if (parameter.rfind(error_prefix, 0) == 0) {
     const std::string which = parameter.substr(error_prefix.size());
     for (auto& l : s.laws) {
       ModelErrorPercent e = resolve_model_error(s, l);

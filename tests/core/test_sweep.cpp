@@ -66,6 +66,35 @@ TEST(Sweep, UnknownParameterLawAndBadValuesNameTheField) {
   EXPECT_THROW((void)with_parameter(s, "timing.delay_samples", 1.5, ""), ValidationError);
 }
 
+TEST(Sweep, ALawsOwnParameterIsAnAxisForTheLawsThatHaveIt) {
+  Scenario s = continuous_paper(LawKind::mbc, 0.0143);
+  LawSettings composite;
+  composite.kind = LawKind::composite;
+  composite.tr5_s = 0.05;
+  s.laws.push_back(composite);
+  const Scenario zeta = with_parameter(s, "parameters.deflection_damping_ratio", 2.5, "");
+  ASSERT_EQ(zeta.laws.size(), 2u);
+  EXPECT_TRUE(zeta.laws[0].parameters.empty());  // MBC has no such parameter: unchanged
+  EXPECT_EQ(zeta.laws[1].parameters.at("deflection_damping_ratio"), 2.5);
+  // A sweep of it runs: the composite's result moves with its damping ratio.
+  const auto runs = run_sweep(s, "parameters.deflection_damping_ratio", {0.5, 3.0}, {"composite", 1});
+  ASSERT_EQ(runs.size(), 2u);
+  EXPECT_NE(runs[0].result.laws.at(0).metrics.max_abs_ex_m, runs[1].result.laws.at(0).metrics.max_abs_ex_m);
+  try {
+    (void)with_parameter(s, "parameters.deflection_damping_ratio", 1.0, "mbc");
+    FAIL();
+  } catch (const ValidationError& e) {
+    EXPECT_EQ(e.issues()[0].field, "parameter");
+    EXPECT_NE(e.issues()[0].limit.find("no law swept has this parameter"), std::string::npos);
+  }
+  try {
+    (void)with_parameter(s, "parameters.deflection_damping_ratio", -1.0, "");
+    FAIL();
+  } catch (const ValidationError& e) {
+    EXPECT_EQ(e.issues()[0].field, "laws[1].parameters.deflection_damping_ratio");
+  }
+}
+
 TEST(Sweep, GridIncludesBothEndsAndRejectsBadSteps) {
   EXPECT_EQ(sweep_grid(-10, 10, 5), (std::vector<double>{-10, -5, 0, 5, 10}));
   EXPECT_EQ(sweep_grid(0, 0.3, 0.1).size(), 4u);  // 0.3 / 0.1 rounds below 3 in floating point

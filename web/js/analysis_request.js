@@ -1,6 +1,7 @@
 // The bodies of POST /api/v1/analysis the page sends (no DOM): the poles and
 // one joint's loop of every law for the page's settings, and a stability
 // map of one law over two settings (api/openapi.yaml, AnalysisRequest).
+import { parameter_label, parameter_slider_range, unit_text } from "./law_registry.js";
 
 /** The frequency-response points per law: about one per pixel of the Bode plot. */
 export const kBodePoints = 400;
@@ -23,16 +24,28 @@ export const kMapParameters = Object.freeze([
   { parameter: "gains.kd", label: "Kd of the law (both joints)", unit: "", log: true, range: [10, 1e4] },
 ]);
 
-export function map_parameter(parameter) {
-  return kMapParameters.find((p) => p.parameter === parameter) ?? null;
+/**
+ * A law's own parameters (a registry descriptor's, GET /api/v1/laws) as map
+ * axes, "parameters.<name>" (core/src/sweep.cpp): each over its slider's
+ * span, from its default. Noise levels are left out: the linear analysis sets them to 0.
+ */
+export function law_map_parameters(descriptor) {
+  return (descriptor?.parameters ?? []).filter((p) => !p.noise).map((p) => ({
+    parameter: `parameters.${p.name}`, label: `${parameter_label(p.name, p.unit).toLowerCase()} of the law`,
+    short: parameter_label(p.name, p.unit), unit: unit_text(p.unit), log: false, range: parameter_slider_range(p), default: p.default }));
+}
+
+/** The axis of `parameter`: one of kMapParameters, or of `own` (law_map_parameters); null when neither. */
+export function map_parameter(parameter, own = []) {
+  return kMapParameters.find((p) => p.parameter === parameter) ?? own.find((p) => p.parameter === parameter) ?? null;
 }
 
 /**
  * One axis of a map; {error} when it cannot be sent: `points` a whole number
  * in [2, 200] (the server's limit), from < to, both > 0 on a log axis.
  */
-export function map_axis(parameter, from, to, points, log) {
-  if (!map_parameter(parameter)) return { error: `unknown setting ${parameter}` };
+export function map_axis(parameter, from, to, points, log, own = []) {
+  if (!map_parameter(parameter, own)) return { error: `unknown setting ${parameter}` };
   if (![from, to].every(Number.isFinite)) return { error: `${parameter}: from and to must be numbers` };
   if (!(to > from)) return { error: `${parameter}: "to" (${to}) must be above "from" (${from})` };
   if (!Number.isInteger(points) || points < 2 || points > 200) return { error: `${parameter}: points must be a whole number in [2, 200]` };
@@ -50,8 +63,12 @@ export function map_body(scenario, law, x, y) {
  * `state` ({get(path), laws()}) and its gains as last computed (`gains`
  * {kp, kd} pairs, or null): a number, or null when there is none (manual gains' tr5).
  */
-export function current_setting(state, index, parameter, gains = null) {
+export function current_setting(state, index, parameter, gains = null, own = []) {
   const law = state.laws()[index] ?? {};
+  if (parameter.startsWith("parameters.")) {
+    const name = parameter.slice("parameters.".length);
+    return law.parameters?.[name] ?? map_parameter(parameter, own)?.default ?? null;
+  }
   if (parameter === "tr5_s") return law.gains ? null : law.tr5_s ?? null;
   if (parameter.startsWith("model_error_percent.")) {
     const which = parameter.split(".")[1];
@@ -79,6 +96,7 @@ export function current_setting(state, index, parameter, gains = null) {
  */
 export function apply_setting(state, index, parameter, value, gains = null) {
   if (parameter === "tr5_s") return state.set_law_tr5(index, value);
+  if (parameter.startsWith("parameters.")) return state.set_law_parameter(index, parameter.slice("parameters.".length), value);
   if (parameter.startsWith("model_error_percent.")) {
     const which = parameter.split(".")[1];
     const law = state.laws()[index];

@@ -69,6 +69,11 @@ export class Controls {
     this.focus_after_render_ = null;  // id of the control a keyboard user lands on after a change of the law list
   }
 
+  /** The law list the boxes follow (until GET /api/v1/laws answers, one without parameters). */
+  registry() {
+    return this.registry_;
+  }
+
   /** The law registry arrived (or its fallback): the law boxes are built again from it. */
   set_registry(registry) {
     this.registry_ = registry;

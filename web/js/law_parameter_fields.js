@@ -3,22 +3,12 @@
 // with the registry's unit, default and limits. A noise parameter (the
 // registry's `noise: true`) must be 0 with continuous timing, where the
 // server refuses it: its field is disabled then, and says why. DOM only.
-import { parameter_is_integer, parameter_slider_range, unit_text } from "./law_registry.js";
+import { parameter_is_integer, parameter_label, parameter_slider_range, unit_text } from "./law_registry.js";
 import { slider_field } from "./slider_field.js";
 
 const kNoiseNeedsSampled = "0 while the timing is continuous: noise needs sampled timing (Timing: Control)";
 
-/**
- * "deflection_damping_ratio" as a label: "Deflection damping ratio". The
- * name's unit suffix ("_N_m" for "N m", "_kg_m2" for "kg m^2") is dropped:
- * the field shows the unit beside it.
- */
-export function parameter_label(name, unit = "") {
-  const suffix = unit ? `_${unit.replace(/\^/g, "").replace(/ /g, "_")}` : "";
-  const bare = suffix && name.endsWith(suffix) ? name.slice(0, -suffix.length) : name;
-  const words = bare.replace(/_/g, " ");
-  return words.charAt(0).toUpperCase() + words.slice(1);
-}
+export { parameter_label };
 
 /** The hint under a parameter's field: its default and limits (registry units). */
 export function parameter_hint(parameter) {

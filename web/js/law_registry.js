@@ -14,6 +14,18 @@ export function unit_text(unit) {
 }
 
 /**
+ * "deflection_damping_ratio" as a label: "Deflection damping ratio". The
+ * name's unit suffix ("_N_m" for "N m", "_kg_m2" for "kg m^2") is dropped:
+ * the field shows the unit beside it.
+ */
+export function parameter_label(name, unit = "") {
+  const suffix = unit ? `_${unit.replace(/\^/g, "").replace(/ /g, "_")}` : "";
+  const bare = suffix && name.endsWith(suffix) ? name.slice(0, -suffix.length) : name;
+  const words = bare.replace(/_/g, " ");
+  return words.charAt(0).toUpperCase() + words.slice(1);
+}
+
+/**
  * The slider's span of a law parameter: its registry limits are the
  * accepted values (e.g. [0, 1000] for a ratio), far wider than a useful
  * slider; the slider covers [min, 10 x default] (at least [min, min + 10])

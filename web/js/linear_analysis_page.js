@@ -12,7 +12,8 @@ const $ = (id) => document.getElementById(id);
 
 /**
  * @param {{scenario: () => object, state: () => ScenarioState, gains: (i) => object | null,
- *   color: (i) => string, on_pick(pick), on_error(error), idle: () => boolean}} page
+ *   color: (i) => string, on_pick(pick), on_error(error), idle: () => boolean, describe: (law_name) => object}} page
+ *   (describe: the law's registry entry, whose own parameters the stability map offers as axes)
  * Returns {request(scenario), set_laws(laws), pump(), views}; pump() when the preview is no longer out.
  */
 export function start_linear_analysis(page) {
@@ -25,7 +26,7 @@ export function start_linear_analysis(page) {
     log: $(`map-${k}-log`) });
   const map = new StabilityMapView({ law: $("map-law"), x: axis("x"), y: axis("y"), run: $("map-run"), status: $("map-status"),
     canvas: $("map-canvas"), tooltip: $("map-tooltip"), legend: $("map-legend") },
-  { scenario: page.scenario, state: page.state, gains: page.gains, on_pick: page.on_pick });
+  { scenario: page.scenario, state: page.state, gains: page.gains, on_pick: page.on_pick, describe: page.describe });
   return {
     request: (scenario) => {
       analysis.request(scenario);

@@ -8,7 +8,7 @@
 // rules are map_color / cell_at (no DOM).
 import { el, hidpi_context } from "./dom.js";
 import { format_number } from "./format.js";
-import { current_setting, kMapParameters, map_axis, map_body, map_parameter } from "./analysis_request.js";
+import { current_setting, kMapParameters, law_map_parameters, map_axis, map_body, map_parameter } from "./analysis_request.js";
 import { post_analysis } from "./rest_api.js";
 
 /**
@@ -57,22 +57,24 @@ export function axis_fraction(axis, value) {
 export class StabilityMapView {
   /**
    * @param {object} e {law, x: {parameter, from, to, points, log}, y: {...}, run, status, canvas, tooltip, legend}
-   * @param {{scenario: () => object, state: () => ScenarioState, gains: (i) => object, on_pick(pick), color: (i) => string}} page
+   * @param {{scenario: () => object, state: () => ScenarioState, gains: (i) => object, on_pick(pick), color: (i) => string,
+   *   describe: (law_name) => object|null}} page; describe gives a law's registry entry (its own parameters)
    */
   constructor(e, page) {
     this.e_ = e;
     this.page_ = page;
     this.map_ = null;
+    this.map_own_ = [];  // the own-parameter axes of the map's law, as when it was computed
+    this.own_ = [];      // those of the law picked now
     this.law_index_ = 0;
     this.geometry_ = null;
     this.abort_ = null;
     for (const [axis, initial] of [[e.x, "tr5_s"], [e.y, "model_error_percent.damping"]]) {
-      axis.parameter.replaceChildren(...kMapParameters.map((p) => el("option", { value: p.parameter,
-        text: p.unit ? `${p.label} (${p.unit})` : p.label })));
-      axis.parameter.value = initial;
+      axis.initial = initial;
       axis.parameter.addEventListener("change", () => this.reset_axis_(axis));
-      this.reset_axis_(axis);
     }
+    this.fill_axes_();
+    e.law.addEventListener("change", () => this.fill_axes_());
     e.run.addEventListener("click", () => this.run());
     e.canvas.addEventListener("click", (event) => this.on_click_(event));
     e.canvas.addEventListener("mousemove", (event) => this.on_hover_(event));
@@ -85,6 +87,21 @@ export class StabilityMapView {
     const keep = this.e_.law.value;
     this.e_.law.replaceChildren(...laws.map((law, i) => el("option", { value: String(i), text: law.label || law.law })));
     if ([...this.e_.law.options].some((o) => o.value === keep)) this.e_.law.value = keep;
+    this.fill_axes_();
+  }
+
+  /** The axes' settings: the shared ones, then the picked law's own parameters; a choice still offered is kept. */
+  fill_axes_() {
+    const law = this.page_.scenario?.()?.laws?.[Number(this.e_.law.value)];
+    this.own_ = law_map_parameters(law ? this.page_.describe?.(law.law) : null);
+    for (const axis of [this.e_.x, this.e_.y]) {
+      const keep = axis.parameter.value || axis.initial;
+      axis.parameter.replaceChildren(...[...kMapParameters, ...this.own_].map((p) => el("option", { value: p.parameter,
+        text: p.unit ? `${p.label} (${p.unit})` : p.label })));
+      const kept = map_parameter(keep, this.own_) !== null;
+      axis.parameter.value = kept ? keep : axis.initial;
+      if (!kept || !axis.from.value) this.reset_axis_(axis);
+    }
   }
 
   /** The settings changed: the current-setting mark moves (the map itself is not recomputed). */
@@ -103,7 +120,7 @@ export class StabilityMapView {
   }
 
   reset_axis_(axis) {
-    const p = map_parameter(axis.parameter.value);
+    const p = map_parameter(axis.parameter.value, this.own_);
     axis.from.value = String(p.range[0]);
     axis.to.value = String(p.range[1]);
     axis.log.checked = p.log;
@@ -111,7 +128,8 @@ export class StabilityMapView {
   }
 
   read_axis_(axis) {
-    return map_axis(axis.parameter.value, Number(axis.from.value), Number(axis.to.value), Number(axis.points.value), axis.log.checked);
+    return map_axis(axis.parameter.value, Number(axis.from.value), Number(axis.to.value), Number(axis.points.value), axis.log.checked,
+      this.own_);
   }
 
   async run() {
@@ -133,6 +151,7 @@ export class StabilityMapView {
     try {
       const result = await with_retries(() => post_analysis(map_body(scenario, label, x.axis, y.axis), this.abort_.signal));
       this.map_ = result.map;
+      this.map_own_ = this.own_;
       this.law_index_ = index;
       this.draw();
       const cells = this.map_.measure.flat();
@@ -227,12 +246,12 @@ export class StabilityMapView {
       ctx.beginPath(); ctx.moveTo(box.left - 4, y); ctx.lineTo(box.left, y); ctx.stroke();
       ctx.fillText(label, box.left - ctx.measureText(label).width - 6, y + 4);
     }
-    const xname = axis_title(map.x);
+    const xname = axis_title(map.x, true, this.map_own_);
     ctx.fillText(xname, box.left + box.width / 2 - ctx.measureText(xname).width / 2, box.top + box.height + 32);
     ctx.save();
     ctx.translate(12, box.top + box.height / 2);
     ctx.rotate(-Math.PI / 2);
-    const yname = axis_title(map.y);
+    const yname = axis_title(map.y, true, this.map_own_);
     ctx.fillText(yname, -ctx.measureText(yname).width / 2, 0);
     ctx.restore();
   }
@@ -241,8 +260,8 @@ export class StabilityMapView {
   draw_current_(ctx, map, box) {
     const state = this.page_.state();
     const gains = this.page_.gains(this.law_index_);
-    const vx = current_setting(state, this.law_index_, map.x.parameter, gains);
-    const vy = current_setting(state, this.law_index_, map.y.parameter, gains);
+    const vx = current_setting(state, this.law_index_, map.x.parameter, gains, this.map_own_);
+    const vy = current_setting(state, this.law_index_, map.y.parameter, gains, this.map_own_);
     const fx = axis_fraction(map.x, vx);
     const fy = axis_fraction(map.y, vy);
     this.current_ = { x: vx, y: vy };
@@ -304,8 +323,8 @@ export class StabilityMapView {
     const v = map.measure[j][i];
     const what = v === null ? "no solution" : `${map.timing === "sampled" ? "|z|" : "Re(s)"} = ${format_number(v, 4)}` +
       `${map.timing === "sampled" ? "" : " 1/s"}: ${v < map.boundary ? "stable" : "unstable"}`;
-    const named = (axis, value) => `${axis_title(axis, false).replace(/ \((.*)\)$/, "")} = ${format_number(value, 4)}` +
-      `${map_parameter(axis.parameter)?.unit ? ` ${map_parameter(axis.parameter).unit}` : ""}`;
+    const named = (axis, value) => `${axis_title(axis, false, this.map_own_).replace(/ \((.*)\)$/, "")} = ${format_number(value, 4)}` +
+      `${map_parameter(axis.parameter, this.map_own_)?.unit ? ` ${map_parameter(axis.parameter, this.map_own_).unit}` : ""}`;
     tooltip.textContent = `${named(map.x, map.x.values[i])}, ${named(map.y, map.y.values[j])}: ${what}. Click to load these settings.`;
     tooltip.hidden = false;
     const rect = this.e_.canvas.getBoundingClientRect();
@@ -368,9 +387,9 @@ async function with_retries(send) {
   }
 }
 
-function axis_title(axis, with_scale = true) {
-  const p = map_parameter(axis.parameter);
+function axis_title(axis, with_scale = true, own = []) {
+  const p = map_parameter(axis.parameter, own);
   const short = { "tr5_s": "t_r5%", "plant.motor_inertia_kg_m2": "motor inertia", "timing.rate_Hz": "rate", "gains.kp": "Kp", "gains.kd": "Kd" };
-  const name = short[axis.parameter] ?? `${axis.parameter.split(".")[1]} error`;
+  const name = short[axis.parameter] ?? p?.short ?? `${axis.parameter.split(".")[1]} error`;
   return `${name}${p?.unit ? ` (${p.unit})` : ""}${axis.log && with_scale ? ", log" : ""}`;
 }

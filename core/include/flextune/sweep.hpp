@@ -20,6 +20,8 @@ namespace flextune {
 ///   tr5_s (s), gains.kp, gains.kd (both joints),
 ///   plant.motor_inertia_kg_m2 (both joints, kg m^2),
 ///   timing.rate_Hz (switches to sampled timing), timing.delay_samples (whole samples).
+/// Beside these, "parameters.<name>" sets a law's own parameter (law_registry.hpp,
+/// in its unit) on the swept laws that have it; with_parameter accepts it.
 const std::vector<std::string>& sweep_parameter_names();
 
 /// A copy of `scenario` with `parameter` set to `value` on the laws selected

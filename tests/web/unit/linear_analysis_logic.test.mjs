@@ -4,7 +4,7 @@
 import { test } from "node:test";
 import assert from "node:assert/strict";
 import { dominant_states_text, format_complex, least_stable_pole, margins_cells, verdict } from "../../../web/js/analysis_format.js";
-import { analysis_body, apply_setting, current_setting, map_axis } from "../../../web/js/analysis_request.js";
+import { analysis_body, apply_setting, current_setting, law_map_parameters, map_axis } from "../../../web/js/analysis_request.js";
 import { nice_step, pole_layout } from "../../../web/js/pole_plot.js";
 import { phase_references, value_at_log } from "../../../web/js/bode_plot.js";
 import { axis_fraction, axis_ticks, boundary_distance, cell_at, map_color } from "../../../web/js/stability_map_view.js";
@@ -121,4 +121,21 @@ test("a map cell loads as the map computed it: the law's own tr5 and model error
   assert.deepEqual(state.get("timing"), { mode: "sampled", rate_Hz: 5000 });
   apply_setting(state, 0, "plant.motor_inertia_kg_m2", 1e-3);
   assert.deepEqual(state.get("plant.motor_inertia_kg_m2"), [1e-3, 1e-3]);
+});
+
+test("a law's own parameters are map axes: offered from its registry entry, read and loaded by name", () => {
+  const composite = { name: "composite", parameters: [{ name: "deflection_damping_ratio", unit: "", default: 1, min: 0, max: 1000 }] };
+  const torque = { name: "torque_feedback", parameters: [{ name: "torque_gain", unit: "", default: 2, min: 0, max: 100 },
+    { name: "torque_noise_N_m", unit: "N m", default: 0, min: 0, max: 100, noise: true }] };
+  const own = law_map_parameters(composite);
+  assert.deepEqual(own.map((p) => [p.parameter, p.range, p.default]), [["parameters.deflection_damping_ratio", [0, 10], 1]]);
+  assert.deepEqual(law_map_parameters(torque).map((p) => p.parameter), ["parameters.torque_gain"], "a noise level is no axis");
+  assert.deepEqual(law_map_parameters(null), []);
+  assert.match(map_axis("parameters.deflection_damping_ratio", 0, 5, 20, false).error, /unknown setting/, "not without the law's list");
+  assert.equal(map_axis("parameters.deflection_damping_ratio", 0, 5, 20, false, own).axis.parameter, "parameters.deflection_damping_ratio");
+  const state = new ScenarioState({ laws: [{ law: "composite", label: "Composite", tr5_s: 0.05 }] });
+  assert.equal(current_setting(state, 0, "parameters.deflection_damping_ratio", null, own), 1, "absent: the default");
+  apply_setting(state, 0, "parameters.deflection_damping_ratio", 2.5);
+  assert.deepEqual(state.laws()[0].parameters, { deflection_damping_ratio: 2.5 });
+  assert.equal(current_setting(state, 0, "parameters.deflection_damping_ratio", null, own), 2.5);
 });
