@@ -19,6 +19,28 @@ function timing_text(timing = {}) {
     (delay ? `, delay ${delay}` : "");
 }
 
+/** "ZVD shaper" (", tuned at the goal"), or "no shaper": a law's input_shaper in words. */
+function shaper_text(shaper) {
+  if (!shaper || shaper.type === "none") return "no shaper";
+  return `${String(shaper.type).toUpperCase()} shaper${shaper.pose === "goal" ? " tuned at the goal" : ""}` +
+    (shaper.modes === "first" ? " (first mode)" : "");
+}
+
+/** "notch 22.8 / 62.2 Hz, −20 dB", or "no notch". */
+function notch_text(notch) {
+  if (!notch) return "no notch";
+  const f = (notch.frequency_Hz ?? []).map((v) => format_number(v, 3)).join(" / ");
+  return `notch ${f} Hz, ${signed(notch.depth_dB ?? 0)} dB, width ${format_number(notch.width ?? 0, 3)}`;
+}
+
+/** The law's own parameters that differ ("deflection damping ratio 2.5"; "default" where the reference has none). */
+function parameter_differences(ref_law, cur_law) {
+  const ref = ref_law.parameters ?? {};
+  const cur = cur_law.parameters ?? {};
+  return [...new Set([...Object.keys(ref), ...Object.keys(cur)])].sort().filter((k) => ref[k] !== cur[k])
+    .map((k) => `${k.replace(/_/g, " ")} ${k in ref ? format_number(ref[k], 4) : "default"}`);
+}
+
 function signed(v) {
   return `${v > 0 ? "+" : v < 0 ? "−" : ""}${format_number(Math.abs(v), 3)}`;
 }
@@ -42,6 +64,9 @@ export function law_differences(reference, current, label) {
   } else if (!ref_law.gains && (cur_law.gains || ref_law.tr5_s !== cur_law.tr5_s)) {
     out.push(`t_r5% ${format_number(ref_law.tr5_s, 4)} s`);
   }
+  out.push(...parameter_differences(ref_law, cur_law));
+  if (shaper_text(ref_law.input_shaper) !== shaper_text(cur_law.input_shaper)) out.push(shaper_text(ref_law.input_shaper));
+  if (notch_text(ref_law.notch) !== notch_text(cur_law.notch)) out.push(notch_text(ref_law.notch));
   if (timing_text(reference.timing) !== timing_text(current.timing)) out.push(timing_text(reference.timing));
   const rj = JSON.stringify(reference.plant?.motor_inertia_kg_m2 ?? [0, 0]);
   if (rj !== JSON.stringify(current.plant?.motor_inertia_kg_m2 ?? [0, 0])) out.push(`Jm ${rj.replace(/[[\]]/g, "").replace(",", " / ")} kg m²`);

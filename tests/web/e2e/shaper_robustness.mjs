@@ -6,7 +6,7 @@
 // (1 / sqrt(1.1) - 1); a t_r5% change sends no shaper request (nothing the
 // shapers depend on changed); None takes the chart off.
 import { check, run_case } from "./harness.mjs";
-import { commit_value, load_preset, open_dashboard, wait_preview } from "./steps.mjs";
+import { commit_value, load_preset, open_dashboard, strip_statuses, wait_preview } from "./steps.mjs";
 
 /** Waits until the page shows a report answering `predicate` (of the page's state), at most 15 s. */
 async function wait_shown(page, predicate, arg = null) {
@@ -118,9 +118,15 @@ run_case("shaper_robustness", async ({ page, server, shot }) => {
   // "Tuned at" shows only with a shaper: on the unshaped law 0, not; on ZV's, yes.
   check(await page.isHidden("#law-0-shaper-pose") && await page.isVisible("#law-1-shaper-pose"),
     "the shaper's Tuned at shows on a law without a shaper, or hides on one with");
-  // None on the ZV law: its chart goes, the others stay.
+  // None on the ZV law, with this run pinned: its chart goes, the others stay, and the reference is named by its shaper.
+  await page.click("#pin");
   await page.selectOption("#law-1-shaper", "none");
   await wait_preview(page);
+  const labels = Object.keys(await strip_statuses(page));
+  check(labels.some((l) => / ZV shaper \(reference\)$/.test(l)), `the pinned ZV law is not named by its shaper: ${labels.join(" | ")}`);
+  await page.setViewportSize({ width: 1440, height: 900 });
+  await page.$eval("#law-strip", (e) => e.scrollIntoView({ block: "start" }));
+  await shot("shaper-pinned-reference-1440.png");
   state = await wait_shown(page, (s) => s.result.laws.length === 2 && Object.keys(s.drawn).length === 2);
   check(await page.isHidden("#law-1-shaper-robustness"), "ZV set to None still shows a report");
   check(await page.isHidden("#law-1-shaper-pose"), "ZV set to None still shows Tuned at");

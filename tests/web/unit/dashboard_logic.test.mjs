@@ -165,6 +165,14 @@ test("a pinned run is named by what differs from the current settings", () => {
   const sampled = { ...structuredClone(base), timing: { mode: "sampled", rate_Hz: 1000, delay_samples: 1 } };
   sampled.laws[0].tr5_s = 0.02;
   assert.deepEqual(law_differences(sampled, base, "MBC"), ["t_r5% 0.02 s", "sampled 1 kHz, delay 1"]);
+  // A law's own parameters, its shaper and its notch are named too (the reference's values).
+  const composite = { laws: [{ law: "composite", label: "C", tr5_s: 0.05 }] };
+  const tuned = { laws: [{ ...composite.laws[0], parameters: { deflection_damping_ratio: 2.5 },
+    input_shaper: { type: "zvd", pose: "goal" }, notch: { frequency_Hz: [22.83, 62.23], depth_dB: -20, width: 0.3 } }] };
+  assert.deepEqual(law_differences(tuned, composite, "C"),
+    ["deflection damping ratio 2.5", "ZVD shaper tuned at the goal", "notch 22.8 / 62.2 Hz, −20 dB, width 0.3"]);
+  assert.deepEqual(law_differences(composite, tuned, "C"), ["deflection damping ratio default", "no shaper", "no notch"]);
+  assert.deepEqual(law_differences(tuned, structuredClone(tuned), "C"), []);
 });
 
 test("the modelling line names timing, motor inertia, friction and model errors", () => {
