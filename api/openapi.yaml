@@ -322,7 +322,7 @@ paths:
         docs/model.md section 4 (input shaping). For every law of the scenario
         (the body, as /simulations takes it) with an `input_shaper`: the two
         modes (paper eq. 4, motors locked) it is timed on, from the law's own
-        model with its model errors at the move's start pose, and the same
+        model with its model errors at its tuning pose (tuning_pose_rad), and the same
         modes of the robot as simulated (no errors); its impulses and total
         delay; and Singer and Seering's residual vibration V (a ratio, 1 = an
         unshaped step's) against the ratio actual / design frequency at the
@@ -1174,7 +1174,7 @@ components:
               type: {enum: [zv, zvd, ei]}
               modes: {enum: [both, first], description: "Whether the shaper is timed on both modes or the first."}
               vibration_tolerance: {$ref: "#/components/schemas/NumberOrNull"}
-              pose: {enum: [start, goal], description: "Where the shaper is tuned (input_shaper.pose)."}
+              pose: {enum: [start, goal, scheduled], description: "Where the shaper is tuned (input_shaper.pose); a scheduled one is reported at the goal, whose impulses end the move."}
               tuning_pose_rad: {$ref: "#/components/schemas/Pair"}
               delay_s: {$ref: "#/components/schemas/NumberOrNull", description: "The last impulse's time: the delay the shaper adds (s)."}
               impulses:

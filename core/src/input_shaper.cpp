@@ -65,7 +65,53 @@ std::array<ShaperMode, 2> model_modes(const ControllerModel& model, const Vec2& 
 }
 
 Vec2 shaper_tuning_pose(const InputShaperSettings& s, const PointToPointMove& move) {
-  return s.pose == ShaperPose::goal ? move.goal() : move.start();
+  return s.pose == ShaperPose::start ? move.start() : move.goal();
+}
+
+namespace {
+
+/// The two modes' shapers combined in a fixed order (a's impulse, then b's), unsorted:
+/// a schedule's impulses keep their places as q2 moves, where sorting by time could swap two.
+std::vector<ShaperImpulse> combined_in_order(const std::vector<ShaperImpulse>& a, const std::vector<ShaperImpulse>& b) {
+  std::vector<ShaperImpulse> out;
+  for (const auto& x : a) {
+    for (const auto& y : b) out.push_back({x.amplitude * y.amplitude, x.delay_s + y.delay_s});
+  }
+  return out;
+}
+
+/// The shaper on the law model's modes at each elbow angle.
+class ModalShaperSchedule final : public ShaperSchedule {
+ public:
+  ModalShaperSchedule(InputShaperSettings settings, ControllerModel model)
+      : settings_(settings), model_(std::move(model)) {}
+
+  [[nodiscard]] std::vector<ShaperImpulse> at_elbow(double q2_rad) const override {
+    const auto modes = model_modes(model_, Vec2(0.0, q2_rad));
+    std::vector<ShaperImpulse> impulses = design_shaper(settings_.kind, modes[0], settings_.vibration_tolerance);
+    if (settings_.modes == ShaperModes::both) {
+      impulses = combined_in_order(impulses, design_shaper(settings_.kind, modes[1], settings_.vibration_tolerance));
+    }
+    return impulses;
+  }
+
+ private:
+  InputShaperSettings settings_;
+  ControllerModel model_;
+};
+
+}  // namespace
+
+std::shared_ptr<const ShaperSchedule> shaper_schedule_for_law(const InputShaperSettings& settings,
+                                                              const ControllerModel& model) {
+  return std::make_shared<ModalShaperSchedule>(settings, model);
+}
+
+PointToPointMove shape_move_for_law(const PointToPointMove& move, const InputShaperSettings& settings,
+                                    const ControllerModel& model) {
+  if (settings.kind == ShaperKind::none) return move;
+  if (settings.pose == ShaperPose::scheduled) return move.scheduled(shaper_schedule_for_law(settings, model));
+  return move.shaped(shaper_for_law(settings, model, shaper_tuning_pose(settings, move)));
 }
 
 std::vector<ShaperImpulse> shaper_for_law(const InputShaperSettings& s, const ControllerModel& model,

@@ -50,9 +50,7 @@ PreparedLaw prepare_law(const Scenario& s, size_t law_index) {
   ControllerModel model = law_model(s, robot, plant, law, error);
   const Gains gains = resolve_gains(law, model, move, "laws[" + std::to_string(law_index) + "]");
   // The gain rule sees the move as given; the law follows it shaped.
-  if (law.input_shaper.kind != ShaperKind::none) {
-    move = move.shaped(shaper_for_law(law.input_shaper, model, shaper_tuning_pose(law.input_shaper, move)));
-  }
+  move = shape_move_for_law(move, law.input_shaper, model);
   const bool implicit = uses_implicit_deflection_rate(s, law);
   std::vector<double> parameters = resolve_law_parameters(law);
   auto controller = build_law_controller(s, law, model, gains, move, implicit, parameters);

@@ -140,6 +140,11 @@ void validate_scenario(const Scenario& s) {
     check_notch(issues, p + ".notch", law.notch, s.timing);
     issues.check_range(p + ".input_shaper.vibration_tolerance", law.input_shaper.vibration_tolerance, 0.0, 0.2, false,
                        true);
+    if (law.kind == LawKind::flatness && law.input_shaper.kind != ShaperKind::none &&
+        law.input_shaper.pose == ShaperPose::scheduled) {
+      issues.add(p + ".input_shaper.pose", "scheduled",
+                 "not with the flatness law, which needs the reference's jerk and snap; use start or goal");
+    }
   }
   issues.check_range("precision_band_m", s.precision_band_m, 0.0, 1.0, false, true);
   issues.check_range("output_period_s", s.output_period_s, L::kMinOutputPeriod_s, 1.0);

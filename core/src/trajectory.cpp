@@ -75,7 +75,46 @@ PointToPointMove PointToPointMove::shaped(std::vector<ShaperImpulse> impulses) c
   return m;
 }
 
+PointToPointMove PointToPointMove::scheduled(std::shared_ptr<const ShaperSchedule> schedule) const {
+  PointToPointMove m = shaped(schedule->at_elbow(goal_(1)));
+  m.schedule_ = std::move(schedule);
+  return m;
+}
+
+JointReference PointToPointMove::scheduled_at(double t) const {
+  // sigma(t) = qd2(t), the unshaped move's elbow angle: A_i(t) = a_i(sigma), tau_i(t) = d_i(sigma).
+  const JointReference pose = unshaped_at(t);
+  const double sigma = pose.q_rad(1);
+  const double dsigma = pose.dq_rad_per_s(1);
+  const double ddsigma = pose.ddq_rad_per_s2(1);
+  // The schedule is smooth in q2 (the modes of eq. 4); a 1e-4 rad step keeps the central
+  // differences' truncation and rounding both near 1e-8 of the values.
+  constexpr double h_rad = 1e-4;
+  const std::vector<ShaperImpulse> mid = schedule_->at_elbow(sigma);
+  const std::vector<ShaperImpulse> below = schedule_->at_elbow(sigma - h_rad);
+  const std::vector<ShaperImpulse> above = schedule_->at_elbow(sigma + h_rad);
+  JointReference r;
+  for (size_t i = 0; i < mid.size(); ++i) {
+    const double a = mid[i].amplitude;
+    const double a_q2 = (above[i].amplitude - below[i].amplitude) / (2 * h_rad);
+    const double a_q2q2 = (above[i].amplitude - 2 * a + below[i].amplitude) / (h_rad * h_rad);
+    const double d_q2 = (above[i].delay_s - below[i].delay_s) / (2 * h_rad);
+    const double d_q2q2 = (above[i].delay_s - 2 * mid[i].delay_s + below[i].delay_s) / (h_rad * h_rad);
+    const double da = a_q2 * dsigma;                                    // dA_i/dt (1/s)
+    const double dda = a_q2q2 * dsigma * dsigma + a_q2 * ddsigma;       // (1/s^2)
+    const double du = 1 - d_q2 * dsigma;                                // d(t - tau_i)/dt
+    const double ddu = -(d_q2q2 * dsigma * dsigma + d_q2 * ddsigma);    // (1/s)
+    const JointReference part = unshaped_at(t - mid[i].delay_s);
+    r.q_rad += a * part.q_rad;
+    r.dq_rad_per_s += da * part.q_rad + a * du * part.dq_rad_per_s;
+    r.ddq_rad_per_s2 += dda * part.q_rad + 2 * da * du * part.dq_rad_per_s +
+                        a * (du * du * part.ddq_rad_per_s2 + ddu * part.dq_rad_per_s);
+  }
+  return r;
+}
+
 JointReference PointToPointMove::at(double t) const {
+  if (schedule_) return scheduled_at(t);
   if (impulses_.empty()) return unshaped_at(t);
   JointReference r;
   r.q_rad.setZero();

@@ -8,6 +8,7 @@ add_executable(flextune_core_tests
   test_dynamics.cpp
   test_fixed_step.cpp
   test_flatness_law.cpp
+  test_scheduled_shaper.cpp
   test_gains.cpp
   test_kinematics.cpp
   test_linearization.cpp

@@ -1,6 +1,7 @@
 // A law box's input-shaper choice (laws[i].input_shaper, docs/model.md
 // section 4): none, ZV, ZVD or EI, timed by the server on both modes of the
-// law's own model at the start or goal pose ("Tuned at"). The shaper delays the reference by up
+// law's own model at the start or goal pose, or scheduled along the move ("Tuned at";
+// the server refuses "scheduled" for the flatness law, and the page shows why). The shaper delays the reference by up
 // to a period of the first mode, which the charts show. Under the select, a
 // place (hidden until a shaper is chosen) where shaper_robustness.js shows
 // the delay and the robustness to a frequency error. DOM only.
@@ -17,10 +18,11 @@ const kShaperTooltip = "Shapes this law's reference on the modes of its own mode
   "(Singer and Seering): less residual vibration, and a delay of up to one period of the first mode. " +
   "A model error is a frequency error of the shaper.";
 
-export const kShaperPoses = Object.freeze([["start", "start pose"], ["goal", "goal pose"]]);
+export const kShaperPoses = Object.freeze([["start", "start pose"], ["goal", "goal pose"], ["scheduled", "along the move"]]);
 
-const kPoseTooltip = "Whose modes time the shaper: those at the move's start pose, or at its goal pose, " +
-  "where the vibration left after the move rings (the modes change with q2).";
+const kPoseTooltip = "Whose modes time the shaper: those at the move's start pose, at its goal pose " +
+  "(where the vibration left after the move rings), or at every instant those at the elbow angle " +
+  "the move has then (the modes change with q2).";
 
 /**
  * @param {{prefix: string, value: string, pose: string, on_change: (type: string) => void,

@@ -17,6 +17,7 @@
 // Two modes: the two shapers convolved (4 or 9 impulses).
 #pragma once
 
+#include <memory>
 #include <vector>
 
 #include "flextune/controller.hpp"
@@ -26,9 +27,10 @@ namespace flextune {
 
 enum class ShaperKind { none, zv, zvd, ei };
 enum class ShaperModes { both, first };
-/// Where the shaper is tuned: the modes at the start pose, or at the goal
-/// pose, where the residual vibration the shaper is for rings.
-enum class ShaperPose { start, goal };
+/// Where the shaper is tuned: the modes at the start pose, at the goal pose
+/// (where the residual vibration the shaper is for rings), or scheduled: at
+/// every instant those at the elbow angle the unshaped move has then.
+enum class ShaperPose { start, goal, scheduled };
 
 struct InputShaperSettings {
   ShaperKind kind = ShaperKind::none;
@@ -56,8 +58,17 @@ std::vector<ShaperImpulse> convolve(const std::vector<ShaperImpulse>& a, const s
 /// phi' Xi^ phi / (2 w phi' A^ phi) of each mode shape phi (classical damping assumed).
 std::array<ShaperMode, 2> model_modes(const ControllerModel& model, const Vec2& pose_rad);
 
-/// The link pose the shaper is tuned at: the move's start or goal (settings.pose).
+/// The link pose the shaper is tuned at: the move's start or goal (settings.pose);
+/// for a scheduled shaper the goal, whose impulses end the move.
 Vec2 shaper_tuning_pose(const InputShaperSettings& settings, const PointToPointMove& move);
+
+/// The shaper scheduled along the move: `settings` on the model's modes at each elbow angle.
+std::shared_ptr<const ShaperSchedule> shaper_schedule_for_law(const InputShaperSettings& settings,
+                                                              const ControllerModel& model);
+
+/// `move` shaped for a law as `settings` say (fixed at a pose, or scheduled); unchanged without a shaper.
+PointToPointMove shape_move_for_law(const PointToPointMove& move, const InputShaperSettings& settings,
+                                    const ControllerModel& model);
 
 /// The shaper for a law: `settings` on the model's modes at `tuning_pose_rad`.
 std::vector<ShaperImpulse> shaper_for_law(const InputShaperSettings& settings, const ControllerModel& model,

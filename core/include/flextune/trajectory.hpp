@@ -11,6 +11,7 @@
 // so that the slowest joint just reaches its velocity or acceleration limit.
 #pragma once
 
+#include <memory>
 #include <vector>
 
 #include "flextune/types.hpp"
@@ -35,6 +36,15 @@ struct ShaperImpulse {
   double delay_s = 0;  ///< (s)
 };
 
+/// An input shaper whose impulses follow the elbow angle q2 (scheduled along
+/// the move): the same number of impulses, in the same order, at every q2,
+/// smooth in q2, amplitudes summing to 1.
+class ShaperSchedule {
+ public:
+  virtual ~ShaperSchedule() = default;
+  [[nodiscard]] virtual std::vector<ShaperImpulse> at_elbow(double q2_rad) const = 0;
+};
+
 class PointToPointMove {
  public:
   /// Throws ValidationError when a limit is not positive or the duration is
@@ -53,6 +63,15 @@ class PointToPointMove {
 
   /// This move with its reference shaped by `impulses` (amplitudes summing to 1).
   [[nodiscard]] PointToPointMove shaped(std::vector<ShaperImpulse> impulses) const;
+  /// This move with its reference shaped by impulses that follow the elbow
+  /// angle of the unshaped move at each instant, sigma(t) = qd2(t):
+  /// sum A_i(sigma) qd(t - tau_i(sigma)). The reference, its rate and its
+  /// acceleration are exact (the chain rule, with the schedule's q2
+  /// derivatives by central differences); the jerk and snap are not formed
+  /// (zero): a law that needs them refuses a scheduled shaper. shaper() then
+  /// gives the impulses at the goal, those that end the move.
+  [[nodiscard]] PointToPointMove scheduled(std::shared_ptr<const ShaperSchedule> schedule) const;
+  [[nodiscard]] bool shaper_is_scheduled() const { return schedule_ != nullptr; }
   [[nodiscard]] const std::vector<ShaperImpulse>& shaper() const { return impulses_; }
   [[nodiscard]] const Vec2& start() const { return start_; }
   [[nodiscard]] const Vec2& goal() const { return goal_; }
@@ -70,9 +89,11 @@ class PointToPointMove {
   double duration_s_;
   MoveProfile profile_;
   std::vector<ShaperImpulse> impulses_;  ///< empty: unshaped
+  std::shared_ptr<const ShaperSchedule> schedule_;  ///< null: the impulses are fixed
   double shaper_delay_s_ = 0;
 
   [[nodiscard]] JointReference unshaped_at(double t_s) const;
+  [[nodiscard]] JointReference scheduled_at(double t_s) const;
 };
 
 }  // namespace flextune

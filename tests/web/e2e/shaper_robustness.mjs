@@ -118,6 +118,15 @@ run_case("shaper_robustness", async ({ page, server, shot }) => {
   // "Tuned at" shows only with a shaper: on the unshaped law 0, not; on ZV's, yes.
   check(await page.isHidden("#law-0-shaper-pose") && await page.isVisible("#law-1-shaper-pose"),
     "the shaper's Tuned at shows on a law without a shaper, or hides on one with");
+  // Scheduled along the move on the ZVD law: the report says so, at the goal pose whose impulses end the move.
+  await page.selectOption("#law-2-shaper-pose", "scheduled");
+  await wait_preview(page);
+  state = await wait_shown(page, (s) => s.result.laws.some((l) => l.index === 2 && l.pose === "scheduled"));
+  const scheduled = state.result.laws.find((l) => l.index === 2);
+  check(JSON.stringify(scheduled.tuning_pose_rad) === JSON.stringify([3 * Math.PI / 4, -1]),
+    `the scheduled ZVD is reported at ${JSON.stringify(scheduled.tuning_pose_rad)}, not at input-shaping's goal`);
+  check(await page.$eval("#law-2-shaper-pose", (s) => s.value) === "scheduled", "Tuned at does not show 'along the move'");
+
   // None on the ZV law, with this run pinned: its chart goes, the others stay, and the reference is named by its shaper.
   await page.click("#pin");
   await page.selectOption("#law-1-shaper", "none");

@@ -58,9 +58,10 @@ inline constexpr std::array<EnumName<ShaperKind>, 4> kShaperKindNames{{
     {"zvd", ShaperKind::zvd},
     {"ei", ShaperKind::ei},
 }};
-inline constexpr std::array<EnumName<ShaperPose>, 2> kShaperPoseNames{{
+inline constexpr std::array<EnumName<ShaperPose>, 3> kShaperPoseNames{{
     {"start", ShaperPose::start},
     {"goal", ShaperPose::goal},
+    {"scheduled", ShaperPose::scheduled},
 }};
 inline constexpr std::array<EnumName<ShaperModes>, 2> kShaperModesNames{{
     {"both", ShaperModes::both},
