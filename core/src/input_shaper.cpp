@@ -42,11 +42,22 @@ std::vector<ShaperImpulse> design_shaper(ShaperKind kind, const ShaperMode& mode
   return {};
 }
 
-std::vector<ShaperImpulse> convolve(const std::vector<ShaperImpulse>& a, const std::vector<ShaperImpulse>& b) {
+namespace {
+
+/// The two modes' shapers combined in a fixed order (a's impulse, then b's), unsorted:
+/// a schedule's impulses keep their places as q2 moves, where sorting by time could swap two.
+std::vector<ShaperImpulse> combined_in_order(const std::vector<ShaperImpulse>& a, const std::vector<ShaperImpulse>& b) {
   std::vector<ShaperImpulse> out;
   for (const auto& x : a) {
     for (const auto& y : b) out.push_back({x.amplitude * y.amplitude, x.delay_s + y.delay_s});
   }
+  return out;
+}
+
+}  // namespace
+
+std::vector<ShaperImpulse> convolve(const std::vector<ShaperImpulse>& a, const std::vector<ShaperImpulse>& b) {
+  std::vector<ShaperImpulse> out = combined_in_order(a, b);
   std::sort(out.begin(), out.end(), [](const auto& l, const auto& r) { return l.delay_s < r.delay_s; });
   return out;
 }
@@ -69,16 +80,6 @@ Vec2 shaper_tuning_pose(const InputShaperSettings& s, const PointToPointMove& mo
 }
 
 namespace {
-
-/// The two modes' shapers combined in a fixed order (a's impulse, then b's), unsorted:
-/// a schedule's impulses keep their places as q2 moves, where sorting by time could swap two.
-std::vector<ShaperImpulse> combined_in_order(const std::vector<ShaperImpulse>& a, const std::vector<ShaperImpulse>& b) {
-  std::vector<ShaperImpulse> out;
-  for (const auto& x : a) {
-    for (const auto& y : b) out.push_back({x.amplitude * y.amplitude, x.delay_s + y.delay_s});
-  }
-  return out;
-}
 
 /// The shaper on the law model's modes at each elbow angle.
 class ModalShaperSchedule final : public ShaperSchedule {

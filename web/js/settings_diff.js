@@ -19,10 +19,12 @@ function timing_text(timing = {}) {
     (delay ? `, delay ${delay}` : "");
 }
 
-/** "ZVD shaper" (", tuned at the goal"), or "no shaper": a law's input_shaper in words. */
+const kShaperPoseText = { goal: " tuned at the goal", scheduled: " scheduled along the move" };
+
+/** "ZVD shaper" (" tuned at the goal", " scheduled along the move"), or "no shaper": a law's input_shaper in words. */
 function shaper_text(shaper) {
   if (!shaper || shaper.type === "none") return "no shaper";
-  return `${String(shaper.type).toUpperCase()} shaper${shaper.pose === "goal" ? " tuned at the goal" : ""}` +
+  return `${String(shaper.type).toUpperCase()} shaper${kShaperPoseText[shaper.pose] ?? ""}` +
     (shaper.modes === "first" ? " (first mode)" : "");
 }
 

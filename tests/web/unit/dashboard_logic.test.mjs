@@ -173,6 +173,9 @@ test("a pinned run is named by what differs from the current settings", () => {
     ["deflection damping ratio 2.5", "ZVD shaper tuned at the goal", "notch 22.8 / 62.2 Hz, −20 dB, width 0.3"]);
   assert.deepEqual(law_differences(composite, tuned, "C"), ["deflection damping ratio default", "no shaper", "no notch"]);
   assert.deepEqual(law_differences(tuned, structuredClone(tuned), "C"), []);
+  const scheduled = structuredClone(tuned);
+  scheduled.laws[0].input_shaper.pose = "scheduled";
+  assert.deepEqual(law_differences(scheduled, tuned, "C"), ["ZVD shaper scheduled along the move"]);
 });
 
 test("the modelling line names timing, motor inertia, friction and model errors", () => {
