@@ -64,6 +64,8 @@ const page = {
   frame_laws: null,      // the last frame's laws, drawn at the next animation frame
   views_pending: false,
   arms_drawn_at: -Infinity,
+  strip_values_at: -Infinity,  // when the strip's values at the last sample were last written (ms)
+  frame_statuses: "",          // the laws' statuses in the last frame drawn, joined
   preview_request: null, // {scenario, points} of the preview shown (the samples export asks again)
   analysis: null,        // the linear-analysis section (js/linear_analysis_page.js), once loaded
   analysis_module: null, // its module
@@ -487,7 +489,7 @@ function start_playback() {
   sync_play_button();
   const speed = $("speed").value;
   client.send("start", { scenario: page.state.scenario(), id: `s${Date.now()}`, speed: speed === "max" ? "max" : Number(speed),
-    max_points_per_frame: 200 });
+    max_points_per_frame: 200, fps: 60 });
 }
 
 function stop_playback() {
@@ -547,6 +549,7 @@ function on_started(message) {
 function on_frame(message) {
   if (page.mode !== "playback" || message.run !== page.run_id || !page.run) return;
   page.run.append_frame(message);
+  mark_live_divergences();
   charts.request_draw();
   page.frame_laws = message.laws;
   // The other views follow at the next animation frame too, once for any number of frames.
@@ -559,13 +562,37 @@ function on_frame(message) {
       // The top views at most 25 times a second: smooth enough to watch the arm, and a fifth of
       // the main thread at every frame (four canvases and their captions).
       const now = performance.now();
-      if (now - page.arms_drawn_at >= 40 || page.frame_laws.some((l) => l.status !== "running")) {
+      // A law that stops (settled or diverged) is shown at once.
+      const statuses = page.frame_laws.map((l) => l.status).join();
+      const ended = statuses !== page.frame_statuses;
+      page.frame_statuses = statuses;
+      if (now - page.arms_drawn_at >= 40 || ended) {
         arms.update(page.frame_laws);
         page.arms_drawn_at = now;
       }
-      strip.refresh(strip_entries());
+      // The values at the last sample 10 times a second: digits changing faster cannot be read, and
+      // each change lays the strip out again.
+      const last_sample = now - page.strip_values_at >= 100 || ended;
+      if (last_sample) page.strip_values_at = now;
+      strip.refresh(strip_entries(), { last_sample });
     });
   }
+}
+
+/**
+ * A law that diverged while playing gets its marker and leaves the value axes at once, not at the
+ * run's end: its last held sample (the last finite state the server sent) is where it diverged.
+ */
+function mark_live_divergences() {
+  const ends = [];
+  let changed = false;
+  for (let i = 0; i < page.run.law_count(); ++i) {
+    const law = page.run.law(i);
+    const end = law.status === "diverged" && law.t.length ? { status: "diverged", end_time_s: law.t[law.t.length - 1] } : null;
+    ends.push(end ?? { status: law.status });
+    if (end && charts.ends()[i]?.status !== "diverged") changed = true;
+  }
+  if (changed) charts.set_ends(ends);
 }
 
 function on_finished(message) {
@@ -580,6 +607,8 @@ function on_finished(message) {
 
 function on_state(message) {
   page.paused = message.state === "paused";
+  // Paused: the strip's values are those of the last sample held, not of up to 100 ms before it.
+  if (page.paused && page.run) strip.refresh(strip_entries());
   sync_play_button();
 }
 
@@ -730,6 +759,7 @@ window.flextune = {
     return law ? { t: [...law.t], ...Object.fromEntries(names.map((n) => [n, [...(law.columns.get(n) ?? [])]])) } : null;
   },
   draws: () => charts.draws_,
+  ends: () => charts.ends(),
   early_replies_used: () => early_replies_used(),
   x_range: () => charts.x_range(),
   shapers: () => shapers.state(),

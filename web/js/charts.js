@@ -122,6 +122,11 @@ export class ChartBoard {
     this.request_draw();
   }
 
+  /** Per live law, {status, end_time_s}, as last set. */
+  ends() {
+    return this.ends_;
+  }
+
   /** A run drawn dashed behind the live one ({run, name}), or null. */
   set_reference(reference) {
     this.reference_ = reference;
@@ -183,7 +188,6 @@ export class ChartBoard {
       if (y) chart.plot.setScale("y", { min: y[0], max: y[1] });
     }
     this.draws_ += 1;
-    this.container_.dataset.draws = String(this.draws_);
   }
 
   /** The uPlot instances with their titles, for the PNG export and the tests. */

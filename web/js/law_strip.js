@@ -56,13 +56,17 @@ export class LawStrip {
     this.show_cursor(this.cursor_t_);
   }
 
-  /** Refreshes statuses and metrics (a frame or a result arrived). */
-  refresh(entries) {
+  /**
+   * Refreshes statuses and metrics (a frame or a result arrived), and, unless `last_sample` is false,
+   * the values at the last sample while no cursor is on a chart (a playing run's last sample moves on).
+   */
+  refresh(entries, { last_sample = true } = {}) {
     entries.forEach((entry, i) => {
       const r = this.rows_[i];
       if (!r || r.entry.key !== entry.key) return;
       r.entry = entry;
       this.fill_(r);
+      if (last_sample && this.cursor_t_ === null) this.fill_cursor_(r, null);
     });
   }
 
@@ -79,14 +83,19 @@ export class LawStrip {
     this.cursor_t_ = t;
     const head = this.table_.querySelector("#cursor-head");
     if (head) head.textContent = t === null ? "at the last sample (point at a chart for values)" : `under the cursor, t = ${format_number(t, 4)} s`;
-    for (const r of this.rows_) {
-      const law = r.entry.run?.law(r.entry.index);
-      const at = t ?? (law && law.t.length ? law.t[law.t.length - 1] : null);
-      kCursorColumns.forEach(([name, , factor], c) => {
-        const v = value_at(law, name, at);
-        r.cells.cursor[c].textContent = v === null || v === undefined ? "–" : format_number(v * (factor ?? 1), 3);
-      });
-    }
+    for (const r of this.rows_) this.fill_cursor_(r, t);
+  }
+
+  /** Row r's values at time t (s), or at its law's last sample when t is null. */
+  fill_cursor_(r, t) {
+    const law = r.entry.run?.law(r.entry.index);
+    const at = t ?? (law && law.t.length ? law.t[law.t.length - 1] : null);
+    kCursorColumns.forEach(([name, , factor], c) => {
+      const v = value_at(law, name, at);
+      const text = v === null || v === undefined ? "–" : format_number(v * (factor ?? 1), 3);
+      // Frames come 50 times a second: touch the DOM only when the text changed.
+      if (r.cells.cursor[c].textContent !== text) r.cells.cursor[c].textContent = text;
+    });
   }
 
   fill_(r) {

@@ -51,6 +51,14 @@ export function join_tables(tables) {
   return { t, columns };
 }
 
+/** Whether every law holds the same finite times, to the last bit. */
+function shares_times(laws) {
+  if (laws.length === 0) return false;
+  const first = laws[0].t;
+  for (let i = 0; i < first.length; ++i) if (!Number.isFinite(first[i])) return false;
+  return laws.every((law) => law.t.length === first.length && law.t.every((time, i) => time === first[i]));
+}
+
 function is_sorted(times) {
   for (let i = 1; i < times.length; ++i) if (!(times[i - 1] <= times[i])) return false;
   return true;
@@ -182,8 +190,9 @@ export class RunData {
     if (cached && cached.version === this.version_) return cached.value;
     const union = this.union_();
     const columns = this.laws_.map((law, i) => {
-      const out = new Array(union.t.length).fill(null);
       const values = law.columns.get(quantity);
+      if (values && !union.rows) return values.slice();  // the laws share their times: a copy is the column
+      const out = new Array(union.t.length).fill(null);
       if (!values) return out;
       const rows = union.rows[i];
       for (let k = 0; k < rows.length; ++k) out[rows[k]] = values[k];
@@ -201,6 +210,12 @@ export class RunData {
    */
   union_() {
     if (this.union_cache_?.version === this.version_) return this.union_cache_;
+    // Most runs stream every law at the same times (rows: null, each law's sample k is row k): a
+    // comparison instead of a merge, and no row tables, at every frame of a playback.
+    if (shares_times(this.laws_)) {
+      this.union_cache_ = { version: this.version_, t: this.laws_[0].t.slice(), rows: null };
+      return this.union_cache_;
+    }
     const joined = join_tables(this.laws_.map((law) => ({ t: law.t, columns: [law.t.map((_, k) => k)] })));
     const rows = this.laws_.map((law, i) => {
       const index = joined.columns[i];

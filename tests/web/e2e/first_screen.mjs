@@ -60,6 +60,7 @@ run_case("first_screen", async ({ server, page, shot }) => {
   check(/t = 0\.000[89]/.test(rigid_caption), `the top view of Rigid: "${rigid_caption}"`);
   await page.locator("#details").scrollIntoViewIfNeeded();
   await shot("diverged-details.png");
+  await check_divergence_while_playing(page, shot);
   const link = await page.$eval("#story a", (a) => a.href);
   const report = await (await fetch(link)).text();
   check(/configuration/i.test(report) && /C6/.test(report), `the link ${link} does not give the reproduction report`);
@@ -101,3 +102,36 @@ run_case("first_screen", async ({ server, page, shot }) => {
   console.log(`MBC after t_r5% = 0.02 s: ${await page.textContent("#law-0-derived")}`);
   await shot("tr5-on-explicit-gains.png", { clip: { x: 0, y: 0, width: 1440, height: 900 } });
 });
+
+/**
+ * While the run plays (0.5x, paused at about 0.3 s): the diverged law is marked and off the value
+ * axes at once, not at the run's end, and the strip's "last sample" values are the playing run's.
+ */
+async function check_divergence_while_playing(page, shot) {
+  await page.locator("#play").scrollIntoViewIfNeeded();
+  await page.selectOption("#speed", "0.5");
+  await page.click("#play");
+  await page.waitForFunction(() => (window.flextune.law_samples(0, [])?.t.at(-1) ?? 0) > 0.3, null, { timeout: 15000 });
+  await page.click("#play");  // pause
+  await page.waitForFunction(() => document.querySelector("#play").textContent.includes("Resume"), null, { timeout: 5000 });
+  await page.evaluate(() => new Promise((r) => requestAnimationFrame(() => requestAnimationFrame(r))));
+  check(await page.evaluate(() => document.body.dataset.playback) !== "finished", "the run finished before the check");
+  const seen = await page.evaluate(() => {
+    const labels = window.flextune.charts().find((c) => c.id === "ex").series;
+    const rigid = labels.indexOf("Rigid");
+    const mbc = window.flextune.law_samples(labels.indexOf("MBC"), ["ex_m"]);
+    const cell = document.querySelectorAll('#law-strip tr[data-label="MBC"] td.cursor')[2];
+    const ex = window.flextune.scales().find((c) => c.id === "ex");
+    const stable_max = Math.max(...mbc.ex_m.map(Math.abs));
+    return { end: window.flextune.ends()[rigid], mbc_last_ex_um: mbc.ex_m.at(-1) * 1e6, mbc_t: mbc.t.at(-1), stable_max,
+      shown_ex_um: Number(cell.textContent.replace("−", "-")), head: document.querySelector("#cursor-head").textContent, y: ex.y };
+  });
+  console.log(`while playing: ${JSON.stringify(seen)}`);
+  check(seen.end?.status === "diverged" && seen.end.end_time_s < 1e-3, `Rigid is not marked diverged while playing: ${JSON.stringify(seen.end)}`);
+  check(/last sample/.test(seen.head) && Math.abs(seen.shown_ex_um - seen.mbc_last_ex_um) <= 5e-3 * Math.abs(seen.mbc_last_ex_um) + 1e-9,
+    `the strip shows ex = ${seen.shown_ex_um} um for MBC at the last sample, which is ${seen.mbc_last_ex_um} um at ${seen.mbc_t} s`);
+  check(seen.y[1] <= 1e3 * seen.stable_max, `the ex axis reaches ${seen.y[1]} m while MBC's |ex| is at most ${seen.stable_max} m`);
+  await shot("diverged-while-playing.png", { clip: { x: 0, y: 0, width: 1440, height: 900 } });
+  await page.click("#play");  // resume, then back to the preview
+  await page.waitForFunction(() => document.body.dataset.playback === "finished", null, { timeout: 15000 });
+}

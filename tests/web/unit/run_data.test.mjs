@@ -51,6 +51,20 @@ test("joined() puts the laws on the union of their times, null where a law has n
   assert.notStrictEqual(run.joined("e2_rad"), j);
 });
 
+test("joined() of laws on the same times equals the merge, as copies, and merges again once one law stops", () => {
+  const run = new RunData(["MBC", "Rigid"]);
+  run.append_frame({ seq: 1, laws: [law("MBC", [0.01, 0.02], 1), law("Rigid", [0.01, 0.02], 2)] });
+  const j = run.joined("e1_rad");
+  const merged = join_tables([0, 1].map((i) => ({ t: run.law(i).t, columns: [run.law(i).column("e1_rad")] })));
+  assert.deepEqual(j, merged);
+  assert.notStrictEqual(j.columns[0], run.law(0).column("e1_rad"), "a copy: the law's buffer grows at the next frame");
+  assert.notStrictEqual(j.t, run.law(0).t);
+  assert.deepEqual(run.joined("torque1_N_m").columns, [[null, null], [null, null]], "a column no law was sent");
+  // Rigid diverged: its frames carry no samples; MBC goes on alone.
+  run.append_frame({ seq: 2, laws: [law("MBC", [0.03], 1), { label: "Rigid", status: "diverged", samples: { t_s: [] } }] });
+  assert.deepEqual(run.joined("e1_rad"), { t: [0.01, 0.02, 0.03], columns: [[0.01, 0.02, 0.03], [0.02, 0.04, null]] });
+});
+
 test("an old or repeated frame is ignored, and so are a law's samples not after its own last time", () => {
   const run = new RunData(["MBC"]);
   run.append_frame({ seq: 5, laws: [law("MBC", [0.1, 0.2], 1)] });
