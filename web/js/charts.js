@@ -202,7 +202,7 @@ export class ChartBoard {
     const font = `${12 * k}px system-ui, sans-serif`;
     const series = [{ label: "t (s)" }];
     for (const s of plan) {
-      series.push({ label: s.label, stroke: s.source === "reference" ? `${s.color}99` : s.color, width: 1.5 * k,
+      series.push({ label: s.label, stroke: s.source === "reference" ? `${s.color}99` : s.color, width: 1 * k,
         dash: s.dash ? s.dash.map((d) => d * k) : undefined, spanGaps: true, points: { show: false },
         show: !this.options_.is_hidden(s.key) });
     }

@@ -38,6 +38,9 @@ run_case("first_screen", async ({ server, page, shot }) => {
     const cut = await page.$$eval("select", (selects) => selects.filter((s) => s.offsetParent && s.scrollWidth > s.clientWidth + 1)
       .map((s) => s.id));
     check(cut.length === 0, `${where}: drop-downs cut off: ${cut.join(", ")}`);
+    const clipped = await page.$$eval("#law-strip td.num", (cells) => cells.filter((c) => c.scrollWidth > c.clientWidth)
+      .map((c) => c.textContent));
+    check(clipped.length === 0, `${where}: the strip cuts off the values ${clipped.join(", ")}`);
     await shot(`first-screen-${where}.png`);
   }
 
