@@ -165,13 +165,14 @@ export class ChartBoard {
     if (this.pending_) return;
     this.pending_ = true;
     requestAnimationFrame(() => {
-      this.pending_ = false;
-      this.draw_now();
+      // A draw_now since the request drew what it asked for.
+      if (this.pending_) this.draw_now();
     });
   }
 
   /** Draws now (rebuilds the charts when the shown charts or the laws changed). */
   draw_now() {
+    this.pending_ = false;
     const plan = series_plan(this.live_, this.reference_, this.options_.colors);
     const key = JSON.stringify([[...this.shown_], this.log_, plan.map((s) => [s.key, s.color])]);
     if (key !== this.plan_key_) this.rebuild_(plan, key);

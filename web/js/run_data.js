@@ -112,15 +112,20 @@ class LawSamples {
     this.received += times.length;
     const names = Object.keys(samples).filter((name) => name !== "t_s" && Array.isArray(samples[name]));
     for (const name of names) this.column(name);
-    let kept = 0;
+    // The samples kept first, then column by column: a whole-run result is 2000 samples of about
+    // 14 columns per law, and a lookup per value made this a tenth of a warm reload.
+    const kept = [];
     for (let k = 0; k < times.length; ++k) {
       const t = times[k];
       if (typeof t !== "number" || !(this.t.length === 0 || t > this.t[this.t.length - 1])) continue;
       this.t.push(t);
-      for (const [name, values] of this.columns) values.push(finite_or_null(samples[name]?.[k]));
-      kept += 1;
+      kept.push(k);
     }
-    return kept;
+    for (const [name, values] of this.columns) {
+      const source = samples[name];
+      for (const k of kept) values.push(finite_or_null(source?.[k]));
+    }
+    return kept.length;
   }
 }
 
