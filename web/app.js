@@ -42,6 +42,8 @@ const kDragPreviewPoints = 400;
 // The linear analysis waits this long after a slider's last drag step (ms): a drag sends a preview
 // every 40 ms or so, and an analysis sent in a gap between two shares the cores with the next.
 const kAnalysisAfterDragMs = 250;
+// The first scenario's controls wait for its first drawn preview, at most this long (ms).
+const kControlsAtTheLatestMs = 1000;
 
 const page = {
   state: null,           // ScenarioState being edited
@@ -64,6 +66,7 @@ const page = {
   frame_laws: null,      // the last frame's laws, drawn at the next animation frame
   views_pending: false,
   arms_drawn_at: -Infinity,
+  controls_pending: false,     // the first scenario's controls, built after its first drawn preview
   strip_values_at: -Infinity,  // when the strip's values at the last sample were last written (ms)
   frame_statuses: "",          // the laws' statuses in the last frame drawn, joined
   preview_request: null, // {scenario, points} of the preview shown (the samples export asks again)
@@ -156,12 +159,23 @@ function law_colors_of_state() {
   return page.state.laws().map((law, i) => law_color(i));
 }
 
-function load_scenario(name, scenario, preset = null, { keep_history = false } = {}) {
+/**
+ * Shows a scenario. `controls_after_first_draw` (the page's first scenario): the law boxes and the
+ * other controls are built once the first preview is drawn, so the charts are not held up by the
+ * ~70 ms the controls take; render_deferred_controls builds them.
+ */
+function load_scenario(name, scenario, preset = null, { keep_history = false, controls_after_first_draw = false } = {}) {
   page.name = name;
   page.state = new ScenarioState(scenario);
   page.snapshot = JSON.stringify(page.state.scenario());
   if (!keep_history) history.clear();
-  controls.render(page.state, law_colors_of_state());
+  page.controls_pending = controls_after_first_draw;
+  if (controls_after_first_draw) {
+    // Built after the first draw, or after a second if no preview is drawn (a refused scenario).
+    setTimeout(render_deferred_controls, kControlsAtTheLatestMs);
+  } else {
+    controls.render(page.state, law_colors_of_state());
+  }
   sensitivity.set_laws(page.state.laws());
   page.analysis?.set_laws(page.state.laws());
   show_story(preset?.description ?? scenario.description ?? "");
@@ -169,6 +183,15 @@ function load_scenario(name, scenario, preset = null, { keep_history = false } =
   save_settings();
   sync_history_buttons();
   run_preview();
+}
+
+/** The controls load_scenario left for after the first draw: built, with the gains drawn and the shapers' reports. */
+function render_deferred_controls() {
+  if (!page.controls_pending) return;
+  page.controls_pending = false;
+  controls.render(page.state, law_colors_of_state());
+  if (page.result_laws && page.mode === "preview") controls.show_gains(page.result_laws);
+  shapers.request(page.state.scenario());
 }
 
 function show_story(description) {
@@ -365,6 +388,8 @@ function on_preview_result(result, info) {
   charts.draw_now();
   const drawn_at = performance.now();
   if (performance.getEntriesByName("flextune-first-draw").length === 0) performance.mark("flextune-first-draw");
+  // The controls once the browser has painted these charts (the next frame, then a task after it).
+  if (page.controls_pending) requestAnimationFrame(() => setTimeout(render_deferred_controls, 0));
   page.timings.push({ request_ms, hold_ms: t1 - t0, views_ms: t2 - t1, draw_ms: drawn_at - t2 });
   if (page.timings.length > 200) page.timings.shift();
   for (const t of info.requested_at) {
@@ -391,6 +416,7 @@ function first_preview_request_ms(page_ms) {
 }
 
 function on_preview_error(error) {
+  render_deferred_controls();  // the settings that cannot run are to be changed in them
   show_errors(error.message.split("\n")[0], error.problem?.errors ?? []);
   $("run-info").textContent = "These settings cannot run (see the message above); the charts show the last run that could.";
 }
@@ -791,10 +817,10 @@ async function main() {
   if (listed.status === "rejected") show_errors(`Cannot read the presets: ${listed.reason.message}`);
   if (saved) {
     $("preset").value = list.some((p) => p.name === saved.name) ? saved.name : $("preset").value;
-    load_scenario(saved.name, saved.scenario, list.find((p) => p.name === saved.name));
+    load_scenario(saved.name, saved.scenario, list.find((p) => p.name === saved.name), { controls_after_first_draw: true });
     $("preset-status").textContent = `Your settings from the last visit (started from ${saved.name}); "Load preset" resets them.`;
   } else if (first.status === "fulfilled") {
-    load_scenario(kDefaultPreset, first.value.scenario, list.find((p) => p.name === kDefaultPreset));
+    load_scenario(kDefaultPreset, first.value.scenario, list.find((p) => p.name === kDefaultPreset), { controls_after_first_draw: true });
     $("preset-status").textContent = `Loaded ${kDefaultPreset}.`;
   } else {
     await presets.load(kDefaultPreset);

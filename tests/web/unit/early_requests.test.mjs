@@ -37,8 +37,8 @@ function recording_fetch(log) {
     const name = url.match(/^\/api\/v1\/presets\/([a-z0-9-]+)$/)?.[1];
     const body = name ? preset(name) : url === "/api/v1/presets" ? { presets: [] } : url === "/api/v1/laws" ? { laws: [] }
       : { laws: JSON.parse(options.body).laws.map((l) => ({ label: l.label ?? l.law })) };
-    const response = (text) => ({ ok: true, status: 200, headers: new Map([["ETag", "\"e\""]]), json: async () => JSON.parse(text),
-      clone: () => response(text) });
+    const response = (text) => ({ ok: true, status: 200, statusText: "OK", headers: new Map([["ETag", "\"e\""]]),
+      json: async () => JSON.parse(text), arrayBuffer: async () => new TextEncoder().encode(text).buffer, clone: () => response(text) });
     return response(JSON.stringify(body));
   };
 }
@@ -52,7 +52,8 @@ function storage_of(entries) {
 async function run_early_script(stored) {
   const sent = [];
   const window = {};
-  const context = vm.createContext({ window, fetch: recording_fetch(sent), localStorage: storage_of(stored), URLSearchParams });
+  const context = vm.createContext({ window, fetch: recording_fetch(sent), localStorage: storage_of(stored), URLSearchParams,
+    Response });
   vm.runInContext(early_script(), context);
   await window.__flextune_early.ready;
   return { sent, early: window.__flextune_early };
