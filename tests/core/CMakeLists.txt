@@ -1,5 +1,6 @@
 # Physics tests of the engine against known answers (GoogleTest).
 add_executable(flextune_core_tests
+  test_arm_model.cpp
   test_beyond_paper_laws.cpp
   test_controllers.cpp
   test_divergence.cpp

@@ -1,0 +1,124 @@
+// The seam between the engine and an arm's rigid links (issue 14 point 5):
+// what the plant, the laws and the page need from the links, for any number
+// of joints. Joint-space quantities are sized by the joint count; Cartesian
+// positions in the arm's plane have their own type. Two implementations:
+//  - TwoLinkPlanarArm: today's closed forms (paper eq. 1 and 2, with the
+//    Lc1 -> Lc2 typo corrected; flextune/dynamics.hpp, flextune/kinematics.hpp);
+//  - PlanarSerialArm: any chain of links turning about parallel vertical axes
+//    (a horizontal arm, no gravity torque), from the links' Jacobians.
+// For two links they agree (tests/core/test_arm_model.cpp), which checks both.
+#pragma once
+
+#include <vector>
+
+#include <Eigen/Dense>
+
+#include "flextune/dynamics.hpp"
+#include "flextune/types.hpp"
+
+namespace flextune {
+
+/// A joint-space vector (rad, rad/s, rad/s^2 or N m, as named), one entry per joint.
+using JointVector = Eigen::VectorXd;
+/// A joint-space matrix, joint count x joint count.
+using JointMatrix = Eigen::MatrixXd;
+/// A position in the arm's plane (m): a Cartesian quantity, not a joint one.
+using Point2 = Eigen::Vector2d;
+/// d(tip position)/dq: 2 x joint count (m/rad).
+using TipJacobian = Eigen::Matrix<double, 2, Eigen::Dynamic>;
+
+/// The rigid links of an arm: read-only, safe to share between threads.
+class ArmModel {
+ public:
+  virtual ~ArmModel() = default;
+
+  [[nodiscard]] virtual int joint_count() const = 0;
+
+  /// Inertia matrix A(q) (kg m^2): symmetric positive definite.
+  [[nodiscard]] virtual JointMatrix mass_matrix(const JointVector& q_rad) const = 0;
+  /// dA/dq_k (kg m^2/rad).
+  [[nodiscard]] virtual JointMatrix mass_matrix_derivative(const JointVector& q_rad, int k) const = 0;
+  /// Coriolis and centrifugal torques c(q, dq) = C(q, dq) dq (N m).
+  [[nodiscard]] virtual JointVector bias_torque(const JointVector& q_rad, const JointVector& dq_rad_s) const = 0;
+  /// dc/dq (N m/rad).
+  [[nodiscard]] virtual JointMatrix bias_torque_position_jacobian(const JointVector& q_rad,
+                                                                  const JointVector& dq_rad_s) const = 0;
+  /// dc/d(dq) (N m s/rad).
+  [[nodiscard]] virtual JointMatrix bias_torque_velocity_jacobian(const JointVector& q_rad,
+                                                                  const JointVector& dq_rad_s) const = 0;
+
+  /// Tool-tip position (m) and its Jacobian (m/rad).
+  [[nodiscard]] virtual Point2 tip_position(const JointVector& q_rad) const = 0;
+  [[nodiscard]] virtual TipJacobian tip_jacobian(const JointVector& q_rad) const = 0;
+  /// The base, each further joint axis and the tip, in order (m): what a top view draws.
+  [[nodiscard]] virtual std::vector<Point2> joint_positions(const JointVector& q_rad) const = 0;
+};
+
+/// The planar two-link arm of the paper, by its closed forms.
+class TwoLinkPlanarArm final : public ArmModel {
+ public:
+  TwoLinkPlanarArm(const InertialConstants& inertia, const Vec2& lengths_m);
+
+  [[nodiscard]] int joint_count() const override { return 2; }
+  [[nodiscard]] JointMatrix mass_matrix(const JointVector& q_rad) const override;
+  [[nodiscard]] JointMatrix mass_matrix_derivative(const JointVector& q_rad, int k) const override;
+  [[nodiscard]] JointVector bias_torque(const JointVector& q_rad, const JointVector& dq_rad_s) const override;
+  [[nodiscard]] JointMatrix bias_torque_position_jacobian(const JointVector& q_rad,
+                                                          const JointVector& dq_rad_s) const override;
+  [[nodiscard]] JointMatrix bias_torque_velocity_jacobian(const JointVector& q_rad,
+                                                          const JointVector& dq_rad_s) const override;
+  [[nodiscard]] Point2 tip_position(const JointVector& q_rad) const override;
+  [[nodiscard]] TipJacobian tip_jacobian(const JointVector& q_rad) const override;
+  [[nodiscard]] std::vector<Point2> joint_positions(const JointVector& q_rad) const override;
+
+ private:
+  InertialConstants inertia_;
+  Vec2 lengths_m_;
+};
+
+/// One link of a planar serial chain: it turns about its joint's vertical axis.
+struct PlanarLink {
+  double length_m = 0;        ///< joint axis to the next joint axis (or the tip) (m)
+  double com_distance_m = 0;  ///< joint axis to the link's centre of mass, along the link (m)
+  double mass_kg = 0;
+  double inertia_kg_m2 = 0;   ///< about the centre of mass, vertical axis
+};
+
+/// Any number of links about parallel vertical axes; joint k's angle is
+/// relative to link k - 1 (link 0's to the base's x axis), as in paper eq. 1.
+/// A = sum_i m_i Jv_i' Jv_i + I_i w_i w_i' with Jv_i the centre of mass's
+/// velocity Jacobian and w_i = (1, .., 1, 0, ..) (i + 1 ones); c from the
+/// Christoffel symbols of A.
+class PlanarSerialArm final : public ArmModel {
+ public:
+  /// Throws ValidationError (fields "links[i].mass_kg" and so on) for no
+  /// link, a length, distance, mass or inertia that is negative or not
+  /// finite, or a link that can carry no inertia (mass and inertia both 0:
+  /// the mass matrix would be singular).
+  explicit PlanarSerialArm(std::vector<PlanarLink> links);
+
+  [[nodiscard]] int joint_count() const override { return static_cast<int>(links_.size()); }
+  [[nodiscard]] JointMatrix mass_matrix(const JointVector& q_rad) const override;
+  [[nodiscard]] JointMatrix mass_matrix_derivative(const JointVector& q_rad, int k) const override;
+  [[nodiscard]] JointVector bias_torque(const JointVector& q_rad, const JointVector& dq_rad_s) const override;
+  /// By central differences of bias_torque, 1e-6 rad per joint (c is smooth in q: sines and cosines).
+  [[nodiscard]] JointMatrix bias_torque_position_jacobian(const JointVector& q_rad,
+                                                          const JointVector& dq_rad_s) const override;
+  [[nodiscard]] JointMatrix bias_torque_velocity_jacobian(const JointVector& q_rad,
+                                                          const JointVector& dq_rad_s) const override;
+  [[nodiscard]] Point2 tip_position(const JointVector& q_rad) const override;
+  [[nodiscard]] TipJacobian tip_jacobian(const JointVector& q_rad) const override;
+  [[nodiscard]] std::vector<Point2> joint_positions(const JointVector& q_rad) const override;
+
+ private:
+  /// Absolute link angles theta_i = q_0 + .. + q_i (rad).
+  [[nodiscard]] JointVector absolute_angles(const JointVector& q_rad) const;
+  /// Velocity Jacobian of link i's centre of mass (2 x N, m/rad).
+  [[nodiscard]] TipJacobian com_jacobian(const JointVector& theta_rad, int i) const;
+  /// Its derivative in q_k (2 x N, m/rad^2).
+  [[nodiscard]] TipJacobian com_jacobian_derivative(const JointVector& theta_rad, int i, int k) const;
+
+  std::vector<PlanarLink> links_;
+};
+
+}  // namespace flextune

@@ -1,0 +1,190 @@
+#include "flextune/arm_model.hpp"
+
+#include <cmath>
+#include <string>
+#include <utility>
+
+#include "flextune/errors.hpp"
+#include "flextune/kinematics.hpp"
+
+namespace flextune {
+namespace {
+
+/// Central-difference step for the N-link bias Jacobian in q (rad): c is a
+/// sum of sines and cosines of the angles times the speeds squared, so its
+/// truncation error is about h^2 |c| = 1e-12 |c|.
+constexpr double kBiasDifferenceStep_rad = 1e-6;
+
+Vec2 two(const JointVector& v) { return {v(0), v(1)}; }
+
+/// (cos theta, sin theta) and its derivative (-sin theta, cos theta).
+Point2 along(double theta) { return {std::cos(theta), std::sin(theta)}; }
+Point2 across(double theta) { return {-std::sin(theta), std::cos(theta)}; }
+
+}  // namespace
+
+// ---- the two-link closed forms ----
+
+TwoLinkPlanarArm::TwoLinkPlanarArm(const InertialConstants& inertia, const Vec2& lengths_m)
+    : inertia_(inertia), lengths_m_(lengths_m) {}
+
+JointMatrix TwoLinkPlanarArm::mass_matrix(const JointVector& q) const { return flextune::mass_matrix(inertia_, q(1)); }
+
+JointMatrix TwoLinkPlanarArm::mass_matrix_derivative(const JointVector& q, int k) const {
+  if (k == 0) return JointMatrix::Zero(2, 2);  // A depends on q2 only
+  return mass_matrix_derivative_q2(inertia_, q(1));
+}
+
+JointVector TwoLinkPlanarArm::bias_torque(const JointVector& q, const JointVector& dq) const {
+  return coriolis_torque(inertia_, q(1), two(dq));
+}
+
+JointMatrix TwoLinkPlanarArm::bias_torque_position_jacobian(const JointVector& q, const JointVector& dq) const {
+  JointMatrix j = JointMatrix::Zero(2, 2);
+  j.col(1) = coriolis_torque_derivative_q2(inertia_, q(1), two(dq));
+  return j;
+}
+
+JointMatrix TwoLinkPlanarArm::bias_torque_velocity_jacobian(const JointVector& q, const JointVector& dq) const {
+  return coriolis_torque_velocity_jacobian(inertia_, q(1), two(dq));
+}
+
+Point2 TwoLinkPlanarArm::tip_position(const JointVector& q) const { return forward_kinematics(lengths_m_, two(q)); }
+
+TipJacobian TwoLinkPlanarArm::tip_jacobian(const JointVector& q) const { return kinematic_jacobian(lengths_m_, two(q)); }
+
+std::vector<Point2> TwoLinkPlanarArm::joint_positions(const JointVector& q) const {
+  return {Point2::Zero(), lengths_m_(0) * along(q(0)), tip_position(q)};
+}
+
+// ---- any planar serial chain ----
+
+PlanarSerialArm::PlanarSerialArm(std::vector<PlanarLink> links) : links_(std::move(links)) {
+  IssueCollector issues;
+  if (links_.empty()) issues.add("links", "[]", "must have at least one link");
+  for (std::size_t i = 0; i < links_.size(); ++i) {
+    const PlanarLink& link = links_[i];
+    const std::string at = "links[" + std::to_string(i) + "].";
+    issues.check_non_negative(at + "length_m", link.length_m);
+    issues.check_non_negative(at + "com_distance_m", link.com_distance_m);
+    issues.check_non_negative(at + "mass_kg", link.mass_kg);
+    issues.check_non_negative(at + "inertia_kg_m2", link.inertia_kg_m2);
+    // The last link's own inertia is all that resists its joint's turning when the others are still.
+    if (link.mass_kg == 0 && link.inertia_kg_m2 == 0) {
+      issues.add(at + "inertia_kg_m2", 0.0, "must be > 0 when mass_kg is 0 (the mass matrix would be singular)");
+    }
+  }
+  issues.throw_if_any();
+}
+
+JointVector PlanarSerialArm::absolute_angles(const JointVector& q) const {
+  JointVector theta(joint_count());
+  double sum = 0;
+  for (int i = 0; i < joint_count(); ++i) theta(i) = (sum += q(i));
+  return theta;
+}
+
+TipJacobian PlanarSerialArm::com_jacobian(const JointVector& theta, int i) const {
+  // p_i = sum_{l < i} L_l u(theta_l) + Lc_i u(theta_i), and d theta_l / d q_j = 1 for j <= l.
+  TipJacobian j = TipJacobian::Zero(2, joint_count());
+  for (int col = 0; col <= i; ++col) {
+    for (int l = col; l < i; ++l) j.col(col) += links_[l].length_m * across(theta(l));
+    j.col(col) += links_[i].com_distance_m * across(theta(i));
+  }
+  return j;
+}
+
+TipJacobian PlanarSerialArm::com_jacobian_derivative(const JointVector& theta, int i, int k) const {
+  // d across(theta_l) / d q_k = -along(theta_l) when k <= l, else 0.
+  TipJacobian d = TipJacobian::Zero(2, joint_count());
+  for (int col = 0; col <= i; ++col) {
+    for (int l = col; l < i; ++l) {
+      if (k <= l) d.col(col) -= links_[l].length_m * along(theta(l));
+    }
+    if (k <= i) d.col(col) -= links_[i].com_distance_m * along(theta(i));
+  }
+  return d;
+}
+
+JointMatrix PlanarSerialArm::mass_matrix(const JointVector& q) const {
+  const int n = joint_count();
+  const JointVector theta = absolute_angles(q);
+  JointMatrix a = JointMatrix::Zero(n, n);
+  for (int i = 0; i < n; ++i) {
+    const TipJacobian jv = com_jacobian(theta, i);
+    a += links_[i].mass_kg * jv.transpose() * jv;
+    // Link i turns at dtheta_i = dq_0 + .. + dq_i.
+    a.topLeftCorner(i + 1, i + 1).array() += links_[i].inertia_kg_m2;
+  }
+  return a;
+}
+
+JointMatrix PlanarSerialArm::mass_matrix_derivative(const JointVector& q, int k) const {
+  const int n = joint_count();
+  const JointVector theta = absolute_angles(q);
+  JointMatrix d = JointMatrix::Zero(n, n);
+  for (int i = 0; i < n; ++i) {
+    const TipJacobian jv = com_jacobian(theta, i);
+    const TipJacobian djv = com_jacobian_derivative(theta, i, k);
+    d += links_[i].mass_kg * (djv.transpose() * jv + jv.transpose() * djv);
+  }
+  return d;
+}
+
+JointVector PlanarSerialArm::bias_torque(const JointVector& q, const JointVector& dq) const {
+  // c = dA/dt dq - 1/2 d(dq' A dq)/dq, dA/dt = sum_i dq_i dA/dq_i (Christoffel symbols of A).
+  const int n = joint_count();
+  JointMatrix a_dot = JointMatrix::Zero(n, n);
+  JointVector half_gradient(n);
+  for (int k = 0; k < n; ++k) {
+    const JointMatrix d = mass_matrix_derivative(q, k);
+    a_dot += dq(k) * d;
+    half_gradient(k) = 0.5 * dq.dot(d * dq);
+  }
+  return a_dot * dq - half_gradient;
+}
+
+JointMatrix PlanarSerialArm::bias_torque_position_jacobian(const JointVector& q, const JointVector& dq) const {
+  const int n = joint_count();
+  JointMatrix j(n, n);
+  for (int k = 0; k < n; ++k) {
+    JointVector step = JointVector::Zero(n);
+    step(k) = kBiasDifferenceStep_rad;
+    j.col(k) = (bias_torque(q + step, dq) - bias_torque(q - step, dq)) / (2 * kBiasDifferenceStep_rad);
+  }
+  return j;
+}
+
+JointMatrix PlanarSerialArm::bias_torque_velocity_jacobian(const JointVector& q, const JointVector& dq) const {
+  // c = dA/dt dq - 1/2 g, g_k = dq' D_k dq (D_k = dA/dq_k): dc/d(dq) = dA/dt + M - M', column k of M = D_k dq.
+  const int n = joint_count();
+  JointMatrix a_dot = JointMatrix::Zero(n, n);
+  JointMatrix m(n, n);
+  for (int k = 0; k < n; ++k) {
+    const JointMatrix d = mass_matrix_derivative(q, k);
+    a_dot += dq(k) * d;
+    m.col(k) = d * dq;
+  }
+  return a_dot + m - m.transpose();
+}
+
+Point2 PlanarSerialArm::tip_position(const JointVector& q) const { return joint_positions(q).back(); }
+
+TipJacobian PlanarSerialArm::tip_jacobian(const JointVector& q) const {
+  const int n = joint_count();
+  const JointVector theta = absolute_angles(q);
+  TipJacobian j = TipJacobian::Zero(2, n);
+  for (int col = 0; col < n; ++col) {
+    for (int l = col; l < n; ++l) j.col(col) += links_[l].length_m * across(theta(l));
+  }
+  return j;
+}
+
+std::vector<Point2> PlanarSerialArm::joint_positions(const JointVector& q) const {
+  const JointVector theta = absolute_angles(q);
+  std::vector<Point2> points{Point2::Zero()};
+  for (int l = 0; l < joint_count(); ++l) points.push_back(points.back() + links_[l].length_m * along(theta(l)));
+  return points;
+}
+
+}  // namespace flextune
