@@ -183,10 +183,14 @@ export class ChartBoard {
     const some_stable = plan.some((s) => !diverged(s));
     for (const chart of this.charts_) {
       chart.plan.forEach((s, i) => { chart.plot.series[i + 1].auto = !(some_stable && diverged(s)); });
-      chart.plot.setData(this.data_for_(chart.kind), true);
-      // A zoomed value axis is not an automatic one, so setData leaves it: set it again.
-      const y = this.y_ranges_.get(chart.kind.id);
-      if (y) chart.plot.setScale("y", { min: y[0], max: y[1] });
+      // In one batch, drawn before draw_now returns: uPlot otherwise draws in a microtask after it,
+      // and the page's timings (and the benchmark's) would stop before the drawing.
+      chart.plot.batch(() => {
+        chart.plot.setData(this.data_for_(chart.kind), true);
+        // A zoomed value axis is not an automatic one, so setData leaves it: set it again.
+        const y = this.y_ranges_.get(chart.kind.id);
+        if (y) chart.plot.setScale("y", { min: y[0], max: y[1] });
+      });
     }
     this.draws_ += 1;
   }
