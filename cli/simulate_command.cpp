@@ -25,6 +25,7 @@ struct SimulateOptions {
   std::string csv_path;
   std::string robots_dir;
   bool json = false;
+  bool skip_convergence_check = false;
 };
 
 const char* timing_text(const Scenario& s) {
@@ -38,6 +39,9 @@ int run(const SimulateOptions& o) {
 
   SimulationOptions options;
   options.record_series = !o.csv_path.empty();
+  // Converged numbers only (docs/model.md, "Converged numbers"): every law runs
+  // a second time at ten times tighter integration, and the table marks what moved.
+  options.check_convergence = !o.skip_convergence_check;
   const SimulationResult result = simulate(scenario, options);
 
   if (!o.csv_path.empty()) {
@@ -80,6 +84,8 @@ Command add_simulate_command(CLI::App& app) {
   sub->add_option("--law", options->law, "Run only the law with this label or law name (" + law_name_list() + ")");
   sub->add_option("--csv", options->csv_path, "Write the time series of every law to this CSV file");
   sub->add_flag("--json", options->json, "Print the metrics as JSON instead of a table");
+  sub->add_flag("--no-convergence-check", options->skip_convergence_check,
+                "Skip the second run at ten times tighter integration that checks every printed number");
   sub->add_option("--robots", options->robots_dir, "Folder of robot files <id>.json (default: presets/robots)");
   return [options] { return run(*options); };
 }

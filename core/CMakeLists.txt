@@ -4,6 +4,7 @@ add_library(flextune_core
   src/arm_model.cpp
   src/composite_controller.cpp
   src/controller.cpp
+  src/convergence.cpp
   src/cvode_integrator.cpp
   src/difference_jacobian.cpp
   src/dynamics.cpp

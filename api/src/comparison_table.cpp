@@ -46,22 +46,88 @@ Row header(double band_m) {
           "5 % settling (s)"};
 }
 
-std::string optional_time(const std::optional<double>& t) { return t ? fmt("%.5g", *t) : "never"; }
+/// The convergence check of metric `name`, or null when the run was not checked.
+const MetricConvergence* check_of(const LawResult& r, const std::string& name) {
+  return r.convergence ? r.convergence->find(name) : nullptr;
+}
+
+// Marks on a cell whose digits the convergence check does not back (footnotes below the table).
+constexpr const char* kNotConvergedMark = "*";
+constexpr const char* kBelowResolutionMark = "< ";
+
+/// `value` in the table's unit (times `scale`): digits when converged or not
+/// checked, "< bound" below the integration's resolution, digits and "*" when
+/// not converged.
+std::string metric_text(const char* format, double value, double scale, const MetricConvergence* check) {
+  if (check && check->verdict == Convergence::below_resolution) {
+    return kBelowResolutionMark + fmt("%.0e", check->bound * scale);
+  }
+  const std::string digits = fmt(format, value * scale);
+  return check && check->verdict == Convergence::not_converged ? digits + kNotConvergedMark : digits;
+}
+
+std::string optional_time(const std::optional<double>& t, const MetricConvergence* check) {
+  const std::string text = t ? fmt("%.5g", *t) : "never";
+  return check && check->verdict == Convergence::not_converged ? text + kNotConvergedMark : text;
+}
+
+/// A per-joint metric: one value when both joints read the same, else "joint 1 / joint 2".
+std::string joint_metric_text(const char* format, const Vec2& v, double scale, const LawResult& r,
+                              const std::string& name) {
+  std::vector<std::string> cells;
+  for (int j = 0; j < v.size(); ++j) {
+    cells.push_back(metric_text(format, v(j), scale, check_of(r, name + "[" + std::to_string(j) + "]")));
+  }
+  if (v(0) == v(1) && cells[0] == cells[1]) return cells[0];
+  return cells[0] + " / " + cells[1];
+}
 
 Row row(const LawResult& r) {
   const LawMetrics& m = r.metrics;
-  const std::string status =
-      r.status == RunStatus::ok ? "ok" : "diverged at " + fmt("%.5g", r.end_time_s) + " s";
+  std::string status = r.status == RunStatus::ok ? "ok" : "diverged at " + fmt("%.5g", r.end_time_s) + " s";
+  if (r.convergence && !r.convergence->status_agrees) status += kNotConvergedMark;
   return {r.label,
           status,
-          fmt("%.4g", m.max_abs_ex_m * 1e3),
-          fmt("%.4g", m.max_abs_ey_m * 1e3),
+          metric_text("%.4g", m.max_abs_ex_m, 1e3, check_of(r, "max_abs_ex_m")),
+          metric_text("%.4g", m.max_abs_ey_m, 1e3, check_of(r, "max_abs_ey_m")),
           pair_text("%.6g", r.gains.kp),
           pair_text("%.6g", r.gains.kd),
-          optional_time(m.time_to_goal_precision_s),
-          fmt("%.3e", m.final_tip_error_m),
-          pair_text("%.4g", m.peak_deflection_rad * 1e3),
-          optional_time(m.settling_time_5pct_s)};
+          optional_time(m.time_to_goal_precision_s, check_of(r, "time_to_goal_precision_s")),
+          metric_text("%.3e", m.final_tip_error_m, 1, check_of(r, "final_tip_error_m")),
+          joint_metric_text("%.4g", m.peak_deflection_rad, 1e3, r, "peak_deflection_rad"),
+          optional_time(m.settling_time_5pct_s, check_of(r, "settling_time_5pct_s"))};
+}
+
+/// What the marks in `table` mean, one line each, plus one sentence per law
+/// that did not converge; empty when no law was checked.
+std::vector<std::string> footnotes(const SimulationResult& result, const std::vector<Row>& table) {
+  const bool checked = std::any_of(result.laws.begin(), result.laws.end(),
+                                   [](const LawResult& law) { return law.convergence.has_value(); });
+  if (!checked) return {};
+  bool below = false, unconverged = false;
+  for (std::size_t i = 1; i < table.size(); ++i) {
+    for (std::size_t c = 1; c < table[i].size(); ++c) {  // not the label: a user's text
+      below = below || table[i][c].find(kBelowResolutionMark) != std::string::npos;
+      unconverged = unconverged || table[i][c].find(kNotConvergedMark) != std::string::npos;
+    }
+  }
+  std::vector<std::string> notes{
+      "Every number was checked against a run at ten times tighter integration (CVODE tolerances / 10, or 4 x the "
+      "RK4 sub-steps); unmarked numbers change by at most 1 % or 0.1 um."};
+  if (below) {
+    notes.push_back("< x: below the integration's resolution: integration noise no larger than x, whose digits "
+                    "change with the tolerance.");
+  }
+  if (unconverged) {
+    notes.push_back("*: not converged: changes by more than 1 % and more than 0.1 um (or one output period) with "
+                    "the tighter integration, or the tighter run's status differs; its digits depend on the "
+                    "integration.");
+  }
+  for (const auto& law : result.laws) {
+    const std::string sentence = convergence_sentence(law);
+    if (!sentence.empty()) notes.push_back(law.label + ": " + sentence);
+  }
+  return notes;
 }
 
 std::vector<Row> rows(const SimulationResult& result, double band_m) {
@@ -87,6 +153,37 @@ std::string markdown_cell(const std::string& text) {
 
 }  // namespace
 
+std::string convergence_sentence(const LawResult& law) {
+  if (!law.convergence || law.convergence->converged()) return "";
+  const LawConvergence& c = *law.convergence;
+  const IntegratorSettings& t = c.tightened;
+  const std::string tighter = t.method == IntegrationMethod::fixed_step
+                                  ? std::to_string(t.substeps_per_tick) + " RK4 sub-steps per tick instead of " +
+                                        std::to_string(law.substeps_per_tick)
+                                  : "CVODE tolerances " + fmt("%g", t.relative_tolerance) + " (relative) and " +
+                                        fmt("%g", t.absolute_tolerance) + " (absolute)";
+  if (!c.status_agrees) {
+    return "not converged: with " + tighter + " the run " +
+           (c.tightened_divergence.empty() ? std::string("stays ok") : "diverges: " + c.tightened_divergence);
+  }
+  // The metric that moved most for its size names the problem.
+  const MetricConvergence* worst = nullptr;
+  double worst_ratio = 0;
+  for (const auto& m : c.metrics) {
+    if (m.verdict != Convergence::not_converged) continue;
+    const double scale = std::max(std::abs(m.value.value_or(0)), std::abs(m.tightened.value_or(0)));
+    const double ratio = scale > 0 ? m.change / scale : m.change;
+    if (!worst || ratio > worst_ratio) {
+      worst = &m;
+      worst_ratio = ratio;
+    }
+  }
+  if (!worst) return "";
+  auto value_text = [](const std::optional<double>& v) { return v ? fmt("%.4g", *v) : std::string("never"); };
+  return "not converged: " + worst->name + " is " + value_text(worst->value) + " and " +
+         value_text(worst->tightened) + " with " + tighter + ": its numbers depend on the integration.";
+}
+
 std::string comparison_table_markdown(const SimulationResult& result, double precision_band_m) {
   const auto table = rows(result, precision_band_m);
   std::string text;
@@ -100,6 +197,9 @@ std::string comparison_table_markdown(const SimulationResult& result, double pre
       text += "\n";
     }
   }
+  const auto notes = footnotes(result, table);
+  if (!notes.empty()) text += "\n";
+  for (const auto& note : notes) text += note + "\n";
   return text;
 }
 
@@ -128,6 +228,9 @@ std::string comparison_table_text(const SimulationResult& result, double precisi
   for (const auto w : width) total += w;
   text += std::string(total + 2 * (width.size() - 1), '-') + "\n";
   for (std::size_t i = 1; i < table.size(); ++i) text += line(table[i]);
+  const auto notes = footnotes(result, table);
+  if (!notes.empty()) text += "\n";
+  for (const auto& note : notes) text += note + "\n";
   return text;
 }
 

@@ -26,6 +26,31 @@ json metrics_to_json(const LawMetrics& m) {
   };
 }
 
+json convergence_to_json(const LawConvergence& c) {
+  json metrics = json::array();
+  for (const auto& m : c.metrics) {
+    metrics.push_back({{"name", m.name},
+                       {"verdict", convergence_name(m.verdict)},
+                       {"value", number_or_null(m.value)},
+                       {"tightened", number_or_null(m.tightened)},
+                       // Infinite when only one run reached the time: null, as every non-finite number.
+                       {"change", number_or_null(m.change)},
+                       {"bound", number_or_null(m.bound)}});
+  }
+  const IntegratorSettings& t = c.tightened;
+  return {
+      {"converged", c.converged()},
+      {"status_agrees", c.status_agrees},
+      {"tightened_divergence", c.tightened_divergence},
+      {"tightened_integrator",
+       {{"method", enum_to_name(kIntegrationMethodNames, t.method)},
+        {"substeps_per_tick", t.substeps_per_tick},
+        {"relative_tolerance", number_or_null(t.relative_tolerance)},
+        {"absolute_tolerance", number_or_null(t.absolute_tolerance)}}},
+      {"metrics", std::move(metrics)},
+  };
+}
+
 json law_result_to_json(const LawResult& r, bool include_series, std::span<const SeriesColumn> columns) {
   const auto& e = r.model_error;
   const auto& st = r.integrator_stats;
@@ -54,6 +79,7 @@ json law_result_to_json(const LawResult& r, bool include_series, std::span<const
       {"wall_time_s", number_or_null(r.wall_time_s)},
       {"settings", law_settings_to_json(r.settings)},
   };
+  if (r.convergence) j["convergence"] = convergence_to_json(*r.convergence);
   if (include_series) {
     json series = json::object();
     for (const auto& column : columns) {

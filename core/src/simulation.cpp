@@ -665,11 +665,34 @@ void validate_law_index(const Scenario& scenario, size_t law_index) {
   }
 }
 
+/// Runs law `law_index` again at ten times tighter integration and compares
+/// its metrics with `result`'s (convergence.hpp).
+void attach_convergence(const Scenario& scenario, size_t law_index, const SimulationOptions& options,
+                        LawResult& result) {
+  Scenario tight = scenario;
+  tight.integrator = tightened_integrator(scenario.integrator, result.integrator_method, result.substeps_per_tick);
+  SimulationOptions quiet;
+  quiet.record_series = false;
+  quiet.control = options.control;
+  const LawResult tightened = LawRun(tight, law_index, quiet).run();
+  LawConvergence c = compare_metrics(result.metrics, tightened.metrics, tightened.status == result.status,
+                                     convergence_floors(scenario));
+  c.tightened = tight.integrator;
+  c.tightened_divergence = tightened.divergence_summary;
+  result.convergence = std::move(c);
+}
+
+LawResult run_law(const Scenario& scenario, size_t law_index, const SimulationOptions& options) {
+  LawResult result = LawRun(scenario, law_index, options).run();
+  if (options.check_convergence) attach_convergence(scenario, law_index, options, result);
+  return result;
+}
+
 }  // namespace
 
 LawResult simulate_law(const Scenario& scenario, size_t law_index, const SimulationOptions& options) {
   validate_law_index(scenario, law_index);
-  return LawRun(scenario, law_index, options).run();
+  return run_law(scenario, law_index, options);
 }
 
 Gains resolve_law_gains(const Scenario& scenario, size_t law_index) {
@@ -690,7 +713,7 @@ SimulationResult simulate(const Scenario& scenario, const SimulationOptions& opt
   r.precision_band_m = scenario.precision_band_m;
   r.start_tip_m = forward_kinematics(robot.lengths_m(), move.start());
   r.goal_tip_m = forward_kinematics(robot.lengths_m(), move.goal());
-  for (size_t i = 0; i < scenario.laws.size(); ++i) r.laws.push_back(LawRun(scenario, i, options).run());
+  for (size_t i = 0; i < scenario.laws.size(); ++i) r.laws.push_back(run_law(scenario, i, options));
   return r;
 }
 

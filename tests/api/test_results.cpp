@@ -368,6 +368,74 @@ TEST(ComparisonTable, TextIsAlignedInColumns) {
   EXPECT_EQ(lines[1].size(), lines[0].size());
 }
 
+/// The hand-made result with a convergence check on MBC: max |ex| is noise
+/// below 2e-9 m, the final tip error did not converge, the rest did.
+SimulationResult checked_result() {
+  SimulationResult r = hand_made_result();
+  LawMetrics tightened = r.laws[0].metrics;
+  r.laws[0].metrics.max_abs_ex_m = 7.343e-10;
+  tightened.max_abs_ex_m = 1.306e-10;
+  tightened.final_tip_error_m = 3e-6;
+  r.laws[0].metrics.final_tip_error_m = 7e-6;
+  ConvergenceFloors floors;
+  floors.angle_rad = 1e-7 / 0.6;
+  floors.time_s = 1e-3;
+  r.laws[0].convergence = compare_metrics(r.laws[0].metrics, tightened, true, floors);
+  r.laws[0].convergence->tightened = tightened_integrator({}, IntegrationMethod::fixed_step, 2);
+  return r;
+}
+
+TEST(ComparisonTable, ChecksShowNoiseAsABoundAndMarkWhatDidNotConverge) {
+  const auto lines = lines_of(comparison_table_markdown(checked_result()));
+  ASSERT_GE(lines.size(), 7u);
+  EXPECT_EQ(lines[2], "| MBC | ok | < 2e-06 | 0.58 | 122500 | 700 | 0.934 | 7.000e-06* | 1.5 / 2.5 | 0.7 |");
+  // The unchecked law reads as before.
+  EXPECT_EQ(lines[3],
+            "| Feedforward, sampled | diverged at 0.0123 s | 60 | 0 | 4441 / 4000 | 184 / 150 | never | 0.000e+00 | 0 | "
+            "never |");
+  const std::string notes = comparison_table_text(checked_result());
+  EXPECT_NE(notes.find("< x: below the integration's resolution"), std::string::npos) << notes;
+  EXPECT_NE(notes.find("*: not converged"), std::string::npos) << notes;
+  EXPECT_NE(notes.find("MBC: not converged: final_tip_error_m is 7e-06 and 3e-06 with 8 RK4 sub-steps per tick "
+                       "instead of 2"),
+            std::string::npos)
+      << notes;
+}
+
+TEST(ComparisonTable, AConvergedCheckAddsOnlyTheNoteThatItWasMade) {
+  SimulationResult r = hand_made_result();
+  r.laws[0].convergence = compare_metrics(r.laws[0].metrics, r.laws[0].metrics, true, ConvergenceFloors{});
+  const std::string table = comparison_table_markdown(r);
+  EXPECT_EQ(lines_of(table)[2], lines_of(comparison_table_markdown(hand_made_result()))[2]);
+  EXPECT_NE(table.find("Every number was checked"), std::string::npos);
+  EXPECT_EQ(table.find("not converged"), std::string::npos);
+  EXPECT_EQ(table.find("< x"), std::string::npos);
+}
+
+TEST(ComparisonTable, ADifferentStatusWithTheTighterRunIsMarked) {
+  SimulationResult r = hand_made_result();
+  r.laws[0].convergence = compare_metrics(r.laws[0].metrics, r.laws[0].metrics, false, ConvergenceFloors{});
+  r.laws[0].convergence->tightened_divergence = "the tip error passed 0.05 m at 0.5 s";
+  const std::string table = comparison_table_text(r);
+  EXPECT_NE(table.find("ok*"), std::string::npos) << table;
+  EXPECT_NE(table.find("the run diverges: the tip error passed 0.05 m at 0.5 s"), std::string::npos) << table;
+}
+
+TEST(ResultJson, AConvergenceCheckIsWrittenPerMetric) {
+  const json j = law_result_to_json(checked_result().laws[0], false);
+  ASSERT_TRUE(j.contains("convergence"));
+  const json& c = j["convergence"];
+  EXPECT_EQ(c["converged"], false);
+  EXPECT_EQ(c["status_agrees"], true);
+  EXPECT_EQ(c["tightened_integrator"]["method"], "fixed_step");
+  EXPECT_EQ(c["tightened_integrator"]["substeps_per_tick"], 8);
+  ASSERT_EQ(c["metrics"].size(), 14u);
+  EXPECT_EQ(c["metrics"][0]["name"], "max_abs_ex_m");
+  EXPECT_EQ(c["metrics"][0]["verdict"], "below_resolution");
+  EXPECT_DOUBLE_EQ(c["metrics"][0]["bound"].get<double>(), 2e-9);
+  EXPECT_FALSE(law_result_to_json(hand_made_result().laws[0], false).contains("convergence"));
+}
+
 // ---- a real run end to end ----
 
 TEST(ResultEndToEnd, ASimulatedScenarioGivesConsistentJsonAndCsv) {

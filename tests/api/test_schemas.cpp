@@ -175,11 +175,14 @@ TEST(Schemas, RobotKeysMatchTheParserBothWays) {
 }
 
 TEST(Schemas, ResultKeysMatchTheWriterBothWays) {
-  // A result with every optional part: series, a "never" time, a diverged law.
+  // A result with every optional part: series, a "never" time, a diverged
+  // law, a convergence check.
   json doc = minimal_scenario();
   doc["duration_s"] = 0.01;
   doc["output_period_s"] = 1e-3;
-  const SimulationResult r = simulate(scenario_from_json(doc, paper_resolver()));
+  SimulationOptions options;
+  options.check_convergence = true;
+  const SimulationResult r = simulate(scenario_from_json(doc, paper_resolver()), options);
   KeyMap written;
   document_keys(simulation_result_to_json(r, true), "", written, {"laws[].settings"});
   EXPECT_EQ(walk_schema("result.schema.json").keys, written);
@@ -351,6 +354,11 @@ TEST(Schemas, WrittenResultsValidateWithAndWithoutSeries) {
     const auto errors = validator().validate(simulation_result_to_json(r, series), "result.schema.json");
     EXPECT_TRUE(errors.empty()) << describe_errors(errors);
   }
+  SimulationOptions options;
+  options.check_convergence = true;
+  const SimulationResult checked = simulate(scenario_from_json(doc, paper_resolver()), options);
+  const auto errors = validator().validate(simulation_result_to_json(checked, false), "result.schema.json");
+  EXPECT_TRUE(errors.empty()) << describe_errors(errors);
 }
 
 TEST(Schemas, RejectWhatTheParserRejectsStructurally) {

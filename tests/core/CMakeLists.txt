@@ -3,6 +3,7 @@ add_executable(flextune_core_tests
   test_arm_model.cpp
   test_beyond_paper_laws.cpp
   test_controllers.cpp
+  test_convergence.cpp
   test_divergence.cpp
   test_cvode.cpp
   test_difference_jacobian.cpp

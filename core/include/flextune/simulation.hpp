@@ -8,6 +8,7 @@
 #include <string>
 #include <vector>
 
+#include "flextune/convergence.hpp"
 #include "flextune/cvode_integrator.hpp"
 #include "flextune/metrics.hpp"
 #include "flextune/run_control.hpp"
@@ -59,6 +60,9 @@ struct LawResult {
   int substeps_per_tick = 0;        ///< RK4 sub-steps per control tick (fixed_step); 0 with cvode
   IntegratorStats integrator_stats;
   double wall_time_s = 0;
+  /// The metrics against a run at ten times tighter integration
+  /// (convergence.hpp); empty unless SimulationOptions::check_convergence.
+  std::optional<LawConvergence> convergence;
 };
 
 struct SimulationResult {
@@ -81,6 +85,10 @@ struct SimulationOptions {
   /// Shared by every run of one request: its deadline and its cancel flag
   /// (null: none). A run it stops ends diverged, kind budget.
   const RunControl* control = nullptr;
+  /// Runs every law a second time at ten times tighter integration, without
+  /// series, and fills LawResult::convergence (about twice the work for CVODE,
+  /// five times for RK4).
+  bool check_convergence = false;
 };
 
 /// Runs law `law_index` of the scenario. Validates the scenario first.

@@ -23,6 +23,10 @@ nlohmann::json law_result_to_json(const LawResult& result, bool include_series,
 nlohmann::json simulation_result_to_json(const SimulationResult& result, bool include_series,
                                          std::span<const SeriesColumn> columns = series_columns());
 
+/// A law's convergence check (convergence.hpp): its verdict, the tighter
+/// integrator and one entry per metric, named like the metrics' keys.
+nlohmann::json convergence_to_json(const LawConvergence& convergence);
+
 /// The metrics object of a law result.
 nlohmann::json metrics_to_json(const LawMetrics& metrics);
 
