@@ -143,6 +143,18 @@ paths:
             asks for the columns it draws. Every column when absent; an
             unknown name is a 400 that lists the allowed ones.
           schema: {type: string, example: "e1_rad,e2_rad,ex_m,ey_m"}
+        - name: check_convergence
+          in: query
+          required: false
+          description: |
+            `true`: every law runs a second time at ten times tighter
+            integration (CVODE tolerances / 10, or 4 x the RK4 sub-steps),
+            and each law result gets `convergence`: a verdict per metric
+            (converged, below_resolution with an upper bound, or
+            not_converged). The request counts as two runs per law against
+            the work bound. The dashboard asks for it once the controls are
+            idle and marks the numbers the check does not back.
+          schema: {type: boolean, default: false}
       requestBody:
         required: true
         content:

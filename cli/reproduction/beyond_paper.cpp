@@ -9,6 +9,7 @@
 #include "flextune/law_registry.hpp"
 #include "flextune/simulation.hpp"
 #include "flextune/sweep.hpp"
+#include "checked_number.hpp"
 #include "report_number.hpp"
 #include "reproduction.hpp"
 #include "shaper_table.hpp"
@@ -41,8 +42,16 @@ std::vector<LawSettings> compared_laws() {
 }
 
 std::string outcome(const LawResult& r) {
-  if (r.status == RunStatus::diverged) return "diverged at " + num(r.end_time_s, 3) + " s";
-  return r.metrics.time_to_goal_precision_s ? num(*r.metrics.time_to_goal_precision_s) : "never";
+  if (r.status == RunStatus::diverged) return "diverged at " + num(r.end_time_s, 3) + " s" + status_note(r);
+  return checked_seconds(r, "time_to_goal_precision_s", r.metrics.time_to_goal_precision_s) + status_note(r);
+}
+
+/// Metrics only, each checked against ten times tighter integration: the section prints converged numbers only.
+SimulationOptions checked_metrics() {
+  SimulationOptions options;
+  options.record_series = false;
+  options.check_convergence = true;
+  return options;
 }
 
 }  // namespace
@@ -52,7 +61,7 @@ void write_beyond_paper_section(std::ostream& md, const Scenario& configured, co
   const std::vector<LawSettings> laws = compared_laws();
   Scenario all = configured;
   all.laws = laws;
-  const SimulationResult exact = simulate(all, {false, {}});
+  const SimulationResult exact = simulate(all, checked_metrics());
 
   const std::vector<Table5Row> defects = table5_defects();
   // One search per (law, defect), each on one thread; the pairs run in parallel.
@@ -82,10 +91,12 @@ void write_beyond_paper_section(std::ostream& md, const Scenario& configured, co
         "(mrad) |\n|---|---|---|---|---|---|---|---|\n";
   for (const auto& r : exact.laws) {
     const auto& m = r.metrics;
-    md << "| " << r.label << " | " << num(m.max_abs_ex_m * 1e3, 3) << " | " << num(m.max_abs_ey_m * 1e3, 3) << " | "
-       << num(r.gains.kp(0), 6) << " | " << num(r.gains.kd(0), 6) << " | " << outcome(r) << " | "
-       << num(m.final_tip_error_m, 2) << " | " << num(m.peak_deflection_rad(0) * 1e3, 3) << " / "
-       << num(m.peak_deflection_rad(1) * 1e3, 3) << " |\n";
+    md << "| " << r.label << " | " << checked_num(r, "max_abs_ex_m", m.max_abs_ex_m, 1e3, 3) << " | "
+       << checked_num(r, "max_abs_ey_m", m.max_abs_ey_m, 1e3, 3) << " | " << num(r.gains.kp(0), 6) << " | "
+       << num(r.gains.kd(0), 6) << " | " << outcome(r) << " | "
+       << checked_num(r, "final_tip_error_m", m.final_tip_error_m, 1, 2) << " | "
+       << checked_num(r, "peak_deflection_rad[0]", m.peak_deflection_rad(0), 1e3, 3) << " / "
+       << checked_num(r, "peak_deflection_rad[1]", m.peak_deflection_rad(1), 1e3, 3) << " |\n";
   }
 
   // The flatness law on the move it is made for: the septic keeps the jerk,
@@ -93,9 +104,11 @@ void write_beyond_paper_section(std::ostream& md, const Scenario& configured, co
   Scenario septic = configured;
   septic.move.profile = MoveProfile::septic;
   septic.laws = {laws[static_cast<size_t>(LawKind::flatness)], laws[static_cast<size_t>(LawKind::feedforward_pd)]};
-  const SimulationResult on_septic = simulate(septic, {false, {}});
+  const SimulationResult on_septic = simulate(septic, checked_metrics());
   const auto max_tip_mm = [](const LawResult& r) {
-    return num(std::max(r.metrics.max_abs_ex_m, r.metrics.max_abs_ey_m) * 1e3, 3);
+    const bool x_larger = r.metrics.max_abs_ex_m >= r.metrics.max_abs_ey_m;
+    return checked_num(r, x_larger ? "max_abs_ex_m" : "max_abs_ey_m",
+                       x_larger ? r.metrics.max_abs_ex_m : r.metrics.max_abs_ey_m, 1e3, 3);
   };
   md << "\nThe flatness law feeds the quintic's jerk forward, and that jerk jumps at both ends of the move. On the "
         "septic move (`move.profile`, continuous jerk, "

@@ -14,6 +14,7 @@
 #include "plots.hpp"
 #include "flextune/sweep.hpp"
 #include "beyond_paper.hpp"
+#include "checked_number.hpp"
 #include "linear_checks.hpp"
 #include "report_number.hpp"
 #include "reproduction.hpp"
@@ -39,10 +40,14 @@ std::string seconds(const std::optional<double>& t) { return t ? num(*t) : "neve
 const char* mark(bool ok) { return ok ? "yes" : "**no**"; }
 
 std::string law_outcome(const LawResult& r) {
-  if (r.status == RunStatus::diverged) return "diverged at " + num(r.end_time_s, 3) + " s";
-  const std::string final_error = "final " + num(r.metrics.final_tip_error_m, 2) + " m";
-  if (!r.metrics.time_to_goal_precision_s) return "never within 1 um, " + final_error;
-  return "1 um at " + num(*r.metrics.time_to_goal_precision_s) + " s, " + final_error;
+  if (r.status == RunStatus::diverged) return "diverged at " + num(r.end_time_s, 3) + " s" + status_note(r);
+  const std::string final_error = "final " + checked_num(r, "final_tip_error_m", r.metrics.final_tip_error_m, 1, 2, " m");
+  if (!r.metrics.time_to_goal_precision_s) {
+    return "never within 1 um" + not_converged_note(r, "time_to_goal_precision_s") + ", " + final_error +
+           status_note(r);
+  }
+  return "1 um at " + checked_seconds(r, "time_to_goal_precision_s", r.metrics.time_to_goal_precision_s) + " s, " +
+         final_error + status_note(r);
 }
 
 const PaperTable5Row& paper_row(const std::string& defect) {
@@ -106,7 +111,11 @@ std::string write_report(const Scenario& paper, const Scenario& paper_table5, co
      << "CI regenerates it and fails when it differs (`ctest -R reproduction`). "
      << "A run *settles* when it does not diverge and the tip stays within 1 um of the goal for the last "
      << num(kTail_s) << " s of the " << num(paper.duration_s) << " s run; \"1 um at\" is the time after which "
-     << "the tip stays within 1 um of the goal (the paper's \"time needed for a precision of 1 um\").\n\n";
+     << "the tip stays within 1 um of the goal (the paper's \"time needed for a precision of 1 um\"). "
+     << "Every error and time printed from a run was checked against the same run at ten times tighter "
+     << "integration (docs/model.md, \"Converged numbers\"): a number that is integration noise, with digits "
+     << "that change with the tolerance, reads \"< bound\", and one that changes by more than 1 % and 0.1 um "
+     << "says \"not converged\".\n\n";
 
   md << "## 1. Which modelling choices reproduce the paper's findings\n\n"
      << "Every configuration runs the paper's move with the paper's Table 4 gains (MBC kp = 122500, kd = 700; rigid "
@@ -158,10 +167,13 @@ std::string write_report(const Scenario& paper, const Scenario& paper_table5, co
     const auto& m = ours[i]->metrics;
     const std::string diff =
         m.time_to_goal_precision_s ? num(*m.time_to_goal_precision_s - p.time_to_1um_s, 3) : "-";
-    md << "| " << p.law << " | " << num(p.max_ex_mm) << " | " << num(m.max_abs_ex_m * 1e3, 3) << " | "
-       << num(p.max_ey_mm) << " | " << num(m.max_abs_ey_m * 1e3, 3) << " | " << num(p.time_to_1um_s) << " | "
-       << seconds(m.time_to_goal_precision_s) << " | " << diff << " | " << num(p.final_precision_m, 1) << " | "
-       << num(m.final_tip_error_m, 2) << " |\n";
+    const LawResult& r = *ours[i];
+    md << "| " << p.law << " | " << num(p.max_ex_mm) << " | " << checked_num(r, "max_abs_ex_m", m.max_abs_ex_m, 1e3, 3)
+       << " | " << num(p.max_ey_mm) << " | " << checked_num(r, "max_abs_ey_m", m.max_abs_ey_m, 1e3, 3) << " | "
+       << num(p.time_to_1um_s) << " | "
+       << checked_seconds(r, "time_to_goal_precision_s", m.time_to_goal_precision_s) << " | " << diff << " | "
+       << num(p.final_precision_m, 1) << " | " << checked_num(r, "final_tip_error_m", m.final_tip_error_m, 1, 2)
+       << " |\n";
   }
   const auto t_of = [](const LawResult& r) { return r.metrics.time_to_goal_precision_s.value_or(1e9); };
   const bool paper_order = t_of(with_series.mbc) < t_of(with_series.feedforward) &&
@@ -178,21 +190,32 @@ std::string write_report(const Scenario& paper, const Scenario& paper_table5, co
     }
   }
   const Findings& coupling = findings[2];  // C3: the printed Lc1 in the model
+  const MetricConvergence* mbc_ex = check_of(with_series.mbc, "max_abs_ex_m");
+  const MetricConvergence* mbc_ex_noise = mbc_ex && mbc_ex->verdict == Convergence::below_resolution ? mbc_ex : nullptr;
   md << "\nWhere the numbers differ, and why:\n\n"
      << "- *Time to 1 um.* The move lasts " << num(move.duration_s(), 5) << " s and the desired tip itself stays "
      << "within 1 um of the goal from " << num(reference_in_band_s) << " s (the quintic's tail is flat), so an exact "
-     << "MBC cannot do better than about that, and does: " << seconds(with_series.mbc.metrics.time_to_goal_precision_s)
+     << "MBC cannot do better than about that, and does: "
+     << checked_seconds(with_series.mbc, "time_to_goal_precision_s", with_series.mbc.metrics.time_to_goal_precision_s)
      << " s. The paper's MBC needs 0.913 s, about 0.1 s after the end of the move: it lags its reference, "
      << "which is the same unmodelled mismatch as its millimetre tracking errors.\n"
-     << "- *MBC's tracking errors.* Micrometres at most here because the model is exact (section 1); the paper's "
+     << "- *MBC's tracking errors.* "
+     << (mbc_ex_noise ? "Integration noise here, below " + num(mbc_ex_noise->bound * 1e3, 1) +
+                            " mm (with exact arithmetic they are zero), "
+                      : std::string("Micrometres at most here, "))
+     << "because the model is exact (section 1); the paper's "
      << "1.1 mm is the mismatch this model lacks.\n"
      << "- *The rigid law and feedforward + PD* track with errors set by their gains and the move: the same order "
      << "of magnitude as the paper's in x, smaller in y. A plant/model mismatch brings them closer: with the "
      << "paper's printed eq. 2 (Lc1 in the coupling terms) in the controllers' model only (C3), the rigid law's "
-     << "largest errors become " << num(coupling.rigid.metrics.max_abs_ex_m * 1e3, 3) << " mm and "
-     << num(coupling.rigid.metrics.max_abs_ey_m * 1e3, 3) << " mm and it reaches 1 um at "
-     << seconds(coupling.rigid.metrics.time_to_goal_precision_s) << " s (the paper: 1.4 mm, 0.6 mm, 1.498 s), "
-     << "but feedforward + PD then keeps a final error of " << num(coupling.feedforward.metrics.final_tip_error_m, 2)
+     << "largest errors become "
+     << checked_num(coupling.rigid, "max_abs_ex_m", coupling.rigid.metrics.max_abs_ex_m, 1e3, 3) << " mm and "
+     << checked_num(coupling.rigid, "max_abs_ey_m", coupling.rigid.metrics.max_abs_ey_m, 1e3, 3)
+     << " mm and it reaches 1 um at "
+     << checked_seconds(coupling.rigid, "time_to_goal_precision_s", coupling.rigid.metrics.time_to_goal_precision_s)
+     << " s (the paper: 1.4 mm, 0.6 mm, 1.498 s), "
+     << "but feedforward + PD then keeps a final error of "
+     << checked_num(coupling.feedforward, "final_tip_error_m", coupling.feedforward.metrics.final_tip_error_m, 1, 2)
      << " m and MBC stays exact, since MBC's coupling terms act on the link estimate only through c^.\n"
      << "- The order of the times to 1 um is "
      << (paper_order ? "the paper's (MBC, then feedforward + PD, then rigid)" : "not the paper's") << ".\n\n"

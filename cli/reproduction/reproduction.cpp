@@ -64,6 +64,7 @@ Findings evaluate_findings(const Scenario& configured, double tail_s, bool recor
   std::vector<LawResult> runs(s.laws.size());
   SimulationOptions options;
   options.record_series = record_series;
+  options.check_convergence = true;  // the report prints converged numbers only
   parallel_for(s.laws.size(), 0, [&](size_t i) { runs[i] = simulate_law(s, i, options); });
   Findings f;
   f.mbc = std::move(runs[0]);

@@ -2,6 +2,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
+#include <cstdlib>
 #include <limits>
 
 namespace flextune {
@@ -33,7 +35,10 @@ constexpr int kSubstepGrowth = 4;
 double round_up_one_digit(double x) {
   if (!(x > 0) || !std::isfinite(x)) return x;
   const double unit = std::pow(10.0, std::floor(std::log10(x)));
-  return std::ceil(x / unit * (1 - 1e-12)) * unit;
+  // Through text, so that the bound is the double nearest "7e-10", not 7.000000000000001e-10.
+  char text[32];
+  std::snprintf(text, sizeof text, "%.0e", std::ceil(x / unit * (1 - 1e-12)) * unit);
+  return std::strtod(text, nullptr);
 }
 
 MetricConvergence compare(std::string name, std::optional<double> value, std::optional<double> tightened,

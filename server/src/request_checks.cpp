@@ -97,6 +97,15 @@ std::optional<double> query_number(const RequestTarget& target, const std::strin
   return value;
 }
 
+bool query_flag(const RequestTarget& target, const std::string& key, bool fallback) {
+  const auto it = target.query.find(key);
+  if (it == target.query.end()) return fallback;
+  if (it->second == "true") return true;
+  if (it->second == "false") return false;
+  throw HttpError(http::status::bad_request, "query parameter " + key + " is not true or false",
+                  {{key, it->second, "must be true or false"}});
+}
+
 std::vector<api::SeriesColumn> query_series_columns(const RequestTarget& target) {
   const auto all = api::series_columns();
   const auto it = target.query.find("columns");

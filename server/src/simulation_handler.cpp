@@ -1,4 +1,4 @@
-// POST /api/v1/simulations[?points=N][&format=json|csv][&columns=a,b,...]
+// POST /api/v1/simulations[?points=N][&format=json|csv][&columns=a,b,...][&check_convergence=true]
 #include <algorithm>
 #include <sstream>
 
@@ -21,15 +21,20 @@ Response handle_simulation(const Request& request, Context& context, const Reque
   const std::size_t points = query_size(target, "points", kDefaultSeriesPoints, 0, kMaxSeriesPoints);
   const OutputFormat format = output_format(request, target, "json, csv");
   const std::vector<api::SeriesColumn> columns = query_series_columns(target);
+  // Each law runs a second time at ten times tighter integration (convergence.hpp).
+  const bool check_convergence = query_flag(target, "check_convergence", false);
   const nlohmann::json body = parse_json_body(request);
   const Scenario scenario = scenario_from_request_json(body, context);
-  check_request_work(static_cast<double>(scenario.laws.size()) * samples_per_run(scenario), "laws",
-                     runs_times_samples(std::to_string(scenario.laws.size()) + " laws", scenario));
+  const double runs_per_law = check_convergence ? 2 : 1;
+  check_request_work(runs_per_law * static_cast<double>(scenario.laws.size()) * samples_per_run(scenario), "laws",
+                     runs_times_samples(std::to_string(scenario.laws.size()) + " laws" +
+                                            (check_convergence ? " x 2 runs (check_convergence)" : ""),
+                                        scenario));
 
   // The same request again (a reload, an undo) is answered from the cache: a run is a pure
   // function of its scenario (the robot files are read once at start), the query and the format.
   std::string key = content_etag(body.dump(-1, ' ', false, nlohmann::json::error_handler_t::replace)) + " points=" + std::to_string(points) +
-                    (format == OutputFormat::csv ? " csv" : " json") + " columns=";
+                    (format == OutputFormat::csv ? " csv" : " json") + (check_convergence ? " checked" : "") + " columns=";
   for (const auto& column : columns) key += std::string(column.name) + ",";
   const char* content_type = format == OutputFormat::csv ? "text/csv; charset=utf-8" : "application/json";
   if (auto cached = context.simulation_cache.find(key)) {
@@ -42,6 +47,7 @@ Response handle_simulation(const Request& request, Context& context, const Reque
   options.record_series = points > 0;
   options.max_series_points = points;  // thinned while it runs: memory follows `points`
   options.control = &control;
+  options.check_convergence = check_convergence;
   SimulationResult result = simulate(scenario, options);
 
   std::string text;

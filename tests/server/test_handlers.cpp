@@ -193,6 +193,31 @@ TEST_F(Handlers, SimulationSeriesCarryOnlyTheColumnsAskedForAndAnUnknownOneIsNam
   EXPECT_NE(problem["errors"][0]["limit"].get<std::string>().find("torque2_N_m"), std::string::npos);
 }
 
+TEST_F(Handlers, ACheckedSimulationSaysWhichNumbersTheIntegrationBacks) {
+  const Response r = call(verb::post, "/api/v1/simulations?points=0&check_convergence=true", preset_text("paper-table4"));
+  ASSERT_EQ(r.result(), status::ok) << r.body();
+  const json body = body_json(r);
+  const auto errors = schemas().validate(body, "result.schema.json");
+  EXPECT_TRUE(errors.empty()) << errors.front();
+  // MBC with an exact model tracks exactly: its max |ex| is integration noise.
+  const json& mbc = body["laws"][0]["convergence"];
+  EXPECT_EQ(mbc["metrics"][0]["name"], "max_abs_ex_m");
+  EXPECT_EQ(mbc["metrics"][0]["verdict"], "below_resolution");
+  EXPECT_GE(mbc["metrics"][0]["bound"].get<double>(), body["laws"][0]["metrics"]["max_abs_ex_m"].get<double>());
+  // The rigid law's millimetres are real.
+  EXPECT_EQ(body["laws"][1]["convergence"]["metrics"][0]["verdict"], "converged");
+  // Unchecked runs carry no verdict, and a checked one is not answered from the unchecked one's cache.
+  const json unchecked = body_json(call(verb::post, "/api/v1/simulations?points=0", preset_text("paper-table4")));
+  EXPECT_FALSE(unchecked["laws"][0].contains("convergence"));
+  const json again = body_json(call(verb::post, "/api/v1/simulations?points=0&check_convergence=true", preset_text("paper-table4")));
+  EXPECT_TRUE(again["laws"][0].contains("convergence"));
+  const json problem = expect_problem(call(verb::post, "/api/v1/simulations?check_convergence=yes", small_scenario()),
+                                      status::bad_request);
+  EXPECT_EQ(problem["errors"][0]["field"], "check_convergence");
+  EXPECT_EQ(problem["errors"][0]["value"], "yes");
+  EXPECT_EQ(problem["errors"][0]["limit"], "must be true or false");
+}
+
 TEST_F(Handlers, ARepeatedSimulationIsAnsweredFromTheCacheWithTheSameBody) {
   const std::string target = "/api/v1/simulations?points=30&columns=ex_m";
   const Response first = call(verb::post, target, small_scenario());

@@ -29,6 +29,9 @@ std::size_t query_size(const RequestTarget& target, const std::string& key, std:
 /// A number query parameter in [min, max]; nullopt when absent. 400 otherwise.
 std::optional<double> query_number(const RequestTarget& target, const std::string& key, double min, double max);
 
+/// A yes/no query parameter: "true" or "false"; `fallback` when absent. 400 otherwise.
+bool query_flag(const RequestTarget& target, const std::string& key, bool fallback);
+
 /// ?columns=a,b,...: the series columns to return (names of
 /// api::series_columns(), in that table's order, t_s always first); every
 /// column when absent. 400 naming an unknown column and the allowed names.
