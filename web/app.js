@@ -18,6 +18,9 @@ import { LawStrip } from "./js/law_strip.js";
 import { LiveClient, live_url } from "./js/live_client.js";
 import { MetricsTable } from "./js/metrics_table.js";
 import { modelling_line } from "./js/modelling_line.js";
+import { ConvergenceCheck } from "./js/convergence_check.js";
+import { el } from "./js/dom.js";
+import { convergence_summary } from "./js/converged_number.js";
 import { ModalView } from "./js/modal_view.js";
 import { PresetPicker } from "./js/presets.js";
 import { PreviewRunner, simulate_laws_in_parallel } from "./js/preview.js";
@@ -42,6 +45,8 @@ const kDragPreviewPoints = 400;
 // The linear analysis waits this long after a slider's last drag step (ms): a drag sends a preview
 // every 40 ms or so, and an analysis sent in a gap between two shares the cores with the next.
 const kAnalysisAfterDragMs = 250;
+// The convergence check waits this long after the last change (ms): it costs the server two to five runs per law.
+const kConvergenceCheckAfterMs = 500;
 // The first scenario's controls wait for its first drawn preview, at most this long (ms).
 const kControlsAtTheLatestMs = 1000;
 
@@ -101,6 +106,14 @@ const preview = new PreviewRunner((scenario, points, columns) => simulate_laws_i
     if (!busy) page.analysis?.pump();
   },
 });
+// Once the settings rest, the shown run is checked at ten times tighter integration (docs/model.md,
+// "Converged numbers"); metrics only, in law groups like the preview, behind the preview and the analysis.
+const convergence = new ConvergenceCheck(
+  (scenario, signal) => simulate_laws_in_parallel(scenario, 0, null,
+    (part, points, columns) => post_simulation(part, points, columns, { check_convergence: true, signal })),
+  { on_checked: (laws, scenario) => on_convergence_checked(laws, scenario), on_error: () => {} },
+  { rest_ms: kConvergenceCheckAfterMs,
+    idle: () => !preview.busy() && performance.now() - page.last_drag_at >= kConvergenceCheckAfterMs });
 const client = new LiveClient(live_url(window.location), {
   on_open: () => on_open(),
   on_close: ({ attempt, delay_ms }) => on_close(attempt, delay_ms),
@@ -402,7 +415,18 @@ function on_preview_result(result, info) {
     "Press Play to watch it in real time.";
   if (info.requested_at.length) $("run-info").dataset.latencyMs = (drawn_at - info.requested_at[info.requested_at.length - 1]).toFixed(1);
   $("pin").disabled = false;
+  convergence.request(info.scenario);
   start_linear_analysis();
+}
+
+/** The check of the run shown came back: the strip and the table mark what the integration does not back. */
+function on_convergence_checked(laws, scenario) {
+  if (page.mode !== "preview" || page.preview_request?.scenario !== scenario || !page.result_laws) return;
+  if (laws.length !== page.result_laws.length || laws.some((law, i) => law.label !== page.result_laws[i].label)) return;
+  laws.forEach((law, i) => { page.result_laws[i].convergence = law.convergence; });
+  refresh_tables();
+  const summary = convergence_summary(page.result_laws);
+  if (summary) $("run-info").append(el("span", { id: "convergence-info", class: "convergence-info", text: ` ${summary}` }));
 }
 
 /**
@@ -509,6 +533,7 @@ function start_playback() {
     return;
   }
   preview.cancel();
+  convergence.cancel();
   page.mode = "playback";
   page.paused = false;
   delete document.body.dataset.playback;

@@ -4,9 +4,10 @@
 // metrics, and the values of every chart's quantity under the cursor.
 // The reference run's laws follow, dashed.
 import { el } from "./dom.js";
-import { format_number, format_um } from "./format.js";
+import { format_number } from "./format.js";
 import { law_status } from "./law_status.js";
 import { value_at } from "./charts.js";
+import { checked_metric } from "./converged_number.js";
 
 const kCursorColumns = [["e1_rad", "e1 (rad)"], ["e2_rad", "e2 (rad)"], ["ex_m", "ex (µm)", 1e6], ["ey_m", "ey (µm)", 1e6]];
 
@@ -107,7 +108,8 @@ export class LawStrip {
     const law = entry.result_law ??
       { status: held?.status ?? "running", end_time_s: held?.status === "diverged" ? last_t : undefined };
     // Frames come 50 times a second: touch the DOM only when something shown changed.
-    const signature = JSON.stringify([law.status, law.end_time_s, law.metrics, law.divergence, entry.duration_s]);
+    const signature = JSON.stringify([law.status, law.end_time_s, law.metrics, law.divergence, entry.duration_s,
+      law.convergence?.metrics]);
     if (signature === r.signature) return;
     r.signature = signature;
     const status = law_status(law, entry.duration_s);
@@ -125,8 +127,16 @@ export class LawStrip {
     cells.status.title = status.technical ? `solver: ${status.technical}` : status.detail;
     const m = law.metrics;
     const diverged = law.status === "diverged";
-    cells.ex.textContent = m && !diverged ? format_number(m.max_abs_ex_m * 1e3, 3) : diverged ? "–" : "…";
-    cells.ey.textContent = m && !diverged ? format_number(m.max_abs_ey_m * 1e3, 3) : diverged ? "–" : "…";
-    cells.final.textContent = m && !diverged ? format_um(m.final_tip_error_m, 3) : diverged ? "–" : "…";
+    // Once the server has checked the run, noise reads "< bound" and an unconverged number ends in "*".
+    const fill = (cell, name, scale, unit) => {
+      const shown = m && !diverged ? checked_metric(law, name, m[name], { scale, unit })
+        : { text: diverged ? "–" : "…", title: "", verdict: "unchecked" };
+      cell.textContent = shown.text;
+      cell.title = shown.title;
+      cell.className = `num verdict-${shown.verdict}`;
+    };
+    fill(cells.ex, "max_abs_ex_m", 1e3, "mm");
+    fill(cells.ey, "max_abs_ey_m", 1e3, "mm");
+    fill(cells.final, "final_tip_error_m", 1e6, "µm");
   }
 }

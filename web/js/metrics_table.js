@@ -6,15 +6,19 @@
 import { el } from "./dom.js";
 import { format_number, format_pair } from "./format.js";
 import { law_status } from "./law_status.js";
+import { checked_metric } from "./converged_number.js";
 
-/** The columns: header, unit, value of a result law (in display units), digits. */
+/** The columns: header, unit, the result's metric, its display scale, value of a result law (in display units). */
+const column = (name, unit, metric, scale, extra = {}) =>
+  ({ name, unit, metric, scale, value: (l) => l.metrics?.[metric] * scale, ...extra });
 export const kMetricColumns = Object.freeze([
-  { name: "max |ex|", unit: "mm", value: (l) => l.metrics?.max_abs_ex_m * 1e3 },
-  { name: "max |ey|", unit: "mm", value: (l) => l.metrics?.max_abs_ey_m * 1e3 },
-  { name: "mean |p − pd|", unit: "µm", value: (l) => l.metrics?.mean_tip_error_m * 1e6 },
-  { name: "std |p − pd|", unit: "µm", value: (l) => l.metrics?.std_tip_error_m * 1e6 },
-  { name: "time to 1 µm", unit: "s", value: (l) => l.metrics?.time_to_goal_precision_s, never: true },
-  { name: "final |p − pd|", unit: "µm", value: (l) => l.metrics?.final_tip_error_m * 1e6 },
+  column("max |ex|", "mm", "max_abs_ex_m", 1e3),
+  column("max |ey|", "mm", "max_abs_ey_m", 1e3),
+  column("mean |p − pd|", "µm", "mean_tip_error_m", 1e6),
+  column("std |p − pd|", "µm", "std_tip_error_m", 1e6),
+  column("time to 1 µm", "s", "time_to_goal_precision_s", 1, { never: true,
+    value: (l) => l.metrics?.time_to_goal_precision_s }),
+  column("final |p − pd|", "µm", "final_tip_error_m", 1e6),
 ]);
 
 /** Joint 1 / joint 2 gains; one number when both joints have the same (the paper's tables). */
@@ -25,10 +29,22 @@ export function gains_text(pair) {
 
 /** The text of one metric cell of a result law. */
 export function metric_text(law, column) {
-  if (law.status === "diverged") return "–";
+  return metric_cell(law, column).text;
+}
+
+/**
+ * The text and tooltip of one metric cell: once the server has checked the
+ * run (law.convergence), "< bound" for integration noise and "*" for a
+ * number that did not converge (converged_number.js).
+ */
+export function metric_cell(law, column) {
+  const dash = { text: "–", title: "", verdict: "unchecked" };
+  if (law.status === "diverged") return dash;
   const v = column.value(law);
-  if (column.never && (v === null || v === undefined)) return "never";
-  return typeof v === "number" && Number.isFinite(v) ? format_number(v, 4) : "–";
+  const never = column.never && (v === null || v === undefined);
+  if (!never && (typeof v !== "number" || !Number.isFinite(v))) return dash;
+  return checked_metric(law, column.metric, never ? null : law.metrics[column.metric],
+    { scale: column.scale, digits: 4, unit: column.unit, never: column.never });
 }
 
 /** The difference live − reference of one metric, signed, or "" when either is not a number. */
@@ -87,7 +103,10 @@ export class MetricsTable {
     const swatch = el("span", { class: `swatch${is_reference ? " dashed" : ""}`, style: `--swatch:${color}` });
     const cells = [el("th", { scope: "row" }, [swatch, document.createTextNode(label)]),
       el("td", { class: `status state-${status.state}`, text: status.text, title: status.detail })];
-    for (const c of kMetricColumns) cells.push(el("td", { class: "num", text: law ? metric_text(law, c) : "…" }));
+    for (const c of kMetricColumns) {
+      const cell = law ? metric_cell(law, c) : { text: "…", title: "", verdict: "unchecked" };
+      cells.push(el("td", { class: `num verdict-${cell.verdict}`, text: cell.text, title: cell.title }));
+    }
     const tr5 = law?.settings?.tr5_s ?? law?.tr5_s;
     cells.push(el("td", { class: "num", text: typeof tr5 === "number" ? format_number(tr5, 4) : "–" }));
     cells.push(el("td", { class: "num", text: gains_text(law?.gains?.kp) }));

@@ -119,13 +119,16 @@ export async function post_comparison(scenarios, format = "json", points = null)
 /**
  * One scenario's result with series of `points` samples per law
  * (result.schema.json); `columns` (names) limits the series to those, for a
- * smaller response; null: every column.
+ * smaller response; null: every column. `check_convergence` runs each law
+ * again at ten times tighter integration and adds its verdicts; `signal`
+ * aborts the request.
  */
-export async function post_simulation(scenario, points = 2000, columns = null) {
+export async function post_simulation(scenario, points = 2000, columns = null, { check_convergence = false, signal } = {}) {
   const query = new URLSearchParams({ points: String(points) });
   if (columns) query.set("columns", columns.join(","));
+  if (check_convergence) query.set("check_convergence", "true");
   const response = await request(`/simulations?${query}`, {
-    method: "POST", headers: kJsonHeaders, body: JSON.stringify(scenario),
+    method: "POST", headers: kJsonHeaders, body: JSON.stringify(scenario), signal,
   });
   return response.json();
 }

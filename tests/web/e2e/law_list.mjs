@@ -8,7 +8,7 @@
 // with the registry unreachable the page still runs and says so.
 import { readFileSync } from "node:fs";
 import { check, run_case } from "./harness.mjs";
-import { commit_value, load_preset, open_dashboard, wait_preview } from "./steps.mjs";
+import { commit_value, is_preview, load_preset, open_dashboard, wait_preview } from "./steps.mjs";
 
 /** The laws' labels of the law boxes, in order. */
 async function box_labels(page) {
@@ -30,9 +30,9 @@ function last_sent(requests, label) {
 run_case("law_list", async ({ server, page, shot }) => {
   const requests = [];   // the scenarios of POST /api/v1/simulations, in order
   const responses = [];  // {laws: [labels], counts: {label: samples}} of each reply
-  page.on("request", (r) => { if (r.url().includes("/api/v1/simulations")) requests.push(JSON.parse(r.postData())); });
+  page.on("request", (r) => { if (is_preview(r.url())) requests.push(JSON.parse(r.postData())); });
   page.on("response", async (r) => {
-    if (!r.url().includes("/api/v1/simulations") || r.status() !== 200) return;
+    if (!is_preview(r.url()) || r.status() !== 200) return;
     try {
       const body = await r.json();
       responses.push(Object.fromEntries(body.laws.map((l) => [l.label, l.series?.t_s?.length ?? 0])));

@@ -7,7 +7,7 @@
 // keeps the notch and a reload brings it back; turning it off takes it out
 // of the request.
 import { check, run_case } from "./harness.mjs";
-import { commit_value, load_preset, open_dashboard, wait_preview } from "./steps.mjs";
+import { commit_value, is_preview, load_preset, open_dashboard, wait_preview } from "./steps.mjs";
 
 /** Waits (at most 15 s) until the last preview request satisfies `test`; returns that request. */
 async function request_where(page, requests, test) {
@@ -32,7 +32,7 @@ async function feedforward_error(page) {
 
 run_case("law_notch", async ({ server, page, shot }) => {
   const requests = [];
-  page.on("request", (r) => { if (r.url().includes("/api/v1/simulations")) requests.push(JSON.parse(r.postData())); });
+  page.on("request", (r) => { if (is_preview(r.url())) requests.push(JSON.parse(r.postData())); });
   await page.setViewportSize({ width: 1440, height: 900 });
   await open_dashboard(page, server.url);
   await load_preset(page, "paper-table4");  // continuous timing, the paper's move from q2 = -90 deg

@@ -9,7 +9,7 @@
 // settings into the page and re-runs the preview. Screenshots at 1440x900
 // and 1024x768.
 import { check, run_case } from "./harness.mjs";
-import { check_no_sideways_scroll, open_dashboard, wait_preview } from "./steps.mjs";
+import { check_no_sideways_scroll, is_preview, open_dashboard, wait_preview } from "./steps.mjs";
 
 /** Waits until the analysis shown is newer than `generation` (the verdict list's counter). */
 async function wait_analysis(page, generation = 0, timeout = 15000) {
@@ -43,7 +43,7 @@ run_case("linear_analysis", async ({ server, page, shot }) => {
       in_flight += 1;
       most_in_flight = Math.max(most_in_flight, in_flight);
       events.push(["analysis", JSON.parse(r.postData())]);
-    } else if (r.url().includes("/api/v1/simulations")) {
+    } else if (is_preview(r.url())) {
       events.push(["simulation", JSON.parse(r.postData())]);
     }
   });

@@ -5,7 +5,7 @@
 // boundary; a click loads the cell's ratio into the law's box and the next
 // preview carries it; a law without parameters (MBC) offers none.
 import { check, run_case } from "./harness.mjs";
-import { load_preset, open_dashboard, wait_preview } from "./steps.mjs";
+import { is_preview, load_preset, open_dashboard, wait_preview } from "./steps.mjs";
 
 const kOwn = "parameters.deflection_damping_ratio";
 
@@ -19,7 +19,7 @@ const options_of = (page, selector) => page.$$eval(`${selector} option`, (o) => 
 run_case("map_law_parameter", async ({ server, page, shot }) => {
   const previews = [];
   page.on("request", (r) => {
-    if (r.method() === "POST" && r.url().includes("/api/v1/simulations")) previews.push(JSON.parse(r.postData()));
+    if (r.method() === "POST" && is_preview(r.url())) previews.push(JSON.parse(r.postData()));
   });
   await page.setViewportSize({ width: 1440, height: 900 });
   await open_dashboard(page, server.url);

@@ -5,7 +5,7 @@
 // follows the septic move more closely than feedforward + PD, as the table
 // shows; a preset saved with the septic move keeps it through a reload.
 import { check, run_case } from "./harness.mjs";
-import { load_preset, open_dashboard, table_text, wait_preview } from "./steps.mjs";
+import { is_preview, load_preset, open_dashboard, table_text, wait_preview } from "./steps.mjs";
 
 /** Resolves once `condition()` holds, polling every 50 ms for at most `ms`. */
 async function until(condition, ms, what) {
@@ -19,9 +19,9 @@ async function until(condition, ms, what) {
 run_case("move_profile", async ({ server, page, shot }) => {
   const requests = [];  // scenarios of POST /api/v1/simulations
   const replies = [];   // their bodies
-  page.on("request", (r) => { if (r.url().includes("/api/v1/simulations")) requests.push(JSON.parse(r.postData())); });
+  page.on("request", (r) => { if (is_preview(r.url())) requests.push(JSON.parse(r.postData())); });
   page.on("response", async (r) => {
-    if (!r.url().includes("/api/v1/simulations") || r.status() !== 200) return;
+    if (!is_preview(r.url()) || r.status() !== 200) return;
     try { replies.push(await r.json()); } catch { /* a dropped reply */ }
   });
   await page.setViewportSize({ width: 1440, height: 900 });

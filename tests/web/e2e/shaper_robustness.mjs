@@ -6,7 +6,7 @@
 // (1 / sqrt(1.1) - 1); a t_r5% change sends no shaper request (nothing the
 // shapers depend on changed); None takes the chart off.
 import { check, run_case } from "./harness.mjs";
-import { commit_value, load_preset, open_dashboard, strip_statuses, wait_preview } from "./steps.mjs";
+import { commit_value, is_preview, load_preset, open_dashboard, strip_statuses, wait_preview } from "./steps.mjs";
 
 /** Waits until the page shows a report answering `predicate` (of the page's state), at most 15 s. */
 async function wait_shown(page, predicate, arg = null) {
@@ -51,7 +51,7 @@ run_case("shaper_robustness", async ({ page, server, shot }) => {
   let simulation_requests = 0;
   page.on("request", (r) => {
     if (r.url().includes("/api/v1/shapers")) shaper_requests += 1;
-    if (r.url().includes("/api/v1/simulations")) simulation_requests += 1;
+    if (is_preview(r.url())) simulation_requests += 1;
   });
   page.on("response", async (r) => {
     if (!r.url().includes("/api/v1/shapers") || r.status() !== 200) return;

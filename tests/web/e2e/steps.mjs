@@ -3,6 +3,14 @@ import { check } from "./harness.mjs";
 
 export const kLawColors = ["#0072b2", "#d55e00", "#009e73", "#cc79a7"];  // web/js/law_colors.js, laws 0..3
 
+/**
+ * A request of the whole-run preview: POST /api/v1/simulations, not the
+ * convergence check the page sends once the settings rest (?check_convergence=true).
+ */
+export function is_preview(url) {
+  return url.includes("/api/v1/simulations") && !url.includes("check_convergence");
+}
+
 /** Opens the page (fresh settings unless `keep`) and waits for the first whole-run preview to be drawn. */
 export async function open_dashboard(page, url, { keep = false } = {}) {
   if (!keep) {

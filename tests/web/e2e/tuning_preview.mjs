@@ -4,11 +4,13 @@
 // reference named by what differs, with its metrics and the differences;
 // undo and redo from the keyboard; a reload keeps the settings.
 import { check, run_case } from "./harness.mjs";
-import { commit_value, load_preset, open_dashboard, strip_statuses, table_text, wait_preview } from "./steps.mjs";
+import { commit_value, is_preview, load_preset, open_dashboard, strip_statuses, table_text, wait_preview } from "./steps.mjs";
 
 run_case("tuning_preview", async ({ server, page, shot }) => {
   const simulations = [];
-  page.on("request", (r) => { if (r.url().includes("/api/v1/simulations")) simulations.push(JSON.parse(r.postData())); });
+  page.on("request", (r) => {
+    if (is_preview(r.url())) simulations.push(JSON.parse(r.postData()));
+  });
   await page.setViewportSize({ width: 1440, height: 900 });
   await open_dashboard(page, server.url);
   await load_preset(page, "paper-table4");
