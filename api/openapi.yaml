@@ -201,6 +201,17 @@ paths:
           description: "`json` (rows), `csv`, `markdown` (as `Accept: text/csv` or `text/markdown`), or `bundle`."
           schema: {type: string, enum: [json, csv, markdown, bundle], default: json}
         - $ref: "#/components/parameters/Points"
+        - name: check_convergence
+          in: query
+          required: false
+          description: |
+            `true`: every law runs again at ten times tighter integration (as
+            for `/simulations`); the Markdown reads `< bound` for integration
+            noise and marks an unconverged number with `*`, with notes under
+            each table, and the bundle's results carry each law's
+            `convergence`. The rows (json, csv) are unchanged. Counted as two
+            runs per law against the work bound.
+          schema: {type: boolean, default: false}
       requestBody:
         required: true
         content:

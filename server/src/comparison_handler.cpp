@@ -1,4 +1,4 @@
-// POST /api/v1/comparisons[?format=json|csv|markdown|bundle][&points=N]
+// POST /api/v1/comparisons[?format=json|csv|markdown|bundle][&points=N][&check_convergence=true]
 // Body: {"scenarios": ["preset-name" | {scenario}, ...]}. Every law of every
 // scenario becomes one row of the Table 4 columns.
 #include "flextune/api/comparison_json.hpp"
@@ -47,13 +47,19 @@ Response handle_comparison(const Request& request, Context& context, const Reque
   const OutputFormat format = output_format(request, target, "json, csv, markdown, bundle");
   const std::size_t points = query_size(target, "points", kDefaultSeriesPoints, 0, kMaxSeriesPoints);
   const bool with_series = format == OutputFormat::bundle && points > 0;
+  // Each law runs a second time at ten times tighter integration: the Markdown
+  // marks what did not converge, the bundle's results carry the verdicts.
+  const bool check_convergence = query_flag(target, "check_convergence", false);
 
   std::vector<Scenario> compared_scenarios = scenarios_of(parse_json_body(request), context);
   double samples = 0;
   std::string how;
   for (const auto& scenario : compared_scenarios) {
-    samples += static_cast<double>(scenario.laws.size()) * samples_per_run(scenario);
-    how += (how.empty() ? "" : " + ") + runs_times_samples(std::to_string(scenario.laws.size()) + " laws", scenario);
+    samples += (check_convergence ? 2 : 1) * static_cast<double>(scenario.laws.size()) * samples_per_run(scenario);
+    how += (how.empty() ? "" : " + ") +
+           runs_times_samples(std::to_string(scenario.laws.size()) + " laws" +
+                                  (check_convergence ? " x 2 runs (check_convergence)" : ""),
+                              scenario);
   }
   check_request_work(samples, "scenarios", how);
 
@@ -63,6 +69,7 @@ Response handle_comparison(const Request& request, Context& context, const Reque
     options.record_series = with_series;
     options.max_series_points = points;
     options.control = &control;
+    options.check_convergence = check_convergence;
     SimulationResult result = simulate(scenario, options);
     compared.push_back({std::move(scenario), std::move(result)});
   }

@@ -514,6 +514,20 @@ TEST_F(Handlers, ComparisonAsMarkdownCsvAndBundle) {
   EXPECT_EQ(b["table"].size(), 3u);
 }
 
+TEST_F(Handlers, ACheckedComparisonMarksItsMarkdownAndCarriesTheVerdicts) {
+  const std::string request = R"({"scenarios": ["paper-table4"]})";
+  const Response markdown = call(verb::post, "/api/v1/comparisons?format=markdown&check_convergence=true", request);
+  ASSERT_EQ(markdown.result(), status::ok) << markdown.body();
+  // MBC with an exact model: its max |ex| is integration noise, shown as a bound.
+  EXPECT_NE(markdown.body().find("| MBC | ok | < "), std::string::npos) << markdown.body();
+  EXPECT_NE(markdown.body().find("Every number was checked"), std::string::npos);
+  const json b = body_json(call(verb::post, "/api/v1/comparisons?format=bundle&points=0&check_convergence=true", request));
+  EXPECT_TRUE(b["results"][0]["laws"][0].contains("convergence"));
+  EXPECT_TRUE(schemas().validate(b["results"][0], "result.schema.json").empty());
+  const Response plain = call(verb::post, "/api/v1/comparisons?format=markdown", request);
+  EXPECT_EQ(plain.body().find("Every number was checked"), std::string::npos);
+}
+
 TEST_F(Handlers, ComparisonErrorsNameTheItem) {
   json problem = expect_problem(call(verb::post, "/api/v1/comparisons", R"({"scenarios": ["paper-table4", "nope"]})"),
                                 status::not_found);

@@ -22,9 +22,12 @@ export async function export_table_csv(scenario, name) {
   download(new Blob([text], { type: "text/csv" }), `${name}-table.csv`);
 }
 
-/** The server's bundle: the scenario as run, the full results with series, the table. */
+/**
+ * The server's bundle: the scenario as run, the full results with series and
+ * each law's convergence check, the table.
+ */
 export async function export_bundle_json(scenario, name) {
-  const bundle = await post_comparison([scenario], "bundle", 2000);
+  const bundle = await post_comparison([scenario], "bundle", 2000, { check_convergence: true });
   download(new Blob([JSON.stringify(bundle, null, 1)], { type: "application/json" }), `${name}-comparison.json`);
 }
 

@@ -105,11 +105,14 @@ export async function post_sensitivity(body) {
 
 /**
  * Runs scenarios (names or objects) as a comparison. `format`: json (rows),
- * csv, markdown or bundle; returns parsed JSON for json and bundle, text otherwise.
+ * csv, markdown or bundle; returns parsed JSON for json and bundle, text
+ * otherwise. `check_convergence`: every law also at ten times tighter
+ * integration (the bundle's results carry the verdicts, its Markdown the marks).
  */
-export async function post_comparison(scenarios, format = "json", points = null) {
+export async function post_comparison(scenarios, format = "json", points = null, { check_convergence = false } = {}) {
   const query = new URLSearchParams({ format });
   if (points !== null) query.set("points", String(points));
+  if (check_convergence) query.set("check_convergence", "true");
   const response = await request(`/comparisons?${query}`, {
     method: "POST", headers: kJsonHeaders, body: JSON.stringify({ scenarios }),
   });

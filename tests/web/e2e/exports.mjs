@@ -1,7 +1,8 @@
 // Exports a user can reuse (issue 11, point 8): the samples CSV has every
 // column the run has (torques, deflection, tip positions) and the scenario
 // in its header, in numbers that read back exactly; the PNG is twice the
-// charts' CSS pixel size.
+// charts' CSS pixel size; the comparison bundle carries every law's
+// convergence check, and its Markdown marks MBC's noise as a bound.
 import { readFileSync } from "node:fs";
 import { check, run_case } from "./harness.mjs";
 import { load_preset, open_dashboard } from "./steps.mjs";
@@ -42,6 +43,14 @@ run_case("exports", async ({ server, page }) => {
   const torque = header.indexOf("torque1_N_m");
   check(mbc.every((r) => Number.isFinite(Number(r[torque])) && r[torque] !== ""), "the CSV's torques are not all numbers");
   console.log(`CSV: ${lines.length - comments.length - 1} rows, columns ${header.join(",")}`);
+
+  const [bundle_download] = await Promise.all([page.waitForEvent("download"), page.click("#export-json")]);
+  const bundle = JSON.parse(readFileSync(await bundle_download.path(), "utf8"));
+  check(bundle.kind === "flextune-comparison-bundle", `bundle kind ${bundle.kind}`);
+  const checked = bundle.results[0].laws.map((law) => [law.label, law.convergence?.converged]);
+  check(checked.length === 3 && checked.every(([, c]) => typeof c === "boolean"), `bundle laws without a check: ${JSON.stringify(checked)}`);
+  check(/\| MBC \| ok \| < /.test(bundle.markdown), `the bundle's Markdown does not show MBC's noise as a bound:\n${bundle.markdown}`);
+  console.log(`bundle: convergence ${JSON.stringify(checked)}`);
 
   const chart_px = await page.$$eval("#charts .uplot canvas", (canvases) => canvases.map((c) => [c.clientWidth, c.clientHeight]));
   const [png_download] = await Promise.all([page.waitForEvent("download"), page.click("#export-png")]);
