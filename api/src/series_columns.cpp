@@ -1,35 +1,101 @@
 #include "flextune/api/series_columns.hpp"
 
-#include <array>
+#include <algorithm>
+#include <stdexcept>
 
 namespace flextune::api {
+namespace {
+
+/// One group of columns: a per-joint quantity named prefix + (j + 1) + unit,
+/// or a Cartesian pair named x_name + unit and y_name + unit.
+struct Group {
+  SeriesQuantity quantity;
+  const char* prefix;  ///< per joint: "qd" (qd1_rad); Cartesian: the names of x and y below
+  const char* unit;    ///< "_rad", "_N_m"; Cartesian: "_m"
+  bool cartesian;
+  const char* x_name;  ///< Cartesian only
+  const char* y_name;
+};
+
+constexpr Group kGroups[] = {
+    {SeriesQuantity::desired_angle, "qd", "_rad", false, nullptr, nullptr},
+    {SeriesQuantity::motor_angle, "q", "_rad", false, nullptr, nullptr},
+    {SeriesQuantity::link_angle, "qe", "_rad", false, nullptr, nullptr},
+    {SeriesQuantity::estimated_link_angle, "qe_est", "_rad", false, nullptr, nullptr},
+    {SeriesQuantity::deflection, "deflection", "_rad", false, nullptr, nullptr},
+    {SeriesQuantity::desired_tip, "", "_m", true, "xd", "yd"},
+    {SeriesQuantity::tip, "", "_m", true, "x", "y"},
+    {SeriesQuantity::tip_error, "", "_m", true, "ex", "ey"},
+    {SeriesQuantity::joint_error, "e", "_rad", false, nullptr, nullptr},
+    {SeriesQuantity::torque, "torque", "_N_m", false, nullptr, nullptr},
+};
+
+constexpr SeriesQuantity kFrameQuantities[] = {SeriesQuantity::time,        SeriesQuantity::joint_error,
+                                               SeriesQuantity::tip_error,   SeriesQuantity::tip,
+                                               SeriesQuantity::desired_tip, SeriesQuantity::deflection,
+                                               SeriesQuantity::torque};
+
+}  // namespace
+
+double SeriesColumn::value(const Sample& s) const {
+  switch (quantity) {
+    case SeriesQuantity::time:
+      return s.t_s;
+    case SeriesQuantity::desired_angle:
+      return s.qd(index);
+    case SeriesQuantity::motor_angle:
+      return s.q(index);
+    case SeriesQuantity::link_angle:
+      return s.qe(index);
+    case SeriesQuantity::estimated_link_angle:
+      return s.qe_estimate(index);
+    case SeriesQuantity::deflection:
+      return s.q(index) - s.qe(index);
+    case SeriesQuantity::desired_tip:
+      return s.tip_desired(index);
+    case SeriesQuantity::tip:
+      return s.tip(index);
+    case SeriesQuantity::tip_error:
+      return s.tip(index) - s.tip_desired(index);
+    case SeriesQuantity::joint_error:
+      return s.qd(index) - s.qe(index);
+    case SeriesQuantity::torque:
+      return s.torque(index);
+  }
+  return 0;
+}
+
+std::vector<SeriesColumn> make_series_columns(int joint_count) {
+  if (joint_count < 1 || joint_count > kJoints) {
+    throw std::invalid_argument("series columns for " + std::to_string(joint_count) + " joints: a Sample holds 1 to " +
+                                std::to_string(kJoints));
+  }
+  std::vector<SeriesColumn> columns{{"t_s", SeriesQuantity::time, 0}};
+  for (const Group& g : kGroups) {
+    if (g.cartesian) {
+      columns.push_back({std::string(g.x_name) + g.unit, g.quantity, 0});
+      columns.push_back({std::string(g.y_name) + g.unit, g.quantity, 1});
+      continue;
+    }
+    for (int j = 0; j < joint_count; ++j) columns.push_back({g.prefix + std::to_string(j + 1) + g.unit, g.quantity, j});
+  }
+  return columns;
+}
 
 std::span<const SeriesColumn> series_columns() {
-  // Captureless lambdas convert to the plain function pointers of the table.
-  static constexpr std::array<SeriesColumn, 21> kColumns{{
-      {"t_s", [](const Sample& s) { return s.t_s; }},
-      {"qd1_rad", [](const Sample& s) { return s.qd(0); }},
-      {"qd2_rad", [](const Sample& s) { return s.qd(1); }},
-      {"q1_rad", [](const Sample& s) { return s.q(0); }},
-      {"q2_rad", [](const Sample& s) { return s.q(1); }},
-      {"qe1_rad", [](const Sample& s) { return s.qe(0); }},
-      {"qe2_rad", [](const Sample& s) { return s.qe(1); }},
-      {"qe_est1_rad", [](const Sample& s) { return s.qe_estimate(0); }},
-      {"qe_est2_rad", [](const Sample& s) { return s.qe_estimate(1); }},
-      {"deflection1_rad", [](const Sample& s) { return s.deflection()(0); }},
-      {"deflection2_rad", [](const Sample& s) { return s.deflection()(1); }},
-      {"xd_m", [](const Sample& s) { return s.tip_desired(0); }},
-      {"yd_m", [](const Sample& s) { return s.tip_desired(1); }},
-      {"x_m", [](const Sample& s) { return s.tip(0); }},
-      {"y_m", [](const Sample& s) { return s.tip(1); }},
-      {"ex_m", [](const Sample& s) { return s.tip_error()(0); }},
-      {"ey_m", [](const Sample& s) { return s.tip_error()(1); }},
-      {"e1_rad", [](const Sample& s) { return s.joint_error()(0); }},
-      {"e2_rad", [](const Sample& s) { return s.joint_error()(1); }},
-      {"torque1_N_m", [](const Sample& s) { return s.torque(0); }},
-      {"torque2_N_m", [](const Sample& s) { return s.torque(1); }},
-  }};
+  static const std::vector<SeriesColumn> kColumns = make_series_columns(kJoints);
   return kColumns;
+}
+
+std::vector<SeriesColumn> live_frame_columns(int joint_count) {
+  const std::vector<SeriesColumn> all = make_series_columns(joint_count);
+  std::vector<SeriesColumn> frame;
+  for (const SeriesQuantity q : kFrameQuantities) {
+    for (const SeriesColumn& c : all) {
+      if (c.quantity == q) frame.push_back(c);
+    }
+  }
+  return frame;
 }
 
 }  // namespace flextune::api

@@ -3,6 +3,7 @@
 #include "flextune/api/enum_names.hpp"
 #include "flextune/api/json_writer.hpp"
 #include "flextune/api/result_json.hpp"
+#include "flextune/api/series_columns.hpp"
 #include "flextune/kinematics.hpp"
 #include "flextune/robot.hpp"
 
@@ -20,34 +21,17 @@ void add_reply_to(json& message, const std::string& in_reply_to) {
   if (!in_reply_to.empty()) message["in_reply_to"] = in_reply_to;
 }
 
-/// The sample columns a frame carries, named as in the REST API's series
-/// (api/src/series_columns.cpp).
+/// The sample columns a frame carries: api::live_frame_columns, named and
+/// computed as in the REST API's series.
 json sample_columns(const std::vector<Sample>& samples) {
-  json t = json::array(), e1 = json::array(), e2 = json::array(), ex = json::array(), ey = json::array(),
-       x = json::array(), y = json::array(), xd = json::array(), yd = json::array(), d1 = json::array(),
-       d2 = json::array(), tau1 = json::array(), tau2 = json::array();
-  for (const Sample& s : samples) {
-    const Vec2 joint_error = s.joint_error();
-    const Vec2 tip_error = s.tip_error();
-    const Vec2 deflection = s.deflection();
-    t.push_back(number_or_null(s.t_s));
-    e1.push_back(number_or_null(joint_error(0)));
-    e2.push_back(number_or_null(joint_error(1)));
-    ex.push_back(number_or_null(tip_error(0)));
-    ey.push_back(number_or_null(tip_error(1)));
-    x.push_back(number_or_null(s.tip(0)));
-    y.push_back(number_or_null(s.tip(1)));
-    xd.push_back(number_or_null(s.tip_desired(0)));
-    yd.push_back(number_or_null(s.tip_desired(1)));
-    d1.push_back(number_or_null(deflection(0)));
-    d2.push_back(number_or_null(deflection(1)));
-    tau1.push_back(number_or_null(s.torque(0)));
-    tau2.push_back(number_or_null(s.torque(1)));
+  static const std::vector<api::SeriesColumn> kFrameColumns = api::live_frame_columns(kJoints);
+  json columns = json::object();
+  for (const auto& column : kFrameColumns) {
+    json values = json::array();
+    for (const Sample& s : samples) values.push_back(number_or_null(column.value(s)));
+    columns[column.name] = std::move(values);
   }
-  return {{"t_s", t},       {"e1_rad", e1},          {"e2_rad", e2},          {"ex_m", ex},
-          {"ey_m", ey},     {"x_m", x},              {"y_m", y},              {"xd_m", xd},
-          {"yd_m", yd},     {"deflection1_rad", d1}, {"deflection2_rad", d2}, {"torque1_N_m", tau1},
-          {"torque2_N_m", tau2}};
+  return columns;
 }
 
 json pose_json(const Sample& s) {

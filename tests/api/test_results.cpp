@@ -144,6 +144,50 @@ TEST(ResultJson, SeriesAreColumnsOfEqualLength) {
   EXPECT_DOUBLE_EQ(j["series"]["e2_rad"][0].get<double>(), -1.0 + 1.05);
 }
 
+TEST(SeriesColumns, AreGeneratedFromTheJointCountWithTheNamesOfTheApi) {
+  std::vector<std::string> names;
+  for (const auto& column : series_columns()) names.push_back(column.name);
+  EXPECT_EQ(names, (std::vector<std::string>{"t_s", "qd1_rad", "qd2_rad", "q1_rad", "q2_rad", "qe1_rad", "qe2_rad",
+                                             "qe_est1_rad", "qe_est2_rad", "deflection1_rad", "deflection2_rad", "xd_m",
+                                             "yd_m", "x_m", "y_m", "ex_m", "ey_m", "e1_rad", "e2_rad", "torque1_N_m",
+                                             "torque2_N_m"}));
+  std::vector<std::string> one_joint;
+  for (const auto& column : make_series_columns(1)) one_joint.push_back(column.name);
+  EXPECT_EQ(one_joint, (std::vector<std::string>{"t_s", "qd1_rad", "q1_rad", "qe1_rad", "qe_est1_rad", "deflection1_rad",
+                                                 "xd_m", "yd_m", "x_m", "y_m", "ex_m", "ey_m", "e1_rad", "torque1_N_m"}));
+  EXPECT_THROW(make_series_columns(0), std::invalid_argument);
+  EXPECT_THROW(make_series_columns(kJoints + 1), std::invalid_argument);
+}
+
+TEST(SeriesColumns, EachValueIsTheSamplesQuantity) {
+  const Sample s = sample(0.5);
+  auto value = [&](const std::string& name) {
+    for (const auto& column : series_columns()) {
+      if (column.name == name) return column.value(s);
+    }
+    ADD_FAILURE() << "no column " << name;
+    return 0.0;
+  };
+  EXPECT_EQ(value("t_s"), 0.5);
+  EXPECT_EQ(value("qd2_rad"), s.qd(1));
+  EXPECT_EQ(value("q1_rad"), s.q(0));
+  EXPECT_EQ(value("qe2_rad"), s.qe(1));
+  EXPECT_EQ(value("qe_est1_rad"), s.qe_estimate(0));
+  EXPECT_EQ(value("deflection2_rad"), s.deflection()(1));
+  EXPECT_EQ(value("yd_m"), s.tip_desired(1));
+  EXPECT_EQ(value("x_m"), s.tip(0));
+  EXPECT_EQ(value("ey_m"), s.tip_error()(1));
+  EXPECT_EQ(value("e1_rad"), s.joint_error()(0));
+  EXPECT_EQ(value("torque2_N_m"), s.torque(1));
+}
+
+TEST(SeriesColumns, LiveFramesCarryTheErrorsTipsDeflectionsAndTorques) {
+  std::vector<std::string> names;
+  for (const auto& column : live_frame_columns(kJoints)) names.push_back(column.name);
+  EXPECT_EQ(names, (std::vector<std::string>{"t_s", "e1_rad", "e2_rad", "ex_m", "ey_m", "x_m", "y_m", "xd_m", "yd_m",
+                                             "deflection1_rad", "deflection2_rad", "torque1_N_m", "torque2_N_m"}));
+}
+
 TEST(ResultJson, SimulationResultHoldsTheMoveAndEveryLaw) {
   const json j = simulation_result_to_json(hand_made_result(), false);
   EXPECT_EQ(j["scenario"], "hand-made");

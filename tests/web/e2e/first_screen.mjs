@@ -125,7 +125,10 @@ async function check_divergence_while_playing(page, shot) {
     const mbc = window.flextune.law_samples(labels.indexOf("MBC"), ["ex_m"]);
     const cell = document.querySelectorAll('#law-strip tr[data-label="MBC"] td.cursor')[2];
     const ex = window.flextune.scales().find((c) => c.id === "ex");
-    const stable_max = Math.max(...mbc.ex_m.map(Math.abs));
+    // The laws not diverged hold the axis: MBC and, on paper-claim, the slow rigid law (tenths of a mm).
+    const ends = window.flextune.ends();
+    const stable_max = Math.max(...labels.flatMap((label, i) => ends[i]?.status === "diverged" ? []
+      : window.flextune.law_samples(i, ["ex_m"]).ex_m.filter(Number.isFinite).map(Math.abs)));
     return { end: window.flextune.ends()[rigid], mbc_last_ex_um: mbc.ex_m.at(-1) * 1e6, mbc_t: mbc.t.at(-1), stable_max,
       shown_ex_um: Number(cell.textContent.replace("−", "-")), head: document.querySelector("#cursor-head").textContent, y: ex.y };
   });
@@ -133,7 +136,8 @@ async function check_divergence_while_playing(page, shot) {
   check(seen.end?.status === "diverged" && seen.end.end_time_s < 1e-3, `Rigid is not marked diverged while playing: ${JSON.stringify(seen.end)}`);
   check(/last sample/.test(seen.head) && Math.abs(seen.shown_ex_um - seen.mbc_last_ex_um) <= 5e-3 * Math.abs(seen.mbc_last_ex_um) + 1e-9,
     `the strip shows ex = ${seen.shown_ex_um} um for MBC at the last sample, which is ${seen.mbc_last_ex_um} um at ${seen.mbc_t} s`);
-  check(seen.y[1] <= 1e3 * seen.stable_max, `the ex axis reaches ${seen.y[1]} m while MBC's |ex| is at most ${seen.stable_max} m`);
+  // A log axis ends at the decade above the largest value shown: at most 10 times it, far below the diverged law's metres.
+  check(seen.y[1] <= 10 * seen.stable_max, `the ex axis reaches ${seen.y[1]} m while the stable laws' |ex| is at most ${seen.stable_max} m`);
   await shot("diverged-while-playing.png", { clip: { x: 0, y: 0, width: 1440, height: 900 } });
   await page.click("#play");  // resume, then back to the preview
   await page.waitForFunction(() => document.body.dataset.playback === "finished", null, { timeout: 15000 });

@@ -1,23 +1,53 @@
-// The columns of a recorded time series, named with their units, in one
-// table shared by the CSV writer and the JSON result ("series").
+// The columns of a recorded time series, named with their units, generated
+// from the joint count (issue 14 point 5) and shared by the CSV writer, the
+// JSON result ("series") and the live session's frames.
 #pragma once
 
 #include <span>
-#include <string_view>
+#include <string>
+#include <vector>
 
 #include "flextune/metrics.hpp"
 
 namespace flextune::api {
 
-struct SeriesColumn {
-  std::string_view name;          ///< e.g. "qd1_rad"
-  double (*value)(const Sample&); ///< the sample's value in that unit
+/// What a column holds.
+enum class SeriesQuantity {
+  time,                  ///< t (s)
+  desired_angle,         ///< qd, per joint (rad)
+  motor_angle,           ///< q, per joint (rad)
+  link_angle,            ///< qe, per joint (rad)
+  estimated_link_angle,  ///< the link angle the law believes, per joint (rad)
+  deflection,            ///< q - qe, per joint (rad)
+  desired_tip,           ///< FK(qd), x then y (m)
+  tip,                   ///< FK(qe), x then y (m)
+  tip_error,             ///< p - pd, x then y (m)
+  joint_error,           ///< qd - qe, per joint (rad)
+  torque,                ///< applied motor torque, per joint (N m)
 };
 
-/// t_s, qd1_rad, qd2_rad, q1_rad, q2_rad, qe1_rad, qe2_rad, qe_est1_rad,
-/// qe_est2_rad, deflection1_rad, deflection2_rad, xd_m, yd_m, x_m, y_m, ex_m,
-/// ey_m, e1_rad, e2_rad, torque1_N_m, torque2_N_m. Deflection is q - qe, the
-/// tip error (ex, ey) is p - pd, the joint error (e1, e2) is qd - qe.
+struct SeriesColumn {
+  std::string name;   ///< e.g. "qd1_rad"
+  SeriesQuantity quantity = SeriesQuantity::time;
+  int index = 0;      ///< the joint (0 for joint 1) or the Cartesian axis (0: x, 1: y)
+  /// The sample's value in the column's unit.
+  [[nodiscard]] double value(const Sample& sample) const;
+};
+
+/// Every column for a robot of `joint_count` joints, in this order: t_s;
+/// qd<j>_rad, q<j>_rad, qe<j>_rad, qe_est<j>_rad, deflection<j>_rad for j =
+/// 1..n; xd_m, yd_m, x_m, y_m, ex_m, ey_m; e<j>_rad, torque<j>_N_m. Deflection
+/// is q - qe, the tip error (ex, ey) is p - pd, the joint error (e<j>) is qd -
+/// qe. A Sample holds kJoints joints: `joint_count` must be 1 to kJoints.
+std::vector<SeriesColumn> make_series_columns(int joint_count);
+
+/// make_series_columns(kJoints), built once.
 std::span<const SeriesColumn> series_columns();
+
+/// The columns of a live frame (api/live-protocol.md), for `joint_count`
+/// joints: t_s, e<j>_rad, ex_m, ey_m, x_m, y_m, xd_m, yd_m, deflection<j>_rad,
+/// torque<j>_N_m, taken from make_series_columns so that they are named and
+/// computed as in the REST series.
+std::vector<SeriesColumn> live_frame_columns(int joint_count);
 
 }  // namespace flextune::api
