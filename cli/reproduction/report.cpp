@@ -36,7 +36,6 @@ struct PaperTable5Row {
 constexpr PaperTable5Row kPaperTable5[] = {
     {"none", 0.0143, 0.913}, {"inertia", 0.0154, 0.923}, {"stiffness", 0.0286, 0.932}, {"damping", 0.0358, 0.942}};
 
-std::string seconds(const std::optional<double>& t) { return t ? num(*t) : "never"; }
 const char* mark(bool ok) { return ok ? "yes" : "**no**"; }
 
 std::string law_outcome(const LawResult& r) {
@@ -241,7 +240,8 @@ std::string write_report(const Scenario& paper, const Scenario& paper_table5, co
     md << "| " << row.defect << " | " << num(p.tr5_s) << " | " << (r.found ? num(r.tr5_s) : "> " + num(search.tr5_max_s))
        << " | " << (row.linear_tr5_s ? num(*row.linear_tr5_s) : "> " + num(search.tr5_max_s)) << " | "
        << num(r.at_minimum.gains.kp(0), 6) << " | " << num(r.at_minimum.gains.kd(0), 5) << " | "
-       << num(p.time_to_1um_s) << " | " << seconds(r.at_minimum.metrics.time_to_goal_precision_s) << " | "
+       << num(p.time_to_1um_s) << " | "
+       << checked_seconds(r.at_minimum, "time_to_goal_precision_s", r.at_minimum.metrics.time_to_goal_precision_s) << " | "
        << r.simulations << " |\n";
     if (r.found && row.linear_tr5_s) {
       const double gap = std::abs(r.tr5_s / *row.linear_tr5_s - 1);

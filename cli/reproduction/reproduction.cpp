@@ -110,6 +110,15 @@ void run_table5(const Scenario& configured, std::vector<Table5Row>& rows, const 
   parallel_for(rows.size(), threads, [&](size_t i) {
     const Scenario row = mbc_only(configured, rows[i].parameter, rows[i].error_percent);
     rows[i].search = find_minimum_settling_tr5(row, 0, one_thread);
+    // The run the table prints, again with its convergence check: the same
+    // metrics (a run is a pure function of its scenario) and their verdicts.
+    Scenario at = row;
+    at.laws[0].gains.reset();
+    at.laws[0].tr5_s = rows[i].search.found ? rows[i].search.tr5_s : one_thread.tr5_max_s;
+    SimulationOptions checked;
+    checked.record_series = false;
+    checked.check_convergence = true;
+    rows[i].search.at_minimum = simulate_law(at, 0, checked);
     StabilitySearchSettings fine = one_thread;
     fine.relative_tolerance = 1e-4;
     rows[i].linear_tr5_s = find_minimum_linearly_stable_tr5(row, 0, fine);
