@@ -91,8 +91,11 @@ export class LawStrip {
   fill_cursor_(r, t) {
     const law = r.entry.run?.law(r.entry.index);
     const at = t ?? (law && law.t.length ? law.t[law.t.length - 1] : null);
+    // A diverged law's last sample is the runaway state the integrator stopped at (errors of 1e135 rad):
+    // it has no value at the end of the run; under the cursor, before the divergence, it has.
+    const diverged_at_end = t === null && (r.entry.result_law?.status ?? law?.status) === "diverged";
     kCursorColumns.forEach(([name, , factor], c) => {
-      const v = value_at(law, name, at);
+      const v = diverged_at_end ? null : value_at(law, name, at);
       const text = v === null || v === undefined ? "–" : format_number(v * (factor ?? 1), 3);
       // Frames come 50 times a second: touch the DOM only when the text changed.
       if (r.cells.cursor[c].textContent !== text) r.cells.cursor[c].textContent = text;

@@ -8,7 +8,8 @@
 //   integration noise and read "< bound"; the rigid law's millimetres are digits;
 // - paper-table4-sampled: sampled MBC with dry friction does not converge,
 //   its final error ends in "*", and the line above the charts names it;
-// - no check goes out while a slider is dragged, and a change clears the marks.
+// - no check goes out while a slider is dragged, and a change clears the marks;
+// - a diverged law has no values "at the last sample" (its runaway state).
 import { check, run_case } from "./harness.mjs";
 import { load_preset, open_dashboard, wait_preview } from "./steps.mjs";
 import { checked_metric } from "../../../web/js/converged_number.js";
@@ -107,6 +108,10 @@ run_case("convergence_marks", async ({ server, page, shot }) => {
   check_strip_agrees(cells, latest("paper-table4-sampled"), "paper-table4-sampled");
   check(cells.MBC[2].text.endsWith("*") && cells.MBC[2].verdict === "verdict-not_converged",
     `sampled MBC's final error is marked: ${JSON.stringify(cells.MBC)}`);
+  // Feedforward + PD diverges here: its last sample is the runaway state, which the strip does not print.
+  const diverged_last = await page.$$eval('#law-strip tr[data-label="Feedforward"] td.cursor', (tds) => tds.map((td) => td.textContent));
+  check(diverged_last.length === 4 && diverged_last.every((text) => text === "–"),
+    `the diverged law's values at the last sample: ${JSON.stringify(diverged_last)}`);
   const sampled_info = await page.textContent("#convergence-info");
   check(/MBC not converged \(\*\)/.test(sampled_info), `the line names MBC: ${sampled_info}`);
   await shot("convergence-sampled-1440.png");
