@@ -1,5 +1,7 @@
 #include "flextune/api/scenario_json.hpp"
 
+#include <optional>
+
 #include "flextune/api/document.hpp"
 #include "flextune/api/enum_names.hpp"
 #include "flextune/api/keys.hpp"
@@ -162,31 +164,37 @@ json model_error_json(const ModelErrorPercent& e) {
 
 }  // namespace
 
-Scenario scenario_from_json(const nlohmann::json& document, const RobotResolver& resolve) {
+ValidatedScenario validated_scenario_from_json(const nlohmann::json& document, const RobotResolver& resolve) {
   check_document_limits(document);
   IssueList issues;
   Scenario s;
   const ObjectReader root(issues, &document, "", kScenarioKeys);
   if (!root.valid()) issues.throw_if_any();  // not an object: nothing more to say
   read_scenario(root, resolve, s);
+  std::optional<ValidatedScenario> validated;
   try {
-    validate_scenario(s);
+    validated.emplace(std::move(s));
   } catch (const ValidationError& e) {
     issues.add_unreported(e.issues());
   }
   // The move is checked only when everything else holds: resolve_move needs a
   // valid robot. It reports unreachable Cartesian points and durations
   // shorter than the limits allow, which validate_scenario does not see.
-  if (issues.empty()) {
+  if (issues.empty() && validated) {
     try {
-      const RobotModel robot(s.robot);
-      (void)resolve_move(s, robot);
+      const RobotModel robot((*validated)->robot);
+      (void)resolve_move(**validated, robot);
     } catch (const ValidationError& e) {
       issues.add_unreported(e.issues());
     }
   }
   issues.throw_if_any();
-  return s;
+  if (!validated) throw ValidationError("(document)", "", "the scenario failed validation");  // issues always say why first
+  return std::move(*validated);
+}
+
+Scenario scenario_from_json(const nlohmann::json& document, const RobotResolver& resolve) {
+  return *validated_scenario_from_json(document, resolve);
 }
 
 json law_settings_to_json(const LawSettings& law) {

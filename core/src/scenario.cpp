@@ -1,6 +1,7 @@
 #include "flextune/scenario.hpp"
 
 #include <algorithm>
+#include <atomic>
 #include <cmath>
 #include <string>
 
@@ -60,7 +61,25 @@ void check_errors(IssueCollector& issues, const std::string& p, const ModelError
 
 }  // namespace
 
+namespace {
+std::atomic<long> validations{0};
+}  // namespace
+
+long scenario_validations() { return validations.load(std::memory_order_relaxed); }
+
+ValidatedScenario::ValidatedScenario(Scenario scenario) : scenario_(std::move(scenario)) { validate_scenario(scenario_); }
+
+ValidatedScenario ValidatedScenario::with_wall_clock_budget(double budget_s) const {
+  IssueCollector issues;
+  issues.check_range("wall_clock_budget_s", budget_s, 0.0, ScenarioLimits::kMaxWallClockBudget_s);
+  issues.throw_if_any();
+  Scenario s = scenario_;
+  s.wall_clock_budget_s = budget_s;
+  return {std::move(s), Checked{}};
+}
+
 void validate_scenario(const Scenario& s) {
+  validations.fetch_add(1, std::memory_order_relaxed);
   using L = ScenarioLimits;
   IssueCollector issues;
   try {
@@ -155,7 +174,7 @@ void validate_scenario(const Scenario& s) {
                    format_number(s.duration_s));
   }
   issues.check_range("divergence_tip_error_m", s.divergence_tip_error_m, 0.0, 10.0, false, true);
-  issues.check_range("wall_clock_budget_s", s.wall_clock_budget_s, 0.0, 3600.0);
+  issues.check_range("wall_clock_budget_s", s.wall_clock_budget_s, 0.0, L::kMaxWallClockBudget_s);
   issues.check_range("integrator.relative_tolerance", s.integrator.relative_tolerance, 1e-14, 1e-2);
   issues.check_range("integrator.absolute_tolerance", s.integrator.absolute_tolerance, 1e-16, 1e-2);
   issues.check_range("integrator.max_step_s", s.integrator.max_step_s, 0.0, 1.0);

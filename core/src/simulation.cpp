@@ -657,8 +657,7 @@ class LawRun {
   LawResult result_;
 };
 
-void validate_law_index(const Scenario& scenario, size_t law_index) {
-  validate_scenario(scenario);
+void check_law_index(const Scenario& scenario, size_t law_index) {
   if (law_index >= scenario.laws.size()) {
     throw ValidationError("laws", std::to_string(law_index), "law index out of range (" +
                                                                  std::to_string(scenario.laws.size()) + " laws)");
@@ -690,21 +689,29 @@ LawResult run_law(const Scenario& scenario, size_t law_index, const SimulationOp
 
 }  // namespace
 
-LawResult simulate_law(const Scenario& scenario, size_t law_index, const SimulationOptions& options) {
-  validate_law_index(scenario, law_index);
-  return run_law(scenario, law_index, options);
+LawResult simulate_law(const ValidatedScenario& scenario, size_t law_index, const SimulationOptions& options) {
+  check_law_index(*scenario, law_index);
+  return run_law(*scenario, law_index, options);
 }
 
-Gains resolve_law_gains(const Scenario& scenario, size_t law_index) {
-  validate_law_index(scenario, law_index);
+LawResult simulate_law(const Scenario& scenario, size_t law_index, const SimulationOptions& options) {
+  return simulate_law(ValidatedScenario(scenario), law_index, options);
+}
+
+Gains resolve_law_gains(const ValidatedScenario& scenario, size_t law_index) {
+  check_law_index(*scenario, law_index);
   // Building a run resolves the move, the law's model and its gains exactly
   // as simulate_law does; nothing is integrated.
   const SimulationOptions no_output{false, {}};
-  return LawRun(scenario, law_index, no_output).gains();
+  return LawRun(*scenario, law_index, no_output).gains();
 }
 
-SimulationResult simulate(const Scenario& scenario, const SimulationOptions& options) {
-  validate_scenario(scenario);
+Gains resolve_law_gains(const Scenario& scenario, size_t law_index) {
+  return resolve_law_gains(ValidatedScenario(scenario), law_index);
+}
+
+SimulationResult simulate(const ValidatedScenario& validated, const SimulationOptions& options) {
+  const Scenario& scenario = *validated;
   const RobotModel robot(scenario.robot);
   const PointToPointMove move = resolve_move(scenario, robot);
   SimulationResult r;
@@ -715,6 +722,10 @@ SimulationResult simulate(const Scenario& scenario, const SimulationOptions& opt
   r.goal_tip_m = forward_kinematics(robot.lengths_m(), move.goal());
   for (size_t i = 0; i < scenario.laws.size(); ++i) r.laws.push_back(run_law(scenario, i, options));
   return r;
+}
+
+SimulationResult simulate(const Scenario& scenario, const SimulationOptions& options) {
+  return simulate(ValidatedScenario(scenario), options);
 }
 
 }  // namespace flextune

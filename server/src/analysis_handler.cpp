@@ -127,7 +127,7 @@ AnalysisRequest parse_request(const nlohmann::json& body, Context& context) {
   check_keys(body, kAnalysisKeys, "");
   AnalysisRequest r;
   if (!body.contains("scenario")) throw ValidationError("scenario", "(absent)", "is required: a preset name or a scenario object");
-  r.scenario = scenario_from_request_value(body["scenario"], context, "scenario");
+  r.scenario = *scenario_from_request_value(body["scenario"], context, "scenario");
   if (body.contains("law")) {
     if (!body["law"].is_string()) throw ValidationError("law", body["law"].dump().substr(0, 80), "must be a string");
     r.law = body["law"].get<std::string>();

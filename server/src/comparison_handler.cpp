@@ -19,7 +19,7 @@ constexpr std::size_t kMaxComparedScenarios = 8;
 
 using api::ComparedScenario;
 
-std::vector<Scenario> scenarios_of(const nlohmann::json& body, Context& context) {
+std::vector<ValidatedScenario> scenarios_of(const nlohmann::json& body, Context& context) {
   if (!body.is_object() || !body.contains("scenarios") || !body["scenarios"].is_array()) {
     throw ValidationError("scenarios", body.is_object() && body.contains("scenarios") ? body["scenarios"].dump() : "(absent)",
                           "must be an array of preset names or scenario objects");
@@ -32,7 +32,7 @@ std::vector<Scenario> scenarios_of(const nlohmann::json& body, Context& context)
     throw ValidationError("scenarios", std::to_string(items.size()) + " items",
                           "must hold 1 to " + std::to_string(kMaxComparedScenarios) + " scenarios");
   }
-  std::vector<Scenario> scenarios;
+  std::vector<ValidatedScenario> scenarios;
   for (std::size_t i = 0; i < items.size(); ++i) {
     scenarios.push_back(scenario_from_request_value(items[i], context, "scenarios[" + std::to_string(i) + "]"));
   }
@@ -51,10 +51,11 @@ Response handle_comparison(const Request& request, Context& context, const Reque
   // marks what did not converge, the bundle's results carry the verdicts.
   const bool check_convergence = query_flag(target, "check_convergence", false);
 
-  std::vector<Scenario> compared_scenarios = scenarios_of(parse_json_body(request), context);
+  const std::vector<ValidatedScenario> compared_scenarios = scenarios_of(parse_json_body(request), context);
   double samples = 0;
   std::string how;
-  for (const auto& scenario : compared_scenarios) {
+  for (const auto& validated : compared_scenarios) {
+    const Scenario& scenario = *validated;
     samples += (check_convergence ? 2 : 1) * static_cast<double>(scenario.laws.size()) * samples_per_run(scenario);
     how += (how.empty() ? "" : " + ") +
            runs_times_samples(std::to_string(scenario.laws.size()) + " laws" +
@@ -64,14 +65,14 @@ Response handle_comparison(const Request& request, Context& context, const Reque
   check_request_work(samples, "scenarios", how);
 
   std::vector<ComparedScenario> compared;
-  for (auto& scenario : compared_scenarios) {
+  for (const auto& scenario : compared_scenarios) {
     SimulationOptions options;
     options.record_series = with_series;
     options.max_series_points = points;
     options.control = &control;
     options.check_convergence = check_convergence;
     SimulationResult result = simulate(scenario, options);
-    compared.push_back({std::move(scenario), std::move(result)});
+    compared.push_back({*scenario, std::move(result)});
   }
   switch (format) {
     case OutputFormat::csv:

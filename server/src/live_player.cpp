@@ -44,8 +44,9 @@ void LivePlayer::progress_seen() {
   if (run_) run_->progress_seen();
 }
 
-Scenario LivePlayer::scenario_for_live(const json& document) const {
-  Scenario scenario = scenario_from_request_json(document, context_);
+ValidatedScenario LivePlayer::scenario_for_live(const json& document) const {
+  ValidatedScenario validated = scenario_from_request_json(document, context_);
+  const Scenario& scenario = *validated;
   const double samples = scenario.duration_s / scenario.output_period_s;
   const auto laws = static_cast<double>(scenario.laws.size());
   if (samples > LiveLimits::kMaxSamplesPerLaw) {
@@ -62,10 +63,10 @@ Scenario LivePlayer::scenario_for_live(const json& document) const {
                               format_number(scenario.output_period_s) + " (at most " +
                               format_number(LiveLimits::kMaxSamplesPerSession) + " samples per session)");
   }
-  return scenario;
+  return validated;
 }
 
-json LivePlayer::start_run(json document, Scenario scenario, const std::string& in_reply_to, Clock::time_point now) {
+json LivePlayer::start_run(json document, ValidatedScenario scenario, const std::string& in_reply_to, Clock::time_point now) {
   // The reply is built first: it resolves the gains, and a law whose gains
   // cannot be resolved must not replace the run in force.
   json started = started_message(run_number_ + 1, in_reply_to, document, scenario, speed_,
@@ -77,7 +78,7 @@ json LivePlayer::start_run(json document, Scenario scenario, const std::string& 
   run_ = std::make_unique<LiveRun>(*scenario_, workers_, context_.live_load, on_progress_);
   labels_.clear();
   for (const auto& law : started["laws"]) labels_.push_back(law["label"].get<std::string>());
-  last_sample_.assign(scenario_->laws.size(), std::nullopt);
+  last_sample_.assign((*scenario_)->laws.size(), std::nullopt);
   playback_s_ = 0;
   frames_in_run_ = 0;
   last_tick_ = now;
@@ -105,7 +106,7 @@ std::vector<json> LivePlayer::handle(const LiveCommand& command, Clock::time_poi
         } else {
           document = *command.scenario;
         }
-        Scenario scenario = scenario_for_live(document);
+        ValidatedScenario scenario = scenario_for_live(document);
         if (command.speed) speed_ = *command.speed;
         if (command.fps) fps_ = *command.fps;
         if (command.max_points_per_frame) max_points_ = *command.max_points_per_frame;
@@ -120,7 +121,7 @@ std::vector<json> LivePlayer::handle(const LiveCommand& command, Clock::time_poi
         json merged = document_;
         merged.merge_patch(*command.patch);
         try {
-          Scenario scenario = scenario_for_live(merged);
+          ValidatedScenario scenario = scenario_for_live(merged);
           return {start_run(std::move(merged), std::move(scenario), id, now)};
         } catch (const ValidationError& e) {
           return {invalid_scenario_error(id, "Invalid update", "the scenario after this patch is not valid; the current run goes on", e)};

@@ -59,14 +59,15 @@ json hello_message(std::uint64_t session_id) {
   return m;
 }
 
-json started_message(int run, const std::string& in_reply_to, const json& document, const Scenario& scenario,
+json started_message(int run, const std::string& in_reply_to, const json& document, const ValidatedScenario& validated,
                      const PlaybackSpeed& speed, bool paused) {
+  const Scenario& scenario = *validated;
   const RobotModel robot(scenario.robot);
   const PointToPointMove move = resolve_move(scenario, robot);
   json laws = json::array();
   for (std::size_t i = 0; i < scenario.laws.size(); ++i) {
     const LawSettings& law = scenario.laws[i];
-    const Gains gains = resolve_law_gains(scenario, i);
+    const Gains gains = resolve_law_gains(validated, i);
     const ModelErrorPercent error = resolve_model_error(scenario, law);
     laws.push_back({{"label", law_label(law)},
                     {"law", api::enum_to_name(api::kLawKindNames, law.kind)},

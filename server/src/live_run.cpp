@@ -31,14 +31,14 @@ const char* law_progress_name(LawProgress progress) {
   return "running";
 }
 
-LiveRun::LiveRun(const Scenario& scenario, boost::asio::thread_pool& workers, LiveLoad& load,
+LiveRun::LiveRun(const ValidatedScenario& scenario, boost::asio::thread_pool& workers, LiveLoad& load,
                  ProgressListener on_progress)
     : state_(std::make_shared<State>()) {
   state_->on_progress = std::move(on_progress);
-  state_->laws.resize(scenario.laws.size());
-  state_->duration_s = scenario.duration_s;
-  const auto shared_scenario = std::make_shared<const Scenario>(scenario);
-  for (std::size_t i = 0; i < scenario.laws.size(); ++i) {
+  state_->laws.resize(scenario->laws.size());
+  state_->duration_s = scenario->duration_s;
+  const auto shared_scenario = std::make_shared<const ValidatedScenario>(scenario);
+  for (std::size_t i = 0; i < scenario->laws.size(); ++i) {
     ++load.laws_waiting;
     boost::asio::post(workers, [&load, state = state_, shared_scenario, i] {
       --load.laws_waiting;
@@ -57,7 +57,7 @@ void LiveRun::State::notify() {
 
 void LiveRun::progress_seen() { state_->progress_pending = false; }
 
-void LiveRun::compute_law(const std::shared_ptr<State>& state, const std::shared_ptr<const Scenario>& scenario,
+void LiveRun::compute_law(const std::shared_ptr<State>& state, const std::shared_ptr<const ValidatedScenario>& scenario,
                           std::size_t law_index) {
   std::vector<Sample> batch;
   batch.reserve(kBatch);
@@ -88,7 +88,7 @@ void LiveRun::compute_law(const std::shared_ptr<State>& state, const std::shared
   } catch (const std::exception& e) {
     // The scenario was validated, so this is a failure of the run itself:
     // report it as a divergence rather than lose the law.
-    result.settings = scenario->laws[law_index];
+    result.settings = (*scenario)->laws[law_index];
     result.label = law_label(result.settings);
     result.status = RunStatus::diverged;
     result.diverged_reason = e.what();

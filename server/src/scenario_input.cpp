@@ -7,32 +7,31 @@
 
 namespace flextune::server {
 
-void apply_wall_clock_budget(Scenario& scenario, const Context& context) {
+ValidatedScenario apply_wall_clock_budget(const ValidatedScenario& scenario, const Context& context) {
   const double budget = context.settings.simulation_budget_s;
-  if (scenario.wall_clock_budget_s <= 0 || scenario.wall_clock_budget_s > budget) scenario.wall_clock_budget_s = budget;
+  const double asked = scenario->wall_clock_budget_s;
+  return asked <= 0 || asked > budget ? scenario.with_wall_clock_budget(budget) : scenario;
 }
 
-Scenario scenario_from_request_json(const nlohmann::json& document, Context& context, const std::string& field_prefix) {
-  Scenario scenario;
+ValidatedScenario scenario_from_request_json(const nlohmann::json& document, Context& context,
+                                             const std::string& field_prefix) {
   try {
-    scenario = api::scenario_from_json(document, context.robots);
+    return apply_wall_clock_budget(api::validated_scenario_from_json(document, context.robots), context);
   } catch (const ValidationError& e) {
     if (field_prefix.empty()) throw;
     std::vector<ValidationIssue> issues = e.issues();
     for (auto& issue : issues) issue.field = field_prefix + issue.field;
     throw ValidationError(std::move(issues));
   }
-  apply_wall_clock_budget(scenario, context);
-  return scenario;
 }
 
-Scenario scenario_from_request_value(const nlohmann::json& value, Context& context, const std::string& field) {
+ValidatedScenario scenario_from_request_value(const nlohmann::json& value, Context& context, const std::string& field) {
   if (value.is_string()) return scenario_from_preset(value.get<std::string>(), context, field);
   if (value.is_object()) return scenario_from_request_json(value, context, field + ".");
   throw ValidationError(field, value.dump().substr(0, 80), "must be a preset name or a scenario object");
 }
 
-Scenario scenario_from_preset(const std::string& name, Context& context, const std::string& field) {
+ValidatedScenario scenario_from_preset(const std::string& name, Context& context, const std::string& field) {
   const auto preset = context.presets.find(name);
   if (!preset) {
     throw HttpError(http::status::not_found, "no preset named \"" + name + "\"",

@@ -11,20 +11,20 @@
 
 namespace flextune::server {
 
-/// Parses and validates a scenario document (ValidationError on failure, with
-/// each field prefixed by `field_prefix`, e.g. "scenarios[1].") and caps its
-/// budget.
-Scenario scenario_from_request_json(const nlohmann::json& document, Context& context,
+/// Parses and validates a scenario document, once (ValidationError on
+/// failure, with each field prefixed by `field_prefix`, e.g. "scenarios[1].")
+/// and caps its budget.
+ValidatedScenario scenario_from_request_json(const nlohmann::json& document, Context& context,
                                     const std::string& field_prefix = "");
 
 /// The scenario of a stored preset (404 when there is none).
-Scenario scenario_from_preset(const std::string& name, Context& context, const std::string& field);
+ValidatedScenario scenario_from_preset(const std::string& name, Context& context, const std::string& field);
 
 /// A request's scenario field `field`: a preset name or a scenario object
 /// (ValidationError naming `field` for anything else).
-Scenario scenario_from_request_value(const nlohmann::json& value, Context& context, const std::string& field);
+ValidatedScenario scenario_from_request_value(const nlohmann::json& value, Context& context, const std::string& field);
 
-/// Sets the budget to the server's when the scenario asks for none or more.
-void apply_wall_clock_budget(Scenario& scenario, const Context& context);
+/// The scenario with the server's budget when it asks for none or more.
+ValidatedScenario apply_wall_clock_budget(const ValidatedScenario& scenario, const Context& context);
 
 }  // namespace flextune::server

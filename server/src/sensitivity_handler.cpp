@@ -76,7 +76,7 @@ SensitivityRequest parse_request(const nlohmann::json& body, Context& context) {
   r.parameter = body.value("parameter", std::string());
   r.tr5_min_s = body.value("tr5_min_s", r.tr5_min_s);
   r.tr5_max_s = body.value("tr5_max_s", r.tr5_max_s);
-  r.scenario = scenario_from_request_value(body["scenario"], context, "scenario");
+  r.scenario = *scenario_from_request_value(body["scenario"], context, "scenario");
 
   if (r.parameter.empty()) {
     if (r.mode == "sweep") throw ValidationError("parameter", "(absent)", "is required with mode sweep");

@@ -16,7 +16,7 @@ namespace flextune::server {
 
 Response handle_shapers(const Request& request, Context& context) {
   if (request.method() != http::verb::post) throw method_not_allowed("POST");
-  const Scenario scenario = scenario_from_request_json(parse_json_body(request), context);
+  const Scenario scenario = *scenario_from_request_json(parse_json_body(request), context);
   return json_response(request, api::shaper_reports_to_json(scenario.name, scenario_shaper_reports(scenario)));
 }
 

@@ -24,7 +24,8 @@ Response handle_simulation(const Request& request, Context& context, const Reque
   // Each law runs a second time at ten times tighter integration (convergence.hpp).
   const bool check_convergence = query_flag(target, "check_convergence", false);
   const nlohmann::json body = parse_json_body(request);
-  const Scenario scenario = scenario_from_request_json(body, context);
+  const ValidatedScenario validated = scenario_from_request_json(body, context);  // the request's one validation
+  const Scenario& scenario = *validated;
   const double runs_per_law = check_convergence ? 2 : 1;
   check_request_work(runs_per_law * static_cast<double>(scenario.laws.size()) * samples_per_run(scenario), "laws",
                      runs_times_samples(std::to_string(scenario.laws.size()) + " laws" +
@@ -48,7 +49,7 @@ Response handle_simulation(const Request& request, Context& context, const Reque
   options.max_series_points = points;  // thinned while it runs: memory follows `points`
   options.control = &control;
   options.check_convergence = check_convergence;
-  SimulationResult result = simulate(scenario, options);
+  SimulationResult result = simulate(validated, options);
 
   std::string text;
   if (format == OutputFormat::csv) {

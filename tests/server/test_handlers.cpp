@@ -193,6 +193,18 @@ TEST_F(Handlers, SimulationSeriesCarryOnlyTheColumnsAskedForAndAnUnknownOneIsNam
   EXPECT_NE(problem["errors"][0]["limit"].get<std::string>().find("torque2_N_m"), std::string::npos);
 }
 
+TEST_F(Handlers, ASimulationValidatesItsScenarioOnce) {
+  // A slider step is one POST (issue 14 point 1): its scenario is validated
+  // where it is parsed, and nothing downstream (simulate, each law, the
+  // convergence check's second runs) validates it again.
+  for (const char* target : {"/api/v1/simulations?points=10", "/api/v1/simulations?points=0&check_convergence=true"}) {
+    const long before = scenario_validations();
+    const Response r = call(verb::post, target, preset_text("paper-table4"));
+    ASSERT_EQ(r.result(), status::ok) << r.body();
+    EXPECT_EQ(scenario_validations() - before, 1) << target;
+  }
+}
+
 TEST_F(Handlers, ACheckedSimulationSaysWhichNumbersTheIntegrationBacks) {
   const Response r = call(verb::post, "/api/v1/simulations?points=0&check_convergence=true", preset_text("paper-table4"));
   ASSERT_EQ(r.result(), status::ok) << r.body();

@@ -185,6 +185,16 @@ TEST_F(LivePlayerTest, PlaysAtTheChosenSpeedAndPausesWithoutCountingThePause) {
   EXPECT_TRUE(player_.tick(at(6.0)).empty());
 }
 
+TEST_F(LivePlayerTest, AStartValidatesItsScenarioOnce) {
+  // The preset is parsed and validated once; the started message's gains and
+  // every law's run on the workers take the validated scenario as it is.
+  const long before = scenario_validations();
+  const auto started = command(R"({"v": 1, "type": "start", "preset": "paper-table4"})");
+  ASSERT_EQ(started[0]["type"], "started");
+  wait_until_computed();
+  EXPECT_EQ(scenario_validations() - before, 1);
+}
+
 TEST_F(LivePlayerTest, TellsItsListenerOfNewSamplesOnceUntilSeen) {
   // The session is told instead of polling (issue 14 point 3); between two
   // looks it is told once however many batches arrive, so a fast run does

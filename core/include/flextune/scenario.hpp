@@ -140,10 +140,39 @@ struct ScenarioLimits {
   static constexpr double kMaxTr5_s = 100.0;
   static constexpr size_t kMaxLaws = 16;
   static constexpr int kMaxSubstepsPerTick = 10000;
+  static constexpr double kMaxWallClockBudget_s = 3600.0;
 };
 
 /// Checks every range; throws ValidationError with every issue found.
 void validate_scenario(const Scenario& scenario);
+
+/// How many times validate_scenario has run in this process: the tests count
+/// the validations of one request with it (issue 14 point 1).
+long scenario_validations();
+
+/// A scenario that validate_scenario accepted. Only its constructor (which
+/// validates) and with_wall_clock_budget (which checks the one field it sets)
+/// make one, so whatever takes a ValidatedScenario (simulate, simulate_law,
+/// resolve_law_gains) never validates again: a request validates its
+/// scenario once, where it is parsed.
+class ValidatedScenario {
+ public:
+  /// Validates `scenario`; throws ValidationError with every issue found.
+  explicit ValidatedScenario(Scenario scenario);
+
+  [[nodiscard]] const Scenario& get() const { return scenario_; }
+  const Scenario& operator*() const { return scenario_; }
+  const Scenario* operator->() const { return &scenario_; }
+
+  /// The same scenario with wall_clock_budget_s = `budget_s` (s, in [0, kMaxWallClockBudget_s];
+  /// ValidationError otherwise): what a server sets after parsing.
+  [[nodiscard]] ValidatedScenario with_wall_clock_budget(double budget_s) const;
+
+ private:
+  struct Checked {};
+  ValidatedScenario(Scenario scenario, Checked) : scenario_(std::move(scenario)) {}
+  Scenario scenario_;
+};
 
 /// The joint-space move of a scenario (Cartesian goals through inverse
 /// kinematics); throws ValidationError when a point is out of reach.

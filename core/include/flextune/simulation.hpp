@@ -91,14 +91,20 @@ struct SimulationOptions {
   bool check_convergence = false;
 };
 
-/// Runs law `law_index` of the scenario. Validates the scenario first.
+/// Runs law `law_index` of the scenario, validated once where it was made.
+LawResult simulate_law(const ValidatedScenario& scenario, size_t law_index, const SimulationOptions& options = {});
+/// The same; validates the scenario first.
 LawResult simulate_law(const Scenario& scenario, size_t law_index, const SimulationOptions& options = {});
 
 /// The gains law `law_index` will use (explicit, or from tr5_s with its
-/// model), without running it. Validates the scenario first.
+/// model), without running it.
+Gains resolve_law_gains(const ValidatedScenario& scenario, size_t law_index);
+/// The same; validates the scenario first.
 Gains resolve_law_gains(const Scenario& scenario, size_t law_index);
 
 /// Runs every law of the scenario.
+SimulationResult simulate(const ValidatedScenario& scenario, const SimulationOptions& options = {});
+/// The same; validates the scenario first.
 SimulationResult simulate(const Scenario& scenario, const SimulationOptions& options = {});
 
 }  // namespace flextune

@@ -17,10 +17,13 @@ namespace flextune::api {
 /// ("robot", id, "unknown robot; known: ...") when it does not know the id.
 using RobotResolver = std::function<RobotParameters(const std::string& id)>;
 
-/// Parses and validates a scenario. "robot" is an id given to `resolve` (an
+/// Parses and validates a scenario (validate_scenario runs once). "robot" is an id given to `resolve` (an
 /// empty resolver accepts inline robots only) or an inline robot object.
 /// Every key except "robot", "move.start", "move.goal" and "laws" (and "law"
 /// in each law) is optional and defaults to the struct's default.
+ValidatedScenario validated_scenario_from_json(const nlohmann::json& document, const RobotResolver& resolve);
+
+/// The same, as a plain Scenario (for callers that change it before running it).
 Scenario scenario_from_json(const nlohmann::json& document, const RobotResolver& resolve);
 
 /// The scenario as JSON, with every field written and the robot inline, so

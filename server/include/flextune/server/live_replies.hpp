@@ -22,7 +22,7 @@ nlohmann::json hello_message(std::uint64_t session_id);
 /// A new run: the scenario in force (the document as merged and its
 /// resolved move, robot and gains). `scenario` must be valid.
 nlohmann::json started_message(int run, const std::string& in_reply_to, const nlohmann::json& document,
-                               const Scenario& scenario, const PlaybackSpeed& speed, bool paused);
+                               const ValidatedScenario& scenario, const PlaybackSpeed& speed, bool paused);
 
 /// One law's part of a frame.
 struct FrameLaw {

@@ -40,7 +40,7 @@ class LiveRun {
 
   /// Starts computing every law of `scenario` (already validated) on
   /// `workers`, counted in `load` while waiting and computing.
-  LiveRun(const Scenario& scenario, boost::asio::thread_pool& workers, LiveLoad& load,
+  LiveRun(const ValidatedScenario& scenario, boost::asio::thread_pool& workers, LiveLoad& load,
           ProgressListener on_progress = {});
   /// Cancels the computation; the workers drop their work within one sample.
   ~LiveRun();
@@ -84,7 +84,7 @@ class LiveRun {
     /// Tells the reader, unless it was told and has not looked since.
     void notify();
   };
-  static void compute_law(const std::shared_ptr<State>& state, const std::shared_ptr<const Scenario>& scenario,
+  static void compute_law(const std::shared_ptr<State>& state, const std::shared_ptr<const ValidatedScenario>& scenario,
                           std::size_t law_index);
 
   std::shared_ptr<State> state_;
