@@ -86,8 +86,9 @@ struct SimulationOptions {
   /// (null: none). A run it stops ends diverged, kind budget.
   const RunControl* control = nullptr;
   /// Runs every law a second time at ten times tighter integration, without
-  /// series, and fills LawResult::convergence (about twice the work for CVODE,
-  /// five times for RK4).
+  /// series, and fills LawResult::convergence (2.2 times the work of the
+  /// paper's continuous scenario, 4.4 times its sampled one with RK4:
+  /// bench/convergence_check_cost.sh).
   bool check_convergence = false;
 };
 
