@@ -58,6 +58,7 @@ const page = {
   run: null,             // RunData the charts show
   result_laws: null,     // result laws of the run shown (REST or `finished`), null while playing
   started: null,         // the live `started` of the playback
+  played_scenario: null, // the scenario the playback runs (its finished metrics are checked as a preview's)
   run_id: null,
   paused: false,
   reference: null,       // {name, run, laws, scenario}
@@ -421,11 +422,14 @@ function on_preview_result(result, info) {
 
 /** The check of the run shown came back: the strip and the table mark what the integration does not back. */
 function on_convergence_checked(laws, scenario) {
-  if (page.mode !== "preview" || page.preview_request?.scenario !== scenario || !page.result_laws) return;
+  const shown = page.mode === "preview" ? page.preview_request?.scenario
+    : document.body.dataset.playback === "finished" ? page.played_scenario : null;
+  if (!shown || shown !== scenario || !page.result_laws) return;
   if (laws.length !== page.result_laws.length || laws.some((law, i) => law.label !== page.result_laws[i].label)) return;
   laws.forEach((law, i) => { page.result_laws[i].convergence = law.convergence; });
   refresh_tables();
   const summary = convergence_summary(page.result_laws);
+  $("convergence-info")?.remove();
   if (summary) $("run-info").append(el("span", { id: "convergence-info", class: "convergence-info", text: ` ${summary}` }));
 }
 
@@ -539,7 +543,8 @@ function start_playback() {
   delete document.body.dataset.playback;
   sync_play_button();
   const speed = $("speed").value;
-  client.send("start", { scenario: page.state.scenario(), id: `s${Date.now()}`, speed: speed === "max" ? "max" : Number(speed),
+  page.played_scenario = page.state.scenario();  // what the finished run's convergence check runs
+  client.send("start", { scenario: page.played_scenario, id: `s${Date.now()}`, speed: speed === "max" ? "max" : Number(speed),
     max_points_per_frame: 200, fps: 60 });
 }
 
@@ -654,6 +659,7 @@ function on_finished(message) {
   $("run-info").textContent += " Played to the end.";
   document.body.dataset.playback = "finished";
   sync_play_button();
+  convergence.request(page.played_scenario);  // the played run's metrics, checked as a preview's are
 }
 
 function on_state(message) {

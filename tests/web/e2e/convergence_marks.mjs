@@ -8,6 +8,7 @@
 //   integration noise and read "< bound"; the rigid law's millimetres are digits;
 // - paper-table4-sampled: sampled MBC with dry friction does not converge,
 //   its final error ends in "*", and the line above the charts names it;
+// - a run played to its end is checked like a preview;
 // - no check goes out while a slider is dragged, and a change clears the marks;
 // - a diverged law has no values "at the last sample" (its runaway state).
 import { check, run_case } from "./harness.mjs";
@@ -75,6 +76,15 @@ run_case("convergence_marks", async ({ server, page, shot }) => {
   const table_ex = await page.$eval("#metrics tbody tr[data-label='MBC'] td.num", (td) => ({ text: td.textContent, title: td.title }));
   check(table_ex.text === cells.MBC[0].text && /Below the integration's resolution/.test(table_ex.title),
     `the table's MBC max |ex| ${JSON.stringify(table_ex)} against the strip's ${cells.MBC[0].text}`);
+  // A run played to its end is checked too: the same marks on the finished run's metrics.
+  await page.selectOption("#speed", "max");
+  await page.click("#play");
+  await page.waitForFunction(() => document.body.dataset.playback === "finished", null, { timeout: 15000 });
+  check(!(await page.$("#convergence-info")), "the playback's line starts without a check");
+  await wait_checked(page);
+  const played = await strip_cells(page);
+  check_strip_agrees(played, latest("paper-table4"), "paper-table4 played");
+  check(played.MBC[0].text.startsWith("< "), `the played MBC's max |ex| is noise: ${JSON.stringify(played.MBC)}`);
   await shot("convergence-table4-1440.png");
   await page.setViewportSize({ width: 1024, height: 768 });
   await shot("convergence-table4-1024.png");
