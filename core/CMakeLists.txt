@@ -31,6 +31,7 @@ add_library(flextune_core
   src/notch_filter.cpp
   src/plant.cpp
   src/prepared_law.cpp
+  src/prepared_run.cpp
   src/rigid_controller.cpp
   src/robot.cpp
   src/run_control.cpp

@@ -710,18 +710,20 @@ Gains resolve_law_gains(const Scenario& scenario, size_t law_index) {
   return resolve_law_gains(ValidatedScenario(scenario), law_index);
 }
 
-SimulationResult simulate(const ValidatedScenario& validated, const SimulationOptions& options) {
-  const Scenario& scenario = *validated;
-  const RobotModel robot(scenario.robot);
-  const PointToPointMove move = resolve_move(scenario, robot);
+SimulationResult simulate(const PreparedRun& run, const SimulationOptions& options) {
+  const Scenario& scenario = *run.scenario;
   SimulationResult r;
   r.scenario_name = scenario.name;
-  r.move_duration_s = move.duration_s();
+  r.move_duration_s = run.move.duration_s();
   r.precision_band_m = scenario.precision_band_m;
-  r.start_tip_m = forward_kinematics(robot.lengths_m(), move.start());
-  r.goal_tip_m = forward_kinematics(robot.lengths_m(), move.goal());
+  r.start_tip_m = run.start_tip_m;
+  r.goal_tip_m = run.goal_tip_m;
   for (size_t i = 0; i < scenario.laws.size(); ++i) r.laws.push_back(run_law(scenario, i, options));
   return r;
+}
+
+SimulationResult simulate(const ValidatedScenario& validated, const SimulationOptions& options) {
+  return simulate(prepare_run(validated), options);
 }
 
 SimulationResult simulate(const Scenario& scenario, const SimulationOptions& options) {

@@ -66,19 +66,17 @@ ValidatedScenario LivePlayer::scenario_for_live(const json& document) const {
   return validated;
 }
 
-json LivePlayer::start_run(json document, ValidatedScenario scenario, const std::string& in_reply_to, Clock::time_point now) {
-  // The reply is built first: it resolves the gains, and a law whose gains
-  // cannot be resolved must not replace the run in force.
-  json started = started_message(run_number_ + 1, in_reply_to, document, scenario, speed_,
+json LivePlayer::start_run(json document, PreparedRun prepared, const std::string& in_reply_to, Clock::time_point now) {
+  json started = started_message(run_number_ + 1, in_reply_to, document, prepared, speed_,
                                  state_ == PlayerState::paused);
   run_.reset();  // cancels the previous computation
   ++run_number_;
   document_ = std::move(document);
-  scenario_ = std::move(scenario);
-  run_ = std::make_unique<LiveRun>(*scenario_, workers_, context_.live_load, on_progress_);
+  prepared_ = std::move(prepared);
+  run_ = std::make_unique<LiveRun>(prepared_->scenario, workers_, context_.live_load, on_progress_);
   labels_.clear();
   for (const auto& law : started["laws"]) labels_.push_back(law["label"].get<std::string>());
-  last_sample_.assign((*scenario_)->laws.size(), std::nullopt);
+  last_sample_.assign(prepared_->laws.size(), std::nullopt);
   playback_s_ = 0;
   frames_in_run_ = 0;
   last_tick_ = now;
@@ -106,33 +104,34 @@ std::vector<json> LivePlayer::handle(const LiveCommand& command, Clock::time_poi
         } else {
           document = *command.scenario;
         }
-        ValidatedScenario scenario = scenario_for_live(document);
+        // Prepared first: a law whose gains cannot be resolved must not replace the run in force.
+        PreparedRun prepared = prepare_run(scenario_for_live(document));
         if (command.speed) speed_ = *command.speed;
         if (command.fps) fps_ = *command.fps;
         if (command.max_points_per_frame) max_points_ = *command.max_points_per_frame;
         if (state_ == PlayerState::paused) state_ = PlayerState::running;  // a start plays
-        return {start_run(std::move(document), std::move(scenario), id, now)};
+        return {start_run(std::move(document), std::move(prepared), id, now)};
       }
       case CommandKind::update: {
-        if (!scenario_) {
+        if (!prepared_) {
           return {error_message(id, "Nothing to update", "no scenario yet: send start first",
                                 {{"type", "\"update\"", "must follow a start"}})};
         }
         json merged = document_;
         merged.merge_patch(*command.patch);
         try {
-          ValidatedScenario scenario = scenario_for_live(merged);
-          return {start_run(std::move(merged), std::move(scenario), id, now)};
+          PreparedRun prepared = prepare_run(scenario_for_live(merged));
+          return {start_run(std::move(merged), std::move(prepared), id, now)};
         } catch (const ValidationError& e) {
           return {invalid_scenario_error(id, "Invalid update", "the scenario after this patch is not valid; the current run goes on", e)};
         }
       }
       case CommandKind::restart:
-        if (!scenario_) {
+        if (!prepared_) {
           return {error_message(id, "Nothing to restart", "no scenario yet: send start first",
                                 {{"type", "\"restart\"", "must follow a start"}})};
         }
-        return {start_run(document_, *scenario_, id, now)};
+        return {start_run(document_, *prepared_, id, now)};
       case CommandKind::pause:
         if (state_ == PlayerState::running) state_ = PlayerState::paused;
         return {state_reply(id)};

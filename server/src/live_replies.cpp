@@ -59,20 +59,16 @@ json hello_message(std::uint64_t session_id) {
   return m;
 }
 
-json started_message(int run, const std::string& in_reply_to, const json& document, const ValidatedScenario& validated,
+json started_message(int run_number, const std::string& in_reply_to, const json& document, const PreparedRun& run,
                      const PlaybackSpeed& speed, bool paused) {
-  const Scenario& scenario = *validated;
-  const RobotModel robot(scenario.robot);
-  const PointToPointMove move = resolve_move(scenario, robot);
+  const Scenario& scenario = *run.scenario;
   json laws = json::array();
-  for (std::size_t i = 0; i < scenario.laws.size(); ++i) {
-    const LawSettings& law = scenario.laws[i];
-    const Gains gains = resolve_law_gains(validated, i);
-    const ModelErrorPercent error = resolve_model_error(scenario, law);
-    laws.push_back({{"label", law_label(law)},
-                    {"law", api::enum_to_name(api::kLawKindNames, law.kind)},
-                    {"gains", {{"kp", pair_json(gains.kp)}, {"kd", pair_json(gains.kd)}}},
-                    {"tr5_s", number_or_null(law.tr5_s)},
+  for (const PreparedLawSummary& law : run.laws) {
+    const ModelErrorPercent& error = law.error;
+    laws.push_back({{"label", law.label},
+                    {"law", api::enum_to_name(api::kLawKindNames, law.settings.kind)},
+                    {"gains", {{"kp", pair_json(law.gains.kp)}, {"kd", pair_json(law.gains.kd)}}},
+                    {"tr5_s", number_or_null(law.settings.tr5_s)},
                     {"model_error_percent",
                      {{"inertia", number_or_null(error.inertia)},
                       {"stiffness", number_or_null(error.stiffness)},
@@ -80,15 +76,15 @@ json started_message(int run, const std::string& in_reply_to, const json& docume
                       {"friction", number_or_null(error.friction)}}}});
   }
   json m = envelope("started");
-  m["run"] = run;
+  m["run"] = run_number;
   add_reply_to(m, in_reply_to);
   m["scenario"] = document;
-  m["robot"] = {{"id", scenario.robot.id}, {"lengths_m", pair_json(robot.lengths_m())}};
+  m["robot"] = {{"id", scenario.robot.id}, {"lengths_m", pair_json(run.robot.lengths_m())}};
   m["duration_s"] = number_or_null(scenario.duration_s);
-  m["move_duration_s"] = number_or_null(move.duration_s());
+  m["move_duration_s"] = number_or_null(run.move.duration_s());
   m["precision_band_m"] = number_or_null(scenario.precision_band_m);
-  m["start_tip_m"] = pair_json(forward_kinematics(robot.lengths_m(), move.start()));
-  m["goal_tip_m"] = pair_json(forward_kinematics(robot.lengths_m(), move.goal()));
+  m["start_tip_m"] = pair_json(run.start_tip_m);
+  m["goal_tip_m"] = pair_json(run.goal_tip_m);
   m["speed"] = speed_json(speed);
   m["paused"] = paused;
   m["laws"] = std::move(laws);

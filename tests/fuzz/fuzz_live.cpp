@@ -10,6 +10,7 @@
 #include <filesystem>
 #include <fstream>
 #include <iterator>
+#include <optional>
 
 #include "flextune/api/document.hpp"
 #include "flextune/api/scenario_json.hpp"
@@ -45,9 +46,9 @@ void check_frame(const nlohmann::json& message, std::string_view what) {
 }
 
 void check_scenario(const nlohmann::json& document, const live::LiveCommand& command) {
-  Scenario scenario;
+  std::optional<ValidatedScenario> scenario;
   try {
-    scenario = api::scenario_from_json(document, repository_robots());
+    scenario.emplace(api::validated_scenario_from_json(document, repository_robots()));
   } catch (const ValidationError& e) {
     check_frame(live::error_message(command.id, "Invalid update", "the scenario is not valid", e.issues()),
                 "error_message(scenario)");
@@ -55,7 +56,9 @@ void check_scenario(const nlohmann::json& document, const live::LiveCommand& com
   }
   const live::PlaybackSpeed speed = command.speed.value_or(live::PlaybackSpeed{});
   try {
-    check_frame(live::started_message(1, command.id, document, scenario, speed, false), "started_message");
+    // As LivePlayer does: the run is prepared (its gains resolved), then written.
+    check_frame(live::started_message(1, command.id, document, prepare_run(std::move(*scenario)), speed, false),
+                "started_message");
   } catch (const ValidationError& e) {
     // A valid scenario whose gains cannot be resolved (eq. 10 gives Kd < 0
     // for a long feedforward tr5): LivePlayer catches this and replies with

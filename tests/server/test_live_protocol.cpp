@@ -9,7 +9,9 @@
 #include <gtest/gtest.h>
 
 #include "flextune/server/live_messages.hpp"
+#include "flextune/api/scenario_json.hpp"
 #include "flextune/server/live_player.hpp"
+#include "flextune/server/live_replies.hpp"
 #include "flextune/server/request_log.hpp"
 #include "flextune/server/series_decimation.hpp"
 #include "test_support.hpp"
@@ -183,6 +185,24 @@ TEST_F(LivePlayerTest, PlaysAtTheChosenSpeedAndPausesWithoutCountingThePause) {
   for (const auto& law : frames[1]["laws"]) EXPECT_EQ(law["status"], "ok") << law["label"];
   EXPECT_EQ(player_.state(), live::PlayerState::finished);
   EXPECT_TRUE(player_.tick(at(6.0)).empty());
+}
+
+TEST_F(LivePlayerTest, TheStartedMessageWritesWhatThePreparedRunHolds) {
+  // The writer only writes (issue 14 point 1): gains, tips and the move's
+  // duration come from the prepared run, not from a second derivation.
+  PreparedRun run = prepare_run(api::validated_scenario_from_json(json::parse(preset_text("paper-table4")), context_.robots));
+  EXPECT_EQ(run.laws.size(), 3u);
+  EXPECT_EQ(run.laws[1].label, "Rigid");
+  EXPECT_EQ(run.laws[1].gains.kp(0), 169);
+  const Gains resolved = resolve_law_gains(run.scenario, 1);
+  EXPECT_TRUE(run.laws[1].gains.kp == resolved.kp && run.laws[1].gains.kd == resolved.kd);
+  run.laws[1].gains.kp = Vec2(1, 2);
+  run.goal_tip_m = Vec2(0.5, -0.25);
+  const json m = live::started_message(7, "s1", json::object(), run, live::PlaybackSpeed{}, false);
+  EXPECT_EQ(m["run"], 7);
+  EXPECT_EQ(m["laws"][1]["gains"]["kp"], json::array({1.0, 2.0}));
+  EXPECT_EQ(m["goal_tip_m"], json::array({0.5, -0.25}));
+  EXPECT_DOUBLE_EQ(m["move_duration_s"].get<double>(), run.move.duration_s());
 }
 
 TEST_F(LivePlayerTest, AStartValidatesItsScenarioOnce) {

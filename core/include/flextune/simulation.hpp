@@ -11,6 +11,7 @@
 #include "flextune/convergence.hpp"
 #include "flextune/cvode_integrator.hpp"
 #include "flextune/metrics.hpp"
+#include "flextune/prepared_run.hpp"
 #include "flextune/run_control.hpp"
 #include "flextune/scenario.hpp"
 
@@ -103,7 +104,9 @@ Gains resolve_law_gains(const ValidatedScenario& scenario, size_t law_index);
 /// The same; validates the scenario first.
 Gains resolve_law_gains(const Scenario& scenario, size_t law_index);
 
-/// Runs every law of the scenario.
+/// Runs every law of a prepared run; the result's header is the run's.
+SimulationResult simulate(const PreparedRun& run, const SimulationOptions& options = {});
+/// Runs every law of the scenario (prepared here).
 SimulationResult simulate(const ValidatedScenario& scenario, const SimulationOptions& options = {});
 /// The same; validates the scenario first.
 SimulationResult simulate(const Scenario& scenario, const SimulationOptions& options = {});

@@ -58,14 +58,14 @@ class LivePlayer {
   /// Checks a scenario document for a live run (ValidationError on failure).
   ValidatedScenario scenario_for_live(const nlohmann::json& document) const;
   /// Replaces the run with a new one of `document` from t = 0.
-  nlohmann::json start_run(nlohmann::json document, ValidatedScenario scenario, const std::string& in_reply_to,
+  nlohmann::json start_run(nlohmann::json document, PreparedRun prepared, const std::string& in_reply_to,
                            Clock::time_point now);
   nlohmann::json state_reply(const std::string& in_reply_to) const;
 
   Context& context_;
   boost::asio::thread_pool& workers_;
   nlohmann::json document_;           ///< the scenario in force, as the client wrote it (merged)
-  std::optional<ValidatedScenario> scenario_;  ///< the same, parsed and validated
+  std::optional<PreparedRun> prepared_;  ///< the same, parsed, validated and prepared (a restart reuses it)
   LiveRun::ProgressListener on_progress_;
   std::unique_ptr<LiveRun> run_;
   int run_number_ = 0;

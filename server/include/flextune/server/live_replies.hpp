@@ -19,10 +19,10 @@ namespace flextune::server::live {
 
 nlohmann::json hello_message(std::uint64_t session_id);
 
-/// A new run: the scenario in force (the document as merged and its
-/// resolved move, robot and gains). `scenario` must be valid.
-nlohmann::json started_message(int run, const std::string& in_reply_to, const nlohmann::json& document,
-                               const ValidatedScenario& scenario, const PlaybackSpeed& speed, bool paused);
+/// A new run: the scenario in force (the document as merged) and what `run`
+/// derived from it (the move, the robot, each law's gains). It only writes.
+nlohmann::json started_message(int run_number, const std::string& in_reply_to, const nlohmann::json& document,
+                               const PreparedRun& run, const PlaybackSpeed& speed, bool paused);
 
 /// One law's part of a frame.
 struct FrameLaw {

@@ -1,0 +1,26 @@
+#include "flextune/prepared_run.hpp"
+
+#include <utility>
+
+#include "flextune/kinematics.hpp"
+#include "flextune/prepared_law.hpp"
+
+namespace flextune {
+
+PreparedRun prepare_run(ValidatedScenario validated) {
+  const Scenario& s = *validated;
+  RobotModel robot(s.robot);
+  PointToPointMove move = resolve_move(s, robot);
+  const Vec2 start_tip = forward_kinematics(robot.lengths_m(), move.start());
+  const Vec2 goal_tip = forward_kinematics(robot.lengths_m(), move.goal());
+  std::vector<PreparedLawSummary> laws;
+  laws.reserve(s.laws.size());
+  for (size_t i = 0; i < s.laws.size(); ++i) {
+    // The law as its run prepares it: the same model, hence the same gains.
+    const PreparedLaw law = prepare_law(s, i);
+    laws.push_back({law.label, law.law, law.error, law.gains});
+  }
+  return PreparedRun{std::move(validated), std::move(robot), std::move(move), start_tip, goal_tip, std::move(laws)};
+}
+
+}  // namespace flextune
