@@ -46,11 +46,6 @@ Row header(double band_m) {
           "5 % settling (s)"};
 }
 
-/// The convergence check of metric `name`, or null when the run was not checked.
-const MetricConvergence* check_of(const LawResult& r, const std::string& name) {
-  return r.convergence ? r.convergence->find(name) : nullptr;
-}
-
 // Marks on a cell whose digits the convergence check does not back (footnotes below the table).
 constexpr const char* kNotConvergedMark = "*";
 constexpr const char* kBelowResolutionMark = "< ";
@@ -76,7 +71,7 @@ std::string joint_metric_text(const char* format, const Vec2& v, double scale, c
                               const std::string& name) {
   std::vector<std::string> cells;
   for (int j = 0; j < v.size(); ++j) {
-    cells.push_back(metric_text(format, v(j), scale, check_of(r, name + "[" + std::to_string(j) + "]")));
+    cells.push_back(metric_text(format, v(j), scale, r.check_of(name + "[" + std::to_string(j) + "]")));
   }
   if (v(0) == v(1) && cells[0] == cells[1]) return cells[0];
   return cells[0] + " / " + cells[1];
@@ -88,14 +83,14 @@ Row row(const LawResult& r) {
   if (r.convergence && !r.convergence->status_agrees) status += kNotConvergedMark;
   return {r.label,
           status,
-          metric_text("%.4g", m.max_abs_ex_m, 1e3, check_of(r, "max_abs_ex_m")),
-          metric_text("%.4g", m.max_abs_ey_m, 1e3, check_of(r, "max_abs_ey_m")),
+          metric_text("%.4g", m.max_abs_ex_m, 1e3, r.check_of("max_abs_ex_m")),
+          metric_text("%.4g", m.max_abs_ey_m, 1e3, r.check_of("max_abs_ey_m")),
           pair_text("%.6g", r.gains.kp),
           pair_text("%.6g", r.gains.kd),
-          optional_time(m.time_to_goal_precision_s, check_of(r, "time_to_goal_precision_s")),
-          metric_text("%.3e", m.final_tip_error_m, 1, check_of(r, "final_tip_error_m")),
+          optional_time(m.time_to_goal_precision_s, r.check_of("time_to_goal_precision_s")),
+          metric_text("%.3e", m.final_tip_error_m, 1, r.check_of("final_tip_error_m")),
           joint_metric_text("%.4g", m.peak_deflection_rad, 1e3, r, "peak_deflection_rad"),
-          optional_time(m.settling_time_5pct_s, check_of(r, "settling_time_5pct_s"))};
+          optional_time(m.settling_time_5pct_s, r.check_of("settling_time_5pct_s"))};
 }
 
 /// What the marks in `table` mean, one line each, plus one sentence per law

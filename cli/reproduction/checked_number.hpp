@@ -14,13 +14,9 @@
 
 namespace flextune::reproduction {
 
-inline const MetricConvergence* check_of(const LawResult& r, std::string_view metric) {
-  return r.convergence ? r.convergence->find(metric) : nullptr;
-}
-
 /// " (not converged)" when `metric` of `r` did not converge; empty otherwise.
 inline std::string not_converged_note(const LawResult& r, std::string_view metric) {
-  const MetricConvergence* check = check_of(r, metric);
+  const MetricConvergence* check = r.check_of(metric);
   return check && check->verdict == Convergence::not_converged ? " (not converged)" : "";
 }
 
@@ -35,7 +31,7 @@ inline std::string status_note(const LawResult& r) {
 /// significant digits, then `unit` (" m", or empty in a table with the unit in its header).
 inline std::string checked_num(const LawResult& r, std::string_view metric, double value, double scale = 1,
                                int digits = 4, std::string_view unit = "") {
-  const MetricConvergence* check = check_of(r, metric);
+  const MetricConvergence* check = r.check_of(metric);
   if (check && check->verdict == Convergence::below_resolution) {
     return "< " + num(check->bound * scale, 1) + std::string(unit);
   }

@@ -189,7 +189,7 @@ std::string write_report(const Scenario& paper, const Scenario& paper_table5, co
     }
   }
   const Findings& coupling = findings[2];  // C3: the printed Lc1 in the model
-  const MetricConvergence* mbc_ex = check_of(with_series.mbc, "max_abs_ex_m");
+  const MetricConvergence* mbc_ex = with_series.mbc.check_of("max_abs_ex_m");
   const MetricConvergence* mbc_ex_noise = mbc_ex && mbc_ex->verdict == Convergence::below_resolution ? mbc_ex : nullptr;
   md << "\nWhere the numbers differ, and why:\n\n"
      << "- *Time to 1 um.* The move lasts " << num(move.duration_s(), 5) << " s and the desired tip itself stays "

@@ -56,11 +56,8 @@ Response handle_comparison(const Request& request, Context& context, const Reque
   std::string how;
   for (const auto& validated : compared_scenarios) {
     const Scenario& scenario = *validated;
-    samples += (check_convergence ? 2 : 1) * static_cast<double>(scenario.laws.size()) * samples_per_run(scenario);
-    how += (how.empty() ? "" : " + ") +
-           runs_times_samples(std::to_string(scenario.laws.size()) + " laws" +
-                                  (check_convergence ? " x 2 runs (check_convergence)" : ""),
-                              scenario);
+    samples += runs_per_law(check_convergence) * static_cast<double>(scenario.laws.size()) * samples_per_run(scenario);
+    how += (how.empty() ? "" : " + ") + runs_times_samples(law_runs_text(scenario.laws.size(), check_convergence), scenario);
   }
   check_request_work(samples, "scenarios", how);
 

@@ -10,6 +10,10 @@ double samples_per_run(const Scenario& scenario) {
   return std::floor(scenario.duration_s / scenario.output_period_s + 1e-9) + 1;
 }
 
+std::string law_runs_text(std::size_t laws, bool check_convergence) {
+  return std::to_string(laws) + " laws" + (check_convergence ? " x 2 runs (check_convergence)" : "");
+}
+
 std::string runs_times_samples(const std::string& runs, const Scenario& scenario) {
   return runs + " x " + format_number(samples_per_run(scenario)) + " samples";
 }

@@ -26,11 +26,9 @@ Response handle_simulation(const Request& request, Context& context, const Reque
   const nlohmann::json body = parse_json_body(request);
   const ValidatedScenario validated = scenario_from_request_json(body, context);  // the request's one validation
   const Scenario& scenario = *validated;
-  const double runs_per_law = check_convergence ? 2 : 1;
-  check_request_work(runs_per_law * static_cast<double>(scenario.laws.size()) * samples_per_run(scenario), "laws",
-                     runs_times_samples(std::to_string(scenario.laws.size()) + " laws" +
-                                            (check_convergence ? " x 2 runs (check_convergence)" : ""),
-                                        scenario));
+  check_request_work(runs_per_law(check_convergence) * static_cast<double>(scenario.laws.size()) *
+                         samples_per_run(scenario),
+                     "laws", runs_times_samples(law_runs_text(scenario.laws.size(), check_convergence), scenario));
 
   // The same request again (a reload, an undo) is answered from the cache: a run is a pure
   // function of its scenario (the robot files are read once at start), the query and the format.

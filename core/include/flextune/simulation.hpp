@@ -6,6 +6,7 @@
 #include <functional>
 #include <memory>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "flextune/convergence.hpp"
@@ -64,6 +65,11 @@ struct LawResult {
   /// The metrics against a run at ten times tighter integration
   /// (convergence.hpp); empty unless SimulationOptions::check_convergence.
   std::optional<LawConvergence> convergence;
+
+  /// The convergence check of metric `name`; null when the run was not checked.
+  [[nodiscard]] const MetricConvergence* check_of(std::string_view name) const {
+    return convergence ? convergence->find(name) : nullptr;
+  }
 };
 
 struct SimulationResult {

@@ -6,6 +6,7 @@
 // search's runs. The request's wall-clock budget (RunControl) bounds the rest.
 #pragma once
 
+#include <cstddef>
 #include <string>
 
 #include "flextune/scenario.hpp"
@@ -22,6 +23,12 @@ double samples_per_run(const Scenario& scenario);
 /// gives it: "16 laws x 2000001 samples"), when `total_samples` passes
 /// kMaxRequestSamples.
 void check_request_work(double total_samples, const std::string& field, const std::string& how);
+
+/// Runs per law: 2 when each law is also run for its convergence check.
+inline double runs_per_law(bool check_convergence) { return check_convergence ? 2 : 1; }
+
+/// "3 laws", or "3 laws x 2 runs (check_convergence)": the runs of runs_times_samples.
+std::string law_runs_text(std::size_t laws, bool check_convergence);
 
 /// "16 laws x 2000001 samples" for a request running `runs` runs ("16 laws",
 /// "101 values x 3 laws") of `scenario`'s output grid each.
