@@ -99,14 +99,15 @@ void print_margins(const LoopResponse& r) {
 
 int run(const AnalyzeOptions& o) {
   const auto robots = api::robots_from_directory(o.robots_dir.empty() ? robots_directory() : std::filesystem::path(o.robots_dir));
-  Scenario scenario = api::load_scenario_file(o.scenario_path, robots);
-  if (!o.law.empty()) select_law(scenario, o.law);
+  Scenario loaded = api::load_scenario_file(o.scenario_path, robots);
+  if (!o.law.empty()) select_law(loaded, o.law);
+  const ValidatedScenario scenario(std::move(loaded));
   LinearizationPoint point;
   if (!std::isnan(o.q2_deg)) point.q2_rad = o.q2_deg * kDegToRad;
   if (!std::isnan(o.at_time_s)) point.move_time_s = o.at_time_s;
 
   nlohmann::json laws = nlohmann::json::array();
-  for (size_t i = 0; i < scenario.laws.size(); ++i) {
+  for (size_t i = 0; i < scenario->laws.size(); ++i) {
     const LinearModel model = linearize_law(scenario, i, point);
     std::vector<LoopResponse> loops;
     if (o.margins) {
@@ -129,7 +130,7 @@ int run(const AnalyzeOptions& o) {
       }
     }
   }
-  if (o.json) std::cout << nlohmann::json{{"scenario", scenario.name}, {"laws", std::move(laws)}}.dump(2) << '\n';
+  if (o.json) std::cout << nlohmann::json{{"scenario", scenario->name}, {"laws", std::move(laws)}}.dump(2) << '\n';
   return 0;
 }
 

@@ -84,7 +84,7 @@ int run_min_stable_mode(const Scenario& scenario, const SensitivityOptions& o) {
   settings.tr5_min_s = o.tr5_min_s;
   settings.tr5_max_s = o.tr5_max_s;
   const std::vector<StabilitySearchResult> results =
-      minimum_settling_tr5_sweep(scenario, o.parameter, values, o.law, settings, o.threads);
+      minimum_settling_tr5_sweep(ValidatedScenario(scenario), o.parameter, values, o.law, settings, o.threads);
 
   std::ofstream csv;
   if (!o.csv_path.empty()) {

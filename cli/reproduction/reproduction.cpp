@@ -131,7 +131,7 @@ SensitivityCurve run_sensitivity_curve(const Scenario& configured, const std::st
   SensitivityCurve curve;
   curve.parameter = parameter;
   curve.error_percent = errors;
-  for (const auto& r : minimum_settling_tr5_sweep(mbc_only(configured, "", 0), parameter, errors, "", settings, threads)) {
+  for (const auto& r : minimum_settling_tr5_sweep(ValidatedScenario(mbc_only(configured, "", 0)), parameter, errors, "", settings, threads)) {
     curve.tr5_s.push_back(r.found ? std::optional<double>(r.tr5_s) : std::nullopt);
   }
   return curve;

@@ -382,9 +382,9 @@ struct Linearized {
   MatrixXd augmented;
 };
 
-Linearized linearize(const Scenario& scenario, size_t law_index, const LinearizationPoint& point,
+Linearized linearize(const ValidatedScenario& validated, size_t law_index, const LinearizationPoint& point,
                      Augmentation input) {
-  validate_scenario(scenario);
+  const Scenario& scenario = *validated;
   if (law_index >= scenario.laws.size()) {
     throw ValidationError("law", std::to_string(law_index),
                           "law index out of range (" + std::to_string(scenario.laws.size()) + " laws)");
@@ -429,13 +429,17 @@ void describe(const Scenario& scenario, LinearModel& model) {
 
 }  // namespace
 
-LinearModel linearize_law(const Scenario& scenario, size_t law_index, const LinearizationPoint& point) {
+LinearModel linearize_law(const ValidatedScenario& scenario, size_t law_index, const LinearizationPoint& point) {
   Linearized l = linearize(scenario, law_index, point, Augmentation{});
   describe(scenario, l.model);
   return std::move(l.model);
 }
 
-TorqueLoop linearize_torque_loop(const Scenario& scenario, size_t law_index, int joint,
+LinearModel linearize_law(const Scenario& scenario, size_t law_index, const LinearizationPoint& point) {
+  return linearize_law(ValidatedScenario(scenario), law_index, point);
+}
+
+TorqueLoop linearize_torque_loop(const ValidatedScenario& scenario, size_t law_index, int joint,
                                  const LinearizationPoint& point) {
   if (joint < 0 || joint > 1) throw ValidationError("joint", std::to_string(joint + 1), "must be 1 or 2");
   Linearized l = linearize(scenario, law_index, point, Augmentation{joint});
@@ -450,7 +454,12 @@ TorqueLoop linearize_torque_loop(const Scenario& scenario, size_t law_index, int
   return loop;
 }
 
-double linear_stability_measure(const Scenario& scenario, size_t law_index, const LinearizationPoint& point) {
+TorqueLoop linearize_torque_loop(const Scenario& scenario, size_t law_index, int joint,
+                                 const LinearizationPoint& point) {
+  return linearize_torque_loop(ValidatedScenario(scenario), law_index, joint, point);
+}
+
+double linear_stability_measure(const ValidatedScenario& scenario, size_t law_index, const LinearizationPoint& point) {
   const Linearized l = linearize(scenario, law_index, point, Augmentation{});
   const Eigen::EigenSolver<MatrixXd> eigen(l.model.matrix, false);
   if (eigen.info() != Eigen::Success) {
@@ -461,10 +470,22 @@ double linear_stability_measure(const Scenario& scenario, size_t law_index, cons
   return worst;
 }
 
-bool linearly_stable(const Scenario& scenario, size_t law_index, const LinearizationPoint& point) {
+double linear_stability_measure(const Scenario& scenario, size_t law_index, const LinearizationPoint& point) {
+  return linear_stability_measure(ValidatedScenario(scenario), law_index, point);
+}
+
+bool linearly_stable(const ValidatedScenario& scenario, size_t law_index, const LinearizationPoint& point) {
   try {
     const double measure = linear_stability_measure(scenario, law_index, point);
-    return scenario.timing.mode == TimingMode::sampled ? measure < 1 : measure < 0;
+    return scenario->timing.mode == TimingMode::sampled ? measure < 1 : measure < 0;
+  } catch (const ValidationError&) {
+    return false;
+  }
+}
+
+bool linearly_stable(const Scenario& scenario, size_t law_index, const LinearizationPoint& point) {
+  try {
+    return linearly_stable(ValidatedScenario(scenario), law_index, point);
   } catch (const ValidationError&) {
     return false;
   }

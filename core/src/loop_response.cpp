@@ -126,7 +126,7 @@ std::complex<double> loop_gain_at(const TorqueLoop& loop, double frequency_Hz) {
   return -t / (1.0 + t);
 }
 
-LoopResponse loop_response(const Scenario& scenario, size_t law_index, int joint, const LinearizationPoint& point,
+LoopResponse loop_response(const ValidatedScenario& scenario, size_t law_index, int joint, const LinearizationPoint& point,
                            const FrequencyGrid& grid) {
   IssueCollector issues;
   issues.check_range("frequency_response.points", grid.points, 10, 5000);

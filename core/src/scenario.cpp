@@ -78,6 +78,36 @@ ValidatedScenario ValidatedScenario::with_wall_clock_budget(double budget_s) con
   return {std::move(s), Checked{}};
 }
 
+namespace {
+
+void check_law_index(const Scenario& s, size_t law_index) {
+  if (law_index >= s.laws.size()) {
+    throw ValidationError("law", std::to_string(law_index),
+                          "law index out of range (" + std::to_string(s.laws.size()) + " laws)");
+  }
+}
+
+}  // namespace
+
+ValidatedScenario ValidatedScenario::with_only_law(size_t law_index) const {
+  check_law_index(scenario_, law_index);
+  Scenario s = scenario_;
+  s.laws = {scenario_.laws[law_index]};
+  return {std::move(s), Checked{}};
+}
+
+ValidatedScenario ValidatedScenario::with_law_tr5(size_t law_index, double tr5_s) const {
+  check_law_index(scenario_, law_index);
+  IssueCollector issues;
+  issues.check_range("laws[" + std::to_string(law_index) + "].tr5_s", tr5_s, ScenarioLimits::kMinTr5_s,
+                     ScenarioLimits::kMaxTr5_s);
+  issues.throw_if_any();
+  Scenario s = scenario_;
+  s.laws[law_index].tr5_s = tr5_s;
+  s.laws[law_index].gains.reset();
+  return {std::move(s), Checked{}};
+}
+
 void validate_scenario(const Scenario& s) {
   validations.fetch_add(1, std::memory_order_relaxed);
   using L = ScenarioLimits;

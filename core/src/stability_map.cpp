@@ -21,11 +21,9 @@ std::string chosen_law(const Scenario& scenario, const std::string& law) {
 /// The scenario at one cell; validation errors of the settings themselves
 /// propagate (the whole map is refused), as the axes' ranges are checked
 /// at their ends before any cell runs.
-Scenario at_cell(const Scenario& base, const std::string& law, const MapAxis& x, double xv, const MapAxis* y,
-                 double yv) {
-  Scenario s = with_parameter(base, x.parameter, xv, law);
-  if (y) s = with_parameter(s, y->parameter, yv, law);
-  return s;
+ValidatedScenario at_cell(const Scenario& base, const std::string& law, const MapAxis& x, double xv,
+                          const MapAxis& y, double yv) {
+  return with_parameters(base, {{x.parameter, xv}, {y.parameter, yv}}, law);
 }
 
 }  // namespace
@@ -57,11 +55,15 @@ StabilityMap stability_map(const Scenario& scenario, const std::string& law, con
   map.y_values = axis_values(y, "y", kMaxMapPoints);
   if (x.parameter == y.parameter) throw ValidationError("y.parameter", y.parameter, "must differ from x.parameter");
   // The corners first: a setting out of its range is refused before any work.
+  // (timing.rate_Hz as an axis makes every cell sampled: the first corner says.)
   for (const double xv : {map.x_values.front(), map.x_values.back()}) {
-    for (const double yv : {map.y_values.front(), map.y_values.back()}) (void)at_cell(scenario, map.law, x, xv, &y, yv);
+    for (const double yv : {map.y_values.front(), map.y_values.back()}) {
+      const ValidatedScenario corner = at_cell(scenario, map.law, x, xv, y, yv);
+      if (xv == map.x_values.front() && yv == map.y_values.front()) {
+        map.sampled = corner->timing.mode == TimingMode::sampled;
+      }
+    }
   }
-  const Scenario first = at_cell(scenario, map.law, x, map.x_values[0], &y, map.y_values[0]);
-  map.sampled = first.timing.mode == TimingMode::sampled;
   map.boundary = map.sampled ? 1.0 : 0.0;
   const size_t nx = map.x_values.size(), ny = map.y_values.size();
   map.measure.assign(nx * ny, std::nullopt);
@@ -75,7 +77,7 @@ StabilityMap stability_map(const Scenario& scenario, const std::string& law, con
             stopped = true;
             return;
           }
-          const Scenario s = at_cell(scenario, map.law, x, map.x_values[ix], &y, map.y_values[iy]);
+          const ValidatedScenario s = at_cell(scenario, map.law, x, map.x_values[ix], y, map.y_values[iy]);
           try {
             map.measure[iy * nx + ix] = linear_stability_measure(s, 0, point);
           } catch (const ValidationError&) {
@@ -94,7 +96,7 @@ std::vector<LocusPoint> root_locus(const Scenario& scenario, const std::string& 
   const std::vector<double> values = axis_values(axis, "locus", kMaxLocusPoints);
   std::vector<LocusPoint> locus;
   for (const double v : values) {
-    const Scenario s = with_parameter(scenario, axis.parameter, v, chosen);
+    const ValidatedScenario s = with_parameter(scenario, axis.parameter, v, chosen);
     LocusPoint p{v, std::nullopt};
     try {
       p.model = linearize_law(s, 0, point);

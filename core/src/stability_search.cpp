@@ -20,39 +20,46 @@ bool settles(const LawResult& r, double duration_s, double tail_s) {
 namespace {
 
 /// The one law of `s` at `tr5`, linearised at the goal: stable?
-bool linearly_stable_at(const Scenario& s, double tr5) {
-  Scenario at = s;
-  at.laws[0].tr5_s = tr5;
-  at.laws[0].gains.reset();
-  return linearly_stable(at, 0);
+bool linearly_stable_at(const ValidatedScenario& s, double tr5) {
+  try {
+    return linearly_stable(s.with_law_tr5(0, tr5), 0);
+  } catch (const ValidationError&) {
+    return false;  // a tr5 outside the scenario's limits: as linearly_stable treats a bad scenario
+  }
 }
 
 }  // namespace
 
-std::optional<double> find_minimum_linearly_stable_tr5(const Scenario& base, size_t law_index,
+std::optional<double> find_minimum_linearly_stable_tr5(const ValidatedScenario& base, size_t law_index,
                                                        const StabilitySearchSettings& settings) {
-  if (law_index >= base.laws.size()) {
-    throw ValidationError("law", std::to_string(law_index), "law index out of range (" + std::to_string(base.laws.size()) + " laws)");
-  }
-  Scenario s = base;
-  s.laws = {base.laws[law_index]};
+  const ValidatedScenario s = base.with_only_law(law_index);
   return find_lowest_passing(settings.tr5_min_s, settings.tr5_max_s, settings.scan_points, settings.relative_tolerance,
                              1, [&](double tr5) { return linearly_stable_at(s, tr5); })
       .lowest_passing;
 }
 
-StabilitySearchResult find_minimum_settling_tr5(const Scenario& base, size_t law_index,
+std::optional<double> find_minimum_linearly_stable_tr5(const Scenario& scenario, size_t law_index,
+                                                       const StabilitySearchSettings& settings) {
+  return find_minimum_linearly_stable_tr5(ValidatedScenario(scenario), law_index, settings);
+}
+
+StabilitySearchResult find_minimum_settling_tr5(const Scenario& scenario, size_t law_index,
+                                                const StabilitySearchSettings& settings) {
+  return find_minimum_settling_tr5(ValidatedScenario(scenario), law_index, settings);
+}
+
+StabilitySearchResult find_minimum_settling_tr5(const ValidatedScenario& base, size_t law_index,
                                                 const StabilitySearchSettings& settings) {
   IssueCollector issues;
   issues.check_range("tr5_min_s", settings.tr5_min_s, ScenarioLimits::kMinTr5_s, ScenarioLimits::kMaxTr5_s);
   issues.check_range("tr5_max_s", settings.tr5_max_s, ScenarioLimits::kMinTr5_s, ScenarioLimits::kMaxTr5_s);
   issues.check_range("relative_tolerance", settings.relative_tolerance, 1e-6, 1.0, true, true);
-  issues.check_range("tail_s", settings.tail_s, 0.0, base.duration_s, false, false);
+  issues.check_range("tail_s", settings.tail_s, 0.0, base->duration_s, false, false);
   if (settings.scan_points < 2 || settings.scan_points > 1000) {
     issues.add("scan_points", std::to_string(settings.scan_points), "must be in [2, 1000]");
   }
-  if (law_index >= base.laws.size()) {
-    issues.add("law", std::to_string(law_index), "law index out of range (" + std::to_string(base.laws.size()) + " laws)");
+  if (law_index >= base->laws.size()) {
+    issues.add("law", std::to_string(law_index), "law index out of range (" + std::to_string(base->laws.size()) + " laws)");
   }
   issues.throw_if_any();
   if (settings.tr5_max_s <= settings.tr5_min_s) {
@@ -60,17 +67,15 @@ StabilitySearchResult find_minimum_settling_tr5(const Scenario& base, size_t law
                           "must be > tr5_min_s = " + format_number(settings.tr5_min_s));
   }
 
-  Scenario s = base;
-  s.laws = {base.laws[law_index]};
-  s.laws[0].gains.reset();
+  // The tr5 range was checked against the scenario's limits above, so each
+  // evaluation's scenario is the validated one with that tr5 (no validation).
+  const ValidatedScenario s = base.with_only_law(law_index);
   SimulationOptions options;
   options.record_series = false;
   options.control = settings.control;
   auto run = [&](double tr5) {
     throw_if_stopped(settings.control, "the minimum-tr5 search stopped");
-    Scenario at = s;
-    at.laws[0].tr5_s = tr5;
-    return simulate_law(at, 0, options);
+    return simulate_law(s.with_law_tr5(0, tr5), 0, options);
   };
   // Coulomb friction: the linearisation's motors slip, the simulated ones stick at rest.
   const bool check_poles = settings.check_poles && !simulates_coulomb_friction(s);
@@ -83,7 +88,7 @@ StabilitySearchResult find_minimum_settling_tr5(const Scenario& base, size_t law
       settings.tr5_min_s, settings.tr5_max_s, settings.scan_points, settings.relative_tolerance, settings.threads,
       [&](double tr5) {
         LawResult r = run(tr5);
-        const bool ok = settles(r, s.duration_s, settings.tail_s) && (!check_poles || linear_stable(tr5));
+        const bool ok = settles(r, s->duration_s, settings.tail_s) && (!check_poles || linear_stable(tr5));
         const std::lock_guard lock(runs_mutex);
         runs.emplace(tr5, std::move(r));
         return ok;
@@ -148,21 +153,22 @@ BoundarySearchResult find_lowest_passing(double lo, double hi, int scan_points, 
   return r;
 }
 
-std::vector<StabilitySearchResult> minimum_settling_tr5_sweep(const Scenario& scenario, const std::string& parameter,
+std::vector<StabilitySearchResult> minimum_settling_tr5_sweep(const ValidatedScenario& scenario,
+                                                              const std::string& parameter,
                                                               const std::vector<double>& values,
                                                               const std::string& law,
                                                               const StabilitySearchSettings& settings,
                                                               unsigned threads) {
   const bool swept = !values.empty();
-  std::vector<Scenario> rows;
+  std::vector<ValidatedScenario> rows;
   for (const double v : swept ? values : std::vector<double>{0.0}) {
     // with_parameter keeps only the named law; its tr5 is the search's anyway.
-    Scenario s = swept ? with_parameter(scenario, parameter, v, law)
-                       : (law.empty() ? scenario : with_parameter(scenario, "tr5_s", 0.1, law));
-    if (s.laws.size() != 1) {
+    ValidatedScenario s = swept ? with_parameter(scenario, parameter, v, law)
+                                : (law.empty() ? scenario : with_parameter(scenario, "tr5_s", 0.1, law));
+    if (s->laws.size() != 1) {
       throw ValidationError("law", law.empty() ? "(absent)" : law,
                             "the minimum-tr5 search needs exactly one law; the scenario has " +
-                                std::to_string(s.laws.size()));
+                                std::to_string(s->laws.size()));
     }
     rows.push_back(std::move(s));
   }

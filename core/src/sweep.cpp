@@ -69,27 +69,33 @@ const std::vector<std::string>& sweep_parameter_names() {
   return names;
 }
 
-Scenario with_parameter(const Scenario& base, const std::string& parameter, double value, const std::string& law) {
+namespace {
+
+void check_parameter(const std::string& parameter, double value) {
   const bool own_parameter = parameter.rfind(kLawParameterPrefix, 0) == 0;
   bool known = own_parameter;
   for (const auto& name : sweep_parameter_names()) known = known || name == parameter;
   if (!known) throw ValidationError("parameter", parameter, "unknown; one of: " + known_parameters());
   if (!std::isfinite(value)) throw ValidationError(parameter, format_number(value), "must be a finite number");
+}
 
-  Scenario s = base;
-  if (!law.empty()) {
-    std::vector<LawSettings> kept;
-    std::string labels;
-    for (const auto& l : s.laws) {
-      if (law_label(l) == law || law_name(l.kind) == law) kept.push_back(l);
-      labels += (labels.empty() ? "" : ", ") + law_label(l);
-    }
-    if (kept.empty()) throw ValidationError("law", law, "no such law in the scenario; laws: " + labels);
-    s.laws = std::move(kept);
+/// The laws of `s` selected by `law` (a label or law name; empty: all).
+std::vector<LawSettings> selected_laws(const Scenario& s, const std::string& law) {
+  if (law.empty()) return s.laws;
+  std::vector<LawSettings> kept;
+  std::string labels;
+  for (const auto& l : s.laws) {
+    if (law_label(l) == law || law_name(l.kind) == law) kept.push_back(l);
+    labels += (labels.empty() ? "" : ", ") + law_label(l);
   }
+  if (kept.empty()) throw ValidationError("law", law, "no such law in the scenario; laws: " + labels);
+  return kept;
+}
 
+/// Sets one parameter on every law of `s`, without validating.
+void set_parameter(Scenario& s, const std::string& parameter, double value) {
   const std::string error_prefix = "model_error_percent.";
-  if (own_parameter) {
+  if (parameter.rfind(kLawParameterPrefix, 0) == 0) {
     set_law_parameter(s.laws, parameter, value);
   } else if (parameter.rfind(error_prefix, 0) == 0) {
     const std::string which = parameter.substr(error_prefix.size());
@@ -126,9 +132,24 @@ Scenario with_parameter(const Scenario& base, const std::string& parameter, doub
     }
     s.timing.delay_samples = static_cast<int>(value);
   }
-  validate_scenario(s);
-  (void)resolve_move(s, RobotModel(s.robot));
-  return s;
+}
+
+}  // namespace
+
+ValidatedScenario with_parameters(const Scenario& base, const std::vector<ParameterValue>& settings,
+                                  const std::string& law) {
+  for (const auto& p : settings) check_parameter(p.parameter, p.value);
+  Scenario s = base;
+  s.laws = selected_laws(base, law);
+  for (const auto& p : settings) set_parameter(s, p.parameter, p.value);
+  ValidatedScenario validated(std::move(s));
+  (void)resolve_move(*validated, RobotModel(validated->robot));
+  return validated;
+}
+
+ValidatedScenario with_parameter(const Scenario& base, const std::string& parameter, double value,
+                                 const std::string& law) {
+  return with_parameters(base, {{parameter, value}}, law);
 }
 
 std::vector<double> sweep_grid(double from, double to, double step) {
@@ -215,7 +236,7 @@ void parallel_for(size_t count, unsigned threads, const std::function<void(size_
 
 std::vector<SweepPoint> run_sweep(const Scenario& base, const std::string& parameter,
                                   const std::vector<double>& values, const SweepOptions& options) {
-  std::vector<Scenario> scenarios;
+  std::vector<ValidatedScenario> scenarios;
   scenarios.reserve(values.size());
   for (double v : values) scenarios.push_back(with_parameter(base, parameter, v, options.law));
   std::vector<SweepPoint> points(values.size());

@@ -27,7 +27,8 @@ const std::set<std::string> kResponseKeys{"joints", "from_Hz", "to_Hz", "points"
 const std::set<std::string> kAxisKeys{"parameter", "from", "to", "points", "log"};
 
 struct AnalysisRequest {
-  Scenario scenario;
+  explicit AnalysisRequest(ValidatedScenario parsed) : scenario(std::move(parsed)) {}
+  ValidatedScenario scenario;  ///< validated once, where it was parsed
   std::string law;
   LinearizationPoint point;
   bool matrix = false;
@@ -125,9 +126,8 @@ void frequency_response_from(const nlohmann::json& object, AnalysisRequest& r) {
 
 AnalysisRequest parse_request(const nlohmann::json& body, Context& context) {
   check_keys(body, kAnalysisKeys, "");
-  AnalysisRequest r;
   if (!body.contains("scenario")) throw ValidationError("scenario", "(absent)", "is required: a preset name or a scenario object");
-  r.scenario = *scenario_from_request_value(body["scenario"], context, "scenario");
+  AnalysisRequest r(scenario_from_request_value(body["scenario"], context, "scenario"));
   if (body.contains("law")) {
     if (!body["law"].is_string()) throw ValidationError("law", body["law"].dump().substr(0, 80), "must be a string");
     r.law = body["law"].get<std::string>();
@@ -170,7 +170,7 @@ Response handle_analysis(const Request& request, Context& context, const RunCont
   if ((r.map || r.locus) && laws.size() != 1) {
     throw ValidationError("law", r.law.empty() ? "(absent)" : r.law, "a map or a locus is about one law: name it");
   }
-  nlohmann::json out{{"scenario", r.scenario.name}};
+  nlohmann::json out{{"scenario", r.scenario->name}};
   nlohmann::json models = nlohmann::json::array();
   for (const size_t i : laws) {
     nlohmann::json model = api::linear_model_to_json(linearize_law(r.scenario, i, r.point), r.matrix);
@@ -183,7 +183,7 @@ Response handle_analysis(const Request& request, Context& context, const RunCont
     throw_if_stopped(&control, "the analysis stopped");
   }
   out["laws"] = std::move(models);
-  const std::string law = law_label(r.scenario.laws[laws[0]]);
+  const std::string law = law_label(r.scenario->laws[laws[0]]);
   if (r.map) {
     const MapOptions options{context.settings.threads, context.post_work, &control};
     out["map"] = api::stability_map_to_json(stability_map(r.scenario, law, r.map->first, r.map->second, r.point, options));

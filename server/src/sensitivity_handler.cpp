@@ -31,7 +31,8 @@ const std::set<std::string> kSensitivityKeys{"scenario", "mode", "law", "paramet
                                              "tr5_min_s", "tr5_max_s"};
 
 struct SensitivityRequest {
-  Scenario scenario;
+  explicit SensitivityRequest(ValidatedScenario parsed) : scenario(std::move(parsed)) {}
+  ValidatedScenario scenario;  ///< validated once, where it was parsed
   std::string mode = "sweep";
   std::string law;
   std::string parameter;
@@ -58,7 +59,6 @@ SensitivityRequest parse_request(const nlohmann::json& body, Context& context) {
   for (const auto& [key, value] : body.items()) {
     if (!kSensitivityKeys.count(key)) issues.add(key, value.dump().substr(0, 80), "unknown key");
   }
-  SensitivityRequest r;
   for (const auto* key : {"mode", "law", "parameter"}) {
     if (body.contains(key) && !body[key].is_string()) issues.add(key, body[key].dump(), "must be a string");
   }
@@ -68,15 +68,14 @@ SensitivityRequest parse_request(const nlohmann::json& body, Context& context) {
   if (!body.contains("scenario")) issues.add("scenario", "(absent)", "is required: a preset name or a scenario object");
   issues.throw_if_any();
 
-  r.mode = body.value("mode", std::string("sweep"));
-  if (r.mode != "sweep" && r.mode != "minimum_tr5") {
-    throw ValidationError("mode", r.mode, "must be one of: sweep, minimum_tr5");
-  }
+  const std::string mode = body.value("mode", std::string("sweep"));
+  if (mode != "sweep" && mode != "minimum_tr5") throw ValidationError("mode", mode, "must be one of: sweep, minimum_tr5");
+  SensitivityRequest r(scenario_from_request_value(body["scenario"], context, "scenario"));
+  r.mode = mode;
   r.law = body.value("law", std::string());
   r.parameter = body.value("parameter", std::string());
   r.tr5_min_s = body.value("tr5_min_s", r.tr5_min_s);
   r.tr5_max_s = body.value("tr5_max_s", r.tr5_max_s);
-  r.scenario = *scenario_from_request_value(body["scenario"], context, "scenario");
 
   if (r.parameter.empty()) {
     if (r.mode == "sweep") throw ValidationError("parameter", "(absent)", "is required with mode sweep");
@@ -99,7 +98,7 @@ SensitivityRequest parse_request(const nlohmann::json& body, Context& context) {
 /// Refuses a request whose runs together pass kMaxRequestSamples (request_work.hpp).
 void check_work(const SensitivityRequest& r, const StabilitySearchSettings& search) {
   const double values = static_cast<double>(std::max<std::size_t>(r.values.size(), 1));
-  const double laws = r.mode == "minimum_tr5" || !r.law.empty() ? 1.0 : static_cast<double>(r.scenario.laws.size());
+  const double laws = r.mode == "minimum_tr5" || !r.law.empty() ? 1.0 : static_cast<double>(r.scenario->laws.size());
   const double runs_per_value = r.mode == "minimum_tr5" ? max_search_simulations(search) : laws;
   const std::string per_value = r.mode == "minimum_tr5"
                                     ? std::to_string(max_search_simulations(search)) + " search runs"

@@ -65,7 +65,7 @@ TEST(LoopResponse, TheGainMarginPutsAPoleOnTheBoundaryAtThePhaseCrossover) {
     s.plant.dry_friction = false;
     s.timing.mode = c.mode;
     for (int j = 0; j < 2; ++j) {
-      const LoopResponse r = loop_response(s, 0, j);
+      const LoopResponse r = loop_response(ValidatedScenario(s), 0, j);
       ASSERT_TRUE(r.margins.closed_loop_stable);
       std::cout << law_name(c.kind) << " tr5 " << c.tr5 << (r.sampled ? " sampled" : " continuous") << ", joint "
                 << j + 1 << ": GM " << r.margins.gain_margin_dB.value_or(NAN) << " dB at "
@@ -121,7 +121,7 @@ TEST(LoopResponse, MbcsLoopBrokenAtJointOneIsItselfUnstable) {
 TEST(LoopResponse, AnUnstableLoopHasNoMarginsAndABadGridIsRefused) {
   Scenario s = test::paper_scenario(LawKind::rigid, 0.0143);
   s.plant.dry_friction = false;
-  const LoopResponse r = loop_response(s, 0, 0);
+  const LoopResponse r = loop_response(ValidatedScenario(s), 0, 0);
   EXPECT_FALSE(r.margins.closed_loop_stable);
   EXPECT_FALSE(r.margins.gain_margin_dB.has_value());
   EXPECT_FALSE(r.margins.disk_margin.has_value());
@@ -129,15 +129,15 @@ TEST(LoopResponse, AnUnstableLoopHasNoMarginsAndABadGridIsRefused) {
   FrequencyGrid above_nyquist;
   above_nyquist.to_Hz = 6000;
   try {
-    (void)loop_response(s, 0, 0, {}, above_nyquist);
+    (void)loop_response(ValidatedScenario(s), 0, 0, {}, above_nyquist);
     FAIL() << "a grid above the Nyquist frequency was accepted";
   } catch (const ValidationError& e) {
     EXPECT_EQ(e.issues().front().field, "frequency_response.to_Hz");
   }
-  EXPECT_THROW((void)loop_response(s, 0, 2), ValidationError);
+  EXPECT_THROW((void)loop_response(ValidatedScenario(s), 0, 2), ValidationError);
   FrequencyGrid few;
   few.points = 3;
-  EXPECT_THROW((void)loop_response(s, 0, 0, {}, few), ValidationError);
+  EXPECT_THROW((void)loop_response(ValidatedScenario(s), 0, 0, {}, few), ValidationError);
 }
 
 }  // namespace

@@ -125,6 +125,36 @@ TEST(Sweep, ResultsDoNotDependOnTheNumberOfThreads) {
   EXPECT_NE(one[0].result.laws[0].metrics.max_abs_ex_m, one[2].result.laws[0].metrics.max_abs_ex_m);
 }
 
+TEST(Sweep, EachPointIsValidatedOnceAndTheSearchNotAtAll) {
+  // Issue 14 point 1: a point's scenario is validated where its value is set,
+  // and its run takes it validated; a search sets each evaluated tr5 on a
+  // validated scenario (range-checked) and validates nothing.
+  const Scenario s = continuous_paper(LawKind::mbc, 0.0143);
+  long before = scenario_validations();
+  (void)run_sweep(s, "model_error_percent.stiffness", {-2, 0, 2}, {"", 1});
+  EXPECT_EQ(scenario_validations() - before, 3);
+  const ValidatedScenario validated(s);
+  StabilitySearchSettings settings;
+  settings.tr5_min_s = 0.005;
+  settings.tr5_max_s = 0.5;
+  settings.scan_points = 4;
+  before = scenario_validations();
+  const StabilitySearchResult r = find_minimum_settling_tr5(validated, 0, settings);
+  EXPECT_EQ(r.simulations, 4);
+  EXPECT_EQ(scenario_validations() - before, 0);
+  before = scenario_validations();
+  (void)find_minimum_linearly_stable_tr5(validated, 0, settings);
+  EXPECT_EQ(scenario_validations() - before, 0);
+  // A tr5 outside the limits is refused where it is set, naming the law's field.
+  try {
+    (void)validated.with_law_tr5(0, 1e3);
+    FAIL() << "a tr5 of 1000 s was accepted";
+  } catch (const ValidationError& e) {
+    EXPECT_EQ(e.issues().front().field, "laws[0].tr5_s");
+  }
+  EXPECT_THROW((void)validated.with_only_law(1), ValidationError);
+}
+
 TEST(StabilitySearch, FindsAKnownBoundaryWithinTheTolerance) {
   std::atomic<int> calls{0};
   const double boundary = 0.0321;

@@ -90,6 +90,23 @@ TEST_F(Analysis, MapsAndLociOneLaw) {
   EXPECT_EQ(body["locus"]["points"][0]["poles"].size(), body["laws"][0]["poles"].size());
 }
 
+TEST_F(Analysis, EachMapCellIsValidatedOnce) {
+  // Issue 14 point 1: the request's scenario once where it is parsed; the
+  // map's four corners once each before any work (to refuse a range that
+  // leaves the limits), then each cell and locus point once, with both axes
+  // set before its one validation. The linearisations never validate.
+  const long before = scenario_validations();
+  const Response r = post({{"scenario", "paper-claim"},
+                           {"law", "MBC"},
+                           {"frequency_response", {{"joints", {1}}, {"points", 10}}},
+                           {"map",
+                            {{"x", {{"parameter", "tr5_s"}, {"from", 0.01}, {"to", 0.1}, {"points", 3}}},
+                             {"y", {{"parameter", "model_error_percent.damping"}, {"from", -10}, {"to", 10}, {"points", 2}}}}},
+                           {"locus", {{"parameter", "tr5_s"}, {"from", 0.01}, {"to", 0.1}, {"points", 2}}}});
+  ASSERT_EQ(r.result(), status::ok) << r.body();
+  EXPECT_EQ(scenario_validations() - before, 1 + 4 + 3 * 2 + 2);
+}
+
 TEST_F(Analysis, RequestErrorsNameTheField) {
   EXPECT_EQ(problem_field({{"scenario", "paper-claim"}, {"bogus", 1}})["field"], "bogus");
   EXPECT_EQ(problem_field({{"scenario", "paper-claim"}, {"point", {{"move_time_s", 99}}}})["field"],

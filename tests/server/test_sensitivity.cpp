@@ -56,6 +56,35 @@ TEST_F(Sensitivity, FindsTheSmallestSettlingTr5) {
   EXPECT_EQ(row["at_minimum"]["status"], "ok");
 }
 
+TEST_F(Sensitivity, EachSweptScenarioIsValidatedOnce) {
+  // Issue 14 point 1: the request's scenario once where it is parsed, then
+  // each value's scenario once where the value is set; the runs and the
+  // search's evaluations (each a tr5 on a validated scenario) never again.
+  const auto validations_of = [&](const json& body) {
+    const long before = scenario_validations();
+    const Response r = post(body);
+    EXPECT_EQ(r.result(), status::ok) << r.body();
+    return scenario_validations() - before;
+  };
+  const json sweep{{"scenario", "paper-table4"}, {"parameter", "model_error_percent.damping"},
+                   {"from", -10},                {"to", 10},
+                   {"step", 10}};
+  EXPECT_EQ(validations_of(sweep), 1 + 3);  // every law of 3 values
+  json one_law = sweep;
+  one_law["law"] = "MBC";
+  EXPECT_EQ(validations_of(one_law), 1 + 3);
+  // The search runs more than 3 simulations per row; none validates.
+  const json search{{"scenario", "paper-table4"}, {"mode", "minimum_tr5"}, {"law", "Rigid"},
+                    {"tr5_min_s", 0.05},          {"tr5_max_s", 1.0}};
+  EXPECT_EQ(validations_of(search), 1 + 1);  // the one law kept
+  json rows = search;
+  rows["parameter"] = "model_error_percent.stiffness";
+  rows["from"] = 0;
+  rows["to"] = 10;
+  rows["step"] = 10;
+  EXPECT_EQ(validations_of(rows), 1 + 2);
+}
+
 TEST_F(Sensitivity, RequestErrorsNameTheField) {
   const auto problem_of = [&](const json& body) {
     const Response r = post(body);

@@ -74,8 +74,10 @@ struct LinearModel {
   std::vector<std::string> modelling;  ///< the choices the linearisation made, one sentence each
 };
 
-/// Linearises law `law_index` of `scenario` about `point`. Validates the
-/// scenario; throws ValidationError for an out-of-range law or point.
+/// Linearises law `law_index` of `scenario` about `point`; throws
+/// ValidationError for an out-of-range law or point. Each function below
+/// has a twin taking a `Scenario`, which validates it first.
+LinearModel linearize_law(const ValidatedScenario& scenario, size_t law_index, const LinearizationPoint& point = {});
 LinearModel linearize_law(const Scenario& scenario, size_t law_index, const LinearizationPoint& point = {});
 
 /// The closed loop with a torque input on joint `joint` (0 or 1): an
@@ -93,16 +95,21 @@ struct TorqueLoop {
   Eigen::RowVectorXd output;       ///< C
   double feedthrough = 0;          ///< D
 };
+TorqueLoop linearize_torque_loop(const ValidatedScenario& scenario, size_t law_index, int joint,
+                                 const LinearizationPoint& point = {});
 TorqueLoop linearize_torque_loop(const Scenario& scenario, size_t law_index, int joint,
                                  const LinearizationPoint& point = {});
 
 /// linearize_law's stability measure alone (eigenvalues only: for maps):
 /// the largest Re(s) (1/s) or, sampled, the largest |z|.
+double linear_stability_measure(const ValidatedScenario& scenario, size_t law_index,
+                                const LinearizationPoint& point = {});
 double linear_stability_measure(const Scenario& scenario, size_t law_index, const LinearizationPoint& point = {});
 
 /// True when linear_stability_measure is below the boundary (0, or 1 when
 /// sampled); false too where the torque/speed loop has no solution next to
 /// rest (no equilibrium to settle at).
+bool linearly_stable(const ValidatedScenario& scenario, size_t law_index, const LinearizationPoint& point = {});
 bool linearly_stable(const Scenario& scenario, size_t law_index, const LinearizationPoint& point = {});
 
 /// True when the scenario simulates Coulomb friction (plant.dry_friction on

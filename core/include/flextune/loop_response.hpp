@@ -67,7 +67,8 @@ std::complex<double> loop_gain_at(const TorqueLoop& loop, double frequency_Hz);
 
 /// The loop broken at `joint` (0 or 1) of law `law_index`, over `grid`.
 /// Throws ValidationError for a bad grid (field "frequency_response.*").
-LoopResponse loop_response(const Scenario& scenario, size_t law_index, int joint, const LinearizationPoint& point = {},
+LoopResponse loop_response(const ValidatedScenario& scenario, size_t law_index, int joint,
+                           const LinearizationPoint& point = {},
                            const FrequencyGrid& grid = {});
 
 }  // namespace flextune

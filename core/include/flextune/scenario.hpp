@@ -163,10 +163,23 @@ class ValidatedScenario {
   [[nodiscard]] const Scenario& get() const { return scenario_; }
   const Scenario& operator*() const { return scenario_; }
   const Scenario* operator->() const { return &scenario_; }
+  /// Read-only, it is a scenario: an overload taking `const Scenario&` (which
+  /// validates) loses to one taking `const ValidatedScenario&` (which does not).
+  operator const Scenario&() const { return scenario_; }  // NOLINT(google-explicit-constructor)
 
   /// The same scenario with wall_clock_budget_s = `budget_s` (s, in [0, kMaxWallClockBudget_s];
   /// ValidationError otherwise): what a server sets after parsing.
   [[nodiscard]] ValidatedScenario with_wall_clock_budget(double budget_s) const;
+
+  /// The same scenario with law `law_index` alone (ValidationError "law" when
+  /// out of range): each law is validated on its own, so one law of a valid
+  /// scenario is a valid scenario.
+  [[nodiscard]] ValidatedScenario with_only_law(size_t law_index) const;
+
+  /// The same scenario with law `law_index`'s gains from tr5_s = `tr5_s`
+  /// (s; ValidationError "laws[i].tr5_s" outside [kMinTr5_s, kMaxTr5_s]):
+  /// what a search over tr5 sets at every evaluation.
+  [[nodiscard]] ValidatedScenario with_law_tr5(size_t law_index, double tr5_s) const;
 
  private:
   struct Checked {};

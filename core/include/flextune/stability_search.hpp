@@ -80,20 +80,28 @@ bool settles(const LawResult& result, double duration_s, double tail_s);
 
 /// Searches over the tr5 of law `law_index` of `scenario` (the other laws are
 /// dropped; explicit gains of that law are replaced by eq. 9 / eq. 10).
+/// The scenario is validated once: the twin taking a `Scenario` validates it,
+/// and every evaluated tr5 is set on the validated one (range-checked).
+StabilitySearchResult find_minimum_settling_tr5(const ValidatedScenario& scenario, size_t law_index,
+                                                const StabilitySearchSettings& settings = {});
 StabilitySearchResult find_minimum_settling_tr5(const Scenario& scenario, size_t law_index,
                                                 const StabilitySearchSettings& settings = {});
 
 /// The smallest tr5 in the bracket at which law `law_index`'s loop,
 /// linearised at the goal, is stable: the same scan and bisection, on the
 /// poles alone (no simulation). Nothing when no scanned tr5 is stable.
+std::optional<double> find_minimum_linearly_stable_tr5(const ValidatedScenario& scenario, size_t law_index,
+                                                       const StabilitySearchSettings& settings = {});
 std::optional<double> find_minimum_linearly_stable_tr5(const Scenario& scenario, size_t law_index,
                                                        const StabilitySearchSettings& settings = {});
 
 /// One search per value of `parameter` (sweep.hpp) on the single law that
 /// `law` selects, or one search on the scenario as is when `values` is empty;
 /// the searches run in parallel on `threads` (0: one per core). Throws
-/// ValidationError (field "law") unless exactly one law is selected.
-std::vector<StabilitySearchResult> minimum_settling_tr5_sweep(const Scenario& scenario, const std::string& parameter,
+/// ValidationError (field "law") unless exactly one law is selected. Each
+/// value's scenario is validated once (with_parameter).
+std::vector<StabilitySearchResult> minimum_settling_tr5_sweep(const ValidatedScenario& scenario,
+                                                              const std::string& parameter,
                                                               const std::vector<double>& values,
                                                               const std::string& law,
                                                               const StabilitySearchSettings& settings,

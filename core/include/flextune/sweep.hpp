@@ -26,10 +26,21 @@ const std::vector<std::string>& sweep_parameter_names();
 
 /// A copy of `scenario` with `parameter` set to `value` on the laws selected
 /// by `law` (a label or law name; empty: every law), which are the only laws
-/// kept. Throws ValidationError for an unknown parameter or law, or a value
-/// the scenario's validation refuses.
-Scenario with_parameter(const Scenario& scenario, const std::string& parameter, double value,
-                        const std::string& law = "");
+/// kept, validated once. Throws ValidationError for an unknown parameter or
+/// law, or a value the scenario's validation refuses.
+ValidatedScenario with_parameter(const Scenario& scenario, const std::string& parameter, double value,
+                                 const std::string& law = "");
+
+/// One setting of a sweep parameter.
+struct ParameterValue {
+  std::string parameter;  ///< one of sweep_parameter_names(), or "parameters.<name>"
+  double value = 0;       ///< in the parameter's unit
+};
+
+/// with_parameter for several settings applied in order (a map cell's two
+/// axes), validated once at the end.
+ValidatedScenario with_parameters(const Scenario& scenario, const std::vector<ParameterValue>& settings,
+                                  const std::string& law = "");
 
 /// from, from + step, ... up to `to` (inclusive within 1e-9 of a step).
 /// Throws ValidationError (fields "from", "to", "step") for a bad grid or
