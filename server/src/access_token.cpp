@@ -66,19 +66,29 @@ bool constant_time_equal(std::string_view given, std::string_view expected) {
   return difference == 0;
 }
 
+namespace {
+
+bool header_carries_token(const Request& request, const ServerSettings& settings) {
+  const auto it = request.find(http::field::authorization);
+  if (it == request.end()) return false;
+  const std::string_view value = to_std(it->value());
+  return value.substr(0, kBearer.size()) == kBearer &&
+         constant_time_equal(value.substr(kBearer.size()), settings.access_token);
+}
+
+}  // namespace
+
+bool has_valid_token(const Request& request, const RequestTarget& target, const ServerSettings& settings) {
+  if (settings.access_token.empty() || header_carries_token(request, settings)) return true;
+  if (target.path != kLiveEndpoint) return false;
+  const auto token = target.query.find("token");
+  return token != target.query.end() && constant_time_equal(token->second, settings.access_token);
+}
+
 bool has_valid_token(const Request& request, const ServerSettings& settings) {
-  if (settings.access_token.empty()) return true;
-  if (const auto it = request.find(http::field::authorization); it != request.end()) {
-    const std::string_view value = to_std(it->value());
-    if (value.substr(0, kBearer.size()) == kBearer &&
-        constant_time_equal(value.substr(kBearer.size()), settings.access_token)) {
-      return true;
-    }
-  }
+  if (settings.access_token.empty() || header_carries_token(request, settings)) return true;
   const auto target = parse_request_target(to_std(request.target()));
-  if (!target || target->path != kLiveEndpoint) return false;
-  const auto token = target->query.find("token");
-  return token != target->query.end() && constant_time_equal(token->second, settings.access_token);
+  return target && has_valid_token(request, *target, settings);
 }
 
 HttpError token_refusal() {

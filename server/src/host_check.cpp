@@ -35,7 +35,8 @@ bool is_wildcard(std::string_view bound_host) { return bound_host == "0.0.0.0" |
 
 }  // namespace
 
-std::optional<HttpError> host_refusal(const Request& request, const ServerSettings& settings) {
+std::optional<HttpError> host_refusal(const Request& request, const RequestTarget& target,
+                                      const ServerSettings& settings) {
   const auto [first, last] = request.equal_range(http::field::host);
   const auto count = std::distance(first, last);
   if (count > 1 || (count == 0 && request.version() >= 11)) {
@@ -44,9 +45,9 @@ std::optional<HttpError> host_refusal(const Request& request, const ServerSettin
   }
   // An absolute-form target names the host itself, and its authority
   // replaces Host (RFC 9112 section 3.2.2): that is the name to check.
-  const auto authority = absolute_form_authority(to_std(request.target()));
-  if (count == 0 && !authority) return std::nullopt;  // HTTP/1.0 without Host
-  const std::string_view value = authority ? *authority : to_std(first->value());
+  const bool absolute_form = !target.authority.empty();
+  if (count == 0 && !absolute_form) return std::nullopt;  // HTTP/1.0 without Host
+  const std::string_view value = absolute_form ? std::string_view(target.authority) : to_std(first->value());
   const std::string name = host_name_of(value);
   static constexpr std::array<std::string_view, 3> kLoopback{"127.0.0.1", "localhost", "[::1]"};
   if (std::find(kLoopback.begin(), kLoopback.end(), name) != kLoopback.end()) return std::nullopt;
@@ -59,9 +60,15 @@ std::optional<HttpError> host_refusal(const Request& request, const ServerSettin
     if (is_wildcard(settings.host) || bound == name) return std::nullopt;
   }
   return HttpError(http::status::misdirected_request, "this server does not serve the host the request names",
-                   {{authority ? "target" : "Host", std::string(value),
+                   {{absolute_form ? "target" : "Host", std::string(value),
                      "must be 127.0.0.1, localhost or [::1] (any port), the host of an --allow-origin origin, or with "
                      "--expose the --host it is bound to"}});
+}
+
+std::optional<HttpError> host_refusal(const Request& request, const ServerSettings& settings) {
+  const auto target = parse_request_target(to_std(request.target()));
+  if (!target) return malformed_target_error(to_std(request.target()));
+  return host_refusal(request, *target, settings);
 }
 
 }  // namespace flextune::server

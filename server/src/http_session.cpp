@@ -40,6 +40,7 @@ void HttpSession::do_read() {
   parser_.emplace();
   parser_->body_limit(kMaxRequestBodyBytes);
   request_ = {};
+  target_.reset();
   // A connection over the cap holds its descriptor briefly.
   stream_.expires_after(admission_ == Admission::over_capacity
                             ? std::min<std::chrono::steady_clock::duration>(context_.settings.io_timeout, kRefusalReadTimeout)
@@ -72,17 +73,22 @@ void HttpSession::on_read(beast::error_code ec, std::size_t /*bytes*/) {
   started_ = std::chrono::steady_clock::now();
   request_ = parser_->release();
   if (admission_ == Admission::over_capacity) return refuse_over_capacity();
+  // Parsed once: every check below and the router read this.
+  target_ = parse_request_target(to_std(request_.target()));
+  if (!target_) return send(problem_for(request_, malformed_target_error(to_std(request_.target()))));
   // Before anything else, the live endpoint's Origin check included (it trusts Host).
-  if (auto refusal = host_refusal(request_, context_.settings)) return send(problem_for(request_, *refusal));
-  if (targets_live_endpoint(request_)) return upgrade_to_live();
+  if (auto refusal = host_refusal(request_, *target_, context_.settings)) return send(problem_for(request_, *refusal));
+  if (targets_live_endpoint(*target_)) return upgrade_to_live();
   dispatch_request();
 }
 
 void HttpSession::upgrade_to_live() {
   // The router checks the token of every other /api request; an upgrade
   // never reaches the router.
-  if (!has_valid_token(request_, context_.settings)) return send(problem_for(request_, token_refusal()));
-  if (auto refusal = live_upgrade_refusal(request_, context_.settings)) return send(problem_for(request_, *refusal));
+  if (!has_valid_token(request_, *target_, context_.settings)) return send(problem_for(request_, token_refusal()));
+  if (auto refusal = live_upgrade_refusal(request_, *target_, context_.settings)) {
+    return send(problem_for(request_, *refusal));
+  }
   auto slot = context_.live_slots.try_acquire();
   if (!slot) {
     const std::string capacity = std::to_string(context_.live_slots.capacity());
@@ -112,10 +118,11 @@ void HttpSession::dispatch_request() {
   // Without the token the router answers 401 at once, here: a refused
   // request must not wait for (or take) a simulation slot or a worker.
   // Every request that would leave the I/O thread is under /api.
-  const Work kind = has_valid_token(request_, context_.settings) ? work_kind(request_) : Work::io_thread;
+  const Work kind =
+      has_valid_token(request_, *target_, context_.settings) ? work_kind(request_.method(), *target_) : Work::io_thread;
   switch (kind) {
     case Work::io_thread:
-      return send(handle_request(request_, context_));
+      return send(handle_request(request_, *target_, context_));
     case Work::preset_write: {
       auto slot = context_.preset_write_slots.try_acquire();
       if (!slot) {
@@ -154,7 +161,7 @@ void HttpSession::run_on_workers(std::optional<SimulationSlots::Slot> slot) {
   // No read is pending while the work runs, so request_ is not touched
   // elsewhere; the response comes back to the strand for the write.
   net::post(pools_.requests, [self = shared_from_this(), slot = std::move(slot), control]() mutable {
-    Response response = handle_request(self->request_, self->context_, *control);
+    Response response = handle_request(self->request_, *self->target_, self->context_, *control);
     slot.reset();  // free the slot before the (possibly slow) write
     net::post(self->stream_.get_executor(), [self, control, response = std::move(response)]() mutable {
       self->stop_watching();
@@ -194,7 +201,7 @@ void HttpSession::stop_watching() {
 void HttpSession::run_preset_write(SimulationSlots::Slot slot) {
   // Its own pool: a write must not wait behind simulations on the request workers.
   net::post(pools_.presets, [self = shared_from_this(), slot = std::optional(std::move(slot))]() mutable {
-    Response response = handle_request(self->request_, self->context_);
+    Response response = handle_request(self->request_, *self->target_, self->context_);
     slot.reset();  // the next write may queue while this response is written
     net::post(self->stream_.get_executor(),
               [self, response = std::move(response)]() mutable { self->send(std::move(response)); });

@@ -20,12 +20,10 @@ std::string_view origin_authority(std::string_view origin) {
 
 }  // namespace
 
-bool targets_live_endpoint(const Request& request) {
-  const auto target = parse_request_target(to_std(request.target()));
-  return target && target->path == kLivePath;
-}
+bool targets_live_endpoint(const RequestTarget& target) { return target.path == kLivePath; }
 
-std::optional<HttpError> live_upgrade_refusal(const Request& request, const ServerSettings& settings) {
+std::optional<HttpError> live_upgrade_refusal(const Request& request, const RequestTarget& target,
+                                              const ServerSettings& settings) {
   if (!boost::beast::websocket::is_upgrade(request)) {
     HttpError error(http::status::upgrade_required, "the live endpoint speaks WebSocket only (see api/live-protocol.md)",
                     {{"Upgrade", std::string(to_std(request[http::field::upgrade])), "must be websocket"}});
@@ -36,8 +34,7 @@ std::optional<HttpError> live_upgrade_refusal(const Request& request, const Serv
   if (origin_field == request.end()) return std::nullopt;
   const std::string_view origin = to_std(origin_field->value());
   // An absolute-form target's authority replaces Host (RFC 9112 section 3.2.2).
-  const std::string_view host =
-      absolute_form_authority(to_std(request.target())).value_or(to_std(request[http::field::host]));
+  const std::string_view host = target.authority.empty() ? to_std(request[http::field::host]) : target.authority;
   const bool same_origin = !host.empty() && origin_authority(origin) == host;
   const bool listed = std::find(settings.allowed_origins.begin(), settings.allowed_origins.end(), origin) !=
                       settings.allowed_origins.end();

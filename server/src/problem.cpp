@@ -63,4 +63,9 @@ Response problem_for(const Request& request, const HttpError& error) {
   return response;
 }
 
+HttpError malformed_target_error(std::string_view target) {
+  return HttpError(http::status::bad_request, "malformed request target",
+                   {{"target", std::string(target), "must be percent-encoded without %00"}});
+}
+
 }  // namespace flextune::server

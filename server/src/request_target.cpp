@@ -1,5 +1,7 @@
 #include "flextune/server/request_target.hpp"
 
+#include <atomic>
+
 namespace flextune::server {
 namespace {
 
@@ -76,7 +78,14 @@ std::optional<std::string_view> absolute_form_authority(std::string_view target)
   return rest.substr(0, rest.find_first_of("/?#"));
 }
 
+namespace {
+std::atomic<long> parses{0};
+}  // namespace
+
+long request_target_parses() { return parses.load(std::memory_order_relaxed); }
+
 std::optional<RequestTarget> parse_request_target(std::string_view target) {
+  parses.fetch_add(1, std::memory_order_relaxed);
   const auto authority = absolute_form_authority(target);
   if (!authority) return parse_origin_form(target);
   if (authority->empty() || authority->find('@') != std::string_view::npos) return std::nullopt;

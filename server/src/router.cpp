@@ -120,15 +120,18 @@ Response text_response(const Request& request, std::string body, const std::stri
   return response;
 }
 
-Work work_kind(const Request& request) {
-  const auto target = parse_request_target(to_std(request.target()));
-  if (!target) return Work::io_thread;
-  const auto segments = api_segments(target->path);
+Work work_kind(http::verb method, const RequestTarget& target) {
+  const auto segments = api_segments(target.path);
   const Route* route = segments ? find_route(*segments) : nullptr;
   if (!route) return Work::io_thread;
-  if (request.method() == http::verb::post) return route->post;
-  if (request.method() == http::verb::put || request.method() == http::verb::delete_) return route->write;
+  if (method == http::verb::post) return route->post;
+  if (method == http::verb::put || method == http::verb::delete_) return route->write;
   return Work::io_thread;
+}
+
+Work work_kind(const Request& request) {
+  const auto target = parse_request_target(to_std(request.target()));
+  return target ? work_kind(request.method(), *target) : Work::io_thread;
 }
 
 const RunControl& unlimited_run() {
@@ -137,28 +140,30 @@ const RunControl& unlimited_run() {
 }
 
 Response handle_request(const Request& request, Context& context, const RunControl& control) {
+  const auto target = parse_request_target(to_std(request.target()));
+  if (!target) return problem_for(request, malformed_target_error(to_std(request.target())));
+  return handle_request(request, *target, context, control);
+}
+
+Response handle_request(const Request& request, const RequestTarget& target, Context& context,
+                        const RunControl& control) {
   const std::string instance(request.target());
   try {
-    const auto target = parse_request_target(to_std(request.target()));
-    if (!target) {
-      throw HttpError(http::status::bad_request, "malformed request target",
-                      {{"target", instance, "must be percent-encoded without %00"}});
-    }
-    if (needs_token(target->path, context.settings) && !has_valid_token(request, context.settings)) {
+    if (needs_token(target.path, context.settings) && !has_valid_token(request, target, context.settings)) {
       throw token_refusal();
     }
-    if (const auto segments = api_segments(target->path)) return route_api(request, context, *target, *segments, control);
-    if (constexpr std::string_view kDocs = "/docs/"; target->path.starts_with(kDocs) && !context.settings.docs_dir.empty()) {
-      Response response = serve_static_file(request, target->path.substr(kDocs.size() - 1), context.settings.docs_dir);
+    if (const auto segments = api_segments(target.path)) return route_api(request, context, target, *segments, control);
+    if (constexpr std::string_view kDocs = "/docs/"; target.path.starts_with(kDocs) && !context.settings.docs_dir.empty()) {
+      Response response = serve_static_file(request, target.path.substr(kDocs.size() - 1), context.settings.docs_dir);
       // Shown by the browser as text, not offered as a download.
       if (response[http::field::content_type].starts_with("text/markdown")) {
         response.set(http::field::content_type, "text/plain; charset=utf-8");
       }
       return response;
     }
-    const auto version = target->query.find("v");
-    return serve_static_file(request, target->path, context.settings.web_dir,
-                             version == target->query.end() ? std::string_view() : version->second);
+    const auto version = target.query.find("v");
+    return serve_static_file(request, target.path, context.settings.web_dir,
+                             version == target.query.end() ? std::string_view() : version->second);
   } catch (const HttpError& e) {
     return problem_for(request, e);
   } catch (const ValidationError& e) {

@@ -14,6 +14,7 @@
 #include <boost/beast/core.hpp>
 #include <gtest/gtest.h>
 
+#include "flextune/server/request_target.hpp"
 #include "http_client.hpp"
 #include "live_server.hpp"
 #include "test_support.hpp"
@@ -58,6 +59,29 @@ TEST(LiveServer, BindsLoopbackOnAFreePortAndAnswersEveryEndpoint) {
   EXPECT_TRUE(head.body().empty());
   EXPECT_EQ(std::string(head[http::field::content_length]), std::to_string(index.body().size()));
   EXPECT_EQ(send(p, verb::get, "/../CMakeLists.txt").result(), status::not_found);
+}
+
+TEST(LiveServer, ARequestsTargetIsParsedOnce) {
+  // Issue 14 point 4: the session parses the target once, and the Host
+  // check, the token check, the choice of pool and the router all read that
+  // parse. With a token set, the token check reads it too.
+  constexpr const char* kToken = "parse-once-token-0123456789";
+  TemporaryDirectory data;
+  ServerSettings settings = test_settings(data.path());
+  settings.access_token = kToken;
+  LiveServer server(settings);
+  const auto parses_of = [&](Request request) {
+    request.set(http::field::authorization, std::string("Bearer ") + kToken);
+    const long before = request_target_parses();
+    const Response r = send_request(server.port(), std::move(request));
+    EXPECT_LT(static_cast<int>(r.result()), 400) << r.body();
+    return request_target_parses() - before;
+  };
+  EXPECT_EQ(parses_of(make_request(verb::get, "/api/v1/presets")), 1);  // answered on the I/O thread
+  EXPECT_EQ(parses_of(make_request(verb::post, "/api/v1/simulations?points=10", scenario_text(0.5))), 1);  // workers
+  EXPECT_EQ(parses_of(make_request(verb::get, "/index.html?v=1")), 1);  // a static file
+  Request absolute = make_request(verb::get, "http://127.0.0.1:" + std::to_string(server.port()) + "/api/v1/health");
+  EXPECT_EQ(parses_of(std::move(absolute)), 1);
 }
 
 TEST(LiveServer, KeepsAConnectionAliveAcrossRequests) {

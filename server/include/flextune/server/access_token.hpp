@@ -15,6 +15,7 @@
 #include "flextune/server/context.hpp"
 #include "flextune/server/http.hpp"
 #include "flextune/server/problem.hpp"
+#include "flextune/server/request_target.hpp"
 
 namespace flextune::server {
 
@@ -37,6 +38,9 @@ bool needs_token(std::string_view decoded_path, const ServerSettings& settings);
 /// True when the settings have no token, or when `request` carries it (the
 /// header, or ?token= on the live endpoint). The comparison takes the same
 /// time wherever the first wrong character is.
+bool has_valid_token(const Request& request, const RequestTarget& target, const ServerSettings& settings);
+/// The same, parsing the request's target (false when it is malformed and
+/// the header does not carry the token).
 bool has_valid_token(const Request& request, const ServerSettings& settings);
 
 /// The 401 for a request without the token (WWW-Authenticate: Bearer).

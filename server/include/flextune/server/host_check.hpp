@@ -10,6 +10,7 @@
 #include "flextune/server/context.hpp"
 #include "flextune/server/http.hpp"
 #include "flextune/server/problem.hpp"
+#include "flextune/server/request_target.hpp"
 
 namespace flextune::server {
 
@@ -25,6 +26,9 @@ std::string host_name_of(std::string_view host);
 /// then); 421 Misdirected Request otherwise. For an absolute-form target
 /// ("http://host:port/path") the target's host is checked instead of Host's
 /// (RFC 9112 section 3.2.2), Host itself still counted.
+std::optional<HttpError> host_refusal(const Request& request, const RequestTarget& target,
+                                      const ServerSettings& settings);
+/// The same, parsing the request's target (400 when it is malformed).
 std::optional<HttpError> host_refusal(const Request& request, const ServerSettings& settings);
 
 }  // namespace flextune::server

@@ -22,6 +22,7 @@
 #include "flextune/errors.hpp"
 #include "flextune/server/context.hpp"
 #include "flextune/server/http.hpp"
+#include "flextune/server/request_target.hpp"
 #include "flextune/server/simulation_slots.hpp"
 #include "flextune/server/worker_pools.hpp"
 
@@ -73,6 +74,7 @@ class HttpSession : public std::enable_shared_from_this<HttpSession> {
   Admission admission_;
   std::optional<http::request_parser<http::string_body>> parser_;
   Request request_;
+  std::optional<RequestTarget> target_;  ///< request_'s target, parsed once (set before any check reads it)
   std::shared_ptr<void> response_;  ///< the message being written; alive until on_write
   std::chrono::steady_clock::time_point started_;
 };

@@ -4,6 +4,7 @@
 #pragma once
 
 #include <string>
+#include <string_view>
 #include <utility>
 #include <vector>
 
@@ -38,6 +39,9 @@ Response problem_response(http::status status, const std::string& detail, const 
 /// The problem response for an HttpError answering `request` (its extra
 /// header fields included).
 Response problem_for(const Request& request, const HttpError& error);
+
+/// The 400 for a request target that does not parse (parse_request_target).
+HttpError malformed_target_error(std::string_view target);
 
 /// The "type" URI of a status's problem ("urn:flextune:problem:validation-failed").
 std::string problem_type(http::status status);

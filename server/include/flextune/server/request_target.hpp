@@ -32,6 +32,11 @@ std::optional<std::string_view> absolute_form_authority(std::string_view target)
 /// empty or carries userinfo (RFC 9110 section 4.2.4).
 std::optional<RequestTarget> parse_request_target(std::string_view target);
 
+/// How many times parse_request_target has run in this process: a session
+/// parses each request's target once and hands the result to every check
+/// and to the router (issue 14 point 4); the tests count with this.
+long request_target_parses();
+
 /// Decodes %XX escapes; nullopt on a malformed escape or a NUL byte.
 std::optional<std::string> percent_decode(std::string_view text, bool plus_is_space);
 

@@ -7,6 +7,7 @@
 
 #include "flextune/server/context.hpp"
 #include "flextune/server/http.hpp"
+#include "flextune/server/request_target.hpp"
 
 namespace flextune::server {
 
@@ -26,7 +27,9 @@ enum class Work {
 /// waits well under a second.
 inline constexpr std::size_t kMaxQueuedPresetWrites = 16;
 
-/// Classifies a request without running it.
+/// Classifies a request by its method and parsed target without running it.
+Work work_kind(http::verb method, const RequestTarget& target);
+/// The same, parsing the request's target (io_thread when it is malformed).
 Work work_kind(const Request& request);
 
 /// A RunControl that never stops anything (a request run without a client
@@ -36,6 +39,12 @@ const RunControl& unlimited_run();
 /// Answers any request: static files, or the API under /api/v1. The
 /// simulations it runs stop when `control` does (its client left, or its
 /// deadline passed).
+/// `target` is the request's target as parse_request_target gave it: the
+/// session parses it once for its own checks and for this.
+Response handle_request(const Request& request, const RequestTarget& target, Context& context,
+                        const RunControl& control = unlimited_run());
+/// The same, parsing the target first (400 when it is malformed): for
+/// callers without a session (tests, fuzzers).
 Response handle_request(const Request& request, Context& context, const RunControl& control = unlimited_run());
 
 }  // namespace flextune::server
