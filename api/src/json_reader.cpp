@@ -18,15 +18,11 @@ std::string index_path(const std::string& parent, std::size_t index) {
   return parent + "[" + std::to_string(index) + "]";
 }
 
-void IssueList::add(std::string field, std::string value, std::string limit) {
-  issues_.push_back({std::move(field), std::move(value), std::move(limit)});
-}
-
 bool IssueList::covered(const std::string& field) const {
   for (const auto& f : suppressed_) {
     if (f == field) return true;
   }
-  for (const auto& issue : issues_) {
+  for (const auto& issue : issues()) {
     const std::string& f = issue.field;
     if (f == kDocumentField || f == field) return true;
     if (field.size() > f.size() && field.compare(0, f.size(), f) == 0 &&
@@ -44,11 +40,7 @@ void IssueList::add_unreported(const std::vector<ValidationIssue>& issues) {
   for (const auto& issue : issues) {
     if (!covered(issue.field)) kept.push_back(issue);
   }
-  for (auto& issue : kept) issues_.push_back(std::move(issue));
-}
-
-void IssueList::throw_if_any() const {
-  if (!issues_.empty()) throw ValidationError(issues_);
+  for (auto& issue : kept) add(std::move(issue.field), std::move(issue.value), std::move(issue.limit));
 }
 
 bool read_number(IssueList& issues, const json& value, const std::string& field, double& out) {

@@ -35,10 +35,10 @@ std::string child_path(const std::string& parent, std::string_view key);
 /// "parent[index]".
 std::string index_path(const std::string& parent, std::size_t index);
 
-/// The issues found so far.
-class IssueList {
+/// The issues found so far: core's collector, plus the merging of a later
+/// stage's issues the readers need.
+class IssueList : public IssueCollector {
  public:
-  void add(std::string field, std::string value, std::string limit);
   /// Adds issues found by a later stage (core's semantic checks), except
   /// those about a field already reported or lying below one: a field that
   /// could not be read holds its default, and a complaint about that default
@@ -48,13 +48,9 @@ class IssueList {
   /// but unreadable, and core would complain about its absence from the
   /// parent ("laws[0] = mbc: needs tr5_s or gains" after a bad "gains").
   void suppress_later(std::string field) { suppressed_.push_back(std::move(field)); }
-  [[nodiscard]] bool empty() const { return issues_.empty(); }
-  [[nodiscard]] const std::vector<ValidationIssue>& issues() const { return issues_; }
-  void throw_if_any() const;
 
  private:
   [[nodiscard]] bool covered(const std::string& field) const;
-  std::vector<ValidationIssue> issues_;
   std::vector<std::string> suppressed_;
 };
 

@@ -34,7 +34,8 @@ class ValidationError : public std::runtime_error {
 /// Formats a double for messages with enough digits to identify it.
 std::string format_number(double value);
 
-/// Collects issues during validation, then throws them all at once.
+/// Collects issues during validation, then throws them all at once. The one
+/// collector: the JSON readers' IssueList (api) extends it.
 class IssueCollector {
  public:
   void add(std::string field, std::string value, std::string limit);
@@ -47,6 +48,7 @@ class IssueCollector {
   void check_positive(const std::string& field, double value);
   void check_non_negative(const std::string& field, double value);
   [[nodiscard]] bool empty() const { return issues_.empty(); }
+  [[nodiscard]] const std::vector<ValidationIssue>& issues() const { return issues_; }
   void throw_if_any() const;
 
  private:
