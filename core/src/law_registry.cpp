@@ -38,7 +38,7 @@ std::string law_name_list() {
 const char* law_name(LawKind kind) { return law_descriptor(kind).name.data(); }
 
 std::unique_ptr<Controller> make_controller(LawKind kind, const ControllerModel& model, const Gains& gains,
-                                            const PointToPointMove& move, bool implicit_deflection_rate,
+                                            const PointToPointMove& move, DeflectionRate deflection_rate,
                                             std::span<const double> parameters) {
   const LawDescriptor& law = law_descriptor(kind);
   std::vector<double> defaults;
@@ -47,7 +47,7 @@ std::unique_ptr<Controller> make_controller(LawKind kind, const ControllerModel&
     parameters = defaults;
   }
   if (parameters.size() != law.parameters.size()) throw std::invalid_argument("wrong number of law parameters");
-  return law.make(LawInputs{model, gains, move, implicit_deflection_rate, parameters});
+  return law.make(LawInputs{model, gains, move, deflection_rate, parameters});
 }
 
 }  // namespace flextune

@@ -117,7 +117,7 @@ AnalysedLaw analysed_law(const Scenario& scenario, size_t law_index, const Linea
   for (size_t i = 0; i < specs.size(); ++i) {
     if (specs[i].noise) parameters[i] = 0;
   }
-  a.controller = build_law_controller(scenario, p.law, p.model, p.gains, still, p.implicit_deflection_rate, parameters);
+  a.controller = build_law_controller(scenario, p.law, p.model, p.gains, still, p.deflection_rate, parameters);
   return a;
 }
 

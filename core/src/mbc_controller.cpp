@@ -148,7 +148,7 @@ void MbcController::advance_state(const Measurement& m, std::span<double> state,
 
 std::unique_ptr<Controller> make_mbc_law(const LawInputs& in) {
   return std::make_unique<MbcController>(
-      in.model, in.gains, in.move, in.implicit_deflection_rate ? DeflectionRate::implicit : DeflectionRate::previous_torque);
+      in.model, in.gains, in.move, in.deflection_rate);
 }
 
 }  // namespace flextune

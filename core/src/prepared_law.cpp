@@ -16,9 +16,16 @@ ControllerModel law_model(const Scenario& s, const RobotModel& robot, const Flex
   return m;
 }
 
-bool uses_implicit_deflection_rate(const Scenario& s, const LawSettings& law) {
-  if (law.mbc_deflection_rate == MbcDeflectionRate::automatic) return s.timing.mode == TimingMode::continuous;
-  return law.mbc_deflection_rate == MbcDeflectionRate::implicit;
+DeflectionRate resolve_deflection_rate(const Scenario& s, const LawSettings& law) {
+  switch (law.mbc_deflection_rate) {
+    case MbcDeflectionRate::implicit:
+      return DeflectionRate::implicit;
+    case MbcDeflectionRate::previous_torque:
+      return DeflectionRate::previous_torque;
+    case MbcDeflectionRate::automatic:
+      break;
+  }
+  return s.timing.mode == TimingMode::continuous ? DeflectionRate::implicit : DeflectionRate::previous_torque;
 }
 
 }  // namespace
@@ -33,9 +40,9 @@ RobotParameters effective_robot(const Scenario& s) {
 
 std::unique_ptr<Controller> build_law_controller(const Scenario& s, const LawSettings& law,
                                                  const ControllerModel& model, const Gains& gains,
-                                                 const PointToPointMove& move, bool implicit_deflection_rate,
+                                                 const PointToPointMove& move, DeflectionRate deflection_rate,
                                                  std::span<const double> parameters) {
-  auto controller = make_controller(law.kind, model, gains, move, implicit_deflection_rate, parameters);
+  auto controller = make_controller(law.kind, model, gains, move, deflection_rate, parameters);
   if (law.notch.frequency_Hz.maxCoeff() <= 0) return controller;
   const double period_s = s.timing.mode == TimingMode::sampled ? 1.0 / s.timing.rate_Hz : 0.0;
   return with_notch(std::move(controller), law.notch, period_s);
@@ -51,11 +58,11 @@ PreparedLaw prepare_law(const Scenario& s, size_t law_index) {
   const Gains gains = resolve_gains(law, model, move, "laws[" + std::to_string(law_index) + "]");
   // The gain rule sees the move as given; the law follows it shaped.
   move = shape_move_for_law(move, law.input_shaper, model);
-  const bool implicit = uses_implicit_deflection_rate(s, law);
+  const DeflectionRate deflection_rate = resolve_deflection_rate(s, law);
   std::vector<double> parameters = resolve_law_parameters(law);
-  auto controller = build_law_controller(s, law, model, gains, move, implicit, parameters);
+  auto controller = build_law_controller(s, law, model, gains, move, deflection_rate, parameters);
   return PreparedLaw{std::move(robot), std::move(plant), std::move(move), law,  error, std::move(model), gains,
-                     std::move(parameters), implicit, std::move(controller), law_label(law)};
+                     std::move(parameters), deflection_rate, std::move(controller), law_label(law)};
 }
 
 }  // namespace flextune

@@ -132,7 +132,7 @@ TEST(CompositeLaw, IsComputedTorqueOnTheLinkPlusDeflectionRateDamping) {
   const PointToPointMove move = paper_move();
   const Gains g = computed_torque_gains(0.05);
   const double lambda = 3;
-  const auto law = make_controller(LawKind::composite, model, g, move, true, std::vector<double>{lambda});
+  const auto law = make_controller(LawKind::composite, model, g, move, DeflectionRate::implicit, std::vector<double>{lambda});
   Measurement m{0.3, {1.9, -1.3}, {1.2, 0.4}};
   m.link_q_rad = {1.899, -1.302};
   m.link_dq_rad_per_s = {1.1, 0.45};
@@ -177,7 +177,7 @@ TEST(TorqueFeedbackLaw, IsTheTorqueLoopAroundAMotorPd) {
   const PointToPointMove move = paper_move();
   const Gains g{{4000, 900}, {180, 40}};
   const double kt = 4;
-  const auto law = make_controller(LawKind::torque_feedback, model, g, move, true, std::vector<double>{kt, 0, 1});
+  const auto law = make_controller(LawKind::torque_feedback, model, g, move, DeflectionRate::implicit, std::vector<double>{kt, 0, 1});
   Measurement m{0.3, {1.9, -1.3}, {1.2, 0.4}};
   m.joint_torque_N_m = {35, -12};
   const JointReference r = move.at(0.3);

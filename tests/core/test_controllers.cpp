@@ -106,7 +106,7 @@ TEST(Controllers, MbcImplicitSolvesItsAlgebraicLoop) {
   const ControllerModel model = make_controller_model(robot, e);
   const PointToPointMove move = paper_move();
   const Gains g = computed_torque_gains(0.0143);
-  const auto law = make_controller(LawKind::mbc, model, g, move, true);
+  const auto law = make_controller(LawKind::mbc, model, g, move, DeflectionRate::implicit);
   ASSERT_EQ(law->state_size(), 2);
   std::vector<double> state(2);
   law->initial_state(state);
@@ -137,7 +137,7 @@ TEST(Controllers, MbcPreviousTorqueUsesTheLastIssuedTorque) {
   const ControllerModel model = make_controller_model(robot, {});
   const PointToPointMove move = paper_move();
   const Gains g = computed_torque_gains(0.0143);
-  const auto law = make_controller(LawKind::mbc, model, g, move, false);
+  const auto law = make_controller(LawKind::mbc, model, g, move, DeflectionRate::previous_torque);
   ASSERT_EQ(law->state_size(), 4);
   std::vector<double> state{1.2e-4, -3e-4, 25.0, -4.0};  // d^ (rad), last torque (N m)
   const Measurement m{0.4, {2.0, -1.2}, {1.5, 0.8}};
@@ -151,7 +151,7 @@ TEST(Controllers, MbcSpringModelAdvancesExactlyOverAHold) {
   const RobotModel robot(test::paper_robot_parameters());
   const ControllerModel model = make_controller_model(robot, {});
   const PointToPointMove move = paper_move();
-  const auto law = make_controller(LawKind::mbc, model, computed_torque_gains(0.0143), move, true);
+  const auto law = make_controller(LawKind::mbc, model, computed_torque_gains(0.0143), move, DeflectionRate::implicit);
   const Measurement m{0.1, {1.7, -1.5}, {0.6, 0.3}};
   const Vec2 torque{40.0, 6.0};
   const Vec2 friction = model.dry_friction + model.viscous_friction.cwiseProduct(m.dq_rad_per_s);  // dq > 0
@@ -207,7 +207,8 @@ TEST(Controllers, TorqueSpeedJacobianMatchesDifferences) {
     }
     // MBC, both ways of obtaining dd^/dt.
     for (bool implicit : {true, false}) {
-      const auto law = make_controller(LawKind::mbc, model, computed_torque_gains(0.0143), move, implicit);
+      const auto law = make_controller(LawKind::mbc, model, computed_torque_gains(0.0143), move,
+                                       implicit ? DeflectionRate::implicit : DeflectionRate::previous_torque);
       const std::vector<double> state = implicit ? std::vector<double>{1.2e-4, -3e-4}
                                                  : std::vector<double>{1.2e-4, -3e-4, 25.0, -4.0};
       auto torque = [&](const Vec2& v) {
@@ -230,7 +231,7 @@ TEST(Controllers, MbcImplicitFormIsConsistentWithCompute) {
   e.inertia = 5;
   const ControllerModel model = make_controller_model(robot, e);
   const PointToPointMove move = paper_move();
-  const auto law = make_controller(LawKind::mbc, model, computed_torque_gains(0.0143), move, true);
+  const auto law = make_controller(LawKind::mbc, model, computed_torque_gains(0.0143), move, DeflectionRate::implicit);
   const std::vector<double> state{1.2e-4, -3e-4};
   const Measurement m{0.4, {2.0, -1.2}, {1.5, 0.8}};
   const ControlOutput out = law->compute(m, state);
@@ -265,7 +266,7 @@ TEST(Controllers, MbcImplicitFormIsConsistentWithCompute) {
   // Laws without an internal unknown say so.
   const auto rigid = make_controller(LawKind::rigid, model, computed_torque_gains(0.3846), move);
   EXPECT_FALSE(rigid->implicit_form(m, {}, Vec2::Zero(), ev));
-  const auto sampled_mbc = make_controller(LawKind::mbc, model, computed_torque_gains(0.0143), move, false);
+  const auto sampled_mbc = make_controller(LawKind::mbc, model, computed_torque_gains(0.0143), move, DeflectionRate::previous_torque);
   const std::vector<double> sampled_state{1.2e-4, -3e-4, 25.0, -4.0};
   EXPECT_FALSE(sampled_mbc->implicit_form(m, sampled_state, Vec2::Zero(), ev));
 }

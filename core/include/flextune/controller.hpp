@@ -152,14 +152,20 @@ class Controller {
                              double /*h_s*/) const {}
 };
 
+/// How MBC obtains the spring model's deflection rate dd^/dt, as a run uses
+/// it (the scenario's setting `mbc_deflection_rate` may also say automatic,
+/// which resolve_deflection_rate turns into one of these; mbc_controller.hpp):
+/// implicit from the torque being computed (an algebraic loop), or from the
+/// torque issued at the previous tick (sampled timing only).
+enum class DeflectionRate { implicit, previous_torque };
+
 /// What a law's factory receives (law_registry.hpp).
 struct LawInputs {
   const ControllerModel& model;
   const Gains& gains;
   const PointToPointMove& move;
-  /// MBC: the implicit dd^/dt (continuous timing) or the previous-torque one
-  /// (sampled timing); see mbc_controller.hpp.
-  bool implicit_deflection_rate = true;
+  /// MBC's dd^/dt; the other laws ignore it.
+  DeflectionRate deflection_rate = DeflectionRate::implicit;
   /// The law's parameters in the order of its LawParameterSpec list, validated.
   std::span<const double> parameters = {};
 };
@@ -167,7 +173,8 @@ struct LawInputs {
 /// The law `kind` built by its registered factory, with its default
 /// parameters unless `parameters` are given.
 std::unique_ptr<Controller> make_controller(LawKind kind, const ControllerModel& model, const Gains& gains,
-                                            const PointToPointMove& move, bool implicit_deflection_rate = true,
+                                            const PointToPointMove& move,
+                                            DeflectionRate deflection_rate = DeflectionRate::implicit,
                                             std::span<const double> parameters = {});
 
 }  // namespace flextune

@@ -18,8 +18,6 @@
 
 namespace flextune {
 
-enum class DeflectionRate { implicit, previous_torque };
-
 class MbcController final : public Controller {
  public:
   MbcController(ControllerModel model, Gains gains, PointToPointMove move, DeflectionRate rate);

@@ -26,7 +26,7 @@ struct PreparedLaw {
   ControllerModel model;
   Gains gains;                  ///< explicit, or from tr5_s with `model`
   std::vector<double> parameters;  ///< the law's parameters in its registry order, defaults filled in
-  bool implicit_deflection_rate = true;  ///< MBC: the implicit dd^/dt (see mbc_controller.hpp)
+  DeflectionRate deflection_rate = DeflectionRate::implicit;  ///< MBC's dd^/dt, resolved from the setting
   std::unique_ptr<Controller> controller;
   std::string label;            ///< the law's label, or its name
 };
@@ -39,7 +39,7 @@ RobotParameters effective_robot(const Scenario& scenario);
 /// parameters, behind its notch filter when it has one.
 std::unique_ptr<Controller> build_law_controller(const Scenario& scenario, const LawSettings& law,
                                                  const ControllerModel& model, const Gains& gains,
-                                                 const PointToPointMove& move, bool implicit_deflection_rate,
+                                                 const PointToPointMove& move, DeflectionRate deflection_rate,
                                                  std::span<const double> parameters);
 
 /// Law `law_index` of `scenario`, which the caller has validated.
