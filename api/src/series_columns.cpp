@@ -50,15 +50,15 @@ double SeriesColumn::value(const Sample& s) const {
     case SeriesQuantity::estimated_link_angle:
       return s.qe_estimate(index);
     case SeriesQuantity::deflection:
-      return s.q(index) - s.qe(index);
+      return s.deflection()(index);
     case SeriesQuantity::desired_tip:
       return s.tip_desired(index);
     case SeriesQuantity::tip:
       return s.tip(index);
     case SeriesQuantity::tip_error:
-      return s.tip(index) - s.tip_desired(index);
+      return s.tip_error()(index);
     case SeriesQuantity::joint_error:
-      return s.qd(index) - s.qe(index);
+      return s.joint_error()(index);
     case SeriesQuantity::torque:
       return s.torque(index);
   }

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <vector>
 
+#include "flextune/kinematics.hpp"
 #include "flextune/metrics.hpp"
 
 namespace flextune {
@@ -15,6 +16,24 @@ Sample make_sample(double t, const Vec2& goal, const Vec2& tip_error) {
   s.tip_desired = goal;
   s.tip = goal + tip_error;
   return s;
+}
+
+TEST(Metrics, TheJointAndTipErrorsShareOneSign) {
+  // Issue 14 point 4: both are what is minus what was asked for, so to first
+  // order the tip error is J(qe) times the joint error.
+  const Vec2 lengths(0.324489, 0.275019);
+  const Vec2 qd(0.3, -1.1);
+  for (const Vec2& offset : {Vec2(1e-6, 0), Vec2(0, -1e-6), Vec2(-7e-7, 4e-7)}) {
+    Sample s;
+    s.qd = qd;
+    s.qe = qd + offset;
+    s.tip_desired = forward_kinematics(lengths, s.qd);
+    s.tip = forward_kinematics(lengths, s.qe);
+    const Vec2 predicted = kinematic_jacobian(lengths, s.qe) * s.joint_error();
+    EXPECT_LT((s.joint_error() - offset).norm(), 1e-15);
+    // The second-order remainder is O(|offset|) of the first-order term.
+    EXPECT_LT((s.tip_error() - predicted).norm(), 1e-5 * predicted.norm()) << s.tip_error().transpose();
+  }
 }
 
 TEST(Metrics, KnownSequence) {

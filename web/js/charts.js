@@ -15,8 +15,8 @@ import { join_tables, lower_bound } from "./run_data.js";
 
 /** The charts the page offers; `error` charts follow the log switch, `band` ones draw the precision band. */
 export const kChartKinds = Object.freeze([
-  { id: "e1", quantity: "e1_rad", title: "Joint error e1 = qd1 − qe1", unit: "rad", error: true, band: false, shown: true },
-  { id: "e2", quantity: "e2_rad", title: "Joint error e2 = qd2 − qe2", unit: "rad", error: true, band: false, shown: true },
+  { id: "e1", quantity: "e1_rad", title: "Joint error e1 = qe1 − qd1", unit: "rad", error: true, band: false, shown: true },
+  { id: "e2", quantity: "e2_rad", title: "Joint error e2 = qe2 − qd2", unit: "rad", error: true, band: false, shown: true },
   { id: "ex", quantity: "ex_m", title: "Tip error ex = x − xd", unit: "m", error: true, band: true, shown: true },
   { id: "ey", quantity: "ey_m", title: "Tip error ey = y − yd", unit: "m", error: true, band: true, shown: true },
   { id: "tau1", quantity: "torque1_N_m", title: "Motor torque τ1", unit: "N m", error: false, band: false, shown: false },

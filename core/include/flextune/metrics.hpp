@@ -19,9 +19,12 @@ struct Sample {
   Vec2 tip = Vec2::Zero();         ///< FK(qe) (m)
   Vec2 torque = Vec2::Zero();      ///< applied motor torque (N m)
 
-  [[nodiscard]] Vec2 deflection() const { return q - qe; }
-  [[nodiscard]] Vec2 joint_error() const { return qd - qe; }
-  [[nodiscard]] Vec2 tip_error() const { return tip - tip_desired; }
+  // Every error is what is, minus what was asked for: the joint error
+  // qe - qd and the tip error p - pd share a sign, so to first order the tip
+  // error is J(qe) times the joint error.
+  [[nodiscard]] Vec2 deflection() const { return q - qe; }             ///< q - qe (rad)
+  [[nodiscard]] Vec2 joint_error() const { return qe - qd; }           ///< qe - qd (rad)
+  [[nodiscard]] Vec2 tip_error() const { return tip - tip_desired; }   ///< p - pd (m)
 };
 
 struct LawMetrics {
@@ -29,8 +32,8 @@ struct LawMetrics {
   double max_abs_ey_m = 0;            ///< max |y - yd| (m)
   double mean_tip_error_m = 0;        ///< mean |p - pd| (m)
   double std_tip_error_m = 0;         ///< standard deviation of |p - pd| (m)
-  Vec2 mean_abs_joint_error_rad = Vec2::Zero();  ///< mean |qd - qe| per joint (rad)
-  Vec2 std_joint_error_rad = Vec2::Zero();       ///< std of |qd - qe| per joint (rad)
+  Vec2 mean_abs_joint_error_rad = Vec2::Zero();  ///< mean |qe - qd| per joint (rad)
+  Vec2 std_joint_error_rad = Vec2::Zero();       ///< std of |qe - qd| per joint (rad)
   /// Time after which |p - pd| stays within the precision band; empty: never (s).
   std::optional<double> time_to_precision_s;
   /// Time after which the tip stays within the precision band of the goal,

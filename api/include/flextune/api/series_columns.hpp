@@ -22,7 +22,7 @@ enum class SeriesQuantity {
   desired_tip,           ///< FK(qd), x then y (m)
   tip,                   ///< FK(qe), x then y (m)
   tip_error,             ///< p - pd, x then y (m)
-  joint_error,           ///< qd - qe, per joint (rad)
+  joint_error,           ///< qe - qd, per joint (rad)
   torque,                ///< applied motor torque, per joint (N m)
 };
 
@@ -37,8 +37,8 @@ struct SeriesColumn {
 /// Every column for a robot of `joint_count` joints, in this order: t_s;
 /// qd<j>_rad, q<j>_rad, qe<j>_rad, qe_est<j>_rad, deflection<j>_rad for j =
 /// 1..n; xd_m, yd_m, x_m, y_m, ex_m, ey_m; e<j>_rad, torque<j>_N_m. Deflection
-/// is q - qe, the tip error (ex, ey) is p - pd, the joint error (e<j>) is qd -
-/// qe. A Sample holds kJoints joints: `joint_count` must be 1 to kJoints.
+/// is q - qe, the tip error (ex, ey) is p - pd, the joint error (e<j>) is qe -
+/// qd (the same sign as the tip error). A Sample holds kJoints joints: `joint_count` must be 1 to kJoints.
 std::vector<SeriesColumn> make_series_columns(int joint_count);
 
 /// make_series_columns(kJoints), built once.
