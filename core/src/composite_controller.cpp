@@ -5,7 +5,7 @@
 
 namespace flextune {
 
-CompositeController::CompositeController(ControllerModel model, Gains gains, PointToPointMove move,
+CompositeController::CompositeController(ControllerModel model, AccelerationGains gains, PointToPointMove move,
                                          double deflection_damping_ratio)
     : model_(std::move(model)),
       gains_(std::move(gains)),
@@ -16,7 +16,7 @@ ControlOutput CompositeController::compute(const Measurement& m, std::span<const
   const JointReference r = move_.at(m.t_s);
   const Vec2& qe = m.link_q_rad;
   const Vec2& dqe = m.link_dq_rad_per_s;
-  const Vec2 v = r.ddq_rad_per_s2 + gains_.kp.cwiseProduct(r.q_rad - qe) + gains_.kd.cwiseProduct(r.dq_rad_per_s - dqe);
+  const Vec2 v = r.ddq_rad_per_s2 + gains_.kp_per_s2.cwiseProduct(r.q_rad - qe) + gains_.kd_per_s.cwiseProduct(r.dq_rad_per_s - dqe);
   ControlOutput out;
   out.torque_N_m = mass_matrix(model_.inertia, qe(1)) * v + coriolis_torque(model_.inertia, qe(1), dqe) +
                    friction_torque(model_.dry_friction, model_.viscous_friction, m.dq_rad_per_s,
@@ -33,7 +33,7 @@ ControlOutput CompositeController::compute(const Measurement& m, std::span<const
 }
 
 std::unique_ptr<Controller> make_composite_law(const LawInputs& in) {
-  return std::make_unique<CompositeController>(in.model, in.gains, in.move, in.parameters[0]);
+  return std::make_unique<CompositeController>(in.model, acceleration_gains(in.gains), in.move, in.parameters[0]);
 }
 
 }  // namespace flextune

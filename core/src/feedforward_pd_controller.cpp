@@ -4,7 +4,7 @@
 
 namespace flextune {
 
-FeedforwardPdController::FeedforwardPdController(ControllerModel model, Gains gains, PointToPointMove move)
+FeedforwardPdController::FeedforwardPdController(ControllerModel model, TorqueGains gains, PointToPointMove move)
     : model_(std::move(model)), gains_(std::move(gains)), move_(std::move(move)) {}
 
 ControlOutput FeedforwardPdController::compute(const Measurement& m, std::span<const double> /*state*/) const {
@@ -14,14 +14,14 @@ ControlOutput FeedforwardPdController::compute(const Measurement& m, std::span<c
                    coriolis_torque(model_.inertia, r.q_rad(1), r.dq_rad_per_s) +
                    friction_torque(model_.dry_friction, model_.viscous_friction, r.dq_rad_per_s,
                                    model_.sign_velocity_scale) +
-                   gains_.kp.cwiseProduct(r.q_rad - m.q_rad) + gains_.kd.cwiseProduct(r.dq_rad_per_s - m.dq_rad_per_s);
-  out.torque_speed_jacobian = -Mat2(gains_.kd.asDiagonal());
+                   gains_.kp_N_m_per_rad.cwiseProduct(r.q_rad - m.q_rad) + gains_.kd_N_m_s_per_rad.cwiseProduct(r.dq_rad_per_s - m.dq_rad_per_s);
+  out.torque_speed_jacobian = -Mat2(gains_.kd_N_m_s_per_rad.asDiagonal());
   out.link_estimate_rad = m.q_rad;
   return out;
 }
 
 std::unique_ptr<Controller> make_feedforward_pd_law(const LawInputs& in) {
-  return std::make_unique<FeedforwardPdController>(in.model, in.gains, in.move);
+  return std::make_unique<FeedforwardPdController>(in.model, torque_gains(in.gains), in.move);
 }
 
 }  // namespace flextune

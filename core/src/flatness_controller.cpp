@@ -6,7 +6,7 @@
 
 namespace flextune {
 
-FlatnessController::FlatnessController(ControllerModel model, Gains gains, PointToPointMove move,
+FlatnessController::FlatnessController(ControllerModel model, TorqueGains gains, PointToPointMove move,
                                        double motor_inertia_kg_m2)
     : model_(std::move(model)),
       gains_(std::move(gains)),
@@ -36,9 +36,9 @@ FlatnessReference FlatnessController::reference_at(double t_s) const {
 ControlOutput FlatnessController::compute(const Measurement& m, std::span<const double> /*state*/) const {
   const FlatnessReference ref = reference_at(m.t_s);
   ControlOutput out;
-  out.torque_N_m = ref.torque_N_m + gains_.kp.cwiseProduct(ref.motor_rad - m.q_rad) +
-                   gains_.kd.cwiseProduct(ref.motor_rad_per_s - m.dq_rad_per_s);
-  out.torque_speed_jacobian = -Mat2(gains_.kd.asDiagonal());
+  out.torque_N_m = ref.torque_N_m + gains_.kp_N_m_per_rad.cwiseProduct(ref.motor_rad - m.q_rad) +
+                   gains_.kd_N_m_s_per_rad.cwiseProduct(ref.motor_rad_per_s - m.dq_rad_per_s);
+  out.torque_speed_jacobian = -Mat2(gains_.kd_N_m_s_per_rad.asDiagonal());
   // The link angle as the law believes it: the motor angle less the planned deflection.
   out.link_estimate_rad = m.q_rad - ref.deflection_rad;
   out.ok = out.torque_N_m.allFinite();
@@ -46,7 +46,7 @@ ControlOutput FlatnessController::compute(const Measurement& m, std::span<const 
 }
 
 std::unique_ptr<Controller> make_flatness_law(const LawInputs& in) {
-  return std::make_unique<FlatnessController>(in.model, in.gains, in.move, in.parameters[0]);
+  return std::make_unique<FlatnessController>(in.model, torque_gains(in.gains), in.move, in.parameters[0]);
 }
 
 }  // namespace flextune

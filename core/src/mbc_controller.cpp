@@ -5,7 +5,7 @@
 
 namespace flextune {
 
-MbcController::MbcController(ControllerModel model, Gains gains, PointToPointMove move, DeflectionRate rate)
+MbcController::MbcController(ControllerModel model, AccelerationGains gains, PointToPointMove move, DeflectionRate rate)
     : model_(std::move(model)), gains_(std::move(gains)), move_(std::move(move)), rate_(rate) {}
 
 void MbcController::initial_state(std::span<double> state) const {
@@ -35,15 +35,15 @@ ControlOutput MbcController::compute(const Measurement& m, std::span<const doubl
     const Vec2 dd_hat = (elastic_torque_estimate(m, previous_torque) - model_.stiffness.cwiseProduct(d_hat))
                             .cwiseProduct(inv_xi);
     const Vec2 dqe_hat = m.dq_rad_per_s - dd_hat;
-    const Vec2 u = r.ddq_rad_per_s2 + gains_.kp.cwiseProduct(r.q_rad - qe_hat) +
-                   gains_.kd.cwiseProduct(r.dq_rad_per_s - dqe_hat);
+    const Vec2 u = r.ddq_rad_per_s2 + gains_.kp_per_s2.cwiseProduct(r.q_rad - qe_hat) +
+                   gains_.kd_per_s.cwiseProduct(r.dq_rad_per_s - dqe_hat);
     out.torque_N_m = a_hat * u + coriolis_torque_from_h(h, dqe_hat) +
                      friction_torque(model_.dry_friction, model_.viscous_friction, m.dq_rad_per_s,
                                      model_.sign_velocity_scale);
     // dqe^ depends on dq directly and through Fv^ dq in Ge^.
     const Mat2 ddqe_ddq = Mat2::Identity() + Mat2(inv_xi.asDiagonal()) * friction_jacobian;
     out.torque_speed_jacobian =
-        (-a_hat * gains_.kd.asDiagonal() + coriolis_torque_velocity_jacobian_from_h(h, dqe_hat)) * ddqe_ddq +
+        (-a_hat * gains_.kd_per_s.asDiagonal() + coriolis_torque_velocity_jacobian_from_h(h, dqe_hat)) * ddqe_ddq +
         friction_jacobian;
     out.ok = out.torque_N_m.allFinite();
     return out;
@@ -51,9 +51,9 @@ ControlOutput MbcController::compute(const Measurement& m, std::span<const doubl
 
   // dqe^ = dq - (Ge^ - k^ d^) / xi^ = v0 - Ge^ / xi^.
   const Vec2 v0 = m.dq_rad_per_s + model_.stiffness.cwiseProduct(d_hat).cwiseProduct(inv_xi);
-  const Vec2 u_static = r.ddq_rad_per_s2 + gains_.kp.cwiseProduct(r.q_rad - qe_hat) +
-                        gains_.kd.cwiseProduct(r.dq_rad_per_s - v0);
-  const Mat2 a_kd_xi = a_hat * gains_.kd.cwiseProduct(inv_xi).asDiagonal();
+  const Vec2 u_static = r.ddq_rad_per_s2 + gains_.kp_per_s2.cwiseProduct(r.q_rad - qe_hat) +
+                        gains_.kd_per_s.cwiseProduct(r.dq_rad_per_s - v0);
+  const Mat2 a_kd_xi = a_hat * gains_.kd_per_s.cwiseProduct(inv_xi).asDiagonal();
 
   // Newton on F(G) = G - A^ (u_static + kd G / xi^) - c^(qe^, v0 - G / xi^) = 0.
   // Affine but for the Coriolis term: two or three iterations reach round-off.
@@ -81,7 +81,7 @@ ControlOutput MbcController::compute(const Measurement& m, std::span<const doubl
   // Implicit function theorem: dF/dG dG + dF/ddq ddq = 0 with
   // dF/ddq = A^ kd - dc^/ddqe (since du_static/ddq = -kd and dv0/ddq = I).
   if (out.ok) {
-    out.torque_speed_jacobian = -jac.inverse() * (Mat2(a_hat * gains_.kd.asDiagonal()) - cv) + friction_jacobian;
+    out.torque_speed_jacobian = -jac.inverse() * (Mat2(a_hat * gains_.kd_per_s.asDiagonal()) - cv) + friction_jacobian;
   }
   return out;
 }
@@ -97,11 +97,11 @@ bool MbcController::implicit_form(const Measurement& m, std::span<const double> 
   const double h = model_.inertia.beta_kg_m2 * std::sin(qe_hat(1));
   // dqe^ = dq - (Ge^ - k^ d^) / xi^.
   const Vec2 dqe_hat = m.dq_rad_per_s - (ge - model_.stiffness.cwiseProduct(d_hat)).cwiseProduct(inv_xi);
-  const Vec2 u = r.ddq_rad_per_s2 + gains_.kp.cwiseProduct(r.q_rad - qe_hat) +
-                 gains_.kd.cwiseProduct(r.dq_rad_per_s - dqe_hat);
+  const Vec2 u = r.ddq_rad_per_s2 + gains_.kp_per_s2.cwiseProduct(r.q_rad - qe_hat) +
+                 gains_.kd_per_s.cwiseProduct(r.dq_rad_per_s - dqe_hat);
   const Mat2 cv = coriolis_torque_velocity_jacobian_from_h(h, dqe_hat);
   // residual = Ge^ - A^ u - c^(qe^, dqe^); d dqe^/d dq = I, d dqe^/d Ge^ = -1/xi^.
-  const Mat2 du_ddqe = -Mat2(gains_.kd.asDiagonal());
+  const Mat2 du_ddqe = -Mat2(gains_.kd_per_s.asDiagonal());
   out.residual = ge - a_hat * u - coriolis_torque_from_h(h, dqe_hat);
   out.residual_speed_jacobian = -(a_hat * du_ddqe + cv);
   out.residual_unknown_jacobian = Mat2::Identity() + (a_hat * du_ddqe + cv) * inv_xi.asDiagonal();
@@ -148,7 +148,7 @@ void MbcController::advance_state(const Measurement& m, std::span<double> state,
 
 std::unique_ptr<Controller> make_mbc_law(const LawInputs& in) {
   return std::make_unique<MbcController>(
-      in.model, in.gains, in.move, in.deflection_rate);
+      in.model, acceleration_gains(in.gains), in.move, in.deflection_rate);
 }
 
 }  // namespace flextune

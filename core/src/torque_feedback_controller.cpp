@@ -27,7 +27,7 @@ double sensor_noise(std::uint64_t seed, double t_s, int joint) {
   return std::sqrt(-2 * std::log(u1)) * std::cos(2 * kPi * u2);
 }
 
-TorqueFeedbackController::TorqueFeedbackController(ControllerModel model, Gains gains, PointToPointMove move,
+TorqueFeedbackController::TorqueFeedbackController(ControllerModel model, TorqueGains gains, PointToPointMove move,
                                                    double torque_gain, double noise_N_m, std::uint64_t seed)
     : model_(std::move(model)),
       gains_(std::move(gains)),
@@ -49,19 +49,19 @@ ControlOutput TorqueFeedbackController::compute(const Measurement& m, std::span<
   const Vec2 tau_ff = mass_matrix(model_.inertia, r.q_rad(1)) * r.ddq_rad_per_s2 +
                       coriolis_torque(model_.inertia, r.q_rad(1), r.dq_rad_per_s);
   const Vec2 theta_d = r.q_rad + tau_ff.cwiseQuotient(model_.stiffness);
-  const Vec2 u = tau_ff + gains_.kp.cwiseProduct(theta_d - m.q_rad) + gains_.kd.cwiseProduct(r.dq_rad_per_s - m.dq_rad_per_s);
+  const Vec2 u = tau_ff + gains_.kp_N_m_per_rad.cwiseProduct(theta_d - m.q_rad) + gains_.kd_N_m_s_per_rad.cwiseProduct(r.dq_rad_per_s - m.dq_rad_per_s);
   ControlOutput out;
   out.torque_N_m = (1 + torque_gain_) * u - torque_gain_ * measured_joint_torque(m) +
                    friction_torque(model_.dry_friction, model_.viscous_friction, r.dq_rad_per_s,
                                    model_.sign_velocity_scale);
-  out.torque_speed_jacobian = -(1 + torque_gain_) * Mat2(gains_.kd.asDiagonal());
+  out.torque_speed_jacobian = -(1 + torque_gain_) * Mat2(gains_.kd_N_m_s_per_rad.asDiagonal());
   out.link_estimate_rad = m.q_rad - measured_joint_torque(m).cwiseQuotient(model_.stiffness);
   out.ok = out.torque_N_m.allFinite();
   return out;
 }
 
 std::unique_ptr<Controller> make_torque_feedback_law(const LawInputs& in) {
-  return std::make_unique<TorqueFeedbackController>(in.model, in.gains, in.move, in.parameters[0],
+  return std::make_unique<TorqueFeedbackController>(in.model, torque_gains(in.gains), in.move, in.parameters[0],
                                                     in.parameters[1], static_cast<std::uint64_t>(in.parameters[2]));
 }
 

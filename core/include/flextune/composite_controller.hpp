@@ -22,7 +22,7 @@ inline constexpr std::array<LawParameterSpec, 1> kCompositeParameters{{
 
 class CompositeController final : public Controller {
  public:
-  CompositeController(ControllerModel model, Gains gains, PointToPointMove move, double deflection_damping_ratio);
+  CompositeController(ControllerModel model, AccelerationGains gains, PointToPointMove move, double deflection_damping_ratio);
   [[nodiscard]] LawKind kind() const override { return LawKind::composite; }
   [[nodiscard]] Vec2 dry_friction_feedback() const override {
     return model_.sign_velocity_scale > 0 ? Vec2::Zero() : model_.dry_friction;
@@ -33,7 +33,7 @@ class CompositeController final : public Controller {
 
  private:
   ControllerModel model_;
-  Gains gains_;
+  AccelerationGains gains_;
   PointToPointMove move_;
   Vec2 deflection_damping_;
 };

@@ -40,12 +40,34 @@ struct ControllerModel {
 ControllerModel make_controller_model(const RobotModel& robot, const ModelErrorPercent& error,
                                       double coupling_com_distance_m = 0.0);
 
-/// Per-joint PD gains: kp (1/s^2) and kd (1/s) for the computed-torque laws,
-/// Kp (N m/rad) and Kd (N m s/rad) for feedforward + PD.
+/// Per-joint PD gains as a scenario gives them and a result reports them,
+/// whatever the law: kp (1/s^2) and kd (1/s) for the computed-torque laws,
+/// Kp (N m/rad) and Kd (N m s/rad) for feedforward + PD and its kin (the
+/// law's GainRule says which). A controller takes one of the two typed
+/// forms below, so its arithmetic cannot mistake one kind for the other.
 struct Gains {
   Vec2 kp = Vec2::Zero();
   Vec2 kd = Vec2::Zero();
 };
+
+/// Gains on an acceleration, u = ddqd + kp e + kd de (eq. 9): MBC, rigid
+/// computed torque, composite.
+struct AccelerationGains {
+  Vec2 kp_per_s2 = Vec2::Zero();  ///< 1/s^2
+  Vec2 kd_per_s = Vec2::Zero();   ///< 1/s
+};
+
+/// Gains on a torque, Gm = G_ff + Kp e + Kd de (eq. 10): feedforward + PD,
+/// torque feedback, flatness.
+struct TorqueGains {
+  Vec2 kp_N_m_per_rad = Vec2::Zero();
+  Vec2 kd_N_m_s_per_rad = Vec2::Zero();
+};
+
+/// The scenario's gains read as one kind; a law's factory picks the kind
+/// its GainRule names.
+inline AccelerationGains acceleration_gains(const Gains& g) { return {g.kp, g.kd}; }
+inline TorqueGains torque_gains(const Gains& g) { return {g.kp, g.kd}; }
 
 /// What the controller sees: time and motor-side measurements only.
 struct Measurement {

@@ -9,13 +9,13 @@ namespace flextune {
 
 class FeedforwardPdController final : public Controller {
  public:
-  FeedforwardPdController(ControllerModel model, Gains gains, PointToPointMove move);
+  FeedforwardPdController(ControllerModel model, TorqueGains gains, PointToPointMove move);
   [[nodiscard]] LawKind kind() const override { return LawKind::feedforward_pd; }
   [[nodiscard]] ControlOutput compute(const Measurement& m, std::span<const double> state) const override;
 
  private:
   ControllerModel model_;
-  Gains gains_;
+  TorqueGains gains_;
   PointToPointMove move_;
 };
 

@@ -47,14 +47,14 @@ struct FlatnessReference {
 
 class FlatnessController final : public Controller {
  public:
-  FlatnessController(ControllerModel model, Gains gains, PointToPointMove move, double motor_inertia_kg_m2);
+  FlatnessController(ControllerModel model, TorqueGains gains, PointToPointMove move, double motor_inertia_kg_m2);
   [[nodiscard]] LawKind kind() const override { return LawKind::flatness; }
   [[nodiscard]] ControlOutput compute(const Measurement& m, std::span<const double> state) const override;
   [[nodiscard]] FlatnessReference reference_at(double t_s) const;
 
  private:
   ControllerModel model_;
-  Gains gains_;
+  TorqueGains gains_;
   PointToPointMove move_;
   double motor_inertia_kg_m2_;
 };

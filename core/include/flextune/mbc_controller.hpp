@@ -20,7 +20,7 @@ namespace flextune {
 
 class MbcController final : public Controller {
  public:
-  MbcController(ControllerModel model, Gains gains, PointToPointMove move, DeflectionRate rate);
+  MbcController(ControllerModel model, AccelerationGains gains, PointToPointMove move, DeflectionRate rate);
   [[nodiscard]] LawKind kind() const override { return LawKind::mbc; }
   /// [d^1, d^2] (rad), plus the last issued torque [G1, G2] (N m) for previous_torque.
   [[nodiscard]] int state_size() const override { return rate_ == DeflectionRate::implicit ? 2 : 4; }
@@ -39,7 +39,7 @@ class MbcController final : public Controller {
  private:
   [[nodiscard]] Vec2 elastic_torque_estimate(const Measurement& m, const Vec2& torque) const;
   ControllerModel model_;
-  Gains gains_;
+  AccelerationGains gains_;
   PointToPointMove move_;
   DeflectionRate rate_;
 };

@@ -9,7 +9,7 @@ namespace flextune {
 
 class RigidController final : public Controller {
  public:
-  RigidController(ControllerModel model, Gains gains, PointToPointMove move);
+  RigidController(ControllerModel model, AccelerationGains gains, PointToPointMove move);
   [[nodiscard]] LawKind kind() const override { return LawKind::rigid; }
   [[nodiscard]] Vec2 dry_friction_feedback() const override {
     return model_.sign_velocity_scale > 0 ? Vec2::Zero() : model_.dry_friction;
@@ -18,7 +18,7 @@ class RigidController final : public Controller {
 
  private:
   ControllerModel model_;
-  Gains gains_;
+  AccelerationGains gains_;
   PointToPointMove move_;
 };
 

@@ -35,7 +35,7 @@ class TorqueFeedbackController final : public Controller {
  public:
   /// The sensor reads the real spring (Measurement::joint_torque_N_m); the
   /// motor reference uses the model's k^.
-  TorqueFeedbackController(ControllerModel model, Gains gains, PointToPointMove move, double torque_gain,
+  TorqueFeedbackController(ControllerModel model, TorqueGains gains, PointToPointMove move, double torque_gain,
                            double noise_N_m, std::uint64_t seed);
   [[nodiscard]] LawKind kind() const override { return LawKind::torque_feedback; }
   [[nodiscard]] ControlOutput compute(const Measurement& m, std::span<const double> state) const override;
@@ -45,7 +45,7 @@ class TorqueFeedbackController final : public Controller {
 
  private:
   ControllerModel model_;
-  Gains gains_;
+  TorqueGains gains_;
   PointToPointMove move_;
   double torque_gain_;
   double noise_N_m_;
