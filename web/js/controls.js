@@ -42,6 +42,12 @@ function gain_specs(descriptor) {
   };
 }
 
+/** "Kp = a / b 1/s², Kd = c / d 1/s": a law's gains with the units of its gain rule (none when unknown). */
+function gains_text(gains, specs) {
+  const pair = (values, unit) => format_pair(values, 6) + (unit ? ` ${unit}` : "");
+  return `Kp = ${pair(gains.kp, specs.kp.unit)}, Kd = ${pair(gains.kd, specs.kd.unit)}`;
+}
+
 /** " (eq. 9)", or "" when the law's gain rule is unknown (no registry). */
 function equation_text(eq) {
   return eq ? ` (eq. ${eq})` : "";
@@ -114,11 +120,12 @@ export class Controls {
       if (!parts || !law.gains) return;
       parts.gains = law.gains;
       const manual = this.state_.gain_mode(i) === "manual";
-      const eq = equation_text(this.registry_.equation(this.state_.laws()[i]?.law));
+      const name = this.state_.laws()[i]?.law;
+      const eq = equation_text(this.registry_.equation(name));
+      const values = gains_text(law.gains, gain_specs(this.registry_.describe(name)));
       parts.derived.textContent = manual
-        ? `Gains given: Kp = ${format_pair(law.gains.kp, 6)}, Kd = ${format_pair(law.gains.kd, 6)}. ` +
-          `t_r5% is not used; move it to take the gains from t_r5%${eq}.`
-        : `Gains from t_r5%${eq}: Kp = ${format_pair(law.gains.kp, 6)}, Kd = ${format_pair(law.gains.kd, 6)}.`;
+        ? `Gains given: ${values}. t_r5% is not used; move it to take the gains from t_r5%${eq}.`
+        : `Gains from t_r5%${eq}: ${values}.`;
       parts.derived.dataset.mode = manual ? "manual" : "tr5";
       parts.tr5.row.classList.toggle("unused", manual);
       if (!manual) {
