@@ -183,7 +183,7 @@ std::vector<json> LivePlayer::tick(Clock::time_point now, std::uint64_t coalesce
     laws[i].pose = last_sample_[i] ? &*last_sample_[i] : nullptr;
   }
   const bool all_ended = std::none_of(progress.begin(), progress.end(),
-                                      [](LawProgress p) { return p == LawProgress::running; });
+                                      [](const LawProgress& p) { return !p.has_value(); });
   std::vector<json> out;
   if (any_new || all_ended) {
     out.push_back(frame_message(run_number_, ++seq_, playback_s_, speed_, coalesced, laws));

@@ -19,17 +19,7 @@ constexpr std::size_t kBatch = 16;
 
 }  // namespace
 
-const char* law_progress_name(LawProgress progress) {
-  switch (progress) {
-    case LawProgress::running:
-      return "running";
-    case LawProgress::ok:
-      return "ok";
-    case LawProgress::diverged:
-      return "diverged";
-  }
-  return "running";
-}
+const char* law_progress_name(const LawProgress& progress) { return progress ? run_status_name(*progress) : "running"; }
 
 LiveRun::LiveRun(const ValidatedScenario& scenario, boost::asio::thread_pool& workers, LiveLoad& load,
                  ProgressListener on_progress)
@@ -126,7 +116,7 @@ double LiveRun::computed_until_s() const {
 std::vector<LawProgress> LiveRun::take(double until_s, std::vector<std::vector<Sample>>& out) {
   const std::lock_guard lock(state_->mutex);
   out.resize(state_->laws.size());
-  std::vector<LawProgress> progress(state_->laws.size(), LawProgress::running);
+  std::vector<LawProgress> progress(state_->laws.size(), std::nullopt);
   for (std::size_t i = 0; i < state_->laws.size(); ++i) {
     LawBuffer& law = state_->laws[i];
     const auto last = std::upper_bound(law.samples.begin(), law.samples.end(), until_s,
@@ -134,7 +124,7 @@ std::vector<LawProgress> LiveRun::take(double until_s, std::vector<std::vector<S
     out[i].assign(law.samples.begin(), last);
     law.samples.erase(law.samples.begin(), last);  // sent: the session keeps no copy
     if (law.done && law.samples.empty()) {
-      progress[i] = law.result.status == RunStatus::ok ? LawProgress::ok : LawProgress::diverged;
+      progress[i] = law.result.status;
     }
   }
   return progress;

@@ -141,7 +141,8 @@ TEST(ResultJson, SeriesAreColumnsOfEqualLength) {
   EXPECT_EQ(j["series"]["torque2_N_m"][1], -3.25);
   EXPECT_DOUBLE_EQ(j["series"]["deflection1_rad"][0].get<double>(), 1.1 - 1.05);
   EXPECT_DOUBLE_EQ(j["series"]["ex_m"][0].get<double>(), 0.1003 - 0.1);
-  EXPECT_DOUBLE_EQ(j["series"]["e2_rad"][0].get<double>(), -1.0 + 1.05);
+  // qe - qd, the sign of the tip error (issue 14 point 4; it was qd - qe).
+  EXPECT_DOUBLE_EQ(j["series"]["e2_rad"][0].get<double>(), -1.05 + 1.0);
 }
 
 TEST(SeriesColumns, AreGeneratedFromTheJointCountWithTheNamesOfTheApi) {

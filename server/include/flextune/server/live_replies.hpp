@@ -27,7 +27,7 @@ nlohmann::json started_message(int run_number, const std::string& in_reply_to, c
 /// One law's part of a frame.
 struct FrameLaw {
   std::string label;
-  LawProgress progress = LawProgress::running;
+  LawProgress progress;  ///< none: running
   std::vector<Sample> samples;  ///< already decimated
   const Sample* pose = nullptr; ///< the law's latest sample; null before the first
 };

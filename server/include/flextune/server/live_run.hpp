@@ -13,6 +13,7 @@
 #include <functional>
 #include <memory>
 #include <mutex>
+#include <optional>
 #include <vector>
 
 #include <boost/asio/thread_pool.hpp>
@@ -22,14 +23,13 @@
 
 namespace flextune::server::live {
 
-/// Where one law stands, as the reader sees it.
-enum class LawProgress {
-  running,   ///< still computing, or computed samples not yet taken
-  ok,        ///< reached duration_s and every sample was taken
-  diverged,  ///< ended early and every sample was taken
-};
+/// Where one law stands, as the reader sees it: none while it still computes
+/// or has computed samples not yet taken, then its run's status (ok: reached
+/// duration_s; diverged: ended early), one status enum for runs everywhere.
+using LawProgress = std::optional<RunStatus>;
 
-const char* law_progress_name(LawProgress progress);
+/// "running", or the run's status name (run_status_name).
+const char* law_progress_name(const LawProgress& progress);
 
 class LiveRun {
  public:
