@@ -11,19 +11,11 @@
 import uPlot from "./uplot.js";
 import { format_number } from "./format.js";
 import { format_instant } from "./law_status.js";
+import { chart_kinds, kPageJoints } from "./joint_columns.js";
 import { join_tables, lower_bound } from "./run_data.js";
 
-/** The charts the page offers; `error` charts follow the log switch, `band` ones draw the precision band. */
-export const kChartKinds = Object.freeze([
-  { id: "e1", quantity: "e1_rad", title: "Joint error e1 = qe1 − qd1", unit: "rad", error: true, band: false, shown: true },
-  { id: "e2", quantity: "e2_rad", title: "Joint error e2 = qe2 − qd2", unit: "rad", error: true, band: false, shown: true },
-  { id: "ex", quantity: "ex_m", title: "Tip error ex = x − xd", unit: "m", error: true, band: true, shown: true },
-  { id: "ey", quantity: "ey_m", title: "Tip error ey = y − yd", unit: "m", error: true, band: true, shown: true },
-  { id: "tau1", quantity: "torque1_N_m", title: "Motor torque τ1", unit: "N m", error: false, band: false, shown: false },
-  { id: "tau2", quantity: "torque2_N_m", title: "Motor torque τ2", unit: "N m", error: false, band: false, shown: false },
-  { id: "d1", quantity: "deflection1_rad", title: "Joint deflection q1 − qe1", unit: "rad", error: false, band: false, shown: false },
-  { id: "d2", quantity: "deflection2_rad", title: "Joint deflection q2 − qe2", unit: "rad", error: false, band: false, shown: false },
-]);
+/** The charts the page offers (joint_columns.js); `error` charts follow the log switch, `band` ones draw the precision band. */
+export const kChartKinds = Object.freeze(chart_kinds(kPageJoints));
 
 /** The values a chart draws: |v| on a log axis (null at 0, which a log axis cannot show), v on a linear one. */
 export function chart_values(column, log) {

@@ -11,6 +11,7 @@
 // instead, after which the page renders the controls again.
 import { el, select_field } from "./dom.js";
 import { format_pair } from "./format.js";
+import { gain_fields, kPageJoints } from "./joint_columns.js";
 import { forward_kinematics, inverse_kinematics, reachability } from "./kinematics.js";
 import { add_law_row, law_box_actions } from "./law_list_controls.js";
 import { law_parameter_fields } from "./law_parameter_fields.js";
@@ -129,7 +130,7 @@ export class Controls {
       parts.derived.dataset.mode = manual ? "manual" : "tr5";
       parts.tr5.row.classList.toggle("unused", manual);
       if (!manual) {
-        for (const [k, j, key] of [["kp", 0, "kp1"], ["kp", 1, "kp2"], ["kd", 0, "kd1"], ["kd", 1, "kd2"]]) parts.fields[key].set(law.gains[k][j]);
+        for (const { key, gain, joint } of gain_fields(kPageJoints)) parts.fields[key].set(law.gains[gain][joint]);
       }
     });
   }
@@ -227,11 +228,10 @@ export class Controls {
     });
     const derived = el("output", { id: `${prefix}-derived`, for: `${prefix}-tr5`, class: "derived", "aria-live": "polite" });
     const specs = gain_specs(descriptor);
-    const seed = law.gains ?? { kp: [1, 1], kd: [1, 1] };
+    const seed = law.gains ?? { kp: Array(kPageJoints).fill(1), kd: Array(kPageJoints).fill(1) };
     const fields = {};
     const manual = el("details", { class: "manual-gains" }, [el("summary", { text: "Gains (manual)" })]);
-    for (const [key, label, k, j] of [["kp1", "Kp joint 1", "kp", 0], ["kp2", "Kp joint 2", "kp", 1],
-      ["kd1", "Kd joint 1", "kd", 0], ["kd2", "Kd joint 2", "kd", 1]]) {
+    for (const { key, label, gain: k, joint: j } of gain_fields(kPageJoints)) {
       fields[key] = slider_field({ id: `${prefix}-${key}`, label, ...specs[k], value: seed[k][j] }, (value, phase) => {
         const gains = structuredClone(this.state_.laws()[i].gains ?? this.law_parts_[i].gains ?? seed);
         gains[k][j] = value;

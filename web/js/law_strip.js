@@ -8,8 +8,9 @@ import { format_number } from "./format.js";
 import { law_status } from "./law_status.js";
 import { value_at } from "./charts.js";
 import { checked_metric } from "./converged_number.js";
+import { cursor_columns, kPageJoints } from "./joint_columns.js";
 
-const kCursorColumns = [["e1_rad", "e1 (rad)"], ["e2_rad", "e2 (rad)"], ["ex_m", "ex (µm)", 1e6], ["ey_m", "ey (µm)", 1e6]];
+const kCursorColumns = cursor_columns(kPageJoints);
 
 export class LawStrip {
   /** @param {HTMLTableElement} table; handlers {on_toggle(key), is_hidden(key), on_zoom(t_s): show the time up to a divergence} */

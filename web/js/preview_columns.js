@@ -3,10 +3,10 @@
 // are always drawn. index.html's first script asks the same for the first
 // preview before this module loads (tests/web/unit/early_requests.test.mjs).
 import { kChartKinds } from "./charts.js";
+import { kPageJoints, pose_column_names } from "./joint_columns.js";
 
 /** Columns of the top views (poses at the cursor) and of the tip path. */
-export const kAlwaysDrawnColumns = Object.freeze(["qd1_rad", "qd2_rad", "qe1_rad", "qe2_rad", "qe_est1_rad", "qe_est2_rad",
-  "x_m", "y_m", "xd_m", "yd_m"]);
+export const kAlwaysDrawnColumns = Object.freeze(pose_column_names(kPageJoints));
 
 /** The charts a stored view ({charts: [ids]}, see app.js) shows: its known ids, or the defaults. */
 export function shown_charts(view) {

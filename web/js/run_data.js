@@ -6,12 +6,10 @@
 // laws on the union of their times (joined()), with nulls where a law has no
 // sample, which uPlot joins across (spanGaps).
 
+import { kPageJoints, series_column_names } from "./joint_columns.js";
+
 /** Every per-sample column the page keeps, in the REST API's series order (api/src/series_columns.cpp). */
-export const kColumns = Object.freeze([
-  "qd1_rad", "qd2_rad", "q1_rad", "q2_rad", "qe1_rad", "qe2_rad", "qe_est1_rad", "qe_est2_rad",
-  "deflection1_rad", "deflection2_rad", "xd_m", "yd_m", "x_m", "y_m", "ex_m", "ey_m", "e1_rad", "e2_rad",
-  "torque1_N_m", "torque2_N_m",
-]);
+export const kColumns = Object.freeze(series_column_names(kPageJoints));
 
 /**
  * Joins tables that each have a sorted time column: `tables[k] = {t: [..],

@@ -1,0 +1,62 @@
+// Per-joint names generated from the joint count, the way the server
+// generates its series columns (api/src/series_columns.cpp,
+// make_series_columns): the page's kept columns, its time charts, the law
+// strip's cursor columns, the top views' pose columns and the manual gain
+// fields all come from here, so the number of joints is one constant on the
+// page instead of being spelled out in every list (issue 14 point 5). No DOM.
+
+/** The joints the engine simulates today (core's kJoints). */
+export const kPageJoints = 2;
+
+/** 1..n */
+function joints(n) {
+  return Array.from({ length: n }, (_, j) => j + 1);
+}
+
+/** prefix + j + unit for j = 1..n: "qd1_rad", "qd2_rad". */
+function per_joint(n, prefix, unit) {
+  return joints(n).map((j) => `${prefix}${j}${unit}`);
+}
+
+/** The REST API's series columns for `n` joints, in its order, without t_s. */
+export function series_column_names(n) {
+  return [...per_joint(n, "qd", "_rad"), ...per_joint(n, "q", "_rad"), ...per_joint(n, "qe", "_rad"),
+    ...per_joint(n, "qe_est", "_rad"), ...per_joint(n, "deflection", "_rad"), "xd_m", "yd_m", "x_m", "y_m", "ex_m", "ey_m",
+    ...per_joint(n, "e", "_rad"), ...per_joint(n, "torque", "_N_m")];
+}
+
+/** The columns the top views draw a pose from (desired, true and estimated link angles) and the tip path's points. */
+export function pose_column_names(n) {
+  return [...per_joint(n, "qd", "_rad"), ...per_joint(n, "qe", "_rad"), ...per_joint(n, "qe_est", "_rad"),
+    "x_m", "y_m", "xd_m", "yd_m"];
+}
+
+/**
+ * The time charts for `n` joints: each joint's error and the tip's (shown,
+ * following the log switch; the tip's with the precision band), then each
+ * joint's motor torque and deflection (hidden until chosen).
+ */
+export function chart_kinds(n) {
+  const chart = (id, quantity, title, unit, error, band, shown) => ({ id, quantity, title, unit, error, band, shown });
+  return [
+    ...joints(n).map((j) => chart(`e${j}`, `e${j}_rad`, `Joint error e${j} = qe${j} − qd${j}`, "rad", true, false, true)),
+    chart("ex", "ex_m", "Tip error ex = x − xd", "m", true, true, true),
+    chart("ey", "ey_m", "Tip error ey = y − yd", "m", true, true, true),
+    ...joints(n).map((j) => chart(`tau${j}`, `torque${j}_N_m`, `Motor torque τ${j}`, "N m", false, false, false)),
+    ...joints(n).map((j) => chart(`d${j}`, `deflection${j}_rad`, `Joint deflection q${j} − qe${j}`, "rad", false, false, false)),
+  ];
+}
+
+/** The law strip's values under the cursor: [column, heading, factor to the shown unit]. */
+export function cursor_columns(n) {
+  return [...joints(n).map((j) => [`e${j}_rad`, `e${j} (rad)`]), ["ex_m", "ex (µm)", 1e6], ["ey_m", "ey (µm)", 1e6]];
+}
+
+/** The manual gain fields: {key, label, gain ("kp" | "kd"), joint (0-based)}, every Kp, then every Kd. */
+export function gain_fields(n) {
+  const fields = [];
+  for (const [gain, name] of [["kp", "Kp"], ["kd", "Kd"]]) {
+    for (const j of joints(n)) fields.push({ key: `${gain}${j}`, label: `${name} joint ${j}`, gain, joint: j - 1 });
+  }
+  return fields;
+}
