@@ -14,18 +14,8 @@ runs="${RUNS:-5}"  # at most the 19 columns below
 # One distinct column list per request (the cache keys on it); y_m warms up.
 columns=(qd1_rad qd2_rad q1_rad q2_rad qe1_rad qe2_rad qe_est1_rad qe_est2_rad deflection1_rad deflection2_rad xd_m yd_m
   x_m ex_m ey_m e1_rad e2_rad torque1_N_m torque2_N_m)
-scratch="$(mktemp -d)"
-server_pid=""
-cleanup() {
-  if [ -n "$server_pid" ]; then kill "$server_pid" 2>/dev/null || true; wait "$server_pid" 2>/dev/null || true; fi
-  rm -rf "$scratch"
-}
-trap cleanup EXIT
-"$build_dir/cli/flextune" serve --port 0 --data-dir "$scratch/data" >"$scratch/stdout" 2>"$scratch/stderr" &
-server_pid=$!
-for _ in $(seq 100); do grep -q '^FlexTune serving ' "$scratch/stdout" && break; sleep 0.05; done
-address="$(sed -n 's|^FlexTune serving \(http://127\.0\.0\.1:[0-9]*/\)$|\1|p' "$scratch/stdout")"
-[ -n "$address" ] || { cat "$scratch/stderr" >&2; exit 1; }
+source "$root/scripts/lib/scratch_server.sh"
+start_scratch_server "$build_dir/cli/flextune"
 
 median_ms() {  # the median duration_ms of the log lines matching $1
   grep -F "$1" "$scratch/stderr" | sed -E 's/.*duration_ms=([0-9.]+).*/\1/' | sort -n | awk '{v[NR]=$1} END {print v[int((NR+1)/2)]}'

@@ -16,19 +16,8 @@ threads="${THREADS:-2}"
 max_simulations="${MAX_SIMULATIONS:-16}"
 command -v wrk >/dev/null || { echo "http_benchmark: wrk is missing (scripts/setup installs it)" >&2; exit 1; }
 
-scratch="$(mktemp -d)"
-server_pid=""
-cleanup() {
-  if [ -n "$server_pid" ]; then kill "$server_pid" 2>/dev/null || true; wait "$server_pid" 2>/dev/null || true; fi
-  rm -rf "$scratch"
-}
-trap cleanup EXIT
-"$build_dir/cli/flextune" serve --port 0 --threads "$threads" --max-simulations "$max_simulations" --quiet \
-  --data-dir "$scratch/data" >"$scratch/stdout" 2>"$scratch/stderr" &
-server_pid=$!
-for _ in $(seq 100); do grep -q '^FlexTune serving ' "$scratch/stdout" && break; sleep 0.05; done
-address="$(sed -n 's|^FlexTune serving \(http://127\.0\.0\.1:[0-9]*/\)$|\1|p' "$scratch/stdout")"
-[ -n "$address" ] || { cat "$scratch/stderr" >&2; exit 1; }
+source "$root/scripts/lib/scratch_server.sh"
+start_scratch_server "$build_dir/cli/flextune" --threads "$threads" --max-simulations "$max_simulations" --quiet
 
 url="${address}api/v1/simulations${query:+?$query}"
 echo "http_benchmark: wrk -t2 -c$connections -d$duration --latency -s bench/http_post_scenario.lua $url"

@@ -6,26 +6,8 @@
 set -euo pipefail
 binary="$1"
 examples="$2"
-scratch="$(mktemp -d)"
-server_pid=""
-cleanup() {
-  if [ -n "$server_pid" ]; then kill "$server_pid" 2>/dev/null || true; wait "$server_pid" 2>/dev/null || true; fi
-  rm -rf "$scratch"
-}
-trap cleanup EXIT
-
-"$binary" serve --port 0 --threads 2 --quiet --data-dir "$scratch/data" >"$scratch/stdout" 2>"$scratch/stderr" &
-server_pid=$!
-for _ in $(seq 100); do
-  grep -q '^FlexTune serving ' "$scratch/stdout" && break
-  sleep 0.05
-done
-address="$(sed -n 's|^FlexTune serving \(http://127\.0\.0\.1:[0-9]*/\)$|\1|p' "$scratch/stdout")"
-if [ -z "$address" ]; then
-  echo "run_examples: the server did not start" >&2
-  cat "$scratch/stderr" >&2
-  exit 1
-fi
+source "$(dirname "${BASH_SOURCE[0]}")/../../scripts/lib/scratch_server.sh"
+start_scratch_server "$binary" --threads 2 --quiet
 export FLEXTUNE_URL="${address}api/v1"
 echo "run_examples: server at $FLEXTUNE_URL"
 
