@@ -208,9 +208,13 @@ paths:
             `true`: every law runs again at ten times tighter integration (as
             for `/simulations`); the Markdown reads `< bound` for integration
             noise and marks an unconverged number with `*`, with notes under
-            each table, and the bundle's results carry each law's
-            `convergence`. The rows (json, csv) are unchanged. Counted as two
-            runs per law against the work bound.
+            each table, the bundle's results carry each law's
+            `convergence`, and each row (json, csv) ends with its verdicts:
+            `convergence` with `converged` and the names of the metrics
+            `below_resolution` and `not_converged` (in CSV three more
+            columns: `convergence` = converged | not converged, then the two
+            lists joined by `;`). Counted as two runs per law against the
+            work bound.
           schema: {type: boolean, default: false}
       requestBody:
         required: true
@@ -939,6 +943,15 @@ components:
         final_tip_error_m: {$ref: "#/components/schemas/NumberOrNull"}
         peak_deflection_mrad: {$ref: "#/components/schemas/Pair"}
         settling_time_5pct_s: {$ref: "#/components/schemas/NumberOrNull"}
+        convergence:
+          description: "With check_convergence=true only: the row's verdicts, by the result's metric names (e.g. max_abs_ex_m, peak_deflection_rad[1])."
+          type: object
+          additionalProperties: false
+          required: [converged, below_resolution, not_converged]
+          properties:
+            converged: {type: boolean}
+            below_resolution: {type: array, items: {type: string}}
+            not_converged: {type: array, items: {type: string}}
     ComparisonTable:
       type: object
       additionalProperties: false

@@ -7,6 +7,7 @@
 #include "flextune/api/json_writer.hpp"
 #include "flextune/api/result_json.hpp"
 #include "flextune/api/scenario_json.hpp"
+#include "flextune/convergence.hpp"
 
 namespace flextune::api {
 namespace {
@@ -28,6 +29,27 @@ std::string csv_text(const std::string& text) {
   std::string quoted = "\"";
   for (const char c : text) quoted += c == '"' ? std::string("\"\"") : std::string(1, c);
   return quoted + "\"";
+}
+
+/// A checked law's verdicts for its row: the metrics (by the result's keys)
+/// below resolution and not converged; null when the law was not checked.
+nlohmann::json row_convergence(const LawResult& law) {
+  if (!law.convergence) return nullptr;
+  nlohmann::json below = nlohmann::json::array();
+  nlohmann::json moved = nlohmann::json::array();
+  for (const auto& m : law.convergence->metrics) {
+    if (m.verdict == Convergence::below_resolution) below.push_back(m.name);
+    if (m.verdict == Convergence::not_converged) moved.push_back(m.name);
+  }
+  return {{"converged", law.convergence->converged()}, {"below_resolution", std::move(below)},
+          {"not_converged", std::move(moved)}};
+}
+
+/// "a;b;c" (one CSV cell).
+std::string joined(const nlohmann::json& names) {
+  std::string text;
+  for (const auto& n : names) text += (text.empty() ? "" : ";") + n.get<std::string>();
+  return text;
 }
 
 }  // namespace
@@ -52,15 +74,20 @@ nlohmann::json comparison_rows_json(const std::vector<ComparedScenario>& compare
           {"peak_deflection_mrad", scaled_pair(m.peak_deflection_rad, kRadiansToMilliradians)},
           {"settling_time_5pct_s", number_or_null(m.settling_time_5pct_s)},
       });
+      if (law.convergence) rows.back()["convergence"] = row_convergence(law);
     }
   }
   return rows;
 }
 
 std::string comparison_rows_csv(const nlohmann::json& rows) {
+  // A checked comparison ends each row with its verdicts (three more columns).
+  bool checked = false;
+  for (const auto& r : rows) checked = checked || r.contains("convergence");
   std::string csv =
       "scenario,label,law,status,max_abs_ex_mm,max_abs_ey_mm,kp1,kp2,kd1,kd2,time_to_precision_s,"
-      "time_to_goal_precision_s,final_tip_error_m,peak_deflection1_mrad,peak_deflection2_mrad,settling_time_5pct_s\r\n";
+      "time_to_goal_precision_s,final_tip_error_m,peak_deflection1_mrad,peak_deflection2_mrad,settling_time_5pct_s";
+  csv += checked ? ",convergence,not_converged,below_resolution\r\n" : "\r\n";
   for (const auto& r : rows) {
     csv += csv_text(r["scenario"]) + "," + csv_text(r["label"]) + "," + csv_text(r["law"]) + "," +
            csv_text(r["status"]) + "," + csv_number(r["max_abs_ex_mm"]) + "," + csv_number(r["max_abs_ey_mm"]) + "," +
@@ -68,7 +95,17 @@ std::string comparison_rows_csv(const nlohmann::json& rows) {
            csv_number(r["kd"][1]) + "," + csv_number(r["time_to_precision_s"]) + "," +
            csv_number(r["time_to_goal_precision_s"]) + "," +
            csv_number(r["final_tip_error_m"]) + "," + csv_number(r["peak_deflection_mrad"][0]) + "," +
-           csv_number(r["peak_deflection_mrad"][1]) + "," + csv_number(r["settling_time_5pct_s"]) + "\r\n";
+           csv_number(r["peak_deflection_mrad"][1]) + "," + csv_number(r["settling_time_5pct_s"]);
+    if (checked) {
+      const auto c = r.find("convergence");
+      if (c == r.end() || c->is_null()) {
+        csv += ",,,";
+      } else {
+        csv += std::string(",") + ((*c)["converged"].get<bool>() ? "converged" : "not converged") + "," +
+               csv_text(joined((*c)["not_converged"])) + "," + csv_text(joined((*c)["below_resolution"]));
+      }
+    }
+    csv += "\r\n";
   }
   return csv;
 }

@@ -1,5 +1,6 @@
 // The request handlers as plain functions: handle_request(request, context)
 // for every endpoint and every error class it can answer, no sockets.
+#include <algorithm>
 #include <fstream>
 
 #include <gtest/gtest.h>
@@ -538,6 +539,20 @@ TEST_F(Handlers, ACheckedComparisonMarksItsMarkdownAndCarriesTheVerdicts) {
   EXPECT_TRUE(schemas().validate(b["results"][0], "result.schema.json").empty());
   const Response plain = call(verb::post, "/api/v1/comparisons?format=markdown", request);
   EXPECT_EQ(plain.body().find("Every number was checked"), std::string::npos);
+  // The rows say it too: MBC's errors are noise; an unchecked row has no verdict.
+  const json rows = body_json(call(verb::post, "/api/v1/comparisons?check_convergence=true", request))["rows"];
+  ASSERT_TRUE(rows[0].contains("convergence")) << rows[0].dump();
+  EXPECT_TRUE(rows[0]["convergence"]["converged"].get<bool>());
+  const json& noise = rows[0]["convergence"]["below_resolution"];
+  EXPECT_NE(std::find(noise.begin(), noise.end(), "max_abs_ex_m"), noise.end()) << noise.dump();
+  EXPECT_EQ(rows[0]["label"], b["table"][0]["label"]);
+  EXPECT_EQ(rows[0]["convergence"], b["table"][0]["convergence"]);  // the bundle's table is the same rows
+  EXPECT_FALSE(body_json(call(verb::post, "/api/v1/comparisons", request))["rows"][0].contains("convergence"));
+  const std::string csv = call(verb::post, "/api/v1/comparisons?format=csv&check_convergence=true", request).body();
+  EXPECT_NE(csv.find("settling_time_5pct_s,convergence,not_converged,below_resolution\r\n"), std::string::npos) << csv;
+  EXPECT_NE(csv.find(",converged,,"), std::string::npos) << csv;  // MBC: converged, nothing moved, then its noise
+  const std::string plain_csv = call(verb::post, "/api/v1/comparisons?format=csv", request).body();
+  EXPECT_EQ(plain_csv.find("convergence"), std::string::npos);
 }
 
 TEST_F(Handlers, ComparisonErrorsNameTheItem) {
