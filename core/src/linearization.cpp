@@ -385,10 +385,7 @@ struct Linearized {
 Linearized linearize(const ValidatedScenario& validated, size_t law_index, const LinearizationPoint& point,
                      Augmentation input) {
   const Scenario& scenario = *validated;
-  if (law_index >= scenario.laws.size()) {
-    throw ValidationError("law", std::to_string(law_index),
-                          "law index out of range (" + std::to_string(scenario.laws.size()) + " laws)");
-  }
+  check_law_index(scenario, law_index);
   if (input.on() && input.joint > 1) {
     throw ValidationError("joint", std::to_string(input.joint + 1), "must be 1 or 2");
   }

@@ -78,16 +78,12 @@ ValidatedScenario ValidatedScenario::with_wall_clock_budget(double budget_s) con
   return {std::move(s), Checked{}};
 }
 
-namespace {
-
-void check_law_index(const Scenario& s, size_t law_index) {
+void check_law_index(const Scenario& s, size_t law_index, const std::string& field) {
   if (law_index >= s.laws.size()) {
-    throw ValidationError("law", std::to_string(law_index),
+    throw ValidationError(field, std::to_string(law_index),
                           "law index out of range (" + std::to_string(s.laws.size()) + " laws)");
   }
 }
-
-}  // namespace
 
 ValidatedScenario ValidatedScenario::with_only_law(size_t law_index) const {
   check_law_index(scenario_, law_index);

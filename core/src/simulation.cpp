@@ -657,13 +657,6 @@ class LawRun {
   LawResult result_;
 };
 
-void check_law_index(const Scenario& scenario, size_t law_index) {
-  if (law_index >= scenario.laws.size()) {
-    throw ValidationError("laws", std::to_string(law_index), "law index out of range (" +
-                                                                 std::to_string(scenario.laws.size()) + " laws)");
-  }
-}
-
 /// Runs law `law_index` again at ten times tighter integration and compares
 /// its metrics with `result`'s (convergence.hpp).
 void attach_convergence(const Scenario& scenario, size_t law_index, const SimulationOptions& options,
@@ -690,7 +683,7 @@ LawResult run_law(const Scenario& scenario, size_t law_index, const SimulationOp
 }  // namespace
 
 LawResult simulate_law(const ValidatedScenario& scenario, size_t law_index, const SimulationOptions& options) {
-  check_law_index(*scenario, law_index);
+  check_law_index(*scenario, law_index, "laws");
   return run_law(*scenario, law_index, options);
 }
 
@@ -699,7 +692,7 @@ LawResult simulate_law(const Scenario& scenario, size_t law_index, const Simulat
 }
 
 Gains resolve_law_gains(const ValidatedScenario& scenario, size_t law_index) {
-  check_law_index(*scenario, law_index);
+  check_law_index(*scenario, law_index, "laws");
   // Building a run resolves the move, the law's model and its gains exactly
   // as simulate_law does; nothing is integrated.
   const SimulationOptions no_output{false, {}};

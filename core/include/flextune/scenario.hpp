@@ -146,6 +146,9 @@ struct ScenarioLimits {
 /// Checks every range; throws ValidationError with every issue found.
 void validate_scenario(const Scenario& scenario);
 
+/// Throws ValidationError at `field` unless `law_index` names a law of `scenario`.
+void check_law_index(const Scenario& scenario, size_t law_index, const std::string& field = "law");
+
 /// How many times validate_scenario has run in this process: the tests count
 /// the validations of one request with it (issue 14 point 1).
 long scenario_validations();
