@@ -104,7 +104,9 @@ void read_scenario(const ObjectReader& r, const RobotResolver& resolve, Scenario
   read_robot_member(r, resolve, s.robot);
 
   if (const ObjectReader plant = r.object("plant", kPlantKeys); plant.valid()) {
-    plant.read("motor_inertia_kg_m2", s.plant.motor_inertia_kg_m2);
+    Vec2 motor_inertia = s.plant.motor_inertia_kg_m2;  // a scenario's arm has two joints
+    plant.read("motor_inertia_kg_m2", motor_inertia);
+    s.plant.motor_inertia_kg_m2 = motor_inertia;
     plant.read("dry_friction_velocity_scale_rad_per_s", s.plant.dry_friction_velocity_scale_rad_per_s);
     plant.read("dry_friction", s.plant.dry_friction);
   }

@@ -26,8 +26,9 @@ using Mat4 = Eigen::Matrix4d;
 
 LoopSolution solve_motor_speed_loop(const FlexibleJointPlant& plant, const Controller& controller, double t,
                                     std::span<const double> y, std::span<const double> xc, const Vec2& guess) {
-  const RobotModel& robot = plant.robot();
-  const Vec2 k = robot.stiffness(), xi = robot.damping(), fs = robot.dry_friction(), fv = robot.viscous_friction();
+  const JointDrives& drives = plant.drives();
+  const Vec2 k = drives.stiffness_N_m_per_rad, xi = drives.damping_N_m_s_per_rad, fs = drives.dry_friction_N_m,
+             fv = drives.viscous_friction_N_m_s_per_rad;
   const Vec2 fs_hat = controller.dry_friction_feedback();
   const PlantState s = plant.unpack(y);
   // Plant: dq = dz(G_smooth + r_static, Fs - Fs^) / (xi + Fv), where

@@ -71,10 +71,11 @@ double friction_sign(double v, double scale) {
   return v > 0 ? 1.0 : (v < 0 ? -1.0 : 0.0);
 }
 
-Mat2 friction_torque_velocity_jacobian(const Vec2& dry, const Vec2& viscous, const Vec2& dq, double scale) {
-  Mat2 j = viscous.asDiagonal();
+JointMatrix friction_torque_velocity_jacobian(const JointVector& dry, const JointVector& viscous,
+                                              const JointVector& dq, double scale) {
+  JointMatrix j = viscous.asDiagonal();
   if (scale > 0) {
-    for (int i = 0; i < 2; ++i) {
+    for (Eigen::Index i = 0; i < dq.size(); ++i) {
       const double th = std::tanh(dq(i) / scale);
       j(i, i) += dry(i) * (1 - th * th) / scale;
     }
@@ -82,9 +83,10 @@ Mat2 friction_torque_velocity_jacobian(const Vec2& dry, const Vec2& viscous, con
   return j;
 }
 
-Vec2 friction_torque(const Vec2& dry, const Vec2& viscous, const Vec2& dq, double scale) {
-  return {dry(0) * friction_sign(dq(0), scale) + viscous(0) * dq(0),
-          dry(1) * friction_sign(dq(1), scale) + viscous(1) * dq(1)};
+JointVector friction_torque(const JointVector& dry, const JointVector& viscous, const JointVector& dq, double scale) {
+  JointVector f(dq.size());
+  for (Eigen::Index i = 0; i < dq.size(); ++i) f(i) = dry(i) * friction_sign(dq(i), scale) + viscous(i) * dq(i);
+  return f;
 }
 
 }  // namespace flextune

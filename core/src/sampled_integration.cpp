@@ -13,14 +13,18 @@ namespace flextune {
 double plant_spectral_radius(const FlexibleJointPlant& plant) {
   const int n = plant.state_size();
   // 2 Fs + 1 N m: above the dead zone at rest, so the motors slip.
-  const Vec2 slipping_torque = 2 * plant.robot().dry_friction() + Vec2::Ones();
+  const JointVector slipping_torque = 2 * plant.drives().dry_friction_N_m + JointVector::Ones(plant.joint_count());
   std::vector<double> y(static_cast<size_t>(n));
   Eigen::MatrixXd jacobian(n, n);
   std::vector<double> row_major(static_cast<size_t>(n * n));
   double radius = 0;
   for (int i = 0; i < kSpectralGridPoints; ++i) {
     const double q2 = -std::numbers::pi + 2 * std::numbers::pi * i / kSpectralGridPoints;
-    plant.pack(plant.at_rest(Vec2(0, q2)), y);
+    // Every joint but the first at the grid angle: the base joint never
+    // changes A(q), and for the two-link arm this is the grid in q2.
+    JointVector pose = JointVector::Constant(plant.joint_count(), q2);
+    pose(0) = 0;
+    plant.pack(plant.at_rest(pose), y);
     plant.jacobian(y, slipping_torque, row_major);
     for (int r = 0; r < n; ++r) {
       for (int c = 0; c < n; ++c) jacobian(r, c) = row_major[static_cast<size_t>(r * n + c)];

@@ -536,7 +536,7 @@ class LawRun {
     std::vector<double> xc(static_cast<size_t>(nc), 0.0);
     controller_->initial_state(xc);
 
-    Vec2 applied = Vec2::Zero();  // torque held over the current sample (N m)
+    JointVector applied = JointVector::Zero(plant_.joint_count());  // torque held over the current sample (N m)
     OdeSystem system;
     system.size = np;
     system.rhs = [&](double, std::span<const double> y, std::span<double> dydt) {

@@ -7,7 +7,9 @@
 #include <random>
 #include <vector>
 
+#include "flextune/arm_model.hpp"
 #include "flextune/cvode_integrator.hpp"
+#include "flextune/errors.hpp"
 #include "flextune/plant.hpp"
 #include "paper_robot.hpp"
 
@@ -42,13 +44,15 @@ struct EnergyHistory {
 
 EnergyHistory integrate_energy(const FlexibleJointPlant& plant, const PlantState& s0, double t_end, int samples,
                                double rtol, double atol) {
-  const int np = plant.state_size();
-  const RobotModel& robot = plant.robot();
-  const Vec2 xi = robot.damping(), fv = robot.viscous_friction(), fs = robot.dry_friction();
+  const int np = plant.state_size(), joints = plant.joint_count();
+  const JointDrives& drives = plant.drives();
+  const JointVector &xi = drives.damping_N_m_s_per_rad, &fv = drives.viscous_friction_N_m_s_per_rad,
+                    &fs = drives.dry_friction_N_m;
   const double vs = plant.settings().dry_friction_velocity_scale_rad_per_s;
-  const Vec2 torque = Vec2::Zero();
+  const JointVector torque = JointVector::Zero(joints);
   auto motor_speed = [&](std::span<const double> y) {
-    return plant.reduced_order() ? plant.motor_speed(y, torque) : Vec2{y[6], y[7]};
+    return plant.reduced_order() ? plant.motor_speed(y, torque)
+                                 : JointVector(Eigen::Map<const Eigen::VectorXd>(y.data() + 3 * joints, joints));
   };
   OdeSystem system;
   system.size = np + 1;
@@ -58,9 +62,9 @@ EnergyHistory integrate_energy(const FlexibleJointPlant& plant, const PlantState
     // Dissipated power, written out here: xi (dq - dqe)^2 + Fv dq^2 + Fs sign(dq) dq,
     // with the full order's tanh regularisation of sign.
     const PlantState s = plant.unpack(yp);
-    const Vec2 dq = motor_speed(yp);
+    const JointVector dq = motor_speed(yp);
     double power = 0;
-    for (int i = 0; i < 2; ++i) {
+    for (int i = 0; i < joints; ++i) {
       const double slip = dq(i) - s.dqe(i);
       const double sign = plant.reduced_order() ? (dq(i) > 0 ? 1.0 : (dq(i) < 0 ? -1.0 : 0.0)) : std::tanh(dq(i) / vs);
       power += xi(i) * slip * slip + fv(i) * dq(i) * dq(i) + fs(i) * sign * dq(i);
@@ -102,7 +106,7 @@ TEST(Plant, EnergyOfTheStateByHand) {
   settings.motor_inertia_kg_m2 = {1e-3, 2e-3};
   const FlexibleJointPlant plant(robot, settings);
   const PlantState s = deflected_state();
-  const Mat2 a = mass_matrix(plant.inertia(), s.qe(1));
+  const Mat2 a = plant.arm().mass_matrix(s.qe);
   const double expected = 0.5 * s.dqe.dot(a * s.dqe) + 0.5 * (1e-3 * 0.04 + 2e-3 * 0.16) +
                           0.5 * (test::kK1 * 4e-6 + test::kK2 * 25e-6);
   EXPECT_NEAR(plant.energy(s), expected, 1e-12 * expected);
@@ -211,7 +215,7 @@ TEST(Plant, DeadZoneSwitchingFunctions) {
 // ---- Jacobian against central differences of the derivative ----
 
 /// Largest entry error of the analytic Jacobian, relative to its row's largest entry.
-double jacobian_error(const FlexibleJointPlant& plant, const std::vector<double>& y, const Vec2& torque) {
+double jacobian_error(const FlexibleJointPlant& plant, const std::vector<double>& y, const JointVector& torque) {
   const int n = plant.state_size();
   std::vector<double> jac(static_cast<size_t>(n * n));
   plant.jacobian(y, torque, jac);
@@ -447,6 +451,163 @@ TEST(Plant, VeryStiffJointsReproduceTheRigidRobotFullOrder) {
   EXPECT_LT(stiff, 3 * tau(1) / (6400.0 * test::kK2)) << "soft " << soft;
   EXPECT_GT(soft / stiff, 50.0) << soft << " " << stiff;
   EXPECT_LT(soft / stiff, 200.0) << soft << " " << stiff;
+}
+
+
+// ---- Any arm: the plant on ArmModel (issue 14 point 5) ----
+
+std::shared_ptr<const PlanarSerialArm> paper_chain() {
+  using namespace test;
+  return std::make_shared<PlanarSerialArm>(
+      std::vector<PlanarLink>{{kL1, kLc1, kM1, kI1}, {kL2, kLc2, kM2, kI2}});
+}
+
+/// A horizontal three-link arm with drives of the paper's kind (k, xi, Fs, Fv).
+std::shared_ptr<const PlanarSerialArm> three_link_arm() {
+  return std::make_shared<PlanarSerialArm>(
+      std::vector<PlanarLink>{{0.4, 0.15, 9.0, 0.10}, {0.3, 0.2, 4.0, 0.05}, {0.15, 0.05, 1.5, 0.004}});
+}
+
+JointDrives three_link_drives(double damping_scale, bool friction) {
+  JointDrives d;
+  d.stiffness_N_m_per_rad = {60000.0, 12000.0, 2500.0};
+  d.damping_N_m_s_per_rad = JointVector{30.0, 10.0, 2.0} * damping_scale;
+  d.dry_friction_N_m = friction ? JointVector{2.5, 1.5, 0.5} : JointVector::Zero(3);
+  d.viscous_friction_N_m_s_per_rad = friction ? JointVector{20.0, 8.0, 2.0} : JointVector::Zero(3);
+  return d;
+}
+
+PlantState three_link_deflected_state() {
+  PlantState s;
+  s.qe = {0.3, 0.7, -0.9};
+  s.dqe = {0.5, -1.0, 1.5};
+  s.q = s.qe + JointVector{2e-3, -4e-3, 6e-3};
+  s.dq = {0.2, 0.4, -0.6};
+  return s;
+}
+
+TEST(PlantOfAnyArm, ThePapersArmAsAChainOfLinksIsTheSamePlant) {
+  // The closed forms (TwoLinkPlanarArm, the default) and the general chain
+  // (Cholesky of A, Christoffel symbols) must give one plant.
+  const RobotModel robot(test::paper_robot_parameters());
+  std::mt19937 rng(17);
+  std::uniform_real_distribution<double> angle(-kPi, kPi), speed(-3, 3), deflection(-2e-3, 2e-3), torque(-80, 80);
+  for (const bool full_order : {false, true}) {
+    PlantSettings settings;
+    if (full_order) settings.motor_inertia_kg_m2 = {1e-3, 5e-4};
+    const FlexibleJointPlant closed(robot, settings);
+    const FlexibleJointPlant chain(paper_chain(), joint_drives(robot), settings);
+    ASSERT_EQ(chain.state_size(), closed.state_size());
+    const int n = closed.state_size();
+    for (int trial = 0; trial < 30; ++trial) {
+      PlantState s;
+      s.qe = {angle(rng), angle(rng)};
+      s.dqe = {speed(rng), speed(rng)};
+      s.q = s.qe + JointVector{deflection(rng), deflection(rng)};
+      s.dq = {speed(rng), speed(rng)};
+      std::vector<double> y(static_cast<size_t>(n)), a(y.size()), b(y.size());
+      closed.pack(s, y);
+      const JointVector gm{torque(rng), torque(rng)};
+      closed.derivative(y, gm, a);
+      chain.derivative(y, gm, b);
+      for (int i = 0; i < n; ++i) {
+        EXPECT_NEAR(b[static_cast<size_t>(i)], a[static_cast<size_t>(i)], 1e-9 * std::max(1.0, std::abs(a[static_cast<size_t>(i)])))
+            << "state " << i << ", trial " << trial << (full_order ? ", full order" : ", reduced order");
+      }
+      EXPECT_NEAR(chain.energy(s), closed.energy(s), 1e-12 * closed.energy(s));
+    }
+  }
+}
+
+TEST(PlantOfAnyArm, AThreeLinkArmConservesEnergyWithoutFrictionDampingOrTorque) {
+  // As EnergyConservedWithoutFrictionDampingOrTorque, for three links: full
+  // order, xi = 1e-12 of the drives' (validation asks for xi > 0).
+  PlantSettings settings;
+  settings.motor_inertia_kg_m2 = {2e-3, 1e-3, 2e-4};
+  const FlexibleJointPlant plant(three_link_arm(), three_link_drives(1e-12 / 30.0, false), settings);
+  ASSERT_EQ(plant.state_size(), 12);
+  const double t_end = 0.1;
+  const EnergyHistory tight = integrate_energy(plant, three_link_deflected_state(), t_end, 100, 1e-11, 1e-13);
+  const EnergyHistory loose = integrate_energy(plant, three_link_deflected_state(), t_end, 100, 1e-9, 1e-11);
+  ASSERT_TRUE(tight.ok && loose.ok);
+  const double e0 = tight.energy.front();
+  auto drift = [&](const EnergyHistory& h) {
+    double worst = 0;
+    for (double e : h.energy) worst = std::max(worst, std::abs(e - e0));
+    return worst / e0;
+  };
+  EXPECT_LT(drift(tight), 1e-5);
+  EXPECT_GT(drift(loose) / drift(tight), 10.0) << drift(loose) << " " << drift(tight);
+  EXPECT_GT(e0, 0.1);  // springs 0.12 + 0.096 + 0.045 J, bodies moving
+}
+
+TEST(PlantOfAnyArm, AThreeLinkArmLosesEnergyAtTheDissipatedPower) {
+  // Reduced order (Jm = 0) with dry and viscous friction and joint damping:
+  // the dead zone, xi and Fv on three joints.
+  const FlexibleJointPlant plant(three_link_arm(), three_link_drives(1.0, true), PlantSettings{JointVector::Zero(3)});
+  ASSERT_TRUE(plant.reduced_order());
+  ASSERT_EQ(plant.state_size(), 9);
+  const EnergyHistory h = integrate_energy(plant, three_link_deflected_state(), 0.1, 1000, 1e-10, 1e-12);
+  ASSERT_TRUE(h.ok);
+  const double e0 = h.energy.front();
+  for (size_t k = 1; k < h.energy.size(); ++k) {
+    EXPECT_LE(h.energy[k], h.energy[k - 1] + 1e-9 * e0) << "t = " << h.t[k];
+    const double lost = e0 - h.energy[k];
+    EXPECT_NEAR(lost, h.dissipated[k], std::max(0.01 * lost, 1e-6 * e0)) << "t = " << h.t[k];
+  }
+  EXPECT_LT(h.energy.back(), 0.5 * e0);
+}
+
+TEST(PlantOfAnyArm, AThreeLinkJacobianMatchesFiniteDifferences) {
+  std::mt19937 rng(23);
+  std::uniform_real_distribution<double> angle(-kPi, kPi), speed(-3, 3), deflection(-2e-3, 2e-3), torque(-60, 60),
+      motor_speed(0.05, 2.0);
+  for (const bool full_order : {false, true}) {
+    PlantSettings settings{JointVector::Zero(3)};
+    if (full_order) settings.motor_inertia_kg_m2 = {2e-3, 1e-3, 2e-4};
+    // Without dry friction the reduced order has no dead zone to land a
+    // difference quotient on its kink.
+    const FlexibleJointPlant plant(three_link_arm(), three_link_drives(1.0, full_order), settings);
+    for (int trial = 0; trial < 20; ++trial) {
+      PlantState s;
+      s.qe = {angle(rng), angle(rng), angle(rng)};
+      s.dqe = {speed(rng), speed(rng), speed(rng)};
+      s.q = s.qe + JointVector{deflection(rng), deflection(rng), deflection(rng)};
+      s.dq = {motor_speed(rng), -motor_speed(rng), motor_speed(rng)};  // away from the tanh layer
+      std::vector<double> y(static_cast<size_t>(plant.state_size()));
+      plant.pack(s, y);
+      const JointVector gm{torque(rng), torque(rng), torque(rng)};
+      EXPECT_LT(jacobian_error(plant, y, gm), kJacobianTolerance)
+          << "trial " << trial << (full_order ? ", full order" : ", reduced order");
+    }
+  }
+}
+
+TEST(PlantOfAnyArm, DrivesAndMotorInertiasOfTheWrongSizeOrSignAreRefusedByField) {
+  JointDrives short_drives = three_link_drives(1.0, true);
+  short_drives.stiffness_N_m_per_rad = {60000.0, 12000.0};
+  try {
+    const FlexibleJointPlant plant(three_link_arm(), short_drives, PlantSettings{JointVector::Zero(3)});
+    ADD_FAILURE() << "two stiffnesses for three joints were accepted";
+  } catch (const ValidationError& e) {
+    EXPECT_NE(std::string(e.what()).find("drives.stiffness_N_m_per_rad"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("one per joint (3)"), std::string::npos) << e.what();
+  }
+  JointDrives negative = three_link_drives(1.0, true);
+  negative.dry_friction_N_m(2) = -1.0;
+  EXPECT_THROW(FlexibleJointPlant(three_link_arm(), negative, PlantSettings{JointVector::Zero(3)}), ValidationError);
+  try {
+    const FlexibleJointPlant plant(three_link_arm(), three_link_drives(1.0, true), PlantSettings{});  // two entries
+    ADD_FAILURE() << "two motor inertias for three joints were accepted";
+  } catch (const ValidationError& e) {
+    EXPECT_NE(std::string(e.what()).find("plant.motor_inertia_kg_m2"), std::string::npos) << e.what();
+  }
+  try {
+    const FlexibleJointPlant plant(three_link_arm(), three_link_drives(1.0, true), PlantSettings{{1e-3, 0.0, 1e-3}});
+    ADD_FAILURE() << "a motor inertia on two joints of three was accepted";
+  } catch (const ValidationError& e) {
+    EXPECT_NE(std::string(e.what()).find("every joint"), std::string::npos) << e.what();
+  }
 }
 
 }  // namespace

@@ -18,15 +18,6 @@
 
 namespace flextune {
 
-/// A joint-space vector (rad, rad/s, rad/s^2 or N m, as named), one entry per joint.
-using JointVector = Eigen::VectorXd;
-/// A joint-space matrix, joint count x joint count.
-using JointMatrix = Eigen::MatrixXd;
-/// A position in the arm's plane (m): a Cartesian quantity, not a joint one.
-using Point2 = Eigen::Vector2d;
-/// d(tip position)/dq: 2 x joint count (m/rad).
-using TipJacobian = Eigen::Matrix<double, 2, Eigen::Dynamic>;
-
 /// The rigid links of an arm: read-only, safe to share between threads.
 class ArmModel {
  public:
@@ -46,6 +37,12 @@ class ArmModel {
   /// dc/d(dq) (N m s/rad).
   [[nodiscard]] virtual JointMatrix bias_torque_velocity_jacobian(const JointVector& q_rad,
                                                                   const JointVector& dq_rad_s) const = 0;
+
+  /// The links' acceleration A(q)^-1 (tau - c(q, dq)) (rad/s^2) under joint
+  /// torques tau (N m): the hot path of every plant right-hand side. By a
+  /// Cholesky solve of A(q) unless an arm has a faster closed form.
+  [[nodiscard]] virtual JointVector link_acceleration(const JointVector& q_rad, const JointVector& dq_rad_s,
+                                                      const JointVector& torque_N_m) const;
 
   /// Tool-tip position (m) and its Jacobian (m/rad).
   [[nodiscard]] virtual Point2 tip_position(const JointVector& q_rad) const = 0;
@@ -67,9 +64,14 @@ class TwoLinkPlanarArm final : public ArmModel {
                                                           const JointVector& dq_rad_s) const override;
   [[nodiscard]] JointMatrix bias_torque_velocity_jacobian(const JointVector& q_rad,
                                                           const JointVector& dq_rad_s) const override;
+  /// One sincos of q2 and the 2 x 2 Cholesky solve written out (see arm_model.cpp).
+  [[nodiscard]] JointVector link_acceleration(const JointVector& q_rad, const JointVector& dq_rad_s,
+                                              const JointVector& torque_N_m) const override;
   [[nodiscard]] Point2 tip_position(const JointVector& q_rad) const override;
   [[nodiscard]] TipJacobian tip_jacobian(const JointVector& q_rad) const override;
   [[nodiscard]] std::vector<Point2> joint_positions(const JointVector& q_rad) const override;
+
+  [[nodiscard]] const InertialConstants& inertia() const { return inertia_; }
 
  private:
   InertialConstants inertia_;
@@ -92,7 +94,7 @@ struct PlanarLink {
 class PlanarSerialArm final : public ArmModel {
  public:
   /// Throws ValidationError (fields "links[i].mass_kg" and so on) for no
-  /// link, a length, distance, mass or inertia that is negative or not
+  /// link or more than kMaxJoints, a length, distance, mass or inertia that is negative or not
   /// finite, or a link that can carry no inertia (mass and inertia both 0:
   /// the mass matrix would be singular).
   explicit PlanarSerialArm(std::vector<PlanarLink> links);

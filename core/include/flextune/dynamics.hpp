@@ -53,14 +53,14 @@ Mat2 coriolis_torque_velocity_jacobian_from_h(double h, const Vec2& dq);
 /// Kinetic energy of the links, 1/2 dq' A dq (J).
 double link_kinetic_energy(const InertialConstants& c, double q2_rad, const Vec2& dq);
 
-/// Motor-side friction Fs sign(dq) + Fv dq (N m). `sign_velocity_scale` > 0
+/// Motor-side friction Fs sign(dq) + Fv dq (N m), per joint, for any joint count. `sign_velocity_scale` > 0
 /// replaces sign(v) by tanh(v / scale); 0 gives the exact sign with sign(0) = 0.
-Vec2 friction_torque(const Vec2& dry_N_m, const Vec2& viscous_N_m_s, const Vec2& dq,
-                     double sign_velocity_scale = 0.0);
+JointVector friction_torque(const JointVector& dry_N_m, const JointVector& viscous_N_m_s, const JointVector& dq,
+                            double sign_velocity_scale = 0.0);
 
 /// d(friction)/d dq (N m s/rad); the exact sign's jump at 0 is left out.
-Mat2 friction_torque_velocity_jacobian(const Vec2& dry_N_m, const Vec2& viscous_N_m_s, const Vec2& dq,
-                                       double sign_velocity_scale = 0.0);
+JointMatrix friction_torque_velocity_jacobian(const JointVector& dry_N_m, const JointVector& viscous_N_m_s,
+                                              const JointVector& dq, double sign_velocity_scale = 0.0);
 
 /// sign(v) (exact, with sign(0) = 0) or tanh(v / scale) when scale > 0.
 double friction_sign(double v, double scale);
