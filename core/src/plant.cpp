@@ -135,9 +135,20 @@ JointVector FlexibleJointPlant::elastic_torque(const PlantState& s) const {
 }
 
 void FlexibleJointPlant::derivative(std::span<const double> y, const JointVector& gm, std::span<double> dydt) const {
+  // Two joints get loops of a fixed length, which the compiler unrolls; with a
+  // run-time length it turns the copies into memcpy calls, 15 % of a sampled run.
+  if (n_ == 2) {
+    derivative_of<2>(y, gm, dydt);
+  } else {
+    derivative_of<Eigen::Dynamic>(y, gm, dydt);
+  }
+}
+
+template <int Joints>
+void FlexibleJointPlant::derivative_of(std::span<const double> y, const JointVector& gm, std::span<double> dydt) const {
   // Written on the state vector directly, without a PlantState: this is the
   // hot path of every run (60 to 75 ns per evaluation, docs/benchmarks.md).
-  const int n = n_;
+  const int n = Joints == Eigen::Dynamic ? n_ : Joints;
   const JointDrives& d = drives_;
   JointVector qe(n), dqe(n), tau_e(n), dq(n);
   for (int i = 0; i < n; ++i) {

@@ -103,6 +103,10 @@ class FlexibleJointPlant {
   [[nodiscard]] JointVector elastic_torque(const PlantState& s) const;
 
  private:
+  /// derivative for a joint count fixed at compile time (Eigen::Dynamic: n_).
+  template <int Joints>
+  void derivative_of(std::span<const double> y, const JointVector& torque_N_m, std::span<double> dydt) const;
+
   std::shared_ptr<const ArmModel> arm_;
   JointDrives drives_;
   PlantSettings settings_;
