@@ -1,6 +1,10 @@
 #include "flextune/api/comparison_json.hpp"
 
+#include <algorithm>
 #include <cstdio>
+#include <functional>
+#include <string>
+#include <vector>
 
 #include "flextune/api/comparison_table.hpp"
 #include "flextune/api/enum_names.hpp"
@@ -52,6 +56,46 @@ std::string joined(const nlohmann::json& names) {
   return text;
 }
 
+/// One CSV column of a comparison row: its header and the cell it prints from the row's JSON.
+struct CsvColumn {
+  std::string header;
+  std::function<std::string(const nlohmann::json& row)> cell;
+};
+
+/// The columns in order, the per-joint ones (kp<j>, kd<j>, peak_deflection<j>_mrad)
+/// once per joint; a row of fewer joints leaves the others' cells empty.
+std::vector<CsvColumn> comparison_csv_columns(std::size_t joints) {
+  std::vector<CsvColumn> columns;
+  const auto text = [&](const std::string& key) {
+    columns.push_back({key, [key](const nlohmann::json& r) { return csv_text(r[key].get<std::string>()); }});
+  };
+  const auto number = [&](const std::string& key) {
+    columns.push_back({key, [key](const nlohmann::json& r) { return csv_number(r[key]); }});
+  };
+  const auto per_joint = [&](const std::string& key, const std::string& stem, const std::string& unit) {
+    for (std::size_t j = 0; j < joints; ++j) {
+      columns.push_back({stem + std::to_string(j + 1) + unit, [key, j](const nlohmann::json& r) {
+                           const nlohmann::json& values = r[key];
+                           return j < values.size() ? csv_number(values[j]) : std::string();
+                         }});
+    }
+  };
+  text("scenario");
+  text("label");
+  text("law");
+  text("status");
+  number("max_abs_ex_mm");
+  number("max_abs_ey_mm");
+  per_joint("kp", "kp", "");
+  per_joint("kd", "kd", "");
+  number("time_to_precision_s");
+  number("time_to_goal_precision_s");
+  number("final_tip_error_m");
+  per_joint("peak_deflection_mrad", "peak_deflection", "_mrad");
+  number("settling_time_5pct_s");
+  return columns;
+}
+
 }  // namespace
 
 nlohmann::json comparison_rows_json(const std::vector<ComparedScenario>& compared) {
@@ -83,19 +127,17 @@ nlohmann::json comparison_rows_json(const std::vector<ComparedScenario>& compare
 std::string comparison_rows_csv(const nlohmann::json& rows) {
   // A checked comparison ends each row with its verdicts (three more columns).
   bool checked = false;
-  for (const auto& r : rows) checked = checked || r.contains("convergence");
-  std::string csv =
-      "scenario,label,law,status,max_abs_ex_mm,max_abs_ey_mm,kp1,kp2,kd1,kd2,time_to_precision_s,"
-      "time_to_goal_precision_s,final_tip_error_m,peak_deflection1_mrad,peak_deflection2_mrad,settling_time_5pct_s";
+  std::size_t joints = 0;
+  for (const auto& r : rows) {
+    checked = checked || r.contains("convergence");
+    joints = std::max(joints, r["kp"].size());
+  }
+  const std::vector<CsvColumn> columns = comparison_csv_columns(rows.empty() ? std::size_t{kJoints} : joints);
+  std::string csv;
+  for (const auto& column : columns) csv += (csv.empty() ? "" : ",") + column.header;
   csv += checked ? ",convergence,not_converged,below_resolution\r\n" : "\r\n";
   for (const auto& r : rows) {
-    csv += csv_text(r["scenario"]) + "," + csv_text(r["label"]) + "," + csv_text(r["law"]) + "," +
-           csv_text(r["status"]) + "," + csv_number(r["max_abs_ex_mm"]) + "," + csv_number(r["max_abs_ey_mm"]) + "," +
-           csv_number(r["kp"][0]) + "," + csv_number(r["kp"][1]) + "," + csv_number(r["kd"][0]) + "," +
-           csv_number(r["kd"][1]) + "," + csv_number(r["time_to_precision_s"]) + "," +
-           csv_number(r["time_to_goal_precision_s"]) + "," +
-           csv_number(r["final_tip_error_m"]) + "," + csv_number(r["peak_deflection_mrad"][0]) + "," +
-           csv_number(r["peak_deflection_mrad"][1]) + "," + csv_number(r["settling_time_5pct_s"]);
+    for (std::size_t c = 0; c < columns.size(); ++c) csv += (c ? "," : "") + columns[c].cell(r);
     if (checked) {
       const auto c = r.find("convergence");
       if (c == r.end() || c->is_null()) {
