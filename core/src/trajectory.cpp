@@ -36,21 +36,35 @@ double peak_acceleration(MoveProfile p) {
 
 }  // namespace
 
-double PointToPointMove::minimum_duration(const Vec2& d, const Vec2& vmax, const Vec2& amax, MoveProfile profile) {
+double PointToPointMove::minimum_duration(const JointVector& d, const JointVector& vmax, const JointVector& amax,
+                                          MoveProfile profile) {
   // v_peak = peak_speed |d| / T and a_peak = peak_acceleration |d| / T^2.
   double t = 0;
-  for (int i = 0; i < 2; ++i) {
+  for (Eigen::Index i = 0; i < d.size(); ++i) {
     const double a = std::abs(d(i));
     t = std::max(t, std::max(peak_speed(profile) * a / vmax(i), std::sqrt(peak_acceleration(profile) * a / amax(i))));
   }
   return t;
 }
 
-PointToPointMove::PointToPointMove(const Vec2& start, const Vec2& goal, const Vec2& vmax, const Vec2& amax,
-                                   double start_time_s, double duration_s, MoveProfile profile)
+PointToPointMove::PointToPointMove(const JointVector& start, const JointVector& goal, const JointVector& vmax,
+                                   const JointVector& amax, double start_time_s, double duration_s,
+                                   MoveProfile profile)
     : start_(start), goal_(goal), start_time_s_(start_time_s), duration_s_(duration_s), profile_(profile) {
   IssueCollector issues;
-  for (int i = 0; i < 2; ++i) {
+  const Eigen::Index n = start.size();
+  const auto check_size = [&](const std::string& field, const JointVector& v) {
+    if (v.size() != n) {
+      issues.add(field, std::to_string(v.size()) + " entries", "must have one per joint of move.start (" +
+                                                                   std::to_string(n) + ")");
+    }
+  };
+  check_size("move.goal", goal);
+  check_size("move.max_velocity_rad_per_s", vmax);
+  check_size("move.max_acceleration_rad_per_s2", amax);
+  if (n == 0) issues.add("move.start", "no entries", "must have one per joint");
+  issues.throw_if_any();
+  for (Eigen::Index i = 0; i < n; ++i) {
     const std::string j = "[" + std::to_string(i) + "]";
     issues.check_positive("move.max_velocity_rad_per_s" + j, vmax(i));
     issues.check_positive("move.max_acceleration_rad_per_s2" + j, amax(i));
@@ -93,7 +107,7 @@ JointReference PointToPointMove::scheduled_at(double t) const {
   const std::vector<ShaperImpulse> mid = schedule_->at_elbow(sigma);
   const std::vector<ShaperImpulse> below = schedule_->at_elbow(sigma - h_rad);
   const std::vector<ShaperImpulse> above = schedule_->at_elbow(sigma + h_rad);
-  JointReference r;
+  JointReference r(joint_count());
   for (size_t i = 0; i < mid.size(); ++i) {
     const double a = mid[i].amplitude;
     const double a_q2 = (above[i].amplitude - below[i].amplitude) / (2 * h_rad);
@@ -116,8 +130,7 @@ JointReference PointToPointMove::scheduled_at(double t) const {
 JointReference PointToPointMove::at(double t) const {
   if (schedule_) return scheduled_at(t);
   if (impulses_.empty()) return unshaped_at(t);
-  JointReference r;
-  r.q_rad.setZero();
+  JointReference r(joint_count());
   for (const auto& i : impulses_) {
     const JointReference part = unshaped_at(t - i.delay_s);
     r.q_rad += i.amplitude * part.q_rad;
@@ -130,7 +143,7 @@ JointReference PointToPointMove::at(double t) const {
 }
 
 JointReference PointToPointMove::unshaped_at(double t) const {
-  JointReference r;
+  JointReference r(joint_count());
   if (duration_s_ <= 0) {  // a move of zero length
     r.q_rad = goal_;
     return r;
@@ -139,7 +152,7 @@ JointReference PointToPointMove::unshaped_at(double t) const {
   const double tau = std::clamp(tau_raw, 0.0, 1.0);
   ProfileValues p = profile_at(profile_, tau);
   if (tau_raw <= 0 || tau_raw >= 1) p = {p.s, 0, 0, 0, 0};  // at rest before and after the move
-  const Vec2 d = goal_ - start_;
+  const JointVector d = goal_ - start_;
   // Divided by T and T^2, not multiplied by 1/T: the quintic's rounding
   // stays the one the reproduction report's numbers were made with.
   const double t2 = duration_s_ * duration_s_;

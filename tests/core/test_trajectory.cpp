@@ -205,5 +205,47 @@ TEST(Trajectory, ShapedMoveShapesEveryDerivative) {
   EXPECT_LT((s.d4q_rad_per_s4 - 0.5 * (a.d4q_rad_per_s4 + b.d4q_rad_per_s4)).norm(), 1e-11);
 }
 
+// ---- Any number of joints (issue 14 point 5) ----
+
+TEST(TrajectoryOfAnyArm, AFourJointMoveIsSynchronisedAndItsSlowestJointMeetsItsLimit) {
+  // Four joints, each with its own distance and limits; joint 2 (index 2)
+  // needs the longest time: T = sqrt(peak_a |d| / a_max) = sqrt(10 / sqrt(3) * 1.5 / 2).
+  const JointVector start{0.1, -0.4, 0.0, 1.0}, goal{0.6, 0.2, 1.5, 0.8};
+  const JointVector vmax{4.0, 4.0, 4.0, 4.0}, amax{20.0, 20.0, 2.0, 5.0};
+  const PointToPointMove move(start, goal, vmax, amax);
+  ASSERT_EQ(move.joint_count(), 4);
+  const double expected = std::sqrt(10.0 / std::sqrt(3.0) * 1.5 / 2.0);
+  EXPECT_NEAR(move.duration_s(), expected, 1e-12 * expected);
+  const JointReference before = move.at(-0.1), after = move.at(move.duration_s() + 0.1);
+  EXPECT_EQ(before.q_rad, start);
+  EXPECT_LT((after.q_rad - goal).norm(), 1e-15);  // start + 1 (goal - start)
+  EXPECT_EQ(after.dq_rad_per_s, JointVector::Zero(4));
+  // Synchronised: every joint is the same fraction of its way at every instant.
+  const double h = 1e-6;
+  JointVector peak_a = JointVector::Zero(4);
+  for (int i = 1; i < 40; ++i) {
+    const double t = move.duration_s() * i / 40.0;
+    const JointReference r = move.at(t), rp = move.at(t + h), rm = move.at(t - h);
+    const JointVector fraction = (r.q_rad - start).cwiseQuotient(goal - start);
+    EXPECT_LT((fraction.array() - fraction(0)).abs().maxCoeff(), 1e-12) << "t = " << t;
+    EXPECT_LT(((rp.q_rad - rm.q_rad) / (2 * h) - r.dq_rad_per_s).norm(), 1e-7);
+    peak_a = peak_a.cwiseMax(r.ddq_rad_per_s2.cwiseAbs());
+  }
+  const JointReference at_peak = move.at(move.duration_s() * (0.5 - std::sqrt(3.0) / 6));
+  EXPECT_NEAR(std::abs(at_peak.ddq_rad_per_s2(2)), amax(2), 1e-9 * amax(2));
+  for (int j = 0; j < 4; ++j) EXPECT_LE(peak_a(j), amax(j) * (1 + 1e-12)) << "joint " << j;
+}
+
+TEST(TrajectoryOfAnyArm, LimitsOfAnotherJointCountAreRefusedByField) {
+  try {
+    const PointToPointMove move(JointVector{0.0, 0.0, 0.0}, JointVector{1.0, 1.0, 1.0}, JointVector{1.0, 1.0},
+                                JointVector{1.0, 1.0, 1.0});
+    ADD_FAILURE() << "two velocity limits for three joints were accepted";
+  } catch (const ValidationError& e) {
+    EXPECT_NE(std::string(e.what()).find("move.max_velocity_rad_per_s"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("one per joint of move.start (3)"), std::string::npos) << e.what();
+  }
+}
+
 }  // namespace
 }  // namespace flextune

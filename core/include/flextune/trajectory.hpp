@@ -19,12 +19,21 @@
 namespace flextune {
 
 /// Desired joint position, velocity and acceleration at one instant.
+/// The reference of every joint at one instant, one entry per joint each.
 struct JointReference {
-  Vec2 q_rad = Vec2::Zero();
-  Vec2 dq_rad_per_s = Vec2::Zero();
-  Vec2 ddq_rad_per_s2 = Vec2::Zero();
-  Vec2 d3q_rad_per_s3 = Vec2::Zero();  ///< jerk
-  Vec2 d4q_rad_per_s4 = Vec2::Zero();  ///< snap (the fourth derivative)
+  JointReference() = default;
+  /// At rest at zero: `joints` zeros in each.
+  explicit JointReference(int joints)
+      : q_rad(JointVector::Zero(joints)),
+        dq_rad_per_s(JointVector::Zero(joints)),
+        ddq_rad_per_s2(JointVector::Zero(joints)),
+        d3q_rad_per_s3(JointVector::Zero(joints)),
+        d4q_rad_per_s4(JointVector::Zero(joints)) {}
+  JointVector q_rad;
+  JointVector dq_rad_per_s;
+  JointVector ddq_rad_per_s2;
+  JointVector d3q_rad_per_s3;  ///< jerk
+  JointVector d4q_rad_per_s4;  ///< snap (the fourth derivative)
 };
 
 enum class MoveProfile { quintic, septic };
@@ -47,12 +56,15 @@ class ShaperSchedule {
 
 class PointToPointMove {
  public:
-  /// Throws ValidationError when a limit is not positive or the duration is
-  /// shorter than the limits allow. `duration_s` <= 0 means "as fast as the
-  /// limits allow".
-  PointToPointMove(const Vec2& start_rad, const Vec2& goal_rad, const Vec2& max_velocity_rad_per_s,
-                   const Vec2& max_acceleration_rad_per_s2, double start_time_s = 0.0, double duration_s = 0.0,
+  /// Any number of joints: the four vectors have one entry per joint.
+  /// Throws ValidationError when their sizes differ, a limit is not
+  /// positive or the duration is shorter than the limits allow.
+  /// `duration_s` <= 0 means "as fast as the limits allow".
+  PointToPointMove(const JointVector& start_rad, const JointVector& goal_rad, const JointVector& max_velocity_rad_per_s,
+                   const JointVector& max_acceleration_rad_per_s2, double start_time_s = 0.0, double duration_s = 0.0,
                    MoveProfile profile = MoveProfile::quintic);
+
+  [[nodiscard]] int joint_count() const { return static_cast<int>(start_.size()); }
 
   /// The reference at t: the move, or with shaping the sum of its shifted copies.
   [[nodiscard]] JointReference at(double t_s) const;
@@ -73,18 +85,18 @@ class PointToPointMove {
   [[nodiscard]] PointToPointMove scheduled(std::shared_ptr<const ShaperSchedule> schedule) const;
   [[nodiscard]] bool shaper_is_scheduled() const { return schedule_ != nullptr; }
   [[nodiscard]] const std::vector<ShaperImpulse>& shaper() const { return impulses_; }
-  [[nodiscard]] const Vec2& start() const { return start_; }
-  [[nodiscard]] const Vec2& goal() const { return goal_; }
+  [[nodiscard]] const JointVector& start() const { return start_; }
+  [[nodiscard]] const JointVector& goal() const { return goal_; }
   [[nodiscard]] MoveProfile profile() const { return profile_; }
 
   /// Shortest duration meeting the limits.
-  static double minimum_duration(const Vec2& displacement_rad, const Vec2& max_velocity_rad_per_s,
-                                 const Vec2& max_acceleration_rad_per_s2,
+  static double minimum_duration(const JointVector& displacement_rad, const JointVector& max_velocity_rad_per_s,
+                                 const JointVector& max_acceleration_rad_per_s2,
                                  MoveProfile profile = MoveProfile::quintic);
 
  private:
-  Vec2 start_;
-  Vec2 goal_;
+  JointVector start_;
+  JointVector goal_;
   double start_time_s_;
   double duration_s_;
   MoveProfile profile_;
