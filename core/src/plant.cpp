@@ -15,8 +15,6 @@ std::pair<double, double> dead_zone(double r, double f) {
   return {0.0, 0.0};
 }
 
-std::string entry(const std::string& field, int i) { return field + "[" + std::to_string(i) + "]"; }
-
 /// n rows, one column per state: the plant's partial derivatives of a joint quantity.
 using JointByState = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, 0, kMaxJoints, 4 * kMaxJoints>;
 
@@ -29,9 +27,9 @@ void check_drives(const JointDrives& d, int n, IssueCollector& issues) {
     }
     for (int i = 0; i < n; ++i) {
       if (zero_allowed) {
-        issues.check_non_negative(entry("drives." + field, i), v(i));
+        issues.check_non_negative(index_field("drives." + field, i), v(i));
       } else {
-        issues.check_positive(entry("drives." + field, i), v(i));
+        issues.check_positive(index_field("drives." + field, i), v(i));
       }
     }
   };
@@ -53,7 +51,8 @@ FlexibleJointPlant::FlexibleJointPlant(const RobotModel& robot, PlantSettings se
 
 FlexibleJointPlant::FlexibleJointPlant(std::shared_ptr<const ArmModel> arm, JointDrives drives,
                                        PlantSettings settings)
-    : arm_(std::move(arm)), drives_(std::move(drives)), settings_(std::move(settings)), n_(arm_->joint_count()) {
+    : arm_(std::move(arm)), drives_(std::move(drives)), settings_(std::move(settings)), n_(arm_ ? arm_->joint_count() : 0) {
+  if (!arm_) throw ValidationError("plant.arm", "none", "must be an arm model");
   IssueCollector issues;
   check_drives(drives_, n_, issues);
   const JointVector& jm = settings_.motor_inertia_kg_m2;
@@ -61,7 +60,7 @@ FlexibleJointPlant::FlexibleJointPlant(std::shared_ptr<const ArmModel> arm, Join
     issues.add("plant.motor_inertia_kg_m2", std::to_string(jm.size()) + " entries",
                "must have one per joint (" + std::to_string(n_) + ")");
   } else {
-    for (int i = 0; i < n_; ++i) issues.check_range(entry("plant.motor_inertia_kg_m2", i), jm(i), 0.0, 1e3);
+    for (int i = 0; i < n_; ++i) issues.check_range(index_field("plant.motor_inertia_kg_m2", i), jm(i), 0.0, 1e3);
     const Eigen::Index positive = (jm.array() > 0).count();
     if (std::isfinite(jm.sum()) && positive != 0 && positive != n_) {
       std::string values;

@@ -49,8 +49,6 @@ void check_law_parameters(IssueCollector& issues, const std::string& path, const
   }
 }
 
-std::string index_field(const std::string& base, int i) { return base + "[" + std::to_string(i) + "]"; }
-
 void check_errors(IssueCollector& issues, const std::string& p, const ModelErrorPercent& e) {
   using L = ScenarioLimits;
   issues.check_range(p + ".inertia", e.inertia, L::kMinErrorPercent, L::kMaxErrorPercent);

@@ -65,11 +65,10 @@ PointToPointMove::PointToPointMove(const JointVector& start, const JointVector& 
   if (n == 0) issues.add("move.start", "no entries", "must have one per joint");
   issues.throw_if_any();
   for (Eigen::Index i = 0; i < n; ++i) {
-    const std::string j = "[" + std::to_string(i) + "]";
-    issues.check_positive("move.max_velocity_rad_per_s" + j, vmax(i));
-    issues.check_positive("move.max_acceleration_rad_per_s2" + j, amax(i));
-    if (!std::isfinite(start(i))) issues.add("move.start" + j, start(i), "must be a finite number");
-    if (!std::isfinite(goal(i))) issues.add("move.goal" + j, goal(i), "must be a finite number");
+    issues.check_positive(index_field("move.max_velocity_rad_per_s", i), vmax(i));
+    issues.check_positive(index_field("move.max_acceleration_rad_per_s2", i), amax(i));
+    if (!std::isfinite(start(i))) issues.add(index_field("move.start", i), start(i), "must be a finite number");
+    if (!std::isfinite(goal(i))) issues.add(index_field("move.goal", i), goal(i), "must be a finite number");
   }
   issues.throw_if_any();
   const double t_min = minimum_duration(goal - start, vmax, amax, profile_);

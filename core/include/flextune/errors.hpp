@@ -34,6 +34,9 @@ class ValidationError : public std::runtime_error {
 /// Formats a double for messages with enough digits to identify it.
 std::string format_number(double value);
 
+/// The field of entry i of an array field: "plant.motor_inertia_kg_m2[1]".
+inline std::string index_field(const std::string& base, long i) { return base + "[" + std::to_string(i) + "]"; }
+
 /// Collects issues during validation, then throws them all at once. The one
 /// collector: the JSON readers' IssueList (api) extends it.
 class IssueCollector {
