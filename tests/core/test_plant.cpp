@@ -100,6 +100,28 @@ EnergyHistory integrate_energy(const FlexibleJointPlant& plant, const PlantState
   return h;
 }
 
+/// Largest |E(t) - E(0)| / E(0) of a history.
+double relative_energy_drift(const EnergyHistory& h) {
+  const double e0 = h.energy.front();
+  double worst = 0;
+  for (double e : h.energy) worst = std::max(worst, std::abs(e - e0));
+  return worst / e0;
+}
+
+/// The energy balance of a dissipating plant: E(t) non-increasing, up to the
+/// integration error (1e-9 of E0); E0 - E(t) = W(t), the decay equals the
+/// integrated dissipated power (asked: within 1 %; achieved: 1e-6 of E0, the
+/// integration error); and the dissipation really acted (E ends below E0 / 2).
+void expect_energy_lost_at_the_dissipated_power(const EnergyHistory& h) {
+  const double e0 = h.energy.front();
+  for (size_t k = 1; k < h.energy.size(); ++k) {
+    EXPECT_LE(h.energy[k], h.energy[k - 1] + 1e-9 * e0) << "t = " << h.t[k];
+    const double lost = e0 - h.energy[k];
+    EXPECT_NEAR(lost, h.dissipated[k], std::max(0.01 * lost, 1e-6 * e0)) << "t = " << h.t[k];
+  }
+  EXPECT_LT(h.energy.back(), 0.5 * e0);
+}
+
 TEST(Plant, EnergyOfTheStateByHand) {
   const RobotModel robot(test::paper_robot_parameters());
   PlantSettings settings;
@@ -126,19 +148,14 @@ TEST(Plant, EnergyConservedWithoutFrictionDampingOrTorque) {
   const EnergyHistory loose = integrate_energy(plant, deflected_state(), t_end, 200, 1e-9, 1e-11);
   ASSERT_TRUE(tight.ok && loose.ok);
   const double e0 = tight.energy.front();
-  auto drift = [&](const EnergyHistory& h) {
-    double worst = 0;
-    for (double e : h.energy) worst = std::max(worst, std::abs(e - e0));
-    return worst / e0;
-  };
   // BDF is not symplectic: it dissipates numerically, in proportion to its
   // local tolerance (measured: 1.1e-4 at rtol 1e-9, 2.2e-6 at 1e-11, 5e-8 at
   // 1e-13). So the test asks for a small drift at rtol 1e-11 (1e-5 relative;
   // a wrong sign or factor in any term of the model gives order-1 changes
   // within one period) and for a drift that vanishes with the tolerance (at
   // least 10x smaller for 100x tighter), which a modelling error would not.
-  EXPECT_LT(drift(tight), 1e-5);
-  EXPECT_GT(drift(loose) / drift(tight), 10.0) << drift(loose) << " " << drift(tight);
+  EXPECT_LT(relative_energy_drift(tight), 1e-5);
+  EXPECT_GT(relative_energy_drift(loose) / relative_energy_drift(tight), 10.0) << relative_energy_drift(loose) << " " << relative_energy_drift(tight);
   EXPECT_LT(tight.dissipated.back(), 1e-9);  // xi = 1e-12 really is negligible
   // The motion is not trivial: energy moves between springs and bodies.
   EXPECT_GT(e0, 0.3);
@@ -153,16 +170,7 @@ TEST(Plant, EnergyDecaysAtTheDissipatedPowerFullOrder) {
   const FlexibleJointPlant plant(robot, settings);
   const EnergyHistory h = integrate_energy(plant, deflected_state(), 0.1, 1000, 1e-10, 1e-12);
   ASSERT_TRUE(h.ok);
-  const double e0 = h.energy.front();
-  for (size_t k = 1; k < h.energy.size(); ++k) {
-    // Non-increasing, up to the integration error (1e-9 of E0).
-    EXPECT_LE(h.energy[k], h.energy[k - 1] + 1e-9 * e0) << "t = " << h.t[k];
-    // E0 - E(t) = W(t): the decay equals the integrated dissipated power.
-    // Asked: within 1 %; achieved: 1e-6 of E0 (the integration error).
-    const double lost = e0 - h.energy[k];
-    EXPECT_NEAR(lost, h.dissipated[k], std::max(0.01 * lost, 1e-6 * e0)) << "t = " << h.t[k];
-  }
-  EXPECT_LT(h.energy.back(), 0.5 * e0);  // damping really acted
+  expect_energy_lost_at_the_dissipated_power(h);
 }
 
 TEST(Plant, EnergyDecaysAtTheDissipatedPowerReducedOrderWithDryFriction) {
@@ -174,13 +182,7 @@ TEST(Plant, EnergyDecaysAtTheDissipatedPowerReducedOrderWithDryFriction) {
   ASSERT_TRUE(plant.reduced_order());
   const EnergyHistory h = integrate_energy(plant, deflected_state(), 0.1, 1000, 1e-10, 1e-12);
   ASSERT_TRUE(h.ok);
-  const double e0 = h.energy.front();
-  for (size_t k = 1; k < h.energy.size(); ++k) {
-    EXPECT_LE(h.energy[k], h.energy[k - 1] + 1e-9 * e0) << "t = " << h.t[k];
-    const double lost = e0 - h.energy[k];
-    EXPECT_NEAR(lost, h.dissipated[k], std::max(0.01 * lost, 1e-6 * e0)) << "t = " << h.t[k];
-  }
-  EXPECT_LT(h.energy.back(), 0.5 * e0);
+  expect_energy_lost_at_the_dissipated_power(h);
 }
 
 TEST(Plant, DeadZoneSwitchingFunctions) {
@@ -531,13 +533,8 @@ TEST(PlantOfAnyArm, AThreeLinkArmConservesEnergyWithoutFrictionDampingOrTorque) 
   const EnergyHistory loose = integrate_energy(plant, three_link_deflected_state(), t_end, 100, 1e-9, 1e-11);
   ASSERT_TRUE(tight.ok && loose.ok);
   const double e0 = tight.energy.front();
-  auto drift = [&](const EnergyHistory& h) {
-    double worst = 0;
-    for (double e : h.energy) worst = std::max(worst, std::abs(e - e0));
-    return worst / e0;
-  };
-  EXPECT_LT(drift(tight), 1e-5);
-  EXPECT_GT(drift(loose) / drift(tight), 10.0) << drift(loose) << " " << drift(tight);
+  EXPECT_LT(relative_energy_drift(tight), 1e-5);
+  EXPECT_GT(relative_energy_drift(loose) / relative_energy_drift(tight), 10.0) << relative_energy_drift(loose) << " " << relative_energy_drift(tight);
   EXPECT_GT(e0, 0.1);  // springs 0.12 + 0.096 + 0.045 J, bodies moving
 }
 
@@ -549,13 +546,7 @@ TEST(PlantOfAnyArm, AThreeLinkArmLosesEnergyAtTheDissipatedPower) {
   ASSERT_EQ(plant.state_size(), 9);
   const EnergyHistory h = integrate_energy(plant, three_link_deflected_state(), 0.1, 1000, 1e-10, 1e-12);
   ASSERT_TRUE(h.ok);
-  const double e0 = h.energy.front();
-  for (size_t k = 1; k < h.energy.size(); ++k) {
-    EXPECT_LE(h.energy[k], h.energy[k - 1] + 1e-9 * e0) << "t = " << h.t[k];
-    const double lost = e0 - h.energy[k];
-    EXPECT_NEAR(lost, h.dissipated[k], std::max(0.01 * lost, 1e-6 * e0)) << "t = " << h.t[k];
-  }
-  EXPECT_LT(h.energy.back(), 0.5 * e0);
+  expect_energy_lost_at_the_dissipated_power(h);
 }
 
 TEST(PlantOfAnyArm, AThreeLinkJacobianMatchesFiniteDifferences) {
