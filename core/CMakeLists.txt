@@ -21,6 +21,7 @@ add_library(flextune_core
   src/identification/modal_identification.cpp
   src/identification/plane_fit.cpp
   src/input_shaper.cpp
+  src/joint_inverse.cpp
   src/kinematics.cpp
   src/law_registry.cpp
   src/linearization.cpp

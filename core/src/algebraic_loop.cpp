@@ -19,56 +19,71 @@ std::pair<double, double> net_dead_zone(double r, double f) {
   return {0.0, 1.0};
 }
 
-using Vec4 = Eigen::Vector4d;
-using Mat4 = Eigen::Matrix4d;
+/// The loop's types for N joints (N = 2, or Eigen::Dynamic up to kMaxJoints):
+/// fixed sizes for the paper's arm keep its hot path unrolled, as the plant's
+/// right-hand side does (plant.cpp, derivative_of).
+template <int N>
+struct LoopTypes {
+  static constexpr int kMax = N == Eigen::Dynamic ? kMaxJoints : N;
+  static constexpr int kUnknowns = N == Eigen::Dynamic ? Eigen::Dynamic : 2 * N;
+  using Joint = Eigen::Matrix<double, N, 1, 0, kMax, 1>;
+  using JointSquare = Eigen::Matrix<double, N, N, 0, kMax, kMax>;
+  using Unknowns = Eigen::Matrix<double, kUnknowns, 1, 0, 2 * kMax, 1>;
+  using UnknownSquare = Eigen::Matrix<double, kUnknowns, kUnknowns, 0, 2 * kMax, 2 * kMax>;
+};
 
-}  // namespace
-
-LoopSolution solve_motor_speed_loop(const FlexibleJointPlant& plant, const Controller& controller, double t,
-                                    std::span<const double> y, std::span<const double> xc, const Vec2& guess) {
+template <int N>
+LoopSolution solve_loop_of(const FlexibleJointPlant& plant, const Controller& controller, double t,
+                           std::span<const double> y, std::span<const double> xc, const JointVector& guess) {
+  using T = LoopTypes<N>;
+  using Joint = typename T::Joint;
+  using JointSquare = typename T::JointSquare;
+  const int n = plant.joint_count();
   const JointDrives& drives = plant.drives();
-  const Vec2 k = drives.stiffness_N_m_per_rad, xi = drives.damping_N_m_s_per_rad, fs = drives.dry_friction_N_m,
-             fv = drives.viscous_friction_N_m_s_per_rad;
-  const Vec2 fs_hat = controller.dry_friction_feedback();
+  const Joint k = drives.stiffness_N_m_per_rad, xi = drives.damping_N_m_s_per_rad, fs = drives.dry_friction_N_m,
+              fv = drives.viscous_friction_N_m_s_per_rad;
+  const Joint fs_hat = controller.dry_friction_feedback();
   const PlantState s = plant.unpack(y);
   // Plant: dq = dz(G_smooth + r_static, Fs - Fs^) / (xi + Fv), where
   // G_smooth is the law's torque without its Fs^ sign(dq) term.
-  const Vec2 r_static = -k.cwiseProduct(s.q - s.qe) + xi.cwiseProduct(s.dqe);
-  const Vec2 net_coulomb = fs - fs_hat;
-  const Vec2 gain = (xi + fv).cwiseInverse();
+  const Joint r_static = -k.cwiseProduct(Joint(s.q - s.qe)) + xi.cwiseProduct(Joint(s.dqe));
+  const Joint net_coulomb = fs - fs_hat;
+  const Joint gain = (xi + fv).cwiseInverse();
 
-  LoopSolution sol;
-  sol.measurement = plant.measurement(t, s);  // dq: the loop's unknown
-  const auto at_speed = [&](const Vec2& dq) {
+  LoopSolution sol{plant.measurement(t, s), ControlOutput(n)};  // dq: the loop's unknown
+  const auto at_speed = [&](const auto& dq) {
     Measurement m = sol.measurement;
     m.dq_rad_per_s = dq;
     return m;
   };
+  const JointVector zero = JointVector::Zero(n);
   // Unknowns x = [dq; w]: w is the law's internal unknown when it has one.
   ImplicitLawEvaluation probe;
-  const bool implicit = controller.implicit_form(at_speed(Vec2::Zero()), xc, Vec2::Zero(), probe);
-  Vec4 x = Vec4::Zero();
-  if (guess.allFinite()) x.head<2>() = guess;
+  const bool implicit = controller.implicit_form(at_speed(zero), xc, zero, probe);
+  typename T::Unknowns x = T::Unknowns::Zero(2 * n);
+  if (guess.allFinite()) x.template head<N>(n) = guess;
   if (implicit) {
     // Start the law's unknown from one Newton step at the guessed speed
     // (skipped where that step is singular; the joint iteration is not).
     ImplicitLawEvaluation e;
-    controller.implicit_form(at_speed(x.head<2>()), xc, Vec2::Zero(), e);
-    const double det = e.residual_unknown_jacobian.determinant();
+    controller.implicit_form(at_speed(x.template head<N>(n)), xc, zero, e);
+    const JointSquare dres_dw = e.residual_unknown_jacobian;
+    const double det = dres_dw.determinant();
     if (std::isfinite(det) && std::abs(det) > 1e-12) {
-      const Vec2 w = -e.residual_unknown_jacobian.inverse() * e.residual;
-      if (w.allFinite()) x.tail<2>() = w;
+      const Joint w = -dres_dw.inverse() * Joint(e.residual);
+      if (w.allFinite()) x.template segment<N>(n, n) = w;
     }
   }
 
   for (sol.iterations = 1; sol.iterations <= 40; ++sol.iterations) {
-    const Measurement m = at_speed(x.head<2>());
-    Vec2 torque, law_residual = Vec2::Zero();
-    Mat2 dg_ddq, dg_dw = Mat2::Zero(), dres_ddq = Mat2::Zero(), dres_dw = Mat2::Identity();
-    ControlOutput out;
+    const Measurement m = at_speed(x.template head<N>(n));
+    Joint torque, law_residual = Joint::Zero(n);
+    JointSquare dg_ddq, dg_dw = JointSquare::Zero(n, n), dres_ddq = JointSquare::Zero(n, n),
+                        dres_dw = JointSquare::Identity(n, n);
+    ControlOutput out(n);
     if (implicit) {
       ImplicitLawEvaluation e;
-      controller.implicit_form(m, xc, x.tail<2>(), e);
+      controller.implicit_form(m, xc, x.template segment<N>(n, n), e);
       torque = e.torque_N_m;
       dg_ddq = e.torque_speed_jacobian;
       dg_dw = e.torque_unknown_jacobian;
@@ -83,35 +98,36 @@ LoopSolution solve_motor_speed_loop(const FlexibleJointPlant& plant, const Contr
       torque = out.torque_N_m;
       dg_ddq = out.torque_speed_jacobian;
     }
-    const Vec2 sign{friction_sign(x(0), 0), friction_sign(x(1), 0)};
-    const Vec2 g_smooth = torque - fs_hat.cwiseProduct(sign);
+    Joint sign(n);
+    for (int i = 0; i < n; ++i) sign(i) = friction_sign(x(i), 0);
+    const Joint g_smooth = torque - fs_hat.cwiseProduct(sign);
     if (!g_smooth.allFinite() || !law_residual.allFinite()) return sol;
-    Vec2 phi, slope;
-    for (int i = 0; i < 2; ++i) {
+    Joint phi(n), slope(n);
+    for (int i = 0; i < n; ++i) {
       const auto [value, dvalue] = net_dead_zone(g_smooth(i) + r_static(i), net_coulomb(i));
       phi(i) = value * gain(i);
       slope(i) = dvalue * gain(i);
     }
-    Vec4 residual;
-    residual << x.head<2>() - phi, law_residual;
+    typename T::Unknowns residual(2 * n);
+    residual << x.template head<N>(n) - phi, law_residual;
     // Converged when the speed is consistent to round-off and the law's
     // residual (N m) is negligible against the torque.
-    if ((x.head<2>() - phi).norm() <= 1e-12 * (1 + x.head<2>().norm()) &&
+    if ((x.template head<N>(n) - phi).norm() <= 1e-12 * (1 + x.template head<N>(n).norm()) &&
         law_residual.norm() <= 1e-11 * (1 + torque.norm())) {
       out.ok = true;
-      sol.measurement.dq_rad_per_s = x.head<2>();
+      sol.measurement.dq_rad_per_s = x.template head<N>(n);
       sol.output = out;
       sol.converged = true;
       return sol;
     }
-    Mat4 jac = Mat4::Identity();
-    jac.topLeftCorner<2, 2>() = Mat2::Identity() - slope.asDiagonal() * dg_ddq;
+    typename T::UnknownSquare jac = T::UnknownSquare::Identity(2 * n, 2 * n);
+    jac.template topLeftCorner<N, N>(n, n) = JointSquare::Identity(n, n) - slope.asDiagonal() * dg_ddq;
     if (implicit) {
-      jac.topRightCorner<2, 2>() = -(slope.asDiagonal() * dg_dw);
-      jac.bottomLeftCorner<2, 2>() = dres_ddq;
-      jac.bottomRightCorner<2, 2>() = dres_dw;
+      jac.template topRightCorner<N, N>(n, n) = -(slope.asDiagonal() * dg_dw);
+      jac.template bottomLeftCorner<N, N>(n, n) = dres_ddq;
+      jac.template bottomRightCorner<N, N>(n, n) = dres_dw;
     }
-    const Eigen::PartialPivLU<Mat4> lu(jac);
+    const Eigen::PartialPivLU<typename T::UnknownSquare> lu(jac);
     const double det = lu.determinant();
     if (!std::isfinite(det) || std::abs(det) < 1e-14) return sol;
     x -= lu.solve(residual);
@@ -120,12 +136,19 @@ LoopSolution solve_motor_speed_loop(const FlexibleJointPlant& plant, const Contr
   return sol;
 }
 
+}  // namespace
+
+LoopSolution solve_motor_speed_loop(const FlexibleJointPlant& plant, const Controller& controller, double t,
+                                    std::span<const double> y, std::span<const double> xc, const JointVector& guess) {
+  if (plant.joint_count() == 2) return solve_loop_of<2>(plant, controller, t, y, xc, guess);
+  return solve_loop_of<Eigen::Dynamic>(plant, controller, t, y, xc, guess);
+}
+
 LoopSolution evaluate_continuous_law(const FlexibleJointPlant& plant, const Controller& controller, double t,
                                      std::span<const double> y, std::span<const double> xc) {
   const PlantState ps = plant.unpack(y);
   if (plant.reduced_order()) return solve_motor_speed_loop(plant, controller, t, y, xc, ps.dqe);
-  LoopSolution sol;
-  sol.measurement = plant.measurement(t, ps);
+  LoopSolution sol{plant.measurement(t, ps), ControlOutput(plant.joint_count())};
   sol.output = controller.compute(sol.measurement, xc);
   sol.converged = sol.output.ok;
   return sol;

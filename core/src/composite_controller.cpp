@@ -10,15 +10,18 @@ CompositeController::CompositeController(ControllerModel model, AccelerationGain
     : model_(std::move(model)),
       gains_(std::move(gains)),
       move_(std::move(move)),
-      deflection_damping_(deflection_damping_ratio * model_.damping) {}
+      deflection_damping_(deflection_damping_ratio * model_.damping) {
+  check_law_inputs(model_, gains_.kp_per_s2, gains_.kd_per_s, move_);
+}
 
 ControlOutput CompositeController::compute(const Measurement& m, std::span<const double> /*state*/) const {
   const JointReference r = move_.at(m.t_s);
-  const Vec2& qe = m.link_q_rad;
-  const Vec2& dqe = m.link_dq_rad_per_s;
-  const Vec2 v = r.ddq_rad_per_s2 + gains_.kp_per_s2.cwiseProduct(r.q_rad - qe) + gains_.kd_per_s.cwiseProduct(r.dq_rad_per_s - dqe);
-  ControlOutput out;
-  out.torque_N_m = mass_matrix(model_.inertia, qe(1)) * v + coriolis_torque(model_.inertia, qe(1), dqe) +
+  const ArmModel& arm = *model_.arm;
+  const JointVector& qe = m.link_q_rad;
+  const JointVector& dqe = m.link_dq_rad_per_s;
+  const JointVector v = r.ddq_rad_per_s2 + gains_.kp_per_s2.cwiseProduct(r.q_rad - qe) + gains_.kd_per_s.cwiseProduct(r.dq_rad_per_s - dqe);
+  ControlOutput out(joint_count());
+  out.torque_N_m = arm.mass_matrix(qe) * v + arm.bias_torque(qe, dqe) +
                    friction_torque(model_.dry_friction, model_.viscous_friction, m.dq_rad_per_s,
                                    model_.sign_velocity_scale) -
                    deflection_damping_.cwiseProduct(m.dq_rad_per_s - dqe);
@@ -26,7 +29,7 @@ ControlOutput CompositeController::compute(const Measurement& m, std::span<const
   // friction compensation and the fast term.
   out.torque_speed_jacobian = friction_torque_velocity_jacobian(model_.dry_friction, model_.viscous_friction,
                                                                 m.dq_rad_per_s, model_.sign_velocity_scale) -
-                              Mat2(deflection_damping_.asDiagonal());
+                              JointMatrix(deflection_damping_.asDiagonal());
   out.link_estimate_rad = qe;
   out.ok = out.torque_N_m.allFinite();
   return out;

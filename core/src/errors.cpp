@@ -59,6 +59,12 @@ void IssueCollector::check_positive(const std::string& field, double value) {
   }
 }
 
+bool IssueCollector::check_size(const std::string& field, long size, long joints, const std::string& what) {
+  if (size == joints) return true;
+  add(field, std::to_string(size) + " entries", "must have one per " + what + " (" + std::to_string(joints) + ")");
+  return false;
+}
+
 void IssueCollector::check_non_negative(const std::string& field, double value) {
   if (!std::isfinite(value)) {
     add(field, value, "must be a finite number");

@@ -9,13 +9,16 @@ namespace flextune {
 FlatnessController::FlatnessController(ControllerModel model, TorqueGains gains, PointToPointMove move,
                                        double motor_inertia_kg_m2)
     : model_(std::move(model)),
+      inertia_(model_.two_link_inertia()),
       gains_(std::move(gains)),
       move_(std::move(move)),
-      motor_inertia_kg_m2_(motor_inertia_kg_m2) {}
+      motor_inertia_kg_m2_(motor_inertia_kg_m2) {
+  check_law_inputs(model_, gains_.kp_N_m_per_rad, gains_.kd_N_m_s_per_rad, move_);
+}
 
 FlatnessReference FlatnessController::reference_at(double t_s) const {
   const JointReference r = move_.at(t_s);
-  const RigidTorqueDerivatives g = rigid_torque_derivatives(model_.inertia, r);
+  const RigidTorqueDerivatives g = rigid_torque_derivatives(inertia_, r);
   const Vec2 inv_k = model_.stiffness.cwiseInverse();
   const Vec2 tau = model_.damping.cwiseProduct(inv_k);  // the spring-damper's time constant (s)
   const Vec2& g1 = g.rate_N_m_per_s;
@@ -35,10 +38,10 @@ FlatnessReference FlatnessController::reference_at(double t_s) const {
 
 ControlOutput FlatnessController::compute(const Measurement& m, std::span<const double> /*state*/) const {
   const FlatnessReference ref = reference_at(m.t_s);
-  ControlOutput out;
+  ControlOutput out(joint_count());
   out.torque_N_m = ref.torque_N_m + gains_.kp_N_m_per_rad.cwiseProduct(ref.motor_rad - m.q_rad) +
                    gains_.kd_N_m_s_per_rad.cwiseProduct(ref.motor_rad_per_s - m.dq_rad_per_s);
-  out.torque_speed_jacobian = -Mat2(gains_.kd_N_m_s_per_rad.asDiagonal());
+  out.torque_speed_jacobian = -JointMatrix(gains_.kd_N_m_s_per_rad.asDiagonal());
   // The link angle as the law believes it: the motor angle less the planned deflection.
   out.link_estimate_rad = m.q_rad - ref.deflection_rad;
   out.ok = out.torque_N_m.allFinite();

@@ -63,8 +63,8 @@ std::vector<ShaperImpulse> convolve(const std::vector<ShaperImpulse>& a, const s
 }
 
 std::array<ShaperMode, 2> model_modes(const ControllerModel& model, const Vec2& pose) {
-  const ModalResult modal = natural_frequencies(model.inertia, model.stiffness, pose(1));
-  const Mat2 a = mass_matrix(model.inertia, pose(1));
+  const ModalResult modal = natural_frequencies(model.two_link_inertia(), model.stiffness, pose(1));
+  const Mat2 a = mass_matrix(model.two_link_inertia(), pose(1));
   std::array<ShaperMode, 2> modes{};
   for (size_t i = 0; i < 2; ++i) {
     const Vec2& phi = modal.mode_shapes[i];

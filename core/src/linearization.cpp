@@ -140,7 +140,8 @@ class LawWithAddedTorque final : public Controller {
  public:
   LawWithAddedTorque(const Controller& law, const Vec2& extra) : law_(law), extra_(extra) {}
   [[nodiscard]] LawKind kind() const override { return law_.kind(); }
-  [[nodiscard]] Vec2 dry_friction_feedback() const override { return law_.dry_friction_feedback(); }
+  [[nodiscard]] int joint_count() const override { return law_.joint_count(); }
+  [[nodiscard]] JointVector dry_friction_feedback() const override { return law_.dry_friction_feedback(); }
   [[nodiscard]] int state_size() const override { return law_.state_size(); }
   void initial_state(std::span<double> state) const override { law_.initial_state(state); }
   [[nodiscard]] ControlOutput compute(const Measurement& m, std::span<const double> state) const override {
@@ -148,13 +149,13 @@ class LawWithAddedTorque final : public Controller {
     out.torque_N_m += extra_;
     return out;
   }
-  bool implicit_form(const Measurement& m, std::span<const double> state, const Vec2& w,
+  bool implicit_form(const Measurement& m, std::span<const double> state, const JointVector& w,
                      ImplicitLawEvaluation& out) const override {
     if (!law_.implicit_form(m, state, w, out)) return false;
     out.torque_N_m += extra_;
     return true;
   }
-  void state_derivative(const Measurement& m, std::span<const double> state, const Vec2& torque,
+  void state_derivative(const Measurement& m, std::span<const double> state, const JointVector& torque,
                         std::span<double> dstate) const override {
     law_.state_derivative(m, state, torque - extra_, dstate);
   }
@@ -278,7 +279,7 @@ MatrixXd linearize_sampled(const Scenario& s, const AnalysedLaw& a, LinearModel&
     law.advance_state(m, xc, out.torque_N_m, h);
     // The delay line: the oldest torque is applied now, the new one queues;
     // an input torque adds to it at the plant.
-    const Vec2 applied = at.delay > 0 ? Vec2(z.segment<2>(at.delayed(0))) : out.torque_N_m;
+    const Vec2 applied = at.delay > 0 ? Vec2(z.segment<2>(at.delayed(0))) : Vec2(out.torque_N_m);
     const Vec2 at_plant = applied + input.added(z, n);
     VectorXd next(z.size());
     next.head(np) = y0 + phi * (y - y0) + gamma * (at_plant - u0);

@@ -25,9 +25,10 @@ class NotchedController final : public Controller {
   }
 
   [[nodiscard]] LawKind kind() const override { return law_->kind(); }
+  [[nodiscard]] int joint_count() const override { return law_->joint_count(); }
   // The filter passes its input through at once (H(inf) = 1), so the law's
   // Fs^ sign(dq) reaches the plant unchanged in the same instant.
-  [[nodiscard]] Vec2 dry_friction_feedback() const override { return law_->dry_friction_feedback(); }
+  [[nodiscard]] JointVector dry_friction_feedback() const override { return law_->dry_friction_feedback(); }
   [[nodiscard]] int state_size() const override { return inner_ + 4; }
   void initial_state(std::span<double> state) const override {
     law_->initial_state(state.first(static_cast<size_t>(inner_)));
@@ -42,7 +43,7 @@ class NotchedController final : public Controller {
     return out;
   }
 
-  bool implicit_form(const Measurement& m, std::span<const double> state, const Vec2& w,
+  bool implicit_form(const Measurement& m, std::span<const double> state, const JointVector& w,
                      ImplicitLawEvaluation& out) const override {
     if (!law_->implicit_form(m, law_state(state), w, out)) return false;
     out.torque_N_m = filtered(out.torque_N_m, state);
@@ -51,7 +52,7 @@ class NotchedController final : public Controller {
     return true;
   }
 
-  void state_derivative(const Measurement& m, std::span<const double> state, const Vec2& torque,
+  void state_derivative(const Measurement& m, std::span<const double> state, const JointVector& torque,
                         std::span<double> dstate) const override {
     // What the law computed: y = u + c x2 (state_derivative runs with continuous timing only).
     Vec2 u = torque;
@@ -67,7 +68,8 @@ class NotchedController final : public Controller {
     }
   }
 
-  void advance_state(const Measurement& m, std::span<double> state, const Vec2& torque, double h_s) const override {
+  void advance_state(const Measurement& m, std::span<double> state, const JointVector& torque,
+                     double h_s) const override {
     Vec2 u = torque;
     for (int j = 0; j < 2; ++j) {
       if (active_[j]) u(j) = (torque(j) - filter(state, j, 0)) / biquad_[j].b0;

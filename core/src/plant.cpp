@@ -20,11 +20,7 @@ using JointByState = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, 0, kM
 
 void check_drives(const JointDrives& d, int n, IssueCollector& issues) {
   const auto check = [&](const std::string& field, const JointVector& v, bool zero_allowed) {
-    if (v.size() != n) {
-      issues.add("drives." + field, std::to_string(v.size()) + " entries",
-                 "must have one per joint (" + std::to_string(n) + ")");
-      return;
-    }
+    if (!issues.check_size("drives." + field, v.size(), n)) return;
     for (int i = 0; i < n; ++i) {
       if (zero_allowed) {
         issues.check_non_negative(index_field("drives." + field, i), v(i));
@@ -56,10 +52,7 @@ FlexibleJointPlant::FlexibleJointPlant(std::shared_ptr<const ArmModel> arm, Join
   IssueCollector issues;
   check_drives(drives_, n_, issues);
   const JointVector& jm = settings_.motor_inertia_kg_m2;
-  if (jm.size() != n_) {
-    issues.add("plant.motor_inertia_kg_m2", std::to_string(jm.size()) + " entries",
-               "must have one per joint (" + std::to_string(n_) + ")");
-  } else {
+  if (issues.check_size("plant.motor_inertia_kg_m2", jm.size(), n_)) {
     for (int i = 0; i < n_; ++i) issues.check_range(index_field("plant.motor_inertia_kg_m2", i), jm(i), 0.0, 1e3);
     const Eigen::Index positive = (jm.array() > 0).count();
     if (std::isfinite(jm.sum()) && positive != 0 && positive != n_) {
@@ -249,7 +242,7 @@ double FlexibleJointPlant::energy(const PlantState& s) const {
 }
 
 Measurement FlexibleJointPlant::measurement(double t_s, const PlantState& s) const {
-  Measurement m;
+  Measurement m(n_);
   m.t_s = t_s;
   m.q_rad = s.q;
   m.dq_rad_per_s = s.dq;

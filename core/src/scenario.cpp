@@ -255,7 +255,7 @@ Gains resolve_gains(const LawSettings& law, const ControllerModel& model, const 
   if (law.gains) return *law.gains;
   const double tr5 = law.tr5_s.value_or(0.0);
   if (law_descriptor(law.kind).gain_rule == GainRule::computed_torque) return computed_torque_gains(tr5);
-  FeedforwardGainInputs in = feedforward_gain_inputs(model.inertia, move);
+  FeedforwardGainInputs in = feedforward_gain_inputs(model.two_link_inertia(), move);
   if (law.a11_kg_m2) in.a11_kg_m2 = *law.a11_kg_m2;
   if (law.c11_N_m_s) in.c11_N_m_s = *law.c11_N_m_s;
   const Gains gains = feedforward_gains(tr5, in);

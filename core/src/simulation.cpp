@@ -210,9 +210,11 @@ class LawRun {
       // this state; an unsolved loop leaves them unknown.
       const LoopSolution sol = evaluate_continuous(reached_t_, y);
       constexpr double kUnknown = std::numeric_limits<double>::quiet_NaN();
-      torque = sol.converged ? sol.output.torque_N_m : Vec2::Constant(kUnknown);
-      estimate = sol.converged ? sol.output.link_estimate_rad : Vec2::Constant(kUnknown);
-      if (plant_.reduced_order()) ps.dq = sol.converged ? sol.measurement.dq_rad_per_s : Vec2::Constant(kUnknown);
+      const int n = plant_.joint_count();
+      const JointVector unknown = JointVector::Constant(n, kUnknown);
+      torque = sol.converged ? sol.output.torque_N_m : unknown;
+      estimate = sol.converged ? sol.output.link_estimate_rad : unknown;
+      if (plant_.reduced_order()) ps.dq = sol.converged ? sol.measurement.dq_rad_per_s : unknown;
     } else if (plant_.reduced_order()) {
       ps.dq = plant_.motor_speed(y, torque);
     }

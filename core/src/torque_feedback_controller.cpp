@@ -34,27 +34,29 @@ TorqueFeedbackController::TorqueFeedbackController(ControllerModel model, Torque
       move_(std::move(move)),
       torque_gain_(torque_gain),
       noise_N_m_(noise_N_m),
-      seed_(seed) {}
+      seed_(seed) {
+  check_law_inputs(model_, gains_.kp_N_m_per_rad, gains_.kd_N_m_s_per_rad, move_);
+}
 
-Vec2 TorqueFeedbackController::measured_joint_torque(const Measurement& m) const {
-  Vec2 tau = m.joint_torque_N_m;
+JointVector TorqueFeedbackController::measured_joint_torque(const Measurement& m) const {
+  JointVector tau = m.joint_torque_N_m;
   if (noise_N_m_ > 0) {
-    for (int j = 0; j < 2; ++j) tau(j) += noise_N_m_ * sensor_noise(seed_, m.t_s, j);
+    for (int j = 0; j < joint_count(); ++j) tau(j) += noise_N_m_ * sensor_noise(seed_, m.t_s, j);
   }
   return tau;
 }
 
 ControlOutput TorqueFeedbackController::compute(const Measurement& m, std::span<const double> /*state*/) const {
   const JointReference r = move_.at(m.t_s);
-  const Vec2 tau_ff = mass_matrix(model_.inertia, r.q_rad(1)) * r.ddq_rad_per_s2 +
-                      coriolis_torque(model_.inertia, r.q_rad(1), r.dq_rad_per_s);
-  const Vec2 theta_d = r.q_rad + tau_ff.cwiseQuotient(model_.stiffness);
-  const Vec2 u = tau_ff + gains_.kp_N_m_per_rad.cwiseProduct(theta_d - m.q_rad) + gains_.kd_N_m_s_per_rad.cwiseProduct(r.dq_rad_per_s - m.dq_rad_per_s);
-  ControlOutput out;
+  const ArmModel& arm = *model_.arm;
+  const JointVector tau_ff = arm.mass_matrix(r.q_rad) * r.ddq_rad_per_s2 + arm.bias_torque(r.q_rad, r.dq_rad_per_s);
+  const JointVector theta_d = r.q_rad + tau_ff.cwiseQuotient(model_.stiffness);
+  const JointVector u = tau_ff + gains_.kp_N_m_per_rad.cwiseProduct(theta_d - m.q_rad) + gains_.kd_N_m_s_per_rad.cwiseProduct(r.dq_rad_per_s - m.dq_rad_per_s);
+  ControlOutput out(joint_count());
   out.torque_N_m = (1 + torque_gain_) * u - torque_gain_ * measured_joint_torque(m) +
                    friction_torque(model_.dry_friction, model_.viscous_friction, r.dq_rad_per_s,
                                    model_.sign_velocity_scale);
-  out.torque_speed_jacobian = -(1 + torque_gain_) * Mat2(gains_.kd_N_m_s_per_rad.asDiagonal());
+  out.torque_speed_jacobian = -(1 + torque_gain_) * JointMatrix(gains_.kd_N_m_s_per_rad.asDiagonal());
   out.link_estimate_rad = m.q_rad - measured_joint_torque(m).cwiseQuotient(model_.stiffness);
   out.ok = out.torque_N_m.allFinite();
   return out;

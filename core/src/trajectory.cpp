@@ -54,10 +54,7 @@ PointToPointMove::PointToPointMove(const JointVector& start, const JointVector& 
   IssueCollector issues;
   const Eigen::Index n = start.size();
   const auto check_size = [&](const std::string& field, const JointVector& v) {
-    if (v.size() != n) {
-      issues.add(field, std::to_string(v.size()) + " entries", "must have one per joint of move.start (" +
-                                                                   std::to_string(n) + ")");
-    }
+    issues.check_size(field, v.size(), n, "joint of move.start");
   };
   check_size("move.goal", goal);
   check_size("move.max_velocity_rad_per_s", vmax);

@@ -13,6 +13,7 @@ add_executable(flextune_core_tests
   test_scheduled_shaper.cpp
   test_gains.cpp
   test_kinematics.cpp
+  test_laws_of_any_arm.cpp
   test_linearization.cpp
   test_loop_response.cpp
   test_metrics.cpp

@@ -8,6 +8,7 @@
 
 #include "flextune/robot.hpp"
 #include "flextune/scenario.hpp"
+#include "flextune/trajectory.hpp"
 #include "flextune/types.hpp"
 
 namespace flextune::test {
@@ -58,6 +59,11 @@ inline RobotParameters paper_robot_parameters() {
 /// The paper's move: q = (pi/2, -pi/2) -> (3 pi/4, -1) rad.
 inline Vec2 paper_start() { return {kPi / 2, -kPi / 2}; }
 inline Vec2 paper_goal() { return {3 * kPi / 4, -1.0}; }
+
+/// The paper's move at its limits, as a core trajectory, starting at `start_time_s`.
+inline PointToPointMove paper_move(double start_time_s = 0.0) {
+  return PointToPointMove(paper_start(), paper_goal(), {kVmax1, kVmax2}, {kAmax1, kAmax2}, start_time_s);
+}
 
 /// A one-law scenario on the paper's robot and move: Jm = 0, sampled 10 kHz,
 /// 2 s simulated, metrics sampled every millisecond.

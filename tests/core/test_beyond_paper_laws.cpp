@@ -26,10 +26,7 @@ namespace {
 
 double max_tip_error(const LawResult& r) { return std::max(r.metrics.max_abs_ex_m, r.metrics.max_abs_ey_m); }
 
-PointToPointMove paper_move() {
-  return PointToPointMove(test::paper_start(), test::paper_goal(), {test::kVmax1, test::kVmax2},
-                     {test::kAmax1, test::kAmax2});
-}
+using test::paper_move;
 
 TEST(LawRegistry, NamesKindsAndParametersAreConsistent) {
   std::set<std::string> names, labels;
@@ -139,8 +136,8 @@ TEST(CompositeLaw, IsComputedTorqueOnTheLinkPlusDeflectionRateDamping) {
   const JointReference r = move.at(0.3);
   const Vec2 v = r.ddq_rad_per_s2 + g.kp.cwiseProduct(r.q_rad - m.link_q_rad) +
                  g.kd.cwiseProduct(r.dq_rad_per_s - m.link_dq_rad_per_s);
-  const Vec2 expected = mass_matrix(model.inertia, m.link_q_rad(1)) * v +
-                        coriolis_torque(model.inertia, m.link_q_rad(1), m.link_dq_rad_per_s) +
+  const Vec2 expected = mass_matrix(model.two_link_inertia(), m.link_q_rad(1)) * v +
+                        coriolis_torque(model.two_link_inertia(), m.link_q_rad(1), m.link_dq_rad_per_s) +
                         model.dry_friction.cwiseProduct(Vec2(1, 1)) + model.viscous_friction.cwiseProduct(m.dq_rad_per_s) -
                         lambda * model.damping.cwiseProduct(m.dq_rad_per_s - m.link_dq_rad_per_s);
   const ControlOutput out = law->compute(m, {});
@@ -181,8 +178,8 @@ TEST(TorqueFeedbackLaw, IsTheTorqueLoopAroundAMotorPd) {
   Measurement m{0.3, {1.9, -1.3}, {1.2, 0.4}};
   m.joint_torque_N_m = {35, -12};
   const JointReference r = move.at(0.3);
-  const Vec2 tau_ff = mass_matrix(model.inertia, r.q_rad(1)) * r.ddq_rad_per_s2 +
-                      coriolis_torque(model.inertia, r.q_rad(1), r.dq_rad_per_s);
+  const Vec2 tau_ff = mass_matrix(model.two_link_inertia(), r.q_rad(1)) * r.ddq_rad_per_s2 +
+                      coriolis_torque(model.two_link_inertia(), r.q_rad(1), r.dq_rad_per_s);
   const Vec2 theta_d = r.q_rad + tau_ff.cwiseQuotient(model.stiffness);
   const Vec2 u = tau_ff + g.kp.cwiseProduct(theta_d - m.q_rad) + g.kd.cwiseProduct(r.dq_rad_per_s - m.dq_rad_per_s);
   const Vec2 sign_dqd{r.dq_rad_per_s(0) > 0 ? 1.0 : -1.0, r.dq_rad_per_s(1) > 0 ? 1.0 : -1.0};
@@ -315,7 +312,7 @@ TEST(InputShaper, ModelModesAreThoseOfEquation4WithModalDamping) {
   const RobotModel robot(test::paper_robot_parameters());
   const ControllerModel model = make_controller_model(robot, {});
   const auto modes = model_modes(model, {0, 0});
-  const ModalResult modal = natural_frequencies(model.inertia, model.stiffness, 0);
+  const ModalResult modal = natural_frequencies(model.two_link_inertia(), model.stiffness, 0);
   EXPECT_NEAR(modes[0].frequency_rad_per_s / (2 * kPi), modal.frequencies_Hz[0], 1e-12);
   EXPECT_NEAR(modes[1].frequency_rad_per_s / (2 * kPi), modal.frequencies_Hz[1], 1e-12);
   EXPECT_NEAR(modes[0].frequency_rad_per_s / (2 * kPi), 20.33, 0.02 * 20.33);
@@ -361,8 +358,9 @@ class SineTorque final : public Controller {
  public:
   explicit SineTorque(double f_Hz) : w_(2 * kPi * f_Hz) {}
   [[nodiscard]] LawKind kind() const override { return LawKind::rigid; }
+  [[nodiscard]] int joint_count() const override { return 2; }
   [[nodiscard]] ControlOutput compute(const Measurement& m, std::span<const double>) const override {
-    ControlOutput out;
+    ControlOutput out(2);
     out.torque_N_m = Vec2::Constant(std::sin(w_ * m.t_s));
     return out;
   }
@@ -399,7 +397,7 @@ TEST(NotchFilter, AttenuatesASineAtItsCentreInBothTimings) {
     law->initial_state(state);
     Vec2 peak = Vec2::Zero();
     for (int k = 0; k < 20000; ++k) {
-      Measurement m;
+      Measurement m(2);
       m.t_s = k * h;
       const ControlOutput out = law->compute(m, state);
       law->advance_state(m, state, out.torque_N_m, h);
@@ -415,7 +413,7 @@ TEST(NotchFilter, AttenuatesASineAtItsCentreInBothTimings) {
     std::vector<double> x(n);
     law->initial_state(x);
     const auto rate = [&](double t, const std::vector<double>& s) {
-      Measurement m;
+      Measurement m(2);
       m.t_s = t;
       std::vector<double> d(n);
       law->state_derivative(m, s, law->compute(m, s).torque_N_m, d);
@@ -434,7 +432,7 @@ TEST(NotchFilter, AttenuatesASineAtItsCentreInBothTimings) {
       for (size_t i = 0; i < n; ++i) y[i] = x[i] + h * k3[i];
       const auto k4 = rate(t + h, y);
       for (size_t i = 0; i < n; ++i) x[i] += h / 6 * (k1[i] + 2 * k2[i] + 2 * k3[i] + k4[i]);
-      Measurement m;
+      Measurement m(2);
       m.t_s = t + h;
       if (k >= 180000) peak = std::max(peak, std::abs(law->compute(m, x).torque_N_m(0)));
     }

@@ -12,10 +12,7 @@
 namespace flextune {
 namespace {
 
-PointToPointMove paper_move() {
-  return PointToPointMove(test::paper_start(), test::paper_goal(), {test::kVmax1, test::kVmax2},
-                     {test::kAmax1, test::kAmax2});
-}
+using test::paper_move;
 
 Vec2 sign_of(const Vec2& v) {
   return {v(0) > 0 ? 1.0 : (v(0) < 0 ? -1.0 : 0.0), v(1) > 0 ? 1.0 : (v(1) < 0 ? -1.0 : 0.0)};
@@ -31,17 +28,17 @@ TEST(Controllers, ModelErrorsScaleTheModel) {
   const ControllerModel m = make_controller_model(robot, e);
   const InertialConstants exact = inertial_constants(robot.parameters());
   // Every mass and inertia scales, so do alpha, beta and delta.
-  EXPECT_NEAR(m.inertia.alpha_kg_m2, 1.12 * exact.alpha_kg_m2, 1e-14);
-  EXPECT_NEAR(m.inertia.beta_kg_m2, 1.12 * exact.beta_kg_m2, 1e-14);
-  EXPECT_NEAR(m.inertia.delta_kg_m2, 1.12 * exact.delta_kg_m2, 1e-14);
+  EXPECT_NEAR(m.two_link_inertia().alpha_kg_m2, 1.12 * exact.alpha_kg_m2, 1e-14);
+  EXPECT_NEAR(m.two_link_inertia().beta_kg_m2, 1.12 * exact.beta_kg_m2, 1e-14);
+  EXPECT_NEAR(m.two_link_inertia().delta_kg_m2, 1.12 * exact.delta_kg_m2, 1e-14);
   EXPECT_NEAR(m.stiffness(0), 0.9 * test::kK1, 1e-9);
   EXPECT_NEAR(m.damping(1), 1.03 * test::kXi2, 1e-12);
   EXPECT_NEAR(m.dry_friction(0), 0.5 * test::kFs1, 1e-14);
   EXPECT_NEAR(m.viscous_friction(1), 0.5 * test::kFv2, 1e-14);
   // The paper's printed coupling Lc1 in place of Lc2 changes beta only.
   const ControllerModel typo = make_controller_model(robot, {}, test::kLc1);
-  EXPECT_NEAR(typo.inertia.beta_kg_m2, test::kM2 * test::kL1 * test::kLc1, 1e-14);
-  EXPECT_NEAR(typo.inertia.delta_kg_m2, exact.delta_kg_m2, 1e-14);
+  EXPECT_NEAR(typo.two_link_inertia().beta_kg_m2, test::kM2 * test::kL1 * test::kLc1, 1e-14);
+  EXPECT_NEAR(typo.two_link_inertia().delta_kg_m2, exact.delta_kg_m2, 1e-14);
 }
 
 TEST(Controllers, RigidComputedTorque) {
@@ -55,7 +52,7 @@ TEST(Controllers, RigidComputedTorque) {
   const Measurement m{0.3, {1.9, -1.3}, {1.2, 0.4}};
   const JointReference r = move.at(0.3);
   const Vec2 u = r.ddq_rad_per_s2 + g.kp.cwiseProduct(r.q_rad - m.q_rad) + g.kd.cwiseProduct(r.dq_rad_per_s - m.dq_rad_per_s);
-  const Vec2 expected = mass_matrix(model.inertia, m.q_rad(1)) * u + coriolis_torque(model.inertia, m.q_rad(1), m.dq_rad_per_s) +
+  const Vec2 expected = mass_matrix(model.two_link_inertia(), m.q_rad(1)) * u + coriolis_torque(model.two_link_inertia(), m.q_rad(1), m.dq_rad_per_s) +
                         model.dry_friction.cwiseProduct(sign_of(m.dq_rad_per_s)) +
                         model.viscous_friction.cwiseProduct(m.dq_rad_per_s);
   const ControlOutput out = law->compute(m, {});
@@ -75,8 +72,8 @@ TEST(Controllers, FeedforwardPd) {
   const auto law = make_controller(LawKind::feedforward_pd, model, g, move);
   const Measurement m{0.5, {2.1, -1.1}, {0.7, 0.9}};
   const JointReference r = move.at(0.5);
-  const Vec2 expected = mass_matrix(model.inertia, r.q_rad(1)) * r.ddq_rad_per_s2 +
-                        coriolis_torque(model.inertia, r.q_rad(1), r.dq_rad_per_s) +
+  const Vec2 expected = mass_matrix(model.two_link_inertia(), r.q_rad(1)) * r.ddq_rad_per_s2 +
+                        coriolis_torque(model.two_link_inertia(), r.q_rad(1), r.dq_rad_per_s) +
                         model.dry_friction.cwiseProduct(sign_of(r.dq_rad_per_s)) +
                         model.viscous_friction.cwiseProduct(r.dq_rad_per_s) + g.kp.cwiseProduct(r.q_rad - m.q_rad) +
                         g.kd.cwiseProduct(r.dq_rad_per_s - m.dq_rad_per_s);
@@ -96,7 +93,7 @@ Vec2 mbc_residual(const ControllerModel& model, const Gains& g, const PointToPoi
   const Vec2 dd_hat = (ge_rate - model.stiffness.cwiseProduct(d_hat)).cwiseQuotient(model.damping);
   const Vec2 qe_hat = m.q_rad - d_hat, dqe_hat = m.dq_rad_per_s - dd_hat;
   const Vec2 u = r.ddq_rad_per_s2 + g.kp.cwiseProduct(r.q_rad - qe_hat) + g.kd.cwiseProduct(r.dq_rad_per_s - dqe_hat);
-  return torque - (mass_matrix(model.inertia, qe_hat(1)) * u + coriolis_torque(model.inertia, qe_hat(1), dqe_hat) + friction);
+  return torque - (mass_matrix(model.two_link_inertia(), qe_hat(1)) * u + coriolis_torque(model.two_link_inertia(), qe_hat(1), dqe_hat) + friction);
 }
 
 TEST(Controllers, MbcImplicitSolvesItsAlgebraicLoop) {

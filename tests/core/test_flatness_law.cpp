@@ -104,7 +104,7 @@ TEST(FlatnessLaw, MotorReferenceIsTheLinkReferencePlusTheStaticDeflectionAtRestA
   const RobotParameters robot = test::paper_robot_parameters();
   const ControllerModel model = make_controller_model(RobotModel(robot), {});
   const PointToPointMove move = paper_move(MoveProfile::septic);
-  const FlatnessController law(model, {}, move, 0.0);
+  const FlatnessController law(model, TorqueGains{Vec2::Zero(), Vec2::Zero()}, move, 0.0);
   // At rest: no torque, no deflection.
   const FlatnessReference rest = law.reference_at(-1);
   EXPECT_LT((rest.motor_rad - test::paper_start()).norm(), 1e-15);
@@ -114,7 +114,7 @@ TEST(FlatnessLaw, MotorReferenceIsTheLinkReferencePlusTheStaticDeflectionAtRestA
   const FlatnessReference ref = law.reference_at(t);
   const JointReference r = move.at(t);
   const Vec2 d = ref.motor_rad - r.q_rad, dd = ref.motor_rad_per_s - r.dq_rad_per_s;
-  const Vec2 ge = rigid_torque_derivatives(model.inertia, r).torque_N_m;
+  const Vec2 ge = rigid_torque_derivatives(model.two_link_inertia(), r).torque_N_m;
   EXPECT_LT((model.damping.cwiseProduct(dd) + model.stiffness.cwiseProduct(d) - ge).norm(), 1e-10 * ge.norm());
 }
 

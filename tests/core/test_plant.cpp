@@ -12,6 +12,7 @@
 #include "flextune/errors.hpp"
 #include "flextune/plant.hpp"
 #include "paper_robot.hpp"
+#include "planar_arms.hpp"
 
 namespace flextune {
 namespace {
@@ -458,26 +459,9 @@ TEST(Plant, VeryStiffJointsReproduceTheRigidRobotFullOrder) {
 
 // ---- Any arm: the plant on ArmModel (issue 14 point 5) ----
 
-std::shared_ptr<const PlanarSerialArm> paper_chain() {
-  using namespace test;
-  return std::make_shared<PlanarSerialArm>(
-      std::vector<PlanarLink>{{kL1, kLc1, kM1, kI1}, {kL2, kLc2, kM2, kI2}});
-}
-
-/// A horizontal three-link arm with drives of the paper's kind (k, xi, Fs, Fv).
-std::shared_ptr<const PlanarSerialArm> three_link_arm() {
-  return std::make_shared<PlanarSerialArm>(
-      std::vector<PlanarLink>{{0.4, 0.15, 9.0, 0.10}, {0.3, 0.2, 4.0, 0.05}, {0.15, 0.05, 1.5, 0.004}});
-}
-
-JointDrives three_link_drives(double damping_scale, bool friction) {
-  JointDrives d;
-  d.stiffness_N_m_per_rad = {60000.0, 12000.0, 2500.0};
-  d.damping_N_m_s_per_rad = JointVector{30.0, 10.0, 2.0} * damping_scale;
-  d.dry_friction_N_m = friction ? JointVector{2.5, 1.5, 0.5} : JointVector::Zero(3);
-  d.viscous_friction_N_m_s_per_rad = friction ? JointVector{20.0, 8.0, 2.0} : JointVector::Zero(3);
-  return d;
-}
+using test::paper_chain;
+using test::three_link_arm;
+using test::three_link_drives;
 
 PlantState three_link_deflected_state() {
   PlantState s;

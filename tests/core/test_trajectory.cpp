@@ -15,9 +15,7 @@ namespace {
 const Vec2 kVmax{test::kVmax1, test::kVmax2};
 const Vec2 kAmax{test::kAmax1, test::kAmax2};
 
-PointToPointMove paper_move(double start_time_s = 0.0) {
-  return PointToPointMove(test::paper_start(), test::paper_goal(), kVmax, kAmax, start_time_s);
-}
+using test::paper_move;
 
 TEST(Trajectory, PaperMoveDuration) {
   // T = sqrt(10 / sqrt(3) * (pi/4) / (386 deg/s^2)) for joint 1 (acceleration-limited),

@@ -26,7 +26,7 @@ struct LoopSolution {
 /// `guess` is the starting motor speed (rad/s), typically the previous solution.
 LoopSolution solve_motor_speed_loop(const FlexibleJointPlant& plant, const Controller& controller, double t_s,
                                     std::span<const double> plant_state, std::span<const double> controller_state,
-                                    const Vec2& guess);
+                                    const JointVector& guess);
 
 /// The law's answer at one instant of continuous timing, as every
 /// continuous-time consumer (the simulation, the linear analysis) evaluates

@@ -24,18 +24,19 @@ class CompositeController final : public Controller {
  public:
   CompositeController(ControllerModel model, AccelerationGains gains, PointToPointMove move, double deflection_damping_ratio);
   [[nodiscard]] LawKind kind() const override { return LawKind::composite; }
-  [[nodiscard]] Vec2 dry_friction_feedback() const override {
-    return model_.sign_velocity_scale > 0 ? Vec2::Zero() : model_.dry_friction;
+  [[nodiscard]] int joint_count() const override { return model_.joint_count(); }
+  [[nodiscard]] JointVector dry_friction_feedback() const override {
+    return model_.sign_velocity_scale > 0 ? JointVector(JointVector::Zero(joint_count())) : model_.dry_friction;
   }
   [[nodiscard]] ControlOutput compute(const Measurement& m, std::span<const double> state) const override;
   /// Kv (N m s/rad).
-  [[nodiscard]] const Vec2& deflection_damping() const { return deflection_damping_; }
+  [[nodiscard]] const JointVector& deflection_damping() const { return deflection_damping_; }
 
  private:
   ControllerModel model_;
   AccelerationGains gains_;
   PointToPointMove move_;
-  Vec2 deflection_damping_;
+  JointVector deflection_damping_;
 };
 
 std::unique_ptr<Controller> make_composite_law(const LawInputs& in);

@@ -10,6 +10,7 @@
 #include <string>
 #include <string_view>
 
+#include "flextune/arm_model.hpp"
 #include "flextune/dynamics.hpp"
 #include "flextune/robot.hpp"
 #include "flextune/trajectory.hpp"
@@ -24,21 +25,33 @@ struct ModelErrorPercent {
   double friction = 0;   ///< dry and viscous friction Fs, Fv (%)
 };
 
-/// The controller's own model of the robot ("hat" quantities).
+/// The controller's own model of the robot ("hat" quantities), one entry per
+/// joint of its arm.
 struct ControllerModel {
-  InertialConstants inertia;
-  Vec2 stiffness = Vec2::Zero();        ///< k^ (N m/rad)
-  Vec2 damping = Vec2::Zero();          ///< xi^ (N m s/rad)
-  Vec2 dry_friction = Vec2::Zero();     ///< Fs^ (N m)
-  Vec2 viscous_friction = Vec2::Zero(); ///< Fv^ (N m s/rad)
+  /// The links as the law models them: A^(q), c^(q, dq) and their Jacobians.
+  std::shared_ptr<const ArmModel> arm;
+  JointVector stiffness;         ///< k^ (N m/rad)
+  JointVector damping;           ///< xi^ (N m s/rad)
+  JointVector dry_friction;      ///< Fs^ (N m)
+  JointVector viscous_friction;  ///< Fv^ (N m s/rad)
   /// > 0: the friction compensation uses tanh(v / scale) instead of sign(v) (rad/s).
   double sign_velocity_scale = 0;
+
+  [[nodiscard]] int joint_count() const { return arm->joint_count(); }
+  /// The closed forms' three constants, for what is written for the paper's
+  /// two-link arm only (the flatness law's torque derivatives, the shaper's
+  /// modes). Throws ValidationError ("model.arm") for any other arm.
+  [[nodiscard]] const InertialConstants& two_link_inertia() const;
 };
 
 /// Builds the controller's model from the true robot and the errors.
 /// `coupling_com_distance_m` > 0 replaces Lc2 in the model's coupling terms.
 ControllerModel make_controller_model(const RobotModel& robot, const ModelErrorPercent& error,
                                       double coupling_com_distance_m = 0.0);
+
+/// Throws ValidationError naming the first field of `model` whose size is
+/// not the arm's joint count, or a null arm ("model.arm").
+void check_controller_model(const ControllerModel& model);
 
 /// Per-joint PD gains as a scenario gives them and a result reports them,
 /// whatever the law: kp (1/s^2) and kd (1/s) for the computed-torque laws,
@@ -53,42 +66,66 @@ struct Gains {
 /// Gains on an acceleration, u = ddqd + kp e + kd de (eq. 9): MBC, rigid
 /// computed torque, composite.
 struct AccelerationGains {
-  Vec2 kp_per_s2 = Vec2::Zero();  ///< 1/s^2
-  Vec2 kd_per_s = Vec2::Zero();   ///< 1/s
+  JointVector kp_per_s2;  ///< 1/s^2
+  JointVector kd_per_s;   ///< 1/s
 };
 
 /// Gains on a torque, Gm = G_ff + Kp e + Kd de (eq. 10): feedforward + PD,
 /// torque feedback, flatness.
 struct TorqueGains {
-  Vec2 kp_N_m_per_rad = Vec2::Zero();
-  Vec2 kd_N_m_s_per_rad = Vec2::Zero();
+  JointVector kp_N_m_per_rad;
+  JointVector kd_N_m_s_per_rad;
 };
+
+/// What every law's constructor checks: a valid model (check_controller_model),
+/// and gains and a move with one entry per joint of its arm ("gains.kp",
+/// "gains.kd", "move.start").
+void check_law_inputs(const ControllerModel& model, const JointVector& kp, const JointVector& kd,
+                      const PointToPointMove& move);
 
 /// The scenario's gains read as one kind; a law's factory picks the kind
 /// its GainRule names.
 inline AccelerationGains acceleration_gains(const Gains& g) { return {g.kp, g.kd}; }
 inline TorqueGains torque_gains(const Gains& g) { return {g.kp, g.kd}; }
 
-/// What the controller sees: time and motor-side measurements only.
+/// What the controller sees: time and motor-side measurements only, one
+/// entry per joint (zero when built from a joint count).
 struct Measurement {
+  explicit Measurement(int joints)
+      : q_rad(JointVector::Zero(joints)),
+        dq_rad_per_s(JointVector::Zero(joints)),
+        link_q_rad(JointVector::Zero(joints)),
+        link_dq_rad_per_s(JointVector::Zero(joints)),
+        joint_torque_N_m(JointVector::Zero(joints)) {}
+  /// The motor side given; the link side and the joint torque zero.
+  Measurement(double t, const JointVector& q, const JointVector& dq)
+      : Measurement(static_cast<int>(q.size())) {
+    t_s = t;
+    q_rad = q;
+    dq_rad_per_s = dq;
+  }
   double t_s = 0;
-  Vec2 q_rad = Vec2::Zero();
-  Vec2 dq_rad_per_s = Vec2::Zero();
+  JointVector q_rad;
+  JointVector dq_rad_per_s;
   /// Link side, for the laws that read it (LawSensors): the true link angle
   /// and speed, as link encoders would give them, without quantisation.
-  Vec2 link_q_rad = Vec2::Zero();
-  Vec2 link_dq_rad_per_s = Vec2::Zero();
+  JointVector link_q_rad;
+  JointVector link_dq_rad_per_s;
   /// The spring torque k (q - qe) a joint torque sensor reads, noise-free (N m).
-  Vec2 joint_torque_N_m = Vec2::Zero();
+  JointVector joint_torque_N_m;
 };
 
 struct ControlOutput {
-  Vec2 torque_N_m = Vec2::Zero();  ///< motor torque Gm (N m)
-  Vec2 link_estimate_rad = Vec2::Zero();  ///< the link angle the law believes (rad)
+  explicit ControlOutput(int joints)
+      : torque_N_m(JointVector::Zero(joints)),
+        link_estimate_rad(JointVector::Zero(joints)),
+        torque_speed_jacobian(JointMatrix::Zero(joints, joints)) {}
+  JointVector torque_N_m;         ///< motor torque Gm (N m)
+  JointVector link_estimate_rad;  ///< the link angle the law believes (rad)
   bool ok = true;  ///< false when an internal algebraic loop has no solution
   /// d torque / d measured speed (N m s/rad), without the jump of a dry-friction
   /// feedback Fs^ sign(dq): what the Jm = 0 torque/speed loop needs.
-  Mat2 torque_speed_jacobian = Mat2::Zero();
+  JointMatrix torque_speed_jacobian;
 };
 
 /// A law whose torque is defined implicitly through an internal unknown w
@@ -96,14 +133,15 @@ struct ControlOutput {
 /// and torque(dq, w). Solving w for a given dq can be singular where the
 /// closed loop with the plant is not (MBC: where an eigenvalue of
 /// A^ kd / xi^ equals 1), so the Jm = 0 loop solves (dq, w) together.
+/// Every entry is assigned by the law's implicit_form.
 struct ImplicitLawEvaluation {
-  Vec2 residual = Vec2::Zero();
-  Mat2 residual_speed_jacobian = Mat2::Zero();    ///< d residual / d dq
-  Mat2 residual_unknown_jacobian = Mat2::Zero();  ///< d residual / d w
-  Vec2 torque_N_m = Vec2::Zero();                 ///< torque(dq, w) (N m)
-  Mat2 torque_speed_jacobian = Mat2::Zero();      ///< without the Fs^ sign(dq) jump
-  Mat2 torque_unknown_jacobian = Mat2::Zero();
-  Vec2 link_estimate_rad = Vec2::Zero();
+  JointVector residual;
+  JointMatrix residual_speed_jacobian;    ///< d residual / d dq
+  JointMatrix residual_unknown_jacobian;  ///< d residual / d w
+  JointVector torque_N_m;                 ///< torque(dq, w) (N m)
+  JointMatrix torque_speed_jacobian;      ///< without the Fs^ sign(dq) jump
+  JointMatrix torque_unknown_jacobian;
+  JointVector link_estimate_rad;
 };
 
 /// The laws, in the order of kLawRegistry (law_registry.hpp).
@@ -142,14 +180,16 @@ class Controller {
  public:
   virtual ~Controller() = default;
   [[nodiscard]] virtual LawKind kind() const = 0;
+  /// The joints it controls: its model arm's.
+  [[nodiscard]] virtual int joint_count() const = 0;
 
   /// The dry-friction compensation Fs^ that the law adds as Fs^ sign(measured
   /// dq) (N m); zero for laws that do not feed the measured speed's sign back.
   /// With Jm = 0 and continuous timing, the simulation folds this term into
   /// the plant's dead zone so the torque/speed loop stays solvable at rest.
-  [[nodiscard]] virtual Vec2 dry_friction_feedback() const { return Vec2::Zero(); }
+  [[nodiscard]] virtual JointVector dry_friction_feedback() const { return JointVector::Zero(joint_count()); }
 
-  /// Size of the internal continuous state (0 or 2).
+  /// Size of the internal continuous state (0, or a multiple of the joint count).
   [[nodiscard]] virtual int state_size() const { return 0; }
   /// Internal state at rest, consistent with zero deflection.
   virtual void initial_state(std::span<double> /*state*/) const {}
@@ -159,18 +199,18 @@ class Controller {
 
   /// True, with the evaluation filled, for laws with an internal unknown (see
   /// ImplicitLawEvaluation); `w` is the unknown's trial value.
-  virtual bool implicit_form(const Measurement& /*m*/, std::span<const double> /*state*/, const Vec2& /*w*/,
+  virtual bool implicit_form(const Measurement& /*m*/, std::span<const double> /*state*/, const JointVector& /*w*/,
                              ImplicitLawEvaluation& /*out*/) const {
     return false;
   }
 
   /// Continuous-time derivative of the internal state given the torque issued.
   virtual void state_derivative(const Measurement& /*m*/, std::span<const double> /*state*/,
-                                const Vec2& /*torque*/, std::span<double> /*dstate*/) const {}
+                                const JointVector& /*torque*/, std::span<double> /*dstate*/) const {}
 
   /// Advances the internal state exactly over a hold of `h_s` seconds with the
   /// torque and measurement of the tick held constant (zero-order hold).
-  virtual void advance_state(const Measurement& /*m*/, std::span<double> /*state*/, const Vec2& /*torque*/,
+  virtual void advance_state(const Measurement& /*m*/, std::span<double> /*state*/, const JointVector& /*torque*/,
                              double /*h_s*/) const {}
 };
 

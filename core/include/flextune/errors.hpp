@@ -50,6 +50,9 @@ class IssueCollector {
                    bool lower_inclusive = true, bool upper_inclusive = true);
   void check_positive(const std::string& field, double value);
   void check_non_negative(const std::string& field, double value);
+  /// Checks a per-joint field has one entry per joint (`joints`, of `what`:
+  /// "joint", "joint of move.start"); false, with the issue added, when not.
+  bool check_size(const std::string& field, long size, long joints, const std::string& what = "joint");
   [[nodiscard]] bool empty() const { return issues_.empty(); }
   [[nodiscard]] const std::vector<ValidationIssue>& issues() const { return issues_; }
   void throw_if_any() const;

@@ -11,6 +11,7 @@ class FeedforwardPdController final : public Controller {
  public:
   FeedforwardPdController(ControllerModel model, TorqueGains gains, PointToPointMove move);
   [[nodiscard]] LawKind kind() const override { return LawKind::feedforward_pd; }
+  [[nodiscard]] int joint_count() const override { return model_.joint_count(); }
   [[nodiscard]] ControlOutput compute(const Measurement& m, std::span<const double> state) const override;
 
  private:

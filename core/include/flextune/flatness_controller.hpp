@@ -47,13 +47,17 @@ struct FlatnessReference {
 
 class FlatnessController final : public Controller {
  public:
+  /// Throws ValidationError ("model.arm") for an arm other than the paper's
+  /// two-link one: the torque's time derivatives are its closed forms.
   FlatnessController(ControllerModel model, TorqueGains gains, PointToPointMove move, double motor_inertia_kg_m2);
   [[nodiscard]] LawKind kind() const override { return LawKind::flatness; }
+  [[nodiscard]] int joint_count() const override { return model_.joint_count(); }
   [[nodiscard]] ControlOutput compute(const Measurement& m, std::span<const double> state) const override;
   [[nodiscard]] FlatnessReference reference_at(double t_s) const;
 
  private:
   ControllerModel model_;
+  InertialConstants inertia_;  ///< the model arm's closed-form constants
   TorqueGains gains_;
   PointToPointMove move_;
   double motor_inertia_kg_m2_;

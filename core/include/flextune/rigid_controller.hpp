@@ -11,8 +11,9 @@ class RigidController final : public Controller {
  public:
   RigidController(ControllerModel model, AccelerationGains gains, PointToPointMove move);
   [[nodiscard]] LawKind kind() const override { return LawKind::rigid; }
-  [[nodiscard]] Vec2 dry_friction_feedback() const override {
-    return model_.sign_velocity_scale > 0 ? Vec2::Zero() : model_.dry_friction;
+  [[nodiscard]] int joint_count() const override { return model_.joint_count(); }
+  [[nodiscard]] JointVector dry_friction_feedback() const override {
+    return model_.sign_velocity_scale > 0 ? JointVector(JointVector::Zero(joint_count())) : model_.dry_friction;
   }
   [[nodiscard]] ControlOutput compute(const Measurement& m, std::span<const double> state) const override;
 

@@ -38,10 +38,11 @@ class TorqueFeedbackController final : public Controller {
   TorqueFeedbackController(ControllerModel model, TorqueGains gains, PointToPointMove move, double torque_gain,
                            double noise_N_m, std::uint64_t seed);
   [[nodiscard]] LawKind kind() const override { return LawKind::torque_feedback; }
+  [[nodiscard]] int joint_count() const override { return model_.joint_count(); }
   [[nodiscard]] ControlOutput compute(const Measurement& m, std::span<const double> state) const override;
 
   /// The torque sensor's reading at m (N m): k (q - qe) plus the tick's noise.
-  [[nodiscard]] Vec2 measured_joint_torque(const Measurement& m) const;
+  [[nodiscard]] JointVector measured_joint_torque(const Measurement& m) const;
 
  private:
   ControllerModel model_;
