@@ -19,7 +19,8 @@ namespace {
 constexpr double kMetresToMillimetres = 1e3;
 constexpr double kRadiansToMilliradians = 1e3;
 
-nlohmann::json scaled_pair(const Vec2& v, double scale = 1.0) { return pair_json(Vec2(v * scale)); }
+/// One entry per joint, times `scale`.
+nlohmann::json scaled_joints(const JointVector& v, double scale = 1.0) { return joint_json(v * scale); }
 
 std::string csv_number(const nlohmann::json& value) {
   if (!value.is_number()) return "";
@@ -110,12 +111,12 @@ nlohmann::json comparison_rows_json(const std::vector<ComparedScenario>& compare
           {"status", run_status_name(law.status)},
           {"max_abs_ex_mm", number_or_null(m.max_abs_ex_m * kMetresToMillimetres)},
           {"max_abs_ey_mm", number_or_null(m.max_abs_ey_m * kMetresToMillimetres)},
-          {"kp", scaled_pair(law.gains.kp)},
-          {"kd", scaled_pair(law.gains.kd)},
+          {"kp", scaled_joints(law.gains.kp)},
+          {"kd", scaled_joints(law.gains.kd)},
           {"time_to_precision_s", number_or_null(m.time_to_precision_s)},
           {"time_to_goal_precision_s", number_or_null(m.time_to_goal_precision_s)},
           {"final_tip_error_m", number_or_null(m.final_tip_error_m)},
-          {"peak_deflection_mrad", scaled_pair(m.peak_deflection_rad, kRadiansToMilliradians)},
+          {"peak_deflection_mrad", scaled_joints(m.peak_deflection_rad, kRadiansToMilliradians)},
           {"settling_time_5pct_s", number_or_null(m.settling_time_5pct_s)},
       });
       if (law.convergence) rows.back()["convergence"] = row_convergence(law);

@@ -5,6 +5,8 @@
 #include <cstdio>
 #include <vector>
 
+#include "flextune/errors.hpp"
+
 namespace flextune::api {
 namespace {
 
@@ -18,10 +20,23 @@ std::string fmt(const char* format, double value) {
   return buffer;
 }
 
-/// One value when both joints agree (the usual case), else "joint 1 / joint 2".
-std::string pair_text(const char* format, const Vec2& v) {
-  if (v(0) == v(1)) return fmt(format, v(0));
-  return fmt(format, v(0)) + " / " + fmt(format, v(1));
+/// One cell when every joint has the same value and reads the same (the
+/// usual case), else "joint 1 / joint 2 / ..".
+std::string joint_cells_text(const JointVector& v, const std::vector<std::string>& cells) {
+  if (cells.empty()) return "-";
+  const bool same = (v.array() == v(0)).all() &&
+                    std::all_of(cells.begin(), cells.end(), [&](const std::string& c) { return c == cells.front(); });
+  if (same) return cells.front();
+  std::string text;
+  for (const std::string& c : cells) text += (text.empty() ? "" : " / ") + c;
+  return text;
+}
+
+/// A per-joint value, as joint_cells_text.
+std::string joint_text(const char* format, const JointVector& v) {
+  std::vector<std::string> cells;
+  for (const double x : v) cells.push_back(fmt(format, x));
+  return joint_cells_text(v, cells);
 }
 
 /// "1 um", "50 um", "1 mm", "0.1 m": the band in the unit that reads best.
@@ -66,15 +81,12 @@ std::string optional_time(const std::optional<double>& t, const MetricConvergenc
   return check && check->verdict == Convergence::not_converged ? text + kNotConvergedMark : text;
 }
 
-/// A per-joint metric: one value when both joints read the same, else "joint 1 / joint 2".
-std::string joint_metric_text(const char* format, const Vec2& v, double scale, const LawResult& r,
+/// A per-joint metric with its convergence marks, as joint_cells_text.
+std::string joint_metric_text(const char* format, const JointVector& v, double scale, const LawResult& r,
                               const std::string& name) {
   std::vector<std::string> cells;
-  for (int j = 0; j < v.size(); ++j) {
-    cells.push_back(metric_text(format, v(j), scale, r.check_of(name + "[" + std::to_string(j) + "]")));
-  }
-  if (v(0) == v(1) && cells[0] == cells[1]) return cells[0];
-  return cells[0] + " / " + cells[1];
+  for (int j = 0; j < v.size(); ++j) cells.push_back(metric_text(format, v(j), scale, r.check_of(index_field(name, j))));
+  return joint_cells_text(v, cells);
 }
 
 Row row(const LawResult& r) {
@@ -85,8 +97,8 @@ Row row(const LawResult& r) {
           status,
           metric_text("%.4g", m.max_abs_ex_m, 1e3, r.check_of("max_abs_ex_m")),
           metric_text("%.4g", m.max_abs_ey_m, 1e3, r.check_of("max_abs_ey_m")),
-          pair_text("%.6g", r.gains.kp),
-          pair_text("%.6g", r.gains.kd),
+          joint_text("%.6g", r.gains.kp),
+          joint_text("%.6g", r.gains.kd),
           optional_time(m.time_to_goal_precision_s, r.check_of("time_to_goal_precision_s")),
           metric_text("%.3e", m.final_tip_error_m, 1, r.check_of("final_tip_error_m")),
           joint_metric_text("%.4g", m.peak_deflection_rad, 1e3, r, "peak_deflection_rad"),

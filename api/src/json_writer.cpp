@@ -23,6 +23,12 @@ nlohmann::json pair_json(const Vec2& value) {
   return nlohmann::json::array({number_or_null(value(0)), number_or_null(value(1))});
 }
 
+nlohmann::json joint_json(const JointVector& value) {
+  nlohmann::json out = nlohmann::json::array();
+  for (const double v : value) out.push_back(number_or_null(v));
+  return out;
+}
+
 nlohmann::json pair_json(const std::array<double, 2>& value) {
   return nlohmann::json::array({number_or_null(value[0]), number_or_null(value[1])});
 }

@@ -31,9 +31,9 @@ void write_number(std::ostream& out, double value) {
 
 }  // namespace
 
-std::string series_csv_header() {
+std::string series_csv_header(int joint_count) {
   std::string header;
-  for (const auto& column : series_columns()) {
+  for (const auto& column : series_columns(joint_count)) {
     if (!header.empty()) header += ",";
     header += column.name;
     if (column.name == "t_s") header += ",law";
@@ -42,12 +42,15 @@ std::string series_csv_header() {
 }
 
 void write_series_csv(std::ostream& out, const SimulationResult& result) {
-  out << series_csv_header() << '\n';
+  // Every law of a run has the one robot's joints.
+  const int joints = result.laws.empty() ? kJoints : recorded_joint_count(result.laws.front());
+  const std::span<const SeriesColumn> columns = series_columns(joints);
+  out << series_csv_header(joints) << '\n';
   for (const auto& law : result.laws) {
     const std::string label = csv_field(law.label);
     for (const auto& sample : law.series) {
       bool first = true;
-      for (const auto& column : series_columns()) {
+      for (const auto& column : columns) {
         if (!first) out << ',';
         first = false;
         write_number(out, column.value(sample));

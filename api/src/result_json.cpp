@@ -15,12 +15,12 @@ json metrics_to_json(const LawMetrics& m) {
       {"max_abs_ey_m", number_or_null(m.max_abs_ey_m)},
       {"mean_tip_error_m", number_or_null(m.mean_tip_error_m)},
       {"std_tip_error_m", number_or_null(m.std_tip_error_m)},
-      {"mean_abs_joint_error_rad", pair_json(m.mean_abs_joint_error_rad)},
-      {"std_joint_error_rad", pair_json(m.std_joint_error_rad)},
+      {"mean_abs_joint_error_rad", joint_json(m.mean_abs_joint_error_rad)},
+      {"std_joint_error_rad", joint_json(m.std_joint_error_rad)},
       {"time_to_precision_s", number_or_null(m.time_to_precision_s)},
       {"time_to_goal_precision_s", number_or_null(m.time_to_goal_precision_s)},
       {"final_tip_error_m", number_or_null(m.final_tip_error_m)},
-      {"peak_deflection_rad", pair_json(m.peak_deflection_rad)},
+      {"peak_deflection_rad", joint_json(m.peak_deflection_rad)},
       {"settling_time_5pct_s", number_or_null(m.settling_time_5pct_s)},
       {"samples", m.samples},
   };
@@ -61,7 +61,7 @@ json law_result_to_json(const LawResult& r, bool include_series, std::span<const
       {"end_time_s", number_or_null(r.end_time_s)},
       {"diverged_reason", r.diverged_reason},
       {"divergence", {{"kind", divergence_kind_name(r.divergence_kind)}, {"summary", r.divergence_summary}}},
-      {"gains", {{"kp", pair_json(r.gains.kp)}, {"kd", pair_json(r.gains.kd)}}},
+      {"gains", {{"kp", joint_json(r.gains.kp)}, {"kd", joint_json(r.gains.kd)}}},
       {"model_error_percent",
        {{"inertia", number_or_null(e.inertia)},
         {"stiffness", number_or_null(e.stiffness)},
@@ -82,7 +82,7 @@ json law_result_to_json(const LawResult& r, bool include_series, std::span<const
   if (r.convergence) j["convergence"] = convergence_to_json(*r.convergence);
   if (include_series) {
     json series = json::object();
-    for (const auto& column : columns) {
+    for (const auto& column : columns.empty() ? series_columns(recorded_joint_count(r)) : columns) {
       json values = json::array();
       for (const auto& sample : r.series) values.push_back(number_or_null(column.value(sample)));
       series[std::string(column.name)] = std::move(values);

@@ -230,7 +230,7 @@ json scenario_to_json(const Scenario& s) {
   j["name"] = s.name;
   j["description"] = s.description;
   j["robot"] = robot_to_json(s.robot);
-  j["plant"] = {{"motor_inertia_kg_m2", pair_json(s.plant.motor_inertia_kg_m2)},
+  j["plant"] = {{"motor_inertia_kg_m2", joint_json(s.plant.motor_inertia_kg_m2)},
                 {"dry_friction_velocity_scale_rad_per_s", number_or_null(s.plant.dry_friction_velocity_scale_rad_per_s)},
                 {"dry_friction", s.plant.dry_friction}};
   j["move"] = {{"space", enum_to_name(kMoveSpaceNames, s.move.space)},

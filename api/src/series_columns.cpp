@@ -1,6 +1,7 @@
 #include "flextune/api/series_columns.hpp"
 
 #include <algorithm>
+#include <array>
 #include <stdexcept>
 
 namespace flextune::api {
@@ -66,9 +67,9 @@ double SeriesColumn::value(const Sample& s) const {
 }
 
 std::vector<SeriesColumn> make_series_columns(int joint_count) {
-  if (joint_count < 1 || joint_count > kJoints) {
+  if (joint_count < 1 || joint_count > kMaxJoints) {
     throw std::invalid_argument("series columns for " + std::to_string(joint_count) + " joints: a Sample holds 1 to " +
-                                std::to_string(kJoints));
+                                std::to_string(kMaxJoints));
   }
   std::vector<SeriesColumn> columns{{"t_s", SeriesQuantity::time, 0}};
   for (const Group& g : kGroups) {
@@ -82,9 +83,18 @@ std::vector<SeriesColumn> make_series_columns(int joint_count) {
   return columns;
 }
 
-std::span<const SeriesColumn> series_columns() {
-  static const std::vector<SeriesColumn> kColumns = make_series_columns(kJoints);
-  return kColumns;
+std::span<const SeriesColumn> series_columns(int joint_count) {
+  static const auto kColumns = [] {
+    std::array<std::vector<SeriesColumn>, kMaxJoints + 1> by_joints;
+    for (int n = 1; n <= kMaxJoints; ++n) by_joints[static_cast<std::size_t>(n)] = make_series_columns(n);
+    return by_joints;
+  }();
+  if (joint_count < 1 || joint_count > kMaxJoints) make_series_columns(joint_count);  // throws, naming the limit
+  return kColumns[static_cast<std::size_t>(joint_count)];
+}
+
+int recorded_joint_count(const LawResult& result) {
+  return result.series.empty() ? kJoints : result.series.front().joint_count();
 }
 
 std::vector<SeriesColumn> live_frame_columns(int joint_count) {

@@ -6,6 +6,8 @@
 #include <cstdlib>
 #include <limits>
 
+#include "flextune/errors.hpp"
+
 namespace flextune {
 
 const char* convergence_name(Convergence verdict) {
@@ -124,9 +126,10 @@ LawConvergence compare_metrics(const LawMetrics& a, const LawMetrics& b, bool st
   auto time = [&](const char* name, std::optional<double> x, std::optional<double> y) {
     c.metrics.push_back(compare(name, x, y, floors.time_s, true));
   };
-  auto angles = [&](const std::string& name, const Vec2& x, const Vec2& y) {
-    for (int j = 0; j < x.size(); ++j) {
-      c.metrics.push_back(compare(name + "[" + std::to_string(j) + "]", x(j), y(j), floors.angle_rad, false));
+  // One entry per joint; a run that never filled its metrics (none) has none.
+  auto angles = [&](const std::string& name, const JointVector& x, const JointVector& y) {
+    for (int j = 0; j < std::min(x.size(), y.size()); ++j) {
+      c.metrics.push_back(compare(index_field(name, j), x(j), y(j), floors.angle_rad, false));
     }
   };
   length("max_abs_ex_m", a.max_abs_ex_m, b.max_abs_ex_m);

@@ -4,13 +4,18 @@
 
 namespace flextune {
 
-MetricsAccumulator::MetricsAccumulator(const Vec2& goal_tip, double move_length_m, double band_m)
-    : goal_tip_(goal_tip), five_percent_band_m_(0.05 * move_length_m), band_m_(band_m) {}
+MetricsAccumulator::MetricsAccumulator(const Point2& goal_tip, double move_length_m, double band_m, int joints)
+    : goal_tip_(goal_tip),
+      five_percent_band_m_(0.05 * move_length_m),
+      band_m_(band_m),
+      m_(joints),
+      joint_mean_(JointVector::Zero(joints)),
+      joint_m2_(JointVector::Zero(joints)) {}
 
 void MetricsAccumulator::add(const Sample& s) {
   if (m_.samples == 0) first_t_ = s.t_s;
   ++m_.samples;
-  const Vec2 e = s.tip_error();
+  const Point2 e = s.tip_error();
   m_.max_abs_ex_m = std::max(m_.max_abs_ex_m, std::abs(e(0)));
   m_.max_abs_ey_m = std::max(m_.max_abs_ey_m, std::abs(e(1)));
   const double n = static_cast<double>(m_.samples);
@@ -18,8 +23,8 @@ void MetricsAccumulator::add(const Sample& s) {
   const double delta = tip - tip_mean_;
   tip_mean_ += delta / n;
   tip_m2_ += delta * (tip - tip_mean_);
-  const Vec2 je = s.joint_error().cwiseAbs();
-  const Vec2 jdelta = je - joint_mean_;
+  const JointVector je = s.joint_error().cwiseAbs();
+  const JointVector jdelta = je - joint_mean_;
   joint_mean_ += jdelta / n;
   joint_m2_ += jdelta.cwiseProduct(je - joint_mean_);
   m_.peak_deflection_rad = m_.peak_deflection_rad.cwiseMax(s.deflection().cwiseAbs());
@@ -50,7 +55,7 @@ LawMetrics MetricsAccumulator::finish() const {
   m.mean_tip_error_m = tip_mean_;
   m.std_tip_error_m = n > 1 ? std::sqrt(tip_m2_ / (n - 1)) : 0;
   m.mean_abs_joint_error_rad = joint_mean_;
-  m.std_joint_error_rad = n > 1 ? Vec2((joint_m2_ / (n - 1)).cwiseSqrt()) : Vec2::Zero();
+  if (n > 1) m.std_joint_error_rad = (joint_m2_ / (n - 1)).cwiseSqrt();
   if (m.samples > 0 && !outside_band_now_) m.time_to_precision_s = ever_outside_band_ ? last_outside_band_s_ : first_t_;
   if (m.samples > 0 && !outside_goal_band_now_) {
     m.time_to_goal_precision_s = ever_outside_goal_band_ ? last_outside_goal_band_s_ : first_t_;

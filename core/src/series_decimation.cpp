@@ -45,7 +45,7 @@ void SeriesDecimator::add(const Sample& sample) {
   // Over full: keep every other one, and every 2 stride_-th from now on.
   std::size_t kept = 0;
   for (std::size_t i = 0; i < strided_.size(); i += 2) strided_[kept++] = strided_[i];
-  strided_.resize(kept);
+  strided_.erase(strided_.begin() + static_cast<std::ptrdiff_t>(kept), strided_.end());
   stride_ *= 2;
 }
 

@@ -75,8 +75,8 @@ bool all_finite(std::span<const double> y) {
 /// classification looks at.
 struct FinalState {
   Sample sample;
-  Vec2 link_speed_rad_per_s = Vec2::Zero();
-  Vec2 motor_speed_rad_per_s = Vec2::Zero();  ///< NaN where unknown (an unsolved loop)
+  JointVector link_speed_rad_per_s;
+  JointVector motor_speed_rad_per_s;  ///< NaN where unknown (an unsolved loop)
 };
 
 using Clock = std::chrono::steady_clock;
@@ -95,9 +95,9 @@ class LawRun {
       : s_(scenario),
         options_(options),
         prepared_(prepare_law(scenario, law_index)),
-        goal_tip_(forward_kinematics(robot_.lengths_m(), move_.goal())),
-        metrics_(goal_tip_, (goal_tip_ - forward_kinematics(robot_.lengths_m(), move_.start())).norm(),
-                 scenario.precision_band_m),
+        goal_tip_(plant_.arm().tip_position(move_.goal())),
+        metrics_(goal_tip_, (goal_tip_ - plant_.arm().tip_position(move_.start())).norm(),
+                 scenario.precision_band_m, plant_.joint_count()),
         started_(Clock::now()),
         series_(static_cast<std::size_t>(output_count()), options.max_series_points) {
     result_.settings = law_;
@@ -130,8 +130,8 @@ class LawRun {
     return c;
   }
 
-  Sample make_sample(double t, const PlantState& ps, const Vec2& torque, const Vec2& qe_estimate) const {
-    Sample sm;
+  Sample make_sample(double t, const PlantState& ps, const JointVector& torque, const JointVector& qe_estimate) const {
+    Sample sm(plant_.joint_count());
     sm.t_s = t;
     // After the move the desired pose is the goal: reuse its tip rather than
     // evaluate the move and the kinematics again (most samples of a run).
@@ -140,15 +140,16 @@ class LawRun {
     sm.q = ps.q;
     sm.qe = ps.qe;
     sm.qe_estimate = qe_estimate;
-    sm.tip_desired = moving ? forward_kinematics(robot_.lengths_m(), sm.qd) : goal_tip_;
-    sm.tip = forward_kinematics(robot_.lengths_m(), sm.qe);
+    sm.tip_desired = moving ? plant_.arm().tip_position(sm.qd) : goal_tip_;
+    sm.tip = plant_.arm().tip_position(sm.qe);
     sm.torque = torque;
     return sm;
   }
 
   /// Records a sample; returns false (and marks the run diverged) on a
   /// non-finite state, a tip error above the bound, or an exhausted budget.
-  bool record(double t, const PlantState& ps, const Vec2& torque, const Vec2& qe_estimate, const Integrator& ode) {
+  bool record(double t, const PlantState& ps, const JointVector& torque, const JointVector& qe_estimate,
+              const Integrator& ode) {
     const Sample sm = make_sample(t, ps, torque, qe_estimate);
     result_.end_time_s = t;
     const bool finite = ps.qe.allFinite() && ps.dqe.allFinite() && ps.q.allFinite() && ps.dq.allFinite() &&
@@ -188,7 +189,7 @@ class LawRun {
   /// Keeps the integrator's state at `t` (plant, then the controller's state
   /// in continuous timing) with the torque held and the law's link estimate,
   /// when it is finite: a later failure may leave a non-finite one.
-  void keep_reached(double t, std::span<const double> y, const Vec2& torque, const Vec2& estimate) {
+  void keep_reached(double t, std::span<const double> y, const JointVector& torque, const JointVector& estimate) {
     if (!all_finite(y)) return;
     reached_t_ = t;
     reached_y_.assign(y.begin(), y.end());
@@ -201,10 +202,9 @@ class LawRun {
     if (reached_t_ < 0) return std::nullopt;
     const std::span<const double> y(reached_y_);
     const int np = plant_.state_size();
-    FinalState f;
     PlantState ps = plant_.unpack(y.first(static_cast<size_t>(np)));
-    Vec2 torque = reached_torque_;
-    Vec2 estimate = reached_estimate_;
+    JointVector torque = reached_torque_;
+    JointVector estimate = reached_estimate_;
     if (s_.timing.mode == TimingMode::continuous) {
       // The torque and, for Jm = 0, the motor speed are the law's answer at
       // this state; an unsolved loop leaves them unknown.
@@ -218,10 +218,7 @@ class LawRun {
     } else if (plant_.reduced_order()) {
       ps.dq = plant_.motor_speed(y, torque);
     }
-    f.sample = make_sample(reached_t_, ps, torque, estimate);
-    f.link_speed_rad_per_s = ps.dqe;
-    f.motor_speed_rad_per_s = ps.dq;
-    return f;
+    return FinalState{make_sample(reached_t_, ps, torque, estimate), ps.dqe, ps.dq};
   }
 
   /// Ends the run at `t` for `stop`, classified from the last finite state
@@ -237,8 +234,8 @@ class LawRun {
   }
 
   /// Ends the run after the integrator stopped at its current state.
-  bool stop_at_integrator(const Integrator& ode, Stop stop, std::string reason, const Vec2& torque,
-                          const Vec2& estimate) {
+  bool stop_at_integrator(const Integrator& ode, Stop stop, std::string reason, const JointVector& torque,
+                          const JointVector& estimate) {
     keep_reached(ode.time(), ode.state(), torque, estimate);
     return stop_with_final_state(ode.time(), stop, std::move(reason));
   }
@@ -364,7 +361,7 @@ class LawRun {
 
   /// Ends the run where the integrator failed: on the budget, when
   /// out_of_time() stopped it.
-  bool integrator_failed(const Integrator& ode, const Vec2& torque, const Vec2& estimate) {
+  bool integrator_failed(const Integrator& ode, const JointVector& torque, const JointVector& estimate) {
     if (out_of_time_) return stop_at_integrator(ode, Stop::wall_clock, wall_clock_message(), torque, estimate);
     return stop_at_integrator(ode, Stop::integrator, ode.error(), torque, estimate);
   }
@@ -455,7 +452,7 @@ class LawRun {
     const long max_steps_per_sample = cvode_settings().max_steps_per_call;
     // The torque and estimate are the law's answer at the state, computed
     // only if the run diverges (final_state()).
-    const Vec2 unused = Vec2::Zero();
+    const JointVector unused = JointVector::Zero(plant_.joint_count());
     for (long j = 0; j < n_out; ++j) {
       const double t = output_time(j);
       long steps_since_sample = 0;
@@ -503,7 +500,7 @@ class LawRun {
       PlantState ps = plant_.unpack(std::span<const double>(y).first(static_cast<size_t>(np)));
       if (!full_samples) {
         // Metrics need the link and motor angles only: skip the law.
-        if (!record(t, ps, Vec2::Zero(), ps.q, ode)) return;
+        if (!record(t, ps, unused, ps.q, ode)) return;
         continue;
       }
       const LoopSolution sol = evaluate(t, y);
@@ -518,8 +515,8 @@ class LawRun {
   }
 
   // ---- sampled control with zero-order hold and an optional delay ----
-  Measurement measure(double t, std::span<const double> y, const Vec2& applied_torque, const Vec2& previous_q,
-                      double h) const {
+  Measurement measure(double t, std::span<const double> y, const JointVector& applied_torque,
+                      const JointVector& previous_q, double h) const {
     PlantState ps = plant_.unpack(y);
     if (plant_.reduced_order()) ps.dq = plant_.motor_speed(y, applied_torque);
     Measurement m = plant_.measurement(t, ps);
@@ -577,13 +574,13 @@ class LawRun {
     Integrator& ode = *integrator;
     const StatsOnExit final_stats{result_, ode};
 
-    std::deque<Vec2> pending(static_cast<size_t>(s_.timing.delay_samples), Vec2::Zero());
-    Vec2 previous_q = move_.start();
+    std::deque<JointVector> pending(static_cast<size_t>(s_.timing.delay_samples), JointVector::Zero(plant_.joint_count()));
+    JointVector previous_q = move_.start();
     if (s_.measurement.encoder_resolution_rad > 0) {
       const double res = s_.measurement.encoder_resolution_rad;
       previous_q = (previous_q / res).array().round().matrix() * res;
     }
-    Vec2 estimate = move_.start();
+    JointVector estimate = move_.start();
     const long n_out = output_count();
     const long n_ticks = static_cast<long>(std::ceil(s_.duration_s * s_.timing.rate_Hz - 1e-9));
     long j = 0;
@@ -600,7 +597,7 @@ class LawRun {
       }
       controller_->advance_state(m, xc, out.torque_N_m, h);
       pending.push_back(out.torque_N_m);
-      const Vec2 next_applied = pending.front();
+      const JointVector next_applied = pending.front();
       pending.pop_front();
       if (k > 0 && s_.integrator.reinit_at_ticks && next_applied != applied) ode.reinitialise();
       applied = next_applied;
@@ -644,7 +641,7 @@ class LawRun {
   const LawSettings& law_ = prepared_.law;
   const Gains& gains_ = prepared_.gains;
   const Controller* controller_ = prepared_.controller.get();
-  Vec2 goal_tip_;
+  Point2 goal_tip_;
   MetricsAccumulator metrics_;
   Clock::time_point started_;
   SeriesDecimator series_;  ///< the recorded series, thinned as it grows
@@ -652,8 +649,8 @@ class LawRun {
   double last_emitted_t_ = -std::numeric_limits<double>::infinity();  ///< the last sample handed out (s)
   double reached_t_ = -1;            ///< the last finite state kept (s); < 0: none yet
   std::vector<double> reached_y_;    ///< that state: plant, then the controller's in continuous timing
-  Vec2 reached_torque_ = Vec2::Zero();    ///< the torque held there (sampled timing) (N m)
-  Vec2 reached_estimate_ = Vec2::Zero();  ///< the law's link estimate there (sampled timing) (rad)
+  JointVector reached_torque_ = JointVector::Zero(plant_.joint_count());    ///< the torque held there (sampled timing) (N m)
+  JointVector reached_estimate_ = JointVector::Zero(plant_.joint_count());  ///< the law's link estimate there (sampled timing) (rad)
   long evaluations_ = 0;     ///< right-hand-side evaluations, for out_of_time()
   bool out_of_time_ = false; ///< the budget ran out inside an integrator call
   LawResult result_;

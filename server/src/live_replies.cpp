@@ -1,5 +1,7 @@
 #include "flextune/server/live_replies.hpp"
 
+#include <array>
+
 #include "flextune/api/enum_names.hpp"
 #include "flextune/api/json_writer.hpp"
 #include "flextune/api/result_json.hpp"
@@ -13,6 +15,7 @@ namespace {
 
 using nlohmann::json;
 using api::number_or_null;
+using api::joint_json;
 using api::pair_json;
 
 json envelope(const char* type) { return {{"v", kProtocolVersion}, {"type", type}}; }
@@ -24,9 +27,15 @@ void add_reply_to(json& message, const std::string& in_reply_to) {
 /// The sample columns a frame carries: api::live_frame_columns, named and
 /// computed as in the REST API's series.
 json sample_columns(const std::vector<Sample>& samples) {
-  static const std::vector<api::SeriesColumn> kFrameColumns = api::live_frame_columns(kJoints);
+  // Built once per joint count, for the robot the samples come from.
+  static const auto kFrameColumns = [] {
+    std::array<std::vector<api::SeriesColumn>, kMaxJoints + 1> by_joints;
+    for (int n = 1; n <= kMaxJoints; ++n) by_joints[static_cast<std::size_t>(n)] = api::live_frame_columns(n);
+    return by_joints;
+  }();
+  const int joints = samples.empty() ? kJoints : samples.front().joint_count();
   json columns = json::object();
-  for (const auto& column : kFrameColumns) {
+  for (const auto& column : kFrameColumns.at(static_cast<std::size_t>(joints))) {
     json values = json::array();
     for (const Sample& s : samples) values.push_back(number_or_null(column.value(s)));
     columns[column.name] = std::move(values);
@@ -35,8 +44,9 @@ json sample_columns(const std::vector<Sample>& samples) {
 }
 
 json pose_json(const Sample& s) {
-  return {{"t_s", number_or_null(s.t_s)}, {"qd_rad", pair_json(s.qd)},    {"qe_rad", pair_json(s.qe)},
-          {"qe_est_rad", pair_json(s.qe_estimate)}, {"tip_m", pair_json(s.tip)}, {"tip_desired_m", pair_json(s.tip_desired)}};
+  return {{"t_s", number_or_null(s.t_s)},       {"qd_rad", joint_json(s.qd)},
+          {"qe_rad", joint_json(s.qe)},            {"qe_est_rad", joint_json(s.qe_estimate)},
+          {"tip_m", pair_json(s.tip)},             {"tip_desired_m", pair_json(s.tip_desired)}};
 }
 
 }  // namespace

@@ -23,7 +23,7 @@ constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 constexpr double kInf = std::numeric_limits<double>::infinity();
 
 Sample sample(double t) {
-  Sample s;
+  Sample s(kJoints);
   s.t_s = t;
   s.qd = {1.0 + t, -1.0 - t};
   s.q = {1.1 + t, -1.1 - t};
@@ -78,6 +78,7 @@ SimulationResult hand_made_result() {
   ff.diverged_reason = "tip error 0.06 m exceeds divergence_tip_error_m = 0.05 m";
   ff.divergence_kind = DivergenceKind::unstable;
   ff.divergence_summary = "Unstable: the tip error grew past 0.05 m at 12.3 ms.";
+  ff.metrics = LawMetrics(kJoints);  // the per-joint metrics zero, as a run that stopped at once leaves them
   ff.metrics.max_abs_ex_m = 0.06;
   ff.metrics.samples = 3;
   ff.series = {sample(0), sample(1e-4), sample(2e-4)};
@@ -157,7 +158,7 @@ TEST(SeriesColumns, AreGeneratedFromTheJointCountWithTheNamesOfTheApi) {
   EXPECT_EQ(one_joint, (std::vector<std::string>{"t_s", "qd1_rad", "q1_rad", "qe1_rad", "qe_est1_rad", "deflection1_rad",
                                                  "xd_m", "yd_m", "x_m", "y_m", "ex_m", "ey_m", "e1_rad", "torque1_N_m"}));
   EXPECT_THROW(make_series_columns(0), std::invalid_argument);
-  EXPECT_THROW(make_series_columns(kJoints + 1), std::invalid_argument);
+  EXPECT_THROW(make_series_columns(kMaxJoints + 1), std::invalid_argument);  // more than a Sample holds
 }
 
 TEST(SeriesColumns, EachValueIsTheSamplesQuantity) {

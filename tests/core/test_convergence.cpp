@@ -67,7 +67,7 @@ TEST(Convergence, TimesWithinOneSampleAreConvergedNotNoise) {
 }
 
 TEST(Convergence, EveryMetricIsCheckedAndPerJointOnesByJoint) {
-  const LawConvergence c = compare_metrics(LawMetrics{}, LawMetrics{}, true, ConvergenceFloors{});
+  const LawConvergence c = compare_metrics(LawMetrics(kJoints), LawMetrics(kJoints), true, ConvergenceFloors{});
   for (const char* name : {"max_abs_ex_m", "max_abs_ey_m", "mean_tip_error_m", "std_tip_error_m",
                            "mean_abs_joint_error_rad[0]", "mean_abs_joint_error_rad[1]", "std_joint_error_rad[0]",
                            "std_joint_error_rad[1]", "time_to_precision_s", "time_to_goal_precision_s",

@@ -11,7 +11,7 @@ namespace flextune {
 namespace {
 
 Sample make_sample(double t, const Vec2& goal, const Vec2& tip_error) {
-  Sample s;
+  Sample s(kJoints);
   s.t_s = t;
   s.tip_desired = goal;
   s.tip = goal + tip_error;
@@ -24,7 +24,7 @@ TEST(Metrics, TheJointAndTipErrorsShareOneSign) {
   const Vec2 lengths(0.324489, 0.275019);
   const Vec2 qd(0.3, -1.1);
   for (const Vec2& offset : {Vec2(1e-6, 0), Vec2(0, -1e-6), Vec2(-7e-7, 4e-7)}) {
-    Sample s;
+    Sample s(kJoints);
     s.qd = qd;
     s.qe = qd + offset;
     s.tip_desired = forward_kinematics(lengths, s.qd);
@@ -43,7 +43,7 @@ TEST(Metrics, KnownSequence) {
   const std::vector<double> norms{5.0, 1.0, 2.0, 0.5, 0.1};
   // 5 % of a 30 m move is 1.5 m: outside at 0.5 s and 1.0 s -> settles at 1.0 s.
   // Precision band 0.3 m: outside up to 1.25 s (0.5 > 0.3) -> 1.25 s.
-  MetricsAccumulator acc(goal, 30.0, 0.3);
+  MetricsAccumulator acc(goal, 30.0, 0.3, kJoints);
   for (size_t k = 0; k < errors.size(); ++k) {
     Sample s = make_sample(0.5 + 0.25 * static_cast<double>(k), goal, errors[k]);
     s.qd = {1.0, 2.0};
@@ -80,7 +80,7 @@ TEST(Metrics, KnownSequence) {
 
 TEST(Metrics, NeverWhenTheLastSampleIsOutside) {
   const Vec2 goal{0.0, 0.0};
-  MetricsAccumulator acc(goal, 1.0, 1e-6);
+  MetricsAccumulator acc(goal, 1.0, 1e-6, kJoints);
   acc.add(make_sample(0.0, goal, {0.0, 0.0}));
   acc.add(make_sample(0.1, goal, {5e-7, 0.0}));
   acc.add(make_sample(0.2, goal, {0.0, 0.2}));  // outside both bands (5 % of 1 m = 0.05 m)
@@ -93,7 +93,7 @@ TEST(Metrics, NeverWhenTheLastSampleIsOutside) {
 
 TEST(Metrics, AlwaysInsideSettlesAtTheFirstSample) {
   const Vec2 goal{0.3, 0.4};
-  MetricsAccumulator acc(goal, 1.0, 1e-6);
+  MetricsAccumulator acc(goal, 1.0, 1e-6, kJoints);
   for (int k = 0; k < 10; ++k) acc.add(make_sample(0.25 + 0.1 * k, goal, {1e-7, -1e-7}));
   const LawMetrics m = acc.finish();
   ASSERT_TRUE(m.time_to_precision_s.has_value());
@@ -107,7 +107,7 @@ TEST(Metrics, BandEdgeAndReentry) {
   // A sample exactly on the band counts as inside (|e| > band is outside);
   // leaving the band again later moves the time to precision.
   const Vec2 goal{0.0, 0.0};
-  MetricsAccumulator acc(goal, 100.0, 0.5);
+  MetricsAccumulator acc(goal, 100.0, 0.5, kJoints);
   acc.add(make_sample(0.0, goal, {1.0, 0.0}));
   acc.add(make_sample(1.0, goal, {0.5, 0.0}));  // on the edge: inside
   acc.add(make_sample(2.0, goal, {0.0, 0.6}));  // outside again
@@ -121,9 +121,9 @@ TEST(Metrics, SettlingUsesDistanceToGoalNotTrackingError) {
   // Tracking is perfect (tip = desired) while the desired tip is still far
   // from the goal: settling to 5 % waits for the tip to reach the goal.
   const Vec2 goal{1.0, 0.0};
-  MetricsAccumulator acc(goal, 1.0, 1e-6);  // 5 % band = 0.05 m
+  MetricsAccumulator acc(goal, 1.0, 1e-6, kJoints);  // 5 % band = 0.05 m
   for (int k = 0; k <= 10; ++k) {
-    Sample s;
+    Sample s(kJoints);
     s.t_s = 0.1 * k;
     s.tip_desired = {0.1 * k, 0.0};
     s.tip = s.tip_desired;
@@ -140,11 +140,11 @@ TEST(Metrics, TimeToGoalPrecision) {
   // The paper's "time for a precision of 1 um" (Table 4) counts the move: it
   // is the last instant the tip is farther than the band from the goal.
   const Vec2 goal{0.2, 0.3};
-  MetricsAccumulator acc(goal, 1.0, 1e-6);
+  MetricsAccumulator acc(goal, 1.0, 1e-6, kJoints);
   // Distances to the goal 1e-3, 2e-6, 5e-7, 1.5e-6 (outside again), 1e-7, 0 m at t = 0.1 .. 0.6 s.
   const std::vector<double> distance{1e-3, 2e-6, 5e-7, 1.5e-6, 1e-7, 0.0};
   for (size_t k = 0; k < distance.size(); ++k) {
-    Sample s;
+    Sample s(kJoints);
     s.t_s = 0.1 * static_cast<double>(k + 1);
     s.tip = goal + Vec2{0.0, distance[k]};
     s.tip_desired = s.tip;  // perfect tracking: only the goal band is crossed
@@ -155,8 +155,8 @@ TEST(Metrics, TimeToGoalPrecision) {
   EXPECT_NEAR(*m.time_to_goal_precision_s, 0.4, 1e-15);
   ASSERT_TRUE(m.time_to_precision_s.has_value());
   EXPECT_NEAR(*m.time_to_precision_s, 0.1, 1e-15);  // tracking error 0 throughout: the first sample
-  MetricsAccumulator away(goal, 1.0, 1e-6);
-  Sample s;
+  MetricsAccumulator away(goal, 1.0, 1e-6, kJoints);
+  Sample s(kJoints);
   s.tip = goal + Vec2{2e-6, 0.0};
   s.tip_desired = s.tip;
   away.add(s);

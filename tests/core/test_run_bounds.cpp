@@ -21,7 +21,7 @@ namespace flextune {
 namespace {
 
 std::vector<Sample> numbered(std::size_t n) {
-  std::vector<Sample> samples(n);
+  std::vector<Sample> samples(n, Sample(kJoints));
   for (std::size_t i = 0; i < n; ++i) samples[i].t_s = static_cast<double>(i);
   return samples;
 }
@@ -63,7 +63,7 @@ TEST(SeriesDecimator, AnEarlyEndOfALongRunKeepsAnEvenSpreadWithItsLastSample) {
   SeriesDecimator decimator(1'000'000, 500);
   std::size_t most_held = 0;
   for (std::size_t i = 0; i <= 300'000; ++i) {
-    Sample s;
+    Sample s(kJoints);
     s.t_s = static_cast<double>(i);
     decimator.add(s);
     most_held = std::max(most_held, decimator.held());

@@ -115,7 +115,7 @@ TEST(LiveMessages, AnErrorKeepsTheIdItCouldRead) {
 }
 
 Sample sample_at(double t, double tip_error_m) {
-  Sample s;
+  Sample s(kJoints);
   s.t_s = t;
   s.tip = Vec2(tip_error_m, 0);
   return s;

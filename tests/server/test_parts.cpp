@@ -62,7 +62,7 @@ TEST(Preconditions, IfMatchAndIfNoneMatch) {
 }
 
 std::vector<Sample> samples(std::size_t n) {
-  std::vector<Sample> s(n);
+  std::vector<Sample> s(n, Sample(kJoints));
   for (std::size_t i = 0; i < n; ++i) s[i].t_s = static_cast<double>(i);
   return s;
 }

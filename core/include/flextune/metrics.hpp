@@ -8,32 +8,48 @@
 
 namespace flextune {
 
-/// One recorded instant of a run.
+/// One recorded instant of a run: joint quantities have one entry per joint
+/// (zeros when built from a joint count), tips are in the arm's plane.
 struct Sample {
+  explicit Sample(int joints)
+      : qd(JointVector::Zero(joints)),
+        q(JointVector::Zero(joints)),
+        qe(JointVector::Zero(joints)),
+        qe_estimate(JointVector::Zero(joints)),
+        torque(JointVector::Zero(joints)) {}
   double t_s = 0;
-  Vec2 qd = Vec2::Zero();          ///< desired angle (rad)
-  Vec2 q = Vec2::Zero();           ///< motor angle (rad)
-  Vec2 qe = Vec2::Zero();          ///< link angle (rad)
-  Vec2 qe_estimate = Vec2::Zero(); ///< link angle the law believes (rad)
-  Vec2 tip_desired = Vec2::Zero(); ///< FK(qd) (m)
-  Vec2 tip = Vec2::Zero();         ///< FK(qe) (m)
-  Vec2 torque = Vec2::Zero();      ///< applied motor torque (N m)
+  JointVector qd;                       ///< desired angle (rad)
+  JointVector q;                        ///< motor angle (rad)
+  JointVector qe;                       ///< link angle (rad)
+  JointVector qe_estimate;              ///< link angle the law believes (rad)
+  Point2 tip_desired = Point2::Zero();  ///< FK(qd) (m)
+  Point2 tip = Point2::Zero();          ///< FK(qe) (m)
+  JointVector torque;                   ///< applied motor torque (N m)
+
+  [[nodiscard]] int joint_count() const { return static_cast<int>(qd.size()); }
 
   // Every error is what is, minus what was asked for: the joint error
   // qe - qd and the tip error p - pd share a sign, so to first order the tip
   // error is J(qe) times the joint error.
-  [[nodiscard]] Vec2 deflection() const { return q - qe; }             ///< q - qe (rad)
-  [[nodiscard]] Vec2 joint_error() const { return qe - qd; }           ///< qe - qd (rad)
-  [[nodiscard]] Vec2 tip_error() const { return tip - tip_desired; }   ///< p - pd (m)
+  [[nodiscard]] JointVector deflection() const { return q - qe; }     ///< q - qe (rad)
+  [[nodiscard]] JointVector joint_error() const { return qe - qd; }   ///< qe - qd (rad)
+  [[nodiscard]] Point2 tip_error() const { return tip - tip_desired; }  ///< p - pd (m)
 };
 
+/// A run's figures of merit; the per-joint ones have one entry per joint
+/// (none until a run fills them).
 struct LawMetrics {
+  LawMetrics() = default;
+  explicit LawMetrics(int joints)
+      : mean_abs_joint_error_rad(JointVector::Zero(joints)),
+        std_joint_error_rad(JointVector::Zero(joints)),
+        peak_deflection_rad(JointVector::Zero(joints)) {}
   double max_abs_ex_m = 0;            ///< max |x - xd| (m)
   double max_abs_ey_m = 0;            ///< max |y - yd| (m)
   double mean_tip_error_m = 0;        ///< mean |p - pd| (m)
   double std_tip_error_m = 0;         ///< standard deviation of |p - pd| (m)
-  Vec2 mean_abs_joint_error_rad = Vec2::Zero();  ///< mean |qe - qd| per joint (rad)
-  Vec2 std_joint_error_rad = Vec2::Zero();       ///< std of |qe - qd| per joint (rad)
+  JointVector mean_abs_joint_error_rad;  ///< mean |qe - qd| per joint (rad)
+  JointVector std_joint_error_rad;       ///< std of |qe - qd| per joint (rad)
   /// Time after which |p - pd| stays within the precision band; empty: never (s).
   std::optional<double> time_to_precision_s;
   /// Time after which the tip stays within the precision band of the goal,
@@ -41,7 +57,7 @@ struct LawMetrics {
   /// (Table 4), which counts the move itself; empty: never (s).
   std::optional<double> time_to_goal_precision_s;
   double final_tip_error_m = 0;       ///< |p - pd| at the last sample (m)
-  Vec2 peak_deflection_rad = Vec2::Zero();  ///< max |q - qe| per joint (rad)
+  JointVector peak_deflection_rad;    ///< max |q - qe| per joint (rad)
   /// Time after which the tip stays within 5 % of the move's length of the goal; empty: never (s).
   std::optional<double> settling_time_5pct_s;
   long samples = 0;
@@ -49,19 +65,20 @@ struct LawMetrics {
 
 class MetricsAccumulator {
  public:
-  /// `goal_tip` and `move_length_m` define the 5 % band; `band_m` the precision band.
-  MetricsAccumulator(const Vec2& goal_tip_m, double move_length_m, double band_m);
+  /// `goal_tip` and `move_length_m` define the 5 % band; `band_m` the
+  /// precision band; every sample added has `joints` joints.
+  MetricsAccumulator(const Point2& goal_tip_m, double move_length_m, double band_m, int joints);
   void add(const Sample& s);
   [[nodiscard]] LawMetrics finish() const;
 
  private:
-  Vec2 goal_tip_;
+  Point2 goal_tip_;
   double five_percent_band_m_;
   double band_m_;
   LawMetrics m_;
   // Welford accumulators for the standard deviations.
   double tip_mean_ = 0, tip_m2_ = 0;
-  Vec2 joint_mean_ = Vec2::Zero(), joint_m2_ = Vec2::Zero();
+  JointVector joint_mean_, joint_m2_;
   double last_outside_band_s_ = 0;
   bool ever_outside_band_ = false, outside_band_now_ = false;
   double last_outside_5pct_s_ = 0;

@@ -41,7 +41,7 @@ class SeriesDecimator {
   std::size_t next_grid_ = 0;       ///< k of the next grid index
   std::vector<Sample> strided_;     ///< every stride_-th sample handed (at most 2 max_points)
   std::size_t stride_ = 1;
-  Sample last_{};
+  Sample last_{0};  ///< the last sample handed (replaced by the first)
 };
 
 }  // namespace flextune

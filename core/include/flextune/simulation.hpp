@@ -76,8 +76,8 @@ struct SimulationResult {
   std::string scenario_name;
   double move_duration_s = 0;
   double precision_band_m = 1e-6;  ///< the scenario's band (m)
-  Vec2 start_tip_m = Vec2::Zero();
-  Vec2 goal_tip_m = Vec2::Zero();
+  Point2 start_tip_m = Point2::Zero();
+  Point2 goal_tip_m = Point2::Zero();
   std::vector<LawResult> laws;
 };
 

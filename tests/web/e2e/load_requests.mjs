@@ -19,7 +19,10 @@ async function check_first_screen(page, where, expected_early) {
   const used = await page.evaluate(() => window.flextune.early_replies_used());
   check(used === expected_early, `${where}: ${used} requests answered by the early replies, not ${expected_early}`);
   const main_ms = await mark_ms(page, "flextune-main");
-  const api = (await resources(page)).filter((r) => r.path.startsWith("/api/v1/simulations"));
+  // The previews only: once the settings rest (about a second, which a loaded machine's first screen
+  // can outlast), the convergence check posts the same run again with check_convergence=true.
+  const api = (await resources(page)).filter((r) => r.path.startsWith("/api/v1/simulations") &&
+    !r.path.includes("check_convergence"));
   console.log(`${where}: script start ${main_ms.toFixed(0)} ms; previews sent at ${api.map((r) => r.start_ms.toFixed(0)).join(", ")} ms`);
   // paper-claim is sampled with three laws: two requests, sent once, before the page's script ran.
   check(api.length === 2, `${where}: ${api.length} preview requests, not 2`);

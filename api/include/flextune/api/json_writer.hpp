@@ -20,8 +20,13 @@ nlohmann::json number_or_null(double value);
 nlohmann::json number_or_null(const std::optional<double>& value);
 /// [v0, v1, ...], each finite or null.
 nlohmann::json numbers(const std::vector<double>& values);
-/// [v0, v1], each finite or null.
+/// [v0, v1], each finite or null: a point in the arm's plane, or what is
+/// two by nature.
 nlohmann::json pair_json(const Vec2& value);
 nlohmann::json pair_json(const std::array<double, 2>& value);
+/// A per-joint quantity has one entry per joint: joint_json, not pair_json.
+nlohmann::json pair_json(const JointVector& value) = delete;
+/// [v_1, .., v_n], one per joint, each finite or null.
+nlohmann::json joint_json(const JointVector& value);
 
 }  // namespace flextune::api

@@ -14,14 +14,14 @@
 namespace flextune::api {
 
 /// One law's run; `include_series` adds "series", an object of `columns`
-/// (arrays named like series_columns(), one element per sample; all of them
-/// by default).
+/// (arrays named like series_columns(), one element per sample; by default,
+/// none given, all of them for the run's joint count, recorded_joint_count).
 nlohmann::json law_result_to_json(const LawResult& result, bool include_series,
-                                  std::span<const SeriesColumn> columns = series_columns());
+                                  std::span<const SeriesColumn> columns = {});
 
 /// Every law of a run, with the scenario name and the move.
 nlohmann::json simulation_result_to_json(const SimulationResult& result, bool include_series,
-                                         std::span<const SeriesColumn> columns = series_columns());
+                                         std::span<const SeriesColumn> columns = {});
 
 /// A law's convergence check (convergence.hpp): its verdict, the tighter
 /// integrator and one entry per metric, named like the metrics' keys.

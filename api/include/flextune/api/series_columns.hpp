@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "flextune/metrics.hpp"
+#include "flextune/simulation.hpp"
 
 namespace flextune::api {
 
@@ -38,11 +39,15 @@ struct SeriesColumn {
 /// qd<j>_rad, q<j>_rad, qe<j>_rad, qe_est<j>_rad, deflection<j>_rad for j =
 /// 1..n; xd_m, yd_m, x_m, y_m, ex_m, ey_m; e<j>_rad, torque<j>_N_m. Deflection
 /// is q - qe, the tip error (ex, ey) is p - pd, the joint error (e<j>) is qe -
-/// qd (the same sign as the tip error). A Sample holds kJoints joints: `joint_count` must be 1 to kJoints.
+/// qd (the same sign as the tip error). `joint_count` must be 1 to kMaxJoints.
 std::vector<SeriesColumn> make_series_columns(int joint_count);
 
-/// make_series_columns(kJoints), built once.
-std::span<const SeriesColumn> series_columns();
+/// make_series_columns(joint_count), built once per joint count.
+std::span<const SeriesColumn> series_columns(int joint_count = kJoints);
+
+/// The joint count of a law's recorded samples (the paper's two when it
+/// recorded none): what its series' columns are made for.
+int recorded_joint_count(const LawResult& result);
 
 /// The columns of a live frame (api/live-protocol.md), for `joint_count`
 /// joints: t_s, e<j>_rad, ex_m, ey_m, x_m, y_m, xd_m, yd_m, deflection<j>_rad,
