@@ -36,6 +36,7 @@ add_library(flextune_core
   src/rigid_controller.cpp
   src/robot.cpp
   src/run_control.cpp
+  src/sample_rows.cpp
   src/scenario.cpp
   src/sampled_integration.cpp
   src/stability_map.cpp

@@ -25,7 +25,8 @@ LiveRun::LiveRun(const ValidatedScenario& scenario, boost::asio::thread_pool& wo
                  ProgressListener on_progress)
     : state_(std::make_shared<State>()) {
   state_->on_progress = std::move(on_progress);
-  state_->laws.resize(scenario->laws.size());
+  const int joints = static_cast<int>(scenario->robot.joints.size());
+  state_->laws.assign(scenario->laws.size(), LawBuffer(joints));
   state_->duration_s = scenario->duration_s;
   const auto shared_scenario = std::make_shared<const ValidatedScenario>(scenario);
   for (std::size_t i = 0; i < scenario->laws.size(); ++i) {
@@ -56,7 +57,7 @@ void LiveRun::compute_law(const std::shared_ptr<State>& state, const std::shared
     {
       const std::lock_guard lock(state->mutex);
       auto& law = state->laws[law_index];
-      law.samples.insert(law.samples.end(), batch.begin(), batch.end());
+      for (const Sample& s : batch) law.samples.push_back(s);
       law.produced_until_s = batch.back().t_s;
     }
     batch.clear();
@@ -119,10 +120,11 @@ std::vector<LawProgress> LiveRun::take(double until_s, std::vector<std::vector<S
   std::vector<LawProgress> progress(state_->laws.size(), std::nullopt);
   for (std::size_t i = 0; i < state_->laws.size(); ++i) {
     LawBuffer& law = state_->laws[i];
-    const auto last = std::upper_bound(law.samples.begin(), law.samples.end(), until_s,
-                                       [](double t, const Sample& s) { return t < s.t_s; });
-    out[i].assign(law.samples.begin(), last);
-    law.samples.erase(law.samples.begin(), last);  // sent: the session keeps no copy
+    const std::size_t count = law.samples.count_until(until_s);
+    out[i].clear();
+    out[i].reserve(count);
+    for (std::size_t k = 0; k < count; ++k) out[i].push_back(law.samples.at(k));
+    law.samples.pop_front(count);  // sent: the session keeps no copy
     if (law.done && law.samples.empty()) {
       progress[i] = law.result.status;
     }

@@ -15,6 +15,7 @@
 
 #include "connection.hpp"
 #include "flextune/metrics.hpp"
+#include "flextune/sample_rows.hpp"
 #include "fault_support.hpp"
 #include "live_client.hpp"
 #include "rss_monitor.hpp"
@@ -342,7 +343,7 @@ TEST(RequestBounds, ALiveSessionsMemoryIsBoundedWhateverItsNumberOfLaws) {
   const long peak = rss.max_kib();
   for (auto& client : silent) client->drop();
   rss.report(std::to_string(kSessions) + " silent live sessions at the sample bound (16 x 6 s and 3 x 30 s at 1 ms)");
-  constexpr long kSessionBoundKib = static_cast<long>(96000 * sizeof(Sample) / 1024);
+  constexpr long kSessionBoundKib = static_cast<long>(96000 * SampleRows::row_doubles(kJoints) * sizeof(double) / 1024);
   std::cout << "[live] peak growth " << peak - rss.before_kib() << " KiB for " << kSessions << " sessions; bound "
             << kSessionBoundKib << " KiB of samples each" << std::endl;
   // AddressSanitizer's quarantine keeps freed memory (kRssGrowthBoundKib is 400 MiB there).

@@ -9,7 +9,6 @@
 #pragma once
 
 #include <atomic>
-#include <deque>
 #include <functional>
 #include <memory>
 #include <mutex>
@@ -18,6 +17,7 @@
 
 #include <boost/asio/thread_pool.hpp>
 
+#include "flextune/sample_rows.hpp"
 #include "flextune/server/live_load.hpp"
 #include "flextune/simulation.hpp"
 
@@ -68,7 +68,8 @@ class LiveRun {
 
  private:
   struct LawBuffer {
-    std::deque<Sample> samples;   ///< produced and not yet taken
+    explicit LawBuffer(int joints) : samples(joints) {}
+    SampleRows samples;           ///< produced and not yet taken, as compact rows
     double produced_until_s = 0;  ///< the time of the last sample produced (s)
     bool done = false;
     LawResult result;
