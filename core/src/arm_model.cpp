@@ -27,6 +27,24 @@ JointVector ArmModel::link_acceleration(const JointVector& q, const JointVector&
   return mass_matrix(q).llt().solve(tau - bias_torque(q, dq));
 }
 
+std::shared_ptr<const ArmModel> make_arm(const RobotParameters& robot, double mass_scale,
+                                         double coupling_com_distance_m) {
+  if (robot.joints.size() == 2) {
+    const Vec2 lengths{robot.joints[0].length_m, robot.joints[1].length_m};
+    return std::make_shared<TwoLinkPlanarArm>(inertial_constants(robot, mass_scale, coupling_com_distance_m), lengths);
+  }
+  if (coupling_com_distance_m > 0) {
+    throw ValidationError("model_coupling_com_distance_m", format_number(coupling_com_distance_m),
+                          "must be 0 for an arm of " + std::to_string(robot.joints.size()) +
+                              " joints (it replaces Lc2 in the two-link closed forms)");
+  }
+  std::vector<PlanarLink> links;
+  for (const JointParameters& j : robot.joints) {
+    links.push_back({j.length_m, j.com_distance_m, mass_scale * j.mass_kg, mass_scale * j.inertia_kg_m2});
+  }
+  return std::make_shared<PlanarSerialArm>(std::move(links));
+}
+
 // ---- the two-link closed forms ----
 
 TwoLinkPlanarArm::TwoLinkPlanarArm(const InertialConstants& inertia, const Vec2& lengths_m)

@@ -1,10 +1,17 @@
 #include "flextune/dynamics.hpp"
 
 #include <cmath>
+#include <string>
+
+#include "flextune/errors.hpp"
 
 namespace flextune {
 
 InertialConstants inertial_constants(const RobotParameters& robot, double scale, double coupling_com_distance_m) {
+  if (robot.joints.size() != 2) {
+    throw ValidationError("robot.joints", std::to_string(robot.joints.size()) + " entries",
+                          "must be 2 for the two-link closed forms");
+  }
   const auto& j1 = robot.joints[0];
   const auto& j2 = robot.joints[1];
   const double m1 = scale * j1.mass_kg, m2 = scale * j2.mass_kg;

@@ -42,8 +42,7 @@ JointDrives joint_drives(const RobotModel& robot) {
 }
 
 FlexibleJointPlant::FlexibleJointPlant(const RobotModel& robot, PlantSettings settings)
-    : FlexibleJointPlant(std::make_shared<TwoLinkPlanarArm>(inertial_constants(robot.parameters()), robot.lengths_m()),
-                         joint_drives(robot), std::move(settings)) {}
+    : FlexibleJointPlant(make_arm(robot.parameters()), joint_drives(robot), std::move(settings)) {}
 
 FlexibleJointPlant::FlexibleJointPlant(std::shared_ptr<const ArmModel> arm, JointDrives drives,
                                        PlantSettings settings)

@@ -2,7 +2,7 @@
 
 #include <utility>
 
-#include "flextune/kinematics.hpp"
+#include "flextune/arm_model.hpp"
 #include "flextune/prepared_law.hpp"
 
 namespace flextune {
@@ -11,8 +11,9 @@ PreparedRun prepare_run(ValidatedScenario validated) {
   const Scenario& s = *validated;
   RobotModel robot(s.robot);
   PointToPointMove move = resolve_move(s, robot);
-  const Vec2 start_tip = forward_kinematics(robot.lengths_m(), move.start());
-  const Vec2 goal_tip = forward_kinematics(robot.lengths_m(), move.goal());
+  const auto arm = make_arm(robot.parameters());
+  const Point2 start_tip = arm->tip_position(move.start());
+  const Point2 goal_tip = arm->tip_position(move.goal());
   std::vector<PreparedLawSummary> laws;
   laws.reserve(s.laws.size());
   for (size_t i = 0; i < s.laws.size(); ++i) {

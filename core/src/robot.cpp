@@ -9,9 +9,14 @@ namespace flextune {
 
 void validate_robot_parameters(const RobotParameters& parameters, const std::string& prefix) {
   IssueCollector issues;
+  const int n = static_cast<int>(parameters.joints.size());
+  if (n < 1 || n > kMaxJoints) {
+    issues.add(prefix + ".joints", std::to_string(n) + " entries", "must have 1 to " + std::to_string(kMaxJoints));
+    issues.throw_if_any();
+  }
   // Upper bounds keep the simulation meaningful and the integrator finite:
   // they are far beyond any industrial SCARA, not tuning advice.
-  for (int i = 0; i < kJoints; ++i) {
+  for (int i = 0; i < n; ++i) {
     const auto& j = parameters.joints[static_cast<size_t>(i)];
     const std::string p = prefix + ".joints[" + std::to_string(i) + "].";
     issues.check_range(p + "length_m", j.length_m, 0.0, 10.0, false, true);
@@ -27,19 +32,19 @@ void validate_robot_parameters(const RobotParameters& parameters, const std::str
     issues.check_range(p + "max_acceleration_deg_per_s2", j.max_acceleration_rad_per_s2 / kDegToRad, 0.0, 1e7, false,
                        true);
   }
-  // The link-side inertia matrix must be positive definite: a22 > 0 needs
-  // m2 Lc2^2 + I2 > 0, and det A > 0 then follows from m1 Lc1^2 + I1 > 0.
-  const auto& j1 = parameters.joints[0];
-  const auto& j2 = parameters.joints[1];
-  if (std::isfinite(j2.mass_kg) && std::isfinite(j2.com_distance_m) && std::isfinite(j2.inertia_kg_m2) &&
-      j2.mass_kg * j2.com_distance_m * j2.com_distance_m + j2.inertia_kg_m2 <= 0) {
-    issues.add(prefix + ".joints[1].inertia_kg_m2", j2.inertia_kg_m2,
-               "m2 Lc2^2 + I2 must be > 0 for a positive definite inertia matrix");
-  }
-  if (std::isfinite(j1.mass_kg) && std::isfinite(j1.com_distance_m) && std::isfinite(j1.inertia_kg_m2) &&
-      j1.mass_kg * j1.com_distance_m * j1.com_distance_m + j1.inertia_kg_m2 <= 0) {
-    issues.add(prefix + ".joints[0].inertia_kg_m2", j1.inertia_kg_m2,
-               "m1 Lc1^2 + I1 must be > 0 for a positive definite inertia matrix");
+  // The link-side inertia matrix must be positive definite: with the other
+  // joints held, link i alone resists joint i's turning through its own
+  // m_i Lc_i^2 + I_i about that joint's axis (two links: a22 > 0 needs
+  // m2 Lc2^2 + I2 > 0, and det A > 0 then follows from m1 Lc1^2 + I1 > 0).
+  // From the outermost link in, as the two-link rule was written.
+  for (int i = n - 1; i >= 0; --i) {
+    const auto& j = parameters.joints[static_cast<size_t>(i)];
+    if (std::isfinite(j.mass_kg) && std::isfinite(j.com_distance_m) && std::isfinite(j.inertia_kg_m2) &&
+        j.mass_kg * j.com_distance_m * j.com_distance_m + j.inertia_kg_m2 <= 0) {
+      const std::string k = std::to_string(i + 1);
+      issues.add(index_field(prefix + ".joints", i) + ".inertia_kg_m2", j.inertia_kg_m2,
+                 "m" + k + " Lc" + k + "^2 + I" + k + " must be > 0 for a positive definite inertia matrix");
+    }
   }
   for (size_t m = 0; m < parameters.measured_modes.size(); ++m) {
     const auto& mode = parameters.measured_modes[m];

@@ -111,6 +111,15 @@ void validate_scenario(const Scenario& s) {
   } catch (const ValidationError& e) {
     for (const auto& issue : e.issues()) issues.add(issue.field, issue.value, issue.limit);
   }
+  // The engine's plant, laws and samples take any number of joints; a
+  // scenario's move, gains and per-law settings, the page and the analyses
+  // are still written for two (issue 14 point 5).
+  if (s.robot.joints.size() != static_cast<std::size_t>(kJoints)) {
+    issues.add("robot.joints", std::to_string(s.robot.joints.size()) + " entries",
+               "must have " + std::to_string(kJoints) + " in a scenario (its move, gains and per-law settings are "
+               "two-joint; the engine itself takes 1 to " + std::to_string(kMaxJoints) + ")");
+    issues.throw_if_any();
+  }
   const Vec2& jm = s.plant.motor_inertia_kg_m2;
   for (int i = 0; i < 2; ++i) issues.check_range(index_field("plant.motor_inertia_kg_m2", i), jm(i), 0.0, 1e3);
   if (jm.allFinite() && (jm(0) > 0) != (jm(1) > 0)) {

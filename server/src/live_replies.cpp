@@ -89,7 +89,7 @@ json started_message(int run_number, const std::string& in_reply_to, const json&
   m["run"] = run_number;
   add_reply_to(m, in_reply_to);
   m["scenario"] = document;
-  m["robot"] = {{"id", scenario.robot.id}, {"lengths_m", pair_json(run.robot.lengths_m())}};
+  m["robot"] = {{"id", scenario.robot.id}, {"lengths_m", joint_json(run.robot.lengths_m())}};
   m["duration_s"] = number_or_null(scenario.duration_s);
   m["move_duration_s"] = number_or_null(run.move.duration_s());
   m["precision_band_m"] = number_or_null(scenario.precision_band_m);

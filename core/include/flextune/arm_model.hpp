@@ -9,6 +9,7 @@
 // For two links they agree (tests/core/test_arm_model.cpp), which checks both.
 #pragma once
 
+#include <memory>
 #include <vector>
 
 #include <Eigen/Dense>
@@ -122,5 +123,14 @@ class PlanarSerialArm final : public ArmModel {
 
   std::vector<PlanarLink> links_;
 };
+
+/// The links of a robot file: its two-link closed forms for two joints (the
+/// paper's arm), a PlanarSerialArm of its joints' links otherwise.
+/// `mass_scale` multiplies every mass and inertia (1 + an inertia error);
+/// `coupling_com_distance_m` > 0 replaces Lc2 in the two-link coupling terms
+/// (inertial_constants) and is refused for any other arm, by field
+/// ("model_coupling_com_distance_m").
+std::shared_ptr<const ArmModel> make_arm(const RobotParameters& robot, double mass_scale = 1.0,
+                                         double coupling_com_distance_m = 0.0);
 
 }  // namespace flextune

@@ -23,7 +23,8 @@ struct InertialConstants {
 /// Inertial constants of a parameter set. `scale` multiplies every mass and
 /// inertia (1 + inertia error); `coupling_com_distance_m`, when positive,
 /// replaces Lc2 in the coupling terms only (the paper's printed eq. 2 uses Lc1
-/// there; the physics uses Lc2).
+/// there; the physics uses Lc2). Throws ValidationError ("robot.joints") for
+/// a robot of other than two joints.
 InertialConstants inertial_constants(const RobotParameters& robot, double scale = 1.0,
                                      double coupling_com_distance_m = 0.0);
 

@@ -57,7 +57,7 @@ struct PlantState {
 
 class FlexibleJointPlant {
  public:
-  /// The robot file's two-link arm, by its closed forms (TwoLinkPlanarArm).
+  /// The robot file's arm (make_arm: the closed forms for two joints) and drives.
   FlexibleJointPlant(const RobotModel& robot, PlantSettings settings);
   /// Any arm. `drives` and `settings.motor_inertia_kg_m2` have one entry per
   /// joint; throws ValidationError naming the field ("drives.stiffness_N_m_per_rad[2]", ...).

@@ -28,8 +28,8 @@ struct PreparedRun {
   ValidatedScenario scenario;
   RobotModel robot;           ///< the scenario's robot
   PointToPointMove move;      ///< the move as given (a law with an input shaper follows it shaped)
-  Vec2 start_tip_m = Vec2::Zero();  ///< FK of the move's start (m)
-  Vec2 goal_tip_m = Vec2::Zero();   ///< FK of its goal (m)
+  Point2 start_tip_m = Point2::Zero();  ///< the tip at the move's start (m)
+  Point2 goal_tip_m = Point2::Zero();   ///< at its goal (m)
   std::vector<PreparedLawSummary> laws;
 };
 

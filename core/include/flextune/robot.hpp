@@ -1,9 +1,11 @@
-// The robot: immutable, validated parameters of the two-axis SCARA (paper
-// Table 2 and section 2.3). Runtime data (states) lives elsewhere, as in
+// The robot: immutable, validated parameters of a horizontal arm of links
+// about parallel vertical axes, the paper's two-axis SCARA (Table 2 and
+// section 2.3) by default. Runtime data (states) lives elsewhere, as in
 // MuJoCo's mjModel / mjData split.
 #pragma once
 
 #include <array>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -35,7 +37,8 @@ struct MeasuredModes {
 struct RobotParameters {
   std::string id;    ///< short identifier, e.g. "scara-s600"
   std::string name;  ///< human-readable name
-  std::array<JointParameters, kJoints> joints{};
+  /// One per joint, from the base out: 1 to kMaxJoints; the paper's two by default.
+  std::vector<JointParameters> joints = std::vector<JointParameters>(kJoints);
   std::vector<MeasuredModes> measured_modes;  ///< optional reference data
 };
 
@@ -47,20 +50,27 @@ class RobotModel {
 
   [[nodiscard]] const RobotParameters& parameters() const { return parameters_; }
   [[nodiscard]] const JointParameters& joint(int i) const { return parameters_.joints[static_cast<size_t>(i)]; }
+  [[nodiscard]] int joint_count() const { return static_cast<int>(parameters_.joints.size()); }
 
-  [[nodiscard]] Vec2 lengths_m() const { return {joint(0).length_m, joint(1).length_m}; }
-  [[nodiscard]] Vec2 stiffness() const { return {joint(0).stiffness_N_m_per_rad, joint(1).stiffness_N_m_per_rad}; }
-  [[nodiscard]] Vec2 damping() const { return {joint(0).damping_N_m_s_per_rad, joint(1).damping_N_m_s_per_rad}; }
-  [[nodiscard]] Vec2 dry_friction() const { return {joint(0).dry_friction_N_m, joint(1).dry_friction_N_m}; }
-  [[nodiscard]] Vec2 viscous_friction() const {
-    return {joint(0).viscous_friction_N_m_s_per_rad, joint(1).viscous_friction_N_m_s_per_rad};
+  // One entry per joint.
+  [[nodiscard]] JointVector lengths_m() const { return per_joint(&JointParameters::length_m); }
+  [[nodiscard]] JointVector stiffness() const { return per_joint(&JointParameters::stiffness_N_m_per_rad); }
+  [[nodiscard]] JointVector damping() const { return per_joint(&JointParameters::damping_N_m_s_per_rad); }
+  [[nodiscard]] JointVector dry_friction() const { return per_joint(&JointParameters::dry_friction_N_m); }
+  [[nodiscard]] JointVector viscous_friction() const {
+    return per_joint(&JointParameters::viscous_friction_N_m_s_per_rad);
   }
-  [[nodiscard]] Vec2 max_velocity() const { return {joint(0).max_velocity_rad_per_s, joint(1).max_velocity_rad_per_s}; }
-  [[nodiscard]] Vec2 max_acceleration() const {
-    return {joint(0).max_acceleration_rad_per_s2, joint(1).max_acceleration_rad_per_s2};
+  [[nodiscard]] JointVector max_velocity() const { return per_joint(&JointParameters::max_velocity_rad_per_s); }
+  [[nodiscard]] JointVector max_acceleration() const {
+    return per_joint(&JointParameters::max_acceleration_rad_per_s2);
   }
 
  private:
+  [[nodiscard]] JointVector per_joint(double JointParameters::*field) const {
+    JointVector v(joint_count());
+    for (int i = 0; i < joint_count(); ++i) v(i) = joint(i).*field;
+    return v;
+  }
   RobotParameters parameters_;
 };
 
