@@ -16,6 +16,7 @@
 #include "flextune/robot.hpp"
 #include "flextune/scenario.hpp"
 #include "paper_robot.hpp"
+#include "validation_issues.hpp"
 
 namespace flextune {
 namespace {
@@ -34,21 +35,11 @@ RobotParameters three_joint_robot() {
   return p;
 }
 
+using test::has_field;
+
 /// The issues a parameter set raises, empty when valid.
 std::vector<ValidationIssue> issues_of(const RobotParameters& p) {
-  try {
-    validate_robot_parameters(p);
-  } catch (const ValidationError& e) {
-    return e.issues();
-  }
-  return {};
-}
-
-bool has_field(const std::vector<ValidationIssue>& issues, const std::string& field) {
-  for (const auto& i : issues) {
-    if (i.field == field) return true;
-  }
-  return false;
+  return test::issues_thrown_by([&] { validate_robot_parameters(p); });
 }
 
 TEST(RobotOfAnyArm, AThreeJointRobotIsAChainOfItsLinksWithItsDrives) {

@@ -7,25 +7,16 @@
 #include "flextune/plant.hpp"
 #include "flextune/simulation.hpp"
 #include "paper_robot.hpp"
+#include "validation_issues.hpp"
 
 namespace flextune {
 namespace {
 
+using test::has_field;
+
 /// The issues a scenario raises, or none.
 std::vector<ValidationIssue> issues_of(const Scenario& s) {
-  try {
-    validate_scenario(s);
-  } catch (const ValidationError& e) {
-    return e.issues();
-  }
-  return {};
-}
-
-bool has_field(const std::vector<ValidationIssue>& issues, const std::string& field) {
-  for (const auto& i : issues) {
-    if (i.field == field) return true;
-  }
-  return false;
+  return test::issues_thrown_by([&] { validate_scenario(s); });
 }
 
 TEST(Validation, PaperScenarioIsValid) {
