@@ -83,21 +83,24 @@ std::vector<SeriesColumn> make_series_columns(int joint_count) {
   return columns;
 }
 
-std::span<const SeriesColumn> series_columns(int joint_count) {
-  static const auto kColumns = [] {
-    std::array<std::vector<SeriesColumn>, kMaxJoints + 1> by_joints;
-    for (int n = 1; n <= kMaxJoints; ++n) by_joints[static_cast<std::size_t>(n)] = make_series_columns(n);
-    return by_joints;
-  }();
+namespace {
+
+/// `make(n)` for every joint count 1..kMaxJoints, built once; entry 0 unused.
+using ColumnsByJointCount = std::array<std::vector<SeriesColumn>, kMaxJoints + 1>;
+
+template <class Make>
+ColumnsByJointCount columns_by_joint_count(Make make) {
+  ColumnsByJointCount by_joints;
+  for (int n = 1; n <= kMaxJoints; ++n) by_joints[static_cast<std::size_t>(n)] = make(n);
+  return by_joints;
+}
+
+std::span<const SeriesColumn> for_joint_count(const ColumnsByJointCount& table, int joint_count) {
   if (joint_count < 1 || joint_count > kMaxJoints) make_series_columns(joint_count);  // throws, naming the limit
-  return kColumns[static_cast<std::size_t>(joint_count)];
+  return table[static_cast<std::size_t>(joint_count)];
 }
 
-int recorded_joint_count(const LawResult& result) {
-  return result.series.empty() ? kJoints : result.series.front().joint_count();
-}
-
-std::vector<SeriesColumn> live_frame_columns(int joint_count) {
+std::vector<SeriesColumn> make_live_frame_columns(int joint_count) {
   const std::vector<SeriesColumn> all = make_series_columns(joint_count);
   std::vector<SeriesColumn> frame;
   for (const SeriesQuantity q : kFrameQuantities) {
@@ -106,6 +109,22 @@ std::vector<SeriesColumn> live_frame_columns(int joint_count) {
     }
   }
   return frame;
+}
+
+}  // namespace
+
+std::span<const SeriesColumn> series_columns(int joint_count) {
+  static const ColumnsByJointCount kColumns = columns_by_joint_count(make_series_columns);
+  return for_joint_count(kColumns, joint_count);
+}
+
+int recorded_joint_count(const LawResult& result) {
+  return result.series.empty() ? kJoints : result.series.front().joint_count();
+}
+
+std::span<const SeriesColumn> live_frame_columns(int joint_count) {
+  static const ColumnsByJointCount kColumns = columns_by_joint_count(make_live_frame_columns);
+  return for_joint_count(kColumns, joint_count);
 }
 
 }  // namespace flextune::api

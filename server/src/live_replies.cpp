@@ -1,7 +1,5 @@
 #include "flextune/server/live_replies.hpp"
 
-#include <array>
-
 #include "flextune/api/enum_names.hpp"
 #include "flextune/api/json_writer.hpp"
 #include "flextune/api/result_json.hpp"
@@ -27,15 +25,10 @@ void add_reply_to(json& message, const std::string& in_reply_to) {
 /// The sample columns a frame carries: api::live_frame_columns, named and
 /// computed as in the REST API's series.
 json sample_columns(const std::vector<Sample>& samples) {
-  // Built once per joint count, for the robot the samples come from.
-  static const auto kFrameColumns = [] {
-    std::array<std::vector<api::SeriesColumn>, kMaxJoints + 1> by_joints;
-    for (int n = 1; n <= kMaxJoints; ++n) by_joints[static_cast<std::size_t>(n)] = api::live_frame_columns(n);
-    return by_joints;
-  }();
+  // For the robot the samples come from.
   const int joints = samples.empty() ? kJoints : samples.front().joint_count();
   json columns = json::object();
-  for (const auto& column : kFrameColumns.at(static_cast<std::size_t>(joints))) {
+  for (const auto& column : api::live_frame_columns(joints)) {
     json values = json::array();
     for (const Sample& s : samples) values.push_back(number_or_null(column.value(s)));
     columns[column.name] = std::move(values);

@@ -53,6 +53,7 @@ int recorded_joint_count(const LawResult& result);
 /// joints: t_s, e<j>_rad, ex_m, ey_m, x_m, y_m, xd_m, yd_m, deflection<j>_rad,
 /// torque<j>_N_m, taken from make_series_columns so that they are named and
 /// computed as in the REST series.
-std::vector<SeriesColumn> live_frame_columns(int joint_count);
+/// Built once per joint count.
+std::span<const SeriesColumn> live_frame_columns(int joint_count);
 
 }  // namespace flextune::api
