@@ -132,16 +132,27 @@ bool read_long(IssueList& issues, const json& value, const std::string& field, l
   return read_integer(issues, value, field, out);
 }
 
-bool read_pair(IssueList& issues, const json& value, const std::string& field, std::array<double, 2>& out) {
-  if (!value.is_array() || value.size() != 2) {
-    issues.add(field, json_text(value), "must be an array of 2 numbers");
+bool read_joint_vector(IssueList& issues, const json& value, const std::string& field, int entries,
+                       JointVector& out) {
+  if (!value.is_array() || value.size() != static_cast<std::size_t>(entries)) {
+    issues.add(field, json_text(value), "must be an array of " + std::to_string(entries) + " numbers");
     return false;
   }
-  std::array<double, 2> v{};
+  JointVector v = JointVector::Zero(entries);
   bool ok = true;
-  for (std::size_t i = 0; i < 2; ++i) ok = read_number(issues, value[i], index_path(field, i), v[i]) && ok;
+  for (int i = 0; i < entries; ++i) {
+    ok = read_number(issues, value[static_cast<std::size_t>(i)], index_path(field, static_cast<std::size_t>(i)), v(i)) &&
+         ok;
+  }
   if (ok) out = v;
   return ok;
+}
+
+bool read_pair(IssueList& issues, const json& value, const std::string& field, std::array<double, 2>& out) {
+  JointVector v;
+  if (!read_joint_vector(issues, value, field, 2, v)) return false;
+  out = {v(0), v(1)};
+  return true;
 }
 
 bool read_vec2(IssueList& issues, const json& value, const std::string& field, Vec2& out) {
@@ -219,6 +230,11 @@ bool ObjectReader::read(std::string_view key, long& out, Presence presence) cons
 bool ObjectReader::read(std::string_view key, Vec2& out, Presence presence) const {
   const json* v = find(key, presence);
   return v != nullptr && read_vec2(*issues_, *v, field(key), out);
+}
+
+bool ObjectReader::read(std::string_view key, JointVector& out, int entries, Presence presence) const {
+  const json* v = find(key, presence);
+  return v != nullptr && read_joint_vector(*issues_, *v, field(key), entries, out);
 }
 
 bool ObjectReader::read(std::string_view key, std::array<double, 2>& out, Presence presence) const {

@@ -61,6 +61,9 @@ bool read_string(IssueList& issues, const json& value, const std::string& field,
 bool read_bool(IssueList& issues, const json& value, const std::string& field, bool& out);
 bool read_int(IssueList& issues, const json& value, const std::string& field, int& out);
 bool read_long(IssueList& issues, const json& value, const std::string& field, long& out);
+/// An array of exactly `entries` finite numbers ("must be an array of 3 numbers").
+bool read_joint_vector(IssueList& issues, const json& value, const std::string& field, int entries,
+                       JointVector& out);
 /// An array of exactly two finite numbers.
 bool read_pair(IssueList& issues, const json& value, const std::string& field, std::array<double, 2>& out);
 bool read_vec2(IssueList& issues, const json& value, const std::string& field, Vec2& out);
@@ -106,6 +109,8 @@ class ObjectReader {
   bool read(std::string_view key, long& out, Presence presence = Presence::optional) const;
   bool read(std::string_view key, Vec2& out, Presence presence = Presence::optional) const;
   bool read(std::string_view key, std::array<double, 2>& out, Presence presence = Presence::optional) const;
+  /// An array of `entries` numbers (one per joint, or a tip's x and y).
+  bool read(std::string_view key, JointVector& out, int entries, Presence presence = Presence::optional) const;
 
   template <class E, std::size_t N>
   bool read_enum(std::string_view key, const std::array<EnumName<E>, N>& names, E& out,

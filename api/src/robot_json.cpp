@@ -61,9 +61,11 @@ void read_robot(IssueList& issues, const json& robot, const std::string& path, R
   r.read("source", source);  // accepted for provenance; RobotParameters does not keep it
 
   if (const json* joints = r.find("joints", Presence::required)) {
-    if (!joints->is_array() || joints->size() != static_cast<std::size_t>(kJoints)) {
-      issues.add(r.field("joints"), json_text(*joints), "must be an array of 2 objects");
+    if (!joints->is_array() || joints->empty() || joints->size() > static_cast<std::size_t>(kMaxJoints)) {
+      issues.add(r.field("joints"), json_text(*joints),
+                 "must be an array of 1 to " + std::to_string(kMaxJoints) + " objects, one per joint from the base");
     } else {
+      out.joints.resize(joints->size());
       for (std::size_t i = 0; i < out.joints.size(); ++i) {
         const ObjectReader joint(issues, &(*joints)[i], index_path(r.field("joints"), i), kJointKeys);
         if (joint.valid()) read_joint(joint, out.joints[i]);

@@ -63,14 +63,15 @@ void read_law_parameters(const ObjectReader& r, LawSettings& law) {
   }
 }
 
-void read_law(const ObjectReader& r, LawSettings& law) {
+/// `joints`: the scenario's robot's joint count, which sizes every per-joint array.
+void read_law(const ObjectReader& r, int joints, LawSettings& law) {
   r.read_enum("law", kLawKindNames, law.kind, Presence::required);
   r.read("label", law.label);
   r.read("tr5_s", law.tr5_s);
   if (const ObjectReader gains = r.object("gains", kGainsKeys); gains.valid()) {
     Gains g;
-    const bool kp = gains.read("kp", g.kp, Presence::required);
-    const bool kd = gains.read("kd", g.kd, Presence::required);
+    const bool kp = gains.read("kp", g.kp, joints, Presence::required);
+    const bool kd = gains.read("kd", g.kd, joints, Presence::required);
     if (kp && kd) law.gains = g;
   }
   r.read("a11_kg_m2", law.a11_kg_m2);
@@ -84,7 +85,7 @@ void read_law(const ObjectReader& r, LawSettings& law) {
   r.read_enum("mbc_deflection_rate", kMbcDeflectionRateNames, law.mbc_deflection_rate);
   read_law_parameters(r, law);
   if (const ObjectReader notch = r.object("notch", kNotchKeys); notch.valid()) {
-    notch.read("frequency_Hz", law.notch.frequency_Hz, Presence::required);
+    notch.read("frequency_Hz", law.notch.frequency_Hz, joints, Presence::required);
     notch.read("depth_dB", law.notch.depth_dB);
     notch.read("width", law.notch.width);
   }
@@ -102,23 +103,31 @@ void read_scenario(const ObjectReader& r, const RobotResolver& resolve, Scenario
   r.read("name", s.name);
   r.read("description", s.description);
   read_robot_member(r, resolve, s.robot);
+  // Per-joint arrays take the robot's joint count; a robot already reported
+  // as invalid sizes them as the paper's two.
+  const int joints = s.robot.joints.empty() || s.robot.joints.size() > static_cast<std::size_t>(kMaxJoints)
+                         ? kJoints
+                         : static_cast<int>(s.robot.joints.size());
+  s.plant.motor_inertia_kg_m2 = JointVector::Zero(joints);
+  s.move.start = s.move.goal = JointVector::Zero(joints);
+  s.move.max_velocity_rad_per_s = s.move.max_acceleration_rad_per_s2 = JointVector::Zero(joints);
 
   if (const ObjectReader plant = r.object("plant", kPlantKeys); plant.valid()) {
-    Vec2 motor_inertia = s.plant.motor_inertia_kg_m2;  // a scenario's arm has two joints
-    plant.read("motor_inertia_kg_m2", motor_inertia);
-    s.plant.motor_inertia_kg_m2 = motor_inertia;
+    plant.read("motor_inertia_kg_m2", s.plant.motor_inertia_kg_m2, joints);
     plant.read("dry_friction_velocity_scale_rad_per_s", s.plant.dry_friction_velocity_scale_rad_per_s);
     plant.read("dry_friction", s.plant.dry_friction);
   }
   if (const ObjectReader move = r.object("move", kMoveKeys, Presence::required); move.valid()) {
     move.read_enum("space", kMoveSpaceNames, s.move.space);
-    move.read("start", s.move.start, Presence::required);
-    move.read("goal", s.move.goal, Presence::required);
+    // A Cartesian move gives the tip's x and y (m); a joint move one angle per joint (rad).
+    const int points = s.move.space == MoveSpace::cartesian ? 2 : joints;
+    move.read("start", s.move.start, points, Presence::required);
+    move.read("goal", s.move.goal, points, Presence::required);
     move.read_enum("elbow", kElbowNames, s.move.elbow);
     move.read("start_time_s", s.move.start_time_s);
     move.read("duration_s", s.move.duration_s);
-    move.read("max_velocity_rad_per_s", s.move.max_velocity_rad_per_s);
-    move.read("max_acceleration_rad_per_s2", s.move.max_acceleration_rad_per_s2);
+    move.read("max_velocity_rad_per_s", s.move.max_velocity_rad_per_s, joints);
+    move.read("max_acceleration_rad_per_s2", s.move.max_acceleration_rad_per_s2, joints);
     move.read_enum("profile", kMoveProfileNames, s.move.profile);
   }
   r.read("duration_s", s.duration_s);
@@ -138,7 +147,8 @@ void read_scenario(const ObjectReader& r, const RobotResolver& resolve, Scenario
     for (std::size_t i = 0; i < laws->size(); ++i) {
       const ObjectReader law(r.issues(), &(*laws)[i], detail::index_path("laws", i), kLawKeys);
       LawSettings settings;
-      if (law.valid()) read_law(law, settings);
+      settings.notch.frequency_Hz = JointVector::Zero(joints);
+      if (law.valid()) read_law(law, joints, settings);
       s.laws.push_back(settings);
     }
   }
@@ -204,13 +214,13 @@ json law_settings_to_json(const LawSettings& law) {
   j["law"] = enum_to_name(kLawKindNames, law.kind);
   j["label"] = law.label;  // empty: the law's name is used
   if (law.tr5_s) j["tr5_s"] = number_or_null(*law.tr5_s);
-  if (law.gains) j["gains"] = {{"kp", pair_json(law.gains->kp)}, {"kd", pair_json(law.gains->kd)}};
+  if (law.gains) j["gains"] = {{"kp", joint_json(law.gains->kp)}, {"kd", joint_json(law.gains->kd)}};
   if (law.a11_kg_m2) j["a11_kg_m2"] = number_or_null(*law.a11_kg_m2);
   if (law.c11_N_m_s) j["c11_N_m_s"] = number_or_null(*law.c11_N_m_s);
   if (law.model_error) j["model_error_percent"] = model_error_json(*law.model_error);
   j["model_coupling_com_distance_m"] = number_or_null(law.model_coupling_com_distance_m);
   j["mbc_deflection_rate"] = enum_to_name(kMbcDeflectionRateNames, law.mbc_deflection_rate);
-  j["notch"] = {{"frequency_Hz", pair_json(law.notch.frequency_Hz)},
+  j["notch"] = {{"frequency_Hz", joint_json(law.notch.frequency_Hz)},
                 {"depth_dB", number_or_null(law.notch.depth_dB)},
                 {"width", number_or_null(law.notch.width)}};
   j["input_shaper"] = {{"type", enum_to_name(kShaperKindNames, law.input_shaper.kind)},
@@ -234,13 +244,13 @@ json scenario_to_json(const Scenario& s) {
                 {"dry_friction_velocity_scale_rad_per_s", number_or_null(s.plant.dry_friction_velocity_scale_rad_per_s)},
                 {"dry_friction", s.plant.dry_friction}};
   j["move"] = {{"space", enum_to_name(kMoveSpaceNames, s.move.space)},
-               {"start", pair_json(s.move.start)},
-               {"goal", pair_json(s.move.goal)},
+               {"start", joint_json(s.move.start)},
+               {"goal", joint_json(s.move.goal)},
                {"elbow", enum_to_name(kElbowNames, s.move.elbow)},
                {"start_time_s", number_or_null(s.move.start_time_s)},
                {"duration_s", number_or_null(s.move.duration_s)},
-               {"max_velocity_rad_per_s", pair_json(s.move.max_velocity_rad_per_s)},
-               {"max_acceleration_rad_per_s2", pair_json(s.move.max_acceleration_rad_per_s2)},
+               {"max_velocity_rad_per_s", joint_json(s.move.max_velocity_rad_per_s)},
+               {"max_acceleration_rad_per_s2", joint_json(s.move.max_acceleration_rad_per_s2)},
                {"profile", enum_to_name(kMoveProfileNames, s.move.profile)}};
   j["duration_s"] = number_or_null(s.duration_s);
   j["timing"] = {{"mode", enum_to_name(kTimingModeNames, s.timing.mode)},

@@ -5,9 +5,9 @@
 
 namespace flextune {
 
-Gains computed_torque_gains(double tr5_s) {
+Gains computed_torque_gains(double tr5_s, int joints) {
   const double wd = 5.0 / tr5_s;  // desired natural frequency (rad/s)
-  return {Vec2::Constant(wd * wd), Vec2::Constant(2 * wd)};
+  return {JointVector::Constant(joints, wd * wd), JointVector::Constant(joints, 2 * wd)};
 }
 
 FeedforwardGainInputs feedforward_gain_inputs(const InertialConstants& inertia, const PointToPointMove& move,
@@ -24,9 +24,10 @@ FeedforwardGainInputs feedforward_gain_inputs(const InertialConstants& inertia, 
   return in;
 }
 
-Gains feedforward_gains(double tr5_s, const FeedforwardGainInputs& in, double zeta) {
+Gains feedforward_gains(double tr5_s, const FeedforwardGainInputs& in, double zeta, int joints) {
   const double wd = 5.0 / tr5_s;
-  return {Vec2::Constant(in.a11_kg_m2 * wd * wd), Vec2::Constant(2 * in.a11_kg_m2 * zeta * wd - in.c11_N_m_s)};
+  return {JointVector::Constant(joints, in.a11_kg_m2 * wd * wd),
+          JointVector::Constant(joints, 2 * in.a11_kg_m2 * zeta * wd - in.c11_N_m_s)};
 }
 
 }  // namespace flextune

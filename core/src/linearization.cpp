@@ -105,6 +105,13 @@ struct AnalysedLaw {
 };
 
 AnalysedLaw analysed_law(const Scenario& scenario, size_t law_index, const LinearizationPoint& point) {
+  // The augmented loop (delay line, held torque, pose by q2) is still laid
+  // out for two joints (issue 14 point 5); simulation takes any arm.
+  if (scenario.robot.joints.size() != static_cast<std::size_t>(kJoints)) {
+    throw ValidationError("robot.joints", std::to_string(scenario.robot.joints.size()) + " joints",
+                          "the linear analysis is written for two joints; simulation takes 1 to " +
+                              std::to_string(kMaxJoints));
+  }
   Scenario without_coulomb = scenario;
   without_coulomb.plant.dry_friction = false;
   AnalysedLaw a{prepare_law(without_coulomb, law_index), Vec2::Zero(), nullptr};
@@ -490,8 +497,8 @@ bool linearly_stable(const Scenario& scenario, size_t law_index, const Lineariza
 }
 
 bool simulates_coulomb_friction(const Scenario& scenario) {
-  return scenario.plant.dry_friction &&
-         scenario.robot.joints[0].dry_friction_N_m + scenario.robot.joints[1].dry_friction_N_m > 0;
+  return scenario.plant.dry_friction && std::any_of(scenario.robot.joints.begin(), scenario.robot.joints.end(),
+                                                    [](const JointParameters& j) { return j.dry_friction_N_m > 0; });
 }
 
 }  // namespace flextune

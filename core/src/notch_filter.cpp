@@ -4,6 +4,8 @@
 #include <complex>
 #include <utility>
 
+#include "flextune/errors.hpp"
+
 namespace flextune {
 namespace {
 
@@ -13,8 +15,8 @@ double zero_damping(double depth_dB, double width) { return width * std::pow(10.
 class NotchedController final : public Controller {
  public:
   NotchedController(std::unique_ptr<Controller> law, const NotchSettings& s, double period_s)
-      : law_(std::move(law)), period_s_(period_s), inner_(law_->state_size()) {
-    for (int j = 0; j < 2; ++j) {
+      : law_(std::move(law)), period_s_(period_s), inner_(law_->state_size()), n_(law_->joint_count()) {
+    for (int j = 0; j < n_; ++j) {
       active_[j] = s.frequency_Hz(j) > 0;
       if (!active_[j]) continue;
       w_[j] = 2 * kPi * s.frequency_Hz(j);
@@ -29,7 +31,7 @@ class NotchedController final : public Controller {
   // The filter passes its input through at once (H(inf) = 1), so the law's
   // Fs^ sign(dq) reaches the plant unchanged in the same instant.
   [[nodiscard]] JointVector dry_friction_feedback() const override { return law_->dry_friction_feedback(); }
-  [[nodiscard]] int state_size() const override { return inner_ + 4; }
+  [[nodiscard]] int state_size() const override { return inner_ + 2 * n_; }
   void initial_state(std::span<double> state) const override {
     law_->initial_state(state.first(static_cast<size_t>(inner_)));
     for (size_t i = static_cast<size_t>(inner_); i < state.size(); ++i) state[i] = 0;  // at rest with no torque
@@ -55,12 +57,12 @@ class NotchedController final : public Controller {
   void state_derivative(const Measurement& m, std::span<const double> state, const JointVector& torque,
                         std::span<double> dstate) const override {
     // What the law computed: y = u + c x2 (state_derivative runs with continuous timing only).
-    Vec2 u = torque;
-    for (int j = 0; j < 2; ++j) {
+    JointVector u = torque;
+    for (int j = 0; j < n_; ++j) {
       if (active_[j]) u(j) -= output_gain_[j] * filter(state, j, 1);
     }
     law_->state_derivative(m, law_state(state), u, dstate.first(static_cast<size_t>(inner_)));
-    for (int j = 0; j < 2; ++j) {
+    for (int j = 0; j < n_; ++j) {
       const double x1 = filter(state, j, 0);
       const double x2 = filter(state, j, 1);
       filter(dstate, j, 0) = active_[j] ? x2 : 0;
@@ -70,12 +72,12 @@ class NotchedController final : public Controller {
 
   void advance_state(const Measurement& m, std::span<double> state, const JointVector& torque,
                      double h_s) const override {
-    Vec2 u = torque;
-    for (int j = 0; j < 2; ++j) {
+    JointVector u = torque;
+    for (int j = 0; j < n_; ++j) {
       if (active_[j]) u(j) = (torque(j) - filter(state, j, 0)) / biquad_[j].b0;
     }
     law_->advance_state(m, state.first(static_cast<size_t>(inner_)), u, h_s);
-    for (int j = 0; j < 2; ++j) {
+    for (int j = 0; j < n_; ++j) {
       if (!active_[j]) continue;
       const BiquadCoefficients& c = biquad_[j];
       const double y = torque(j), s2 = filter(state, j, 1);
@@ -97,18 +99,18 @@ class NotchedController final : public Controller {
   }
   /// The filter's output y for the law's torque u (N m): continuous
   /// y = u + c x2, sampled y = b0 u + s1.
-  [[nodiscard]] Vec2 filtered(const Vec2& u, std::span<const double> state) const {
-    Vec2 y = u;
-    for (int j = 0; j < 2; ++j) {
+  [[nodiscard]] JointVector filtered(const JointVector& u, std::span<const double> state) const {
+    JointVector y = u;
+    for (int j = 0; j < n_; ++j) {
       if (!active_[j]) continue;
       y(j) = period_s_ > 0 ? biquad_[j].b0 * u(j) + filter(state, j, 0) : u(j) + output_gain_[j] * filter(state, j, 1);
     }
     return y;
   }
   /// dy / du: 1 for the continuous filter, b0 for the biquad.
-  [[nodiscard]] Vec2 feedthrough() const {
-    Vec2 d = Vec2::Ones();
-    for (int j = 0; j < 2; ++j) {
+  [[nodiscard]] JointVector feedthrough() const {
+    JointVector d = JointVector::Ones(n_);
+    for (int j = 0; j < n_; ++j) {
       if (active_[j] && period_s_ > 0) d(j) = biquad_[j].b0;
     }
     return d;
@@ -117,9 +119,10 @@ class NotchedController final : public Controller {
   std::unique_ptr<Controller> law_;
   double period_s_;
   int inner_;
-  std::array<bool, 2> active_{};
-  std::array<double, 2> w_{}, zeta_p_{}, output_gain_{};
-  std::array<BiquadCoefficients, 2> biquad_{};
+  int n_;  ///< joints
+  std::array<bool, kMaxJoints> active_{};
+  std::array<double, kMaxJoints> w_{}, zeta_p_{}, output_gain_{};
+  std::array<BiquadCoefficients, kMaxJoints> biquad_{};
 };
 
 }  // namespace
@@ -153,6 +156,9 @@ double biquad_gain(const BiquadCoefficients& c, double f_Hz, double h) {
 
 std::unique_ptr<Controller> with_notch(std::unique_ptr<Controller> law, const NotchSettings& notch,
                                        double sampled_period_s) {
+  IssueCollector issues;
+  issues.check_size("notch.frequency_Hz", notch.frequency_Hz.size(), law->joint_count());
+  issues.throw_if_any();
   return std::make_unique<NotchedController>(std::move(law), notch, sampled_period_s);
 }
 

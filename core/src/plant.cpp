@@ -44,27 +44,33 @@ JointDrives joint_drives(const RobotModel& robot) {
 FlexibleJointPlant::FlexibleJointPlant(const RobotModel& robot, PlantSettings settings)
     : FlexibleJointPlant(make_arm(robot.parameters()), joint_drives(robot), std::move(settings)) {}
 
+void check_plant_settings(IssueCollector& issues, const PlantSettings& settings, int joints) {
+  const JointVector& jm = settings.motor_inertia_kg_m2;
+  if (issues.check_size("plant.motor_inertia_kg_m2", jm.size(), joints)) {
+    for (int i = 0; i < joints; ++i) issues.check_range(index_field("plant.motor_inertia_kg_m2", i), jm(i), 0.0, 1e3);
+    const Eigen::Index positive = (jm.array() > 0).count();
+    if (std::isfinite(jm.sum()) && positive != 0 && positive != joints) {
+      std::string values;
+      for (int i = 0; i < joints; ++i) values += (i ? ", " : "") + format_number(jm(i));
+      const std::string all = joints == 2 ? "both" : "every joint";
+      issues.add("plant.motor_inertia_kg_m2", values,
+                 "must be zero on " + (joints == 2 ? "both joints" : all) + " (reduced order) or positive on " + all +
+                     " (full order)");
+    }
+  }
+  issues.check_range("plant.dry_friction_velocity_scale_rad_per_s", settings.dry_friction_velocity_scale_rad_per_s,
+                     0.0, 1.0, false, true);
+}
+
 FlexibleJointPlant::FlexibleJointPlant(std::shared_ptr<const ArmModel> arm, JointDrives drives,
                                        PlantSettings settings)
     : arm_(std::move(arm)), drives_(std::move(drives)), settings_(std::move(settings)), n_(arm_ ? arm_->joint_count() : 0) {
   if (!arm_) throw ValidationError("plant.arm", "none", "must be an arm model");
   IssueCollector issues;
   check_drives(drives_, n_, issues);
-  const JointVector& jm = settings_.motor_inertia_kg_m2;
-  if (issues.check_size("plant.motor_inertia_kg_m2", jm.size(), n_)) {
-    for (int i = 0; i < n_; ++i) issues.check_range(index_field("plant.motor_inertia_kg_m2", i), jm(i), 0.0, 1e3);
-    const Eigen::Index positive = (jm.array() > 0).count();
-    if (std::isfinite(jm.sum()) && positive != 0 && positive != n_) {
-      std::string values;
-      for (int i = 0; i < n_; ++i) values += (i ? ", " : "") + format_number(jm(i));
-      issues.add("plant.motor_inertia_kg_m2", values,
-                 "must be zero on every joint (reduced order) or positive on every joint (full order)");
-    }
-  }
-  issues.check_range("plant.dry_friction_velocity_scale_rad_per_s", settings_.dry_friction_velocity_scale_rad_per_s,
-                     0.0, 1.0, false, true);
+  check_plant_settings(issues, settings_, n_);
   issues.throw_if_any();
-  reduced_ = jm(0) == 0;
+  reduced_ = settings_.motor_inertia_kg_m2(0) == 0;
 }
 
 // State layout: [qe (n), dqe (n), q (n), and for Jm > 0 dq (n)].

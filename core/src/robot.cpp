@@ -46,6 +46,13 @@ void validate_robot_parameters(const RobotParameters& parameters, const std::str
                  "m" + k + " Lc" + k + "^2 + I" + k + " must be > 0 for a positive definite inertia matrix");
     }
   }
+  // Measured modes are the two-link identification's data (q2 and two
+  // frequencies); another arm has no place to put them.
+  if (n != kJoints && !parameters.measured_modes.empty()) {
+    issues.add(prefix + ".measured_modes", std::to_string(parameters.measured_modes.size()) + " entries",
+               "must be empty for an arm of " + std::to_string(n) +
+                   " joints (modal identification is written for two links)");
+  }
   for (size_t m = 0; m < parameters.measured_modes.size(); ++m) {
     const auto& mode = parameters.measured_modes[m];
     const std::string p = prefix + ".measured_modes[" + std::to_string(m) + "].";

@@ -12,8 +12,10 @@
 namespace flextune {
 namespace {
 
-void check_notch(IssueCollector& issues, const std::string& path, const NotchSettings& n, const ControlTiming& timing) {
-  for (int j = 0; j < 2; ++j) {
+void check_notch(IssueCollector& issues, const std::string& path, const NotchSettings& n, const ControlTiming& timing,
+                 int joints) {
+  if (!issues.check_size(path + ".frequency_Hz", n.frequency_Hz.size(), joints)) return;
+  for (int j = 0; j < joints; ++j) {
     const std::string field = path + ".frequency_Hz[" + std::to_string(j) + "]";
     issues.check_range(field, n.frequency_Hz(j), 0.0, 1e4);
     // The bilinear transform maps the Nyquist frequency to infinity.
@@ -55,6 +57,62 @@ void check_errors(IssueCollector& issues, const std::string& p, const ModelError
   issues.check_range(p + ".stiffness", e.stiffness, L::kMinErrorPercent, L::kMaxErrorPercent);
   issues.check_range(p + ".damping", e.damping, L::kMinErrorPercent, L::kMaxErrorPercent);
   issues.check_range(p + ".friction", e.friction, L::kMinErrorPercent, L::kMaxErrorPercent);
+}
+
+/// Start and goal: one angle per joint (rad), or the tip's (x, y) (m) for a
+/// Cartesian move, which inverse kinematics solves for two links only.
+void check_move_points(IssueCollector& issues, const MoveSettings& move, int joints) {
+  int points = joints;
+  if (move.space == MoveSpace::cartesian) {
+    points = 2;
+    if (joints != kJoints) {
+      issues.add("move.space", "cartesian",
+                 "needs a two-link arm (inverse kinematics is the two-link closed form); this robot has " +
+                     std::to_string(joints) + " joints: give the move in joint space");
+    }
+  }
+  const std::string what = move.space == MoveSpace::cartesian ? "tip coordinate, x and y" : "joint";
+  if (issues.check_size("move.start", move.start.size(), points, what)) {
+    for (int i = 0; i < points; ++i) {
+      if (!std::isfinite(move.start(i))) issues.add(index_field("move.start", i), move.start(i), "must be a finite number");
+    }
+  }
+  if (issues.check_size("move.goal", move.goal.size(), points, what)) {
+    for (int i = 0; i < points; ++i) {
+      if (!std::isfinite(move.goal(i))) issues.add(index_field("move.goal", i), move.goal(i), "must be a finite number");
+    }
+  }
+  if (issues.check_size("move.max_velocity_rad_per_s", move.max_velocity_rad_per_s.size(), joints)) {
+    for (int i = 0; i < joints; ++i) {
+      issues.check_non_negative(index_field("move.max_velocity_rad_per_s", i), move.max_velocity_rad_per_s(i));
+    }
+  }
+  if (issues.check_size("move.max_acceleration_rad_per_s2", move.max_acceleration_rad_per_s2.size(), joints)) {
+    for (int i = 0; i < joints; ++i) {
+      issues.check_non_negative(index_field("move.max_acceleration_rad_per_s2", i), move.max_acceleration_rad_per_s2(i));
+    }
+  }
+}
+
+/// What is written for the paper's two links only (docs/model.md, "A robot
+/// of any arm"): the flatness law, input shaping (its modes), the Lc1
+/// coupling variant, and eq. 10's a11 and c11 scanned along the move.
+void check_two_link_only_settings(IssueCollector& issues, const std::string& p, const LawSettings& law, int joints) {
+  const std::string arm = "is written for two links; this robot has " + std::to_string(joints) + " joints";
+  if (law.kind == LawKind::flatness) issues.add(p + ".law", law_name(law.kind), arm);
+  if (law.input_shaper.kind != ShaperKind::none) {
+    issues.add(p + ".input_shaper.type", "not none", "input shaping (its mode model) " + arm);
+  }
+  if (law.model_coupling_com_distance_m > 0) {
+    issues.add(p + ".model_coupling_com_distance_m", law.model_coupling_com_distance_m,
+               "must be 0: the coupling variant " + arm);
+  }
+  const bool eq10_scan = !law.gains && law.tr5_s && law_descriptor(law.kind).gain_rule == GainRule::feedforward &&
+                         !(law.a11_kg_m2 && law.c11_N_m_s);
+  if (eq10_scan) {
+    issues.add(p + ".tr5_s", *law.tr5_s,
+               "eq. 10 scans a11 and c11 along the move, which " + arm + ": give a11_kg_m2 and c11_N_m_s, or gains");
+  }
 }
 
 }  // namespace
@@ -111,31 +169,14 @@ void validate_scenario(const Scenario& s) {
   } catch (const ValidationError& e) {
     for (const auto& issue : e.issues()) issues.add(issue.field, issue.value, issue.limit);
   }
-  // The engine's plant, laws and samples take any number of joints; a
-  // scenario's move, gains and per-law settings, the page and the analyses
-  // are still written for two (issue 14 point 5).
-  if (s.robot.joints.size() != static_cast<std::size_t>(kJoints)) {
-    issues.add("robot.joints", std::to_string(s.robot.joints.size()) + " entries",
-               "must have " + std::to_string(kJoints) + " in a scenario (its move, gains and per-law settings are "
-               "two-joint; the engine itself takes 1 to " + std::to_string(kMaxJoints) + ")");
-    issues.throw_if_any();
-  }
-  const Vec2& jm = s.plant.motor_inertia_kg_m2;
-  for (int i = 0; i < 2; ++i) issues.check_range(index_field("plant.motor_inertia_kg_m2", i), jm(i), 0.0, 1e3);
-  if (jm.allFinite() && (jm(0) > 0) != (jm(1) > 0)) {
-    issues.add("plant.motor_inertia_kg_m2", format_number(jm(0)) + ", " + format_number(jm(1)),
-               "must be zero on both joints (reduced order) or positive on both (full order)");
-  }
-  issues.check_range("plant.dry_friction_velocity_scale_rad_per_s", s.plant.dry_friction_velocity_scale_rad_per_s,
-                     0.0, 1.0, false, true);
+  // Every per-joint setting below has one entry per joint of the robot;
+  // without a valid joint count there is nothing to size them by.
+  const int n = static_cast<int>(s.robot.joints.size());
+  if (n < 1 || n > kMaxJoints) issues.throw_if_any();
+  check_plant_settings(issues, s.plant, n);
 
   issues.check_range("duration_s", s.duration_s, 0.0, L::kMaxDuration_s, false, true);
-  for (int i = 0; i < 2; ++i) {
-    if (!std::isfinite(s.move.start(i))) issues.add(index_field("move.start", i), s.move.start(i), "must be a finite number");
-    if (!std::isfinite(s.move.goal(i))) issues.add(index_field("move.goal", i), s.move.goal(i), "must be a finite number");
-    issues.check_non_negative(index_field("move.max_velocity_rad_per_s", i), s.move.max_velocity_rad_per_s(i));
-    issues.check_non_negative(index_field("move.max_acceleration_rad_per_s2", i), s.move.max_acceleration_rad_per_s2(i));
-  }
+  check_move_points(issues, s.move, n);
   if (std::isfinite(s.duration_s)) {
     issues.check_range("move.start_time_s", s.move.start_time_s, 0.0, s.duration_s, true, false);
   }
@@ -175,12 +216,14 @@ void validate_scenario(const Scenario& s) {
     const std::string p = "laws[" + std::to_string(i) + "]";
     if (!law.tr5_s && !law.gains) issues.add(p, law_name(law.kind), "needs tr5_s or gains");
     if (law.tr5_s) issues.check_range(p + ".tr5_s", *law.tr5_s, L::kMinTr5_s, L::kMaxTr5_s);
-    if (law.gains) {
-      for (int j = 0; j < 2; ++j) {
+    if (law.gains && issues.check_size(p + ".gains.kp", law.gains->kp.size(), n) &&
+        issues.check_size(p + ".gains.kd", law.gains->kd.size(), n)) {
+      for (int j = 0; j < n; ++j) {
         issues.check_range(index_field(p + ".gains.kp", j), law.gains->kp(j), 0.0, 1e12, false, true);
         issues.check_range(index_field(p + ".gains.kd", j), law.gains->kd(j), 0.0, 1e9);
       }
     }
+    if (n != kJoints) check_two_link_only_settings(issues, p, law, n);
     if (law.a11_kg_m2) issues.check_range(p + ".a11_kg_m2", *law.a11_kg_m2, 0.0, 1e6, false, true);
     if (law.c11_N_m_s) issues.check_range(p + ".c11_N_m_s", *law.c11_N_m_s, 0.0, 1e6);
     if (law.model_error) check_errors(issues, p + ".model_error_percent", *law.model_error);
@@ -189,7 +232,7 @@ void validate_scenario(const Scenario& s) {
     }
     issues.check_range(p + ".model_coupling_com_distance_m", law.model_coupling_com_distance_m, 0.0, 10.0);
     check_law_parameters(issues, p, law, s.timing.mode);
-    check_notch(issues, p + ".notch", law.notch, s.timing);
+    check_notch(issues, p + ".notch", law.notch, s.timing, n);
     issues.check_range(p + ".input_shaper.vibration_tolerance", law.input_shaper.vibration_tolerance, 0.0, 0.2, false,
                        true);
     if (law.kind == LawKind::flatness && law.input_shaper.kind != ShaperKind::none &&
@@ -226,10 +269,10 @@ void validate_scenario(const Scenario& s) {
 }
 
 PointToPointMove resolve_move(const Scenario& s, const RobotModel& robot) {
-  Vec2 start = s.move.start, goal = s.move.goal;
+  JointVector start = s.move.start, goal = s.move.goal;
   if (s.move.space == MoveSpace::cartesian) {
     IssueCollector issues;
-    auto solve = [&](const Vec2& tip, const char* field) {
+    auto solve = [&](const Point2& tip, const char* field) {
       const auto ik = inverse_kinematics(robot.lengths_m(), tip, s.move.elbow);
       if (!ik.reachable) {
         issues.add(std::string("move.") + field,
@@ -247,8 +290,8 @@ PointToPointMove resolve_move(const Scenario& s, const RobotModel& robot) {
     // start's, so a move across q1 = +-pi does not turn the base the long way.
     goal(0) = start(0) + std::remainder(goal(0) - start(0), 2 * kPi);
   }
-  Vec2 vmax = robot.max_velocity(), amax = robot.max_acceleration();
-  for (int i = 0; i < 2; ++i) {
+  JointVector vmax = robot.max_velocity(), amax = robot.max_acceleration();
+  for (int i = 0; i < robot.joint_count(); ++i) {
     if (s.move.max_velocity_rad_per_s(i) > 0) vmax(i) = s.move.max_velocity_rad_per_s(i);
     if (s.move.max_acceleration_rad_per_s2(i) > 0) amax(i) = s.move.max_acceleration_rad_per_s2(i);
   }
@@ -263,11 +306,14 @@ Gains resolve_gains(const LawSettings& law, const ControllerModel& model, const 
                     const std::string& field) {
   if (law.gains) return *law.gains;
   const double tr5 = law.tr5_s.value_or(0.0);
-  if (law_descriptor(law.kind).gain_rule == GainRule::computed_torque) return computed_torque_gains(tr5);
-  FeedforwardGainInputs in = feedforward_gain_inputs(model.two_link_inertia(), move);
+  const int joints = model.joint_count();
+  if (law_descriptor(law.kind).gain_rule == GainRule::computed_torque) return computed_torque_gains(tr5, joints);
+  // Both given: nothing to scan, so any arm (the scan is two-link, model.arm otherwise).
+  FeedforwardGainInputs in;
+  if (!(law.a11_kg_m2 && law.c11_N_m_s)) in = feedforward_gain_inputs(model.two_link_inertia(), move);
   if (law.a11_kg_m2) in.a11_kg_m2 = *law.a11_kg_m2;
   if (law.c11_N_m_s) in.c11_N_m_s = *law.c11_N_m_s;
-  const Gains gains = feedforward_gains(tr5, in);
+  const Gains gains = feedforward_gains(tr5, in, 1.0, joints);
   // eq. 10 gives Kd = 2 a11 wd - c11 < 0 for tr5 > 10 a11 / c11: refuse
   // rather than run a PD with a negative derivative gain.
   if (gains.kd.minCoeff() < 0) {

@@ -552,7 +552,7 @@ class LawRun {
     };
     // Kinks only exist where there is dry friction to stick on.
     if (plant_.reduced_order() && robot_.dry_friction().maxCoeff() > 0) {
-      system.switching_functions = 4;
+      system.switching_functions = 2 * plant_.joint_count();  // r_i -+ Fs_i per joint
       system.switching = [&](double, std::span<const double> y, std::span<double> g) {
         plant_.dead_zone_switching(y, applied, g);
         return 0;

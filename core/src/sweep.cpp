@@ -118,11 +118,11 @@ void set_parameter(Scenario& s, const std::string& parameter, double value) {
       const ControllerModel model =
           make_controller_model(robot, resolve_model_error(s, l), l.model_coupling_com_distance_m);
       Gains g = resolve_gains(l, model, move, "laws[" + std::to_string(i) + "]");
-      (parameter == "gains.kp" ? g.kp : g.kd) = Vec2::Constant(value);
+      (parameter == "gains.kp" ? g.kp : g.kd) = JointVector::Constant(robot.joint_count(), value);
       l.gains = g;
     }
   } else if (parameter == "plant.motor_inertia_kg_m2") {
-    s.plant.motor_inertia_kg_m2 = Vec2::Constant(value);
+    s.plant.motor_inertia_kg_m2 = JointVector::Constant(static_cast<Eigen::Index>(s.robot.joints.size()), value);
   } else if (parameter == "timing.rate_Hz") {
     s.timing.mode = TimingMode::sampled;
     s.timing.rate_Hz = value;

@@ -70,7 +70,7 @@ json started_message(int run_number, const std::string& in_reply_to, const json&
     const ModelErrorPercent& error = law.error;
     laws.push_back({{"label", law.label},
                     {"law", api::enum_to_name(api::kLawKindNames, law.settings.kind)},
-                    {"gains", {{"kp", pair_json(law.gains.kp)}, {"kd", pair_json(law.gains.kd)}}},
+                    {"gains", {{"kp", joint_json(law.gains.kp)}, {"kd", joint_json(law.gains.kd)}}},
                     {"tr5_s", number_or_null(law.settings.tr5_s)},
                     {"model_error_percent",
                      {{"inertia", number_or_null(error.inertia)},

@@ -199,18 +199,28 @@ TEST(RobotJson, NameMustBeAString) {
   EXPECT_TRUE(only_issue(robot_issues(j), "robot.name", "null", "must be a string"));
 }
 
-TEST(RobotJson, JointsMustBeTwoObjects) {
+TEST(RobotJson, JointsAreOneToEightObjects) {
   json j = paper_robot_json();
-  j["joints"].push_back(j["joints"][0]);
+  j.erase("measured_modes");  // two-link identification data
+  j["joints"].push_back(j["joints"][1]);
+  EXPECT_EQ(robot_from_json(j).joints.size(), 3u);
+  for (int i = 0; i < 6; ++i) j["joints"].push_back(j["joints"][1]);  // nine
   const auto issues = robot_issues(j);
   ASSERT_EQ(issues.size(), 1u) << describe(issues);
   EXPECT_EQ(issues[0].field, "robot.joints");
-  EXPECT_EQ(issues[0].limit, "must be an array of 2 objects");
+  EXPECT_EQ(issues[0].limit, "must be an array of 1 to 8 objects, one per joint from the base");
   EXPECT_EQ(issues[0].value.size(), 60u);  // truncated JSON text
   EXPECT_EQ(issues[0].value.substr(57), "...");
+  j["joints"] = json::array();
+  EXPECT_TRUE(has_issue(robot_issues(j), "robot.joints", "[]", "must be an array of 1 to 8 objects, one per joint from the base"));
   j["joints"] = json::array({1, 2});
   EXPECT_TRUE(has_issue(robot_issues(j), "robot.joints[0]", "1", "must be an object"));
   EXPECT_TRUE(has_issue(robot_issues(j), "robot.joints[1]", "2", "must be an object"));
+  // Measured modes are the two-link identification's: refused on another arm.
+  json three = paper_robot_json();
+  three["joints"].push_back(three["joints"][1]);
+  EXPECT_TRUE(has_issue(robot_issues(three), "robot.measured_modes", "3 entries",
+                        "must be empty for an arm of 3 joints (modal identification is written for two links)"));
 }
 
 TEST(RobotJson, MeasuredModesStructure) {

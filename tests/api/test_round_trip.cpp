@@ -114,6 +114,44 @@ TEST(RoundTrip, ContinuousCartesianSurvives) {
   expect_round_trip(scenario_from_json(j, paper_resolver()));
 }
 
+/// A three-joint inline robot (the paper's two and a copy of joint 2) and
+/// a scenario whose every per-joint array has three entries.
+json three_joint_scenario() {
+  json robot = paper_robot_json();
+  robot.erase("measured_modes");  // two-link identification data
+  robot["id"] = "three-joints";
+  robot["joints"].push_back(robot["joints"][1]);
+  json j = minimal_scenario();
+  j["robot"] = robot;
+  j["plant"] = {{"motor_inertia_kg_m2", {0.001, 0.002, 0.003}}};
+  j["move"] = {{"start", {0.1, -0.2, 0.3}}, {"goal", {0.7, 0.3, -0.4}},
+               {"max_velocity_rad_per_s", {5, 0, 6}}, {"max_acceleration_rad_per_s2", {0, 7, 8}}};
+  j["laws"] = json::array({{{"law", "mbc"}, {"gains", {{"kp", {1e4, 2e4, 3e4}}, {"kd", {200, 280, 340}}}},
+                            {"notch", {{"frequency_Hz", {0, 80, 120}}}}},
+                           {{"law", "rigid"}, {"tr5_s", 0.05}}});
+  return j;
+}
+
+TEST(RoundTrip, AThreeJointScenarioSurvivesWithEveryArrayPerJoint) {
+  const Scenario s = scenario_from_json(three_joint_scenario(), {});
+  ASSERT_EQ(s.robot.joints.size(), 3u);
+  EXPECT_EQ(s.move.goal, (JointVector{0.7, 0.3, -0.4}));
+  EXPECT_EQ(s.laws[0].notch.frequency_Hz, (JointVector{0, 80, 120}));
+  EXPECT_EQ(s.laws[1].notch.frequency_Hz, JointVector::Zero(3));  // absent: no notch on any of the three
+  EXPECT_EQ(s.move.max_velocity_rad_per_s.size(), 3);
+  expect_round_trip(s);
+  // Every array is sized by the robot: two entries are refused by name.
+  for (const char* pointer : {"/move/start", "/move/max_velocity_rad_per_s", "/plant/motor_inertia_kg_m2",
+                              "/laws/0/gains/kp", "/laws/0/notch/frequency_Hz"}) {
+    json j = three_joint_scenario();
+    j[json::json_pointer(pointer)] = {1, 2};
+    std::string field = std::string(pointer).substr(1);
+    for (char& c : field) c = c == '/' ? '.' : c;
+    if (field.rfind("laws.0.", 0) == 0) field = "laws[0]." + field.substr(7);
+    EXPECT_TRUE(has_issue(scenario_issues(j), field, "[1,2]", "must be an array of 3 numbers")) << pointer;
+  }
+}
+
 TEST(RoundTrip, TheRobotIsWrittenInlineSoNoResolverIsNeeded) {
   const json j = scenario_to_json(scenario_from_json(minimal_scenario(), paper_resolver()));
   ASSERT_TRUE(j["robot"].is_object());

@@ -364,7 +364,7 @@ TEST(Schemas, WrittenResultsValidateWithAndWithoutSeries) {
 TEST(Schemas, RejectWhatTheParserRejectsStructurally) {
   const std::vector<std::pair<std::string, json>> changes{
       {"/durationn_s", 2},          {"/duration_s", "2"},          {"/timing/mode", "sampeld"},
-      {"/laws/0/gains/kp", {1}},    {"/timing/delay_samples", 1.5}, {"/integrator/reinit_at_ticks", 1},
+      {"/laws/0/gains/kp", json::array()}, {"/timing/delay_samples", 1.5}, {"/integrator/reinit_at_ticks", 1},
       {"/laws/0/law", "pid"},       {"/robot", 600},               {"/robot", "Scara S600"},
       {"/plant/colour", "red"},     {"/laws", json::array()},      {"/laws/0/model_error_percent/dampng", 1},
   };

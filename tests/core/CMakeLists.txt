@@ -21,6 +21,7 @@ add_executable(flextune_core_tests
   test_near_stability_boundary.cpp
   test_plant.cpp
   test_robot_of_any_arm.cpp
+  test_scenario_of_any_arm.cpp
   test_run_bounds.cpp
   test_sample_rows.cpp
   test_search_with_poles.cpp

@@ -8,6 +8,7 @@
 
 #include "flextune/arm_model.hpp"
 #include "flextune/plant.hpp"
+#include "flextune/robot.hpp"
 #include "paper_robot.hpp"
 
 namespace flextune::test {
@@ -32,6 +33,20 @@ inline JointDrives three_link_drives(double damping_scale, bool friction) {
   d.dry_friction_N_m = friction ? JointVector{2.5, 1.5, 0.5} : JointVector::Zero(3);
   d.viscous_friction_N_m_s_per_rad = friction ? JointVector{20.0, 8.0, 2.0} : JointVector::Zero(3);
   return d;
+}
+
+/// The paper's two joints (robot file parameters) and a third, light outer link.
+inline RobotParameters three_joint_robot() {
+  RobotParameters p = paper_robot_parameters();
+  JointParameters outer = p.joints[1];
+  outer.length_m = 0.12;
+  outer.com_distance_m = 0.05;
+  outer.mass_kg = 1.5;
+  outer.inertia_kg_m2 = 0.004;
+  outer.stiffness_N_m_per_rad = 2500;
+  outer.damping_N_m_s_per_rad = 2;
+  p.joints.push_back(outer);
+  return p;
 }
 
 }  // namespace flextune::test

@@ -1,8 +1,7 @@
 // A robot of any number of joints (issue 14 point 5): its parameters are
 // validated joint by joint, its links become the two-link closed forms for
 // two joints and a PlanarSerialArm otherwise, with the plant and the law's
-// model built from them; a scenario still takes two joints and says so by
-// field.
+// model built from them. Scenarios of any arm: test_scenario_of_any_arm.cpp.
 
 #include <gtest/gtest.h>
 
@@ -16,24 +15,11 @@
 #include "flextune/robot.hpp"
 #include "flextune/scenario.hpp"
 #include "paper_robot.hpp"
+#include "planar_arms.hpp"
 #include "validation_issues.hpp"
 
 namespace flextune {
 namespace {
-
-/// The paper's two joints and a third, light outer link.
-RobotParameters three_joint_robot() {
-  RobotParameters p = test::paper_robot_parameters();
-  JointParameters outer = p.joints[1];
-  outer.length_m = 0.12;
-  outer.com_distance_m = 0.05;
-  outer.mass_kg = 1.5;
-  outer.inertia_kg_m2 = 0.004;
-  outer.stiffness_N_m_per_rad = 2500;
-  outer.damping_N_m_s_per_rad = 2;
-  p.joints.push_back(outer);
-  return p;
-}
 
 using test::has_field;
 
@@ -43,7 +29,7 @@ std::vector<ValidationIssue> issues_of(const RobotParameters& p) {
 }
 
 TEST(RobotOfAnyArm, AThreeJointRobotIsAChainOfItsLinksWithItsDrives) {
-  const RobotModel robot(three_joint_robot());
+  const RobotModel robot(test::three_joint_robot());
   ASSERT_EQ(robot.joint_count(), 3);
   const auto arm = make_arm(robot.parameters());
   ASSERT_EQ(arm->joint_count(), 3);
@@ -66,7 +52,7 @@ TEST(RobotOfAnyArm, AThreeJointRobotIsAChainOfItsLinksWithItsDrives) {
 
 TEST(RobotOfAnyArm, TheLawsModelScalesEveryMassAndInertiaOfAnyArm) {
   // A(q) is linear in the masses and inertias: +10 % on them is 1.1 A.
-  const RobotModel robot(three_joint_robot());
+  const RobotModel robot(test::three_joint_robot());
   ModelErrorPercent error;
   error.inertia = 10;
   error.stiffness = -5;
@@ -92,30 +78,17 @@ TEST(RobotOfAnyArm, ParametersAreCheckedJointByJointForAnyCount) {
   RobotParameters too_many = test::paper_robot_parameters();
   too_many.joints.resize(kMaxJoints + 1, too_many.joints[0]);
   EXPECT_TRUE(has_field(issues_of(too_many), "robot.joints"));
-  RobotParameters heavy = three_joint_robot();
+  RobotParameters heavy = test::three_joint_robot();
   heavy.joints[2].mass_kg = -1;
   EXPECT_TRUE(has_field(issues_of(heavy), "robot.joints[2].mass_kg"));
   // Joint 3's own inertia about its axis must be positive, as joint 2's is for two links.
-  RobotParameters point = three_joint_robot();
+  RobotParameters point = test::three_joint_robot();
   point.joints[2].com_distance_m = 0;
   point.joints[2].inertia_kg_m2 = 0;
   const auto issues = issues_of(point);
   ASSERT_TRUE(has_field(issues, "robot.joints[2].inertia_kg_m2"));
   EXPECT_EQ(issues.front().limit, "m3 Lc3^2 + I3 must be > 0 for a positive definite inertia matrix");
-  EXPECT_TRUE(issues_of(three_joint_robot()).empty());
-}
-
-TEST(RobotOfAnyArm, AScenarioSaysByFieldThatItTakesTwoJoints) {
-  Scenario s = test::paper_scenario(LawKind::mbc, 0.0143);
-  s.robot = three_joint_robot();
-  try {
-    validate_scenario(s);
-    ADD_FAILURE() << "a three-joint scenario was accepted";
-  } catch (const ValidationError& e) {
-    ASSERT_FALSE(e.issues().empty());
-    EXPECT_EQ(e.issues().front().field, "robot.joints");
-    EXPECT_EQ(e.issues().front().value, "3 entries");
-  }
+  EXPECT_TRUE(issues_of(test::three_joint_robot()).empty());
 }
 
 }  // namespace

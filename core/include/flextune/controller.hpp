@@ -59,8 +59,8 @@ void check_controller_model(const ControllerModel& model);
 /// law's GainRule says which). A controller takes one of the two typed
 /// forms below, so its arithmetic cannot mistake one kind for the other.
 struct Gains {
-  Vec2 kp = Vec2::Zero();
-  Vec2 kd = Vec2::Zero();
+  JointVector kp = JointVector::Zero(kJoints);  ///< one entry per joint
+  JointVector kd = JointVector::Zero(kJoints);  ///< one entry per joint
 };
 
 /// Gains on an acceleration, u = ddqd + kp e + kd de (eq. 9): MBC, rigid

@@ -11,8 +11,8 @@
 
 namespace flextune {
 
-/// eq. 9: identical gains on both joints.
-Gains computed_torque_gains(double tr5_s);
+/// eq. 9: identical gains on every joint of `joints`.
+Gains computed_torque_gains(double tr5_s, int joints = kJoints);
 
 /// a11 and c11 of eq. 10, scanned along the move (`samples` points).
 struct FeedforwardGainInputs {
@@ -22,7 +22,8 @@ struct FeedforwardGainInputs {
 FeedforwardGainInputs feedforward_gain_inputs(const InertialConstants& inertia, const PointToPointMove& move,
                                               int samples = 2001);
 
-/// eq. 10 with zeta = 1.
-Gains feedforward_gains(double tr5_s, const FeedforwardGainInputs& inputs, double zeta = 1.0);
+/// eq. 10 with zeta = 1, identical on every joint of `joints` (a11 and c11
+/// are joint 1's, as for the paper's two axes).
+Gains feedforward_gains(double tr5_s, const FeedforwardGainInputs& inputs, double zeta = 1.0, int joints = kJoints);
 
 }  // namespace flextune

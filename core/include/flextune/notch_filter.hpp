@@ -19,7 +19,8 @@
 namespace flextune {
 
 struct NotchSettings {
-  Vec2 frequency_Hz = Vec2::Zero();  ///< per joint; 0: no notch on that joint (Hz)
+  /// One entry per joint; 0: no notch on that joint (Hz).
+  JointVector frequency_Hz = JointVector::Zero(kJoints);
   double depth_dB = -20;             ///< gain at the centre (dB), in [-60, 0)
   double width = 0.5;                ///< zeta_p, the poles' damping ratio, in (0, 2]
 };
@@ -38,7 +39,8 @@ double notch_gain(double centre_Hz, double depth_dB, double width, double f_Hz);
 /// |H(exp(j 2 pi f h))| of the biquad.
 double biquad_gain(const BiquadCoefficients& c, double f_Hz, double h_s);
 
-/// `law` with its torque filtered: 4 more states (2 per joint) after the law's own.
+/// `law` with its torque filtered: 2 more states per joint after the law's own;
+/// `notch.frequency_Hz` has one entry per joint (ValidationError otherwise).
 /// `sampled_period_s` > 0: the biquad at that period; 0: the continuous filter.
 std::unique_ptr<Controller> with_notch(std::unique_ptr<Controller> law, const NotchSettings& notch,
                                        double sampled_period_s);

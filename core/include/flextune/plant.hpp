@@ -20,6 +20,7 @@
 #include "flextune/arm_model.hpp"
 #include "flextune/controller.hpp"
 #include "flextune/dynamics.hpp"
+#include "flextune/errors.hpp"
 #include "flextune/robot.hpp"
 
 namespace flextune {
@@ -34,6 +35,11 @@ struct PlantSettings {
   /// in every law's model alike (a modelling choice of the reproduction study).
   bool dry_friction = true;
 };
+
+/// Jm's size (one per joint), range and order rule (zero on every joint or
+/// positive on every joint), and v_s's range, as issues at "plant.*": what
+/// the plant's constructor and validate_scenario both check.
+void check_plant_settings(IssueCollector& issues, const PlantSettings& settings, int joints);
 
 /// What each joint's transmission and motor add to the rigid links, one
 /// entry per joint, motor side after reduction.

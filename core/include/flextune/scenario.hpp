@@ -21,17 +21,18 @@ namespace flextune {
 
 enum class MoveSpace { joint, cartesian };
 
-/// Start and goal in joint space (rad) or in Cartesian space (m, with an
-/// elbow branch). Limits default to the robot's when not given (zero).
+/// Start and goal in joint space (rad, one entry per joint) or in Cartesian
+/// space (m, the tip's x and y, with an elbow branch; two-link arms only).
+/// Limits have one entry per joint; zero takes the robot's limit.
 struct MoveSettings {
   MoveSpace space = MoveSpace::joint;
-  Vec2 start = Vec2::Zero();  ///< rad (joint) or m (cartesian)
-  Vec2 goal = Vec2::Zero();   ///< rad (joint) or m (cartesian)
+  JointVector start = JointVector::Zero(kJoints);  ///< rad (joint) or m (cartesian)
+  JointVector goal = JointVector::Zero(kJoints);   ///< rad (joint) or m (cartesian)
   Elbow elbow = Elbow::negative;
   double start_time_s = 0;    ///< the move begins here (s)
   double duration_s = 0;      ///< 0: the shortest the limits allow (s)
-  Vec2 max_velocity_rad_per_s = Vec2::Zero();      ///< 0: robot's limit
-  Vec2 max_acceleration_rad_per_s2 = Vec2::Zero(); ///< 0: robot's limit
+  JointVector max_velocity_rad_per_s = JointVector::Zero(kJoints);       ///< 0: robot's limit
+  JointVector max_acceleration_rad_per_s2 = JointVector::Zero(kJoints);  ///< 0: robot's limit
   MoveProfile profile = MoveProfile::quintic;
 };
 

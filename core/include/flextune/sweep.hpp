@@ -17,8 +17,8 @@ namespace flextune {
 /// The settings a sweep can vary, by the name used on the command line and
 /// in the API (the scenario's JSON path):
 ///   model_error_percent.inertia | .stiffness | .damping | .friction  (%)
-///   tr5_s (s), gains.kp, gains.kd (both joints),
-///   plant.motor_inertia_kg_m2 (both joints, kg m^2),
+///   tr5_s (s), gains.kp, gains.kd (every joint),
+///   plant.motor_inertia_kg_m2 (every joint, kg m^2),
 ///   timing.rate_Hz (switches to sampled timing), timing.delay_samples (whole samples).
 /// Beside these, "parameters.<name>" sets a law's own parameter (law_registry.hpp,
 /// in its unit) on the swept laws that have it; with_parameter accepts it.

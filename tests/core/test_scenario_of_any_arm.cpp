@@ -1,0 +1,185 @@
+// Scenarios of any arm (issue 14 point 5): every per-joint setting of a
+// scenario (move, limits, gains, motor inertia, notch) has one entry per
+// joint of its robot; the laws that take any arm run on a three-joint robot
+// with the known answer of the exact model (MBC tracks it to integration
+// noise); what is written for two links says so by field.
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <string>
+
+#include "flextune/errors.hpp"
+#include "flextune/gains.hpp"
+#include "flextune/linearization.hpp"
+#include "flextune/scenario.hpp"
+#include "flextune/simulation.hpp"
+#include "paper_robot.hpp"
+#include "planar_arms.hpp"
+#include "validation_issues.hpp"
+
+namespace flextune {
+namespace {
+
+/// A joint move of the three-joint robot: the paper's move on joints 1 and
+/// 2, and 0.6 rad on joint 3; continuous timing, 1.5 s.
+Scenario three_joint_scenario(LawKind kind, double tr5_s) {
+  Scenario s = test::paper_scenario(kind, tr5_s);
+  s.robot = test::three_joint_robot();
+  s.move.start = JointVector{kPi / 2, -kPi / 2, 0.0};
+  s.move.goal = JointVector{3 * kPi / 4, -1.0, 0.6};
+  s.move.max_velocity_rad_per_s = s.move.max_acceleration_rad_per_s2 = JointVector::Zero(3);
+  s.plant.motor_inertia_kg_m2 = JointVector::Zero(3);
+  s.laws[0].notch.frequency_Hz = JointVector::Zero(3);  // the struct's default is the paper's two
+  s.timing.mode = TimingMode::continuous;
+  s.duration_s = 1.5;
+  return s;
+}
+
+std::vector<ValidationIssue> issues_of(const Scenario& s) {
+  return test::issues_thrown_by([&] { validate_scenario(s); });
+}
+
+const ValidationIssue* issue_at(const std::vector<ValidationIssue>& issues, const std::string& field) {
+  const auto it = std::find_if(issues.begin(), issues.end(), [&](const auto& i) { return i.field == field; });
+  return it == issues.end() ? nullptr : &*it;
+}
+
+double max_cartesian_error(const LawResult& r) { return std::max(r.metrics.max_abs_ex_m, r.metrics.max_abs_ey_m); }
+
+TEST(ScenarioOfAnyArm, TheExactModelTracksAThreeJointArmAndTheRigidLawDoesNot) {
+  Scenario s = three_joint_scenario(LawKind::mbc, 0.05);
+  LawSettings rigid = s.laws[0];
+  rigid.kind = LawKind::rigid;
+  s.laws.push_back(rigid);
+  const SimulationResult result = simulate(s);
+  ASSERT_EQ(result.laws.size(), 2u);
+  for (const LawResult& law : result.laws) {
+    ASSERT_EQ(law.status, RunStatus::ok) << law.label << ": " << law.diverged_reason;
+    ASSERT_FALSE(law.series.empty());
+    EXPECT_EQ(law.series.front().joint_count(), 3);
+    EXPECT_EQ(law.metrics.peak_deflection_rad.size(), 3);
+    EXPECT_EQ(law.gains.kp, computed_torque_gains(0.05, 3).kp);
+  }
+  // MBC inverts the flexible model it is given, here the plant's own: what
+  // is left is integration noise (the paper's two joints leave 7e-10 m).
+  const LawResult& mbc = result.laws[0];
+  const LawResult& rigid_result = result.laws[1];
+  EXPECT_LT(max_cartesian_error(mbc), 1e-8);
+  // The rigid law ignores the deflection that every joint's torque causes.
+  EXPECT_GT(max_cartesian_error(rigid_result), 1e-6);
+  EXPECT_GT(max_cartesian_error(rigid_result), 1000 * max_cartesian_error(mbc));
+}
+
+TEST(ScenarioOfAnyArm, Eq10TakesGivenA11AndC11OnAnyArm) {
+  Scenario s = three_joint_scenario(LawKind::feedforward_pd, 0.1);
+  s.laws[0].a11_kg_m2 = 2.5;
+  s.laws[0].c11_N_m_s = 4.0;
+  const LawResult r = simulate_law(s, 0);
+  ASSERT_EQ(r.status, RunStatus::ok) << r.diverged_reason;
+  const double wd = 5.0 / 0.1;  // eq. 10, rad/s
+  EXPECT_EQ(r.gains.kp, JointVector::Constant(3, 2.5 * wd * wd));
+  EXPECT_EQ(r.gains.kd, JointVector::Constant(3, 2 * 2.5 * wd - 4.0));
+}
+
+TEST(ScenarioOfAnyArm, SampledMbcOnAThreeJointArmConvergesWithTheControlRate) {
+  // Sampled MBC takes dd^/dt from the previous tick's torque: an O(h)
+  // error that halves when the rate doubles, and vanishes continuous.
+  // Without dry friction: with it, sampled MBC chatters about the dead zone
+  // from tick to tick (issue 14 point 8), and the chatter, not h, sets the
+  // error (99 um at 10 kHz, 128 um at 20 kHz on this arm).
+  double error_at_10kHz = 0;
+  for (const double rate_Hz : {10000.0, 20000.0}) {
+    Scenario s = three_joint_scenario(LawKind::mbc, 0.05);
+    s.timing.mode = TimingMode::sampled;
+    s.timing.rate_Hz = rate_Hz;
+    s.plant.dry_friction = false;
+    const LawResult r = simulate_law(s, 0);
+    ASSERT_EQ(r.status, RunStatus::ok) << rate_Hz << " Hz: " << r.diverged_reason;
+    EXPECT_EQ(r.integrator_method, IntegrationMethod::fixed_step);
+    const double error = max_cartesian_error(r);
+    if (rate_Hz == 10000.0) {
+      error_at_10kHz = error;
+      EXPECT_GT(error, 1e-6);
+      EXPECT_LT(error, 1e-3);
+    } else {
+      // Measured: 8.50 um at 10 kHz, 4.24 um at 20 kHz.
+      EXPECT_NEAR(error / error_at_10kHz, 0.5, 0.05);
+    }
+  }
+}
+
+TEST(ScenarioOfAnyArm, EveryPerJointSettingHasOneEntryPerJoint) {
+  Scenario s = three_joint_scenario(LawKind::mbc, 0.05);
+  EXPECT_TRUE(issues_of(s).empty());
+  s.move.start = JointVector{0.0, 0.0};
+  s.move.max_velocity_rad_per_s = JointVector::Zero(2);
+  s.plant.motor_inertia_kg_m2 = JointVector::Zero(2);
+  s.laws[0].gains = Gains{JointVector{1.0, 1.0}, JointVector{1.0, 1.0, 1.0}};
+  s.laws[0].notch.frequency_Hz = JointVector{80.0, 0.0};
+  const auto issues = issues_of(s);
+  for (const char* field : {"move.start", "move.max_velocity_rad_per_s", "plant.motor_inertia_kg_m2",
+                            "laws[0].gains.kp", "laws[0].notch.frequency_Hz"}) {
+    const ValidationIssue* issue = issue_at(issues, field);
+    ASSERT_NE(issue, nullptr) << field;
+    EXPECT_EQ(issue->value, "2 entries") << field;
+    EXPECT_EQ(issue->limit, "must have one per joint (3)") << field;
+  }
+  EXPECT_EQ(issue_at(issues, "laws[0].gains.kd"), nullptr);  // its three entries are right
+  // Mixed motor inertias are refused on any count, naming every joint's value.
+  Scenario mixed = three_joint_scenario(LawKind::mbc, 0.05);
+  mixed.plant.motor_inertia_kg_m2 = JointVector{1e-3, 1e-3, 0.0};
+  const auto mixed_issues = issues_of(mixed);
+  const ValidationIssue* jm = issue_at(mixed_issues, "plant.motor_inertia_kg_m2");
+  ASSERT_NE(jm, nullptr);
+  EXPECT_EQ(jm->value, "0.001, 0.001, 0");
+  EXPECT_EQ(jm->limit, "must be zero on every joint (reduced order) or positive on every joint (full order)");
+}
+
+TEST(ScenarioOfAnyArm, WhatIsWrittenForTwoLinksIsRefusedByFieldOnOtherArms) {
+  const auto refused = [](Scenario s, const std::string& field) {
+    const auto issues = issues_of(s);
+    const ValidationIssue* issue = issue_at(issues, field);
+    EXPECT_NE(issue, nullptr) << field;
+    if (issue != nullptr) {
+      EXPECT_NE(issue->limit.find("this robot has 3 joints"), std::string::npos) << issue->limit;
+    }
+  };
+  refused(three_joint_scenario(LawKind::flatness, 0.1), "laws[0].law");
+  refused(three_joint_scenario(LawKind::feedforward_pd, 0.1), "laws[0].tr5_s");  // eq. 10's scan of a11 and c11
+  Scenario shaped = three_joint_scenario(LawKind::mbc, 0.05);
+  shaped.laws[0].input_shaper.kind = ShaperKind::zv;
+  refused(shaped, "laws[0].input_shaper.type");
+  Scenario coupled = three_joint_scenario(LawKind::rigid, 0.05);
+  coupled.laws[0].model_coupling_com_distance_m = 0.1;
+  refused(coupled, "laws[0].model_coupling_com_distance_m");
+  Scenario cartesian = three_joint_scenario(LawKind::mbc, 0.05);
+  cartesian.move.space = MoveSpace::cartesian;
+  cartesian.move.start = JointVector{0.3, 0.3};
+  cartesian.move.goal = JointVector{0.2, 0.4};
+  refused(cartesian, "move.space");
+  // The linear analysis's augmented loop is still two-joint: it says so.
+  const auto analysis = test::issues_thrown_by([] { (void)linearize_law(three_joint_scenario(LawKind::mbc, 0.05), 0); });
+  ASSERT_EQ(analysis.size(), 1u);
+  EXPECT_EQ(analysis[0].field, "robot.joints");
+  EXPECT_EQ(analysis[0].value, "3 joints");
+}
+
+TEST(ScenarioOfAnyArm, AOneJointArmIsAFlexibleJointOnItsOwn) {
+  Scenario s = three_joint_scenario(LawKind::mbc, 0.05);
+  s.robot.joints.resize(1);
+  s.move.start = JointVector{0.0};
+  s.move.goal = JointVector{1.0};
+  s.move.max_velocity_rad_per_s = s.move.max_acceleration_rad_per_s2 = JointVector::Zero(1);
+  s.plant.motor_inertia_kg_m2 = JointVector::Zero(1);
+  s.laws[0].notch.frequency_Hz = JointVector::Zero(1);
+  const LawResult r = simulate_law(s, 0);
+  ASSERT_EQ(r.status, RunStatus::ok) << r.diverged_reason;
+  EXPECT_LT(max_cartesian_error(r), 1e-8);
+  // The tip of one link of length L1 at the goal angle.
+  EXPECT_NEAR(r.series.back().tip(0), test::kL1 * std::cos(1.0), 1e-9);
+  EXPECT_NEAR(r.series.back().tip(1), test::kL1 * std::sin(1.0), 1e-9);
+}
+
+}  // namespace
+}  // namespace flextune
