@@ -1379,6 +1379,7 @@ components:
         move_duration_s: 0.8204125417694254
         start_tip_m: [0.275019, 0.324489]
         goal_tip_m: [-0.17088076194174712, 0.4981587840568116]
+        robot: {id: scara-s600, lengths_m: [0.324489, 0.275019]}
         laws:
           - label: MBC
             law: mbc

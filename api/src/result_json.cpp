@@ -1,6 +1,7 @@
 #include "flextune/api/result_json.hpp"
 
 #include "flextune/api/enum_names.hpp"
+#include "flextune/api/robot_json.hpp"
 #include "flextune/api/scenario_json.hpp"
 #include "flextune/api/series_columns.hpp"
 #include "flextune/api/json_writer.hpp"
@@ -100,6 +101,7 @@ json simulation_result_to_json(const SimulationResult& r, bool include_series, s
       {"move_duration_s", number_or_null(r.move_duration_s)},
       {"start_tip_m", pair_json(r.start_tip_m)},
       {"goal_tip_m", pair_json(r.goal_tip_m)},
+      {"robot", robot_summary_json(r.robot_id, r.link_lengths_m)},
       {"laws", std::move(laws)},
   };
 }

@@ -710,6 +710,8 @@ SimulationResult simulate(const PreparedRun& run, const SimulationOptions& optio
   r.precision_band_m = scenario.precision_band_m;
   r.start_tip_m = run.start_tip_m;
   r.goal_tip_m = run.goal_tip_m;
+  r.robot_id = scenario.robot.id;
+  r.link_lengths_m = run.robot.lengths_m();
   for (size_t i = 0; i < scenario.laws.size(); ++i) r.laws.push_back(run_law(scenario, i, options));
   return r;
 }

@@ -5,6 +5,7 @@
 #include "flextune/api/result_json.hpp"
 #include "flextune/api/series_columns.hpp"
 #include "flextune/kinematics.hpp"
+#include "flextune/api/robot_json.hpp"
 #include "flextune/robot.hpp"
 
 namespace flextune::server::live {
@@ -82,7 +83,7 @@ json started_message(int run_number, const std::string& in_reply_to, const json&
   m["run"] = run_number;
   add_reply_to(m, in_reply_to);
   m["scenario"] = document;
-  m["robot"] = {{"id", scenario.robot.id}, {"lengths_m", joint_json(run.robot.lengths_m())}};
+  m["robot"] = api::robot_summary_json(scenario.robot.id, run.robot.lengths_m());
   m["duration_s"] = number_or_null(scenario.duration_s);
   m["move_duration_s"] = number_or_null(run.move.duration_s());
   m["precision_band_m"] = number_or_null(scenario.precision_band_m);

@@ -111,6 +111,8 @@ TEST(Presets, TheUnstableLawsOfThePresetsAreClassifiedUnstable) {
     EXPECT_EQ(j["series"]["t_s"].back(), r.end_time_s);
     SimulationResult whole;
     whole.scenario_name = preset;
+    whole.robot_id = scenario.robot.id;
+    whole.link_lengths_m = RobotModel(scenario.robot).lengths_m();
     whole.laws.push_back(r);
     const auto errors = schemas.validate(simulation_result_to_json(whole, true), "result.schema.json");
     EXPECT_TRUE(errors.empty()) << errors_text(errors);

@@ -78,6 +78,8 @@ struct SimulationResult {
   double precision_band_m = 1e-6;  ///< the scenario's band (m)
   Point2 start_tip_m = Point2::Zero();
   Point2 goal_tip_m = Point2::Zero();
+  std::string robot_id;              ///< the scenario's robot
+  JointVector link_lengths_m;        ///< its links, from the base (m): one per joint
   std::vector<LawResult> laws;
 };
 

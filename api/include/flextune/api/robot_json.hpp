@@ -25,6 +25,10 @@ RobotParameters robot_from_json(const nlohmann::json& robot, const std::string& 
 /// become null (JSON has no NaN), which robot_from_json rejects.
 nlohmann::json robot_to_json(const RobotParameters& robot);
 
+/// What a page draws and sizes its per-joint controls and charts by:
+/// {"id", "lengths_m" (one per joint)}, in a result and in a live `started`.
+nlohmann::json robot_summary_json(const std::string& id, const JointVector& lengths_m);
+
 /// Ids name files and URLs: [a-z0-9-]{1,64}.
 bool is_valid_robot_id(const std::string& id);
 inline constexpr const char* kRobotIdRule = "must match [a-z0-9-]{1,64}";
