@@ -7,7 +7,7 @@
 // State lives in ScenarioState (what is edited), RunData (what was
 // received, per law) and the last result; only the view modules touch the DOM.
 import { ArmViews } from "./js/arm_view.js";
-import { ChartBoard, kChartKinds } from "./js/charts.js";
+import { ChartBoard } from "./js/charts.js";
 import { Controls } from "./js/controls.js";
 import { download, export_bundle_json, export_png, export_table_csv } from "./js/export.js";
 import { format_number } from "./js/format.js";
@@ -20,6 +20,7 @@ import { MetricsTable } from "./js/metrics_table.js";
 import { modelling_line } from "./js/modelling_line.js";
 import { ConvergenceCheck } from "./js/convergence_check.js";
 import { el } from "./js/dom.js";
+import { joint_count_of, kPaperJoints } from "./js/joint_columns.js";
 import { convergence_summary } from "./js/converged_number.js";
 import { ModalView } from "./js/modal_view.js";
 import { PresetPicker } from "./js/presets.js";
@@ -58,6 +59,7 @@ const page = {
   run: null,             // RunData the charts show
   result_laws: null,     // result laws of the run shown (REST or `finished`), null while playing
   started: null,         // the live `started` of the playback
+  robot: null,           // {id, lengths_m} of the robot the server last ran: the page's joints follow it
   played_scenario: null, // the scenario the playback runs (its finished metrics are checked as a preview's)
   run_id: null,
   paused: false,
@@ -203,6 +205,7 @@ function load_scenario(name, scenario, preset = null, { keep_history = false, co
 function render_deferred_controls() {
   if (!page.controls_pending) return;
   page.controls_pending = false;
+  controls.set_lengths(arm_lengths());
   controls.render(page.state, law_colors_of_state());
   if (page.result_laws && page.mode === "preview") controls.show_gains(page.result_laws);
   shapers.request(page.state.scenario());
@@ -259,7 +262,47 @@ function on_settings_changed(phase, key) {
  * export asks the server again for every column of the same samples.
  */
 function drawn_columns() {
-  return preview_columns(charts.shown());
+  return preview_columns(charts.shown(), page_joints());
+}
+
+/**
+ * The joints the scenario's robot has, as far as the page knows before the
+ * server answers: an inline robot's, or the robot the server last ran when
+ * the scenario names the same id, or else the paper's two (whose columns
+ * every robot has).
+ */
+function page_joints() {
+  const robot = page.state?.scenario().robot;
+  if (robot && typeof robot === "object") return joint_count_of(robot);
+  if (page.robot && page.robot.id === robot) return page.robot.lengths_m.length;
+  return kPaperJoints;
+}
+
+/**
+ * The robot the server ran ({id, lengths_m}, from a result or a `started`):
+ * the charts, the law strip, the top views and the per-joint controls follow
+ * its joint count. True when the count changed, so a preview that asked for
+ * the columns of another count is asked again.
+ */
+function apply_robot(robot) {
+  if (!robot || !Array.isArray(robot.lengths_m) || robot.lengths_m.length === 0) return false;
+  const same = page.robot && JSON.stringify(page.robot) === JSON.stringify(robot);
+  if (same) return false;
+  const joints = robot.lengths_m.length;
+  const before = page_joints();
+  page.robot = robot;
+  page.arm_labels = "";  // the top views are built again with these lengths
+  const charts_changed = set_page_joints(joints);
+  if (!page.controls_pending) controls.set_lengths(robot.lengths_m);
+  return joints !== before || charts_changed;
+}
+
+/** The charts (and their picker) and the strip's cursor columns for `joints` joints; true when the charts changed. */
+function set_page_joints(joints) {
+  const charts_changed = charts.set_joint_count(joints);
+  if (strip.set_joint_count(joints)) page.strip_rows = "";
+  if (charts_changed) build_chart_picker();
+  return charts_changed;
 }
 
 function save_settings(scenario = page.state.scenario()) {
@@ -322,6 +365,7 @@ function sync_history_buttons() {
 function run_preview(changed_at = performance.now(), points = kPreviewPoints, scenario = page.state.scenario()) {
   page.mode = "preview";
   sync_play_button();
+  set_page_joints(page_joints());  // an inline robot's joints are known before the server answers
   preview.request(scenario, changed_at, points, drawn_columns());
   // The linear analysis and the shapers' reports follow the same settings (own runners: latest wins, one request out).
   page.analysis?.request(scenario);
@@ -391,6 +435,10 @@ function on_preview_result(result, info) {
     request_ms = first_preview_request_ms(info.ms);
   }
   show_errors(null);
+  if (apply_robot(result.robot) && page.mode === "preview") {
+    run_preview();  // asked with another robot's columns: ask again with this one's
+    return;
+  }
   const t0 = performance.now();
   const run = run_from_result(result);
   page.result_laws = result.laws;
@@ -467,7 +515,7 @@ function show_run(run, result_laws) {
 }
 
 function arm_lengths() {
-  return page.started?.robot?.lengths_m ?? [0.324489, 0.275019];
+  return page.robot?.lengths_m ?? [0.324489, 0.275019];
 }
 
 function strip_entries() {
@@ -592,6 +640,7 @@ function on_started(message) {
   if (page.mode !== "playback") return;
   page.run_id = message.run;
   page.started = message;
+  apply_robot(message.robot);
   page.result_laws = null;
   const run = new RunData(message.laws.map((law) => law.label));
   show_run(run, null);
@@ -731,12 +780,12 @@ function build_chart_picker() {
     label.append(input, document.createTextNode(` ${text}`));
     box.append(label);
   };
-  for (const kind of kChartKinds) {
+  for (const kind of charts.kinds()) {
     add(kind.id, kind.title, charts.shown().includes(kind.id), (on) => {
       const shown = new Set(charts.shown());
       if (on) shown.add(kind.id);
       else shown.delete(kind.id);
-      charts.set_shown(kChartKinds.filter((k) => shown.has(k.id)).map((k) => k.id));
+      charts.set_shown(charts.kinds().filter((k) => shown.has(k.id)).map((k) => k.id));
       save_view();
       // A chart shown now needs its column, which the preview did not ask for.
       if (on && page.mode === "preview") run_preview();

@@ -20,12 +20,14 @@ Response handle_simulation(const Request& request, Context& context, const Reque
   if (request.method() != http::verb::post) throw method_not_allowed("POST");
   const std::size_t points = query_size(target, "points", kDefaultSeriesPoints, 0, kMaxSeriesPoints);
   const OutputFormat format = output_format(request, target, "json, csv");
-  const std::vector<api::SeriesColumn> columns = query_series_columns(target);
   // Each law runs a second time at ten times tighter integration (convergence.hpp).
   const bool check_convergence = query_flag(target, "check_convergence", false);
   const nlohmann::json body = parse_json_body(request);
   const ValidatedScenario validated = scenario_from_request_json(body, context);  // the request's one validation
   const Scenario& scenario = *validated;
+  // The columns are the robot's: one qd, q, qe, ... per joint.
+  const std::vector<api::SeriesColumn> columns =
+      query_series_columns(target, static_cast<int>(scenario.robot.joints.size()));
   check_request_work(runs_per_law(check_convergence) * static_cast<double>(scenario.laws.size()) *
                          samples_per_run(scenario),
                      "laws", runs_times_samples(law_runs_text(scenario.laws.size(), check_convergence), scenario));

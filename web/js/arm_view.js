@@ -1,7 +1,8 @@
-// Top view of the SCARA for each law (canvas): the desired pose faint, the
+// Top view of the arm for each law (canvas): the desired pose faint, the
 // true link pose in the law's colour and, for MBC, the link pose the law
-// estimates (qe_est) dashed. Link lengths come from the `started` message.
-import { elbow_position, forward_kinematics } from "./kinematics.js";
+// estimates (qe_est) dashed. Link lengths, one per joint, come from the
+// robot the server ran (a result's or a `started`'s robot.lengths_m).
+import { joint_positions, reach_annulus } from "./kinematics.js";
 import { format_um } from "./format.js";
 
 const kSize = 180;  // CSS px of each square view
@@ -76,7 +77,7 @@ export class ArmViews {
   draw_(view) {
     const ctx = view.canvas.getContext("2d");
     const ratio = view.canvas.width / kSize;
-    const reach = this.lengths_[0] + this.lengths_[1];
+    const [inner, reach] = reach_annulus(this.lengths_);
     const scale = (kSize / 2 - 12) / reach;  // px per m
     ctx.setTransform(ratio, 0, 0, ratio, 0, 0);
     ctx.clearRect(0, 0, kSize, kSize);
@@ -87,10 +88,10 @@ export class ArmViews {
     ctx.scale(scale, -scale);
     ctx.lineCap = "round";
     ctx.lineJoin = "round";
-    // The workspace annulus |L1 - L2| <= |p| <= L1 + L2.
+    // The workspace annulus (|L1 - L2| <= |p| <= L1 + L2 for two links).
     ctx.strokeStyle = "#ddd";
     ctx.lineWidth = 1 / scale;
-    for (const r of [reach, Math.abs(this.lengths_[0] - this.lengths_[1])]) {
+    for (const r of [reach, inner]) {
       ctx.beginPath();
       ctx.arc(0, 0, r, 0, 2 * Math.PI);
       ctx.stroke();
@@ -119,20 +120,19 @@ export class ArmViews {
   }
 
   draw_links_(ctx, q, color, width, dash) {
-    const elbow = elbow_position(q, this.lengths_);
-    const tip = forward_kinematics(q, this.lengths_);
+    if (q.length !== this.lengths_.length) return;  // a pose of another robot, before its run's lengths came
     ctx.strokeStyle = color;
     ctx.lineWidth = width;
     ctx.setLineDash(dash);
     ctx.beginPath();
     ctx.moveTo(0, 0);
-    ctx.lineTo(elbow[0], elbow[1]);
-    ctx.lineTo(tip[0], tip[1]);
+    for (const [x, y] of joint_positions(q, this.lengths_).slice(1)) ctx.lineTo(x, y);
     ctx.stroke();
     ctx.setLineDash([]);
   }
 }
 
-function valid(pair) {
-  return Array.isArray(pair) && pair.length === 2 && pair.every((v) => typeof v === "number" && Number.isFinite(v));
+/** An array of finite numbers (a pose's angles, one per joint, or a point). */
+function valid(values) {
+  return Array.isArray(values) && values.length > 0 && values.every((v) => typeof v === "number" && Number.isFinite(v));
 }

@@ -11,11 +11,9 @@
 import uPlot from "./uplot.js";
 import { format_number } from "./format.js";
 import { format_instant } from "./law_status.js";
-import { chart_kinds, kPageJoints } from "./joint_columns.js";
+import { chart_kinds, kPaperJoints } from "./joint_columns.js";
 import { join_tables, lower_bound } from "./run_data.js";
 
-/** The charts the page offers (joint_columns.js); `error` charts follow the log switch, `band` ones draw the precision band. */
-export const kChartKinds = Object.freeze(chart_kinds(kPageJoints));
 
 /** The values a chart draws: |v| on a log axis (null at 0, which a log axis cannot show), v on a linear one. */
 export function chart_values(column, log) {
@@ -66,7 +64,10 @@ export class ChartBoard {
     this.live_ = null;          // RunData
     this.reference_ = null;     // {run: RunData, name}
     this.ends_ = [];            // per live law: {status, end_time_s} for the divergence marker
-    this.shown_ = new Set(kChartKinds.filter((k) => k.shown).map((k) => k.id));
+    // The charts offered for the robot's joints (joint_columns.js); `error` charts follow the
+    // log switch, `band` ones draw the precision band.
+    this.kinds_ = chart_kinds(kPaperJoints);
+    this.shown_ = new Set(this.kinds_.filter((k) => k.shown).map((k) => k.id));
     this.x_range_ = null;       // [lo, hi] s when zoomed, null: the whole run
     this.y_ranges_ = new Map(); // chart id -> [lo, hi] when zoomed
     this.charts_ = [];          // {kind, plot, figure}
@@ -78,7 +79,28 @@ export class ChartBoard {
     this.resize_observer_.observe(container);
   }
 
-  /** Which charts are shown (ids of kChartKinds). */
+  /** The charts offered, in order: {id, quantity, title, unit, error, band, shown (by default)}. */
+  kinds() {
+    return this.kinds_;
+  }
+
+  /**
+   * The robot's joint count: the charts offered become its joints' (e1..en,
+   * torques, deflections). Shown charts stay shown; a joint's chart new to
+   * the page is shown if its kind is by default. True when it changed.
+   */
+  set_joint_count(n) {
+    const kinds = chart_kinds(n);
+    if (kinds.length === this.kinds_.length) return false;
+    const known = new Set(this.kinds_.map((k) => k.id));
+    this.shown_ = new Set(kinds.filter((k) => this.shown_.has(k.id) || (k.shown && !known.has(k.id))).map((k) => k.id));
+    this.kinds_ = kinds;
+    this.plan_key_ = "";
+    this.request_draw();
+    return true;
+  }
+
+  /** Which charts are shown (ids of kinds()). */
   set_shown(ids) {
     this.shown_ = new Set(ids);
     this.plan_key_ = "";
@@ -240,7 +262,7 @@ export class ChartBoard {
     this.charts_ = [];
     this.plan_key_ = key;
     const width = this.width_();
-    for (const kind of kChartKinds.filter((k) => this.shown_.has(k.id))) {
+    for (const kind of this.kinds_.filter((k) => this.shown_.has(k.id))) {
       const log = this.log_ && kind.error;
       const figure = document.createElement("figure");
       figure.className = "chart";

@@ -11,8 +11,8 @@
 // instead, after which the page renders the controls again.
 import { el, select_field } from "./dom.js";
 import { format_pair } from "./format.js";
-import { gain_fields, kPageJoints } from "./joint_columns.js";
-import { forward_kinematics, inverse_kinematics, reachability } from "./kinematics.js";
+import { gain_fields } from "./joint_columns.js";
+import { forward_kinematics, inverse_kinematics, reach_annulus, reachability } from "./kinematics.js";
 import { add_law_row, law_box_actions } from "./law_list_controls.js";
 import { law_parameter_fields } from "./law_parameter_fields.js";
 import { law_notch_field, start_modes_Hz } from "./law_notch_field.js";
@@ -93,10 +93,23 @@ export class Controls {
     if (this.last_gains_) this.show_gains(this.last_gains_);
   }
 
-  /** Link lengths (m) of the robot, for the move's kinematics. */
+  /**
+   * Link lengths (m) of the robot the server ran, one per joint: the move's
+   * kinematics, and the per-joint fields (gains, motor inertias, the move's
+   * angles, notch centres), which are built again when the joint count
+   * changes. True when it did.
+   */
   set_lengths(lengths_m) {
+    const rebuilt = lengths_m.length !== this.lengths_.length;
     this.lengths_ = lengths_m;
-    if (this.state_) this.update_reach_();
+    if (rebuilt && this.state_) this.render(this.state_, this.colors_);
+    else if (this.state_) this.update_reach_();
+    return rebuilt;
+  }
+
+  /** The robot's joint count (that of the lengths last set). */
+  joints_() {
+    return this.lengths_.length;
   }
 
   /** Builds every control from a ScenarioState; `colors[i]` is law i's colour. */
@@ -130,7 +143,7 @@ export class Controls {
       parts.derived.dataset.mode = manual ? "manual" : "tr5";
       parts.tr5.row.classList.toggle("unused", manual);
       if (!manual) {
-        for (const { key, gain, joint } of gain_fields(kPageJoints)) parts.fields[key].set(law.gains[gain][joint]);
+        for (const { key, gain, joint } of gain_fields(this.joints_())) parts.fields[key]?.set(law.gains[gain][joint]);
       }
     });
   }
@@ -215,7 +228,7 @@ export class Controls {
       },
       on_pose_change: (pose) => this.emit_(this.state_.set_law_shaper_pose(i, pose), "commit", `${prefix}-shaper-pose`) });
     const notch = law_notch_field({ prefix, value: law.notch, modes: () => start_modes_Hz(this.state_.scenario(), this.lengths_, get_modal),
-      on_change: (value, phase, key) => this.emit_(this.state_.set_law_notch(i, value), phase, key) });
+      on_change: (value, phase, key) => this.emit_(this.state_.set_law_notch(i, value), phase, key), joints: this.joints_() });
     const tr5 = slider_field({ id: `${prefix}-tr5`, label: "t_r5%", unit: "s", value: law.tr5_s ?? 0.1, range: [0.002, 1],
       limits: [0.0001, 100], log: true }, (value, phase) => {
       const was_manual = this.state_.gain_mode(i) === "manual";
@@ -228,10 +241,10 @@ export class Controls {
     });
     const derived = el("output", { id: `${prefix}-derived`, for: `${prefix}-tr5`, class: "derived", "aria-live": "polite" });
     const specs = gain_specs(descriptor);
-    const seed = law.gains ?? { kp: Array(kPageJoints).fill(1), kd: Array(kPageJoints).fill(1) };
+    const seed = law.gains ?? { kp: Array(this.joints_()).fill(1), kd: Array(this.joints_()).fill(1) };
     const fields = {};
     const manual = el("details", { class: "manual-gains" }, [el("summary", { text: "Gains (manual)" })]);
-    for (const { key, label, gain: k, joint: j } of gain_fields(kPageJoints)) {
+    for (const { key, label, gain: k, joint: j } of gain_fields(this.joints_())) {
       fields[key] = slider_field({ id: `${prefix}-${key}`, label, ...specs[k], value: seed[k][j] }, (value, phase) => {
         const gains = structuredClone(this.state_.laws()[i].gains ?? this.law_parts_[i].gains ?? seed);
         gains[k][j] = value;
@@ -298,11 +311,13 @@ export class Controls {
   plant_section_() {
     const section = el("fieldset", { class: "group" }, [el("legend", { text: "Motors" })]);
     const jm = this.state_.get("plant.motor_inertia_kg_m2");
-    for (const j of [0, 1]) {
-      const field = slider_field({ id: `motor-inertia-${j + 1}`, label: `Motor inertia ${j + 1}`, unit: "kg m²", value: jm[j],
+    const last = this.joints_() - 1;
+    for (let j = 0; j <= last; ++j) {
+      const all = last === 1 ? "both" : "all";
+      const field = slider_field({ id: `motor-inertia-${j + 1}`, label: `Motor inertia ${j + 1}`, unit: "kg m²", value: jm[j] ?? 0,
         range: [0, 0.003], limits: [0, 1000],
-        hint: j === 1 ? "both 0: the reduced-order plant (paper eq. 3); both > 0: full order" : undefined },
-      (value, phase) => this.emit_(this.state_.set_element("plant.motor_inertia_kg_m2", j, value), phase, `motor-inertia-${j + 1}`));
+        hint: j === last ? `${all} 0: the reduced-order plant (paper eq. 3); ${all} > 0: full order` : undefined },
+      (value, phase) => this.emit_(this.state_.set_element("plant.motor_inertia_kg_m2", j, value, this.joints_()), phase, `motor-inertia-${j + 1}`));
       section.append(field.row);
     }
     return section;
@@ -350,6 +365,12 @@ export class Controls {
       this.state_.get("move.space"));
     const elbow = select_field("move-elbow", "Elbow", [["negative", "negative (q2 < 0)"], ["positive", "positive (q2 > 0)"]],
       this.state_.get("move.elbow"));
+    // Inverse kinematics is the two-link closed form (the server refuses a Cartesian move on other arms).
+    if (this.joints_() !== 2) {
+      space.select.disabled = true;
+      elbow.select.disabled = true;
+      space.select.title = `Cartesian moves need a two-joint arm; this robot has ${this.joints_()} joints`;
+    }
     // The septic keeps the jerk continuous, which the flatness law's
     // feedforward needs (docs/model.md section 5); the quintic is the paper's.
     const profile = select_field("move-profile", "Profile",
@@ -380,19 +401,19 @@ export class Controls {
     // Shown in deg (joint) or mm (Cartesian); the scenario holds rad or m.
     const factor = cartesian ? 1e3 : kDeg;
     const unit = cartesian ? "mm" : "deg";
-    const names = cartesian ? ["x", "y"] : ["q1", "q2"];
-    const reach_mm = (this.lengths_[0] + this.lengths_[1]) * 1e3;
+    const names = cartesian ? ["x", "y"] : this.lengths_.map((_, j) => `q${j + 1}`);
+    const reach_mm = reach_annulus(this.lengths_)[1] * 1e3;
     const { points } = this.move_parts_;
     points.replaceChildren();
     for (const which of ["start", "goal"]) {
       const values = this.state_.get(`move.${which}`);
-      for (const j of [0, 1]) {
+      for (let j = 0; j < names.length; ++j) {
         const id = `move-${which}-${j + 1}`;
         const range = cartesian ? [-Math.round(reach_mm), Math.round(reach_mm)] : [-180, 180];
         const field = slider_field({ id, label: `${which === "start" ? "Start" : "Goal"} ${names[j]}`, unit,
-          value: Number((values[j] * factor).toPrecision(8)), range, limits: cartesian ? [-1e4, 1e4] : [-360, 360] },
+          value: Number(((values[j] ?? 0) * factor).toPrecision(8)), range, limits: cartesian ? [-1e4, 1e4] : [-360, 360] },
         (value, phase) => {
-          this.emit_(this.state_.set_element(`move.${which}`, j, value / factor), phase, id);
+          this.emit_(this.state_.set_element(`move.${which}`, j, value / factor, names.length), phase, id);
           this.update_reach_();
         });
         points.append(field.row);

@@ -2,11 +2,18 @@
 // generates its series columns (api/src/series_columns.cpp,
 // make_series_columns): the page's kept columns, its time charts, the law
 // strip's cursor columns, the top views' pose columns and the manual gain
-// fields all come from here, so the number of joints is one constant on the
-// page instead of being spelled out in every list (issue 14 point 5). No DOM.
+// fields all come from here, from the joint count of the robot the server
+// ran (a result's or a live `started`'s robot.lengths_m), instead of being
+// spelled out in every list (issue 14 point 5). No DOM.
 
-/** The joints the engine simulates today (core's kJoints). */
-export const kPageJoints = 2;
+/** The joints assumed until the server names the robot: the paper's SCARA (core's kJoints). */
+export const kPaperJoints = 2;
+
+/** The joint count of a robot summary ({lengths_m}) or robot file ({joints}); kPaperJoints when unknown. */
+export function joint_count_of(robot) {
+  const n = Array.isArray(robot?.lengths_m) ? robot.lengths_m.length : Array.isArray(robot?.joints) ? robot.joints.length : 0;
+  return n >= 1 ? n : kPaperJoints;
+}
 
 /** 1..n */
 function joints(n) {

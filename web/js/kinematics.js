@@ -1,15 +1,31 @@
-// Planar kinematics of the two-axis SCARA (no DOM). Angles in rad, lengths
-// and points in m; q1 is measured from the x axis, q2 relative to link 1.
+// Planar kinematics of a serial arm (no DOM): forward kinematics for any
+// number of links, the reach and inverse kinematics for the two-axis SCARA.
+// Angles in rad, lengths and points in m; q1 is measured from the x axis,
+// each further angle relative to the link before (as core's PlanarSerialArm).
 
-/** Tip position [x, y] (m) of link lengths [L1, L2] (m) at joint angles q (rad). */
-export function forward_kinematics(q, lengths) {
-  const [l1, l2] = lengths;
-  return [l1 * Math.cos(q[0]) + l2 * Math.cos(q[0] + q[1]), l1 * Math.sin(q[0]) + l2 * Math.sin(q[0] + q[1])];
+/** Every joint's position and the tip's, [[0, 0], [x1, y1], ..., tip] (m), at joint angles q (rad). */
+export function joint_positions(q, lengths) {
+  const points = [[0, 0]];
+  let angle = 0;
+  let [x, y] = [0, 0];
+  lengths.forEach((length, j) => {
+    angle += q[j];
+    x += length * Math.cos(angle);
+    y += length * Math.sin(angle);
+    points.push([x, y]);
+  });
+  return points;
 }
 
-/** The elbow position [x, y] (m). */
-export function elbow_position(q, lengths) {
-  return [lengths[0] * Math.cos(q[0]), lengths[0] * Math.sin(q[0])];
+/** Tip position [x, y] (m) of link lengths [L1, ..., Ln] (m) at joint angles q (rad). */
+export function forward_kinematics(q, lengths) {
+  return joint_positions(q, lengths)[lengths.length];
+}
+
+/** The radii (m) the tip of links `lengths` can reach: [max(0, 2 Lmax - sum L), sum L]; |L1 - L2| to L1 + L2 for two. */
+export function reach_annulus(lengths) {
+  const outer = lengths.reduce((a, b) => a + b, 0);
+  return [Math.max(0, 2 * Math.max(...lengths) - outer), outer];
 }
 
 /**

@@ -50,6 +50,7 @@ export function default_notch(frequencies_Hz) {
  * Throws an Error saying why when there is no robot id or no start pose.
  */
 export async function start_modes_Hz(scenario, lengths_m, get_modal) {
+  if (lengths_m.length !== 2) throw new Error(`the modal view is written for two joints (this robot has ${lengths_m.length})`);
   if (typeof scenario.robot !== "string") throw new Error("the robot is given inline, and the modal view needs a robot id");
   const q2_deg = start_q2_deg(scenario.move, lengths_m);
   if (q2_deg === null) throw new Error("the start pose is out of reach");
@@ -73,11 +74,12 @@ export const kNotchTooltip = "A notch filter (a biquad) on this law's torque out
 
 /**
  * @param {{prefix: string, value: object|undefined, modes: () => Promise<{q2_deg, frequencies_Hz}>,
- *   on_change: (notch: object|null, phase: string, key: string) => void}} spec
- *   value the law's notch (absent or all centres 0: off); modes the robot's modes at the start pose
+ *   on_change: (notch: object|null, phase: string, key: string) => void, joints: number}} spec
+ *   value the law's notch (absent or all centres 0: off); modes the robot's modes at the start pose;
+ *   joints the robot's joint count (one centre each; 2 by default)
  * Returns {row}.
  */
-export function law_notch_field({ prefix, value, modes, on_change }) {
+export function law_notch_field({ prefix, value, modes, on_change, joints = 2 }) {
   const on = notch_is_on(value);
   let notch = on ? { ...kNotchDefaults, ...structuredClone(value) } : null;
   const box = el("input", { type: "checkbox", id: `${prefix}-notch`, checked: on });
@@ -85,9 +87,9 @@ export function law_notch_field({ prefix, value, modes, on_change }) {
   const status = el("small", { class: "hint", "aria-live": "polite" });
   const fields = el("div", { class: "notch-fields", hidden: !on });
   const send = (phase, key) => on_change(structuredClone(notch), phase, `${prefix}-notch-${key}`);
-  const frequency = [0, 1].map((j) => slider_field({ id: `${prefix}-notch-f${j + 1}`, label: `Notch centre, joint ${j + 1}`,
+  const frequency = Array.from({ length: joints }, (_, j) => j).map((j) => slider_field({ id: `${prefix}-notch-f${j + 1}`, label: `Notch centre, joint ${j + 1}`,
     unit: "Hz", value: notch?.frequency_Hz[j] ?? 0, range: [1, 1000], log: true, ...kNotchLimits.frequency_Hz,
-    hint: j === 1 ? modes_hint(null) : undefined }, (v, phase) => {
+    hint: j === joints - 1 ? modes_hint(null) : undefined }, (v, phase) => {
     notch.frequency_Hz[j] = v;
     send(phase, `f${j + 1}`);
   }));
@@ -126,9 +128,9 @@ export function law_notch_field({ prefix, value, modes, on_change }) {
         last = default_notch(found.frequencies_Hz);
       } catch (error) {
         found = { error: error.message };
-        last = default_notch([0, 0]);
+        last = default_notch(Array(joints).fill(0));
       }
-      frequency[1].set_hint(modes_hint(found));
+      frequency[joints - 1].set_hint(modes_hint(found));
       status.textContent = "";
       box.disabled = false;
       if (!box.checked) return;  // turned off again meanwhile

@@ -8,9 +8,7 @@ import { format_number } from "./format.js";
 import { law_status } from "./law_status.js";
 import { value_at } from "./charts.js";
 import { checked_metric } from "./converged_number.js";
-import { cursor_columns, kPageJoints } from "./joint_columns.js";
-
-const kCursorColumns = cursor_columns(kPageJoints);
+import { cursor_columns, kPaperJoints } from "./joint_columns.js";
 
 export class LawStrip {
   /** @param {HTMLTableElement} table; handlers {on_toggle(key), is_hidden(key), on_zoom(t_s): show the time up to a divergence} */
@@ -19,6 +17,15 @@ export class LawStrip {
     this.handlers_ = handlers;
     this.rows_ = [];   // {key, cells, run, law}
     this.cursor_t_ = null;
+    this.columns_ = cursor_columns(kPaperJoints);  // [column, heading, factor] under the cursor
+  }
+
+  /** The robot's joint count: one cursor column per joint's error (rows follow at the next set_rows). True when it changed. */
+  set_joint_count(n) {
+    const columns = cursor_columns(n);
+    if (columns.length === this.columns_.length) return false;
+    this.columns_ = columns;
+    return true;
   }
 
   /**
@@ -29,8 +36,8 @@ export class LawStrip {
     const first = (text) => el("th", { scope: "col", rowSpan: 2, text });
     const head = el("thead", {}, [
       el("tr", {}, [first("Law"), first("Status"), first("max |ex| (mm)"), first("max |ey| (mm)"), first("final |p − pd| (µm)"),
-        el("th", { scope: "colgroup", class: "cursor-head", colSpan: 4, id: "cursor-head", text: "last sample" })]),
-      el("tr", {}, kCursorColumns.map(([, title]) => el("th", { scope: "col", class: "cursor-unit", text: title }))),
+        el("th", { scope: "colgroup", class: "cursor-head", colSpan: this.columns_.length, id: "cursor-head", text: "last sample" })]),
+      el("tr", {}, this.columns_.map(([, title]) => el("th", { scope: "col", class: "cursor-unit", text: title }))),
     ]);
     const body = el("tbody");
     this.rows_ = entries.map((entry) => {
@@ -44,7 +51,7 @@ export class LawStrip {
         law: el("th", { scope: "row" }, [toggle]),
         status: el("td", { class: "status" }),
         ex: el("td", { class: "num" }), ey: el("td", { class: "num" }), final: el("td", { class: "num" }),
-        cursor: kCursorColumns.map(() => el("td", { class: "num cursor" })),
+        cursor: this.columns_.map(() => el("td", { class: "num cursor" })),
       };
       const row = el("tr", { "data-key": entry.key, "data-label": entry.label }, [cells.law, cells.status, cells.ex, cells.ey,
         cells.final, ...cells.cursor]);
@@ -95,7 +102,7 @@ export class LawStrip {
     // A diverged law's last sample is the runaway state the integrator stopped at (errors of 1e135 rad):
     // it has no value at the end of the run; under the cursor, before the divergence, it has.
     const diverged_at_end = t === null && (r.entry.result_law?.status ?? law?.status) === "diverged";
-    kCursorColumns.forEach(([name, , factor], c) => {
+    this.columns_.forEach(([name, , factor], c) => {
       const v = diverged_at_end ? null : value_at(law, name, at);
       const text = v === null || v === undefined ? "–" : format_number(v * (factor ?? 1), 3);
       // Frames come 50 times a second: touch the DOM only when the text changed.

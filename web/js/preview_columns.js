@@ -1,22 +1,26 @@
 // The series columns a preview asks for (no DOM): the shown charts'
 // quantities, then the top views' poses and the tip path's points, which
-// are always drawn. index.html's first script asks the same for the first
-// preview before this module loads (tests/web/unit/early_requests.test.mjs).
-import { kChartKinds } from "./charts.js";
-import { kPageJoints, pose_column_names } from "./joint_columns.js";
+// are always drawn, for the robot's joint count (joint_columns.js).
+// index.html's first script asks the same for the first preview of the
+// paper's two joints before this module loads
+// (tests/web/unit/early_requests.test.mjs).
+import { chart_kinds, kPaperJoints, pose_column_names } from "./joint_columns.js";
 
-/** Columns of the top views (poses at the cursor) and of the tip path. */
-export const kAlwaysDrawnColumns = Object.freeze(pose_column_names(kPageJoints));
-
-/** The charts a stored view ({charts: [ids]}, see app.js) shows: its known ids, or the defaults. */
-export function shown_charts(view) {
-  const ids = Array.isArray(view?.charts) ? view.charts : kChartKinds.filter((k) => k.shown).map((k) => k.id);
-  return ids.filter((id) => kChartKinds.some((k) => k.id === id));
+/** Columns of the top views (poses at the cursor) and of the tip path, for `joints` joints. */
+export function always_drawn_columns(joints = kPaperJoints) {
+  return pose_column_names(joints);
 }
 
-/** The columns to ask for when the charts `shown_ids` (ids of kChartKinds) are shown, in kChartKinds' order. */
-export function preview_columns(shown_ids) {
-  const columns = new Set(kChartKinds.filter((k) => shown_ids.includes(k.id)).map((k) => k.quantity));
-  for (const c of kAlwaysDrawnColumns) columns.add(c);
+/** The charts a stored view ({charts: [ids]}, see app.js) shows for `joints` joints: its known ids, or the defaults. */
+export function shown_charts(view, joints = kPaperJoints) {
+  const kinds = chart_kinds(joints);
+  const ids = Array.isArray(view?.charts) ? view.charts : kinds.filter((k) => k.shown).map((k) => k.id);
+  return ids.filter((id) => kinds.some((k) => k.id === id));
+}
+
+/** The columns to ask for when the charts `shown_ids` are shown, in chart_kinds(joints)' order. */
+export function preview_columns(shown_ids, joints = kPaperJoints) {
+  const columns = new Set(chart_kinds(joints).filter((k) => shown_ids.includes(k.id)).map((k) => k.quantity));
+  for (const c of always_drawn_columns(joints)) columns.add(c);
   return [...columns];
 }

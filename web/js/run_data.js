@@ -6,10 +6,14 @@
 // laws on the union of their times (joined()), with nulls where a law has no
 // sample, which uPlot joins across (spanGaps).
 
-import { kPageJoints, series_column_names } from "./joint_columns.js";
+import { kPaperJoints, series_column_names } from "./joint_columns.js";
 
-/** Every per-sample column the page keeps, in the REST API's series order (api/src/series_columns.cpp). */
-export const kColumns = Object.freeze(series_column_names(kPageJoints));
+/** The joints a law's columns hold, 1..n, from the link angles it carries (qe1_rad, qe2_rad, ...). */
+export function recorded_joints(law) {
+  const joints = [];
+  while (law.columns.has(`qe${joints.length + 1}_rad`) || law.columns.has(`e${joints.length + 1}_rad`)) joints.push(joints.length + 1);
+  return joints;
+}
 
 /**
  * Joins tables that each have a sorted time column: `tables[k] = {t: [..],
@@ -240,8 +244,11 @@ export class RunData {
    */
   to_csv(header_lines = []) {
     const quote = (text) => (/[",\n#]/.test(text) ? `"${text.replaceAll('"', '""')}"` : text);
-    const present = kColumns.filter((name) => this.laws_.some((law) => law.columns.has(name)));
-    const extra = [...new Set(this.laws_.flatMap((law) => [...law.columns.keys()]))].filter((n) => !kColumns.includes(n));
+    // In the REST API's series order (api/src/series_columns.cpp) for the laws' joints.
+    const joints = Math.max(kPaperJoints, ...this.laws_.map((law) => recorded_joints(law).length));
+    const order = series_column_names(joints);
+    const present = order.filter((name) => this.laws_.some((law) => law.columns.has(name)));
+    const extra = [...new Set(this.laws_.flatMap((law) => [...law.columns.keys()]))].filter((n) => !order.includes(n));
     const names = [...present, ...extra];
     const lines = header_lines.map((line) => `# ${line.replaceAll("\n", " ")}`);
     lines.push(["t_s", "law", ...names].join(","));
@@ -282,7 +289,9 @@ export function pose_at(law, t) {
   if (!law || law.t.length === 0 || !law.columns.has("qe1_rad")) return null;
   let k = t === null ? law.t.length - 1 : Math.min(lower_bound(law.t, t), law.t.length - 1);
   if (k > 0 && t !== null && Math.abs(law.t[k - 1] - t) < Math.abs(law.t[k] - t)) k -= 1;
-  const pair = (a, b) => [law.columns.get(a)?.[k] ?? null, law.columns.get(b)?.[k] ?? null];
-  return { t_s: law.t[k], qd_rad: pair("qd1_rad", "qd2_rad"), qe_rad: pair("qe1_rad", "qe2_rad"),
-    qe_est_rad: pair("qe_est1_rad", "qe_est2_rad"), tip_m: pair("x_m", "y_m"), tip_desired_m: pair("xd_m", "yd_m") };
+  const values = (names) => names.map((name) => law.columns.get(name)?.[k] ?? null);
+  const joints = recorded_joints(law);
+  const angles = (prefix) => values(joints.map((j) => `${prefix}${j}_rad`));
+  return { t_s: law.t[k], qd_rad: angles("qd"), qe_rad: angles("qe"), qe_est_rad: angles("qe_est"),
+    tip_m: values(["x_m", "y_m"]), tip_desired_m: values(["xd_m", "yd_m"]) };
 }

@@ -61,9 +61,14 @@ export class ScenarioState {
     return this.apply_(patch_for_path(path, value));
   }
 
-  /** Sets element `index` of a 2-array at `path` (e.g. move.start); returns the patch (the whole array). */
-  set_element(path, index, value) {
-    const array = this.get(path) ?? [0, 0];
+  /**
+   * Sets element `index` of a per-joint array at `path` (e.g. move.start) of
+   * `length` entries (the robot's joints; a default or shorter array is
+   * padded with zeros); returns the patch (the whole array).
+   */
+  set_element(path, index, value, length = 2) {
+    const array = this.get(path) ?? [];
+    while (array.length < length) array.push(0);
     array[index] = value;
     return this.set(path, array);
   }

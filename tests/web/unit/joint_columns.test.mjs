@@ -3,7 +3,7 @@
 import { test } from "node:test";
 import assert from "node:assert/strict";
 import { readFileSync } from "node:fs";
-import { chart_kinds, cursor_columns, gain_fields, kPageJoints, pose_column_names, series_column_names }
+import { chart_kinds, cursor_columns, gain_fields, joint_count_of, kPaperJoints, pose_column_names, series_column_names }
   from "../../../web/js/joint_columns.js";
 
 /** The series columns result.schema.json lists, in its order. */
@@ -23,7 +23,11 @@ function schema_series_columns() {
 }
 
 test("the two-joint columns are the server's, in its order", () => {
-  assert.equal(kPageJoints, 2);
+  assert.equal(kPaperJoints, 2);
+  assert.equal(joint_count_of({ lengths_m: [0.3, 0.2, 0.1] }), 3);
+  assert.equal(joint_count_of({ joints: [{}] }), 1);
+  assert.equal(joint_count_of({ lengths_m: [] }), 2);  // unknown: the paper's two
+  assert.equal(joint_count_of(null), 2);
   assert.deepEqual(["t_s", ...series_column_names(2)], schema_series_columns());
 });
 

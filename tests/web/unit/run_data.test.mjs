@@ -111,3 +111,13 @@ test("run_from_result holds a REST result's series per law and pose_at gives the
   assert.equal(pose_at(run.law(0), null).t_s, 1, "no time: the last sample");
   assert.equal(pose_at(run.law(1), null).qe_rad[0], 1.5, "a diverged law: its last computed pose");
 });
+
+test("pose_at gives one angle per joint the law's columns hold", () => {
+  const series = { t_s: [0, 1], qd1_rad: [1, 2], qd2_rad: [0, 0.5], qd3_rad: [0, -0.5], qe1_rad: [1, 2.1], qe2_rad: [0, 0.4],
+    qe3_rad: [0, -0.6], x_m: [0.1, 0.2], y_m: [0, 0.1], xd_m: [0.1, 0.2], yd_m: [0, 0.1] };
+  const pose = pose_at(run_from_result({ laws: [{ label: "MBC", status: "ok", series }] }).law(0), null);
+  assert.deepEqual(pose.qd_rad, [2, 0.5, -0.5]);
+  assert.deepEqual(pose.qe_rad, [2.1, 0.4, -0.6]);
+  assert.deepEqual(pose.qe_est_rad, [null, null, null], "not asked for: no estimate");
+  assert.deepEqual(pose.tip_m, [0.2, 0.1]);
+});

@@ -32,10 +32,11 @@ std::optional<double> query_number(const RequestTarget& target, const std::strin
 /// A yes/no query parameter: "true" or "false"; `fallback` when absent. 400 otherwise.
 bool query_flag(const RequestTarget& target, const std::string& key, bool fallback);
 
-/// ?columns=a,b,...: the series columns to return (names of
-/// api::series_columns(), in that table's order, t_s always first); every
-/// column when absent. 400 naming an unknown column and the allowed names.
-std::vector<api::SeriesColumn> query_series_columns(const RequestTarget& target);
+/// ?columns=a,b,...: the series columns to return for a robot of `joints`
+/// joints (names of api::series_columns(joints), in that table's order, t_s
+/// always first); every column when absent. 400 naming an unknown column
+/// and the allowed names.
+std::vector<api::SeriesColumn> query_series_columns(const RequestTarget& target, int joints);
 
 /// Output formats a handler offers; `format` from ?format= wins over Accept.
 enum class OutputFormat { json, csv, markdown, bundle };
