@@ -1063,14 +1063,14 @@ components:
           properties:
             q2_rad: {type: number, description: The goal with this elbow angle (rad).}
             move_time_s: {type: number, description: The move's desired pose at this time (s).}
-            pose_rad: {type: array, items: {type: number}, minItems: 2, maxItems: 2}
+            pose_rad: {type: array, items: {type: number}, minItems: 1, maxItems: 8, description: One angle per joint of the robot (rad).}
         frequency_response:
           oneOf:
             - {type: boolean}
             - type: object
               additionalProperties: false
               properties:
-                joints: {type: array, items: {enum: [1, 2]}, minItems: 1, maxItems: 2}
+                joints: {type: array, items: {type: integer, minimum: 1, maximum: 8}, minItems: 1, maxItems: 8, description: "Joints of the robot (1-based) to break the loop at; default every joint."}
                 from_Hz: {type: number, default: 0.1}
                 to_Hz: {type: number, default: 0, description: "0: 5 kHz (continuous) or the Nyquist frequency (sampled)."}
                 points: {type: integer, minimum: 10, maximum: 5000, default: 400}

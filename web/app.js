@@ -294,6 +294,7 @@ function apply_robot(robot) {
   page.arm_labels = "";  // the top views are built again with these lengths
   const charts_changed = set_page_joints(joints);
   if (!page.controls_pending) controls.set_lengths(robot.lengths_m);
+  page.analysis?.set_joint_count(joints);
   return joints !== before || charts_changed;
 }
 
@@ -398,6 +399,7 @@ async function start_linear_analysis() {
       idle: () => !preview.busy() && performance.now() - page.last_drag_at >= kAnalysisAfterDragMs,
     });
     page.analysis.set_laws(page.state.laws());
+    page.analysis.set_joint_count(arm_lengths().length);
     page.analysis.request(page.state.scenario());
   } catch (error) {
     show_errors(`The linear analysis could not start: ${error.message}`);

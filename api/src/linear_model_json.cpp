@@ -29,7 +29,7 @@ nlohmann::json linear_model_to_json(const LinearModel& model, bool with_matrix) 
   nlohmann::json out = {{"law", model.law_label},
                         {"timing", model.sampled ? "sampled" : "continuous"},
                         {"tick_s", model.sampled ? number_or_null(model.tick_s) : nlohmann::json(nullptr)},
-                        {"pose_rad", pair_json(model.pose_rad)},
+                        {"pose_rad", joint_json(model.pose_rad)},
                         {"stable", model.stable},
                         {"stability_measure", number_or_null(model.stability_measure)},
                         {"equilibrium_residual", number_or_null(model.equilibrium_residual)},

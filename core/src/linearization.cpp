@@ -36,16 +36,25 @@ constexpr double kNamedShare = 0.1;
 /// length at the pose, constant at every time (s).
 constexpr double kAnalysisTime_s = 1.0;
 
-std::vector<std::string> plant_state_names(bool reduced) {
-  std::vector<std::string> names{"qe1 (rad)", "qe2 (rad)", "dqe1 (rad/s)", "dqe2 (rad/s)", "q1 (rad)", "q2 (rad)"};
-  if (!reduced) names.insert(names.end(), {"dq1 (rad/s)", "dq2 (rad/s)"});
+/// prefix + j + " (" + unit + ")" for j = 1..joints, appended to `names`: "qe1 (rad)", "qe2 (rad)".
+void add_per_joint(std::vector<std::string>& names, const std::string& prefix, const std::string& unit, int joints) {
+  for (int j = 1; j <= joints; ++j) names.push_back(prefix + std::to_string(j) + " (" + unit + ")");
+}
+
+std::vector<std::string> plant_state_names(bool reduced, int joints) {
+  std::vector<std::string> names;
+  add_per_joint(names, "qe", "rad", joints);
+  add_per_joint(names, "dqe", "rad/s", joints);
+  add_per_joint(names, "q", "rad", joints);
+  if (!reduced) add_per_joint(names, "dq", "rad/s", joints);
   return names;
 }
 
-std::vector<std::string> law_state_names(LawKind kind, int size) {
+std::vector<std::string> law_state_names(LawKind kind, int size, int joints) {
   if (kind == LawKind::mbc) {
-    std::vector<std::string> names{"d^1 (rad)", "d^2 (rad)"};
-    if (size == 4) names.insert(names.end(), {"previous G1 (N m)", "previous G2 (N m)"});
+    std::vector<std::string> names;
+    add_per_joint(names, "d^", "rad", joints);
+    if (size == 2 * joints) add_per_joint(names, "previous G", "N m", joints);
     return names;
   }
   std::vector<std::string> names;
@@ -53,11 +62,15 @@ std::vector<std::string> law_state_names(LawKind kind, int size) {
   return names;
 }
 
-Vec2 resolve_pose(const LinearizationPoint& point, const PointToPointMove& move) {
+JointVector resolve_pose(const LinearizationPoint& point, const PointToPointMove& move) {
   const int given = int(point.pose_rad.has_value()) + int(point.q2_rad.has_value()) + int(point.move_time_s.has_value());
   if (given > 1) throw ValidationError("point", std::to_string(given) + " given", "give at most one of pose, q2 and time");
+  const int joints = move.joint_count();
   if (point.pose_rad) {
-    for (int i = 0; i < 2; ++i) {
+    IssueCollector issues;
+    issues.check_size("point.pose_rad", point.pose_rad->size(), joints);
+    issues.throw_if_any();
+    for (int i = 0; i < joints; ++i) {
       if (!std::isfinite((*point.pose_rad)(i)) || std::abs((*point.pose_rad)(i)) > 4 * kPi) {
         throw ValidationError("point.pose_rad[" + std::to_string(i) + "]", format_number((*point.pose_rad)(i)),
                               "must be a finite angle within +-4 pi rad");
@@ -69,7 +82,10 @@ Vec2 resolve_pose(const LinearizationPoint& point, const PointToPointMove& move)
     if (!std::isfinite(*point.q2_rad) || std::abs(*point.q2_rad) > 4 * kPi) {
       throw ValidationError("point.q2_rad", format_number(*point.q2_rad), "must be a finite angle within +-4 pi rad");
     }
-    return {move.goal()(0), *point.q2_rad};
+    if (joints < 2) throw ValidationError("point.q2_rad", format_number(*point.q2_rad), "needs a second joint; give pose_rad");
+    JointVector pose = move.goal();
+    pose(1) = *point.q2_rad;  // the goal with this elbow angle
+    return pose;
   }
   if (point.move_time_s) {
     const double t = *point.move_time_s;
@@ -100,23 +116,17 @@ MatrixXd central_differences(const Map& map, const VectorXd& x0, double incremen
 /// friction, and a law whose reference stands still at the pose.
 struct AnalysedLaw {
   PreparedLaw prepared;
-  Vec2 pose = Vec2::Zero();
+  JointVector pose;  ///< rad, one per joint
   std::unique_ptr<Controller> controller;
 };
 
 AnalysedLaw analysed_law(const Scenario& scenario, size_t law_index, const LinearizationPoint& point) {
-  // The augmented loop (delay line, held torque, pose by q2) is still laid
-  // out for two joints (issue 14 point 5); simulation takes any arm.
-  if (scenario.robot.joints.size() != static_cast<std::size_t>(kJoints)) {
-    throw ValidationError("robot.joints", std::to_string(scenario.robot.joints.size()) + " joints",
-                          "the linear analysis is written for two joints; simulation takes 1 to " +
-                              std::to_string(kMaxJoints));
-  }
   Scenario without_coulomb = scenario;
   without_coulomb.plant.dry_friction = false;
-  AnalysedLaw a{prepare_law(without_coulomb, law_index), Vec2::Zero(), nullptr};
+  AnalysedLaw a{prepare_law(without_coulomb, law_index), JointVector(), nullptr};
   a.pose = resolve_pose(point, a.prepared.move);
-  const PointToPointMove still(a.pose, a.pose, Vec2::Ones(), Vec2::Ones());
+  const JointVector ones = JointVector::Ones(a.pose.size());
+  const PointToPointMove still(a.pose, a.pose, ones, ones);
   const PreparedLaw& p = a.prepared;
   // Noise would make the rest state no equilibrium: the analysis is of the noise-free loop.
   std::vector<double> parameters = p.parameters;
@@ -128,7 +138,7 @@ AnalysedLaw analysed_law(const Scenario& scenario, size_t law_index, const Linea
   return a;
 }
 
-VectorXd rest_state(const FlexibleJointPlant& plant, const Controller& controller, const Vec2& pose) {
+VectorXd rest_state(const FlexibleJointPlant& plant, const Controller& controller, const JointVector& pose) {
   const int np = plant.state_size();
   VectorXd x = VectorXd::Zero(np + controller.state_size());
   plant.pack(plant.at_rest(pose), std::span<double>(x.data(), static_cast<size_t>(np)));
@@ -145,7 +155,7 @@ VectorXd rest_state(const FlexibleJointPlant& plant, const Controller& controlle
 /// sees the torque it computed.
 class LawWithAddedTorque final : public Controller {
  public:
-  LawWithAddedTorque(const Controller& law, const Vec2& extra) : law_(law), extra_(extra) {}
+  LawWithAddedTorque(const Controller& law, const JointVector& extra) : law_(law), extra_(extra) {}
   [[nodiscard]] LawKind kind() const override { return law_.kind(); }
   [[nodiscard]] int joint_count() const override { return law_.joint_count(); }
   [[nodiscard]] JointVector dry_friction_feedback() const override { return law_.dry_friction_feedback(); }
@@ -169,7 +179,7 @@ class LawWithAddedTorque final : public Controller {
 
  private:
   const Controller& law_;
-  Vec2 extra_;
+  JointVector extra_;  ///< N m, one per joint
 };
 
 /// The map to linearise, over [x; d] when a joint's torque is an input
@@ -178,9 +188,11 @@ class LawWithAddedTorque final : public Controller {
 /// (-1) it is over x alone, to dx/dt or x_next.
 struct Augmentation {
   int joint = -1;
+  int joints = kJoints;  ///< the arm's
   [[nodiscard]] bool on() const { return joint >= 0; }
-  [[nodiscard]] Vec2 added(const VectorXd& xa, int n) const {
-    Vec2 d = Vec2::Zero();
+  /// The torque added on every joint (N m): d on the input joint, read from xa(n).
+  [[nodiscard]] JointVector added(const VectorXd& xa, int n) const {
+    JointVector d = JointVector::Zero(joints);
     if (on()) d(joint) = xa(n);
     return d;
   }
@@ -207,7 +219,7 @@ MatrixXd linearize_continuous(const AnalysedLaw& a, LinearModel& model, Augmenta
   const auto map = [&](const VectorXd& xa) {
     const std::span<const double> y(xa.data(), static_cast<size_t>(np));
     const std::span<const double> xc(xa.data() + np, static_cast<size_t>(n - np));
-    const Vec2 extra = input.added(xa, n);
+    const JointVector extra = input.added(xa, n);
     const LawWithAddedTorque law(*a.controller, extra);
     const LoopSolution sol = evaluate_continuous_law(plant, law, kAnalysisTime_s, y, xc);
     if (!sol.converged) no_loop_solution();
@@ -224,22 +236,26 @@ MatrixXd linearize_continuous(const AnalysedLaw& a, LinearModel& model, Augmenta
   return jacobian_with_retries(map, x0);
 }
 
-/// Where each part of the sampled state z sits.
+/// Where each part of the sampled state z sits: plant, law, the held
+/// torque, the delay line and the previous motor angle, the last three one
+/// entry per joint each.
 struct TickLayout {
   int plant = 0, law = 0, delay = 0;
   bool previous_q = false;
+  int joints = kJoints;
   [[nodiscard]] int held() const { return plant + law; }
-  [[nodiscard]] int delayed(int k) const { return held() + 2 + 2 * k; }
+  [[nodiscard]] int delayed(int k) const { return held() + joints + joints * k; }
   [[nodiscard]] int previous() const { return delayed(delay); }
-  [[nodiscard]] int size() const { return previous() + (previous_q ? 2 : 0); }
+  [[nodiscard]] int size() const { return previous() + (previous_q ? joints : 0); }
 };
 
 MatrixXd linearize_sampled(const Scenario& s, const AnalysedLaw& a, LinearModel& model, Augmentation input) {
   const FlexibleJointPlant& plant = a.prepared.plant;
   const Controller& law = *a.controller;
   const double h = 1.0 / s.timing.rate_Hz;
+  const int nj = plant.joint_count();
   const TickLayout at{plant.state_size(), law.state_size(), s.timing.delay_samples,
-                      s.measurement.velocity == VelocityMeasurement::backward_difference};
+                      s.measurement.velocity == VelocityMeasurement::backward_difference, nj};
   const int np = at.plant;
   const VectorXd rest = rest_state(plant, law, a.pose);
   const VectorXd y0 = rest.head(np);
@@ -251,9 +267,9 @@ MatrixXd linearize_sampled(const Scenario& s, const AnalysedLaw& a, LinearModel&
   const Measurement m0 = plant.measurement(kAnalysisTime_s, plant.at_rest(a.pose));
   const ControlOutput out0 = law.compute(m0, std::span<const double>(rest.data() + np, static_cast<size_t>(at.law)));
   if (!out0.ok) no_loop_solution();
-  const Vec2 u0 = out0.torque_N_m;
-  for (int k = 0; k <= at.delay; ++k) z0.segment<2>(at.held() + 2 * k) = u0;
-  if (at.previous_q) z0.segment<2>(at.previous()) = a.pose;
+  const JointVector u0 = out0.torque_N_m;
+  for (int k = 0; k <= at.delay; ++k) z0.segment(at.held() + nj * k, nj) = u0;
+  if (at.previous_q) z0.segment(at.previous(), nj) = a.pose;
 
   // [Ap Bp] by central differences of the plant's right-hand side, not
   // plant.jacobian: exactly at rest the Jm = 0 dead zone's slope there is
@@ -261,40 +277,40 @@ MatrixXd linearize_sampled(const Scenario& s, const AnalysedLaw& a, LinearModel&
   // perturbation of either sign slips (slope 1).
   const auto plant_rhs = [&](const VectorXd& yu) {
     VectorXd dy(np);
-    plant.derivative(y_span(yu), yu.tail<2>(), std::span<double>(dy.data(), static_cast<size_t>(np)));
+    plant.derivative(y_span(yu), JointVector(yu.tail(nj)), std::span<double>(dy.data(), static_cast<size_t>(np)));
     return dy;
   };
-  VectorXd yu0(np + 2);
+  VectorXd yu0(np + nj);
   yu0 << y0, u0;
-  MatrixXd ab = MatrixXd::Zero(np + 2, np + 2);
+  MatrixXd ab = MatrixXd::Zero(np + nj, np + nj);
   ab.topRows(np) = central_differences(plant_rhs, yu0, kIncrement);
   const MatrixXd hold = (ab * h).exp();
   const MatrixXd phi = hold.topLeftCorner(np, np);
-  const MatrixXd gamma = hold.topRightCorner(np, 2);
+  const MatrixXd gamma = hold.topRightCorner(np, nj);
 
   const int n = at.size();
   const auto tick = [&](const VectorXd& z) {
     const VectorXd y = z.head(np);
     std::vector<double> xc(z.data() + np, z.data() + np + at.law);
-    const Vec2 held = z.segment<2>(at.held());
+    const JointVector held = z.segment(at.held(), nj);
     PlantState ps = plant.unpack(y_span(y));
     if (plant.reduced_order()) ps.dq = plant.motor_speed(y_span(y), held);
     Measurement m = plant.measurement(kAnalysisTime_s, ps);
-    if (at.previous_q) m.dq_rad_per_s = (ps.q - z.segment<2>(at.previous())) / h;
+    if (at.previous_q) m.dq_rad_per_s = (ps.q - z.segment(at.previous(), nj)) / h;
     const ControlOutput out = law.compute(m, xc);
     if (!out.ok) no_loop_solution();
     law.advance_state(m, xc, out.torque_N_m, h);
     // The delay line: the oldest torque is applied now, the new one queues;
     // an input torque adds to it at the plant.
-    const Vec2 applied = at.delay > 0 ? Vec2(z.segment<2>(at.delayed(0))) : Vec2(out.torque_N_m);
-    const Vec2 at_plant = applied + input.added(z, n);
+    const JointVector applied = at.delay > 0 ? JointVector(z.segment(at.delayed(0), nj)) : out.torque_N_m;
+    const JointVector at_plant = applied + input.added(z, n);
     VectorXd next(z.size());
     next.head(np) = y0 + phi * (y - y0) + gamma * (at_plant - u0);
     for (int i = 0; i < at.law; ++i) next(np + i) = xc[static_cast<size_t>(i)];
-    next.segment<2>(at.held()) = at_plant;
-    for (int k = 0; k + 1 < at.delay; ++k) next.segment<2>(at.delayed(k)) = z.segment<2>(at.delayed(k + 1));
-    if (at.delay > 0) next.segment<2>(at.delayed(at.delay - 1)) = out.torque_N_m;
-    if (at.previous_q) next.segment<2>(at.previous()) = m.q_rad;
+    next.segment(at.held(), nj) = at_plant;
+    for (int k = 0; k + 1 < at.delay; ++k) next.segment(at.delayed(k), nj) = z.segment(at.delayed(k + 1), nj);
+    if (at.delay > 0) next.segment(at.delayed(at.delay - 1), nj) = out.torque_N_m;
+    if (at.previous_q) next.segment(at.previous(), nj) = m.q_rad;
     if (input.on()) next(n) = applied(input.joint);
     return next;
   };
@@ -303,13 +319,13 @@ MatrixXd linearize_sampled(const Scenario& s, const AnalysedLaw& a, LinearModel&
   model.equilibrium_residual = (tick(za).head(n) - z0).norm();
   const MatrixXd jac = central_differences(tick, za, kIncrement);
 
-  model.state_names.insert(model.state_names.end(), {"held G1 (N m)", "held G2 (N m)"});
+  add_per_joint(model.state_names, "held G", "N m", nj);
   for (int k = 0; k < at.delay; ++k) {
-    for (int j = 1; j <= 2; ++j) {
+    for (int j = 1; j <= nj; ++j) {
       model.state_names.push_back("G" + std::to_string(j) + " due in " + std::to_string(k + 1) + " ticks (N m)");
     }
   }
-  if (at.previous_q) model.state_names.insert(model.state_names.end(), {"previous q1 (rad)", "previous q2 (rad)"});
+  if (at.previous_q) add_per_joint(model.state_names, "previous q", "rad", nj);
   return jac;
 }
 
@@ -394,9 +410,11 @@ Linearized linearize(const ValidatedScenario& validated, size_t law_index, const
                      Augmentation input) {
   const Scenario& scenario = *validated;
   check_law_index(scenario, law_index);
-  if (input.on() && input.joint > 1) {
-    throw ValidationError("joint", std::to_string(input.joint + 1), "must be 1 or 2");
+  const int joints = static_cast<int>(scenario.robot.joints.size());
+  if (input.on() && (input.joint < 0 || input.joint >= joints)) {
+    throw ValidationError("joint", std::to_string(input.joint + 1), "must be 1 to " + std::to_string(joints));
   }
+  input.joints = joints;
   const AnalysedLaw a = analysed_law(scenario, law_index, point);
   const FlexibleJointPlant& plant = a.prepared.plant;
   Linearized out;
@@ -405,8 +423,8 @@ Linearized linearize(const ValidatedScenario& validated, size_t law_index, const
   model.pose_rad = a.pose;
   model.sampled = scenario.timing.mode == TimingMode::sampled;
   model.tick_s = model.sampled ? 1.0 / scenario.timing.rate_Hz : 0.0;
-  model.state_names = plant_state_names(plant.reduced_order());
-  const auto law_names = law_state_names(a.prepared.law.kind, a.controller->state_size());
+  model.state_names = plant_state_names(plant.reduced_order(), joints);
+  const auto law_names = law_state_names(a.prepared.law.kind, a.controller->state_size(), joints);
   model.state_names.insert(model.state_names.end(), law_names.begin(), law_names.end());
   out.augmented = model.sampled ? linearize_sampled(scenario, a, model, input) : linearize_continuous(a, model, input);
   if (!out.augmented.allFinite()) no_loop_solution();
@@ -446,7 +464,6 @@ LinearModel linearize_law(const Scenario& scenario, size_t law_index, const Line
 
 TorqueLoop linearize_torque_loop(const ValidatedScenario& scenario, size_t law_index, int joint,
                                  const LinearizationPoint& point) {
-  if (joint < 0 || joint > 1) throw ValidationError("joint", std::to_string(joint + 1), "must be 1 or 2");
   Linearized l = linearize(scenario, law_index, point, Augmentation{joint});
   const auto n = l.model.matrix.rows();
   TorqueLoop loop;

@@ -8,6 +8,7 @@
 //    "locus": {"parameter": "tr5_s", "from": 0.005, "to": 0.2, "points": 50, "log": true}, "matrix": false}
 // Every part is bounded (points per axis, cells, frequencies) and the map
 // runs on the server's pool, stopped with its request.
+#include <algorithm>
 #include <set>
 
 #include "flextune/api/analysis_json.hpp"
@@ -85,16 +86,30 @@ LinearizationPoint point_from(const nlohmann::json& object) {
   if (object.contains("move_time_s")) point.move_time_s = number_at(object, "move_time_s", "point.move_time_s");
   if (object.contains("pose_rad")) {
     const auto& pose = object["pose_rad"];
-    if (!pose.is_array() || pose.size() != 2 || !pose[0].is_number() || !pose[1].is_number()) {
-      throw ValidationError("point.pose_rad", pose.dump().substr(0, 80), "must be two numbers (rad)");
+    // The count is checked against the robot's joints where the pose is used (linearization.cpp).
+    const bool numbers = pose.is_array() && std::all_of(pose.begin(), pose.end(), [](const auto& v) { return v.is_number(); });
+    if (!numbers || pose.empty() || pose.size() > static_cast<std::size_t>(kMaxJoints)) {
+      throw ValidationError("point.pose_rad", pose.dump().substr(0, 80),
+                            "must be 1 to " + std::to_string(kMaxJoints) + " numbers (rad), one per joint");
     }
-    point.pose_rad = Vec2(pose[0].get<double>(), pose[1].get<double>());
+    JointVector angles(static_cast<Eigen::Index>(pose.size()));
+    for (std::size_t i = 0; i < pose.size(); ++i) angles(static_cast<Eigen::Index>(i)) = pose[i].get<double>();
+    point.pose_rad = angles;
   }
   return point;
 }
 
+/// 0, 1, ..., n - 1: every joint of the scenario's robot.
+std::vector<int> every_joint(const Scenario& s) {
+  std::vector<int> joints(s.robot.joints.size());
+  for (std::size_t j = 0; j < joints.size(); ++j) joints[j] = static_cast<int>(j);
+  return joints;
+}
+
 void frequency_response_from(const nlohmann::json& object, AnalysisRequest& r) {
-  r.joints = {0, 1};
+  r.joints = every_joint(*r.scenario);
+  const int n = static_cast<int>(r.joints.size());
+  const std::string range = n == 2 ? "[1], [2] or [1, 2]" : "joints 1 to " + std::to_string(n) + ", each at most once";
   if (object.is_boolean()) {
     if (!object.get<bool>()) r.joints.clear();
     return;
@@ -102,13 +117,14 @@ void frequency_response_from(const nlohmann::json& object, AnalysisRequest& r) {
   check_keys(object, kResponseKeys, "frequency_response.");
   if (object.contains("joints")) {
     const auto& joints = object["joints"];
-    if (!joints.is_array() || joints.empty() || joints.size() > 2) {
-      throw ValidationError("frequency_response.joints", joints.dump().substr(0, 80), "must be [1], [2] or [1, 2]");
+    if (!joints.is_array() || joints.empty() || joints.size() > static_cast<std::size_t>(n)) {
+      throw ValidationError("frequency_response.joints", joints.dump().substr(0, 80), "must be " + range);
     }
     r.joints.clear();
     for (const auto& j : joints) {
-      if (!j.is_number_integer() || j.get<int>() < 1 || j.get<int>() > 2) {
-        throw ValidationError("frequency_response.joints", j.dump(), "each must be joint 1 or 2");
+      if (!j.is_number_integer() || j.get<int>() < 1 || j.get<int>() > n) {
+        throw ValidationError("frequency_response.joints", j.dump(),
+                              n == 2 ? "each must be joint 1 or 2" : "each must be a joint, 1 to " + std::to_string(n));
       }
       r.joints.push_back(j.get<int>() - 1);
     }

@@ -2,11 +2,13 @@
 // scenario (move, limits, gains, motor inertia, notch) has one entry per
 // joint of its robot; the laws that take any arm run on a three-joint robot
 // with the known answer of the exact model (MBC tracks it to integration
-// noise); what is written for two links says so by field.
+// noise, and its linearised loop has the error poles of its gains on every
+// joint); what is written for two links says so by field.
 
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <complex>
 #include <string>
 
 #include "flextune/errors.hpp"
@@ -158,11 +160,38 @@ TEST(ScenarioOfAnyArm, WhatIsWrittenForTwoLinksIsRefusedByFieldOnOtherArms) {
   cartesian.move.start = JointVector{0.3, 0.3};
   cartesian.move.goal = JointVector{0.2, 0.4};
   refused(cartesian, "move.space");
-  // The linear analysis's augmented loop is still two-joint: it says so.
-  const auto analysis = test::issues_thrown_by([] { (void)linearize_law(three_joint_scenario(LawKind::mbc, 0.05), 0); });
-  ASSERT_EQ(analysis.size(), 1u);
-  EXPECT_EQ(analysis[0].field, "robot.joints");
-  EXPECT_EQ(analysis[0].value, "3 joints");
+}
+
+TEST(ScenarioOfAnyArm, MbcWithAnExactModelHasTheErrorPolesOfItsGainsOnEveryJoint) {
+  // As for the paper's two joints (Linearization.MbcWithAnExactModel...):
+  // the link error obeys e'' + kd e' + kp e = 0 on each joint (eq. 7).
+  Scenario s = three_joint_scenario(LawKind::mbc, 0.05);
+  s.plant.dry_friction = false;
+  const LinearModel model = linearize_law(s, 0);
+  ASSERT_TRUE(model.stable);
+  EXPECT_LT(model.equilibrium_residual, 1e-9);
+  ASSERT_EQ(model.state_names.size(), 12u);  // qe, dqe, q (Jm = 0) and MBC's d^, three each
+  EXPECT_EQ(model.state_names[8], "q3 (rad)");
+  EXPECT_EQ(model.state_names[11], "d^3 (rad)");
+  EXPECT_EQ(model.pose_rad, s.move.goal);
+  const double wd = 5.0 / 0.05;  // eq. 9: kp = wd^2, kd = 2 wd: a double root at -wd per joint
+  int near_wd = 0;
+  for (const Pole& p : model.poles) near_wd += std::abs(p.s - std::complex<double>(-wd, 0)) < 1e-3 * wd ? 1 : 0;
+  EXPECT_EQ(near_wd, 6);
+  // The loop broken at joint 3's motor torque, and no joint 4.
+  const TorqueLoop loop = linearize_torque_loop(s, 0, 2);
+  EXPECT_EQ(loop.joint, 2);
+  EXPECT_EQ(loop.input.size(), 12);
+  const auto fourth = test::issues_thrown_by([&] { (void)linearize_torque_loop(s, 0, 3); });
+  ASSERT_EQ(fourth.size(), 1u);
+  EXPECT_EQ(fourth[0].field, "joint");
+  EXPECT_EQ(fourth[0].limit, "must be 1 to 3");
+  // A pose of another arm is refused by size.
+  LinearizationPoint two_angles;
+  two_angles.pose_rad = JointVector{0.1, 0.2};
+  const auto pose = test::issues_thrown_by([&] { (void)linearize_law(s, 0, two_angles); });
+  ASSERT_EQ(pose.size(), 1u);
+  EXPECT_EQ(pose[0].field, "point.pose_rad");
 }
 
 TEST(ScenarioOfAnyArm, AOneJointArmIsAFlexibleJointOnItsOwn) {

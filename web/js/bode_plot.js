@@ -34,7 +34,8 @@ export class BodePlot {
   }
 
   /** The response's laws (each with the loop of `joint`), their colours. */
-  set_laws(laws, colors, joint) {
+  set_laws(laws, colors, joint, joints = 2) {
+    this.joints_ = joints;  // the robot's (the note names the joint left closed for two)
     this.loops_ = laws.map((law, i) => ({ law, color: colors[i], loop: (law.loops ?? []).find((l) => l.joint === joint) ?? null }));
     const first = this.loops_.find((l) => l.loop)?.loop;
     if (!first) {
@@ -50,7 +51,8 @@ export class BodePlot {
     this.plots_[0].setData(mag);
     this.plots_[1].setData(phase);
     this.fill_table_(joint);
-    this.e_.note.textContent = `Loop broken at joint ${joint}'s motor torque, joint ${3 - joint} closed; ` +
+    const others = this.joints_ === 2 ? `joint ${3 - joint}` : "the other joints";
+    this.e_.note.textContent = `Loop broken at joint ${joint}'s motor torque, ${others} closed; ` +
       `${format_number(xs[0], 3)} Hz to ${format_number(xs[xs.length - 1], 4)} Hz` +
       `${this.loops_[0]?.law.timing === "sampled" ? " (the Nyquist frequency)" : ""}. Dashed: closed loop unstable, no margins. ` +
       "Dots: gain crossovers on 0 dB, phase crossovers on the phase; dotted lines: the crossovers that set the margins.";

@@ -14,7 +14,7 @@ const $ = (id) => document.getElementById(id);
  * @param {{scenario: () => object, state: () => ScenarioState, gains: (i) => object | null,
  *   color: (i) => string, on_pick(pick), on_error(error), idle: () => boolean, describe: (law_name) => object}} page
  *   (describe: the law's registry entry, whose own parameters the stability map offers as axes)
- * Returns {request(scenario), set_laws(laws), pump(), views}; pump() when the preview is no longer out.
+ * Returns {request(scenario), set_laws(laws), set_joint_count(n), pump(), views}; pump() when the preview is no longer out.
  */
 export function start_linear_analysis(page) {
   const poles = new PolePlot({ canvas: $("pole-plot"), tooltip: $("pole-tooltip"), scale: $("pole-scale"),
@@ -33,6 +33,7 @@ export function start_linear_analysis(page) {
       map.settings_changed();
     },
     set_laws: (laws) => map.set_laws(laws),
+    set_joint_count: (n) => analysis.set_joint_count(n),
     pump: () => analysis.pump(),
     views: { analysis, poles, bode, map },
   };

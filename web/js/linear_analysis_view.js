@@ -37,6 +37,19 @@ export class LinearAnalysisView {
     e.joint.addEventListener("change", () => { if (this.scenario_) this.request(this.scenario_); });
   }
 
+  /** The robot's joint count: one Bode joint to choose per joint (the choice kept while it exists). */
+  set_joint_count(n) {
+    const select = this.e_.joint;
+    if (select.options.length === n) return;
+    const chosen = Math.min(Number(select.value) || 1, n);
+    select.replaceChildren(...Array.from({ length: n }, (_, j) => {
+      const option = document.createElement("option");
+      option.value = option.textContent = String(j + 1);
+      return option;
+    }));
+    select.value = String(chosen);
+  }
+
   /** Asks for the analysis of `scenario` (the page's settings as sent to /simulations). */
   request(scenario) {
     this.scenario_ = scenario;
@@ -73,7 +86,8 @@ export class LinearAnalysisView {
     const colors = result.laws.map((law, i) => this.parts_.colors(i));
     this.fill_verdicts_(result.laws, colors);
     this.parts_.poles.set_laws(result.laws, colors);
-    this.parts_.bode?.set_laws(result.laws, colors, info.points);
+    // The runner's third argument (its "points") is the joint asked for; the pose has one angle per joint.
+    this.parts_.bode?.set_laws(result.laws, colors, info.points, result.laws[0]?.pose_rad?.length ?? 2);
     const law = result.laws[0];
     const where = law ? `at rest at q = (${law.pose_rad.map((q) => format_number(q, 4)).join(", ")}) rad` : "";
     const timing = law?.timing === "sampled" ? `sampled, tick ${format_number(law.tick_s * 1e3, 3)} ms` : "continuous";

@@ -37,8 +37,8 @@ namespace flextune {
 
 /// Where to linearise: a pose at rest, by default the move's goal.
 struct LinearizationPoint {
-  std::optional<Vec2> pose_rad;          ///< this pose (rad)
-  std::optional<double> q2_rad;          ///< the goal with this elbow angle (rad)
+  std::optional<JointVector> pose_rad;   ///< this pose (rad), one angle per joint
+  std::optional<double> q2_rad;          ///< the goal with this elbow angle, joint 2's (rad)
   std::optional<double> move_time_s;     ///< the move's desired pose at this time (s), frozen at rest
 };
 
@@ -63,7 +63,7 @@ struct LinearModel {
   std::string law_label;
   bool sampled = false;
   double tick_s = 0;           ///< sampled: the control tick (s); 0 when continuous
-  Vec2 pose_rad = Vec2::Zero();
+  JointVector pose_rad;        ///< the pose linearised about (rad), one per joint
   Eigen::MatrixXd matrix;      ///< continuous: A (dx/dt = A x); sampled: the one-tick transition matrix
   std::vector<std::string> state_names;  ///< with units, e.g. "qe1 (rad)"
   std::vector<Pole> poles;     ///< least stable first (largest Re(s), or |z|)
@@ -80,7 +80,7 @@ struct LinearModel {
 LinearModel linearize_law(const ValidatedScenario& scenario, size_t law_index, const LinearizationPoint& point = {});
 LinearModel linearize_law(const Scenario& scenario, size_t law_index, const LinearizationPoint& point = {});
 
-/// The closed loop with a torque input on joint `joint` (0 or 1): an
+/// The closed loop with a torque input on joint `joint` (0-based, one of the arm's): an
 /// additive motor torque d (N m) after the law and its delay line, and as
 /// output z the torque the loop itself delivers there (N m, without d):
 ///   continuous: dx/dt = A x + B d,  z = C x + D d;

@@ -3,7 +3,8 @@
 // gets e1..e3 charts (and torque and deflection charts for joint 3 in the
 // picker), an e3 column under the cursor, three motor inertias, three start
 // and goal angles and three Kp and Kd fields per law, with the Cartesian
-// move (two links only) disabled; every e3 sample the server sent is drawn.
+// move (two links only) disabled; every e3 sample the server sent is drawn,
+// and the linear analysis offers a Bode plot per joint.
 // Loading the paper's preset brings the two-joint page back.
 import { check, run_case } from "./harness.mjs";
 import { is_preview, load_preset, open_dashboard, wait_preview } from "./steps.mjs";
@@ -82,6 +83,10 @@ run_case("any_arm", async ({ server, page, shot }) => {
   });
   const arms = await page.$$eval("#arms canvas", (canvases) => canvases.length);
   check(arms === 2, `${arms} top views`);
+  // The linear analysis linearises the three-joint loop: a Bode joint to choose per joint, 12 states per law.
+  await page.waitForFunction(() => document.querySelectorAll("#bode-joint option").length === 3 &&
+    /Linearised at rest at q = \([^,]+, [^,]+, [^,]+\)/.test(document.querySelector("#linear-status")?.textContent ?? ""),
+  null, { timeout: 20000 });
   await shot("any-arm-1440.png", { fullPage: true });
   await page.setViewportSize({ width: 1024, height: 768 });
   await page.evaluate(() => new Promise((r) => requestAnimationFrame(() => requestAnimationFrame(r))));
@@ -95,5 +100,6 @@ run_case("any_arm", async ({ server, page, shot }) => {
   check(!(await page.$("#chart-e3")), "the chart picker still offers e3 on the paper's robot");
   check(!(await page.$("#motor-inertia-3")), "a third motor inertia on the paper's robot");
   check(!(await page.$eval("#move-space", (s) => s.disabled)), "the Cartesian move is disabled on the paper's robot");
+  await page.waitForFunction(() => document.querySelectorAll("#bode-joint option").length === 2, null, { timeout: 20000 });
   console.log(`three joints: e3 drawn as sent for ${served.laws.map((l) => `${l.label} (${l.series.e3_rad.length})`).join(", ")}`);
 });
