@@ -4,7 +4,8 @@
 // picker), an e3 column under the cursor, three motor inertias, three start
 // and goal angles and three Kp and Kd fields per law, with the Cartesian
 // move (two links only) disabled; every e3 sample the server sent is drawn,
-// and the linear analysis offers a Bode plot per joint.
+// the linear analysis offers a Bode plot per joint, and a playback draws
+// joint 3 from the live frames.
 // Loading the paper's preset brings the two-joint page back.
 import { check, run_case } from "./harness.mjs";
 import { is_preview, load_preset, open_dashboard, wait_preview } from "./steps.mjs";
@@ -87,6 +88,16 @@ run_case("any_arm", async ({ server, page, shot }) => {
   await page.waitForFunction(() => document.querySelectorAll("#bode-joint option").length === 3 &&
     /Linearised at rest at q = \([^,]+, [^,]+, [^,]+\)/.test(document.querySelector("#linear-status")?.textContent ?? ""),
   null, { timeout: 20000 });
+  // Played over the live protocol at full speed: the frames carry joint 3 too, and the e3 chart fills.
+  await page.selectOption("#speed", "max");
+  await page.click("#play");
+  await page.waitForFunction(() => document.body.dataset.playback === "finished", null, { timeout: 15000 });
+  await page.evaluate(() => new Promise((r) => requestAnimationFrame(() => requestAnimationFrame(r))));
+  const played = await page.evaluate(() => {
+    const chart = window.flextune.charts().find((c) => c.id === "e3");
+    return chart ? chart.series.map((key, i) => chart.data[i + 1].filter((v) => v !== null).length) : null;
+  });
+  check(played && played.length === 2 && played.every((n) => n > 100), `e3 samples drawn after playback: ${played}`);
   await shot("any-arm-1440.png", { fullPage: true });
   await page.setViewportSize({ width: 1024, height: 768 });
   await page.evaluate(() => new Promise((r) => requestAnimationFrame(() => requestAnimationFrame(r))));
