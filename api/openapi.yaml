@@ -1211,7 +1211,7 @@ components:
               modes: {enum: [both, first], description: "Whether the shaper is timed on both modes or the first."}
               vibration_tolerance: {$ref: "#/components/schemas/NumberOrNull"}
               pose: {enum: [start, goal, scheduled], description: "Where the shaper is tuned (input_shaper.pose); a scheduled one is reported at the goal, whose impulses end the move."}
-              tuning_pose_rad: {$ref: "#/components/schemas/Pair"}
+              tuning_pose_rad: {type: array, items: {$ref: "#/components/schemas/NumberOrNull"}, minItems: 1, maxItems: 8, description: One angle per joint (rad).}
               delay_s: {$ref: "#/components/schemas/NumberOrNull", description: "The last impulse's time: the delay the shaper adds (s)."}
               impulses:
                 type: array

@@ -34,7 +34,7 @@ nlohmann::json law_json(const LawShaperReport& r) {
           {"modes", enum_to_name(kShaperModesNames, r.settings.modes)},
           {"vibration_tolerance", number_or_null(r.settings.vibration_tolerance)},
           {"pose", enum_to_name(kShaperPoseNames, r.settings.pose)},
-          {"tuning_pose_rad", pair_json(r.tuning_pose_rad)},
+          {"tuning_pose_rad", joint_json(r.tuning_pose_rad)},
           {"delay_s", number_or_null(r.delay_s)},
           {"impulses", std::move(impulses)},
           {"mode_reports", std::move(modes)}};

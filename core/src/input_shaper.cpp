@@ -62,20 +62,20 @@ std::vector<ShaperImpulse> convolve(const std::vector<ShaperImpulse>& a, const s
   return out;
 }
 
-std::array<ShaperMode, 2> model_modes(const ControllerModel& model, const Vec2& pose) {
-  const ModalResult modal = natural_frequencies(model.two_link_inertia(), model.stiffness, pose(1));
-  const Mat2 a = mass_matrix(model.two_link_inertia(), pose(1));
-  std::array<ShaperMode, 2> modes{};
-  for (size_t i = 0; i < 2; ++i) {
-    const Vec2& phi = modal.mode_shapes[i];
-    const double w = 2 * kPi * modal.frequencies_Hz[i];
+std::vector<ShaperMode> model_modes(const ControllerModel& model, const JointVector& pose) {
+  const JointMatrix a = model.arm->mass_matrix(pose);
+  const ArmModes modal = locked_motor_modes(a, model.stiffness);
+  std::vector<ShaperMode> modes(static_cast<size_t>(modal.frequencies_Hz.size()));
+  for (size_t i = 0; i < modes.size(); ++i) {
+    const JointVector phi = modal.mode_shapes.col(static_cast<Eigen::Index>(i));
+    const double w = 2 * kPi * modal.frequencies_Hz(static_cast<Eigen::Index>(i));
     modes[i].frequency_rad_per_s = w;
     modes[i].damping_ratio = phi.dot(model.damping.cwiseProduct(phi)) / (2 * w * phi.dot(a * phi));
   }
   return modes;
 }
 
-Vec2 shaper_tuning_pose(const InputShaperSettings& s, const PointToPointMove& move) {
+JointVector shaper_tuning_pose(const InputShaperSettings& s, const PointToPointMove& move) {
   return s.pose == ShaperPose::start ? move.start() : move.goal();
 }
 
@@ -88,7 +88,7 @@ class ModalShaperSchedule final : public ShaperSchedule {
       : settings_(settings), model_(std::move(model)) {}
 
   [[nodiscard]] std::vector<ShaperImpulse> at_elbow(double q2_rad) const override {
-    const auto modes = model_modes(model_, Vec2(0.0, q2_rad));
+    const auto modes = model_modes(model_, JointVector{0.0, q2_rad});  // scheduled: two links only (validation)
     std::vector<ShaperImpulse> impulses = design_shaper(settings_.kind, modes[0], settings_.vibration_tolerance);
     if (settings_.modes == ShaperModes::both) {
       impulses = combined_in_order(impulses, design_shaper(settings_.kind, modes[1], settings_.vibration_tolerance));
@@ -116,7 +116,7 @@ PointToPointMove shape_move_for_law(const PointToPointMove& move, const InputSha
 }
 
 std::vector<ShaperImpulse> shaper_for_law(const InputShaperSettings& s, const ControllerModel& model,
-                                          const Vec2& tuning_pose) {
+                                          const JointVector& tuning_pose) {
   if (s.kind == ShaperKind::none) return {};
   const auto modes = model_modes(model, tuning_pose);
   std::vector<ShaperImpulse> impulses = design_shaper(s.kind, modes[0], s.vibration_tolerance);

@@ -5,16 +5,26 @@
 
 namespace flextune {
 
-ModalResult natural_frequencies(const InertialConstants& inertia, const Vec2& stiffness, double q2) {
+ArmModes locked_motor_modes(const JointMatrix& a, const JointVector& stiffness) {
   // Generalised symmetric eigenproblem K v = w^2 A v.
-  const Mat2 a = mass_matrix(inertia, q2);
-  const Mat2 k = stiffness.asDiagonal();
-  Eigen::GeneralizedSelfAdjointEigenSolver<Mat2> solver(k, a);
+  const JointMatrix k = stiffness.asDiagonal();
+  Eigen::GeneralizedSelfAdjointEigenSolver<JointMatrix> solver(k, a);
+  const auto n = stiffness.size();
+  ArmModes modes{JointVector(n), JointMatrix(n, n)};
+  for (Eigen::Index i = 0; i < n; ++i) {
+    const double w2 = std::max(0.0, solver.eigenvalues()(i));
+    modes.frequencies_Hz(i) = std::sqrt(w2) / (2 * kPi);
+    modes.mode_shapes.col(i) = solver.eigenvectors().col(i).normalized();
+  }
+  return modes;
+}
+
+ModalResult natural_frequencies(const InertialConstants& inertia, const Vec2& stiffness, double q2) {
+  const ArmModes modes = locked_motor_modes(mass_matrix(inertia, q2), stiffness);
   ModalResult r;
   for (int i = 0; i < 2; ++i) {
-    const double w2 = std::max(0.0, solver.eigenvalues()(i));
-    r.frequencies_Hz[static_cast<size_t>(i)] = std::sqrt(w2) / (2 * kPi);
-    r.mode_shapes[static_cast<size_t>(i)] = solver.eigenvectors().col(i).normalized();
+    r.frequencies_Hz[static_cast<size_t>(i)] = modes.frequencies_Hz(i);
+    r.mode_shapes[static_cast<size_t>(i)] = modes.mode_shapes.col(i);
   }
   return r;
 }

@@ -13,7 +13,9 @@
 
 #include "flextune/errors.hpp"
 #include "flextune/gains.hpp"
+#include "flextune/input_shaper.hpp"
 #include "flextune/linearization.hpp"
+#include "flextune/modal.hpp"
 #include "flextune/scenario.hpp"
 #include "flextune/simulation.hpp"
 #include "paper_robot.hpp"
@@ -149,9 +151,10 @@ TEST(ScenarioOfAnyArm, WhatIsWrittenForTwoLinksIsRefusedByFieldOnOtherArms) {
   };
   refused(three_joint_scenario(LawKind::flatness, 0.1), "laws[0].law");
   refused(three_joint_scenario(LawKind::feedforward_pd, 0.1), "laws[0].tr5_s");  // eq. 10's scan of a11 and c11
-  Scenario shaped = three_joint_scenario(LawKind::mbc, 0.05);
-  shaped.laws[0].input_shaper.kind = ShaperKind::zv;
-  refused(shaped, "laws[0].input_shaper.type");
+  Scenario scheduled = three_joint_scenario(LawKind::mbc, 0.05);
+  scheduled.laws[0].input_shaper.kind = ShaperKind::zv;
+  scheduled.laws[0].input_shaper.pose = ShaperPose::scheduled;
+  refused(scheduled, "laws[0].input_shaper.pose");
   Scenario coupled = three_joint_scenario(LawKind::rigid, 0.05);
   coupled.laws[0].model_coupling_com_distance_m = 0.1;
   refused(coupled, "laws[0].model_coupling_com_distance_m");
@@ -192,6 +195,40 @@ TEST(ScenarioOfAnyArm, MbcWithAnExactModelHasTheErrorPolesOfItsGainsOnEveryJoint
   const auto pose = test::issues_thrown_by([&] { (void)linearize_law(s, 0, two_angles); });
   ASSERT_EQ(pose.size(), 1u);
   EXPECT_EQ(pose[0].field, "point.pose_rad");
+}
+
+TEST(ScenarioOfAnyArm, TheLockedMotorModesOfAnyArmSolveKPhiEqualsW2APhi) {
+  // One link: w = sqrt(k / (m Lc^2 + I)), the spring and the link's inertia about its axis.
+  const ArmModes one = locked_motor_modes(JointMatrix::Constant(1, 1, 0.5), JointVector{2000.0});
+  EXPECT_NEAR(one.frequencies_Hz(0), std::sqrt(2000.0 / 0.5) / (2 * kPi), 1e-12);
+  // Three joints: each mode solves the eigenproblem, ascending.
+  const RobotModel robot(test::three_joint_robot());
+  const ControllerModel model = make_controller_model(robot, {});
+  const JointVector pose{0.3, -1.1, 0.7};
+  const JointMatrix a = model.arm->mass_matrix(pose);
+  const ArmModes modes = locked_motor_modes(a, model.stiffness);
+  ASSERT_EQ(modes.frequencies_Hz.size(), 3);
+  for (int i = 0; i < 3; ++i) {
+    const double w = 2 * kPi * modes.frequencies_Hz(i);
+    const JointVector phi = modes.mode_shapes.col(i);
+    EXPECT_LT((model.stiffness.asDiagonal() * phi - w * w * (a * phi)).norm(), 1e-9 * (model.stiffness.asDiagonal() * phi).norm());
+    if (i > 0) {
+      EXPECT_GT(modes.frequencies_Hz(i), modes.frequencies_Hz(i - 1));
+    }
+  }
+  // A ZVD shaper on both lowest modes of the law's model leaves none of their vibration (its design).
+  Scenario s = three_joint_scenario(LawKind::rigid, 0.05);
+  s.laws[0].input_shaper.kind = ShaperKind::zvd;
+  s.laws[0].input_shaper.modes = ShaperModes::both;
+  s.laws[0].input_shaper.pose = ShaperPose::goal;
+  const auto shaper_modes = model_modes(model, s.move.goal);
+  ASSERT_EQ(shaper_modes.size(), 3u);
+  const auto impulses = shaper_for_law(s.laws[0].input_shaper, model, s.move.goal);
+  EXPECT_LT(residual_vibration(impulses, shaper_modes[0]), 1e-9);
+  EXPECT_LT(residual_vibration(impulses, shaper_modes[1]), 1e-9);
+  EXPECT_GT(residual_vibration(impulses, shaper_modes[2]), 1e-3);  // the third is not designed for
+  const LawResult r = simulate_law(s, 0);
+  EXPECT_EQ(r.status, RunStatus::ok) << r.diverged_reason;
 }
 
 TEST(ScenarioOfAnyArm, AOneJointArmIsAFlexibleJointOnItsOwn) {

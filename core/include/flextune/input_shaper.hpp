@@ -53,14 +53,15 @@ std::vector<ShaperImpulse> design_shaper(ShaperKind kind, const ShaperMode& mode
 /// The convolution of two impulse sequences (a multi-mode shaper).
 std::vector<ShaperImpulse> convolve(const std::vector<ShaperImpulse>& a, const std::vector<ShaperImpulse>& b);
 
-/// The modes of eq. 4 for the law's model at link pose q (motors locked):
-/// frequencies from det(K^ - A^(q2) w^2) = 0, damping ratios
-/// phi' Xi^ phi / (2 w phi' A^ phi) of each mode shape phi (classical damping assumed).
-std::array<ShaperMode, 2> model_modes(const ControllerModel& model, const Vec2& pose_rad);
+/// The modes of eq. 4 for the law's model at link pose q (motors locked),
+/// one per joint, ascending: frequencies from det(K^ - A^(q) w^2) = 0 on the
+/// law's arm, damping ratios phi' Xi^ phi / (2 w phi' A^ phi) of each mode
+/// shape phi (classical damping assumed).
+std::vector<ShaperMode> model_modes(const ControllerModel& model, const JointVector& pose_rad);
 
 /// The link pose the shaper is tuned at: the move's start or goal (settings.pose);
 /// for a scheduled shaper the goal, whose impulses end the move.
-Vec2 shaper_tuning_pose(const InputShaperSettings& settings, const PointToPointMove& move);
+JointVector shaper_tuning_pose(const InputShaperSettings& settings, const PointToPointMove& move);
 
 /// The shaper scheduled along the move: `settings` on the model's modes at each elbow angle.
 std::shared_ptr<const ShaperSchedule> shaper_schedule_for_law(const InputShaperSettings& settings,
@@ -72,7 +73,7 @@ PointToPointMove shape_move_for_law(const PointToPointMove& move, const InputSha
 
 /// The shaper for a law: `settings` on the model's modes at `tuning_pose_rad`.
 std::vector<ShaperImpulse> shaper_for_law(const InputShaperSettings& settings, const ControllerModel& model,
-                                          const Vec2& tuning_pose_rad);
+                                          const JointVector& tuning_pose_rad);
 
 /// Residual vibration of an impulse sequence applied to a mode (Singer and
 /// Seering's V, a ratio: 1 = as much vibration as an unshaped step).

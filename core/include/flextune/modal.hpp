@@ -16,6 +16,15 @@ struct ModalResult {
 /// Natural frequencies at configuration q2 for stiffnesses k (N m/rad).
 ModalResult natural_frequencies(const InertialConstants& inertia, const Vec2& stiffness, double q2_rad);
 
+/// The locked-motor modes of any arm: K phi = w^2 A phi for the link inertia
+/// matrix A at a pose (kg m^2) and joint stiffnesses k (N m/rad), one mode
+/// per joint, ascending; mode shapes are unit-norm columns.
+struct ArmModes {
+  JointVector frequencies_Hz;
+  JointMatrix mode_shapes;
+};
+ArmModes locked_motor_modes(const JointMatrix& link_inertia, const JointVector& stiffness);
+
 /// Joint damping from a modal damping ratio: c = 2 zeta sqrt(k a) (N m s/rad),
 /// with `a` the diagonal inertia the joint sees (kg m^2).
 double damping_from_ratio(double zeta, double stiffness, double inertia);

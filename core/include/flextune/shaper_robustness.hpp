@@ -62,7 +62,7 @@ struct LawShaperReport {
   std::string label;
   LawKind kind = LawKind::mbc;
   InputShaperSettings settings;
-  Vec2 tuning_pose_rad = Vec2::Zero();  ///< where the shaper is tuned (input_shaper.pose)
+  JointVector tuning_pose_rad;  ///< where the shaper is tuned (input_shaper.pose), rad, one per joint
   std::vector<ShaperImpulse> impulses;
   double delay_s = 0;
   std::array<ShaperModeReport, 2> modes;
