@@ -272,7 +272,7 @@ function drawn_columns() {
  * every robot has).
  */
 function page_joints() {
-  const robot = page.state?.scenario().robot;
+  const robot = page.state?.get("robot");  // only the robot is copied: this runs at every preview
   if (robot && typeof robot === "object") return joint_count_of(robot);
   if (page.robot && page.robot.id === robot) return page.robot.lengths_m.length;
   return kPaperJoints;

@@ -34,11 +34,9 @@ export function reach_annulus(lengths) {
  * and the annulus in mm.
  */
 export function reachability(point, lengths) {
-  const [l1, l2] = lengths;
   if (!point.every(Number.isFinite)) return { ok: false, message: "not a point" };
   const r = Math.hypot(point[0], point[1]);
-  const inner = Math.abs(l1 - l2);
-  const outer = l1 + l2;
+  const [inner, outer] = reach_annulus(lengths);
   const mm = (v) => (v * 1e3).toFixed(1);
   if (r < inner || r > outer) {
     return { ok: false, message: `|p| = ${mm(r)} mm: must be in [${mm(inner)}, ${mm(outer)}] mm` };
