@@ -71,25 +71,25 @@ JointMatrix TwoLinkPlanarArm::bias_torque_velocity_jacobian(const JointVector& q
   return coriolis_torque_velocity_jacobian(inertia_, q(1), two(dq));
 }
 
-// One sine and cosine of q2 (fused into sincos) and the Cholesky solve of
-// the 2 x 2 written out: mass_matrix, coriolis_torque and Eigen's LLT took
-// two trigonometric calls and an out-of-line factorisation, half the time of
-// a fixed-step sampled run. The operations are Eigen's LLT's, in its order, so
-// the results are the same to the bit (checked on 2e6 random SPD matrices
-// when this was written in the plant).
+// One sine and cosine of q2 (fused into sincos) and the 2 x 2 solve written
+// out: mass_matrix, coriolis_torque and Eigen's LLT took two trigonometric
+// calls and an out-of-line factorisation, half the time of a fixed-step
+// sampled run.
 JointVector TwoLinkPlanarArm::link_acceleration(const JointVector& q, const JointVector& dq,
                                                 const JointVector& tau) const {
   const InertialConstants& c = inertia_;
   const double b = c.beta_kg_m2 * std::cos(q(1));
   const Vec2 w = two(tau) - coriolis_torque_from_h(c.beta_kg_m2 * std::sin(q(1)), two(dq));
   const double a11 = c.alpha_kg_m2 + 2 * b, a21 = c.delta_kg_m2 + b, a22 = c.delta_kg_m2;
-  const double l11 = std::sqrt(a11);
-  const double l21 = a21 / l11;
-  const double l22 = std::sqrt(a22 - l21 * l21);
-  const double y1 = w(0) / l11;
-  const double y2 = (w(1) - l21 * y1) / l22;
-  const double x2 = y2 / l22;
-  return JointVector{(y1 - l21 * x2) / l11, x2};
+  // The inverse by its adjugate, one division: a Cholesky solve chains two
+  // square roots and four divisions, whose latency was a third of a sampled
+  // run's right-hand side (perf). det A = (I1 + m1 Lc1^2 + m2 L1^2)
+  // (I2 + m2 Lc2^2) - (m2 L1 Lc2 cos q2)^2 > 0 at every q2 when the links'
+  // own inertias are positive. (Its round-off differs from the Cholesky's:
+  // the exact-model MBC's noise, which CVODE follows, takes 441 steps
+  // instead of 315 on the paper's continuous run, docs/benchmarks.md.)
+  const double inverse_det = 1 / (a11 * a22 - a21 * a21);
+  return JointVector{(a22 * w(0) - a21 * w(1)) * inverse_det, (a11 * w(1) - a21 * w(0)) * inverse_det};
 }
 
 Point2 TwoLinkPlanarArm::tip_position(const JointVector& q) const { return forward_kinematics(lengths_m_, two(q)); }

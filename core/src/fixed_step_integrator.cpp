@@ -1,6 +1,7 @@
 #include "flextune/fixed_step_integrator.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstdio>
 #include <limits>
@@ -19,6 +20,36 @@ bool crossed(std::span<const double> a, std::span<const double> b) {
     if (above(a[i]) != above(b[i])) return true;
   }
   return false;
+}
+
+/// phi_1, phi_2, phi_3 at z <= 0, phi_k(z) = sum_j z^j / (j + k)!: by their
+/// series near 0, where the closed forms cancel, and by the recurrence
+/// phi_(k+1) = (phi_k - 1/k!) / z from phi_1 = (e^z - 1) / z elsewhere (at
+/// |z| >= 1 it loses at most a digit).
+struct Phi {
+  double one, two, three;
+};
+Phi phi_functions(double z) {
+  if (std::abs(z) < 1) {
+    // 1 / (j + k)! for k = 1, 2, 3, summed from the smallest term up; at
+    // |z| < 1 twenty terms leave less than 1 / 21! ~ 2e-20.
+    static const std::array<double, 23> inverse_factorial = [] {
+      std::array<double, 23> table{};
+      double factorial = 1;
+      for (size_t i = 0; i < table.size(); ++i) table[i] = 1 / (factorial *= static_cast<double>(i > 0 ? i : 1));
+      return table;
+    }();
+    Phi p{0, 0, 0};
+    for (int j = 19; j >= 0; --j) {
+      p.one = p.one * z + inverse_factorial[static_cast<size_t>(j + 1)];
+      p.two = p.two * z + inverse_factorial[static_cast<size_t>(j + 2)];
+      p.three = p.three * z + inverse_factorial[static_cast<size_t>(j + 3)];
+    }
+    return p;
+  }
+  const double one = std::expm1(z) / z;
+  const double two = (one - 1) / z;
+  return {one, two, (two - 0.5) / z};
 }
 
 /// `t` for an error message, to the nanosecond.
@@ -43,6 +74,20 @@ FixedStepIntegrator::FixedStepIntegrator(OdeSystem system, std::span<const doubl
   for (auto* v : {&k1_, &k2_, &k3_, &k4_, &stage_, &y_end_, &y_trial_}) v->assign(n, 0.0);
   const auto m = system_.switching ? static_cast<size_t>(std::max(system_.switching_functions, 0)) : 0;
   for (auto* v : {&g_start_, &g_end_, &g_trial_}) v->assign(m, 0.0);
+  if (system_.decay_rates) {
+    for (auto* v : {&decay_, &decay_trial_, &n1_, &w_start_, &w_a_, &w_stage_}) v->assign(n, 0.0);
+    weights_.assign(n, ExponentialWeights{});
+    held_sides_.assign(m, false);
+    anchors_ = system_.decay_anchors.empty() ? std::vector<int>(n, -1) : system_.decay_anchors;
+    if (anchors_.size() != n) throw std::invalid_argument("FixedStepIntegrator: decay_anchors needs one entry per state");
+    for (size_t i = 0; i < n; ++i) {
+      const int a = anchors_[i];
+      if (a >= static_cast<int>(i) || (a >= 0 && anchors_[static_cast<size_t>(a)] >= 0)) {
+        throw std::invalid_argument(
+            "FixedStepIntegrator: a decay anchor must be an earlier state with no anchor of its own");
+      }
+    }
+  }
 }
 
 bool FixedStepIntegrator::fail(std::string message) {
@@ -104,6 +149,7 @@ bool FixedStepIntegrator::step(double t_stop) {
 }
 
 bool FixedStepIntegrator::rk4_from_start(double h, std::span<double> y_out) {
+  if (decaying_) return etdrk4_from_start(h, y_out);
   const size_t n = y_.size();
   for (size_t i = 0; i < n; ++i) stage_[i] = y_[i] + 0.5 * h * k1_[i];
   if (!evaluate_rhs(t_ + 0.5 * h, stage_, k2_)) return false;
@@ -116,16 +162,129 @@ bool FixedStepIntegrator::rk4_from_start(double h, std::span<double> y_out) {
   return true;
 }
 
+bool FixedStepIntegrator::rates_may_have_changed() {
+  // The rates are constant while every switching function keeps its side
+  // (OdeSystem::decay_rates): asked again only when a side differs from the
+  // one they were held on, a kink crossed or the held torque jumped.
+  bool changed = !rates_held_;
+  for (size_t i = 0; i < g_start_.size(); ++i) {
+    const bool side = above(g_start_[i]);
+    changed = changed || side != held_sides_[i];
+    held_sides_[i] = side;
+  }
+  rates_held_ = true;
+  return changed;
+}
+
+bool FixedStepIntegrator::hold_decay_rates() {
+  try {
+    system_.decay_rates(t_, y_, decay_trial_);
+  } catch (...) {
+    return fail("fixed-step RK4: the decay rates failed at " + instant(t_));
+  }
+  bool any = false;
+  for (const double rate : decay_trial_) {
+    if (!(rate >= 0) || !std::isfinite(rate)) {
+      return fail("fixed-step RK4: a decay rate of " + std::to_string(rate) + " 1/s at " + instant(t_) +
+                  " (must be finite and >= 0)");
+    }
+    any = any || rate > 0;
+  }
+  bool changed = false;
+  for (size_t i = 0; i < anchors_.size(); ++i) {
+    if (anchors_[i] >= 0 && decay_trial_[static_cast<size_t>(anchors_[i])] != 0) {
+      return fail("fixed-step RK4: state " + std::to_string(anchors_[i]) + " is a decay anchor and must not decay");
+    }
+    changed = changed || decay_trial_[i] != decay_[i];
+  }
+  if (changed) {
+    std::swap(decay_, decay_trial_);
+    weights_current_ = false;
+  }
+  decaying_ = any;
+  return true;
+}
+
+void FixedStepIntegrator::set_exponential_weights(double h) {
+  // Equal sub-steps differ in their last bits (their ends are computed from
+  // the interval's start); within 1e-12 of h the weights move by less than
+  // 1e-12 of themselves, so they are kept rather than made again.
+  if (weights_current_ && std::abs(weights_h_ - h) <= 1e-12 * h) return;
+  for (size_t i = 0; i < decay_.size(); ++i) {
+    ExponentialWeights& w = weights_[i];
+    if (decay_[i] == 0) {
+      w = {1, 1, 0.5 * h, h / 6, h / 3, h / 6};  // RK4's, exactly
+      continue;
+    }
+    const double z = -decay_[i] * h;
+    const Phi whole = phi_functions(z);
+    const Phi half = phi_functions(0.5 * z);
+    w.half_decay = std::exp(0.5 * z);
+    w.decay = std::exp(z);
+    w.half_stage = 0.5 * h * half.one;
+    w.first = h * (whole.one - 3 * whole.two + 4 * whole.three);
+    w.middle = h * (2 * whole.two - 4 * whole.three);
+    w.last = h * (4 * whole.three - whole.two);
+  }
+  weights_h_ = h;
+  weights_current_ = true;
+}
+
+bool FixedStepIntegrator::etdrk4_from_start(double h, std::span<double> y_out) {
+  // Cox and Matthews' stages on w' = -Lambda w + N, in the variables that
+  // decay, w_i = y_i - y_anchor(i): a and b from the start, c from a; each
+  // stage's f becomes N_i = f_i - f_anchor(i) + lambda_i w_i there. An anchor
+  // comes before the states anchored on it, has rate 0 and no anchor, so one
+  // pass in index order reads its final value. k1_ stays f at the start (the
+  // kink search reuses it).
+  set_exponential_weights(h);
+  const size_t n = y_.size();
+  const auto anchor = [&](size_t i) { return static_cast<size_t>(anchors_[i]); };
+  for (size_t i = 0; i < n; ++i) {
+    const ExponentialWeights& w = weights_[i];
+    const bool anchored = anchors_[i] >= 0;
+    w_start_[i] = anchored ? y_[i] - y_[anchor(i)] : y_[i];
+    n1_[i] = (anchored ? k1_[i] - k1_[anchor(i)] : k1_[i]) + decay_[i] * w_start_[i];
+    w_a_[i] = w.half_decay * w_start_[i] + w.half_stage * n1_[i];
+    stage_[i] = anchored ? w_a_[i] + stage_[anchor(i)] : w_a_[i];
+  }
+  if (!evaluate_rhs(t_ + 0.5 * h, stage_, k2_)) return false;
+  for (size_t i = 0; i < n; ++i) {
+    const bool anchored = anchors_[i] >= 0;
+    k2_[i] += decay_[i] * w_a_[i] - (anchored ? k2_[anchor(i)] : 0.0);
+    w_stage_[i] = weights_[i].half_decay * w_start_[i] + weights_[i].half_stage * k2_[i];
+    stage_[i] = anchored ? w_stage_[i] + stage_[anchor(i)] : w_stage_[i];
+  }
+  if (!evaluate_rhs(t_ + 0.5 * h, stage_, k3_)) return false;
+  for (size_t i = 0; i < n; ++i) {
+    const bool anchored = anchors_[i] >= 0;
+    k3_[i] += decay_[i] * w_stage_[i] - (anchored ? k3_[anchor(i)] : 0.0);
+    w_stage_[i] = weights_[i].half_decay * w_a_[i] + weights_[i].half_stage * (2 * k3_[i] - n1_[i]);
+    stage_[i] = anchored ? w_stage_[i] + stage_[anchor(i)] : w_stage_[i];
+  }
+  if (!evaluate_rhs(t_ + h, stage_, k4_)) return false;
+  for (size_t i = 0; i < n; ++i) {
+    const ExponentialWeights& w = weights_[i];
+    const bool anchored = anchors_[i] >= 0;
+    k4_[i] += decay_[i] * w_stage_[i] - (anchored ? k4_[anchor(i)] : 0.0);
+    const double end = w.decay * w_start_[i] + w.first * n1_[i] + w.middle * (k2_[i] + k3_[i]) + w.last * k4_[i];
+    y_out[i] = anchored ? end + y_out[anchor(i)] : end;
+  }
+  return true;
+}
+
 bool FixedStepIntegrator::substep(double t_end) {
   const bool has_kinks = !g_start_.empty();
   for (int located = 0;; ++located) {
     const double h = t_end - t_;
     if (!(h > 0)) return true;  // a located kink ended exactly at t_end
     if (!evaluate_rhs(t_, y_, k1_)) return false;
+    if (has_kinks && !evaluate_switching(t_, y_, g_start_)) return false;
+    if (system_.decay_rates && rates_may_have_changed() && !hold_decay_rates()) return false;
     if (!rk4_from_start(h, y_end_)) return false;
     double length = h;
     if (has_kinks) {
-      if (!evaluate_switching(t_, y_, g_start_) || !evaluate_switching(t_end, y_end_, g_end_)) return false;
+      if (!evaluate_switching(t_end, y_end_, g_end_)) return false;
       if (crossed(g_start_, g_end_)) {
         if (located == kMaxKinksPerSubstep) {
           return fail("fixed-step RK4: more than " + std::to_string(kMaxKinksPerSubstep) +

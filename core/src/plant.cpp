@@ -1,5 +1,6 @@
 #include "flextune/plant.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <utility>
 
@@ -125,6 +126,28 @@ void FlexibleJointPlant::dead_zone_switching(std::span<const double> y, const Jo
     g[static_cast<size_t>(2 * i)] = r - d.dry_friction_N_m(i);
     g[static_cast<size_t>(2 * i + 1)] = r + d.dry_friction_N_m(i);
   }
+}
+
+void FlexibleJointPlant::motor_decay_rates(std::span<const double> y, const JointVector& gm,
+                                           std::span<double> rates) const {
+  const int n = n_;
+  const JointDrives& d = drives_;
+  std::fill(rates.begin(), rates.end(), 0.0);
+  for (int i = 0; i < n; ++i) {
+    const double r = gm(i) - d.stiffness_N_m_per_rad(i) * (y[2 * n + i] - y[i]) + d.damping_N_m_s_per_rad(i) * y[n + i];
+    // Sticking (dq = 0) needs dry friction: without it dz(r, 0) = r is
+    // linear everywhere, r = 0 included, and the rate never changes.
+    const double fs = d.dry_friction_N_m(i);
+    if (fs > 0 && std::abs(r) <= fs) continue;
+    rates[static_cast<size_t>(2 * n + i)] =
+        d.stiffness_N_m_per_rad(i) / (d.damping_N_m_s_per_rad(i) + d.viscous_friction_N_m_s_per_rad(i));
+  }
+}
+
+std::vector<int> FlexibleJointPlant::motor_decay_anchors() const {
+  std::vector<int> anchors(static_cast<size_t>(state_size()), -1);
+  for (int i = 0; i < n_; ++i) anchors[static_cast<size_t>(2 * n_ + i)] = i;
+  return anchors;
 }
 
 JointVector FlexibleJointPlant::elastic_torque(const PlantState& s) const {

@@ -17,6 +17,7 @@ double plant_spectral_radius(const FlexibleJointPlant& plant) {
   std::vector<double> y(static_cast<size_t>(n));
   Eigen::MatrixXd jacobian(n, n);
   std::vector<double> row_major(static_cast<size_t>(n * n));
+  std::vector<double> rates(static_cast<size_t>(n));
   double radius = 0;
   for (int i = 0; i < kSpectralGridPoints; ++i) {
     const double q2 = -std::numbers::pi + 2 * std::numbers::pi * i / kSpectralGridPoints;
@@ -28,6 +29,17 @@ double plant_spectral_radius(const FlexibleJointPlant& plant) {
     plant.jacobian(y, slipping_torque, row_major);
     for (int r = 0; r < n; ++r) {
       for (int c = 0; c < n; ++c) jacobian(r, c) = row_major[static_cast<size_t>(r * n + c)];
+    }
+    if (plant.reduced_order()) {
+      // Without the deflection's decay -lambda (q - qe), which the
+      // exponential stages integrate exactly: what is left for the stages.
+      plant.motor_decay_rates(y, slipping_torque, rates);
+      const int joints = plant.joint_count();
+      for (int j = 0; j < joints; ++j) {
+        const double rate = rates[static_cast<size_t>(2 * joints + j)];
+        jacobian(2 * joints + j, 2 * joints + j) += rate;
+        jacobian(2 * joints + j, j) -= rate;
+      }
     }
     const Eigen::EigenSolver<Eigen::MatrixXd> eigen(jacobian, false);
     if (eigen.info() != Eigen::Success) continue;
@@ -48,7 +60,8 @@ SampledIntegration choose_sampled_integration(const IntegratorSettings& settings
     wanted = std::max<double>(settings.substeps_per_tick, by_cap);
   } else {
     chosen.spectral_radius_per_s = plant_spectral_radius(plant);
-    wanted = std::max({1.0, std::ceil(tick_s * chosen.spectral_radius_per_s / kStepRadius), by_cap});
+    const double radius = plant.reduced_order() ? kExponentialStepRadius : kStepRadius;
+    wanted = std::max({1.0, std::ceil(tick_s * chosen.spectral_radius_per_s / radius), by_cap});
   }
   if (settings.method == IntegrationMethod::automatic) {
     if (!(wanted <= kMaxAutomaticSubsteps)) return {IntegrationMethod::cvode, 0, chosen.spectral_radius_per_s};

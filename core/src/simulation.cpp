@@ -558,6 +558,13 @@ class LawRun {
         return 0;
       };
     }
+    // The motor angles' exact decay, for the fixed step's exponential stages.
+    if (plant_.reduced_order()) {
+      system.decay_rates = [&](double, std::span<const double> y, std::span<double> rates) {
+        plant_.motor_decay_rates(y, applied, rates);
+      };
+      system.decay_anchors = plant_.motor_decay_anchors();
+    }
     // CVODE, or RK4 with a whole number of sub-steps per tick
     // (sampled_integration.hpp for the choice, fixed_step_integrator.hpp for
     // the kinks and the output instants inside a tick).

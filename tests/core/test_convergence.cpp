@@ -130,13 +130,20 @@ TEST(ConvergenceOfRuns, ExactMbcTracksWithinTheIntegrationsResolution) {
   EXPECT_EQ(r.convergence->tightened.method, IntegrationMethod::cvode);
   EXPECT_DOUBLE_EQ(r.convergence->tightened.relative_tolerance, s.integrator.relative_tolerance / 10);
   // e'' + kd e' + kp e = 0 from e = 0: the exact tip error is 0, so whatever
-  // digits the run prints are noise, and they are far below 1 um.
+  // digits the run prints are noise, and they are far below 1 um. A metric
+  // that both runs find exactly 0 (the final error, since the plant's 2 x 2
+  // solve is by its adjugate) is the exact answer, and converged.
   for (const char* name : {"max_abs_ex_m", "max_abs_ey_m", "final_tip_error_m"}) {
     const MetricConvergence* m = r.convergence->find(name);
     ASSERT_NE(m, nullptr);
-    EXPECT_EQ(m->verdict, Convergence::below_resolution) << name << " " << *m->value << " " << *m->tightened;
-    EXPECT_LT(m->bound, 1e-8) << name;
+    const bool exact = *m->value == 0 && *m->tightened == 0;
+    EXPECT_EQ(m->verdict, exact ? Convergence::converged : Convergence::below_resolution)
+        << name << " " << *m->value << " " << *m->tightened;
+    if (!exact) {
+      EXPECT_LT(m->bound, 1e-8) << name;
+    }
   }
+  EXPECT_NE(r.convergence->find("max_abs_ex_m")->verdict, Convergence::converged);  // noise, not 0
   EXPECT_TRUE(r.convergence->converged());
   // The check leaves the run's own result alone.
   const LawResult unchecked = simulate_law(s, 0);

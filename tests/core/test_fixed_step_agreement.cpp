@@ -51,6 +51,8 @@ constexpr double kHorizonRelativeTolerance = 1e-13;
 constexpr double kHorizonAbsoluteTolerance = 1e-14;  ///< rad, rad/s
 /// Largest |difference| of qe and of q allowed at an output sample (rad).
 constexpr double kAgreement_rad = 1e-9;
+/// Where the speed target needs it (1 kHz, issue 14 point 2).
+constexpr double kFastAgreement_rad = 1e-8;
 /// The two CVODE runs parting by more than this over the run: ill-conditioned (rad).
 constexpr double kIllConditioned_rad = 1e-6;
 /// ... and past this at a sample: the horizon (rad).
@@ -177,7 +179,7 @@ double error_with_substeps(const Scenario& s, const LawResult& reference, int su
 
 TEST(FixedStepSubSteps, TheRulesCountIsTheFewestThatMeetTheBound) {
   // The paper's rigid law (tr5 = 0.3846 s), Jm = 0, no dry friction, 2 s
-  // (presets/paper-table4.json sampled): the numbers behind kStepRadius.
+  // (presets/paper-table4.json sampled): the numbers behind kExponentialStepRadius.
   Scenario s = preset_scenario("paper-table4");
   s.laws = {s.laws.at(1)};
   s.timing.mode = TimingMode::sampled;
@@ -192,20 +194,30 @@ TEST(FixedStepSubSteps, TheRulesCountIsTheFewestThatMeetTheBound) {
       std::printf("rigid law at %g Hz, CVODE rtol 1e-12: %.2g rad\n", rate_Hz,
                   largest(sample_differences(reference, at_1e12)));
     }
+    // The rule aims at 1e-9 rad where one sub-step per tick meets it, and at
+    // 1e-8 rad at 1 kHz, where 1e-9 would halve the speed (issue 14 point 2).
+    const double bound_rad = rate_Hz == 1000.0 ? kFastAgreement_rad : kAgreement_rad;
     const int rule = simulate_law(s, 0).substeps_per_tick;
-    for (int n = rule / 8 > 0 ? rule / 8 : 1; n <= rule; n *= 2) {
+    EXPECT_EQ(rule, rate_Hz == 1000.0 ? 4 : 1);
+    for (int n = 1; n <= 2 * rule; n += (n < 4 ? 1 : n)) {
       std::printf("rigid law at %g Hz, %d sub-steps: %.2g rad\n", rate_Hz, n, error_with_substeps(s, reference, n));
     }
-    EXPECT_LE(error_with_substeps(s, reference, rule), kAgreement_rad) << rate_Hz << " Hz";
-    EXPECT_GT(error_with_substeps(s, reference, rule / 2), kAgreement_rad) << rate_Hz << " Hz";
+    EXPECT_LE(error_with_substeps(s, reference, rule), bound_rad) << rate_Hz << " Hz";
+    if (rule > 1) {
+      EXPECT_GT(error_with_substeps(s, reference, rule - 1), bound_rad) << rate_Hz << " Hz";
+    }
   }
 }
 
-TEST(FixedStepSubSteps, TheIllConditionedRunIsFourthOrderBeforeItsHorizon) {
+TEST(FixedStepSubSteps, TheIllConditionedRunMatchesCvodeToItsOwnSpreadBeforeItsHorizon) {
   // presets/paper-table4-sampled.json's MBC (dry friction compensated with
-  // Fs sign(dq)) at 1 ms, before its ill-conditioning has amplified much:
-  // halving the sub-step divides the error by about 16. (Its first kinks
-  // come later; test_fixed_step.cpp checks the order across one.)
+  // Fs sign(dq)) at 1 ms, before its ill-conditioning has amplified much.
+  // With RK4 alone halving the sub-step divided the error here by about 16;
+  // with the exponential stages 2 to 8 sub-steps are already within the
+  // spread of CVODE itself between rtol 1e-13 and 1e-14 (4.5e-13 rad), and
+  // the rule's one sub-step (3.1e-12 rad) within kConditioning_rad, the
+  // level the horizon is drawn at.
+  // (The order is test_fixed_step.cpp's, on known answers, across a kink too.)
   Scenario s = preset_scenario("paper-table4-sampled");
   s.laws = {s.laws.at(0)};
   s.duration_s = 0.002;
@@ -213,17 +225,18 @@ TEST(FixedStepSubSteps, TheIllConditionedRunIsFourthOrderBeforeItsHorizon) {
       simulate_law(with_cvode(s, kReferenceRelativeTolerance, kReferenceAbsoluteTolerance), 0);
   const LawResult looser = simulate_law(with_cvode(s, kHorizonRelativeTolerance, kHorizonAbsoluteTolerance), 0);
   const auto at_1ms = [&](const LawResult& r) { return sample_differences(reference, r).at(1); };
-  std::printf("MBC with dry friction at 1 ms: CVODE rtol 1e-13 vs 1e-14 %.2g rad", at_1ms(looser));
-  std::vector<double> errors;
-  for (int n : {2, 4, 8}) {
+  const double spread = at_1ms(looser);
+  std::printf("MBC with dry friction at 1 ms: CVODE rtol 1e-13 vs 1e-14 %.2g rad", spread);
+  EXPECT_GT(spread, 0.0);
+  for (int n : {1, 2, 4, 8}) {
     Scenario fixed = s;
     fixed.integrator.method = IntegrationMethod::fixed_step;
     fixed.integrator.substeps_per_tick = n;
-    errors.push_back(at_1ms(simulate_law(fixed, 0)));
-    std::printf("; %d sub-steps %.2g rad", n, errors.back());
+    const double error = at_1ms(simulate_law(fixed, 0));
+    std::printf("; %d sub-steps %.2g rad", n, error);
+    EXPECT_LE(error, n == 1 ? kConditioning_rad : spread) << n << " sub-steps";
   }
   std::printf("\n");
-  for (size_t i = 1; i < errors.size(); ++i) EXPECT_GT(errors[i - 1] / errors[i], 10.0);
 }
 
 INSTANTIATE_TEST_SUITE_P(Presets, FixedStepAgreement, ::testing::ValuesIn(preset_names()),

@@ -9,6 +9,7 @@
 #include <functional>
 #include <span>
 #include <string>
+#include <vector>
 
 namespace flextune {
 
@@ -25,6 +26,18 @@ struct OdeSystem {
   /// stepping across the kink (CVODE also restarts its BDF history).
   int switching_functions = 0;
   std::function<int(double t, std::span<const double> y, std::span<double> g)> switching;
+  /// Optional decay rates lambda_i >= 0 (1/s), one per state: on the smooth
+  /// piece that starts at (t, y), dy_i/dt = -lambda_i y_i + N_i(t, y) with
+  /// N_i slow (the Jm = 0 plant's motor angle, plant.hpp). The rates must be
+  /// constant while every switching function keeps its sign: they are asked
+  /// for again only when one has changed. The fixed step then integrates the
+  /// decay exactly (fixed_step_integrator.hpp); CVODE ignores it.
+  std::function<void(double t, std::span<const double> y, std::span<double> rates)> decay_rates;
+  /// With decay_rates, optional, one index per state or none: what decays is
+  /// y_i - y_anchor(i) (-1: y_i itself). An anchor has rate 0 and no anchor
+  /// of its own and comes before the states anchored on it. (The motor angle
+  /// decays towards the link angle.)
+  std::vector<int> decay_anchors;
 };
 
 /// Work counters of one run. Fields an integrator does not have stay 0.

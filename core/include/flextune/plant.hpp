@@ -16,6 +16,7 @@
 
 #include <memory>
 #include <span>
+#include <vector>
 
 #include "flextune/arm_model.hpp"
 #include "flextune/controller.hpp"
@@ -97,6 +98,17 @@ class FlexibleJointPlant {
   /// Reduced order only: the 2n functions r_i - Fs_i, r_i + Fs_i whose zero
   /// crossings are the dead zone's kinks (stick <-> slip), for constant Gm.
   void dead_zone_switching(std::span<const double> y, const JointVector& torque_N_m, std::span<double> g) const;
+
+  /// Reduced order only, one rate per state (1/s): on a slipping joint the
+  /// motor angle's dq/dt = (r - Fs sign(r)) / (xi + Fv) holds -k q / (xi + Fv)
+  /// exactly, so its entry is k / (xi + Fv); 0 for a sticking joint (dq = 0,
+  /// |r| <= Fs with Fs > 0) and for the link states. Constant while every
+  /// dead_zone_switching function keeps its sign. For the fixed step's
+  /// exponential stages.
+  void motor_decay_rates(std::span<const double> y, const JointVector& torque_N_m, std::span<double> rates) const;
+  /// What decays at those rates is the deflection q - qe: each motor angle's
+  /// anchor is its link angle (-1 for the other states).
+  [[nodiscard]] std::vector<int> motor_decay_anchors() const;
 
   /// Total mechanical energy: link kinetic + motor kinetic + spring (J).
   [[nodiscard]] double energy(const PlantState& s) const;
