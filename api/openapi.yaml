@@ -382,14 +382,20 @@ paths:
     get:
       tags: [analysis]
       operationId: getModal
-      summary: Natural frequencies with the motors locked at elbow angle q2 (paper eq. 4)
+      summary: Natural frequencies with the motors locked at a pose (paper eq. 4), one per joint
       parameters:
         - name: q2
           in: query
-          required: true
-          description: Elbow angle q2 (deg), in [-360, 360].
+          required: false
+          description: "Joint 2's angle (deg), in [-360, 360], the other joints at 0 (for the paper's two links, the elbow angle the modes depend on). One of q2 and pose is required; a one-joint robot takes pose."
           schema: {type: number, minimum: -360, maximum: 360}
           example: 30
+        - name: pose
+          in: query
+          required: false
+          description: "Every joint's angle (deg), comma-separated, one per joint of the robot, each in [-360, 360]; instead of q2."
+          schema: {type: string, pattern: "^[-+0-9.eE]+(,[-+0-9.eE]+){0,7}$"}
+          example: "0,30"
         - name: robot
           in: query
           required: false
@@ -397,7 +403,7 @@ paths:
           schema: {type: string, pattern: "^[a-z0-9-]{1,64}$", default: scara-s600}
       responses:
         "200":
-          description: Both natural frequencies and mode shapes.
+          description: The natural frequencies and mode shapes, one per joint.
           content:
             application/json:
               schema: {$ref: "#/components/schemas/Modal"}
@@ -873,17 +879,32 @@ components:
     Modal:
       type: object
       additionalProperties: false
-      required: [robot, q2_deg, frequencies_Hz, mode_shapes]
+      required: [robot, pose_deg, frequencies_Hz, mode_shapes]
       properties:
         robot: {type: string}
-        q2_deg: {type: number, description: Elbow angle (deg).}
-        frequencies_Hz: {$ref: "#/components/schemas/Pair", description: "Ascending natural frequencies (Hz)."}
-        mode_shapes:
-          description: Link-angle mode shapes, unit norm, one per frequency.
+        q2_deg: {type: number, description: "Joint 2's angle (deg); absent for a one-joint robot."}
+        pose_deg:
+          description: The pose the modes are at, one angle per joint (deg).
           type: array
-          minItems: 2
-          maxItems: 2
-          items: {$ref: "#/components/schemas/Pair"}
+          minItems: 1
+          maxItems: 8
+          items: {type: number}
+        frequencies_Hz:
+          description: Ascending natural frequencies (Hz), one per joint; each finite or null.
+          type: array
+          minItems: 1
+          maxItems: 8
+          items: {$ref: "#/components/schemas/NumberOrNull"}
+        mode_shapes:
+          description: Link-angle mode shapes, unit norm, one per frequency, each one entry per joint.
+          type: array
+          minItems: 1
+          maxItems: 8
+          items:
+            type: array
+            minItems: 1
+            maxItems: 8
+            items: {$ref: "#/components/schemas/NumberOrNull"}
     PresetList:
       type: object
       additionalProperties: false
@@ -1339,6 +1360,7 @@ components:
       value:
         robot: scara-s600
         q2_deg: 30
+        pose_deg: [0, 30]
         frequencies_Hz: [20.951246441167093, 82.37324035145821]
         mode_shapes:
           - [-0.18154815905185412, -0.9833820549231528]

@@ -35,13 +35,15 @@ nlohmann::json minimum_tr5_result_to_json(const std::optional<std::string>& para
           {"rows", std::move(out)}};
 }
 
-nlohmann::json modal_result_to_json(const std::string& robot_id, double q2_deg, const ModalResult& modal) {
+nlohmann::json modal_result_to_json(const std::string& robot_id, const JointVector& pose_deg, const ArmModes& modes) {
   nlohmann::json shapes = nlohmann::json::array();
-  for (const auto& shape : modal.mode_shapes) shapes.push_back(pair_json(shape));
-  return {{"robot", robot_id},
-          {"q2_deg", q2_deg},
-          {"frequencies_Hz", {number_or_null(modal.frequencies_Hz[0]), number_or_null(modal.frequencies_Hz[1])}},
-          {"mode_shapes", std::move(shapes)}};
+  for (Eigen::Index i = 0; i < modes.mode_shapes.cols(); ++i) shapes.push_back(joint_json(modes.mode_shapes.col(i)));
+  nlohmann::json out = {{"robot", robot_id}};
+  if (pose_deg.size() >= 2) out["q2_deg"] = pose_deg(1);
+  out["pose_deg"] = joint_json(pose_deg);
+  out["frequencies_Hz"] = joint_json(modes.frequencies_Hz);
+  out["mode_shapes"] = std::move(shapes);
+  return out;
 }
 
 }  // namespace flextune::api

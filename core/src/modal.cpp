@@ -19,6 +19,10 @@ ArmModes locked_motor_modes(const JointMatrix& a, const JointVector& stiffness) 
   return modes;
 }
 
+ArmModes locked_motor_modes(const ArmModel& arm, const JointVector& stiffness, const JointVector& pose_rad) {
+  return locked_motor_modes(arm.mass_matrix(pose_rad), stiffness);
+}
+
 ModalResult natural_frequencies(const InertialConstants& inertia, const Vec2& stiffness, double q2) {
   const ArmModes modes = locked_motor_modes(mass_matrix(inertia, q2), stiffness);
   ModalResult r;

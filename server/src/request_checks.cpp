@@ -82,19 +82,58 @@ std::size_t query_size(const RequestTarget& target, const std::string& key, std:
   return value;
 }
 
+namespace {
+
+/// `text` as a finite decimal number in [min, max], or nothing: strtod also
+/// reads hexadecimal ("0x10" as 16), "inf" and "nan", which are refused.
+std::optional<double> decimal_in_range(const std::string& text, double min, double max) {
+  const bool decimal = !text.empty() && text.find_first_not_of("0123456789+-.eE") == std::string::npos;
+  if (!decimal) return std::nullopt;
+  char* end = nullptr;
+  const double value = std::strtod(text.c_str(), &end);
+  if (end != text.c_str() + text.size() || !std::isfinite(value) || value < min || value > max) return std::nullopt;
+  return value;
+}
+
+std::string range_rule(double min, double max) {
+  return "[" + format_number(min) + ", " + format_number(max) + "]";
+}
+
+}  // namespace
+
 std::optional<double> query_number(const RequestTarget& target, const std::string& key, double min, double max) {
   const auto it = target.query.find(key);
   if (it == target.query.end()) return std::nullopt;
-  const std::string& text = it->second;
-  // A decimal number only: strtod also reads hexadecimal ("0x10" as 16), "inf" and "nan".
-  const bool decimal = !text.empty() && text.find_first_not_of("0123456789+-.eE") == std::string::npos;
-  char* end = nullptr;
-  const double value = decimal ? std::strtod(text.c_str(), &end) : std::nan("");
-  if (!decimal || end != text.c_str() + text.size() || !std::isfinite(value) || value < min || value > max) {
+  const auto value = decimal_in_range(it->second, min, max);
+  if (!value) {
     throw HttpError(http::status::bad_request, "query parameter " + key + " is out of range",
-                    {{key, text, "must be a number in [" + format_number(min) + ", " + format_number(max) + "]"}});
+                    {{key, it->second, "must be a number in " + range_rule(min, max)}});
   }
   return value;
+}
+
+std::optional<std::vector<double>> query_numbers(const RequestTarget& target, const std::string& key, int count,
+                                                 double min, double max) {
+  const auto it = target.query.find(key);
+  if (it == target.query.end()) return std::nullopt;
+  std::vector<double> values;
+  std::string_view rest = it->second;
+  bool well_formed = true;
+  // At most count + 1 entries are read: enough to tell that there are too many.
+  for (int i = 0; well_formed && i <= count; ++i) {
+    const std::size_t comma = rest.find(',');
+    const auto value = decimal_in_range(std::string(rest.substr(0, comma)), min, max);
+    well_formed = value.has_value();
+    if (value) values.push_back(*value);
+    if (comma == std::string_view::npos) break;
+    rest = rest.substr(comma + 1);
+  }
+  if (!well_formed || static_cast<int>(values.size()) != count) {
+    throw HttpError(http::status::bad_request, "query parameter " + key + " is not " + std::to_string(count) + " numbers",
+                    {{key, it->second,
+                      "must be " + std::to_string(count) + " comma-separated numbers in " + range_rule(min, max)}});
+  }
+  return values;
 }
 
 bool query_flag(const RequestTarget& target, const std::string& key, bool fallback) {

@@ -102,12 +102,14 @@ TEST(ScenarioOfAnyArm, SampledMbcOnAThreeJointArmConvergesWithTheControlRate) {
     ASSERT_EQ(r.status, RunStatus::ok) << rate_Hz << " Hz: " << r.diverged_reason;
     EXPECT_EQ(r.integrator_method, IntegrationMethod::fixed_step);
     const double error = max_cartesian_error(r);
+    ::testing::Test::RecordProperty(rate_Hz == 10000.0 ? "max_tip_error_m_at_10kHz" : "max_tip_error_m_at_20kHz",
+                                    format_number(error));
     if (rate_Hz == 10000.0) {
       error_at_10kHz = error;
       EXPECT_GT(error, 1e-6);
       EXPECT_LT(error, 1e-3);
     } else {
-      // Measured: 8.50 um at 10 kHz, 4.24 um at 20 kHz.
+      // Recorded (--gtest_output=xml): 8.49 um at 10 kHz, 4.24 um at 20 kHz.
       EXPECT_NEAR(error / error_at_10kHz, 0.5, 0.05);
     }
   }

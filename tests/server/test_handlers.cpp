@@ -1,12 +1,16 @@
 // The request handlers as plain functions: handle_request(request, context)
 // for every endpoint and every error class it can answer, no sockets.
 #include <algorithm>
+#include <cmath>
+#include <filesystem>
 #include <fstream>
 
 #include <gtest/gtest.h>
 
 #include "../api/schema_validator.hpp"
+#include "flextune/arm_model.hpp"
 #include "flextune/law_registry.hpp"
+#include "flextune/robot.hpp"
 #include "flextune/server/result_cache.hpp"
 #include "flextune/server/router.hpp"
 #include "test_support.hpp"
@@ -384,6 +388,108 @@ TEST_F(Handlers, ModalNeedsAFiniteQ2InRangeAndAKnownRobot) {
     EXPECT_EQ(problem["errors"][0]["field"], "q2") << q2;
   }
   expect_problem(call(verb::get, "/api/v1/modal?q2=10&robot=nobody"), status::not_found);
+}
+
+/// A presets directory of its own whose robots/ holds the paper's robot, the
+/// same with a light third link ("three-link") and its first link alone
+/// ("one-link"): the modal endpoint on arms other than the paper's two links.
+class ModalOfAnyArm : public ::testing::Test {
+ protected:
+  ModalOfAnyArm() : context_(settings()) {}
+
+  ServerSettings settings() {
+    std::filesystem::create_directories(presets_.path() / "robots");
+    std::ifstream in(std::filesystem::path(FLEXTUNE_PRESET_DIR) / "robots" / "scara-s600.json");
+    const json paper = json::parse(in);
+    json three = paper;
+    three.erase("measured_modes");  // two-link identification data
+    three["id"] = "three-link";
+    json outer = paper["joints"][1];
+    outer["length_m"] = 0.12;
+    outer["com_distance_m"] = 0.05;
+    outer["mass_kg"] = 1.5;
+    outer["inertia_kg_m2"] = 0.004;
+    outer["stiffness_N_m_per_rad"] = 2500;
+    outer["damping_N_m_s_per_rad"] = 2;
+    three["joints"].push_back(outer);
+    json one = three;
+    one["id"] = "one-link";
+    one["joints"] = json::array({paper["joints"][0]});
+    for (const json& robot : {paper, three, one}) {
+      std::ofstream(presets_.path() / "robots" / (robot["id"].get<std::string>() + ".json")) << robot.dump(2);
+    }
+    ServerSettings s = test_settings(data_.path());
+    s.presets_dir = presets_.path();
+    return s;
+  }
+  json get(const std::string& target, status expected = status::ok) {
+    const Response r = handle_request(make_request(verb::get, target, "", "application/json"), context_);
+    EXPECT_EQ(r.result(), expected) << target << ": " << r.body();
+    return body_json(r);
+  }
+
+  TemporaryDirectory presets_, data_;
+  Context context_;
+};
+
+TEST_F(ModalOfAnyArm, ThreeJointsHaveThreeModesSolvingKPhiEqualsW2APhiAtThePose) {
+  const json body = get("/api/v1/modal?pose=0,30,-45&robot=three-link");
+  EXPECT_EQ(body["pose_deg"], json::parse("[0, 30, -45]"));
+  EXPECT_EQ(body["q2_deg"], 30);
+  ASSERT_EQ(body["frequencies_Hz"].size(), 3u);
+  ASSERT_EQ(body["mode_shapes"].size(), 3u);
+  // The known answer: each mode solves K phi = w^2 A(q) phi at the pose,
+  // with A from the arm's own model (not the handler's path).
+  const RobotParameters robot = context_.robots("three-link");
+  const auto arm = make_arm(robot);
+  JointVector pose(3);
+  pose << 0, 30 * kDegToRad, -45 * kDegToRad;
+  const JointMatrix a = arm->mass_matrix(pose);
+  const JointVector k = RobotModel(robot).stiffness();
+  double previous = 0;
+  for (size_t i = 0; i < 3; ++i) {
+    const double f = body["frequencies_Hz"][i].get<double>();
+    EXPECT_GT(f, previous) << "ascending";
+    previous = f;
+    JointVector phi(3);
+    for (int j = 0; j < 3; ++j) phi(j) = body["mode_shapes"][i][static_cast<size_t>(j)].get<double>();
+    EXPECT_NEAR(phi.norm(), 1.0, 1e-12);
+    const double w2 = std::pow(2 * kPi * f, 2);
+    const JointVector residual = k.asDiagonal() * phi - w2 * (a * phi);
+    EXPECT_LT(residual.norm(), 1e-9 * (k.asDiagonal() * phi).norm()) << "mode " << i + 1;
+  }
+  // q2 alone is joint 2 of a pose with the others at 0.
+  const json by_q2 = get("/api/v1/modal?q2=30&robot=three-link");
+  EXPECT_EQ(by_q2["pose_deg"], json::parse("[0, 30, 0]"));
+}
+
+TEST_F(ModalOfAnyArm, ThePaperRobotsPoseAndQ2AgreeAndBadPosesAreRefusedByName) {
+  const json by_q2 = get("/api/v1/modal?q2=45");
+  const json by_pose = get("/api/v1/modal?pose=0,45");
+  EXPECT_EQ(by_q2["frequencies_Hz"], by_pose["frequencies_Hz"]);
+  EXPECT_EQ(by_q2["pose_deg"], json::parse("[0, 45]"));
+  json problem = get("/api/v1/modal?pose=0,45&robot=three-link", status::bad_request);
+  EXPECT_EQ(problem["errors"][0]["field"], "pose");
+  EXPECT_EQ(problem["errors"][0]["value"], "0,45");
+  EXPECT_EQ(problem["errors"][0]["limit"], "must be 3 comma-separated numbers in [-360, 360]");
+  for (const std::string pose : {"0,45,", ",0,45", "0,45,1,2", "0,nan,1", "0,400,1", "0;45;1"}) {
+    problem = get("/api/v1/modal?robot=three-link&pose=" + pose, status::bad_request);
+    EXPECT_EQ(problem["errors"][0]["field"], "pose") << pose;
+  }
+  problem = get("/api/v1/modal?q2=10&pose=0,10", status::bad_request);
+  EXPECT_EQ(problem["errors"][0]["field"], "pose");
+}
+
+TEST_F(ModalOfAnyArm, OneJointHasOneModeSqrtKOverIAndNoJoint2) {
+  const json body = get("/api/v1/modal?pose=10&robot=one-link");
+  ASSERT_EQ(body["frequencies_Hz"].size(), 1u);
+  EXPECT_FALSE(body.contains("q2_deg"));
+  // About its joint: I1 + m1 Lc1^2 (kg m^2); f = sqrt(k / I) / (2 pi).
+  const double inertia = 0.082 + 12 * 0.12 * 0.12;
+  EXPECT_NEAR(body["frequencies_Hz"][0].get<double>(), std::sqrt(124743 / inertia) / (2 * kPi), 1e-9);
+  const json problem = get("/api/v1/modal?q2=10&robot=one-link", status::bad_request);
+  EXPECT_EQ(problem["errors"][0]["field"], "q2");
+  EXPECT_NE(problem["errors"][0]["limit"].get<std::string>().find("1 joint"), std::string::npos);
 }
 
 TEST_F(Handlers, PresetListHasBuiltInsWithETags) {

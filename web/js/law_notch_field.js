@@ -45,25 +45,40 @@ export function default_notch(frequencies_Hz) {
 }
 
 /**
- * The robot's two natural frequencies (Hz) at the scenario's start pose:
- * {q2_deg, frequencies_Hz}. `get_modal(q2_deg, robot_id)` is rest_api.js's.
- * Throws an Error saying why when there is no robot id or no start pose.
+ * The robot's natural frequencies (Hz), one per joint, at the scenario's
+ * start pose. Two links: {q2_deg, frequencies_Hz}, the modes depending on
+ * the elbow only; any other arm: {pose_deg, frequencies_Hz} from its joint
+ * start. `get_modal(angle, robot_id)` is rest_api.js's. Throws an Error
+ * saying why when there is no robot id or no start pose.
  */
 export async function start_modes_Hz(scenario, lengths_m, get_modal) {
-  if (lengths_m.length !== 2) throw new Error(`the modal view is written for two joints (this robot has ${lengths_m.length})`);
   if (typeof scenario.robot !== "string") throw new Error("the robot is given inline, and the modal view needs a robot id");
+  if (lengths_m.length !== 2) {
+    const start = scenario.move?.start;
+    if (!Array.isArray(start) || start.length !== lengths_m.length) throw new Error("the start pose has no angle per joint");
+    const pose_deg = start.map((q) => Number((q * kDeg).toPrecision(8)));
+    const answer = await get_modal(pose_deg, scenario.robot);
+    return { pose_deg, frequencies_Hz: answer.frequencies_Hz };
+  }
   const q2_deg = start_q2_deg(scenario.move, lengths_m);
   if (q2_deg === null) throw new Error("the start pose is out of reach");
   const answer = await get_modal(Number(q2_deg.toPrecision(8)), scenario.robot);
   return { q2_deg, frequencies_Hz: answer.frequencies_Hz };
 }
 
+/** "a", "a and b", "a, b and c". */
+function spoken_list(items) {
+  return items.length < 2 ? items.join("") : `${items.slice(0, -1).join(", ")} and ${items.at(-1)}`;
+}
+
 /** The hint under the frequencies: where the centres came from. */
 export function modes_hint(modes) {
   if (!modes) return "0: no notch on that joint";
   if (modes.error) return `The modes could not be read (${modes.error}): enter the centres; 0: no notch on that joint`;
-  return `Started at the modes at the start pose (q2 = ${format_number(modes.q2_deg, 4)}°, motors locked): ` +
-    `${format_number(modes.frequencies_Hz[0], 4)} and ${format_number(modes.frequencies_Hz[1], 4)} Hz; 0: no notch on that joint`;
+  const pose = modes.pose_deg ? `q = ${modes.pose_deg.map((q) => format_number(q, 4)).join(", ")}°`
+    : `q2 = ${format_number(modes.q2_deg, 4)}°`;
+  return `Started at the modes at the start pose (${pose}, motors locked): ` +
+    `${spoken_list(modes.frequencies_Hz.map((f) => format_number(f, 4)))} Hz; 0: no notch on that joint`;
 }
 
 export const kNotchTooltip = "A notch filter (a biquad) on this law's torque output, per joint: " +

@@ -93,9 +93,14 @@ export async function get_robot(id) {
   return (await request(`/robots/${encodeURIComponent(id)}`)).json();
 }
 
-/** Natural frequencies (Hz) with the motors locked at elbow angle q2 (deg). */
-export async function get_modal(q2_deg, robot = "scara-s600") {
-  const query = new URLSearchParams({ q2: String(q2_deg), robot });
+/**
+ * Natural frequencies (Hz) with the motors locked, one per joint: at joint 2's
+ * angle q2 (deg, the others at 0) when `angle` is a number, at the pose
+ * (deg, one per joint) when it is an array.
+ */
+export async function get_modal(angle, robot = "scara-s600") {
+  const where = Array.isArray(angle) ? { pose: angle.map(String).join(",") } : { q2: String(angle) };
+  const query = new URLSearchParams({ ...where, robot });
   return (await request(`/modal?${query}`)).json();
 }
 

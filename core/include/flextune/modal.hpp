@@ -4,6 +4,7 @@
 
 #include <array>
 
+#include "flextune/arm_model.hpp"
 #include "flextune/dynamics.hpp"
 
 namespace flextune {
@@ -24,6 +25,8 @@ struct ArmModes {
   JointMatrix mode_shapes;
 };
 ArmModes locked_motor_modes(const JointMatrix& link_inertia, const JointVector& stiffness);
+/// The same at a pose of `arm` (rad, one angle per joint).
+ArmModes locked_motor_modes(const ArmModel& arm, const JointVector& stiffness, const JointVector& pose_rad);
 
 /// Joint damping from a modal damping ratio: c = 2 zeta sqrt(k a) (N m s/rad),
 /// with `a` the diagonal inertia the joint sees (kg m^2).

@@ -53,6 +53,23 @@ test("the modes at the start pose come from the modal answer for the scenario's 
   assert.match(modes_hint({ error: "server down" }), /could not be read \(server down\)/);
 });
 
+test("on an arm of other than two links the modes are asked at the whole joint start pose", async () => {
+  const asked = [];
+  const get_modal = async (angle, robot) => {
+    asked.push([angle, robot]);
+    return { pose_deg: angle, frequencies_Hz: [20.5, 80.25, 310] };
+  };
+  const scenario = { robot: "three-link", move: { space: "joint", start: [0, Math.PI / 6, -Math.PI / 4] } };
+  const modes = await start_modes_Hz(scenario, [0.32, 0.28, 0.12], get_modal);
+  assert.deepEqual(asked, [[[0, 30, -45], "three-link"]]);
+  assert.deepEqual(modes, { pose_deg: [0, 30, -45], frequencies_Hz: [20.5, 80.25, 310] });
+  assert.match(modes_hint(modes), /q = 0, 30, -45°, motors locked\): 20\.5, 80\.25 and 310 Hz/);
+  await assert.rejects(start_modes_Hz({ ...scenario, move: { start: [0, 1] } }, [0.32, 0.28, 0.12], get_modal),
+    /no angle per joint/);
+  assert.equal(asked.length, 1);
+  assert.match(modes_hint({ pose_deg: [10], frequencies_Hz: [99] }), /q = 10°, motors locked\): 99 Hz/);
+});
+
 test("the notch's limits are the scenario format's, with its open ends", () => {
   const check = (key, text) => parse_setting(text, kNotchLimits[key].limits, key, kNotchLimits[key].open);
   assert.deepEqual(check("depth_dB", "-60"), { value: -60 });

@@ -24,7 +24,8 @@ nlohmann::json sweep_result_to_json(const std::string& parameter, const std::vec
 nlohmann::json minimum_tr5_result_to_json(const std::optional<std::string>& parameter, const std::vector<double>& values,
                                           const std::vector<StabilitySearchResult>& rows);
 
-/// {robot, q2_deg, frequencies_Hz: [f1, f2], mode_shapes: [[a, b], [a, b]]}, each number finite or null.
-nlohmann::json modal_result_to_json(const std::string& robot_id, double q2_deg, const ModalResult& modal);
+/// {robot, q2_deg (two or more joints: joint 2's angle), pose_deg: [n],
+/// frequencies_Hz: [n], mode_shapes: n arrays of n}, each number finite or null.
+nlohmann::json modal_result_to_json(const std::string& robot_id, const JointVector& pose_deg, const ArmModes& modes);
 
 }  // namespace flextune::api

@@ -29,6 +29,11 @@ std::size_t query_size(const RequestTarget& target, const std::string& key, std:
 /// A number query parameter in [min, max]; nullopt when absent. 400 otherwise.
 std::optional<double> query_number(const RequestTarget& target, const std::string& key, double min, double max);
 
+/// The query parameter `key` as exactly `count` comma-separated decimal
+/// numbers, each in [min, max]; nothing when absent; 400 naming it otherwise.
+std::optional<std::vector<double>> query_numbers(const RequestTarget& target, const std::string& key, int count,
+                                                 double min, double max);
+
 /// A yes/no query parameter: "true" or "false"; `fallback` when absent. 400 otherwise.
 bool query_flag(const RequestTarget& target, const std::string& key, bool fallback);
 
