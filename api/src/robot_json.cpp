@@ -23,6 +23,34 @@ bool is_valid_robot_id(const std::string& id) {
 namespace detail {
 namespace {
 
+/// A joint's move limit, in rad (`si_key`, as the scenario's move and the
+/// writer) or in the datasheet's degrees (`degree_key`, as the paper gives
+/// them): exactly one of the two. Degrees are checked here, in degrees, up
+/// to `max_deg` (below core's limit in rad, so core finds nothing more).
+void read_limit(const ObjectReader& r, std::string_view si_key, std::string_view degree_key, double max_deg,
+                double& out_rad) {
+  const bool si = r.find(si_key) != nullptr, degrees = r.find(degree_key) != nullptr;
+  if (si && degrees) {
+    r.read(si_key, out_rad, Presence::required);
+    r.issues().add(r.field(degree_key), json_text(*r.find(degree_key)),
+                   "must be absent when " + std::string(si_key) + " is given (one unit per limit)");
+    return;
+  }
+  if (!degrees) {
+    r.read(si_key, out_rad, Presence::required);
+    return;
+  }
+  double value_deg = 0;
+  if (!r.read(degree_key, value_deg, Presence::required)) return;
+  const std::size_t before = r.issues().issues().size();
+  r.issues().check_range(r.field(degree_key), value_deg, 0.0, max_deg, false, true);
+  if (r.issues().issues().size() != before) {
+    r.issues().suppress_later(r.field(si_key));  // the same value, reported once
+    return;
+  }
+  out_rad = degrees_to_radians(value_deg);
+}
+
 void read_joint(const ObjectReader& r, JointParameters& j) {
   constexpr auto req = Presence::required;
   r.read("length_m", j.length_m, req);
@@ -33,11 +61,8 @@ void read_joint(const ObjectReader& r, JointParameters& j) {
   r.read("viscous_friction_N_m_s_per_rad", j.viscous_friction_N_m_s_per_rad, req);
   r.read("stiffness_N_m_per_rad", j.stiffness_N_m_per_rad, req);
   r.read("damping_N_m_s_per_rad", j.damping_N_m_s_per_rad, req);
-  double degrees = 0;
-  if (r.read("max_velocity_deg_per_s", degrees, req)) j.max_velocity_rad_per_s = degrees_to_radians(degrees);
-  if (r.read("max_acceleration_deg_per_s2", degrees, req)) {
-    j.max_acceleration_rad_per_s2 = degrees_to_radians(degrees);
-  }
+  read_limit(r, "max_velocity_rad_per_s", "max_velocity_deg_per_s", 1e5, j.max_velocity_rad_per_s);
+  read_limit(r, "max_acceleration_rad_per_s2", "max_acceleration_deg_per_s2", 1e7, j.max_acceleration_rad_per_s2);
 }
 
 void read_modes(const ObjectReader& r, MeasuredModes& m) {
@@ -118,9 +143,8 @@ nlohmann::json robot_to_json(const RobotParameters& robot) {
         {"viscous_friction_N_m_s_per_rad", number_or_null(joint.viscous_friction_N_m_s_per_rad)},
         {"stiffness_N_m_per_rad", number_or_null(joint.stiffness_N_m_per_rad)},
         {"damping_N_m_s_per_rad", number_or_null(joint.damping_N_m_s_per_rad)},
-        {"max_velocity_deg_per_s", number_or_null(detail::radians_to_degrees(joint.max_velocity_rad_per_s))},
-        {"max_acceleration_deg_per_s2",
-         number_or_null(detail::radians_to_degrees(joint.max_acceleration_rad_per_s2))},
+        {"max_velocity_rad_per_s", number_or_null(joint.max_velocity_rad_per_s)},
+        {"max_acceleration_rad_per_s2", number_or_null(joint.max_acceleration_rad_per_s2)},
     });
   }
   if (!robot.measured_modes.empty()) {

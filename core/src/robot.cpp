@@ -27,10 +27,11 @@ void validate_robot_parameters(const RobotParameters& parameters, const std::str
     issues.check_range(p + "viscous_friction_N_m_s_per_rad", j.viscous_friction_N_m_s_per_rad, 0.0, 1e5, true, true);
     issues.check_range(p + "stiffness_N_m_per_rad", j.stiffness_N_m_per_rad, 0.0, 1e9, false, true);
     issues.check_range(p + "damping_N_m_s_per_rad", j.damping_N_m_s_per_rad, 0.0, 1e7, false, true);
-    // The limits are given in degrees in JSON (the paper's units), so they are reported in degrees.
-    issues.check_range(p + "max_velocity_deg_per_s", j.max_velocity_rad_per_s / kDegToRad, 0.0, 1e5, false, true);
-    issues.check_range(p + "max_acceleration_deg_per_s2", j.max_acceleration_rad_per_s2 / kDegToRad, 0.0, 1e7, false,
+    // SI, as the scenario's move limits (a robot file may give them in degrees, converted on reading).
+    issues.check_range(p + "max_velocity_rad_per_s", j.max_velocity_rad_per_s, 0.0, kMaxJointVelocity_rad_per_s, false,
                        true);
+    issues.check_range(p + "max_acceleration_rad_per_s2", j.max_acceleration_rad_per_s2, 0.0,
+                       kMaxJointAcceleration_rad_per_s2, false, true);
   }
   // The link-side inertia matrix must be positive definite: with the other
   // joints held, link i alone resists joint i's turning through its own

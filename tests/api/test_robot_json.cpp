@@ -4,6 +4,7 @@
 #include <cmath>
 #include <limits>
 #include <ostream>
+#include <span>
 #include <string>
 #include <vector>
 
@@ -82,8 +83,8 @@ TEST(RobotJson, JsonToStructToJsonGivesTheFileBackWithoutSource) {
   const json written = robot_to_json(robot_from_json(j));
   j.erase("source");  // RobotParameters has no place for it
   EXPECT_EQ(written, j) << written.dump(2);
-  // The degrees are written as they were read, not as 385.99999999999994.
-  EXPECT_EQ(written["joints"][0]["max_velocity_deg_per_s"].dump(), "386.0");
+  // The limits are written in rad/s, to the bit (386 deg/s).
+  EXPECT_EQ(written["joints"][0]["max_velocity_rad_per_s"].dump(), "6.736970912698112");
 }
 
 TEST(RobotJson, StructToJsonToStructIsExact) {
@@ -94,24 +95,54 @@ TEST(RobotJson, StructToJsonToStructIsExact) {
 }
 
 TEST(RobotJson, DegreesRoundTripExactlyOverManyValues) {
-  // Every quarter degree up to 5000 deg/s, and decimals that do not divide
-  // evenly: the value written is the value that was read.
+  // Every quarter degree over q2's range, and decimals that do not divide
+  // evenly: the measured modes' q2_deg written is the value that was read.
   RobotParameters r = robot_from_json(paper_robot_json());
   int mismatches = 0;
-  for (int i = 1; i <= 20000 && mismatches < 5; ++i) {
+  for (int i = -1436; i <= 1436 && mismatches < 5; ++i) {
     const double degrees = i * 0.25 + (i % 7) * 0.001;
-    r.joints[0].max_velocity_rad_per_s = degrees * kDegToRad;
+    r.measured_modes[1].q2_rad = degrees * kDegToRad;
     const json j = robot_to_json(r);
-    const double written = j["joints"][0]["max_velocity_deg_per_s"].get<double>();
+    const double written = j["measured_modes"][1]["q2_deg"].get<double>();
     if (written != degrees) {
       ++mismatches;
-      ADD_FAILURE() << degrees << " deg/s written as " << j["joints"][0]["max_velocity_deg_per_s"].dump();
+      ADD_FAILURE() << degrees << " deg written as " << j["measured_modes"][1]["q2_deg"].dump();
     }
-    if (robot_from_json(j).joints[0].max_velocity_rad_per_s != r.joints[0].max_velocity_rad_per_s) {
+    if (robot_from_json(j).measured_modes[1].q2_rad != r.measured_modes[1].q2_rad) {
       ++mismatches;
-      ADD_FAILURE() << degrees << " deg/s does not read back to the same radians";
+      ADD_FAILURE() << degrees << " deg does not read back to the same radians";
     }
   }
+}
+
+TEST(RobotJson, AJointLimitInDegreesIsReadAsRadiansAndWrittenInRadians) {
+  // One unit per concept: the move limits are rad/s and rad/s^2 in robot and
+  // scenario files alike; a datasheet's deg/s is read and converted.
+  json j = paper_robot_json();
+  for (json& joint : j["joints"]) {
+    joint["max_velocity_deg_per_s"] = 386;
+    joint.erase("max_velocity_rad_per_s");
+  }
+  const RobotParameters r = robot_from_json(j);
+  EXPECT_EQ(r.joints[0].max_velocity_rad_per_s, 386 * kDegToRad);
+  EXPECT_EQ(r.joints[1].max_velocity_rad_per_s, 386 * kDegToRad);
+  const json written = robot_to_json(r);
+  EXPECT_EQ(written["joints"][0]["max_velocity_rad_per_s"].get<double>(), 386 * kDegToRad);
+  EXPECT_FALSE(written["joints"][0].contains("max_velocity_deg_per_s"));
+  // Both units at once, or a degree value out of range, are refused by name.
+  json both = paper_robot_json();
+  both["joints"][0]["max_acceleration_deg_per_s2"] = 386;
+  EXPECT_TRUE(only_issue(robot_issues(both), "robot.joints[0].max_acceleration_deg_per_s2", "386",
+                         "must be absent when max_acceleration_rad_per_s2 is given (one unit per limit)"));
+  json fast = j;
+  fast["joints"][1]["max_velocity_deg_per_s"] = 2e5;
+  EXPECT_TRUE(only_issue(robot_issues(fast), "robot.joints[1].max_velocity_deg_per_s", "200000", "must be in (0, 100000]"));
+  json none = paper_robot_json();
+  none["joints"][0].erase("max_velocity_rad_per_s");
+  EXPECT_TRUE(only_issue(robot_issues(none), "robot.joints[0].max_velocity_rad_per_s", "(missing)", "is required"));
+  json zero = paper_robot_json();
+  zero["joints"][0]["max_velocity_rad_per_s"] = 0;
+  EXPECT_TRUE(only_issue(robot_issues(zero), "robot.joints[0].max_velocity_rad_per_s", "0", "must be in (0, 2000]"));
 }
 
 TEST(RobotJson, NaNDampingRatiosAreLeftOutAndOtherNonFiniteValuesBecomeNull) {
@@ -165,13 +196,16 @@ TEST(RobotJson, UnknownJointKeyCatchesATypo) {
   EXPECT_TRUE(has_issue(issues, "robot.joints[1].stifness_N_m_per_rad", "stifness_N_m_per_rad",
                         "unknown field; allowed: length_m, mass_kg, com_distance_m, inertia_kg_m2, "
                         "dry_friction_N_m, viscous_friction_N_m_s_per_rad, stiffness_N_m_per_rad, "
-                        "damping_N_m_s_per_rad, max_velocity_deg_per_s, max_acceleration_deg_per_s2"));
+                        "damping_N_m_s_per_rad, max_velocity_rad_per_s, max_acceleration_rad_per_s2, "
+                        "max_velocity_deg_per_s, max_acceleration_deg_per_s2"));
   // The value it then lacks is reported once, not again as "0: must be in (0, ...]".
   EXPECT_TRUE(has_issue(issues, "robot.joints[1].stiffness_N_m_per_rad", "(missing)", "is required"));
 }
 
 TEST(RobotJson, EveryJointKeyIsRequiredAndMustBeANumber) {
-  for (const auto& key : kJointKeys) {
+  // The SI keys; the last two, the limits in degrees, are their alternatives
+  // (AJointLimitInDegreesIsReadAsRadiansAndWrittenInRadians).
+  for (const auto& key : std::span(kJointKeys).first(kJointKeys.size() - 2)) {
     const std::string field = "robot.joints[0]." + std::string(key);
     json missing = paper_robot_json();
     missing["joints"][0].erase(std::string(key));
@@ -314,11 +348,11 @@ INSTANTIATE_TEST_SUITE_P(
                     RangeCase{"stiffness_N_m_per_rad", 2e9, "2000000000", "must be in (0, 1000000000]"},
                     RangeCase{"damping_N_m_s_per_rad", 0, "0", "must be in (0, 10000000]"},
                     RangeCase{"damping_N_m_s_per_rad", 2e7, "20000000", "must be in (0, 10000000]"},
-                    RangeCase{"max_velocity_deg_per_s", 0, "0", "must be in (0, 100000]"},
-                    RangeCase{"max_velocity_deg_per_s", -10, "-10", "must be in (0, 100000]"},
-                    RangeCase{"max_velocity_deg_per_s", 2e5, "200000", "must be in (0, 100000]"},
-                    RangeCase{"max_acceleration_deg_per_s2", 0, "0", "must be in (0, 10000000]"},
-                    RangeCase{"max_acceleration_deg_per_s2", 2e7, "20000000", "must be in (0, 10000000]"}));
+                    RangeCase{"max_velocity_rad_per_s", 0, "0", "must be in (0, 2000]"},
+                    RangeCase{"max_velocity_rad_per_s", -10, "-10", "must be in (0, 2000]"},
+                    RangeCase{"max_velocity_rad_per_s", 2e5, "200000", "must be in (0, 2000]"},
+                    RangeCase{"max_acceleration_rad_per_s2", 0, "0", "must be in (0, 200000]"},
+                    RangeCase{"max_acceleration_rad_per_s2", 2e7, "20000000", "must be in (0, 200000]"}));
 
 TEST(RobotJson, Link2InertiaMustMakeTheInertiaMatrixPositiveDefinite) {
   json j = paper_robot_json();

@@ -244,7 +244,16 @@ TEST(Schemas, RobotRequiredKeysAreTheOnesTheParserRequires) {
     for (const auto& key : object.keys) {
       json doc = paper_robot_json();
       doc[pointer_of(std::string(object.location))].erase(std::string(key));
-      const bool is_required = std::find(required.begin(), required.end(), json(std::string(key))) != required.end();
+      bool is_required = std::find(required.begin(), required.end(), json(std::string(key))) != required.end();
+      // A key of a oneOf of alternatives (a joint's limit in rad or in deg) is
+      // required when the document then has none of them.
+      for (const json& group : s.value("allOf", json::array())) {
+        std::vector<std::string> keys;
+        for (const json& option : group.value("oneOf", json::array())) keys.push_back(option["required"][0]);
+        if (std::find(keys.begin(), keys.end(), std::string(key)) == keys.end()) continue;
+        const json& object_after = doc[pointer_of(std::string(object.location))];
+        is_required = std::none_of(keys.begin(), keys.end(), [&](const std::string& k) { return object_after.contains(k); });
+      }
       if (is_required) {
         std::string concrete = child("robot", child(std::string(object.location), std::string(key)));
         for (size_t at; (at = concrete.find("[]")) != std::string::npos;) concrete.replace(at, 2, "[0]");

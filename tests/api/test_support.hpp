@@ -28,11 +28,11 @@ inline json paper_robot_json() {
       {"length_m": 0.324489, "mass_kg": 12, "com_distance_m": 0.12, "inertia_kg_m2": 0.082,
        "dry_friction_N_m": 2.73, "viscous_friction_N_m_s_per_rad": 23.12,
        "stiffness_N_m_per_rad": 124743, "damping_N_m_s_per_rad": 57.484,
-       "max_velocity_deg_per_s": 386, "max_acceleration_deg_per_s2": 386},
+       "max_velocity_rad_per_s": 6.736970912698112, "max_acceleration_rad_per_s2": 6.736970912698112},
       {"length_m": 0.275019, "mass_kg": 6.21, "com_distance_m": 0.225, "inertia_kg_m2": 0.212,
        "dry_friction_N_m": 3.61, "viscous_friction_N_m_s_per_rad": 8.915,
        "stiffness_N_m_per_rad": 12062, "damping_N_m_s_per_rad": 12.983,
-       "max_velocity_deg_per_s": 720, "max_acceleration_deg_per_s2": 720}
+       "max_velocity_rad_per_s": 12.566370614359172, "max_acceleration_rad_per_s2": 12.566370614359172}
     ],
     "measured_modes": [
       {"q2_deg": 0, "frequencies_Hz": [20.33, 81.96], "damping_ratios": [0.0951, 0.0218]},

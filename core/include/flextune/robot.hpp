@@ -13,6 +13,11 @@
 
 namespace flextune {
 
+/// The largest joint move limits a robot file may give (SI; 2000 rad/s is
+/// 114,592 deg/s, above the 1e5 deg/s a file in degrees may give).
+inline constexpr double kMaxJointVelocity_rad_per_s = 2000;
+inline constexpr double kMaxJointAcceleration_rad_per_s2 = 2e5;
+
 /// Parameters of one axis. Every field is SI; the JSON names carry the unit.
 struct JointParameters {
   double length_m = 0;                      ///< arm length L (m)

@@ -12,9 +12,11 @@ namespace flextune::api {
 
 // ---- robot.schema.json ----
 inline constexpr std::array<std::string_view, 5> kRobotKeys{"id", "name", "source", "joints", "measured_modes"};
-inline constexpr std::array<std::string_view, 10> kJointKeys{
+inline constexpr std::array<std::string_view, 12> kJointKeys{
     "length_m",        "mass_kg",           "com_distance_m",        "inertia_kg_m2",
     "dry_friction_N_m", "viscous_friction_N_m_s_per_rad", "stiffness_N_m_per_rad", "damping_N_m_s_per_rad",
+    "max_velocity_rad_per_s", "max_acceleration_rad_per_s2",
+    // The same limits in degrees (datasheets, the paper), read and converted.
     "max_velocity_deg_per_s", "max_acceleration_deg_per_s2"};
 inline constexpr std::array<std::string_view, 3> kMeasuredModesKeys{"q2_deg", "frequencies_Hz", "damping_ratios"};
 
