@@ -30,6 +30,7 @@ add_library(flextune_core
   src/metrics.cpp
   src/modal.cpp
   src/notch_filter.cpp
+  src/planar_newton_euler.cpp
   src/plant.cpp
   src/prepared_law.cpp
   src/prepared_run.cpp

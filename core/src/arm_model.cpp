@@ -6,6 +6,7 @@
 
 #include "flextune/errors.hpp"
 #include "flextune/kinematics.hpp"
+#include "flextune/planar_newton_euler.hpp"
 
 namespace flextune {
 namespace {
@@ -98,6 +99,10 @@ TipJacobian TwoLinkPlanarArm::tip_jacobian(const JointVector& q) const { return 
 
 std::vector<Point2> TwoLinkPlanarArm::joint_positions(const JointVector& q) const {
   return {Point2::Zero(), lengths_m_(0) * along(q(0)), tip_position(q)};
+}
+
+RigidTorqueDerivatives TwoLinkPlanarArm::inverse_dynamics_rates(const JointReference& r) const {
+  return rigid_torque_derivatives(inertia_, r);
 }
 
 // ---- any planar serial chain ----
@@ -231,6 +236,10 @@ std::vector<Point2> PlanarSerialArm::joint_positions(const JointVector& q) const
   std::vector<Point2> points{Point2::Zero()};
   for (int l = 0; l < joint_count(); ++l) points.push_back(points.back() + links_[l].length_m * along(theta(l)));
   return points;
+}
+
+RigidTorqueDerivatives PlanarSerialArm::inverse_dynamics_rates(const JointReference& r) const {
+  return planar_inverse_dynamics_rates(links_, r);
 }
 
 }  // namespace flextune

@@ -2,14 +2,12 @@
 
 #include <utility>
 
-#include "flextune/rigid_torque_derivatives.hpp"
 
 namespace flextune {
 
 FlatnessController::FlatnessController(ControllerModel model, TorqueGains gains, PointToPointMove move,
                                        double motor_inertia_kg_m2)
     : model_(std::move(model)),
-      inertia_(model_.two_link_inertia()),
       gains_(std::move(gains)),
       move_(std::move(move)),
       motor_inertia_kg_m2_(motor_inertia_kg_m2) {
@@ -18,13 +16,14 @@ FlatnessController::FlatnessController(ControllerModel model, TorqueGains gains,
 
 FlatnessReference FlatnessController::reference_at(double t_s) const {
   const JointReference r = move_.at(t_s);
-  const RigidTorqueDerivatives g = rigid_torque_derivatives(inertia_, r);
-  const Vec2 inv_k = model_.stiffness.cwiseInverse();
-  const Vec2 tau = model_.damping.cwiseProduct(inv_k);  // the spring-damper's time constant (s)
-  const Vec2& g1 = g.rate_N_m_per_s;
-  const Vec2& g2 = g.second_rate_N_m_per_s2;
-  const Vec2 deflection = (g.torque_N_m - tau.cwiseProduct(g1) + tau.cwiseProduct(tau).cwiseProduct(g2)).cwiseProduct(inv_k);
-  const Vec2 deflection_rate = (g1 - tau.cwiseProduct(g2)).cwiseProduct(inv_k);
+  const RigidTorqueDerivatives g = model_.arm->inverse_dynamics_rates(r);
+  const JointVector inv_k = model_.stiffness.cwiseInverse();
+  const JointVector tau = model_.damping.cwiseProduct(inv_k);  // the spring-damper's time constant (s)
+  const JointVector& g1 = g.rate_N_m_per_s;
+  const JointVector& g2 = g.second_rate_N_m_per_s2;
+  const JointVector deflection =
+      (g.torque_N_m - tau.cwiseProduct(g1) + tau.cwiseProduct(tau).cwiseProduct(g2)).cwiseProduct(inv_k);
+  const JointVector deflection_rate = (g1 - tau.cwiseProduct(g2)).cwiseProduct(inv_k);
   FlatnessReference out;
   out.deflection_rad = deflection;
   out.motor_rad = r.q_rad + deflection;

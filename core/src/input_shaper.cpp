@@ -81,14 +81,14 @@ JointVector shaper_tuning_pose(const InputShaperSettings& s, const PointToPointM
 
 namespace {
 
-/// The shaper on the law model's modes at each elbow angle.
+/// The shaper on the law model's modes at each pose.
 class ModalShaperSchedule final : public ShaperSchedule {
  public:
   ModalShaperSchedule(InputShaperSettings settings, ControllerModel model)
       : settings_(settings), model_(std::move(model)) {}
 
-  [[nodiscard]] std::vector<ShaperImpulse> at_elbow(double q2_rad) const override {
-    const auto modes = model_modes(model_, JointVector{0.0, q2_rad});  // scheduled: two links only (validation)
+  [[nodiscard]] std::vector<ShaperImpulse> at_pose(const JointVector& pose_rad) const override {
+    const auto modes = model_modes(model_, pose_rad);
     std::vector<ShaperImpulse> impulses = design_shaper(settings_.kind, modes[0], settings_.vibration_tolerance);
     if (settings_.modes == ShaperModes::both) {
       impulses = combined_in_order(impulses, design_shaper(settings_.kind, modes[1], settings_.vibration_tolerance));

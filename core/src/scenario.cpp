@@ -95,17 +95,13 @@ void check_move_points(IssueCollector& issues, const MoveSettings& move, int joi
 }
 
 /// What is written for the paper's two links only (docs/model.md, "A robot
-/// of any arm"): the flatness law, the shaper scheduled on the elbow angle
-/// (and any shaper below two joints: its report covers two modes), the Lc1
-/// coupling variant, and eq. 10's a11 and c11 scanned along the move.
+/// of any arm"): any shaper below two joints (its report covers two modes),
+/// the Lc1 coupling variant of the two-link closed forms, and eq. 10's a11
+/// and c11 scanned along the move (the paper's gain rule).
 void check_two_link_only_settings(IssueCollector& issues, const std::string& p, const LawSettings& law, int joints) {
   const std::string arm = "is written for two links; this robot has " + std::to_string(joints) + " joints";
-  if (law.kind == LawKind::flatness) issues.add(p + ".law", law_name(law.kind), arm);
   if (law.input_shaper.kind != ShaperKind::none && joints < 2) {
     issues.add(p + ".input_shaper.type", "not none", "input shaping is timed on two modes; this robot has 1 joint");
-  } else if (law.input_shaper.kind != ShaperKind::none && law.input_shaper.pose == ShaperPose::scheduled) {
-    issues.add(p + ".input_shaper.pose", "scheduled", "the schedule follows the elbow angle q2, which " + arm +
-                                                          ": use start or goal");
   }
   if (law.model_coupling_com_distance_m > 0) {
     issues.add(p + ".model_coupling_com_distance_m", law.model_coupling_com_distance_m,

@@ -86,34 +86,41 @@ PointToPointMove PointToPointMove::shaped(std::vector<ShaperImpulse> impulses) c
 }
 
 PointToPointMove PointToPointMove::scheduled(std::shared_ptr<const ShaperSchedule> schedule) const {
-  PointToPointMove m = shaped(schedule->at_elbow(goal_(1)));
+  PointToPointMove m = shaped(schedule->at_pose(goal_));
   m.schedule_ = std::move(schedule);
   return m;
 }
 
 JointReference PointToPointMove::scheduled_at(double t) const {
-  // sigma(t) = qd2(t), the unshaped move's elbow angle: A_i(t) = a_i(sigma), tau_i(t) = d_i(sigma).
+  // The unshaped pose is start + sigma u (u's largest entry is 1, so sigma is
+  // in rad): A_i(t) = a_i(sigma), tau_i(t) = d_i(sigma). With the profile's
+  // s(tau), sigma = s span and its rates are s's times span.
   const JointReference pose = unshaped_at(t);
-  const double sigma = pose.q_rad(1);
-  const double dsigma = pose.dq_rad_per_s(1);
-  const double ddsigma = pose.ddq_rad_per_s2(1);
-  // The schedule is smooth in q2 (the modes of eq. 4); a 1e-4 rad step keeps the central
+  const JointVector travel = goal_ - start_;
+  Eigen::Index lead = 0;  // the farthest-moving joint
+  const double span_rad = travel.cwiseAbs().maxCoeff(&lead);
+  if (span_rad == 0) return at_fixed_impulses(t, schedule_->at_pose(goal_));  // nothing moves: nothing to follow
+  const JointVector u = travel / span_rad;
+  const double sigma = (pose.q_rad(lead) - start_(lead)) * u(lead);
+  const double dsigma = pose.dq_rad_per_s(lead) * u(lead);
+  const double ddsigma = pose.ddq_rad_per_s2(lead) * u(lead);
+  // The schedule is smooth in the pose (the modes of eq. 4); a 1e-4 rad step keeps the central
   // differences' truncation and rounding both near 1e-8 of the values.
   constexpr double h_rad = 1e-4;
-  const std::vector<ShaperImpulse> mid = schedule_->at_elbow(sigma);
-  const std::vector<ShaperImpulse> below = schedule_->at_elbow(sigma - h_rad);
-  const std::vector<ShaperImpulse> above = schedule_->at_elbow(sigma + h_rad);
+  const std::vector<ShaperImpulse> mid = schedule_->at_pose(start_ + sigma * u);
+  const std::vector<ShaperImpulse> below = schedule_->at_pose(start_ + (sigma - h_rad) * u);
+  const std::vector<ShaperImpulse> above = schedule_->at_pose(start_ + (sigma + h_rad) * u);
   JointReference r(joint_count());
   for (size_t i = 0; i < mid.size(); ++i) {
     const double a = mid[i].amplitude;
-    const double a_q2 = (above[i].amplitude - below[i].amplitude) / (2 * h_rad);
-    const double a_q2q2 = (above[i].amplitude - 2 * a + below[i].amplitude) / (h_rad * h_rad);
-    const double d_q2 = (above[i].delay_s - below[i].delay_s) / (2 * h_rad);
-    const double d_q2q2 = (above[i].delay_s - 2 * mid[i].delay_s + below[i].delay_s) / (h_rad * h_rad);
-    const double da = a_q2 * dsigma;                                    // dA_i/dt (1/s)
-    const double dda = a_q2q2 * dsigma * dsigma + a_q2 * ddsigma;       // (1/s^2)
-    const double du = 1 - d_q2 * dsigma;                                // d(t - tau_i)/dt
-    const double ddu = -(d_q2q2 * dsigma * dsigma + d_q2 * ddsigma);    // (1/s)
+    const double a_s = (above[i].amplitude - below[i].amplitude) / (2 * h_rad);
+    const double a_ss = (above[i].amplitude - 2 * a + below[i].amplitude) / (h_rad * h_rad);
+    const double d_s = (above[i].delay_s - below[i].delay_s) / (2 * h_rad);
+    const double d_ss = (above[i].delay_s - 2 * mid[i].delay_s + below[i].delay_s) / (h_rad * h_rad);
+    const double da = a_s * dsigma;                                    // dA_i/dt (1/s)
+    const double dda = a_ss * dsigma * dsigma + a_s * ddsigma;       // (1/s^2)
+    const double du = 1 - d_s * dsigma;                                // d(t - tau_i)/dt
+    const double ddu = -(d_ss * dsigma * dsigma + d_s * ddsigma);    // (1/s)
     const JointReference part = unshaped_at(t - mid[i].delay_s);
     r.q_rad += a * part.q_rad;
     r.dq_rad_per_s += da * part.q_rad + a * du * part.dq_rad_per_s;
@@ -126,8 +133,12 @@ JointReference PointToPointMove::scheduled_at(double t) const {
 JointReference PointToPointMove::at(double t) const {
   if (schedule_) return scheduled_at(t);
   if (impulses_.empty()) return unshaped_at(t);
+  return at_fixed_impulses(t, impulses_);
+}
+
+JointReference PointToPointMove::at_fixed_impulses(double t, const std::vector<ShaperImpulse>& impulses) const {
   JointReference r(joint_count());
-  for (const auto& i : impulses_) {
+  for (const auto& i : impulses) {
     const JointReference part = unshaped_at(t - i.delay_s);
     r.q_rad += i.amplitude * part.q_rad;
     r.dq_rad_per_s += i.amplitude * part.dq_rad_per_s;

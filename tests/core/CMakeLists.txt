@@ -19,6 +19,7 @@ add_executable(flextune_core_tests
   test_metrics.cpp
   test_modal.cpp
   test_near_stability_boundary.cpp
+  test_planar_newton_euler.cpp
   test_plant.cpp
   test_robot_of_any_arm.cpp
   test_scenario_of_any_arm.cpp

@@ -251,7 +251,7 @@ TEST(LawsOfAnyArm, MbcTracksAThreeLinkMoveWhereRigidComputedTorqueAtItsGainsDive
   EXPECT_TRUE(!std::isfinite(rigid.final_rad) || rigid.max_rad > 0.1) << rigid.max_rad;
 }
 
-TEST(LawsOfAnyArm, ALawRefusesInputsOfAnotherSizeAndFlatnessRefusesAnyArmButThePapers) {
+TEST(LawsOfAnyArm, ALawRefusesInputsOfAnotherSize) {
   const ControllerModel model = three_link_model(true);
   const PointToPointMove move = three_link_move();
   const auto field_of = [](const auto& make) -> std::string {
@@ -269,7 +269,10 @@ TEST(LawsOfAnyArm, ALawRefusesInputsOfAnotherSizeAndFlatnessRefusesAnyArmButTheP
   short_model.damping = JointVector{30.0, 10.0};
   EXPECT_EQ(field_of([&] { RigidController(short_model, acceleration_gains_for(0.05, 3), move); }), "model.damping");
   const TorqueGains torque_gains{JointVector::Constant(3, 1000.0), JointVector::Constant(3, 20.0)};
-  EXPECT_EQ(field_of([&] { FlatnessController(model, torque_gains, move, 0.0); }), "model.arm");
+  // The flatness law takes any arm (its torque derivatives are the arm's, ArmModel::inverse_dynamics_rates).
+  EXPECT_EQ(field_of([&] { FlatnessController(model, torque_gains, move, 0.0); }), "no error");
+  const TorqueGains two_gains{JointVector::Constant(2, 1000.0), JointVector::Constant(2, 20.0)};
+  EXPECT_EQ(field_of([&] { FlatnessController(model, two_gains, move, 0.0); }), "gains.kp");
 }
 
 }  // namespace

@@ -3,7 +3,8 @@
 // joint of its robot; the laws that take any arm run on a three-joint robot
 // with the known answer of the exact model (MBC tracks it to integration
 // noise, and its linearised loop has the error poles of its gains on every
-// joint); what is written for two links says so by field.
+// joint; the flatness law follows it too); what is written for two links
+// says so by field.
 
 #include <gtest/gtest.h>
 
@@ -151,12 +152,8 @@ TEST(ScenarioOfAnyArm, WhatIsWrittenForTwoLinksIsRefusedByFieldOnOtherArms) {
       EXPECT_NE(issue->limit.find("this robot has 3 joints"), std::string::npos) << issue->limit;
     }
   };
-  refused(three_joint_scenario(LawKind::flatness, 0.1), "laws[0].law");
   refused(three_joint_scenario(LawKind::feedforward_pd, 0.1), "laws[0].tr5_s");  // eq. 10's scan of a11 and c11
-  Scenario scheduled = three_joint_scenario(LawKind::mbc, 0.05);
-  scheduled.laws[0].input_shaper.kind = ShaperKind::zv;
-  scheduled.laws[0].input_shaper.pose = ShaperPose::scheduled;
-  refused(scheduled, "laws[0].input_shaper.pose");
+  refused(three_joint_scenario(LawKind::flatness, 0.1), "laws[0].tr5_s");        // its gains are eq. 10's too
   Scenario coupled = three_joint_scenario(LawKind::rigid, 0.05);
   coupled.laws[0].model_coupling_com_distance_m = 0.1;
   refused(coupled, "laws[0].model_coupling_com_distance_m");
@@ -165,6 +162,39 @@ TEST(ScenarioOfAnyArm, WhatIsWrittenForTwoLinksIsRefusedByFieldOnOtherArms) {
   cartesian.move.start = JointVector{0.3, 0.3};
   cartesian.move.goal = JointVector{0.2, 0.4};
   refused(cartesian, "move.space");
+}
+
+TEST(ScenarioOfAnyArm, TheFlatnessLawTracksAThreeJointArmOnAnExactModel) {
+  // Its feedforward is the arm's inverse dynamics and their time derivatives
+  // (Newton-Euler on Taylor jets), so on an exact model without dry friction
+  // only the series cut of the deflection's inverse is left (the paper's arm:
+  // 17 nm, tests/core/test_flatness_law.cpp).
+  Scenario s = three_joint_scenario(LawKind::flatness, 0.1);
+  s.move.profile = MoveProfile::septic;
+  s.plant.dry_friction = false;
+  s.laws[0].a11_kg_m2 = 2.5;  // eq. 10 from given a11 and c11: the scan is the paper's two links'
+  s.laws[0].c11_N_m_s = 4.0;
+  LawSettings ff = s.laws[0];
+  ff.kind = LawKind::feedforward_pd;
+  s.laws.push_back(ff);
+  const LawResult flat = simulate_law(s, 0, {false, {}});
+  const LawResult pd = simulate_law(s, 1, {false, {}});
+  ASSERT_EQ(flat.status, RunStatus::ok) << flat.diverged_reason;
+  ASSERT_EQ(pd.status, RunStatus::ok) << pd.diverged_reason;
+  ::testing::Test::RecordProperty("flatness_max_tip_error_m", format_number(max_cartesian_error(flat)));
+  ::testing::Test::RecordProperty("feedforward_pd_max_tip_error_m", format_number(max_cartesian_error(pd)));
+  EXPECT_LT(max_cartesian_error(flat), 1e-7);
+  EXPECT_GT(max_cartesian_error(pd), 1000 * max_cartesian_error(flat));
+}
+
+TEST(ScenarioOfAnyArm, AScheduledShaperRunsOnAThreeJointArm) {
+  Scenario s = three_joint_scenario(LawKind::mbc, 0.05);
+  s.laws[0].input_shaper.kind = ShaperKind::zv;
+  s.laws[0].input_shaper.pose = ShaperPose::scheduled;
+  EXPECT_TRUE(issues_of(s).empty());
+  const LawResult r = simulate_law(s, 0, {false, {}});
+  ASSERT_EQ(r.status, RunStatus::ok) << r.diverged_reason;
+  EXPECT_LT(r.metrics.final_tip_error_m, 1e-8);
 }
 
 TEST(ScenarioOfAnyArm, MbcWithAnExactModelHasTheErrorPolesOfItsGainsOnEveryJoint) {

@@ -1,5 +1,6 @@
 // The input shaper scheduled along the move (issue 16): its impulses follow
-// the elbow angle of the unshaped move. Known answers: with the elbow still
+// the pose of the unshaped move (on the paper's arm, its elbow angle; on a
+// three-joint arm, q2 and q3). Known answers: with the elbow still
 // it is the fixed shaper; its rate and acceleration are the derivatives of
 // its reference; it ends at the goal at its end time with the goal's
 // shaper, which cancels the goal's modes.
@@ -14,6 +15,7 @@
 #include "flextune/scenario.hpp"
 #include "flextune/simulation.hpp"
 #include "paper_robot.hpp"
+#include "planar_arms.hpp"
 
 namespace flextune {
 namespace {
@@ -69,24 +71,41 @@ TEST(ScheduledShaper, ItsRateAndAccelerationAreTheDerivativesOfItsReference) {
   EXPECT_LT(worst_acceleration, 1e-5 * peak_acceleration);
 }
 
-TEST(ScheduledShaper, EndsAtTheGoalWithTheGoalsShaper) {
-  const ControllerModel model = paper_model();
-  const PointToPointMove plain = move_between(test::paper_start(), test::paper_goal());
+/// Its impulses at the goal are the goal-tuned shaper's, and end the move as
+/// late; it rests at the goal from then on; before, it differs.
+void expect_ends_at_the_goal_with_the_goals_shaper(const ControllerModel& model, const PointToPointMove& plain) {
   const PointToPointMove scheduled = shape_move_for_law(plain, shaper(ShaperKind::zv, ShaperPose::scheduled), model);
   const PointToPointMove at_goal = shape_move_for_law(plain, shaper(ShaperKind::zv, ShaperPose::goal), model);
-  // Its impulses at the goal are the goal-tuned shaper's, and end the move as late.
   ASSERT_EQ(scheduled.shaper().size(), at_goal.shaper().size());
   EXPECT_NEAR(scheduled.end_time_s(), at_goal.end_time_s(), 1e-15);
-  const auto goal_modes = model_modes(model, test::paper_goal());
-  for (const auto& mode : goal_modes) EXPECT_LT(residual_vibration(scheduled.shaper(), mode), 1e-12);
+  const auto goal_modes = model_modes(model, plain.goal());
+  for (size_t m = 0; m < 2; ++m) EXPECT_LT(residual_vibration(scheduled.shaper(), goal_modes[m]), 1e-12);  // the two lowest
   for (const double t : {scheduled.end_time_s(), scheduled.end_time_s() + 0.5}) {
     const JointReference r = scheduled.at(t);
-    EXPECT_LT((r.q_rad - test::paper_goal()).norm(), 1e-14) << t;
+    EXPECT_LT((r.q_rad - plain.goal()).norm(), 1e-14) << t;
     EXPECT_LT(r.dq_rad_per_s.norm(), 1e-12) << t;
     EXPECT_LT(r.ddq_rad_per_s2.norm(), 1e-9) << t;
   }
   // Before it ends the scheduled reference differs from the goal-tuned one (its early impulses follow the start's modes).
   EXPECT_GT((scheduled.at(0.3).q_rad - at_goal.at(0.3).q_rad).norm(), 1e-7);
+}
+
+TEST(ScheduledShaper, EndsAtTheGoalWithTheGoalsShaper) {
+  expect_ends_at_the_goal_with_the_goals_shaper(paper_model(), move_between(test::paper_start(), test::paper_goal()));
+}
+
+TEST(ScheduledShaper, FollowsThePoseOfAThreeJointArm) {
+  // Its modes depend on q2 and q3: the schedule follows the pose along the move's line.
+  const ControllerModel model = make_controller_model(RobotModel(test::three_joint_robot()), {});
+  const PointToPointMove plain(JointVector{kPi / 2, -kPi / 2, 0.0}, JointVector{3 * kPi / 4, -1.0, 0.6},
+                               JointVector::Constant(3, 3.0), JointVector::Constant(3, 20.0));
+  expect_ends_at_the_goal_with_the_goals_shaper(model, plain);
+  // With only joint 3 moving the modes still change: the schedule is not the start's shaper.
+  const PointToPointMove wrist_only(JointVector{0.0, -1.0, -0.8}, JointVector{0.0, -1.0, 0.8},
+                                    JointVector::Constant(3, 3.0), JointVector::Constant(3, 20.0));
+  const PointToPointMove scheduled = shape_move_for_law(wrist_only, shaper(ShaperKind::zv, ShaperPose::scheduled), model);
+  const PointToPointMove at_start = shape_move_for_law(wrist_only, shaper(ShaperKind::zv, ShaperPose::start), model);
+  EXPECT_GT(std::abs(scheduled.end_time_s() - at_start.end_time_s()), 1e-6);
 }
 
 TEST(ScheduledShaper, RunsWithALawAndTheFlatnessLawRefusesIt) {

@@ -15,6 +15,7 @@
 #include <Eigen/Dense>
 
 #include "flextune/dynamics.hpp"
+#include "flextune/rigid_torque_derivatives.hpp"
 #include "flextune/types.hpp"
 
 namespace flextune {
@@ -50,6 +51,11 @@ class ArmModel {
   [[nodiscard]] virtual TipJacobian tip_jacobian(const JointVector& q_rad) const = 0;
   /// The base, each further joint axis and the tip, in order (m): what a top view draws.
   [[nodiscard]] virtual std::vector<Point2> joint_positions(const JointVector& q_rad) const = 0;
+
+  /// The rigid inverse dynamics G = A(qd) ddqd + c(qd, dqd) along a
+  /// reference and its first two time derivatives, exactly: what the
+  /// flatness law feeds forward. G'' needs the reference's fourth derivative.
+  [[nodiscard]] virtual RigidTorqueDerivatives inverse_dynamics_rates(const JointReference& r) const = 0;
 };
 
 /// The planar two-link arm of the paper, by its closed forms.
@@ -71,6 +77,8 @@ class TwoLinkPlanarArm final : public ArmModel {
   [[nodiscard]] Point2 tip_position(const JointVector& q_rad) const override;
   [[nodiscard]] TipJacobian tip_jacobian(const JointVector& q_rad) const override;
   [[nodiscard]] std::vector<Point2> joint_positions(const JointVector& q_rad) const override;
+  /// rigid_torque_derivatives.hpp's closed forms.
+  [[nodiscard]] RigidTorqueDerivatives inverse_dynamics_rates(const JointReference& r) const override;
 
   [[nodiscard]] const InertialConstants& inertia() const { return inertia_; }
 
@@ -112,6 +120,8 @@ class PlanarSerialArm final : public ArmModel {
   [[nodiscard]] Point2 tip_position(const JointVector& q_rad) const override;
   [[nodiscard]] TipJacobian tip_jacobian(const JointVector& q_rad) const override;
   [[nodiscard]] std::vector<Point2> joint_positions(const JointVector& q_rad) const override;
+  /// By Newton-Euler on Taylor jets (planar_newton_euler.hpp).
+  [[nodiscard]] RigidTorqueDerivatives inverse_dynamics_rates(const JointReference& r) const override;
 
  private:
   /// Absolute link angles theta_i = q_0 + .. + q_i (rad).

@@ -37,18 +37,19 @@ inline constexpr std::array<LawParameterSpec, 1> kFlatnessParameters{{
 
 /// The motor reference theta_d (rad), its rate and acceleration, and the
 /// feedforward torque, at one instant.
+/// One entry per joint each.
 struct FlatnessReference {
-  Vec2 motor_rad = Vec2::Zero();
-  Vec2 deflection_rad = Vec2::Zero();  ///< d_d = theta_d - qd
-  Vec2 motor_rad_per_s = Vec2::Zero();
-  Vec2 motor_rad_per_s2 = Vec2::Zero();
-  Vec2 torque_N_m = Vec2::Zero();  ///< Ge_d + Jm^ theta_d'' + friction (N m)
+  JointVector motor_rad;
+  JointVector deflection_rad;  ///< d_d = theta_d - qd
+  JointVector motor_rad_per_s;
+  JointVector motor_rad_per_s2;
+  JointVector torque_N_m;  ///< Ge_d + Jm^ theta_d'' + friction (N m)
 };
 
 class FlatnessController final : public Controller {
  public:
-  /// Throws ValidationError ("model.arm") for an arm other than the paper's
-  /// two-link one: the torque's time derivatives are its closed forms.
+  /// Any arm: the torque's time derivatives come from the law model's arm
+  /// (ArmModel::inverse_dynamics_rates).
   FlatnessController(ControllerModel model, TorqueGains gains, PointToPointMove move, double motor_inertia_kg_m2);
   [[nodiscard]] LawKind kind() const override { return LawKind::flatness; }
   [[nodiscard]] int joint_count() const override { return model_.joint_count(); }
@@ -57,7 +58,6 @@ class FlatnessController final : public Controller {
 
  private:
   ControllerModel model_;
-  InertialConstants inertia_;  ///< the model arm's closed-form constants
   TorqueGains gains_;
   PointToPointMove move_;
   double motor_inertia_kg_m2_;

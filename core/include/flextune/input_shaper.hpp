@@ -29,7 +29,8 @@ enum class ShaperKind { none, zv, zvd, ei };
 enum class ShaperModes { both, first };
 /// Where the shaper is tuned: the modes at the start pose, at the goal pose
 /// (where the residual vibration the shaper is for rings), or scheduled: at
-/// every instant those at the elbow angle the unshaped move has then.
+/// every instant those at the pose the unshaped move has then (on the
+/// paper's arm, its elbow angle).
 enum class ShaperPose { start, goal, scheduled };
 
 struct InputShaperSettings {
@@ -63,7 +64,7 @@ std::vector<ShaperMode> model_modes(const ControllerModel& model, const JointVec
 /// for a scheduled shaper the goal, whose impulses end the move.
 JointVector shaper_tuning_pose(const InputShaperSettings& settings, const PointToPointMove& move);
 
-/// The shaper scheduled along the move: `settings` on the model's modes at each elbow angle.
+/// The shaper scheduled along the move: `settings` on the model's modes at each pose.
 std::shared_ptr<const ShaperSchedule> shaper_schedule_for_law(const InputShaperSettings& settings,
                                                               const ControllerModel& model);
 

@@ -7,7 +7,8 @@
 // c = h w, h = beta sin q2, w = [-(2 dq1 dq2 + dq2^2), dq1^2]:
 //   b' = -h dq2, b'' = -b dq2^2 - h ddq2, h' = b dq2, h'' = -h dq2^2 + b ddq2,
 //   c' = h' w + h w', c'' = h'' w + 2 h' w' + h w''.
-// G'' needs the reference's fourth derivative.
+// G'' needs the reference's fourth derivative. Any planar chain:
+// planar_newton_euler.hpp.
 #pragma once
 
 #include "flextune/dynamics.hpp"
@@ -15,12 +16,14 @@
 
 namespace flextune {
 
+/// G, G' and G'' along a reference, one entry per joint each.
 struct RigidTorqueDerivatives {
-  Vec2 torque_N_m = Vec2::Zero();
-  Vec2 rate_N_m_per_s = Vec2::Zero();
-  Vec2 second_rate_N_m_per_s2 = Vec2::Zero();
+  JointVector torque_N_m;              ///< (N m)
+  JointVector rate_N_m_per_s;          ///< (N m/s)
+  JointVector second_rate_N_m_per_s2;  ///< (N m/s^2)
 };
 
+/// The paper's two-link arm by its closed forms (above).
 RigidTorqueDerivatives rigid_torque_derivatives(const InertialConstants& inertia, const JointReference& r);
 
 }  // namespace flextune

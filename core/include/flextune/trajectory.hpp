@@ -45,13 +45,14 @@ struct ShaperImpulse {
   double delay_s = 0;  ///< (s)
 };
 
-/// An input shaper whose impulses follow the elbow angle q2 (scheduled along
-/// the move): the same number of impulses, in the same order, at every q2,
-/// smooth in q2, amplitudes summing to 1.
+/// An input shaper whose impulses follow the arm's pose (scheduled along the
+/// move): the same number of impulses, in the same order, at every pose,
+/// smooth in the pose, amplitudes summing to 1.
 class ShaperSchedule {
  public:
   virtual ~ShaperSchedule() = default;
-  [[nodiscard]] virtual std::vector<ShaperImpulse> at_elbow(double q2_rad) const = 0;
+  /// The impulses at joint angles `pose_rad`, one per joint.
+  [[nodiscard]] virtual std::vector<ShaperImpulse> at_pose(const JointVector& pose_rad) const = 0;
 };
 
 class PointToPointMove {
@@ -75,11 +76,14 @@ class PointToPointMove {
 
   /// This move with its reference shaped by `impulses` (amplitudes summing to 1).
   [[nodiscard]] PointToPointMove shaped(std::vector<ShaperImpulse> impulses) const;
-  /// This move with its reference shaped by impulses that follow the elbow
-  /// angle of the unshaped move at each instant, sigma(t) = qd2(t):
-  /// sum A_i(sigma) qd(t - tau_i(sigma)). The reference, its rate and its
-  /// acceleration are exact (the chain rule, with the schedule's q2
-  /// derivatives by central differences); the jerk and snap are not formed
+  /// This move with its reference shaped by impulses that follow the pose
+  /// of the unshaped move at each instant. That pose runs along the line
+  /// start + sigma u, u = (goal - start) / max_i |goal_i - start_i|, so one
+  /// number, sigma(t) (rad, the farthest-moving joint's travel), places it:
+  /// sum A_i(sigma) qd(t - tau_i(sigma)). On the paper's arm A and the modes
+  /// depend on q2 alone, so this is the schedule on the elbow angle. The
+  /// reference, its rate and its acceleration are exact (the chain rule, with
+  /// the schedule's sigma derivatives by central differences); the jerk and snap are not formed
   /// (zero): a law that needs them refuses a scheduled shaper. shaper() then
   /// gives the impulses at the goal, those that end the move.
   [[nodiscard]] PointToPointMove scheduled(std::shared_ptr<const ShaperSchedule> schedule) const;
@@ -106,6 +110,8 @@ class PointToPointMove {
 
   [[nodiscard]] JointReference unshaped_at(double t_s) const;
   [[nodiscard]] JointReference scheduled_at(double t_s) const;
+  /// sum amplitude * unshaped_at(t - delay) and its derivatives up to the snap.
+  [[nodiscard]] JointReference at_fixed_impulses(double t_s, const std::vector<ShaperImpulse>& impulses) const;
 };
 
 }  // namespace flextune
