@@ -1,10 +1,15 @@
-// flextune modal [--robot ID] [--from DEG] [--to DEG] [--step DEG]
-// Natural frequencies of eq. 4 against q2, then beside the paper's Table 1.
+// flextune modal [--robot ID] [--joint J] [--pose DEG,...] [--from DEG] [--to DEG] [--step DEG]
+// Natural frequencies of eq. 4 (one per joint) against one joint's angle,
+// q2 by default, the others at --pose; then beside the paper's Table 1.
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <iostream>
 #include <memory>
 #include <string>
+#include <vector>
+
+#include "flextune/arm_model.hpp"
 
 #include "commands.hpp"
 #include "flextune/api/robot_directory.hpp"
@@ -21,6 +26,8 @@ struct ModalOptions {
   double from_deg = -150;
   double to_deg = 150;
   double step_deg = 15;
+  int joint = 0;                 ///< the swept joint, from 1; 0: joint 2 (joint 1 on a one-joint arm)
+  std::vector<double> pose_deg;  ///< the other joints' angles (deg); empty: all 0
 };
 
 int run(const ModalOptions& o) {
@@ -34,20 +41,45 @@ int run(const ModalOptions& o) {
   issues.throw_if_any();
   const auto resolve = api::robots_from_directory(o.robots_dir.empty() ? robots_directory() : std::filesystem::path(o.robots_dir));
   const RobotModel robot(resolve(o.robot));
-  const InertialConstants inertia = inertial_constants(robot.parameters());
+  const int joints = robot.joint_count();
+  const int swept = o.joint > 0 ? o.joint : std::min(2, joints);
+  issues.check_range("--joint", swept, 1, joints);
+  if (!o.pose_deg.empty() && issues.check_size("--pose", static_cast<long>(o.pose_deg.size()), joints)) {
+    for (size_t j = 0; j < o.pose_deg.size(); ++j) {
+      issues.check_range("--pose[" + std::to_string(j) + "]", o.pose_deg[j], -360, 360);
+    }
+  }
+  issues.throw_if_any();
+  const std::shared_ptr<const ArmModel> arm = make_arm(robot.parameters());
+  JointVector pose_rad = JointVector::Zero(joints);
+  for (size_t j = 0; j < o.pose_deg.size(); ++j) pose_rad(static_cast<Eigen::Index>(j)) = o.pose_deg[j] * kDegToRad;
+  const auto modes_at = [&](double angle_rad) {
+    JointVector q = pose_rad;
+    q(swept - 1) = angle_rad;
+    return locked_motor_modes(*arm, robot.stiffness(), q);
+  };
 
+  const std::string angle = "q" + std::to_string(swept);
   std::cout << "Natural frequencies of " << robot.parameters().name
-            << " with the motors locked (eq. 4: det(K - A(q2) w^2) = 0)\n\n";
-  std::printf("%10s %12s %12s\n", "q2 (deg)", "f1 (Hz)", "f2 (Hz)");
+            << " with the motors locked (eq. 4: det(K - A(q) w^2) = 0), against " << angle;
+  if (joints > 1) std::cout << ", the other joints at " << (o.pose_deg.empty() ? "0" : "--pose");
+  std::cout << "\n\n";
+  std::printf("%10s", (angle + " (deg)").c_str());
+  for (int m = 0; m < joints; ++m) std::printf(" %12s", ("f" + std::to_string(m + 1) + " (Hz)").c_str());
+  std::printf("\n");
   const long steps = std::lround(std::floor((o.to_deg - o.from_deg) / o.step_deg + 1e-9));
   for (long i = 0; i <= steps; ++i) {
-    const double q2 = o.from_deg + static_cast<double>(i) * o.step_deg;
-    const ModalResult m = natural_frequencies(inertia, robot.stiffness(), q2 * kDegToRad);
-    std::printf("%10.1f %12.2f %12.2f\n", q2, m.frequencies_Hz[0], m.frequencies_Hz[1]);
+    const double q = o.from_deg + static_cast<double>(i) * o.step_deg;
+    const ArmModes m = modes_at(q * kDegToRad);
+    std::printf("%10.1f", q);
+    for (int f = 0; f < joints; ++f) std::printf(" %12.2f", m.frequencies_Hz(f));
+    std::printf("\n");
   }
 
+  // Measured modes are given against q2 on two joints only (robot files refuse them otherwise).
   const auto& measured = robot.parameters().measured_modes;
   if (measured.empty()) return 0;
+  const InertialConstants inertia = inertial_constants(robot.parameters());
   std::cout << "\nBeside the measured modes (paper Table 1):\n\n";
   std::printf("%10s %14s %14s %12s %12s %10s %10s\n", "q2 (deg)", "measured f1", "measured f2", "model f1",
               "model f2", "diff f1", "diff f2");
@@ -79,12 +111,15 @@ int run(const ModalOptions& o) {
 
 Command add_modal_command(CLI::App& app) {
   auto options = std::make_shared<ModalOptions>();
-  CLI::App* sub = app.add_subcommand("modal", "Natural frequencies against q2, beside the paper's Table 1");
+  CLI::App* sub = app.add_subcommand("modal", "Natural frequencies against a joint's angle, beside the paper's Table 1");
   sub->add_option("--robot", options->robot, "Robot id (a file <id>.json in the robots folder)");
   sub->add_option("--robots", options->robots_dir, "Folder of robot files (default: presets/robots)");
-  sub->add_option("--from", options->from_deg, "First q2 (deg)");
-  sub->add_option("--to", options->to_deg, "Last q2 (deg)");
-  sub->add_option("--step", options->step_deg, "Step in q2 (deg)");
+  sub->add_option("--joint", options->joint, "The swept joint, from 1 (default 2, the elbow; 1 on a one-joint arm)");
+  sub->add_option("--pose", options->pose_deg, "Every joint's angle (deg), comma separated; the swept one is replaced")
+      ->delimiter(',');
+  sub->add_option("--from", options->from_deg, "First angle of the swept joint (deg)");
+  sub->add_option("--to", options->to_deg, "Last angle (deg)");
+  sub->add_option("--step", options->step_deg, "Step (deg)");
   return [options] { return run(*options); };
 }
 

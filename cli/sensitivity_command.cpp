@@ -53,7 +53,9 @@ int run_sweep_mode(const Scenario& scenario, const SensitivityOptions& o) {
     csv.open(o.csv_path);
     if (!csv) throw std::runtime_error("cannot open " + o.csv_path + " for writing");
     csv << o.parameter << ",law,status,end_time_s,max_abs_ex_m,max_abs_ey_m,time_to_goal_precision_s,"
-        << "time_to_precision_s,final_tip_error_m,peak_deflection1_rad,peak_deflection2_rad\n";
+        << "time_to_precision_s,final_tip_error_m";
+    for (int j = 1; j <= static_cast<int>(scenario.robot.joints.size()); ++j) csv << ",peak_deflection" << j << "_rad";
+    csv << '\n';
   }
   std::printf("%14s  %-28s %-10s %12s %12s %16s %14s\n", o.parameter.c_str(), "law", "status", "max|ex| (mm)",
               "max|ey| (mm)", "at goal 1um (s)", "final (m)");
@@ -69,8 +71,9 @@ int run_sweep_mode(const Scenario& scenario, const SensitivityOptions& o) {
             << format_number(m.max_abs_ey_m) << ','
             << (m.time_to_goal_precision_s ? format_number(*m.time_to_goal_precision_s) : "") << ','
             << (m.time_to_precision_s ? format_number(*m.time_to_precision_s) : "") << ','
-            << format_number(m.final_tip_error_m) << ',' << format_number(m.peak_deflection_rad(0)) << ','
-            << format_number(m.peak_deflection_rad(1)) << '\n';
+            << format_number(m.final_tip_error_m);
+        for (const double d : m.peak_deflection_rad) csv << ',' << format_number(d);
+        csv << '\n';
       }
     }
   }

@@ -61,8 +61,11 @@ int run(const SimulateOptions& o) {
     std::cout << " at " << format_number(scenario.timing.rate_Hz) << " Hz, delay " << scenario.timing.delay_samples
               << " samples";
   }
-  std::cout << ", motor inertia " << format_number(scenario.plant.motor_inertia_kg_m2(0)) << " / "
-            << format_number(scenario.plant.motor_inertia_kg_m2(1)) << " kg m^2\n\n";
+  std::cout << ", motor inertia ";
+  for (Eigen::Index j = 0; j < scenario.plant.motor_inertia_kg_m2.size(); ++j) {
+    std::cout << (j == 0 ? "" : " / ") << format_number(scenario.plant.motor_inertia_kg_m2(j));
+  }
+  std::cout << " kg m^2\n\n";
   std::cout << api::comparison_table_text(result, scenario.precision_band_m);
   for (const auto& law : result.laws) {
     if (law.status == RunStatus::diverged) {
