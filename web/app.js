@@ -20,7 +20,7 @@ import { MetricsTable } from "./js/metrics_table.js";
 import { modelling_line } from "./js/modelling_line.js";
 import { ConvergenceCheck } from "./js/convergence_check.js";
 import { el } from "./js/dom.js";
-import { joint_count_of, kPaperJoints } from "./js/joint_columns.js";
+import { joint_count_of, move_joint_count } from "./js/joint_columns.js";
 import { convergence_summary } from "./js/converged_number.js";
 import { ModalView } from "./js/modal_view.js";
 import { PresetPicker } from "./js/presets.js";
@@ -268,14 +268,15 @@ function drawn_columns() {
 /**
  * The joints the scenario's robot has, as far as the page knows before the
  * server answers: an inline robot's, or the robot the server last ran when
- * the scenario names the same id, or else the paper's two (whose columns
- * every robot has).
+ * the scenario names the same id, or else one per start angle of a joint
+ * move (a valid scenario has them; index.html's first script counts the
+ * same), and the paper's two for a Cartesian move.
  */
 function page_joints() {
-  const robot = page.state?.get("robot");  // only the robot is copied: this runs at every preview
+  const robot = page.state?.get("robot");  // only the robot and the move are copied: this runs at every preview
   if (robot && typeof robot === "object") return joint_count_of(robot);
   if (page.robot && page.robot.id === robot) return page.robot.lengths_m.length;
-  return kPaperJoints;
+  return move_joint_count(page.state?.get("move"));
 }
 
 /**

@@ -75,6 +75,24 @@ TEST(Presets, ThePaperRobotFileIsTheFixtureOfTheseTests) {
   EXPECT_EQ(file, fixture);
 }
 
+TEST(Presets, TheThreeJointRobotIsThePapersTwoJointsAndAnOuterLink) {
+  // What its file's source says, and what tests/core/planar_arms.hpp's three_joint_robot() builds.
+  const json three = read_json_file(kPresets / "robots" / "planar-3r.json");
+  const json paper = read_json_file(kPresets / "robots" / "scara-s600.json");
+  ASSERT_EQ(three["joints"].size(), 3u);
+  EXPECT_EQ(three["joints"][0], paper["joints"][0]);
+  EXPECT_EQ(three["joints"][1], paper["joints"][1]);
+  json outer = paper["joints"][1];
+  outer["length_m"] = 0.12;
+  outer["com_distance_m"] = 0.05;
+  outer["mass_kg"] = 1.5;
+  outer["inertia_kg_m2"] = 0.004;
+  outer["stiffness_N_m_per_rad"] = 2500;
+  outer["damping_N_m_s_per_rad"] = 2;
+  EXPECT_EQ(three["joints"][2], outer);
+  EXPECT_FALSE(three.contains("measured_modes"));
+}
+
 /// The index of the law labelled `label` in `scenario` (fails when absent).
 std::size_t law_index(const Scenario& scenario, const std::string& label) {
   for (std::size_t i = 0; i < scenario.laws.size(); ++i) {

@@ -35,7 +35,8 @@ inline JointDrives three_link_drives(double damping_scale, bool friction) {
   return d;
 }
 
-/// The paper's two joints (robot file parameters) and a third, light outer link.
+/// The paper's two joints (robot file parameters) and a third, light outer link:
+/// presets/robots/planar-3r.json (api.Presets.TheThreeJointRobotIs* checks the file).
 inline RobotParameters three_joint_robot() {
   RobotParameters p = paper_robot_parameters();
   JointParameters outer = p.joints[1];

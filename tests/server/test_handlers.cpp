@@ -4,6 +4,8 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <set>
+#include <string>
 
 #include <gtest/gtest.h>
 
@@ -105,8 +107,9 @@ TEST_F(Handlers, LawsListTheRegistryAndEachRuns) {
 
 TEST_F(Handlers, RobotsListAndOne) {
   const json list = body_json(call(verb::get, "/api/v1/robots"));
-  ASSERT_EQ(list["robots"].size(), 1u);
-  EXPECT_EQ(list["robots"][0]["id"], "scara-s600");
+  std::set<std::string> ids;  // the shipped robot files (presets/robots)
+  for (const json& robot : list["robots"]) ids.insert(robot["id"].get<std::string>());
+  EXPECT_EQ(ids, (std::set<std::string>{"planar-3r", "scara-s600"}));
   const Response one = call(verb::get, "/api/v1/robots/scara-s600");
   ASSERT_EQ(one.result(), status::ok);
   EXPECT_TRUE(schemas().validate(body_json(one), "robot.schema.json").empty());
@@ -391,7 +394,7 @@ TEST_F(Handlers, ModalNeedsAFiniteQ2InRangeAndAKnownRobot) {
 }
 
 /// A presets directory of its own whose robots/ holds the paper's robot, the
-/// same with a light third link ("three-link") and its first link alone
+/// same with a light third link ("three-link", presets/robots/planar-3r.json) and its first link alone
 /// ("one-link"): the modal endpoint on arms other than the paper's two links.
 class ModalOfAnyArm : public ::testing::Test {
  protected:
@@ -399,19 +402,13 @@ class ModalOfAnyArm : public ::testing::Test {
 
   ServerSettings settings() {
     std::filesystem::create_directories(presets_.path() / "robots");
-    std::ifstream in(std::filesystem::path(FLEXTUNE_PRESET_DIR) / "robots" / "scara-s600.json");
-    const json paper = json::parse(in);
-    json three = paper;
-    three.erase("measured_modes");  // two-link identification data
+    const auto shipped = [](const std::string& id) {
+      std::ifstream in(std::filesystem::path(FLEXTUNE_PRESET_DIR) / "robots" / (id + ".json"));
+      return json::parse(in);
+    };
+    const json paper = shipped("scara-s600");
+    json three = shipped("planar-3r");  // the paper's two joints and a light outer link
     three["id"] = "three-link";
-    json outer = paper["joints"][1];
-    outer["length_m"] = 0.12;
-    outer["com_distance_m"] = 0.05;
-    outer["mass_kg"] = 1.5;
-    outer["inertia_kg_m2"] = 0.004;
-    outer["stiffness_N_m_per_rad"] = 2500;
-    outer["damping_N_m_s_per_rad"] = 2;
-    three["joints"].push_back(outer);
     json one = three;
     one["id"] = "one-link";
     one["joints"] = json::array({paper["joints"][0]});

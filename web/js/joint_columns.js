@@ -15,6 +15,18 @@ export function joint_count_of(robot) {
   return n >= 1 ? n : kPaperJoints;
 }
 
+/** The most joints a robot has (core's kMaxJoints). */
+export const kMaxJoints = 8;
+
+/**
+ * The joint count a scenario's move implies before the server names the robot: one start angle per joint in joint
+ * space. kPaperJoints for a Cartesian move (the tip's x and y, on two links only) or a move without a start.
+ */
+export function move_joint_count(move) {
+  const n = move?.space !== "cartesian" && Array.isArray(move?.start) ? move.start.length : 0;
+  return n >= 1 && n <= kMaxJoints ? n : kPaperJoints;
+}
+
 /** 1..n */
 function joints(n) {
   return Array.from({ length: n }, (_, j) => j + 1);

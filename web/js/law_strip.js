@@ -20,11 +20,15 @@ export class LawStrip {
     this.columns_ = cursor_columns(kPaperJoints);  // [column, heading, factor] under the cursor
   }
 
-  /** The robot's joint count: one cursor column per joint's error (rows follow at the next set_rows). True when it changed. */
+  /**
+   * The robot's joint count: one cursor column per joint's error. The rows are built again at once, with the
+   * entries they show, so that no cursor move or frame meets rows of the old column count. True when it changed.
+   */
   set_joint_count(n) {
     const columns = cursor_columns(n);
     if (columns.length === this.columns_.length) return false;
     this.columns_ = columns;
+    if (this.rows_.length) this.set_rows(this.rows_.map((r) => r.entry));
     return true;
   }
 

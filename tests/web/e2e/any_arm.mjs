@@ -6,7 +6,8 @@
 // move (two links only) disabled; every e3 sample the server sent is drawn,
 // the linear analysis offers a Bode plot per joint, and a playback draws
 // joint 3 from the live frames.
-// Loading the paper's preset brings the two-joint page back.
+// Loading the paper's preset brings the two-joint page back, and the shipped
+// three-joint preset the three-joint page.
 import { check, run_case } from "./harness.mjs";
 import { is_preview, load_preset, open_dashboard, wait_preview } from "./steps.mjs";
 
@@ -112,5 +113,19 @@ run_case("any_arm", async ({ server, page, shot }) => {
   check(!(await page.$("#motor-inertia-3")), "a third motor inertia on the paper's robot");
   check(!(await page.$eval("#move-space", (s) => s.disabled)), "the Cartesian move is disabled on the paper's robot");
   await page.waitForFunction(() => document.querySelectorAll("#bode-joint option").length === 2, null, { timeout: 20000 });
+
+  // And from two joints to three by the shipped preset (presets/three-link-arm.json, robot planar-3r): the strip's
+  // rows get their third cursor column at once, so a cursor on a chart meanwhile finds every cell (run_case fails
+  // the case on any error in the page).
+  await load_preset(page, "three-link-arm");
+  await page.waitForFunction(() => document.querySelector('#charts figure[data-chart="e3"]'), null, { timeout: 10000 });
+  const e1_box = await page.$eval("#charts figure[data-chart='e1'] .u-over", (o) => {
+    const r = o.getBoundingClientRect();
+    return { x: r.x + r.width / 2, y: r.y + r.height / 2 };
+  });
+  await page.mouse.move(e1_box.x, e1_box.y);
+  const strip_cells = await page.$$eval("#law-strip tbody tr", (rows) => rows.map((r) => r.querySelectorAll("td.cursor").length));
+  check(strip_cells.length === 3 && strip_cells.every((n) => n === 5), `cursor cells (e1..e3, ex, ey) per strip row: ${strip_cells}`);
+  await shot("any-arm-preset-1440.png");
   console.log(`three joints: e3 drawn as sent for ${served.laws.map((l) => `${l.label} (${l.series.e3_rad.length})`).join(", ")}`);
 });

@@ -13,6 +13,7 @@ import { fileURLToPath } from "node:url";
 import vm from "node:vm";
 import { simulate_laws_in_parallel } from "../../../web/js/preview.js";
 import { preview_columns, shown_charts } from "../../../web/js/preview_columns.js";
+import { joint_count_of, move_joint_count } from "../../../web/js/joint_columns.js";
 import { fetch_law_registry } from "../../../web/js/law_registry.js";
 import { early_replies_used, fetch_or_early, get_preset, list_presets, post_simulation } from "../../../web/js/rest_api.js";
 
@@ -73,7 +74,10 @@ async function page_requests(stored) {
     await fetch_law_registry(fetch_or_early);
     await list_presets();
     const scenario = saved ? saved.scenario : (await get_preset(kDefaultPreset)).scenario;
-    await simulate_laws_in_parallel(structuredClone(scenario), 2000, preview_columns(shown_charts(view)), post_simulation);
+    // As app.js's page_joints before the server has named the robot.
+    const joints = typeof scenario.robot === "object" ? joint_count_of(scenario.robot) : move_joint_count(scenario.move);
+    await simulate_laws_in_parallel(structuredClone(scenario), 2000, preview_columns(shown_charts(view, joints), joints),
+      post_simulation);
   } finally {
     globalThis.fetch = saved_fetch;
   }
@@ -89,6 +93,15 @@ const profiles = {
   },
   "two sampled laws": { [kSettingsKey]: JSON.stringify({ name: "x", scenario: { ...preset("paper-claim"), laws: preset("paper-claim").laws.slice(0, 2) } }) },
   "a corrupt store (the defaults)": { [kSettingsKey]: "{not json", [kViewKey]: "[" },
+  "a saved three-joint scenario of a robot file (three charts of errors, three poses)": {
+    [kSettingsKey]: JSON.stringify({ name: "three-link-arm", scenario: preset("three-link-arm") }),
+    [kViewKey]: JSON.stringify({ charts: ["e3", "tau3", "ex"] }),
+  },
+  "a saved scenario with an inline robot of four joints": {
+    [kSettingsKey]: JSON.stringify({ name: "four", scenario: { ...preset("paper-table4"),
+      robot: { id: "four", joints: Array.from({ length: 4 }, () => ({})) }, move: { start: [0, 0], goal: [1, 1] } } }),
+  },
+  "a saved Cartesian move (two joints)": { [kSettingsKey]: JSON.stringify({ name: "cartesian-pick", scenario: preset("cartesian-pick") }) },
 };
 
 for (const [name, stored] of Object.entries(profiles)) {
@@ -99,6 +112,15 @@ for (const [name, stored] of Object.entries(profiles)) {
     assert.equal(new Set(sent).size, sent.length, "a request sent twice");
   });
 }
+
+test("a saved scenario of three or four joints asks for every joint's columns at once", async () => {
+  const joint_columns_of = (sent) => sent.filter((r) => r.startsWith("POST")).map((r) => decodeURIComponent(r.split("\n")[0]));
+  const three = joint_columns_of((await run_early_script(profiles["a saved three-joint scenario of a robot file (three charts of errors, three poses)"])).sent);
+  assert.equal(three.length, 1);
+  for (const c of ["e3_rad", "torque3_N_m", "qd3_rad", "qe3_rad", "qe_est3_rad"]) assert.ok(three[0].includes(c), `${c} in ${three[0]}`);
+  const four = joint_columns_of((await run_early_script(profiles["a saved scenario with an inline robot of four joints"])).sent);
+  assert.ok(four.every((r) => r.includes("e4_rad") && r.includes("qe_est4_rad")), four.join("; "));
+});
 
 test("the page takes each early reply once, for the same request only, and fetches the others", async () => {
   const { early, sent } = await run_early_script({});
