@@ -105,10 +105,10 @@ bool FixedStepIntegrator::evaluate_rhs(double t, std::span<const double> y, std:
   }
   if (status == 0) return true;
   if (status > 0) {
-    return fail("fixed-step RK4: no finite right-hand side at " + instant(t) +
+    return fail("fixed step: no finite right-hand side at " + instant(t) +
                 " (a fixed step has no smaller step to retry with)");
   }
-  return fail("fixed-step RK4: the right-hand side stopped the integration at " + instant(t));
+  return fail("fixed step: the right-hand side stopped the integration at " + instant(t));
 }
 
 bool FixedStepIntegrator::evaluate_switching(double t, std::span<const double> y, std::span<double> g) {
@@ -119,20 +119,20 @@ bool FixedStepIntegrator::evaluate_switching(double t, std::span<const double> y
     status = -1;
   }
   if (status == 0) return true;
-  return fail("fixed-step RK4: the switching functions failed at " + instant(t));
+  return fail("fixed step: the switching functions failed at " + instant(t));
 }
 
 bool FixedStepIntegrator::advance(double t_out, double t_stop) {
   if (t_out > t_stop) {
-    return fail("fixed-step RK4: output " + instant(t_out) + " is past the stop time " + instant(t_stop));
+    return fail("fixed step: output " + instant(t_out) + " is past the stop time " + instant(t_stop));
   }
   const double span = t_out - t_;
-  if (span < 0) return fail("fixed-step RK4: " + instant(t_out) + " is behind the integrator at " + instant(t_));
+  if (span < 0) return fail("fixed step: " + instant(t_out) + " is behind the integrator at " + instant(t_));
   if (span == 0) return true;
   // The fewest equal sub-steps no longer than max_substep_s; the 1e-9 keeps
   // a tick of exactly n sub-steps from becoming n + 1 by round-off.
   const double count = std::max(1.0, std::ceil(span / max_substep_s_ - 1e-9));
-  if (!(count < 1e12)) return fail("fixed-step RK4: too many sub-steps towards " + instant(t_out));
+  if (!(count < 1e12)) return fail("fixed step: too many sub-steps towards " + instant(t_out));
   const auto n = static_cast<long>(count);
   const double t0 = t_;
   for (long i = 1; i <= n; ++i) {
@@ -144,11 +144,11 @@ bool FixedStepIntegrator::advance(double t_out, double t_stop) {
 }
 
 bool FixedStepIntegrator::step(double t_stop) {
-  if (!(t_stop > t_)) return fail("fixed-step RK4: stop time " + instant(t_stop) + " is not ahead of " + instant(t_));
+  if (!(t_stop > t_)) return fail("fixed step: stop time " + instant(t_stop) + " is not ahead of " + instant(t_));
   return substep(std::min(t_ + max_substep_s_, t_stop));
 }
 
-bool FixedStepIntegrator::rk4_from_start(double h, std::span<double> y_out) {
+bool FixedStepIntegrator::step_from_start(double h, std::span<double> y_out) {
   if (decaying_) return etdrk4_from_start(h, y_out);
   const size_t n = y_.size();
   for (size_t i = 0; i < n; ++i) stage_[i] = y_[i] + 0.5 * h * k1_[i];
@@ -180,12 +180,12 @@ bool FixedStepIntegrator::hold_decay_rates() {
   try {
     system_.decay_rates(t_, y_, decay_trial_);
   } catch (...) {
-    return fail("fixed-step RK4: the decay rates failed at " + instant(t_));
+    return fail("fixed step: the decay rates failed at " + instant(t_));
   }
   bool any = false;
   for (const double rate : decay_trial_) {
     if (!(rate >= 0) || !std::isfinite(rate)) {
-      return fail("fixed-step RK4: a decay rate of " + std::to_string(rate) + " 1/s at " + instant(t_) +
+      return fail("fixed step: a decay rate of " + std::to_string(rate) + " 1/s at " + instant(t_) +
                   " (must be finite and >= 0)");
     }
     any = any || rate > 0;
@@ -193,7 +193,7 @@ bool FixedStepIntegrator::hold_decay_rates() {
   bool changed = false;
   for (size_t i = 0; i < anchors_.size(); ++i) {
     if (anchors_[i] >= 0 && decay_trial_[static_cast<size_t>(anchors_[i])] != 0) {
-      return fail("fixed-step RK4: state " + std::to_string(anchors_[i]) + " is a decay anchor and must not decay");
+      return fail("fixed step: state " + std::to_string(anchors_[i]) + " is a decay anchor and must not decay");
     }
     changed = changed || decay_trial_[i] != decay_[i];
   }
@@ -281,13 +281,13 @@ bool FixedStepIntegrator::substep(double t_end) {
     if (!evaluate_rhs(t_, y_, k1_)) return false;
     if (has_kinks && !evaluate_switching(t_, y_, g_start_)) return false;
     if (system_.decay_rates && rates_may_have_changed() && !hold_decay_rates()) return false;
-    if (!rk4_from_start(h, y_end_)) return false;
+    if (!step_from_start(h, y_end_)) return false;
     double length = h;
     if (has_kinks) {
       if (!evaluate_switching(t_end, y_end_, g_end_)) return false;
       if (crossed(g_start_, g_end_)) {
         if (located == kMaxKinksPerSubstep) {
-          return fail("fixed-step RK4: more than " + std::to_string(kMaxKinksPerSubstep) +
+          return fail("fixed step: more than " + std::to_string(kMaxKinksPerSubstep) +
                       " kinks in one sub-step at " + instant(t_) +
                       " (the state chatters on a switching surface; integrator.method = cvode may pass)");
         }
@@ -328,7 +328,7 @@ bool FixedStepIntegrator::locate_kink(double h, double& length) {
     if (mid - lo < 0.5 * tolerance) mid = lo + inward * width;
     if (hi - mid < 0.5 * tolerance) mid = hi - inward * width;
     if (!(mid > lo && mid < hi)) mid = 0.5 * (lo + hi);
-    if (!rk4_from_start(mid, y_trial_)) return false;
+    if (!step_from_start(mid, y_trial_)) return false;
     if (!evaluate_switching(t_ + mid, y_trial_, g_trial_)) return false;
     previous_side = side;
     if (crossed(g_start_, g_trial_)) {

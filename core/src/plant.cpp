@@ -16,6 +16,14 @@ std::pair<double, double> dead_zone(double r, double f) {
   return {0.0, 0.0};
 }
 
+/// What the dead zone of joint i sees on the reduced plant (Jm = 0, states
+/// [qe, dqe, q] of n joints each): r = Gm - k (q - qe) + xi dqe (N m); the
+/// motor turns at dz(r, Fs) / (xi + Fv). `n` is a template argument's
+/// constant on the two-joint hot path.
+double dead_zone_input(const JointDrives& d, std::span<const double> y, const JointVector& gm, int n, int i) {
+  return gm(i) - d.stiffness_N_m_per_rad(i) * (y[2 * n + i] - y[i]) + d.damping_N_m_s_per_rad(i) * y[n + i];
+}
+
 /// n rows, one column per state: the plant's partial derivatives of a joint quantity.
 using JointByState = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, 0, kMaxJoints, 4 * kMaxJoints>;
 
@@ -111,7 +119,7 @@ JointVector FlexibleJointPlant::motor_speed(std::span<const double> y, const Joi
   const JointDrives& d = drives_;
   JointVector dq(n);
   for (int i = 0; i < n; ++i) {
-    const double r = gm(i) - d.stiffness_N_m_per_rad(i) * (y[2 * n + i] - y[i]) + d.damping_N_m_s_per_rad(i) * y[n + i];
+    const double r = dead_zone_input(d, y, gm, n, i);
     dq(i) = dead_zone(r, d.dry_friction_N_m(i)).first / (d.damping_N_m_s_per_rad(i) + d.viscous_friction_N_m_s_per_rad(i));
   }
   return dq;
@@ -122,7 +130,7 @@ void FlexibleJointPlant::dead_zone_switching(std::span<const double> y, const Jo
   const int n = n_;
   const JointDrives& d = drives_;
   for (int i = 0; i < n; ++i) {
-    const double r = gm(i) - d.stiffness_N_m_per_rad(i) * (y[2 * n + i] - y[i]) + d.damping_N_m_s_per_rad(i) * y[n + i];
+    const double r = dead_zone_input(d, y, gm, n, i);
     g[static_cast<size_t>(2 * i)] = r - d.dry_friction_N_m(i);
     g[static_cast<size_t>(2 * i + 1)] = r + d.dry_friction_N_m(i);
   }
@@ -134,7 +142,7 @@ void FlexibleJointPlant::motor_decay_rates(std::span<const double> y, const Join
   const JointDrives& d = drives_;
   std::fill(rates.begin(), rates.end(), 0.0);
   for (int i = 0; i < n; ++i) {
-    const double r = gm(i) - d.stiffness_N_m_per_rad(i) * (y[2 * n + i] - y[i]) + d.damping_N_m_s_per_rad(i) * y[n + i];
+    const double r = dead_zone_input(d, y, gm, n, i);
     // Sticking (dq = 0) needs dry friction: without it dz(r, 0) = r is
     // linear everywhere, r = 0 included, and the rate never changes.
     const double fs = d.dry_friction_N_m(i);
@@ -176,7 +184,7 @@ void FlexibleJointPlant::derivative_of(std::span<const double> y, const JointVec
     dqe(i) = y[n + i];
     const double deflection = y[2 * n + i] - y[i];
     if (reduced_) {
-      const double r = gm(i) - d.stiffness_N_m_per_rad(i) * deflection + d.damping_N_m_s_per_rad(i) * dqe(i);
+      const double r = dead_zone_input(d, y, gm, n, i);
       dq(i) = dead_zone(r, d.dry_friction_N_m(i)).first /
               (d.damping_N_m_s_per_rad(i) + d.viscous_friction_N_m_s_per_rad(i));
     } else {
@@ -210,7 +218,7 @@ void FlexibleJointPlant::jacobian(std::span<const double> y, const JointVector& 
   JointByState ddq_dy = JointByState::Zero(n, ns);
   if (reduced_) {
     for (int i = 0; i < n; ++i) {
-      const double r = gm(i) - k(i) * (y[kQ + i] - y[kQe + i]) + xi(i) * y[kDqe + i];
+      const double r = dead_zone_input(d, y, gm, n, i);
       const auto [value, slope] = dead_zone(r, d.dry_friction_N_m(i));
       const double g = 1.0 / (xi(i) + d.viscous_friction_N_m_s_per_rad(i));
       s.dq(i) = value * g;

@@ -82,9 +82,10 @@ class FixedStepIntegrator final : public Integrator {
  private:
   /// One sub-step from time() to `t_end`, split at the kinks it crosses.
   bool substep(double t_end);
-  /// y_out = the RK4 step of length h from (t_, y_), with k1_ = f(t_, y_) given;
-  /// ETDRK4 with the rates in decay_ when the system has them.
-  bool rk4_from_start(double h, std::span<double> y_out);
+  /// y_out = one step of length h from (t_, y_), with k1_ = f(t_, y_) given:
+  /// ETDRK4 with the rates in decay_ when the system has them, else classical
+  /// RK4 (which is ETDRK4 at rate 0, bit for bit).
+  bool step_from_start(double h, std::span<double> y_out);
   bool etdrk4_from_start(double h, std::span<double> y_out);
   /// ETDRK4's per-state weights for step length h and the rates in decay_.
   void set_exponential_weights(double h);
