@@ -35,6 +35,8 @@ find_package(Boost 1.74 REQUIRED)  # Asio (the sweeps' thread pool) and Beast (t
 find_package(Threads REQUIRED)
 find_package(nlohmann_json 3.10 REQUIRED)
 find_package(CLI11 2.1 REQUIRED)
+find_package(orocos_kdl 1.4 REQUIRED)  # the rigid-body terms of a URDF's chain (core/src/kdl_chain_arm.cpp)
+find_package(urdfdom REQUIRED)         # its URDF parser
 
 # Warnings as errors for the project's own code only.
 add_library(flextune_warnings INTERFACE)

@@ -22,6 +22,7 @@ add_library(flextune_core
   src/identification/plane_fit.cpp
   src/input_shaper.cpp
   src/joint_inverse.cpp
+  src/kdl_chain_arm.cpp
   src/kinematics.cpp
   src/law_registry.cpp
   src/linearization.cpp
@@ -55,6 +56,7 @@ target_include_directories(flextune_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/incl
 target_link_libraries(flextune_core
   PUBLIC Eigen3::Eigen
   PRIVATE Boost::headers Threads::Threads
+  PRIVATE ${orocos_kdl_LIBRARIES} urdfdom::urdfdom_model
   PRIVATE SUNDIALS::cvode_shared SUNDIALS::nvecserial_shared SUNDIALS::sunmatrixdense_shared
           SUNDIALS::sunlinsoldense_shared flextune_warnings)
 flextune_precompile(flextune_core ${FLEXTUNE_PCH_CORE})

@@ -24,6 +24,17 @@ Point2 across(double theta) { return {-std::sin(theta), std::cos(theta)}; }
 
 }  // namespace
 
+JointMatrix ArmModel::central_differences(const JointVector& x, double h,
+                                          const std::function<JointVector(const JointVector&)>& f) {
+  JointMatrix j(static_cast<Eigen::Index>(f(x).size()), x.size());
+  for (Eigen::Index k = 0; k < x.size(); ++k) {
+    JointVector step = JointVector::Zero(x.size());
+    step(k) = h;
+    j.col(k) = (f(x + step) - f(x - step)) / (2 * h);
+  }
+  return j;
+}
+
 JointVector ArmModel::link_acceleration(const JointVector& q, const JointVector& dq, const JointVector& tau) const {
   return mass_matrix(q).llt().solve(tau - bias_torque(q, dq));
 }
@@ -196,14 +207,7 @@ JointVector PlanarSerialArm::bias_torque(const JointVector& q, const JointVector
 }
 
 JointMatrix PlanarSerialArm::bias_torque_position_jacobian(const JointVector& q, const JointVector& dq) const {
-  const int n = joint_count();
-  JointMatrix j(n, n);
-  for (int k = 0; k < n; ++k) {
-    JointVector step = JointVector::Zero(n);
-    step(k) = kBiasDifferenceStep_rad;
-    j.col(k) = (bias_torque(q + step, dq) - bias_torque(q - step, dq)) / (2 * kBiasDifferenceStep_rad);
-  }
-  return j;
+  return central_differences(q, kBiasDifferenceStep_rad, [&](const JointVector& at) { return bias_torque(at, dq); });
 }
 
 JointMatrix PlanarSerialArm::bias_torque_velocity_jacobian(const JointVector& q, const JointVector& dq) const {

@@ -12,6 +12,7 @@ add_executable(flextune_core_tests
   test_flatness_law.cpp
   test_scheduled_shaper.cpp
   test_gains.cpp
+  test_kdl_chain_arm.cpp
   test_kinematics.cpp
   test_laws_of_any_arm.cpp
   test_linearization.cpp
@@ -35,6 +36,7 @@ add_executable(flextune_core_tests
 )
 target_link_libraries(flextune_core_tests PRIVATE flextune_core flextune_warnings GTest::gtest_main Boost::headers Threads::Threads)
 flextune_precompile(flextune_core_tests ${FLEXTUNE_PCH_CORE} <gtest/gtest.h>)
+target_compile_definitions(flextune_core_tests PRIVATE FLEXTUNE_PRESET_DIR="${PROJECT_SOURCE_DIR}/presets")
 # Test names get a "core." prefix so `ctest -R core` selects this suite.
 gtest_discover_tests(flextune_core_tests TEST_PREFIX "core." DISCOVERY_TIMEOUT 60)
 

@@ -9,6 +9,7 @@
 // For two links they agree (tests/core/test_arm_model.cpp), which checks both.
 #pragma once
 
+#include <functional>
 #include <memory>
 #include <vector>
 
@@ -56,6 +57,12 @@ class ArmModel {
   /// reference and its first two time derivatives, exactly: what the
   /// flatness law feeds forward. G'' needs the reference's fourth derivative.
   [[nodiscard]] virtual RigidTorqueDerivatives inverse_dynamics_rates(const JointReference& r) const = 0;
+
+ protected:
+  /// Central differences of a joint-vector function: column k is
+  /// (f(x + h e_k) - f(x - h e_k)) / (2 h), h in x's unit.
+  [[nodiscard]] static JointMatrix central_differences(const JointVector& x, double h,
+                                                       const std::function<JointVector(const JointVector&)>& f);
 };
 
 /// The planar two-link arm of the paper, by its closed forms.

@@ -1,0 +1,202 @@
+#include "flextune/kdl_chain_arm.hpp"
+
+#include <algorithm>
+#include <mutex>
+#include <utility>
+#include <vector>
+
+#include <kdl/chain.hpp>
+#include <kdl/chaindynparam.hpp>
+#include <kdl/chainfksolverpos_recursive.hpp>
+#include <kdl/chainjnttojacsolver.hpp>
+#include <urdf_parser/urdf_parser.h>
+
+#include "flextune/errors.hpp"
+
+namespace flextune {
+namespace {
+
+/// Central-difference step in q (rad): A and c are sums of products of
+/// sines and cosines, so truncation is about h^2 = 1e-12 of them and
+/// rounding about 1e-16 / h = 1e-10.
+constexpr double kAngleStep_rad = 1e-6;
+/// Step of the inverse dynamics' time stencil (s): G(t + s) along the
+/// reference's Taylor polynomial at s = +-h, +-2h. Its truncation is
+/// h^4 G^(6) / 90 and its rounding about 1e-16 |G| / h^2 in G''.
+constexpr double kTimeStep_s = 1e-3;
+
+KDL::Vector to_kdl(const urdf::Vector3& v) { return {v.x, v.y, v.z}; }
+
+KDL::Frame to_kdl(const urdf::Pose& p) {
+  return {KDL::Rotation::Quaternion(p.rotation.x, p.rotation.y, p.rotation.z, p.rotation.w), to_kdl(p.position)};
+}
+
+/// URDF gives the rotational inertia about the centre of mass in the
+/// inertial frame; KDL wants it in the link frame (kdl_parser's conversion).
+KDL::RigidBodyInertia to_kdl(const urdf::Inertial& i, double mass_scale) {
+  const KDL::Frame origin = to_kdl(i.origin);
+  const KDL::RotationalInertia about_com(i.ixx, i.iyy, i.izz, i.ixy, i.ixz, i.iyz);
+  const KDL::RigidBodyInertia rotated = origin.M * KDL::RigidBodyInertia(0, KDL::Vector::Zero(), about_com);
+  return mass_scale * KDL::RigidBodyInertia(i.mass, origin.p, rotated.getRotationalInertia());
+}
+
+KDL::Joint to_kdl(const urdf::Joint& j) {
+  const KDL::Frame origin = to_kdl(j.parent_to_joint_origin_transform);
+  switch (j.type) {
+    case urdf::Joint::REVOLUTE:
+    case urdf::Joint::CONTINUOUS:
+      return KDL::Joint(j.name, origin.p, origin.M * to_kdl(j.axis), KDL::Joint::RotAxis);
+    case urdf::Joint::FIXED:
+      return KDL::Joint(j.name, KDL::Joint::Fixed);
+    default:
+      throw ValidationError("urdf.joints." + j.name, "type " + std::to_string(static_cast<int>(j.type)),
+                            "must be revolute, continuous or fixed (a flexible joint turns)");
+  }
+}
+
+KDL::JntArray to_kdl(const JointVector& v) {
+  KDL::JntArray a(static_cast<unsigned>(v.size()));
+  a.data = v;
+  return a;
+}
+
+/// The chain from `base` to `tip`, each link a segment behind the joint that carries it.
+KDL::Chain chain_of(const std::string& xml, const std::string& base, const std::string& tip, double mass_scale) {
+  const urdf::ModelInterfaceSharedPtr model = urdf::parseURDF(xml);
+  if (!model) throw ValidationError("urdf", "(the document)", "must be a URDF that urdfdom parses");
+  IssueCollector issues;
+  if (!model->getLink(base)) issues.add("urdf.base_link", base, "must be a link of the URDF");
+  const urdf::LinkConstSharedPtr tip_link = model->getLink(tip);
+  if (!tip_link) issues.add("urdf.tip_link", tip, "must be a link of the URDF");
+  issues.throw_if_any();
+  std::vector<urdf::LinkConstSharedPtr> path;  // tip first
+  for (urdf::LinkConstSharedPtr l = tip_link; l->name != base; l = l->getParent()) {
+    if (!l->getParent()) throw ValidationError("urdf.base_link", base, "must be an ancestor of the tip link " + tip);
+    path.push_back(l);
+  }
+  std::reverse(path.begin(), path.end());
+  KDL::Chain chain;
+  for (const urdf::LinkConstSharedPtr& link : path) {
+    const urdf::Joint& joint = *link->parent_joint;
+    const KDL::RigidBodyInertia inertia =
+        link->inertial ? to_kdl(*link->inertial, mass_scale) : KDL::RigidBodyInertia::Zero();
+    chain.addSegment(KDL::Segment(link->name, to_kdl(joint), to_kdl(joint.parent_to_joint_origin_transform), inertia));
+  }
+  const auto joints = static_cast<int>(chain.getNrOfJoints());
+  if (joints < 1 || joints > kMaxJoints) {
+    throw ValidationError("urdf", std::to_string(joints) + " moving joints from " + base + " to " + tip,
+                          "must be 1 to " + std::to_string(kMaxJoints));
+  }
+  return chain;
+}
+
+}  // namespace
+
+/// KDL's solvers keep scratch space, so they are not reentrant: one mutex
+/// keeps the arm safe to share between threads, as ArmModel promises.
+struct KdlChainArm::Kdl {
+  explicit Kdl(KDL::Chain c)
+      : chain(std::move(c)),
+        dynamics(chain, KDL::Vector(0, 0, -kGravity_m_per_s2)),
+        positions(chain),
+        jacobians(chain) {}
+  KDL::Chain chain;
+  std::mutex mutex;
+  KDL::ChainDynParam dynamics;
+  KDL::ChainFkSolverPos_recursive positions;
+  KDL::ChainJntToJacSolver jacobians;
+};
+
+KdlChainArm::KdlChainArm(const std::string& urdf_xml, const std::string& base_link, const std::string& tip_link,
+                         double mass_scale)
+    : kdl_(std::make_unique<Kdl>(chain_of(urdf_xml, base_link, tip_link, mass_scale))),
+      joints_(static_cast<int>(kdl_->chain.getNrOfJoints())) {}
+
+KdlChainArm::~KdlChainArm() = default;
+
+JointMatrix KdlChainArm::mass_matrix(const JointVector& q) const {
+  KDL::JntSpaceInertiaMatrix a(static_cast<unsigned>(joints_));
+  const std::lock_guard lock(kdl_->mutex);
+  kdl_->dynamics.JntToMass(to_kdl(q), a);
+  return a.data;
+}
+
+JointMatrix KdlChainArm::mass_matrix_derivative(const JointVector& q, int k) const {
+  JointVector step = JointVector::Zero(joints_);
+  step(k) = kAngleStep_rad;
+  return (mass_matrix(q + step) - mass_matrix(q - step)) / (2 * kAngleStep_rad);
+}
+
+JointVector KdlChainArm::bias_torque(const JointVector& q, const JointVector& dq) const {
+  KDL::JntArray c(static_cast<unsigned>(joints_));
+  const std::lock_guard lock(kdl_->mutex);
+  kdl_->dynamics.JntToCoriolis(to_kdl(q), to_kdl(dq), c);
+  return c.data;
+}
+
+JointMatrix KdlChainArm::bias_torque_position_jacobian(const JointVector& q, const JointVector& dq) const {
+  return central_differences(q, kAngleStep_rad, [&](const JointVector& at) { return bias_torque(at, dq); });
+}
+
+JointMatrix KdlChainArm::bias_torque_velocity_jacobian(const JointVector& q, const JointVector& dq) const {
+  // c is quadratic in dq, so a central difference is exact whatever its step: 1 rad/s.
+  return central_differences(dq, 1.0, [&](const JointVector& at) { return bias_torque(q, at); });
+}
+
+Point2 KdlChainArm::tip_position(const JointVector& q) const {
+  KDL::Frame tip;
+  const std::lock_guard lock(kdl_->mutex);
+  kdl_->positions.JntToCart(to_kdl(q), tip);
+  return {tip.p.x(), tip.p.y()};
+}
+
+TipJacobian KdlChainArm::tip_jacobian(const JointVector& q) const {
+  KDL::Jacobian j(static_cast<unsigned>(joints_));
+  const std::lock_guard lock(kdl_->mutex);
+  kdl_->jacobians.JntToJac(to_kdl(q), j);
+  return j.data.topRows(2);
+}
+
+std::vector<Point2> KdlChainArm::joint_positions(const JointVector& q) const {
+  std::vector<KDL::Frame> frames(kdl_->chain.getNrOfSegments());
+  {
+    const std::lock_guard lock(kdl_->mutex);
+    kdl_->positions.JntToCart(to_kdl(q), frames);
+  }
+  // A URDF link's frame sits on its parent joint's axis: the frame after a moving joint's segment is on its axis.
+  std::vector<Point2> points;
+  for (unsigned s = 0; s < kdl_->chain.getNrOfSegments(); ++s) {
+    if (kdl_->chain.getSegment(s).getJoint().getType() != KDL::Joint::Fixed) points.emplace_back(frames[s].p.x(), frames[s].p.y());
+  }
+  points.emplace_back(frames.back().p.x(), frames.back().p.y());  // the tip
+  return points;
+}
+
+RigidTorqueDerivatives KdlChainArm::inverse_dynamics_rates(const JointReference& r) const {
+  // G(s) = A(q(s)) ddq(s) + c(q(s), dq(s)) along the reference's Taylor
+  // polynomial of degree 4 about t; G' and G'' at s = 0 need no higher
+  // derivative, so the polynomial's are exact there.
+  const auto torque_at = [&](double s) {
+    const JointVector q = r.q_rad + s * (r.dq_rad_per_s + s / 2 * (r.ddq_rad_per_s2 + s / 3 * (r.d3q_rad_per_s3 + s / 4 * r.d4q_rad_per_s4)));
+    const JointVector dq = r.dq_rad_per_s + s * (r.ddq_rad_per_s2 + s / 2 * (r.d3q_rad_per_s3 + s / 3 * r.d4q_rad_per_s4));
+    const JointVector ddq = r.ddq_rad_per_s2 + s * (r.d3q_rad_per_s3 + s / 2 * r.d4q_rad_per_s4);
+    return JointVector(mass_matrix(q) * ddq + bias_torque(q, dq));
+  };
+  const double h = kTimeStep_s;
+  const JointVector g0 = torque_at(0), gp1 = torque_at(h), gm1 = torque_at(-h), gp2 = torque_at(2 * h),
+                    gm2 = torque_at(-2 * h);
+  RigidTorqueDerivatives g;
+  g.torque_N_m = g0;
+  g.rate_N_m_per_s = (gm2 - 8 * gm1 + 8 * gp1 - gp2) / (12 * h);
+  g.second_rate_N_m_per_s2 = (-gm2 + 16 * gm1 - 30 * g0 + 16 * gp1 - gp2) / (12 * h * h);
+  return g;
+}
+
+JointVector KdlChainArm::gravity_torque(const JointVector& q) const {
+  KDL::JntArray g(static_cast<unsigned>(joints_));
+  const std::lock_guard lock(kdl_->mutex);
+  kdl_->dynamics.JntToGravity(to_kdl(q), g);
+  return g.data;
+}
+
+}  // namespace flextune
