@@ -28,6 +28,8 @@ export class LawStrip {
     const columns = cursor_columns(n);
     if (columns.length === this.columns_.length) return false;
     this.columns_ = columns;
+    // More than two joints' columns: narrower law and status columns where the page is narrow (style.css).
+    this.table_.classList.toggle("many-joints", n > 2);
     if (this.rows_.length) this.set_rows(this.rows_.map((r) => r.entry));
     return true;
   }
@@ -110,7 +112,10 @@ export class LawStrip {
       const v = diverged_at_end ? null : value_at(law, name, at);
       const text = v === null || v === undefined ? "–" : format_number(v * (factor ?? 1), 3);
       // Frames come 50 times a second: touch the DOM only when the text changed.
-      if (r.cells.cursor[c].textContent !== text) r.cells.cursor[c].textContent = text;
+      if (r.cells.cursor[c].textContent !== text) {
+        r.cells.cursor[c].textContent = text;
+        r.cells.cursor[c].title = text;  // the whole value where a narrow cell cuts it
+      }
     });
   }
 

@@ -127,5 +127,12 @@ run_case("any_arm", async ({ server, page, shot }) => {
   const strip_cells = await page.$$eval("#law-strip tbody tr", (rows) => rows.map((r) => r.querySelectorAll("td.cursor").length));
   check(strip_cells.length === 3 && strip_cells.every((n) => n === 5), `cursor cells (e1..e3, ex, ey) per strip row: ${strip_cells}`);
   await shot("any-arm-preset-1440.png");
+  // At 1024 px the strip's eight number columns still show whole values and law labels (style.css, many-joints).
+  await page.setViewportSize({ width: 1024, height: 768 });
+  await page.evaluate(() => new Promise((r) => requestAnimationFrame(() => requestAnimationFrame(r))));
+  const cut = await page.$$eval("#law-strip tbody td.num, #law-strip tbody th", (cells) =>
+    cells.filter((c) => c.scrollWidth > c.clientWidth + 1).map((c) => `${c.textContent} (${c.scrollWidth} > ${c.clientWidth} px)`));
+  check(cut.length === 0, `strip cells cut at 1024 px: ${cut}`);
+  await shot("any-arm-preset-1024.png");
   console.log(`three joints: e3 drawn as sent for ${served.laws.map((l) => `${l.label} (${l.series.e3_rad.length})`).join(", ")}`);
 });
