@@ -1244,8 +1244,9 @@ components:
                     amplitude: {$ref: "#/components/schemas/NumberOrNull"}
                     delay_s: {$ref: "#/components/schemas/NumberOrNull"}
               mode_reports:
+                description: The two lowest modes of the law's arm (the one mode of a one-joint arm).
                 type: array
-                minItems: 2
+                minItems: 1
                 maxItems: 2
                 items:
                   type: object

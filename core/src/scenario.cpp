@@ -95,13 +95,13 @@ void check_move_points(IssueCollector& issues, const MoveSettings& move, int joi
 }
 
 /// What is written for the paper's two links only (docs/model.md, "A robot
-/// of any arm"): any shaper below two joints (its report covers two modes),
-/// the Lc1 coupling variant of the two-link closed forms, and eq. 10's a11
-/// and c11 scanned along the move (the paper's gain rule).
+/// of any arm"): the Lc1 coupling variant of the two-link closed forms, and
+/// eq. 10's a11 and c11 scanned along the move (the paper's gain rule). And
+/// a shaper on both modes needs a second mode.
 void check_two_link_only_settings(IssueCollector& issues, const std::string& p, const LawSettings& law, int joints) {
   const std::string arm = "is written for two links; this robot has " + std::to_string(joints) + " joints";
-  if (law.input_shaper.kind != ShaperKind::none && joints < 2) {
-    issues.add(p + ".input_shaper.type", "not none", "input shaping is timed on two modes; this robot has 1 joint");
+  if (law.input_shaper.kind != ShaperKind::none && law.input_shaper.modes == ShaperModes::both && joints < 2) {
+    issues.add(p + ".input_shaper.modes", "both", "needs two modes; this robot has 1 joint (one mode): use first");
   }
   if (law.model_coupling_com_distance_m > 0) {
     issues.add(p + ".model_coupling_com_distance_m", law.model_coupling_com_distance_m,

@@ -85,7 +85,8 @@ LawShaperReport law_shaper_report(const Scenario& scenario, size_t law_index) {
   // The plant as simulated is the model without errors (same coupling distance as the robot's own).
   const auto plant = model_modes(make_controller_model(prepared.robot, ModelErrorPercent{}), report.tuning_pose_rad);
   const std::vector<double> ratios = robustness_ratios();
-  for (size_t i = 0; i < 2; ++i) {
+  report.modes.resize(std::min<size_t>(2, design.size()));
+  for (size_t i = 0; i < report.modes.size(); ++i) {
     ShaperModeReport& m = report.modes[i];
     m.design = design[i];
     m.plant = plant[i];

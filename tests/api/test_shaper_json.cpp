@@ -24,6 +24,7 @@ LawShaperReport hand_made_report() {
   r.tuning_pose_rad = Vec2(0.5, -1.0);
   r.impulses = {{0.6, 0}, {0.4, 0.01}};
   r.delay_s = 0.01;
+  r.modes.resize(2);
   r.modes[0] = {{2 * kPi * 50, 0.02}, {2 * kPi * 55, 0.021}, 1.1, 0.15, std::vector<double>(101, 0.25)};
   // An overdamped plant mode: no damped period, so no V.
   r.modes[1] = {{2 * kPi * 80, 0.05}, {2 * kPi * 80, 1.5}, 1.0, kNaN, std::vector<double>(101, kNaN)};

@@ -18,6 +18,7 @@
 #include "flextune/linearization.hpp"
 #include "flextune/modal.hpp"
 #include "flextune/scenario.hpp"
+#include "flextune/shaper_robustness.hpp"
 #include "flextune/simulation.hpp"
 #include "paper_robot.hpp"
 #include "planar_arms.hpp"
@@ -277,6 +278,22 @@ TEST(ScenarioOfAnyArm, AOneJointArmIsAFlexibleJointOnItsOwn) {
   // The tip of one link of length L1 at the goal angle.
   EXPECT_NEAR(r.series.back().tip(0), test::kL1 * std::cos(1.0), 1e-9);
   EXPECT_NEAR(r.series.back().tip(1), test::kL1 * std::sin(1.0), 1e-9);
+
+  // Its one mode takes a shaper on the first mode (a ZV cancels it), and a shaper on both modes says why not.
+  s.laws[0].input_shaper.kind = ShaperKind::zv;
+  s.laws[0].input_shaper.modes = ShaperModes::first;
+  const LawShaperReport shaped = law_shaper_report(s, 0);
+  ASSERT_EQ(shaped.modes.size(), 1u);
+  EXPECT_NEAR(shaped.modes[0].design.frequency_rad_per_s,
+              std::sqrt(s.robot.joints[0].stiffness_N_m_per_rad /
+                        (s.robot.joints[0].inertia_kg_m2 + s.robot.joints[0].mass_kg * test::kLc1 * test::kLc1)),
+              1e-9);
+  EXPECT_LT(residual_vibration(shaped.impulses, shaped.modes[0].design), 1e-12);
+  EXPECT_EQ(simulate_law(s, 0).status, RunStatus::ok);
+  s.laws[0].input_shaper.modes = ShaperModes::both;
+  const ValidationIssue* both = issue_at(issues_of(s), "laws[0].input_shaper.modes");
+  ASSERT_NE(both, nullptr);
+  EXPECT_NE(both->limit.find("this robot has 1 joint"), std::string::npos) << both->limit;
 }
 
 }  // namespace

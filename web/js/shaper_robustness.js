@@ -53,16 +53,17 @@ export function robustness_data(ratios, law) {
 
 /** The text above the chart: the delay, and the modes of the design and of the plant. */
 export function shaper_summary(law) {
-  const [m1, m2] = law.mode_reports;
+  const modes = law.mode_reports;  // two, or the one mode of a one-joint arm
   // Fixed decimals: a V of 1e-15 % (an exact model) reads 0.00 %, not 1e-15.
   const fixed = (x) => (Math.abs(x) < 0.005 ? 0 : x).toFixed(2);  // no "-0.00"
   const pct = (v) => (v === null ? "–" : `${fixed(v * 100)} %`);
   const error = (m) => (m.plant_frequency_ratio === null ? "–" : `${fixed(frequency_error_percent(m.plant_frequency_ratio))} %`);
   const hz = (mode) => format_number(mode.frequency_Hz, 4);
+  const each = (text) => modes.map(text).join(" and ");
   return {
     delay: `Delay ${format_number(law.delay_s * 1e3, 4)} ms (${law.impulses.length} impulses)`,
-    modes: `Tuned on ${hz(m1.design)} and ${hz(m2.design)} Hz (the law's model); the plant has ${hz(m1.plant)} and ` +
-      `${hz(m2.plant)} Hz: frequency error ${error(m1)} and ${error(m2)}, V there ${pct(m1.plant_vibration)} and ${pct(m2.plant_vibration)}.`,
+    modes: `Tuned on ${each((m) => hz(m.design))} Hz (the law's model); the plant has ${each((m) => hz(m.plant))} ` +
+      `Hz: frequency error ${each(error)}, V there ${each((m) => pct(m.plant_vibration))}.`,
   };
 }
 
@@ -169,7 +170,8 @@ export class ShaperRobustnessView {
       textContent: `${mark} ${label}`, style: `color:${color}` });
     const legend = document.createElement("p");
     legend.className = "shaper-legend";
-    legend.append(key(kModeColors[0], "\u2014", "mode 1"), key(kModeColors[1], "\u2014", "mode 2"),
+    const modes = law.mode_reports.map((_, m) => m);
+    legend.append(...modes.map((m) => key(kModeColors[m], "\u2014", `mode ${m + 1}`)),
       key("inherit", "\u25cb", "the plant (where the model errors put it)"));
     box.append(text("shaper-delay", summary.delay), chart, legend, text("shaper-modes", summary.modes));
     const data = robustness_data(this.result_.frequency_ratios, law);
@@ -185,10 +187,11 @@ export class ShaperRobustnessView {
       cursor: { show: false },
       series: [
         { label: "error (%)" },
-        { label: "mode 1", stroke: kModeColors[0], width: 1.5, spanGaps: true, points: { show: false }, value: v },
-        { label: "mode 2", stroke: kModeColors[1], width: 1.5, spanGaps: true, points: { show: false }, value: v },
-        { label: "plant 1", stroke: kModeColors[0], width: 0, paths: () => null, points: marker(kModeColors[0]), value: v },
-        { label: "plant 2", stroke: kModeColors[1], width: 0, paths: () => null, points: marker(kModeColors[1]), value: v },
+        // As robustness_data: each mode's curve, then each mode's plant marker.
+        ...modes.map((m) => ({ label: `mode ${m + 1}`, stroke: kModeColors[m], width: 1.5, spanGaps: true, points: { show: false },
+          value: v })),
+        ...modes.map((m) => ({ label: `plant ${m + 1}`, stroke: kModeColors[m], width: 0, paths: () => null,
+          points: marker(kModeColors[m]), value: v })),
       ],
     }, data, chart);
     this.plots_.set(i, plot);

@@ -65,7 +65,7 @@ struct LawShaperReport {
   JointVector tuning_pose_rad;  ///< where the shaper is tuned (input_shaper.pose), rad, one per joint
   std::vector<ShaperImpulse> impulses;
   double delay_s = 0;
-  std::array<ShaperModeReport, 2> modes;
+  std::vector<ShaperModeReport> modes;  ///< the two lowest modes; the one mode of a one-joint arm
 };
 
 /// Law `law_index` of a validated scenario; its input_shaper must not be none.

@@ -48,3 +48,11 @@ test("shaper_summary: the delay in ms and each mode's error and V", () => {
   const exact = shaper_summary({ ...law, mode_reports: [mode(20, 20, 1, 3e-17, []), mode(80, 80, 1, 0, [])] });
   assert.match(exact.modes, /frequency error 0\.00 % and 0\.00 %, V there 0\.00 % and 0\.00 %/, "no 3e-15 %");
 });
+
+test("a one-joint arm's report has one mode: one curve, one marker, one mode in the text", () => {
+  const law = { delay_s: 0.01, impulses: [{}, {}], mode_reports: [mode(30, 29, 0.9667, 0.05, [0.4, 0, 0.4])] };
+  const series = robustness_data([0.9, 1, 1.1], law);
+  assert.equal(series.length, 3, "x, the mode's V, its plant marker");
+  const text = shaper_summary(law);
+  assert.match(text.modes, /^Tuned on 30 Hz \(the law's model\); the plant has 29 Hz: frequency error -3\.33 %, V there 5\.00 %\.$/);
+});
