@@ -51,6 +51,9 @@ const ValidationIssue* issue_at(const std::vector<ValidationIssue>& issues, cons
   return it == issues.end() ? nullptr : &*it;
 }
 
+/// Not on a temporary: the pointer would outlive the vector (ASan found one).
+const ValidationIssue* issue_at(std::vector<ValidationIssue>&& issues, const std::string& field) = delete;
+
 double max_cartesian_error(const LawResult& r) { return std::max(r.metrics.max_abs_ex_m, r.metrics.max_abs_ey_m); }
 
 TEST(ScenarioOfAnyArm, TheExactModelTracksAThreeJointArmAndTheRigidLawDoesNot) {
@@ -291,7 +294,8 @@ TEST(ScenarioOfAnyArm, AOneJointArmIsAFlexibleJointOnItsOwn) {
   EXPECT_LT(residual_vibration(shaped.impulses, shaped.modes[0].design), 1e-12);
   EXPECT_EQ(simulate_law(s, 0).status, RunStatus::ok);
   s.laws[0].input_shaper.modes = ShaperModes::both;
-  const ValidationIssue* both = issue_at(issues_of(s), "laws[0].input_shaper.modes");
+  const std::vector<ValidationIssue> refused = issues_of(s);  // issue_at points into it
+  const ValidationIssue* both = issue_at(refused, "laws[0].input_shaper.modes");
   ASSERT_NE(both, nullptr);
   EXPECT_NE(both->limit.find("this robot has 1 joint"), std::string::npos) << both->limit;
 }
