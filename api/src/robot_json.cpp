@@ -1,7 +1,11 @@
 #include "flextune/api/robot_json.hpp"
 
+#include <array>
 #include <cmath>
+#include <exception>
 #include <limits>
+#include <string_view>
+#include <utility>
 
 #include "degrees.hpp"
 #include "flextune/api/document.hpp"
@@ -20,8 +24,30 @@ bool is_valid_robot_id(const std::string& id) {
   return true;
 }
 
+bool is_valid_urdf_file(const std::string& file) {
+  constexpr std::string_view kExtension = ".urdf";
+  if (file.size() <= kExtension.size() || file.size() > 200 || file.substr(file.size() - kExtension.size()) != kExtension) {
+    return false;
+  }
+  const std::string stem = file.substr(0, file.size() - kExtension.size());
+  bool name_started = false;  // no empty name: no leading '/', no "//", no trailing '/'
+  for (const char c : stem) {
+    if (c == '/') {
+      if (!name_started) return false;
+      name_started = false;
+    } else if ((c >= 'a' && c <= 'z') || (c >= '0' && c <= '9') || c == '_' || c == '-') {
+      name_started = true;
+    } else {
+      return false;
+    }
+  }
+  return name_started;
+}
+
 namespace detail {
 namespace {
+
+constexpr std::array<std::string_view, 4> kLinkKeys{"length_m", "mass_kg", "com_distance_m", "inertia_kg_m2"};
 
 /// A joint's move limit, in rad (`si_key`, as the scenario's move and the
 /// writer) or in the datasheet's degrees (`degree_key`, as the paper gives
@@ -51,12 +77,21 @@ void read_limit(const ObjectReader& r, std::string_view si_key, std::string_view
   out_rad = degrees_to_radians(value_deg);
 }
 
-void read_joint(const ObjectReader& r, JointParameters& j) {
+/// A joint's link parameters and drive; with a URDF (`from_urdf`) the drive only.
+void read_joint(const ObjectReader& r, JointParameters& j, const UrdfLinks* from_urdf) {
   constexpr auto req = Presence::required;
-  r.read("length_m", j.length_m, req);
-  r.read("mass_kg", j.mass_kg, req);
-  r.read("com_distance_m", j.com_distance_m, req);
-  r.read("inertia_kg_m2", j.inertia_kg_m2, req);
+  if (from_urdf != nullptr) {
+    for (const std::string_view key : kLinkKeys) {
+      if (const json* given = r.find(key)) {
+        r.issues().add(r.field(key), json_text(*given), "must be absent: the links are the URDF's (" + from_urdf->file + ")");
+      }
+    }
+  } else {
+    r.read("length_m", j.length_m, req);
+    r.read("mass_kg", j.mass_kg, req);
+    r.read("com_distance_m", j.com_distance_m, req);
+    r.read("inertia_kg_m2", j.inertia_kg_m2, req);
+  }
   r.read("dry_friction_N_m", j.dry_friction_N_m, req);
   r.read("viscous_friction_N_m_s_per_rad", j.viscous_friction_N_m_s_per_rad, req);
   r.read("stiffness_N_m_per_rad", j.stiffness_N_m_per_rad, req);
@@ -84,6 +119,18 @@ void read_robot(IssueList& issues, const json& robot, const std::string& path, R
   r.read("name", out.name, Presence::required);
   std::string source;
   r.read("source", source);  // accepted for provenance; RobotParameters does not keep it
+  if (const json* urdf = r.find("urdf")) {
+    const ObjectReader u(issues, urdf, r.field("urdf"), kUrdfKeys);
+    if (u.valid()) {
+      UrdfLinks links;
+      if (u.read("file", links.file, Presence::required) && !is_valid_urdf_file(links.file)) {
+        issues.add(u.field("file"), json_text(links.file), kUrdfFileRule);
+      }
+      u.read("base_link", links.base_link, Presence::required);
+      u.read("tip_link", links.tip_link, Presence::required);
+      out.urdf = std::move(links);
+    }
+  }
 
   if (const json* joints = r.find("joints", Presence::required)) {
     if (!joints->is_array() || joints->empty() || joints->size() > static_cast<std::size_t>(kMaxJoints)) {
@@ -93,7 +140,7 @@ void read_robot(IssueList& issues, const json& robot, const std::string& path, R
       out.joints.resize(joints->size());
       for (std::size_t i = 0; i < out.joints.size(); ++i) {
         const ObjectReader joint(issues, &(*joints)[i], index_path(r.field("joints"), i), kJointKeys);
-        if (joint.valid()) read_joint(joint, out.joints[i]);
+        if (joint.valid()) read_joint(joint, out.joints[i], out.urdf ? &*out.urdf : nullptr);
       }
     }
   }
@@ -110,11 +157,26 @@ void read_robot(IssueList& issues, const json& robot, const std::string& path, R
 
 }  // namespace detail
 
-RobotParameters robot_from_json(const nlohmann::json& robot, const std::string& field_prefix) {
+RobotParameters robot_from_json(const nlohmann::json& robot, const std::string& field_prefix,
+                                const UrdfFileReader& read_urdf) {
   check_document_limits(robot);
   detail::IssueList issues;
   RobotParameters parameters;
   detail::read_robot(issues, robot, field_prefix, parameters);
+  if (parameters.urdf && is_valid_urdf_file(parameters.urdf->file)) {
+    const std::string field = field_prefix + ".urdf.file";
+    if (!read_urdf) {
+      issues.add(field, detail::json_text(parameters.urdf->file),
+                 "a robot given inline cannot name a URDF: put it in a robot file of the robots folder");
+    } else {
+      try {
+        parameters.urdf->text = read_urdf(parameters.urdf->file);
+      } catch (const std::exception& e) {
+        issues.add(field, detail::json_text(parameters.urdf->file), std::string("cannot be read: ") + e.what());
+      }
+    }
+  }
+  if (parameters.urdf && parameters.urdf->text.empty()) issues.throw_if_any();  // its chain's checks need its text
   try {
     validate_robot_parameters(parameters, field_prefix);
   } catch (const ValidationError& e) {
@@ -132,13 +194,19 @@ nlohmann::json robot_to_json(const RobotParameters& robot) {
     nlohmann::json j;
   j["id"] = robot.id;
   j["name"] = robot.name;
+  if (robot.urdf) {
+    j["urdf"] = {{"file", robot.urdf->file}, {"base_link", robot.urdf->base_link}, {"tip_link", robot.urdf->tip_link}};
+  }
   j["joints"] = nlohmann::json::array();
   for (const auto& joint : robot.joints) {
+    nlohmann::json links;  // the URDF's when it has one
+    if (!robot.urdf) {
+      links = {{"length_m", number_or_null(joint.length_m)},
+               {"mass_kg", number_or_null(joint.mass_kg)},
+               {"com_distance_m", number_or_null(joint.com_distance_m)},
+               {"inertia_kg_m2", number_or_null(joint.inertia_kg_m2)}};
+    }
     j["joints"].push_back({
-        {"length_m", number_or_null(joint.length_m)},
-        {"mass_kg", number_or_null(joint.mass_kg)},
-        {"com_distance_m", number_or_null(joint.com_distance_m)},
-        {"inertia_kg_m2", number_or_null(joint.inertia_kg_m2)},
         {"dry_friction_N_m", number_or_null(joint.dry_friction_N_m)},
         {"viscous_friction_N_m_s_per_rad", number_or_null(joint.viscous_friction_N_m_s_per_rad)},
         {"stiffness_N_m_per_rad", number_or_null(joint.stiffness_N_m_per_rad)},
@@ -146,6 +214,7 @@ nlohmann::json robot_to_json(const RobotParameters& robot) {
         {"max_velocity_rad_per_s", number_or_null(joint.max_velocity_rad_per_s)},
         {"max_acceleration_rad_per_s2", number_or_null(joint.max_acceleration_rad_per_s2)},
     });
+    if (!links.is_null()) j["joints"].back().update(links);
   }
   if (!robot.measured_modes.empty()) {
     j["measured_modes"] = nlohmann::json::array();

@@ -5,6 +5,7 @@
 #include <utility>
 
 #include "flextune/errors.hpp"
+#include "flextune/kdl_chain_arm.hpp"
 #include "flextune/kinematics.hpp"
 #include "flextune/planar_newton_euler.hpp"
 
@@ -41,6 +42,13 @@ JointVector ArmModel::link_acceleration(const JointVector& q, const JointVector&
 
 std::shared_ptr<const ArmModel> make_arm(const RobotParameters& robot, double mass_scale,
                                          double coupling_com_distance_m) {
+  if (robot.urdf) {
+    if (coupling_com_distance_m > 0) {
+      throw ValidationError("model_coupling_com_distance_m", format_number(coupling_com_distance_m),
+                            "must be 0 for a robot of a URDF (it replaces Lc2 in the two-link closed forms)");
+    }
+    return std::make_shared<KdlChainArm>(robot.urdf->text, robot.urdf->base_link, robot.urdf->tip_link, mass_scale);
+  }
   if (robot.joints.size() == 2) {
     const Vec2 lengths{robot.joints[0].length_m, robot.joints[1].length_m};
     return std::make_shared<TwoLinkPlanarArm>(inertial_constants(robot, mass_scale, coupling_com_distance_m), lengths);

@@ -8,6 +8,10 @@
 namespace flextune {
 
 InertialConstants inertial_constants(const RobotParameters& robot, double scale, double coupling_com_distance_m) {
+  if (robot.urdf) {
+    throw ValidationError("robot.urdf", robot.urdf->file,
+                          "the two-link closed forms need the joints' own lengths, masses and inertias");
+  }
   if (robot.joints.size() != 2) {
     throw ValidationError("robot.joints", std::to_string(robot.joints.size()) + " entries",
                           "must be 2 for the two-link closed forms");

@@ -4,6 +4,7 @@
 #include <utility>
 
 #include "flextune/errors.hpp"
+#include "flextune/kdl_chain_arm.hpp"
 
 namespace flextune {
 
@@ -14,15 +15,25 @@ void validate_robot_parameters(const RobotParameters& parameters, const std::str
     issues.add(prefix + ".joints", std::to_string(n) + " entries", "must have 1 to " + std::to_string(kMaxJoints));
     issues.throw_if_any();
   }
+  const bool from_urdf = parameters.urdf.has_value();
   // Upper bounds keep the simulation meaningful and the integrator finite:
   // they are far beyond any industrial SCARA, not tuning advice.
   for (int i = 0; i < n; ++i) {
     const auto& j = parameters.joints[static_cast<size_t>(i)];
     const std::string p = prefix + ".joints[" + std::to_string(i) + "].";
-    issues.check_range(p + "length_m", j.length_m, 0.0, 10.0, false, true);
-    issues.check_range(p + "mass_kg", j.mass_kg, 0.0, 1e4, false, true);
-    issues.check_range(p + "com_distance_m", j.com_distance_m, 0.0, 10.0, true, true);
-    issues.check_range(p + "inertia_kg_m2", j.inertia_kg_m2, 0.0, 1e4, true, true);
+    if (from_urdf) {
+      // The links are the URDF's: a value here would be a second, silent source.
+      for (const auto& [key, value] : {std::pair{"length_m", j.length_m}, std::pair{"mass_kg", j.mass_kg},
+                                       std::pair{"com_distance_m", j.com_distance_m},
+                                       std::pair{"inertia_kg_m2", j.inertia_kg_m2}}) {
+        if (value != 0) issues.add(p + key, value, "must be absent: the links are the URDF's (" + parameters.urdf->file + ")");
+      }
+    } else {
+      issues.check_range(p + "length_m", j.length_m, 0.0, 10.0, false, true);
+      issues.check_range(p + "mass_kg", j.mass_kg, 0.0, 1e4, false, true);
+      issues.check_range(p + "com_distance_m", j.com_distance_m, 0.0, 10.0, true, true);
+      issues.check_range(p + "inertia_kg_m2", j.inertia_kg_m2, 0.0, 1e4, true, true);
+    }
     issues.check_range(p + "dry_friction_N_m", j.dry_friction_N_m, 0.0, 1e4, true, true);
     issues.check_range(p + "viscous_friction_N_m_s_per_rad", j.viscous_friction_N_m_s_per_rad, 0.0, 1e5, true, true);
     issues.check_range(p + "stiffness_N_m_per_rad", j.stiffness_N_m_per_rad, 0.0, 1e9, false, true);
@@ -38,7 +49,7 @@ void validate_robot_parameters(const RobotParameters& parameters, const std::str
   // m_i Lc_i^2 + I_i about that joint's axis (two links: a22 > 0 needs
   // m2 Lc2^2 + I2 > 0, and det A > 0 then follows from m1 Lc1^2 + I1 > 0).
   // From the outermost link in, as the two-link rule was written.
-  for (int i = n - 1; i >= 0; --i) {
+  for (int i = n - 1; i >= 0 && !from_urdf; --i) {
     const auto& j = parameters.joints[static_cast<size_t>(i)];
     if (std::isfinite(j.mass_kg) && std::isfinite(j.com_distance_m) && std::isfinite(j.inertia_kg_m2) &&
         j.mass_kg * j.com_distance_m * j.com_distance_m + j.inertia_kg_m2 <= 0) {
@@ -49,7 +60,10 @@ void validate_robot_parameters(const RobotParameters& parameters, const std::str
   }
   // Measured modes are the two-link identification's data (q2 and two
   // frequencies); another arm has no place to put them.
-  if (n != kJoints && !parameters.measured_modes.empty()) {
+  if (from_urdf && !parameters.measured_modes.empty()) {
+    issues.add(prefix + ".measured_modes", std::to_string(parameters.measured_modes.size()) + " entries",
+               "must be empty for a robot of a URDF (modal identification fits the two-link closed forms' parameters)");
+  } else if (n != kJoints && !parameters.measured_modes.empty()) {
     issues.add(prefix + ".measured_modes", std::to_string(parameters.measured_modes.size()) + " entries",
                "must be empty for an arm of " + std::to_string(n) +
                    " joints (modal identification is written for two links)");
@@ -66,10 +80,45 @@ void validate_robot_parameters(const RobotParameters& parameters, const std::str
     }
   }
   issues.throw_if_any();
+  if (from_urdf) {
+    const UrdfLinks& u = *parameters.urdf;
+    try {
+      const KdlChainArm chain(u.text, u.base_link, u.tip_link);
+      if (chain.joint_count() != n) {
+        throw ValidationError(prefix + ".joints", std::to_string(n) + " entries",
+                              "must have one per moving joint of the URDF's chain from " + u.base_link + " to " +
+                                  u.tip_link + " (" + std::to_string(chain.joint_count()) + ")");
+      }
+    } catch (const ValidationError& e) {
+      // The chain's own fields ("urdf.tip_link") under the robot's prefix.
+      IssueCollector located;
+      for (const ValidationIssue& issue : e.issues()) {
+        const bool ours = issue.field.rfind(prefix + ".", 0) == 0;
+        located.add(ours ? issue.field : prefix + "." + issue.field, issue.value, issue.limit);
+      }
+      located.throw_if_any();
+    }
+  }
 }
+
+namespace {
+
+/// Joint axis to joint axis, and the last to the tip, at q = 0 (m).
+JointVector urdf_lengths(const UrdfLinks& u) {
+  const KdlChainArm chain(u.text, u.base_link, u.tip_link);
+  const std::vector<Point2> points = chain.joint_positions(JointVector::Zero(chain.joint_count()));
+  JointVector lengths(chain.joint_count());
+  for (int i = 0; i < chain.joint_count(); ++i) {
+    lengths(i) = (points[static_cast<size_t>(i) + 1] - points[static_cast<size_t>(i)]).norm();
+  }
+  return lengths;
+}
+
+}  // namespace
 
 RobotModel::RobotModel(RobotParameters parameters) : parameters_(std::move(parameters)) {
   validate_robot_parameters(parameters_);
+  lengths_m_ = parameters_.urdf ? urdf_lengths(*parameters_.urdf) : per_joint(&JointParameters::length_m);
 }
 
 }  // namespace flextune

@@ -60,15 +60,17 @@ void check_errors(IssueCollector& issues, const std::string& p, const ModelError
 }
 
 /// Start and goal: one angle per joint (rad), or the tip's (x, y) (m) for a
-/// Cartesian move, which inverse kinematics solves for two links only.
-void check_move_points(IssueCollector& issues, const MoveSettings& move, int joints) {
+/// Cartesian move, which inverse kinematics solves for two links only, by
+/// the closed forms (`closed_forms`: two joints of the robot file's own links).
+void check_move_points(IssueCollector& issues, const MoveSettings& move, int joints, bool closed_forms,
+                       const std::string& arm) {
   int points = joints;
   if (move.space == MoveSpace::cartesian) {
     points = 2;
-    if (joints != kJoints) {
+    if (!closed_forms) {
       issues.add("move.space", "cartesian",
-                 "needs a two-link arm (inverse kinematics is the two-link closed form); this robot has " +
-                     std::to_string(joints) + " joints: give the move in joint space");
+                 "needs a two-link arm (inverse kinematics is the two-link closed form); " + arm +
+                     ": give the move in joint space");
     }
   }
   const std::string what = move.space == MoveSpace::cartesian ? "tip coordinate, x and y" : "joint";
@@ -98,8 +100,9 @@ void check_move_points(IssueCollector& issues, const MoveSettings& move, int joi
 /// of any arm"): the Lc1 coupling variant of the two-link closed forms, and
 /// eq. 10's a11 and c11 scanned along the move (the paper's gain rule). And
 /// a shaper on both modes needs a second mode.
-void check_two_link_only_settings(IssueCollector& issues, const std::string& p, const LawSettings& law, int joints) {
-  const std::string arm = "is written for two links; this robot has " + std::to_string(joints) + " joints";
+void check_two_link_only_settings(IssueCollector& issues, const std::string& p, const LawSettings& law, int joints,
+                                  const std::string& robot_arm) {
+  const std::string arm = "is written for two links; " + robot_arm;
   if (law.input_shaper.kind != ShaperKind::none && law.input_shaper.modes == ShaperModes::both && joints < 2) {
     issues.add(p + ".input_shaper.modes", "both", "needs two modes; this robot has 1 joint (one mode): use first");
   }
@@ -176,7 +179,11 @@ void validate_scenario(const Scenario& s) {
   check_plant_settings(issues, s.plant, n);
 
   issues.check_range("duration_s", s.duration_s, 0.0, L::kMaxDuration_s, false, true);
-  check_move_points(issues, s.move, n);
+  // The two-link closed forms: two joints of the robot file's own links (not a URDF's).
+  const bool closed_forms = n == kJoints && !s.robot.urdf;
+  const std::string arm = s.robot.urdf ? "this robot's links are its URDF's (" + s.robot.urdf->file + ")"
+                                       : "this robot has " + std::to_string(n) + " joints";
+  check_move_points(issues, s.move, n, closed_forms, arm);
   if (std::isfinite(s.duration_s)) {
     issues.check_range("move.start_time_s", s.move.start_time_s, 0.0, s.duration_s, true, false);
   }
@@ -223,7 +230,7 @@ void validate_scenario(const Scenario& s) {
         issues.check_range(index_field(p + ".gains.kd", j), law.gains->kd(j), 0.0, 1e9);
       }
     }
-    if (n != kJoints) check_two_link_only_settings(issues, p, law, n);
+    if (!closed_forms) check_two_link_only_settings(issues, p, law, n, arm);
     if (law.a11_kg_m2) issues.check_range(p + ".a11_kg_m2", *law.a11_kg_m2, 0.0, 1e6, false, true);
     if (law.c11_N_m_s) issues.check_range(p + ".c11_N_m_s", *law.c11_N_m_s, 0.0, 1e6);
     if (law.model_error) check_errors(issues, p + ".model_error_percent", *law.model_error);

@@ -55,10 +55,14 @@ TEST(Presets, EveryRobotParsesAndMatchesTheSchema) {
   const SchemaValidator schemas(FLEXTUNE_SCHEMA_DIR);
   const auto files = json_files(kPresets / "robots");
   ASSERT_FALSE(files.empty());
+  const UrdfFileReader read_urdf = [](const std::string& urdf) {  // as robots_from_directory: below robots/
+    std::ifstream in(kPresets / "robots" / urdf);
+    return std::string(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
+  };
   for (const auto& file : files) {
     const json robot = read_json_file(file);
     try {
-      EXPECT_EQ(robot_from_json(robot).id, file.stem().string());
+      EXPECT_EQ(robot_from_json(robot, "robot", read_urdf).id, file.stem().string());
     } catch (const ValidationError& e) {
       ADD_FAILURE() << file.filename() << ": " << e.what();
     }

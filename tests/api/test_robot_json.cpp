@@ -184,7 +184,7 @@ TEST(RobotJson, UnknownKeyListsTheAllowedOnes) {
   json j = paper_robot_json();
   j["colour"] = "grey";
   EXPECT_TRUE(only_issue(robot_issues(j), "robot.colour", "colour",
-                         "unknown field; allowed: id, name, source, joints, measured_modes"));
+                         "unknown field; allowed: id, name, source, urdf, joints, measured_modes"));
 }
 
 TEST(RobotJson, UnknownJointKeyCatchesATypo) {

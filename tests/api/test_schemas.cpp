@@ -239,6 +239,7 @@ TEST(Schemas, RobotRequiredKeysAreTheOnesTheParserRequires) {
                                                    {"joints[]", &schema["$defs"]["joint"]},
                                                    {"measured_modes[]", &schema["$defs"]["measured_modes"]}};
   for (const auto& object : kRobotObjects) {
+    if (object.location == "urdf") continue;  // the paper's robot has none: api.UrdfRobot.EveryKeyOfItsUrdfIsRequired
     const json& s = *objects.at(std::string(object.location));
     const json required = s.value("required", json::array());
     for (const auto& key : object.keys) {

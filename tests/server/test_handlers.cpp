@@ -109,7 +109,7 @@ TEST_F(Handlers, RobotsListAndOne) {
   const json list = body_json(call(verb::get, "/api/v1/robots"));
   std::set<std::string> ids;  // the shipped robot files (presets/robots)
   for (const json& robot : list["robots"]) ids.insert(robot["id"].get<std::string>());
-  EXPECT_EQ(ids, (std::set<std::string>{"planar-3r", "scara-s600"}));
+  EXPECT_EQ(ids, (std::set<std::string>{"planar-3r", "scara-s600", "scara-s600-urdf"}));
   const Response one = call(verb::get, "/api/v1/robots/scara-s600");
   ASSERT_EQ(one.result(), status::ok);
   EXPECT_TRUE(schemas().validate(body_json(one), "robot.schema.json").empty());

@@ -141,8 +141,9 @@ class PlanarSerialArm final : public ArmModel {
   std::vector<PlanarLink> links_;
 };
 
-/// The links of a robot file: its two-link closed forms for two joints (the
-/// paper's arm), a PlanarSerialArm of its joints' links otherwise.
+/// The links of a robot file: a KdlChainArm of its URDF when it names one
+/// (kdl_chain_arm.hpp), else its two-link closed forms for two joints (the
+/// paper's arm) and a PlanarSerialArm of its joints' links otherwise.
 /// `mass_scale` multiplies every mass and inertia (1 + an inertia error);
 /// `coupling_com_distance_m` > 0 replaces Lc2 in the two-link coupling terms
 /// (inertial_constants) and is refused for any other arm, by field

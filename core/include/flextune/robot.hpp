@@ -6,6 +6,7 @@
 
 #include <array>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -39,12 +40,25 @@ struct MeasuredModes {
   std::array<double, 2> damping_ratios{};  ///< modal damping ratio zeta (-), NaN when not measured
 };
 
+/// The links of a robot from a URDF instead of its joints' lengths, masses
+/// and inertias (issue 17): the document and the chain's two ends.
+struct UrdfLinks {
+  std::string file;       ///< as the robot file names it, relative to its folder (written back as given)
+  std::string text;       ///< the URDF document
+  std::string base_link;  ///< the chain starts at this link...
+  std::string tip_link;   ///< ...and ends at this one (the tool point)
+};
+
 struct RobotParameters {
   std::string id;    ///< short identifier, e.g. "scara-s600"
   std::string name;  ///< human-readable name
   /// One per joint, from the base out: 1 to kMaxJoints; the paper's two by default.
   std::vector<JointParameters> joints = std::vector<JointParameters>(kJoints);
   std::vector<MeasuredModes> measured_modes;  ///< optional reference data
+  /// When set, the links come from the URDF's chain (one joint entry per
+  /// moving joint on it, with the drives' parameters only), not from the
+  /// joints' length_m, mass_kg, com_distance_m and inertia_kg_m2 (all 0).
+  std::optional<UrdfLinks> urdf;
 };
 
 /// Validated, immutable robot. Construction checks every parameter and throws
@@ -58,7 +72,9 @@ class RobotModel {
   [[nodiscard]] int joint_count() const { return static_cast<int>(parameters_.joints.size()); }
 
   // One entry per joint.
-  [[nodiscard]] JointVector lengths_m() const { return per_joint(&JointParameters::length_m); }
+  /// Joint axis to joint axis (the last: to the tip) (m); from the URDF's
+  /// chain at q = 0 when the robot has one, in its base's x-y plane (the top view).
+  [[nodiscard]] JointVector lengths_m() const { return lengths_m_; }
   [[nodiscard]] JointVector stiffness() const { return per_joint(&JointParameters::stiffness_N_m_per_rad); }
   [[nodiscard]] JointVector damping() const { return per_joint(&JointParameters::damping_N_m_s_per_rad); }
   [[nodiscard]] JointVector dry_friction() const { return per_joint(&JointParameters::dry_friction_N_m); }
@@ -77,6 +93,7 @@ class RobotModel {
     return v;
   }
   RobotParameters parameters_;
+  JointVector lengths_m_;
 };
 
 /// Checks a parameter set without constructing; `prefix` is prepended to field names.

@@ -11,7 +11,8 @@
 namespace flextune::api {
 
 // ---- robot.schema.json ----
-inline constexpr std::array<std::string_view, 5> kRobotKeys{"id", "name", "source", "joints", "measured_modes"};
+inline constexpr std::array<std::string_view, 6> kRobotKeys{"id", "name", "source", "urdf", "joints", "measured_modes"};
+inline constexpr std::array<std::string_view, 3> kUrdfKeys{"file", "base_link", "tip_link"};
 inline constexpr std::array<std::string_view, 12> kJointKeys{
     "length_m",        "mass_kg",           "com_distance_m",        "inertia_kg_m2",
     "dry_friction_N_m", "viscous_friction_N_m_s_per_rad", "stiffness_N_m_per_rad", "damping_N_m_s_per_rad",
@@ -56,8 +57,9 @@ struct ObjectKeys {
   std::span<const std::string_view> keys;
 };
 
-inline constexpr std::array<ObjectKeys, 3> kRobotObjects{{
+inline constexpr std::array<ObjectKeys, 4> kRobotObjects{{
     {"", kRobotKeys},
+    {"urdf", kUrdfKeys},
     {"joints[]", kJointKeys},
     {"measured_modes[]", kMeasuredModesKeys},
 }};

@@ -3,6 +3,7 @@
 // trajectory limits in deg/s and deg/s^2, the measured configurations in deg.
 #pragma once
 
+#include <functional>
 #include <string>
 
 #include <nlohmann/json.hpp>
@@ -17,7 +18,19 @@ namespace flextune::api {
 /// `field_prefix` ("robot.joints[1].mass_kg"). "source" is accepted and
 /// dropped: RobotParameters has no place for it. A missing damping ratio of a
 /// measured mode becomes NaN.
-RobotParameters robot_from_json(const nlohmann::json& robot, const std::string& field_prefix = "robot");
+///
+/// A robot may name a URDF for its links ("urdf": {"file", "base_link",
+/// "tip_link"}; its joints then give only their drives): `read_urdf` reads
+/// the file (a relative path, checked here against kUrdfFileRule) and throws
+/// what it cannot read. Without it (an inline robot) a URDF is refused by field.
+using UrdfFileReader = std::function<std::string(const std::string& file)>;
+RobotParameters robot_from_json(const nlohmann::json& robot, const std::string& field_prefix = "robot",
+                                const UrdfFileReader& read_urdf = {});
+
+/// A URDF file named by a robot file: below its folder, no ".." and no absolute path.
+bool is_valid_urdf_file(const std::string& file);
+inline constexpr const char* kUrdfFileRule =
+    "must be a path below the robots folder, [a-z0-9_-] names separated by '/', ending in .urdf (at most 200 characters)";
 
 /// The robot as JSON. Degrees are written so that robot_from_json gives the
 /// same doubles back: robot_from_json(robot_to_json(p)) == p for every p that
