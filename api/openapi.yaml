@@ -113,6 +113,61 @@ paths:
               schema: {$ref: "#/components/schemas/Robot"}
         "404": {$ref: "#/components/responses/NotFound"}
         "405": {$ref: "#/components/responses/MethodNotAllowed"}
+  /robots/{id}/joint_positions:
+    post:
+      tags: [robots]
+      operationId: robotJointPositions
+      summary: Where a robot's joints and tip are at given joint angles
+      description: >-
+        The forward kinematics of a robot file (for a URDF robot, its KDL
+        chain): for each pose of q_rad, a point on each joint's axis, then
+        the tip, in the base frame (m); x and y, and z for a spatial robot
+        (one whose tip can leave the x-y plane). What the page's top and
+        side views draw at the cursor's time. At most 64 poses a request.
+      parameters:
+        - name: id
+          in: path
+          required: true
+          description: The robot's id.
+          schema: {type: string, pattern: "^[a-z0-9-]{1,64}$"}
+          example: puma560
+      requestBody:
+        required: true
+        content:
+          application/json:
+            schema:
+              type: object
+              required: [q_rad]
+              properties:
+                q_rad:
+                  description: 1 to 64 poses, each one angle per joint (rad), |q| <= 200 pi.
+                  type: array
+                  minItems: 1
+                  maxItems: 64
+                  items: {type: array, items: {type: number}, minItems: 1, maxItems: 8}
+            example: {q_rad: [[0, 0.7854, 3.1416, 0, 0.7854, 0]]}
+      responses:
+        "200":
+          description: The points of each pose.
+          content:
+            application/json:
+              schema:
+                type: object
+                additionalProperties: false
+                required: [robot, spatial, points_m]
+                properties:
+                  robot: {type: string, description: The robot's id.}
+                  spatial: {type: boolean, description: Whether each point has a z.}
+                  points_m:
+                    description: Per pose, each joint's point from the first, then the tip's (m).
+                    type: array
+                    items:
+                      type: array
+                      items: {type: array, minItems: 2, maxItems: 3, items: {type: number}}
+        "400": {$ref: "#/components/responses/BadRequest"}
+        "404": {$ref: "#/components/responses/NotFound"}
+        "405": {$ref: "#/components/responses/MethodNotAllowed"}
+        "422": {$ref: "#/components/responses/ValidationFailed"}
   /simulations:
     post:
       tags: [simulations]
@@ -1402,7 +1457,7 @@ components:
         move_duration_s: 0.8204125417694254
         start_tip_m: [0.275019, 0.324489]
         goal_tip_m: [-0.17088076194174712, 0.4981587840568116]
-        robot: {id: scara-s600, lengths_m: [0.324489, 0.275019]}
+        robot: {id: scara-s600, lengths_m: [0.324489, 0.275019], spatial: false}
         laws:
           - label: MBC
             law: mbc

@@ -5,7 +5,9 @@
 // for comparison. The counter
 // `realtime_factor` is simulated seconds per CPU second on one core.
 // Targets: >= 1000 continuous (issue 2); sampled, >= 100 at 10 kHz and
-// >= 1000 at 1 kHz (issue 14).
+// >= 1000 at 1 kHz (issue 14). And one law of presets/puma560.json, the
+// six-axis arm's 2 s run under gravity (links by KDL), continuous: >= 200
+// (issue 17 point 6).
 #include <benchmark/benchmark.h>
 
 #include <string>
@@ -20,9 +22,10 @@ using flextune::IntegrationMethod;
 using flextune::Scenario;
 using flextune::TimingMode;
 
-Scenario paper_scenario(TimingMode mode, double rate_Hz, IntegrationMethod method, int substeps, size_t law_index) {
+Scenario preset_scenario(const std::string& name, TimingMode mode, double rate_Hz, IntegrationMethod method,
+                         int substeps, size_t law_index) {
   const std::string presets = FLEXTUNE_PRESETS_DIR;
-  Scenario s = flextune::api::load_scenario_file(presets + "/paper-table4.json",
+  Scenario s = flextune::api::load_scenario_file(presets + "/" + name + ".json",
                                                  flextune::api::robots_from_directory(presets + "/robots"));
   s.timing.mode = mode;
   s.timing.rate_Hz = rate_Hz;
@@ -33,8 +36,9 @@ Scenario paper_scenario(TimingMode mode, double rate_Hz, IntegrationMethod metho
 }
 
 void run(benchmark::State& state, TimingMode mode, double rate_Hz,
-         IntegrationMethod method = IntegrationMethod::automatic, int substeps = 0) {
-  const Scenario s = paper_scenario(mode, rate_Hz, method, substeps, static_cast<size_t>(state.range(0)));
+         IntegrationMethod method = IntegrationMethod::automatic, int substeps = 0,
+         const std::string& preset = "paper-table4") {
+  const Scenario s = preset_scenario(preset, mode, rate_Hz, method, substeps, static_cast<size_t>(state.range(0)));
   flextune::SimulationOptions options;
   options.record_series = false;  // metrics only, as a sweep would run it
   std::string status;
@@ -62,6 +66,9 @@ void BM_PaperScenarioSampled1kHzFourSubsteps(benchmark::State& state) {
 void BM_PaperScenarioSampled10kHzCvode(benchmark::State& state) {
   run(state, TimingMode::sampled, 10000, IntegrationMethod::cvode);
 }
+void BM_SixAxisArmContinuous(benchmark::State& state) {
+  run(state, TimingMode::continuous, 10000, IntegrationMethod::automatic, 0, "puma560");
+}
 
 // Law index in the preset: 0 MBC, 1 rigid, 2 feedforward + PD.
 BENCHMARK(BM_PaperScenarioContinuous)->DenseRange(0, 2)->Unit(benchmark::kMillisecond);
@@ -69,6 +76,7 @@ BENCHMARK(BM_PaperScenarioSampled10kHz)->DenseRange(0, 2)->Unit(benchmark::kMill
 BENCHMARK(BM_PaperScenarioSampled1kHz)->DenseRange(0, 2)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_PaperScenarioSampled1kHzFourSubsteps)->DenseRange(0, 2)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_PaperScenarioSampled10kHzCvode)->DenseRange(0, 2)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_SixAxisArmContinuous)->DenseRange(0, 2)->Unit(benchmark::kMillisecond);
 
 }  // namespace
 

@@ -47,18 +47,19 @@ std::string band_text(double band_m) {
   return fmt("%g", band_m) + " m";
 }
 
-Row header(double band_m) {
-  return {"law",
-          "status",
-          "max |ex| (mm)",
-          "max |ey| (mm)",
-          "Kp",
+/// A spatial robot's (ArmModel::spatial) table has max |ez| after max |ey|.
+Row header(double band_m, bool spatial) {
+  Row h{"law", "status", "max |ex| (mm)", "max |ey| (mm)"};
+  if (spatial) h.push_back("max |ez| (mm)");
+  Row rest{"Kp",
           "Kd",
           // Table 4's "time for 1 um": the band around the goal, not the reference.
           "time to " + band_text(band_m) + " of goal (s)",
           "final tip error (m)",
           "peak deflection (mrad)",
           "5 % settling (s)"};
+  h.insert(h.end(), rest.begin(), rest.end());
+  return h;
 }
 
 // Marks on a cell whose digits the convergence check does not back (footnotes below the table).
@@ -93,16 +94,17 @@ Row row(const LawResult& r) {
   const LawMetrics& m = r.metrics;
   std::string status = r.status == RunStatus::ok ? "ok" : "diverged at " + fmt("%.5g", r.end_time_s) + " s";
   if (r.convergence && !r.convergence->status_agrees) status += kNotConvergedMark;
-  return {r.label,
-          status,
-          metric_text("%.4g", m.max_abs_ex_m, 1e3, r.check_of("max_abs_ex_m")),
-          metric_text("%.4g", m.max_abs_ey_m, 1e3, r.check_of("max_abs_ey_m")),
-          joint_text("%.6g", r.gains.kp),
+  Row cells{r.label, status, metric_text("%.4g", m.max_abs_ex_m, 1e3, r.check_of("max_abs_ex_m")),
+            metric_text("%.4g", m.max_abs_ey_m, 1e3, r.check_of("max_abs_ey_m"))};
+  if (r.spatial) cells.push_back(metric_text("%.4g", m.max_abs_ez_m, 1e3, r.check_of("max_abs_ez_m")));
+  Row rest{joint_text("%.6g", r.gains.kp),
           joint_text("%.6g", r.gains.kd),
           optional_time(m.time_to_goal_precision_s, r.check_of("time_to_goal_precision_s")),
           metric_text("%.3e", m.final_tip_error_m, 1, r.check_of("final_tip_error_m")),
           joint_metric_text("%.4g", m.peak_deflection_rad, 1e3, r, "peak_deflection_rad"),
           optional_time(m.settling_time_5pct_s, r.check_of("settling_time_5pct_s"))};
+  cells.insert(cells.end(), rest.begin(), rest.end());
+  return cells;
 }
 
 /// What the marks in `table` mean, one line each, plus one sentence per law
@@ -138,7 +140,7 @@ std::vector<std::string> footnotes(const SimulationResult& result, const std::ve
 }
 
 std::vector<Row> rows(const SimulationResult& result, double band_m) {
-  std::vector<Row> table{header(band_m)};
+  std::vector<Row> table{header(band_m, result.spatial)};
   for (const auto& law : result.laws) table.push_back(row(law));
   return table;
 }

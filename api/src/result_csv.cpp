@@ -31,9 +31,9 @@ void write_number(std::ostream& out, double value) {
 
 }  // namespace
 
-std::string series_csv_header(int joint_count) {
+std::string series_csv_header(int joint_count, bool spatial) {
   std::string header;
-  for (const auto& column : series_columns(joint_count)) {
+  for (const auto& column : series_columns(joint_count, spatial)) {
     if (!header.empty()) header += ",";
     header += column.name;
     if (column.name == "t_s") header += ",law";
@@ -44,8 +44,8 @@ std::string series_csv_header(int joint_count) {
 void write_series_csv(std::ostream& out, const SimulationResult& result) {
   // Every law of a run has the one robot's joints.
   const int joints = result.laws.empty() ? kJoints : recorded_joint_count(result.laws.front());
-  const std::span<const SeriesColumn> columns = series_columns(joints);
-  out << series_csv_header(joints) << '\n';
+  const std::span<const SeriesColumn> columns = series_columns(joints, result.spatial);
+  out << series_csv_header(joints, result.spatial) << '\n';
   for (const auto& law : result.laws) {
     const std::string label = csv_field(law.label);
     for (const auto& sample : law.series) {

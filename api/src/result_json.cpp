@@ -10,8 +10,8 @@ namespace flextune::api {
 
 using nlohmann::json;
 
-json metrics_to_json(const LawMetrics& m) {
-  return {
+json metrics_to_json(const LawMetrics& m, bool spatial) {
+  json j = {
       {"max_abs_ex_m", number_or_null(m.max_abs_ex_m)},
       {"max_abs_ey_m", number_or_null(m.max_abs_ey_m)},
       {"mean_tip_error_m", number_or_null(m.mean_tip_error_m)},
@@ -25,6 +25,8 @@ json metrics_to_json(const LawMetrics& m) {
       {"settling_time_5pct_s", number_or_null(m.settling_time_5pct_s)},
       {"samples", m.samples},
   };
+  if (spatial) j["max_abs_ez_m"] = number_or_null(m.max_abs_ez_m);
+  return j;
 }
 
 json convergence_to_json(const LawConvergence& c) {
@@ -68,7 +70,7 @@ json law_result_to_json(const LawResult& r, bool include_series, std::span<const
         {"stiffness", number_or_null(e.stiffness)},
         {"damping", number_or_null(e.damping)},
         {"friction", number_or_null(e.friction)}}},
-      {"metrics", metrics_to_json(r.metrics)},
+      {"metrics", metrics_to_json(r.metrics, r.spatial)},
       {"integrator",
        {{"method", enum_to_name(kIntegrationMethodNames, r.integrator_method)},
         {"substeps_per_tick", r.substeps_per_tick},
@@ -83,7 +85,7 @@ json law_result_to_json(const LawResult& r, bool include_series, std::span<const
   if (r.convergence) j["convergence"] = convergence_to_json(*r.convergence);
   if (include_series) {
     json series = json::object();
-    for (const auto& column : columns.empty() ? series_columns(recorded_joint_count(r)) : columns) {
+    for (const auto& column : columns.empty() ? series_columns(recorded_joint_count(r), r.spatial) : columns) {
       json values = json::array();
       for (const auto& sample : r.series) values.push_back(number_or_null(column.value(sample)));
       series[std::string(column.name)] = std::move(values);
@@ -99,9 +101,9 @@ json simulation_result_to_json(const SimulationResult& r, bool include_series, s
   return {
       {"scenario", r.scenario_name},
       {"move_duration_s", number_or_null(r.move_duration_s)},
-      {"start_tip_m", pair_json(r.start_tip_m)},
-      {"goal_tip_m", pair_json(r.goal_tip_m)},
-      {"robot", robot_summary_json(r.robot_id, r.link_lengths_m)},
+      {"start_tip_m", point_json(r.start_tip_m, r.spatial)},
+      {"goal_tip_m", point_json(r.goal_tip_m, r.spatial)},
+      {"robot", robot_summary_json(r.robot_id, r.link_lengths_m, r.spatial)},
       {"laws", std::move(laws)},
   };
 }

@@ -186,8 +186,8 @@ RobotParameters robot_from_json(const nlohmann::json& robot, const std::string& 
   return parameters;
 }
 
-nlohmann::json robot_summary_json(const std::string& id, const JointVector& lengths_m) {
-  return {{"id", id}, {"lengths_m", joint_json(lengths_m)}};
+nlohmann::json robot_summary_json(const std::string& id, const JointVector& lengths_m, bool spatial) {
+  return {{"id", id}, {"lengths_m", joint_json(lengths_m)}, {"spatial", spatial}};
 }
 
 nlohmann::json robot_to_json(const RobotParameters& robot) {

@@ -8,7 +8,8 @@ namespace flextune::api {
 namespace {
 
 /// One group of columns: a per-joint quantity named prefix + (j + 1) + unit,
-/// or a Cartesian pair named x_name + unit and y_name + unit.
+/// or a Cartesian point named x_name + unit, y_name + unit and, for a
+/// spatial arm, z_name + unit.
 struct Group {
   SeriesQuantity quantity;
   const char* prefix;  ///< per joint: "qd" (qd1_rad); Cartesian: the names of x and y below
@@ -16,19 +17,20 @@ struct Group {
   bool cartesian;
   const char* x_name;  ///< Cartesian only
   const char* y_name;
+  const char* z_name;
 };
 
 constexpr Group kGroups[] = {
-    {SeriesQuantity::desired_angle, "qd", "_rad", false, nullptr, nullptr},
-    {SeriesQuantity::motor_angle, "q", "_rad", false, nullptr, nullptr},
-    {SeriesQuantity::link_angle, "qe", "_rad", false, nullptr, nullptr},
-    {SeriesQuantity::estimated_link_angle, "qe_est", "_rad", false, nullptr, nullptr},
-    {SeriesQuantity::deflection, "deflection", "_rad", false, nullptr, nullptr},
-    {SeriesQuantity::desired_tip, "", "_m", true, "xd", "yd"},
-    {SeriesQuantity::tip, "", "_m", true, "x", "y"},
-    {SeriesQuantity::tip_error, "", "_m", true, "ex", "ey"},
-    {SeriesQuantity::joint_error, "e", "_rad", false, nullptr, nullptr},
-    {SeriesQuantity::torque, "torque", "_N_m", false, nullptr, nullptr},
+    {SeriesQuantity::desired_angle, "qd", "_rad", false, nullptr, nullptr, nullptr},
+    {SeriesQuantity::motor_angle, "q", "_rad", false, nullptr, nullptr, nullptr},
+    {SeriesQuantity::link_angle, "qe", "_rad", false, nullptr, nullptr, nullptr},
+    {SeriesQuantity::estimated_link_angle, "qe_est", "_rad", false, nullptr, nullptr, nullptr},
+    {SeriesQuantity::deflection, "deflection", "_rad", false, nullptr, nullptr, nullptr},
+    {SeriesQuantity::desired_tip, "", "_m", true, "xd", "yd", "zd"},
+    {SeriesQuantity::tip, "", "_m", true, "x", "y", "z"},
+    {SeriesQuantity::tip_error, "", "_m", true, "ex", "ey", "ez"},
+    {SeriesQuantity::joint_error, "e", "_rad", false, nullptr, nullptr, nullptr},
+    {SeriesQuantity::torque, "torque", "_N_m", false, nullptr, nullptr, nullptr},
 };
 
 constexpr SeriesQuantity kFrameQuantities[] = {SeriesQuantity::time,        SeriesQuantity::joint_error,
@@ -66,7 +68,7 @@ double SeriesColumn::value(const Sample& s) const {
   return 0;
 }
 
-std::vector<SeriesColumn> make_series_columns(int joint_count) {
+std::vector<SeriesColumn> make_series_columns(int joint_count, bool spatial) {
   if (joint_count < 1 || joint_count > kMaxJoints) {
     throw std::invalid_argument("series columns for " + std::to_string(joint_count) + " joints: a Sample holds 1 to " +
                                 std::to_string(kMaxJoints));
@@ -76,6 +78,7 @@ std::vector<SeriesColumn> make_series_columns(int joint_count) {
     if (g.cartesian) {
       columns.push_back({std::string(g.x_name) + g.unit, g.quantity, 0});
       columns.push_back({std::string(g.y_name) + g.unit, g.quantity, 1});
+      if (spatial) columns.push_back({std::string(g.z_name) + g.unit, g.quantity, 2});
       continue;
     }
     for (int j = 0; j < joint_count; ++j) columns.push_back({g.prefix + std::to_string(j + 1) + g.unit, g.quantity, j});
@@ -85,23 +88,26 @@ std::vector<SeriesColumn> make_series_columns(int joint_count) {
 
 namespace {
 
-/// `make(n)` for every joint count 1..kMaxJoints, built once; entry 0 unused.
-using ColumnsByJointCount = std::array<std::vector<SeriesColumn>, kMaxJoints + 1>;
+/// `make(n, spatial)` for every joint count 1..kMaxJoints, planar then
+/// spatial, built once; entry 0 unused.
+using ColumnsByJointCount = std::array<std::array<std::vector<SeriesColumn>, kMaxJoints + 1>, 2>;
 
 template <class Make>
 ColumnsByJointCount columns_by_joint_count(Make make) {
   ColumnsByJointCount by_joints;
-  for (int n = 1; n <= kMaxJoints; ++n) by_joints[static_cast<std::size_t>(n)] = make(n);
+  for (const bool spatial : {false, true}) {
+    for (int n = 1; n <= kMaxJoints; ++n) by_joints[spatial ? 1 : 0][static_cast<std::size_t>(n)] = make(n, spatial);
+  }
   return by_joints;
 }
 
-std::span<const SeriesColumn> for_joint_count(const ColumnsByJointCount& table, int joint_count) {
+std::span<const SeriesColumn> for_joint_count(const ColumnsByJointCount& table, int joint_count, bool spatial) {
   if (joint_count < 1 || joint_count > kMaxJoints) make_series_columns(joint_count);  // throws, naming the limit
-  return table[static_cast<std::size_t>(joint_count)];
+  return table[spatial ? 1 : 0][static_cast<std::size_t>(joint_count)];
 }
 
-std::vector<SeriesColumn> make_live_frame_columns(int joint_count) {
-  const std::vector<SeriesColumn> all = make_series_columns(joint_count);
+std::vector<SeriesColumn> make_live_frame_columns(int joint_count, bool spatial) {
+  const std::vector<SeriesColumn> all = make_series_columns(joint_count, spatial);
   std::vector<SeriesColumn> frame;
   for (const SeriesQuantity q : kFrameQuantities) {
     for (const SeriesColumn& c : all) {
@@ -113,18 +119,18 @@ std::vector<SeriesColumn> make_live_frame_columns(int joint_count) {
 
 }  // namespace
 
-std::span<const SeriesColumn> series_columns(int joint_count) {
+std::span<const SeriesColumn> series_columns(int joint_count, bool spatial) {
   static const ColumnsByJointCount kColumns = columns_by_joint_count(make_series_columns);
-  return for_joint_count(kColumns, joint_count);
+  return for_joint_count(kColumns, joint_count, spatial);
 }
 
 int recorded_joint_count(const LawResult& result) {
   return result.series.empty() ? kJoints : result.series.front().joint_count();
 }
 
-std::span<const SeriesColumn> live_frame_columns(int joint_count) {
+std::span<const SeriesColumn> live_frame_columns(int joint_count, bool spatial) {
   static const ColumnsByJointCount kColumns = columns_by_joint_count(make_live_frame_columns);
-  return for_joint_count(kColumns, joint_count);
+  return for_joint_count(kColumns, joint_count, spatial);
 }
 
 }  // namespace flextune::api

@@ -20,8 +20,18 @@ constexpr double kBiasDifferenceStep_rad = 1e-6;
 Vec2 two(const JointVector& v) { return {v(0), v(1)}; }
 
 /// (cos theta, sin theta) and its derivative (-sin theta, cos theta).
-Point2 along(double theta) { return {std::cos(theta), std::sin(theta)}; }
-Point2 across(double theta) { return {-std::sin(theta), std::cos(theta)}; }
+Vec2 along(double theta) { return {std::cos(theta), std::sin(theta)}; }
+Vec2 across(double theta) { return {-std::sin(theta), std::cos(theta)}; }
+
+/// A point of the x-y plane in the base frame (z = 0).
+Point3 point_in_plane(const Vec2& p) { return {p(0), p(1), 0}; }
+
+/// A planar Jacobian as a tip Jacobian (no z row: the tip stays in its plane).
+TipJacobian jacobian_in_plane(const PlanarJacobian& j) {
+  TipJacobian out = TipJacobian::Zero(3, j.cols());
+  out.topRows(2) = j;
+  return out;
+}
 
 }  // namespace
 
@@ -112,12 +122,16 @@ JointVector TwoLinkPlanarArm::link_acceleration(const JointVector& q, const Join
   return JointVector{(a22 * w(0) - a21 * w(1)) * inverse_det, (a11 * w(1) - a21 * w(0)) * inverse_det};
 }
 
-Point2 TwoLinkPlanarArm::tip_position(const JointVector& q) const { return forward_kinematics(lengths_m_, two(q)); }
+Point3 TwoLinkPlanarArm::tip_position(const JointVector& q) const {
+  return point_in_plane(forward_kinematics(lengths_m_, two(q)));
+}
 
-TipJacobian TwoLinkPlanarArm::tip_jacobian(const JointVector& q) const { return kinematic_jacobian(lengths_m_, two(q)); }
+TipJacobian TwoLinkPlanarArm::tip_jacobian(const JointVector& q) const {
+  return jacobian_in_plane(PlanarJacobian(kinematic_jacobian(lengths_m_, two(q))));
+}
 
-std::vector<Point2> TwoLinkPlanarArm::joint_positions(const JointVector& q) const {
-  return {Point2::Zero(), lengths_m_(0) * along(q(0)), tip_position(q)};
+std::vector<Point3> TwoLinkPlanarArm::joint_positions(const JointVector& q) const {
+  return {Point3::Zero(), point_in_plane(lengths_m_(0) * along(q(0))), tip_position(q)};
 }
 
 RigidTorqueDerivatives TwoLinkPlanarArm::inverse_dynamics_rates(const JointReference& r) const {
@@ -154,9 +168,9 @@ JointVector PlanarSerialArm::absolute_angles(const JointVector& q) const {
   return theta;
 }
 
-TipJacobian PlanarSerialArm::com_jacobian(const JointVector& theta, int i) const {
+PlanarJacobian PlanarSerialArm::com_jacobian(const JointVector& theta, int i) const {
   // p_i = sum_{l < i} L_l u(theta_l) + Lc_i u(theta_i), and d theta_l / d q_j = 1 for j <= l.
-  TipJacobian j = TipJacobian::Zero(2, joint_count());
+  PlanarJacobian j = PlanarJacobian::Zero(2, joint_count());
   for (int col = 0; col <= i; ++col) {
     for (int l = col; l < i; ++l) j.col(col) += links_[l].length_m * across(theta(l));
     j.col(col) += links_[i].com_distance_m * across(theta(i));
@@ -164,9 +178,9 @@ TipJacobian PlanarSerialArm::com_jacobian(const JointVector& theta, int i) const
   return j;
 }
 
-TipJacobian PlanarSerialArm::com_jacobian_derivative(const JointVector& theta, int i, int k) const {
+PlanarJacobian PlanarSerialArm::com_jacobian_derivative(const JointVector& theta, int i, int k) const {
   // d across(theta_l) / d q_k = -along(theta_l) when k <= l, else 0.
-  TipJacobian d = TipJacobian::Zero(2, joint_count());
+  PlanarJacobian d = PlanarJacobian::Zero(2, joint_count());
   for (int col = 0; col <= i; ++col) {
     for (int l = col; l < i; ++l) {
       if (k <= l) d.col(col) -= links_[l].length_m * along(theta(l));
@@ -181,7 +195,7 @@ JointMatrix PlanarSerialArm::mass_matrix(const JointVector& q) const {
   const JointVector theta = absolute_angles(q);
   JointMatrix a = JointMatrix::Zero(n, n);
   for (int i = 0; i < n; ++i) {
-    const TipJacobian jv = com_jacobian(theta, i);
+    const PlanarJacobian jv = com_jacobian(theta, i);
     a += links_[i].mass_kg * jv.transpose() * jv;
     // Link i turns at dtheta_i = dq_0 + .. + dq_i.
     a.topLeftCorner(i + 1, i + 1).array() += links_[i].inertia_kg_m2;
@@ -194,8 +208,8 @@ JointMatrix PlanarSerialArm::mass_matrix_derivative(const JointVector& q, int k)
   const JointVector theta = absolute_angles(q);
   JointMatrix d = JointMatrix::Zero(n, n);
   for (int i = 0; i < n; ++i) {
-    const TipJacobian jv = com_jacobian(theta, i);
-    const TipJacobian djv = com_jacobian_derivative(theta, i, k);
+    const PlanarJacobian jv = com_jacobian(theta, i);
+    const PlanarJacobian djv = com_jacobian_derivative(theta, i, k);
     d += links_[i].mass_kg * (djv.transpose() * jv + jv.transpose() * djv);
   }
   return d;
@@ -231,22 +245,24 @@ JointMatrix PlanarSerialArm::bias_torque_velocity_jacobian(const JointVector& q,
   return a_dot + m - m.transpose();
 }
 
-Point2 PlanarSerialArm::tip_position(const JointVector& q) const { return joint_positions(q).back(); }
+Point3 PlanarSerialArm::tip_position(const JointVector& q) const { return joint_positions(q).back(); }
 
 TipJacobian PlanarSerialArm::tip_jacobian(const JointVector& q) const {
   const int n = joint_count();
   const JointVector theta = absolute_angles(q);
-  TipJacobian j = TipJacobian::Zero(2, n);
+  PlanarJacobian j = PlanarJacobian::Zero(2, n);
   for (int col = 0; col < n; ++col) {
     for (int l = col; l < n; ++l) j.col(col) += links_[l].length_m * across(theta(l));
   }
-  return j;
+  return jacobian_in_plane(j);
 }
 
-std::vector<Point2> PlanarSerialArm::joint_positions(const JointVector& q) const {
+std::vector<Point3> PlanarSerialArm::joint_positions(const JointVector& q) const {
   const JointVector theta = absolute_angles(q);
-  std::vector<Point2> points{Point2::Zero()};
-  for (int l = 0; l < joint_count(); ++l) points.push_back(points.back() + links_[l].length_m * along(theta(l)));
+  std::vector<Point3> points{Point3::Zero()};
+  for (int l = 0; l < joint_count(); ++l) {
+    points.push_back(points.back() + point_in_plane(links_[l].length_m * along(theta(l))));
+  }
   return points;
 }
 

@@ -134,6 +134,8 @@ LawConvergence compare_metrics(const LawMetrics& a, const LawMetrics& b, bool st
   };
   length("max_abs_ex_m", a.max_abs_ex_m, b.max_abs_ex_m);
   length("max_abs_ey_m", a.max_abs_ey_m, b.max_abs_ey_m);
+  // A planar arm's z error is exactly 0 in both runs (turns about z leave z alone): no entry for it.
+  if (a.max_abs_ez_m != 0 || b.max_abs_ez_m != 0) length("max_abs_ez_m", a.max_abs_ez_m, b.max_abs_ez_m);
   length("mean_tip_error_m", a.mean_tip_error_m, b.mean_tip_error_m);
   length("std_tip_error_m", a.std_tip_error_m, b.std_tip_error_m);
   angles("mean_abs_joint_error_rad", a.mean_abs_joint_error_rad, b.mean_abs_joint_error_rad);

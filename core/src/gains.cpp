@@ -30,4 +30,22 @@ Gains feedforward_gains(double tr5_s, const FeedforwardGainInputs& in, double ze
           JointVector::Constant(joints, 2 * in.a11_kg_m2 * zeta * wd - in.c11_N_m_s)};
 }
 
+JointFeedforwardInputs joint_feedforward_inputs(const ArmModel& arm, const PointToPointMove& move, int samples) {
+  const int joints = arm.joint_count();
+  JointFeedforwardInputs in{JointVector::Zero(joints), JointVector::Zero(joints)};
+  const int n = std::max(samples, 2);
+  for (int i = 0; i < n; ++i) {
+    const double t = move.start_time_s() + move.duration_s() * i / (n - 1);
+    const JointReference r = move.at(t);
+    in.a_kg_m2 = in.a_kg_m2.cwiseMax(arm.mass_matrix(r.q_rad).diagonal());
+    in.c_N_m_s = in.c_N_m_s.cwiseMax(arm.bias_torque_velocity_jacobian(r.q_rad, r.dq_rad_per_s).diagonal().cwiseAbs());
+  }
+  return in;
+}
+
+Gains feedforward_gains(double tr5_s, const JointFeedforwardInputs& in, double zeta) {
+  const double wd = 5.0 / tr5_s;
+  return {in.a_kg_m2 * wd * wd, 2 * zeta * wd * in.a_kg_m2 - in.c_N_m_s};
+}
+
 }  // namespace flextune

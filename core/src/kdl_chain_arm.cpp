@@ -1,12 +1,14 @@
 #include "flextune/kdl_chain_arm.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <mutex>
 #include <utility>
 #include <vector>
 
 #include <kdl/chain.hpp>
 #include <kdl/chaindynparam.hpp>
+#include <kdl/chainidsolver_recursive_newton_euler.hpp>
 #include <kdl/chainfksolverpos_recursive.hpp>
 #include <kdl/chainjnttojacsolver.hpp>
 #include <urdf_parser/urdf_parser.h>
@@ -97,12 +99,17 @@ KDL::Chain chain_of(const std::string& xml, const std::string& base, const std::
 struct KdlChainArm::Kdl {
   explicit Kdl(KDL::Chain c)
       : chain(std::move(c)),
-        dynamics(chain, KDL::Vector(0, 0, -kGravity_m_per_s2)),
+        dynamics(chain, gravity()),
+        inverse_dynamics(chain, gravity()),
         positions(chain),
         jacobians(chain) {}
+  static KDL::Vector gravity() { return {0, 0, -kGravity_m_per_s2}; }
   KDL::Chain chain;
   std::mutex mutex;
   KDL::ChainDynParam dynamics;
+  /// c(q, dq) + g(q) in one recursive Newton-Euler pass at ddq = 0 (ChainDynParam's
+  /// JntToCoriolis and JntToGravity would take one pass each).
+  KDL::ChainIdSolver_RNE inverse_dynamics;
   KDL::ChainFkSolverPos_recursive positions;
   KDL::ChainJntToJacSolver jacobians;
 };
@@ -110,7 +117,19 @@ struct KdlChainArm::Kdl {
 KdlChainArm::KdlChainArm(const std::string& urdf_xml, const std::string& base_link, const std::string& tip_link,
                          double mass_scale)
     : kdl_(std::make_unique<Kdl>(chain_of(urdf_xml, base_link, tip_link, mass_scale))),
-      joints_(static_cast<int>(kdl_->chain.getNrOfJoints())) {}
+      joints_(static_cast<int>(kdl_->chain.getNrOfJoints())) {
+  // Planar when every moving joint turns about the base's z at q = 0: turns
+  // about z keep the later axes along z, so the tip's z never changes.
+  KDL::Frame before = KDL::Frame::Identity();
+  for (unsigned s = 0; s < kdl_->chain.getNrOfSegments(); ++s) {
+    const KDL::Segment& segment = kdl_->chain.getSegment(s);
+    if (segment.getJoint().getType() != KDL::Joint::Fixed) {
+      const KDL::Vector axis = before.M * segment.getJoint().JointAxis();
+      if (std::hypot(axis.x(), axis.y()) > 1e-12 * axis.Norm()) spatial_ = true;
+    }
+    before = before * segment.pose(0.0);
+  }
+}
 
 KdlChainArm::~KdlChainArm() = default;
 
@@ -128,9 +147,11 @@ JointMatrix KdlChainArm::mass_matrix_derivative(const JointVector& q, int k) con
 }
 
 JointVector KdlChainArm::bias_torque(const JointVector& q, const JointVector& dq) const {
-  KDL::JntArray c(static_cast<unsigned>(joints_));
+  const auto n = static_cast<unsigned>(joints_);
+  KDL::JntArray c(n);
+  const KDL::Wrenches no_external_wrench(kdl_->chain.getNrOfSegments(), KDL::Wrench::Zero());
   const std::lock_guard lock(kdl_->mutex);
-  kdl_->dynamics.JntToCoriolis(to_kdl(q), to_kdl(dq), c);
+  kdl_->inverse_dynamics.CartToJnt(to_kdl(q), to_kdl(dq), KDL::JntArray(n), no_external_wrench, c);
   return c.data;
 }
 
@@ -139,41 +160,43 @@ JointMatrix KdlChainArm::bias_torque_position_jacobian(const JointVector& q, con
 }
 
 JointMatrix KdlChainArm::bias_torque_velocity_jacobian(const JointVector& q, const JointVector& dq) const {
-  // c is quadratic in dq, so a central difference is exact whatever its step: 1 rad/s.
+  // c is quadratic in dq (g does not depend on it), so a central difference
+  // is exact whatever its step: 1 rad/s.
   return central_differences(dq, 1.0, [&](const JointVector& at) { return bias_torque(q, at); });
 }
 
-Point2 KdlChainArm::tip_position(const JointVector& q) const {
+Point3 KdlChainArm::tip_position(const JointVector& q) const {
   KDL::Frame tip;
   const std::lock_guard lock(kdl_->mutex);
   kdl_->positions.JntToCart(to_kdl(q), tip);
-  return {tip.p.x(), tip.p.y()};
+  return {tip.p.x(), tip.p.y(), tip.p.z()};
 }
 
 TipJacobian KdlChainArm::tip_jacobian(const JointVector& q) const {
   KDL::Jacobian j(static_cast<unsigned>(joints_));
   const std::lock_guard lock(kdl_->mutex);
   kdl_->jacobians.JntToJac(to_kdl(q), j);
-  return j.data.topRows(2);
+  return j.data.topRows(3);  // KDL's rows: the tip's velocity, then its angular velocity
 }
 
-std::vector<Point2> KdlChainArm::joint_positions(const JointVector& q) const {
+std::vector<Point3> KdlChainArm::joint_positions(const JointVector& q) const {
   std::vector<KDL::Frame> frames(kdl_->chain.getNrOfSegments());
   {
     const std::lock_guard lock(kdl_->mutex);
     kdl_->positions.JntToCart(to_kdl(q), frames);
   }
   // A URDF link's frame sits on its parent joint's axis: the frame after a moving joint's segment is on its axis.
-  std::vector<Point2> points;
+  const auto point = [](const KDL::Frame& f) { return Point3(f.p.x(), f.p.y(), f.p.z()); };
+  std::vector<Point3> points;
   for (unsigned s = 0; s < kdl_->chain.getNrOfSegments(); ++s) {
-    if (kdl_->chain.getSegment(s).getJoint().getType() != KDL::Joint::Fixed) points.emplace_back(frames[s].p.x(), frames[s].p.y());
+    if (kdl_->chain.getSegment(s).getJoint().getType() != KDL::Joint::Fixed) points.push_back(point(frames[s]));
   }
-  points.emplace_back(frames.back().p.x(), frames.back().p.y());  // the tip
+  points.push_back(point(frames.back()));  // the tip
   return points;
 }
 
 RigidTorqueDerivatives KdlChainArm::inverse_dynamics_rates(const JointReference& r) const {
-  // G(s) = A(q(s)) ddq(s) + c(q(s), dq(s)) along the reference's Taylor
+  // G(s) = A(q(s)) ddq(s) + c(q(s), dq(s)) + g(q(s)) along the reference's Taylor
   // polynomial of degree 4 about t; G' and G'' at s = 0 need no higher
   // derivative, so the polynomial's are exact there.
   const auto torque_at = [&](double s) {
@@ -197,6 +220,21 @@ JointVector KdlChainArm::gravity_torque(const JointVector& q) const {
   const std::lock_guard lock(kdl_->mutex);
   kdl_->dynamics.JntToGravity(to_kdl(q), g);
   return g.data;
+}
+
+double KdlChainArm::potential_energy(const JointVector& q) const {
+  std::vector<KDL::Frame> frames(kdl_->chain.getNrOfSegments());
+  {
+    const std::lock_guard lock(kdl_->mutex);
+    kdl_->positions.JntToCart(to_kdl(q), frames);
+  }
+  // sum of m_i g z_i over the segments' centres of mass (J); the base is at z = 0.
+  double energy = 0;
+  for (unsigned s = 0; s < kdl_->chain.getNrOfSegments(); ++s) {
+    const KDL::RigidBodyInertia& inertia = kdl_->chain.getSegment(s).getInertia();
+    energy -= inertia.getMass() * KDL::dot(Kdl::gravity(), frames[s] * inertia.getCOG());
+  }
+  return energy;
 }
 
 }  // namespace flextune

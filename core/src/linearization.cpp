@@ -269,7 +269,8 @@ MatrixXd linearize_sampled(const Scenario& s, const AnalysedLaw& a, LinearModel&
   if (!out0.ok) no_loop_solution();
   const JointVector u0 = out0.torque_N_m;
   for (int k = 0; k <= at.delay; ++k) z0.segment(at.held() + nj * k, nj) = u0;
-  if (at.previous_q) z0.segment(at.previous(), nj) = a.pose;
+  // The motor angle at rest: ahead of the link pose by what holds it against gravity.
+  if (at.previous_q) z0.segment(at.previous(), nj) = plant.at_rest(a.pose).q;
 
   // [Ap Bp] by central differences of the plant's right-hand side, not
   // plant.jacobian: exactly at rest the Jm = 0 dead zone's slope there is

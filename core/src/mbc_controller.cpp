@@ -13,8 +13,15 @@ MbcController::MbcController(ControllerModel model, AccelerationGains gains, Poi
 }
 
 void MbcController::initial_state(std::span<double> state) const {
-  // No deflection and no torque at rest (rad, N m).
-  for (auto& v : state) v = 0;
+  // At rest at the move's start the model's springs hold the model's
+  // gravity: d^ = g^(q_start) / k^ (rad), and the torque last issued is
+  // g^(q_start) (N m). Both zero for an arm whose axes are vertical.
+  const int n = joint_count();
+  const JointVector hold = model_.arm->gravity_torque(move_.start());
+  for (int i = 0; i < n; ++i) {
+    state[static_cast<size_t>(i)] = hold(i) / model_.stiffness(i);
+    if (rate_ == DeflectionRate::previous_torque) state[static_cast<size_t>(n + i)] = hold(i);
+  }
 }
 
 JointVector MbcController::elastic_torque_estimate(const Measurement& m, const JointVector& torque) const {

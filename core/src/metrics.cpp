@@ -4,7 +4,7 @@
 
 namespace flextune {
 
-MetricsAccumulator::MetricsAccumulator(const Point2& goal_tip, double move_length_m, double band_m, int joints)
+MetricsAccumulator::MetricsAccumulator(const Point3& goal_tip, double move_length_m, double band_m, int joints)
     : goal_tip_(goal_tip),
       five_percent_band_m_(0.05 * move_length_m),
       band_m_(band_m),
@@ -15,9 +15,10 @@ MetricsAccumulator::MetricsAccumulator(const Point2& goal_tip, double move_lengt
 void MetricsAccumulator::add(const Sample& s) {
   if (m_.samples == 0) first_t_ = s.t_s;
   ++m_.samples;
-  const Point2 e = s.tip_error();
+  const Point3 e = s.tip_error();
   m_.max_abs_ex_m = std::max(m_.max_abs_ex_m, std::abs(e(0)));
   m_.max_abs_ey_m = std::max(m_.max_abs_ey_m, std::abs(e(1)));
+  m_.max_abs_ez_m = std::max(m_.max_abs_ez_m, std::abs(e(2)));
   const double n = static_cast<double>(m_.samples);
   const double tip = e.norm();
   const double delta = tip - tip_mean_;

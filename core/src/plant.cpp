@@ -108,7 +108,8 @@ PlantState FlexibleJointPlant::unpack(std::span<const double> y) const {
 PlantState FlexibleJointPlant::at_rest(const JointVector& q) const {
   PlantState s;
   s.qe = q;
-  s.q = q;
+  // Each spring twisted by what holds its link against gravity: k (q_motor - qe) = g(qe).
+  s.q = q + arm_->gravity_torque(q).cwiseQuotient(drives_.stiffness_N_m_per_rad);
   s.dqe = JointVector::Zero(n_);
   s.dq = JointVector::Zero(n_);
   return s;
@@ -239,7 +240,7 @@ void FlexibleJointPlant::jacobian(std::span<const double> y, const JointVector& 
   }
   dtau_dy += xi.asDiagonal() * ddq_dy;
 
-  // Link: ddqe = A^-1 w, w = tau_e - c(qe, dqe);
+  // Link: ddqe = A^-1 w, w = tau_e - c(qe, dqe) (gravity included in c);
   // d ddqe = A^-1 (dw - sum_j dA/dqe_j ddqe dqe_j).
   const Eigen::LLT<JointMatrix> llt(arm_->mass_matrix(s.qe));
   const JointVector tau_e = elastic_torque(s);
@@ -274,7 +275,7 @@ double FlexibleJointPlant::energy(const PlantState& s) const {
   const JointVector deflection = s.q - s.qe;
   return 0.5 * s.dqe.dot(arm_->mass_matrix(s.qe) * s.dqe) +
          0.5 * s.dq.dot(settings_.motor_inertia_kg_m2.cwiseProduct(s.dq)) +
-         0.5 * deflection.dot(drives_.stiffness_N_m_per_rad.cwiseProduct(deflection));
+         0.5 * deflection.dot(drives_.stiffness_N_m_per_rad.cwiseProduct(deflection)) + arm_->potential_energy(s.qe);
 }
 
 Measurement FlexibleJointPlant::measurement(double t_s, const PlantState& s) const {

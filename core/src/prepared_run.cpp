@@ -12,8 +12,8 @@ PreparedRun prepare_run(ValidatedScenario validated) {
   RobotModel robot(s.robot);
   PointToPointMove move = resolve_move(s, robot);
   const auto arm = make_arm(robot.parameters());
-  const Point2 start_tip = arm->tip_position(move.start());
-  const Point2 goal_tip = arm->tip_position(move.goal());
+  const Point3 start_tip = arm->tip_position(move.start());
+  const Point3 goal_tip = arm->tip_position(move.goal());
   std::vector<PreparedLawSummary> laws;
   laws.reserve(s.laws.size());
   for (size_t i = 0; i < s.laws.size(); ++i) {
@@ -21,7 +21,8 @@ PreparedRun prepare_run(ValidatedScenario validated) {
     const PreparedLaw law = prepare_law(s, i);
     laws.push_back({law.label, law.law, law.error, law.gains});
   }
-  return PreparedRun{std::move(validated), std::move(robot), std::move(move), start_tip, goal_tip, std::move(laws)};
+  return PreparedRun{std::move(validated), std::move(robot), std::move(move), start_tip, goal_tip, arm->spatial(),
+                     std::move(laws)};
 }
 
 }  // namespace flextune

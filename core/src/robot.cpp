@@ -1,14 +1,19 @@
 #include "flextune/robot.hpp"
 
 #include <cmath>
+#include <memory>
 #include <utility>
 
 #include "flextune/errors.hpp"
 #include "flextune/kdl_chain_arm.hpp"
 
 namespace flextune {
+namespace {
 
-void validate_robot_parameters(const RobotParameters& parameters, const std::string& prefix) {
+/// Every check of validate_robot_parameters; for a robot of a URDF, the
+/// chain that the last check built (else null), so that RobotModel need not
+/// parse the document twice.
+std::unique_ptr<KdlChainArm> checked_chain(const RobotParameters& parameters, const std::string& prefix) {
   IssueCollector issues;
   const int n = static_cast<int>(parameters.joints.size());
   if (n < 1 || n > kMaxJoints) {
@@ -80,33 +85,31 @@ void validate_robot_parameters(const RobotParameters& parameters, const std::str
     }
   }
   issues.throw_if_any();
-  if (from_urdf) {
-    const UrdfLinks& u = *parameters.urdf;
-    try {
-      const KdlChainArm chain(u.text, u.base_link, u.tip_link);
-      if (chain.joint_count() != n) {
-        throw ValidationError(prefix + ".joints", std::to_string(n) + " entries",
-                              "must have one per moving joint of the URDF's chain from " + u.base_link + " to " +
-                                  u.tip_link + " (" + std::to_string(chain.joint_count()) + ")");
-      }
-    } catch (const ValidationError& e) {
-      // The chain's own fields ("urdf.tip_link") under the robot's prefix.
-      IssueCollector located;
-      for (const ValidationIssue& issue : e.issues()) {
-        const bool ours = issue.field.rfind(prefix + ".", 0) == 0;
-        located.add(ours ? issue.field : prefix + "." + issue.field, issue.value, issue.limit);
-      }
-      located.throw_if_any();
+  if (!from_urdf) return nullptr;
+  const UrdfLinks& u = *parameters.urdf;
+  try {
+    auto chain = std::make_unique<KdlChainArm>(u.text, u.base_link, u.tip_link);
+    if (chain->joint_count() != n) {
+      throw ValidationError(prefix + ".joints", std::to_string(n) + " entries",
+                            "must have one per moving joint of the URDF's chain from " + u.base_link + " to " +
+                                u.tip_link + " (" + std::to_string(chain->joint_count()) + ")");
     }
+    return chain;
+  } catch (const ValidationError& e) {
+    // The chain's own fields ("urdf.tip_link") under the robot's prefix.
+    IssueCollector located;
+    for (const ValidationIssue& issue : e.issues()) {
+      const bool ours = issue.field.rfind(prefix + ".", 0) == 0;
+      located.add(ours ? issue.field : prefix + "." + issue.field, issue.value, issue.limit);
+    }
+    located.throw_if_any();
+    throw;
   }
 }
 
-namespace {
-
 /// Joint axis to joint axis, and the last to the tip, at q = 0 (m).
-JointVector urdf_lengths(const UrdfLinks& u) {
-  const KdlChainArm chain(u.text, u.base_link, u.tip_link);
-  const std::vector<Point2> points = chain.joint_positions(JointVector::Zero(chain.joint_count()));
+JointVector chain_lengths(const KdlChainArm& chain) {
+  const std::vector<Point3> points = chain.joint_positions(JointVector::Zero(chain.joint_count()));
   JointVector lengths(chain.joint_count());
   for (int i = 0; i < chain.joint_count(); ++i) {
     lengths(i) = (points[static_cast<size_t>(i) + 1] - points[static_cast<size_t>(i)]).norm();
@@ -116,9 +119,13 @@ JointVector urdf_lengths(const UrdfLinks& u) {
 
 }  // namespace
 
+void validate_robot_parameters(const RobotParameters& parameters, const std::string& prefix) {
+  (void)checked_chain(parameters, prefix);
+}
+
 RobotModel::RobotModel(RobotParameters parameters) : parameters_(std::move(parameters)) {
-  validate_robot_parameters(parameters_);
-  lengths_m_ = parameters_.urdf ? urdf_lengths(*parameters_.urdf) : per_joint(&JointParameters::length_m);
+  const std::unique_ptr<KdlChainArm> chain = checked_chain(parameters_, "robot");
+  lengths_m_ = chain ? chain_lengths(*chain) : per_joint(&JointParameters::length_m);
 }
 
 }  // namespace flextune

@@ -12,10 +12,8 @@ void SampleRows::push_back(const Sample& s) {
                                 std::to_string(joints_));
   }
   values_.push_back(s.t_s);
-  values_.push_back(s.tip(0));
-  values_.push_back(s.tip(1));
-  values_.push_back(s.tip_desired(0));
-  values_.push_back(s.tip_desired(1));
+  for (int axis = 0; axis < 3; ++axis) values_.push_back(s.tip(axis));
+  for (int axis = 0; axis < 3; ++axis) values_.push_back(s.tip_desired(axis));
   for (const JointVector* v : {&s.qd, &s.q, &s.qe, &s.qe_estimate, &s.torque}) values_.insert(values_.end(), v->begin(), v->end());
 }
 
@@ -23,9 +21,9 @@ Sample SampleRows::at(std::size_t i) const {
   Sample s(joints_);
   const double* row = values_.data() + front_ + i * stride_;
   s.t_s = row[0];
-  s.tip = {row[1], row[2]};
-  s.tip_desired = {row[3], row[4]};
-  const double* joint = row + 5;
+  s.tip = {row[1], row[2], row[3]};
+  s.tip_desired = {row[4], row[5], row[6]};
+  const double* joint = row + 7;
   for (JointVector* v : {&s.qd, &s.q, &s.qe, &s.qe_estimate, &s.torque}) {
     for (int j = 0; j < joints_; ++j) (*v)(j) = *joint++;
   }

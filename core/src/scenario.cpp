@@ -110,12 +110,6 @@ void check_two_link_only_settings(IssueCollector& issues, const std::string& p, 
     issues.add(p + ".model_coupling_com_distance_m", law.model_coupling_com_distance_m,
                "must be 0: the coupling variant " + arm);
   }
-  const bool eq10_scan = !law.gains && law.tr5_s && law_descriptor(law.kind).gain_rule == GainRule::feedforward &&
-                         !(law.a11_kg_m2 && law.c11_N_m_s);
-  if (eq10_scan) {
-    issues.add(p + ".tr5_s", *law.tr5_s,
-               "eq. 10 scans a11 and c11 along the move, which " + arm + ": give a11_kg_m2 and c11_N_m_s, or gains");
-  }
 }
 
 }  // namespace
@@ -279,7 +273,7 @@ PointToPointMove resolve_move(const Scenario& s, const RobotModel& robot) {
   JointVector start = s.move.start, goal = s.move.goal;
   if (s.move.space == MoveSpace::cartesian) {
     IssueCollector issues;
-    auto solve = [&](const Point2& tip, const char* field) {
+    auto solve = [&](const Vec2& tip, const char* field) {
       const auto ik = inverse_kinematics(robot.lengths_m(), tip, s.move.elbow);
       if (!ik.reachable) {
         issues.add(std::string("move.") + field,
@@ -315,18 +309,32 @@ Gains resolve_gains(const LawSettings& law, const ControllerModel& model, const 
   const double tr5 = law.tr5_s.value_or(0.0);
   const int joints = model.joint_count();
   if (law_descriptor(law.kind).gain_rule == GainRule::computed_torque) return computed_torque_gains(tr5, joints);
-  // Both given: nothing to scan, so any arm (the scan is two-link, model.arm otherwise).
-  FeedforwardGainInputs in;
-  if (!(law.a11_kg_m2 && law.c11_N_m_s)) in = feedforward_gain_inputs(model.two_link_inertia(), move);
-  if (law.a11_kg_m2) in.a11_kg_m2 = *law.a11_kg_m2;
-  if (law.c11_N_m_s) in.c11_N_m_s = *law.c11_N_m_s;
-  const Gains gains = feedforward_gains(tr5, in, 1.0, joints);
-  // eq. 10 gives Kd = 2 a11 wd - c11 < 0 for tr5 > 10 a11 / c11: refuse
+  // The paper's rule on its arm (joint 1's a11 and c11 for both joints), and
+  // when both are given; else each joint's own a_ii and c_ii along the move.
+  // A given a11 or c11 stands for every joint's.
+  JointFeedforwardInputs in{JointVector::Zero(joints), JointVector::Zero(joints)};
+  const bool paper_arm = dynamic_cast<const TwoLinkPlanarArm*>(model.arm.get()) != nullptr;
+  if (law.a11_kg_m2 && law.c11_N_m_s) {
+    // nothing to scan
+  } else if (paper_arm) {
+    const FeedforwardGainInputs scanned = feedforward_gain_inputs(model.two_link_inertia(), move);
+    in.a_kg_m2.setConstant(scanned.a11_kg_m2);
+    in.c_N_m_s.setConstant(scanned.c11_N_m_s);
+  } else {
+    in = joint_feedforward_inputs(*model.arm, move);
+  }
+  if (law.a11_kg_m2) in.a_kg_m2.setConstant(*law.a11_kg_m2);
+  if (law.c11_N_m_s) in.c_N_m_s.setConstant(*law.c11_N_m_s);
+  const Gains gains = feedforward_gains(tr5, in, 1.0);
+  // eq. 10 gives Kd = 2 a_ii wd - c_ii < 0 for tr5 > 10 a_ii / c_ii: refuse
   // rather than run a PD with a negative derivative gain.
-  if (gains.kd.minCoeff() < 0) {
+  for (int i = 0; i < joints; ++i) {
+    if (gains.kd(i) >= 0) continue;
+    const std::string on_joint = paper_arm ? "" : " on joint " + std::to_string(i + 1);
+    const std::string ii = paper_arm ? "11" : std::to_string(i + 1) + std::to_string(i + 1);
     throw ValidationError(field + ".tr5_s", format_number(tr5),
-                          "gives Kd = " + format_number(gains.kd(0)) + " < 0 by eq. 10; must be < 10 a11 / c11 = " +
-                              format_number(10 * in.a11_kg_m2 / in.c11_N_m_s) + " s");
+                          "gives Kd = " + format_number(gains.kd(i)) + " < 0 by eq. 10" + on_joint + "; must be < 10 a" +
+                              ii + " / c" + ii + " = " + format_number(10 * in.a_kg_m2(i) / in.c_N_m_s(i)) + " s");
   }
   return gains;
 }

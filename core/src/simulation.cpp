@@ -102,6 +102,7 @@ class LawRun {
         series_(static_cast<std::size_t>(output_count()), options.max_series_points) {
     result_.settings = law_;
     result_.label = prepared_.label;
+    result_.spatial = plant_.arm().spatial();
     result_.gains = gains_;
     result_.model_error = prepared_.error;
   }
@@ -648,7 +649,7 @@ class LawRun {
   const LawSettings& law_ = prepared_.law;
   const Gains& gains_ = prepared_.gains;
   const Controller* controller_ = prepared_.controller.get();
-  Point2 goal_tip_;
+  Point3 goal_tip_;
   MetricsAccumulator metrics_;
   Clock::time_point started_;
   SeriesDecimator series_;  ///< the recorded series, thinned as it grows
@@ -717,6 +718,7 @@ SimulationResult simulate(const PreparedRun& run, const SimulationOptions& optio
   r.precision_band_m = scenario.precision_band_m;
   r.start_tip_m = run.start_tip_m;
   r.goal_tip_m = run.goal_tip_m;
+  r.spatial = run.spatial;
   r.robot_id = scenario.robot.id;
   r.link_lengths_m = run.robot.lengths_m();
   for (size_t i = 0; i < scenario.laws.size(); ++i) r.laws.push_back(run_law(scenario, i, options));

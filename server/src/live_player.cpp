@@ -3,6 +3,7 @@
 #include <algorithm>
 
 #include "flextune/api/document.hpp"
+#include "flextune/arm_model.hpp"
 #include "flextune/server/live_replies.hpp"
 #include "flextune/server/series_decimation.hpp"
 #include "scenario_input.hpp"
@@ -73,6 +74,7 @@ json LivePlayer::start_run(json document, PreparedRun prepared, const std::strin
   ++run_number_;
   document_ = std::move(document);
   prepared_ = std::move(prepared);
+  arm_ = make_arm(prepared_->robot.parameters());
   run_ = std::make_unique<LiveRun>(prepared_->scenario, workers_, context_.live_load, on_progress_);
   labels_.clear();
   for (const auto& law : started["laws"]) labels_.push_back(law["label"].get<std::string>());
@@ -181,6 +183,12 @@ std::vector<json> LivePlayer::tick(Clock::time_point now, std::uint64_t coalesce
     laws[i].progress = progress[i];
     laws[i].samples = decimate_keeping_peaks(taken[i], static_cast<std::size_t>(max_points_));
     laws[i].pose = last_sample_[i] ? &*last_sample_[i] : nullptr;
+    laws[i].spatial = prepared_->spatial;
+    if (const Sample* pose = laws[i].pose) {
+      laws[i].desired_points = arm_->joint_positions(pose->qd);
+      laws[i].link_points = arm_->joint_positions(pose->qe);
+      laws[i].estimate_points = arm_->joint_positions(pose->qe_estimate);
+    }
   }
   const bool all_ended = std::none_of(progress.begin(), progress.end(),
                                       [](const LawProgress& p) { return !p.has_value(); });

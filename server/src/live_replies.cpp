@@ -15,7 +15,7 @@ namespace {
 using nlohmann::json;
 using api::number_or_null;
 using api::joint_json;
-using api::pair_json;
+using api::point_json;
 
 json envelope(const char* type) { return {{"v", kProtocolVersion}, {"type", type}}; }
 
@@ -25,11 +25,11 @@ void add_reply_to(json& message, const std::string& in_reply_to) {
 
 /// The sample columns a frame carries: api::live_frame_columns, named and
 /// computed as in the REST API's series.
-json sample_columns(const std::vector<Sample>& samples) {
+json sample_columns(const std::vector<Sample>& samples, bool spatial) {
   // For the robot the samples come from.
   const int joints = samples.empty() ? kJoints : samples.front().joint_count();
   json columns = json::object();
-  for (const auto& column : api::live_frame_columns(joints)) {
+  for (const auto& column : api::live_frame_columns(joints, spatial)) {
     json values = json::array();
     for (const Sample& s : samples) values.push_back(number_or_null(column.value(s)));
     columns[column.name] = std::move(values);
@@ -37,10 +37,24 @@ json sample_columns(const std::vector<Sample>& samples) {
   return columns;
 }
 
-json pose_json(const Sample& s) {
-  return {{"t_s", number_or_null(s.t_s)},       {"qd_rad", joint_json(s.qd)},
-          {"qe_rad", joint_json(s.qe)},            {"qe_est_rad", joint_json(s.qe_estimate)},
-          {"tip_m", pair_json(s.tip)},             {"tip_desired_m", pair_json(s.tip_desired)}};
+json points_json(const std::vector<Point3>& points, bool spatial) {
+  json out = json::array();
+  for (const Point3& p : points) out.push_back(point_json(p, spatial));
+  return out;
+}
+
+json pose_json(const FrameLaw& law) {
+  const Sample& s = *law.pose;
+  return {{"t_s", number_or_null(s.t_s)},
+          {"qd_rad", joint_json(s.qd)},
+          {"qe_rad", joint_json(s.qe)},
+          {"qe_est_rad", joint_json(s.qe_estimate)},
+          {"tip_m", point_json(s.tip, law.spatial)},
+          {"tip_desired_m", point_json(s.tip_desired, law.spatial)},
+          {"points_m",
+           {{"desired", points_json(law.desired_points, law.spatial)},
+            {"link", points_json(law.link_points, law.spatial)},
+            {"estimate", points_json(law.estimate_points, law.spatial)}}}};
 }
 
 }  // namespace
@@ -83,12 +97,12 @@ json started_message(int run_number, const std::string& in_reply_to, const json&
   m["run"] = run_number;
   add_reply_to(m, in_reply_to);
   m["scenario"] = document;
-  m["robot"] = api::robot_summary_json(scenario.robot.id, run.robot.lengths_m());
+  m["robot"] = api::robot_summary_json(scenario.robot.id, run.robot.lengths_m(), run.spatial);
   m["duration_s"] = number_or_null(scenario.duration_s);
   m["move_duration_s"] = number_or_null(run.move.duration_s());
   m["precision_band_m"] = number_or_null(scenario.precision_band_m);
-  m["start_tip_m"] = pair_json(run.start_tip_m);
-  m["goal_tip_m"] = pair_json(run.goal_tip_m);
+  m["start_tip_m"] = point_json(run.start_tip_m, run.spatial);
+  m["goal_tip_m"] = point_json(run.goal_tip_m, run.spatial);
   m["speed"] = speed_json(speed);
   m["paused"] = paused;
   m["laws"] = std::move(laws);
@@ -105,8 +119,8 @@ json frame_message(int run, std::uint64_t seq, double t_s, const PlaybackSpeed& 
   m["coalesced"] = coalesced;
   json out = json::array();
   for (const FrameLaw& law : laws) {
-    json entry = {{"label", law.label}, {"status", law_progress_name(law.progress)}, {"samples", sample_columns(law.samples)}};
-    entry["pose"] = law.pose ? pose_json(*law.pose) : json(nullptr);
+    json entry = {{"label", law.label}, {"status", law_progress_name(law.progress)}, {"samples", sample_columns(law.samples, law.spatial)}};
+    entry["pose"] = law.pose ? pose_json(law) : json(nullptr);
     out.push_back(std::move(entry));
   }
   m["laws"] = std::move(out);

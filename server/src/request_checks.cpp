@@ -145,8 +145,8 @@ bool query_flag(const RequestTarget& target, const std::string& key, bool fallba
                   {{key, it->second, "must be true or false"}});
 }
 
-std::vector<api::SeriesColumn> query_series_columns(const RequestTarget& target, int joints) {
-  const auto all = api::series_columns(joints);
+std::vector<api::SeriesColumn> query_series_columns(const RequestTarget& target, int joints, bool spatial) {
+  const auto all = api::series_columns(joints, spatial);
   const auto it = target.query.find("columns");
   if (it == target.query.end()) return {all.begin(), all.end()};
   std::vector<std::string_view> asked;

@@ -72,6 +72,9 @@ const Route kRoutes[] = {
     {"robots", 1, kIo, kIo, [](const RouteCall& c) { return handle_robot_list(c.request, c.context); }},
     {"laws", 1, kIo, kIo, [](const RouteCall& c) { return handle_law_list(c.request, c.context); }},
     {"robots", 2, kIo, kIo, [](const RouteCall& c) { return handle_robot(c.request, c.context, c.segments[1]); }},
+    // Forward kinematics of a few poses: microseconds each, a robot's URDF parsed once per request.
+    {"robots", 3, Work::analysis, kIo,
+     [](const RouteCall& c) { return handle_robot_joint_positions(c.request, c.context, c.segments[1], c.segments[2]); }},
     {"simulations", 1, kRun, kIo,
      [](const RouteCall& c) { return handle_simulation(c.request, c.context, c.target, c.control); }},
     {"comparisons", 1, kRun, kIo,

@@ -4,6 +4,7 @@
 
 #include "flextune/api/result_csv.hpp"
 #include "flextune/api/result_json.hpp"
+#include "flextune/arm_model.hpp"
 #include "flextune/server/content_hash.hpp"
 #include "flextune/server/handlers.hpp"
 #include "flextune/server/problem.hpp"
@@ -25,9 +26,9 @@ Response handle_simulation(const Request& request, Context& context, const Reque
   const nlohmann::json body = parse_json_body(request);
   const ValidatedScenario validated = scenario_from_request_json(body, context);  // the request's one validation
   const Scenario& scenario = *validated;
-  // The columns are the robot's: one qd, q, qe, ... per joint.
-  const std::vector<api::SeriesColumn> columns =
-      query_series_columns(target, static_cast<int>(scenario.robot.joints.size()));
+  // The columns are the robot's: one qd, q, qe, ... per joint, and z for a spatial arm.
+  const std::vector<api::SeriesColumn> columns = query_series_columns(
+      target, static_cast<int>(scenario.robot.joints.size()), make_arm(scenario.robot)->spatial());
   check_request_work(runs_per_law(check_convergence) * static_cast<double>(scenario.laws.size()) *
                          samples_per_run(scenario),
                      "laws", runs_times_samples(law_runs_text(scenario.laws.size(), check_convergence), scenario));

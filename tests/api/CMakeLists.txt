@@ -12,6 +12,7 @@ add_executable(flextune_api_tests
   test_scenario_structure.cpp
   test_schemas.cpp
   test_shaper_json.cpp
+  test_robots_under_gravity.cpp
   test_urdf_robot.cpp
 )
 target_link_libraries(flextune_api_tests PRIVATE flextune_api flextune_warnings GTest::gtest_main)

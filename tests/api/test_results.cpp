@@ -5,6 +5,7 @@
 #include <cstdlib>
 #include <functional>
 #include <limits>
+#include <map>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -29,8 +30,8 @@ Sample sample(double t) {
   s.q = {1.1 + t, -1.1 - t};
   s.qe = {1.05 + t, -1.05 - t};
   s.qe_estimate = {1.04 + t, -1.04 - t};
-  s.tip_desired = {0.1 + t, 0.2 + t};
-  s.tip = {0.1003 + t, 0.1998 + t};
+  s.tip_desired = {0.1 + t, 0.2 + t, 0.0};
+  s.tip = {0.1003 + t, 0.1998 + t, 0.0};
   s.torque = {12.5, -3.25};
   return s;
 }
@@ -40,8 +41,8 @@ SimulationResult hand_made_result() {
   SimulationResult r;
   r.scenario_name = "hand-made";
   r.move_duration_s = 0.8204;
-  r.start_tip_m = {0.275019, 0.324489};
-  r.goal_tip_m = {-0.1709, 0.4982};
+  r.start_tip_m = {0.275019, 0.324489, 0.0};
+  r.goal_tip_m = {-0.1709, 0.4982, 0.0};
   LawResult mbc;
   mbc.settings.kind = LawKind::mbc;
   mbc.settings.tr5_s = 0.0143;
@@ -190,6 +191,32 @@ TEST(SeriesColumns, LiveFramesCarryTheErrorsTipsDeflectionsAndTorques) {
                                              "deflection1_rad", "deflection2_rad", "torque1_N_m", "torque2_N_m"}));
 }
 
+TEST(SeriesColumns, ASpatialRobotsTipsHaveAZColumnAfterEachY) {
+  Sample s = sample(0.25);
+  s.tip(2) = 0.4;
+  s.tip_desired(2) = 0.375;
+  std::vector<std::string> names;
+  for (const auto& column : make_series_columns(1, true)) {
+    names.push_back(column.name);
+    const std::map<std::string, double> z{{"z_m", 0.4}, {"zd_m", 0.375}, {"ez_m", 0.4 - 0.375}};
+    if (const auto it = z.find(column.name); it != z.end()) {
+      EXPECT_EQ(column.value(s), it->second) << column.name;
+    }
+  }
+  EXPECT_EQ(names, (std::vector<std::string>{"t_s", "qd1_rad", "q1_rad", "qe1_rad", "qe_est1_rad", "deflection1_rad",
+                                             "xd_m", "yd_m", "zd_m", "x_m", "y_m", "z_m", "ex_m", "ey_m", "ez_m",
+                                             "e1_rad", "torque1_N_m"}));
+  std::vector<std::string> frame;
+  for (const auto& column : live_frame_columns(1, true)) frame.push_back(column.name);
+  EXPECT_EQ(frame, (std::vector<std::string>{"t_s", "e1_rad", "ex_m", "ey_m", "ez_m", "x_m", "y_m", "z_m", "xd_m", "yd_m",
+                                             "zd_m", "deflection1_rad", "torque1_N_m"}));
+  // The metrics and the tips follow: a z for a spatial law only.
+  LawMetrics m(1);
+  m.max_abs_ez_m = 2e-3;
+  EXPECT_EQ(metrics_to_json(m, true)["max_abs_ez_m"], 2e-3);
+  EXPECT_FALSE(metrics_to_json(m, false).contains("max_abs_ez_m"));
+}
+
 TEST(ResultJson, SimulationResultHoldsTheMoveAndEveryLaw) {
   const json j = simulation_result_to_json(hand_made_result(), false);
   EXPECT_EQ(j["scenario"], "hand-made");
@@ -232,7 +259,8 @@ LawResult poisoned(double value) {
   r.wall_time_s = value;
   for (auto& s : r.series) {
     s.t_s = value;
-    s.qd = s.q = s.qe = s.qe_estimate = s.tip_desired = s.tip = s.torque = Vec2::Constant(value);
+    s.qd = s.q = s.qe = s.qe_estimate = s.torque = Vec2::Constant(value);
+    s.tip_desired = s.tip = Point3::Constant(value);
   }
   return r;
 }
@@ -241,8 +269,8 @@ TEST(ResultJson, NonFiniteNumbersAreNeverEmitted) {
   for (const double bad : {kNaN, kInf, -kInf}) {
     SimulationResult sim = hand_made_result();
     sim.move_duration_s = bad;
-    sim.start_tip_m = Vec2::Constant(bad);
-    sim.goal_tip_m = Vec2::Constant(bad);
+    sim.start_tip_m = Point3::Constant(bad);
+    sim.goal_tip_m = Point3::Constant(bad);
     sim.laws = {poisoned(bad)};
     const json j = simulation_result_to_json(sim, true);
     int nulls = 0;

@@ -3,6 +3,7 @@
 // required keys, enum names, defaults and core's limits, and documents the
 // parser accepts (or writes) validate against the schema.
 #include <algorithm>
+#include <filesystem>
 #include <fstream>
 #include <functional>
 #include <map>
@@ -12,6 +13,7 @@
 
 #include "flextune/api/enum_names.hpp"
 #include "flextune/api/keys.hpp"
+#include "flextune/api/robot_directory.hpp"
 #include "flextune/api/result_json.hpp"
 #include "flextune/simulation.hpp"
 #include "schema_validator.hpp"
@@ -185,6 +187,17 @@ TEST(Schemas, ResultKeysMatchTheWriterBothWays) {
   const SimulationResult r = simulate(scenario_from_json(doc, paper_resolver()), options);
   KeyMap written;
   document_keys(simulation_result_to_json(r, true), "", written, {"laws[].settings"});
+  // And a spatial robot's, whose tips have a z (max_abs_ez_m, zd_m, z_m, ez_m): the
+  // articulated arm's shoulder and elbow (the chain from its column), two
+  // joints as the schema's named columns are.
+  Scenario spatial = scenario_from_json(doc, paper_resolver());
+  RobotParameters arm = robots_from_directory(std::filesystem::path(FLEXTUNE_PRESET_DIR) / "robots")("articulated-3r");
+  arm.urdf->base_link = "column";
+  arm.joints.erase(arm.joints.begin());
+  spatial.robot = arm;
+  const SimulationResult s = simulate(spatial, options);
+  ASSERT_TRUE(s.spatial);
+  document_keys(simulation_result_to_json(s, true), "", written, {"laws[].settings"});
   EXPECT_EQ(walk_schema("result.schema.json").keys, written);
 }
 

@@ -3,7 +3,8 @@
 // the numbers of scara-s600's closed forms; what a URDF robot cannot have
 // is refused by field: a link parameter beside the URDF, a file outside
 // the robots folder, an inline robot naming one, a joint count other than
-// the chain's, measured modes, and the two-link closed forms' features.
+// the chain's, measured modes, and the two-link closed forms' features. Its
+// eq. 10 gains scan each joint's own a_ii and c_ii.
 #include <filesystem>
 #include <fstream>
 #include <string>
@@ -130,14 +131,28 @@ TEST(UrdfRobot, EveryKeyOfItsUrdfIsRequired) {
   EXPECT_FALSE(validator().validate(with_link, "robot.schema.json").empty());
 }
 
+TEST(UrdfRobot, EqTenScansEachJointsOwnAiiAndCiiJointOnesAreThePapersA11AndC11) {
+  // Feedforward + PD's gains from t_r5% alone: on the closed forms the
+  // paper's rule (joint 1's a11 and c11 for both joints); on the URDF each
+  // joint's own, joint 1's from KDL's A and dc/d(dq) along the same move.
+  const auto resolve = robots_from_directory(kRobots);
+  Scenario closed = load_scenario_file(std::filesystem::path(FLEXTUNE_PRESET_DIR) / "paper-table4.json", resolve);
+  closed.laws[2].gains.reset();
+  Scenario urdf = closed;
+  urdf.robot = resolve("scara-s600-urdf");
+  const Gains paper = resolve_law_gains(closed, 2), from_kdl = resolve_law_gains(urdf, 2);
+  EXPECT_NEAR(from_kdl.kp(0), paper.kp(0), 1e-12 * paper.kp(0));
+  EXPECT_NEAR(from_kdl.kd(0), paper.kd(0), 1e-9 * paper.kd(0));
+  // Joint 2: A22 = I2 + m2 Lc2^2 at every pose and c2 = h dq1^2 has no dq2 (Table 2).
+  const double a22 = 0.212 + 6.21 * 0.225 * 0.225, wd = 5 / *closed.laws[2].tr5_s;
+  EXPECT_NEAR(from_kdl.kp(1), a22 * wd * wd, 1e-12 * a22 * wd * wd);
+  EXPECT_NEAR(from_kdl.kd(1), 2 * a22 * wd, 1e-9 * a22 * wd);
+}
+
 TEST(UrdfRobot, TheTwoLinkClosedFormsFeaturesAreRefusedByField) {
   const auto resolve = robots_from_directory(kRobots);
   Scenario s = load_scenario_file(std::filesystem::path(FLEXTUNE_PRESET_DIR) / "paper-table4.json", resolve);
   s.robot = resolve("scara-s600-urdf");
-  // Feedforward + PD's gains from t_r5% alone scan a11 and c11 along the move (eq. 10): the closed forms'.
-  s.laws[2].gains.reset();
-  const auto issues = issues_of([&] { validate_scenario(s); });
-  EXPECT_TRUE(has_issue_like(issues, "laws[2].tr5_s", "", "this robot's links are its URDF's"));
   Scenario cartesian = load_scenario_file(std::filesystem::path(FLEXTUNE_PRESET_DIR) / "cartesian-pick.json", resolve);
   cartesian.robot = s.robot;
   EXPECT_TRUE(has_issue_like(issues_of([&] { validate_scenario(cartesian); }), "move.space", "cartesian", "URDF"));

@@ -12,6 +12,7 @@ add_executable(flextune_core_tests
   test_flatness_law.cpp
   test_scheduled_shaper.cpp
   test_gains.cpp
+  test_gravity.cpp
   test_kdl_chain_arm.cpp
   test_kinematics.cpp
   test_laws_of_any_arm.cpp

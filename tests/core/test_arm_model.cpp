@@ -97,7 +97,7 @@ TEST(ArmModel, ThreeLinksDerivativesEqualFiniteDifferences) {
     const JointVector q = random_vector(rng, 3, kPi);
     const JointVector dq = random_vector(rng, 3, 8.0);
     JointMatrix c_dq(3, 3);
-    TipJacobian tip(2, 3);
+    TipJacobian tip(3, 3);
     for (int k = 0; k < 3; ++k) {
       JointVector e = JointVector::Zero(3);
       e(k) = h;

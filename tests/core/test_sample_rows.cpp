@@ -15,8 +15,8 @@ Sample random_sample(int joints, double t, std::mt19937& rng) {
   std::uniform_real_distribution<double> value(-10, 10);
   Sample s(joints);
   s.t_s = t;
-  s.tip = {value(rng), value(rng)};
-  s.tip_desired = {value(rng), value(rng)};
+  s.tip = {value(rng), value(rng), value(rng)};
+  s.tip_desired = {value(rng), value(rng), value(rng)};
   for (JointVector* v : {&s.qd, &s.q, &s.qe, &s.qe_estimate, &s.torque}) {
     for (int j = 0; j < joints; ++j) (*v)(j) = value(rng);
   }
@@ -61,8 +61,8 @@ TEST(SampleRows, GiveBackEverySampleToTheBitInOrderForAnyJointCount) {
 }
 
 TEST(SampleRows, ARowOfThePapersArmIsAsSmallAsTheTwoJointSampleWas) {
-  // t, two tips and five two-joint vectors: 15 doubles, 120 bytes.
-  EXPECT_EQ(SampleRows::row_doubles(2) * sizeof(double), 120u);
+  // t, two tips of three coordinates and five two-joint vectors: 17 doubles, 136 bytes.
+  EXPECT_EQ(SampleRows::row_doubles(2) * sizeof(double), 136u);
 }
 
 TEST(SampleRows, RefuseASampleOfAnotherJointCount) {

@@ -147,6 +147,28 @@ TEST(ScenarioOfAnyArm, EveryPerJointSettingHasOneEntryPerJoint) {
   EXPECT_EQ(jm->limit, "must be zero on every joint (reduced order) or positive on every joint (full order)");
 }
 
+TEST(ScenarioOfAnyArm, EqTenGivesEachJointItsOwnGainsFromItsAiiAndCii) {
+  // On the three-joint chain the outer link alone turns about joint 3, so
+  // a_33 = m3 Lc3^2 + I3 at every pose and c_3 has no dq3 in it (c_33 = 0):
+  // Kp_3 = a_33 wd^2 and Kd_3 = 2 a_33 wd exactly. Joints 1 and 2 take the
+  // largest A_ii and |d c_i / d dq_i| along the move, which is larger.
+  const double tr5 = 0.1, wd = 5 / tr5;
+  for (const LawKind kind : {LawKind::feedforward_pd, LawKind::flatness}) {
+    const Gains gains = resolve_law_gains(three_joint_scenario(kind, tr5), 0);
+    const double a33 = 1.5 * 0.05 * 0.05 + 0.004;
+    EXPECT_NEAR(gains.kp(2), a33 * wd * wd, 1e-12 * a33 * wd * wd);
+    EXPECT_NEAR(gains.kd(2), 2 * a33 * wd, 1e-9 * a33 * wd);
+    EXPECT_GT(gains.kp(0), gains.kp(1));
+    EXPECT_GT(gains.kp(1), gains.kp(2));
+    // kd_i = 2 a_ii wd - c_ii with c_ii >= 0: at most 2 kp_i / wd.
+    for (int i = 0; i < 2; ++i) EXPECT_LE(gains.kd(i), 2 * gains.kp(i) / wd * (1 + 1e-12));
+  }
+  // The paper's arm keeps the paper's rule: joint 1's a11 and c11 for both joints.
+  const Gains paper = resolve_law_gains(test::paper_scenario(LawKind::feedforward_pd, 0.103), 0);
+  EXPECT_EQ(paper.kp(0), paper.kp(1));
+  EXPECT_EQ(paper.kd(0), paper.kd(1));
+}
+
 TEST(ScenarioOfAnyArm, WhatIsWrittenForTwoLinksIsRefusedByFieldOnOtherArms) {
   const auto refused = [](Scenario s, const std::string& field) {
     const auto issues = issues_of(s);
@@ -156,8 +178,6 @@ TEST(ScenarioOfAnyArm, WhatIsWrittenForTwoLinksIsRefusedByFieldOnOtherArms) {
       EXPECT_NE(issue->limit.find("this robot has 3 joints"), std::string::npos) << issue->limit;
     }
   };
-  refused(three_joint_scenario(LawKind::feedforward_pd, 0.1), "laws[0].tr5_s");  // eq. 10's scan of a11 and c11
-  refused(three_joint_scenario(LawKind::flatness, 0.1), "laws[0].tr5_s");        // its gains are eq. 10's too
   Scenario coupled = three_joint_scenario(LawKind::rigid, 0.05);
   coupled.laws[0].model_coupling_com_distance_m = 0.1;
   refused(coupled, "laws[0].model_coupling_com_distance_m");

@@ -311,7 +311,7 @@ TEST(RequestBounds, ALiveClientThatStopsReadingIsClosedOnceItsWritesStall) {
 TEST(RequestBounds, ALiveSessionsMemoryIsBoundedWhateverItsNumberOfLaws) {
   // The largest live runs the server accepts, in paused sessions that never
   // read (their buffers fill up with the whole run): 16 laws of 6 s and 3 laws of 30 s at 1 ms, both
-  // under 96000 samples of 120 bytes (11.5 MB). 16 laws of 30 s (57.6 MB a
+  // under 96000 samples of 136 bytes (13.1 MB). 16 laws of 30 s (65 MB a
   // session when only the law was bounded) is refused.
   TemporaryDirectory data;
   ServerProcess server(data.path(), {"--threads", "2"});

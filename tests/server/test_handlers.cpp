@@ -1,6 +1,7 @@
 // The request handlers as plain functions: handle_request(request, context)
 // for every endpoint and every error class it can answer, no sockets.
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -109,11 +110,52 @@ TEST_F(Handlers, RobotsListAndOne) {
   const json list = body_json(call(verb::get, "/api/v1/robots"));
   std::set<std::string> ids;  // the shipped robot files (presets/robots)
   for (const json& robot : list["robots"]) ids.insert(robot["id"].get<std::string>());
-  EXPECT_EQ(ids, (std::set<std::string>{"planar-3r", "scara-s600", "scara-s600-urdf"}));
+  EXPECT_EQ(ids, (std::set<std::string>{"articulated-3r", "planar-3r", "puma560", "scara-s600", "scara-s600-urdf"}));
   const Response one = call(verb::get, "/api/v1/robots/scara-s600");
   ASSERT_EQ(one.result(), status::ok);
   EXPECT_TRUE(schemas().validate(body_json(one), "robot.schema.json").empty());
   EXPECT_EQ(body_json(one)["joints"][1]["stiffness_N_m_per_rad"], 12062);
+}
+
+TEST_F(Handlers, ARobotsJointPositionsAreItsForwardKinematics) {
+  // The articulated arm stretched out along x (its URDF): the waist at the
+  // base, the shoulder 0.3 m up, the elbow 0.4 m out, the tip 0.35 m further;
+  // raised straight up by the shoulder, the arm points along z.
+  const Response r = call(verb::post, "/api/v1/robots/articulated-3r/joint_positions",
+                          R"({"q_rad": [[0, 0, 0], [0.5, 1.5707963267948966, 0]]})");
+  ASSERT_EQ(r.result(), status::ok) << r.body();
+  const json body = body_json(r);
+  EXPECT_EQ(body["spatial"], true);
+  ASSERT_EQ(body["points_m"].size(), 2u);
+  const std::vector<std::array<double, 3>> out{{0, 0, 0}, {0, 0, 0.3}, {0.4, 0, 0.3}, {0.75, 0, 0.3}};
+  const std::vector<std::array<double, 3>> up{{0, 0, 0}, {0, 0, 0.3}, {0, 0, 0.7}, {0, 0, 1.05}};
+  for (std::size_t k = 0; k < 4; ++k) {
+    for (std::size_t c = 0; c < 3; ++c) {
+      EXPECT_NEAR(body["points_m"][0][k][c].get<double>(), out[k][c], 1e-12) << k << " " << c;
+      EXPECT_NEAR(body["points_m"][1][k][c].get<double>(), up[k][c], 1e-12) << k << " " << c;
+    }
+  }
+  // A planar robot's points are x and y only.
+  const json planar = body_json(call(verb::post, "/api/v1/robots/scara-s600/joint_positions", R"({"q_rad": [[0, 0]]})"));
+  EXPECT_EQ(planar["spatial"], false);
+  EXPECT_EQ(planar["points_m"][0].size(), 3u);
+  EXPECT_EQ(planar["points_m"][0][2].size(), 2u);
+  // Bad poses are refused by field, naming the limit; another leaf is 404, GET 405.
+  const json wrong_count = expect_problem(
+      call(verb::post, "/api/v1/robots/articulated-3r/joint_positions", R"({"q_rad": [[0, 0]]})"), status::unprocessable_entity);
+  EXPECT_TRUE(has_error_field(wrong_count, "q_rad[0]"));
+  const json not_a_number = expect_problem(
+      call(verb::post, "/api/v1/robots/articulated-3r/joint_positions", R"({"q_rad": [[0, "x", 1e300]]})"),
+      status::unprocessable_entity);
+  EXPECT_TRUE(has_error_field(not_a_number, "q_rad[0][1]"));
+  EXPECT_TRUE(has_error_field(not_a_number, "q_rad[0][2]"));
+  std::string many = R"({"q_rad": [)";
+  for (int k = 0; k < 65; ++k) many += std::string(k ? "," : "") + "[0, 0, 0]";
+  expect_problem(call(verb::post, "/api/v1/robots/articulated-3r/joint_positions", many + "]}"),
+                 status::unprocessable_entity);
+  expect_problem(call(verb::post, "/api/v1/robots/articulated-3r/inverse", "{}"), status::not_found);
+  expect_problem(call(verb::get, "/api/v1/robots/articulated-3r/joint_positions"), status::method_not_allowed);
+  expect_problem(call(verb::post, "/api/v1/robots/no-such/joint_positions", R"({"q_rad": [[0]]})"), status::not_found);
 }
 
 TEST_F(Handlers, UnknownRobotIs404AndBadIdToo) {

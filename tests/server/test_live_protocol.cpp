@@ -117,7 +117,7 @@ TEST(LiveMessages, AnErrorKeepsTheIdItCouldRead) {
 Sample sample_at(double t, double tip_error_m) {
   Sample s(kJoints);
   s.t_s = t;
-  s.tip = Vec2(tip_error_m, 0);
+  s.tip = Point3(tip_error_m, 0, 0);
   return s;
 }
 
@@ -197,7 +197,7 @@ TEST_F(LivePlayerTest, TheStartedMessageWritesWhatThePreparedRunHolds) {
   const Gains resolved = resolve_law_gains(run.scenario, 1);
   EXPECT_TRUE(run.laws[1].gains.kp == resolved.kp && run.laws[1].gains.kd == resolved.kd);
   run.laws[1].gains.kp = Vec2(1, 2);
-  run.goal_tip_m = Vec2(0.5, -0.25);
+  run.goal_tip_m = Point3(0.5, -0.25, 0.0);  // a planar robot's: x and y only
   const json m = live::started_message(7, "s1", json::object(), run, live::PlaybackSpeed{}, false);
   EXPECT_EQ(m["run"], 7);
   EXPECT_EQ(m["laws"][1]["gains"]["kp"], json::array({1.0, 2.0}));

@@ -1,7 +1,7 @@
 // The seam between the engine and an arm's rigid links (issue 14 point 5):
 // what the plant, the laws and the page need from the links, for any number
 // of joints. Joint-space quantities are sized by the joint count; Cartesian
-// positions in the arm's plane have their own type. Two implementations:
+// positions in the base frame have their own type (Point3; z = 0 for a planar arm). Two implementations:
 //  - TwoLinkPlanarArm: today's closed forms (paper eq. 1 and 2, with the
 //    Lc1 -> Lc2 typo corrected; flextune/dynamics.hpp, flextune/kinematics.hpp);
 //  - PlanarSerialArm: any chain of links turning about parallel vertical axes
@@ -32,9 +32,19 @@ class ArmModel {
   [[nodiscard]] virtual JointMatrix mass_matrix(const JointVector& q_rad) const = 0;
   /// dA/dq_k (kg m^2/rad).
   [[nodiscard]] virtual JointMatrix mass_matrix_derivative(const JointVector& q_rad, int k) const = 0;
-  /// Coriolis and centrifugal torques c(q, dq) = C(q, dq) dq (N m).
+  /// Coriolis, centrifugal and gravity torques c(q, dq) = C(q, dq) dq + g(q)
+  /// (N m): everything but A(q) ddq in the links' torques, so that every law's
+  /// model and the plant feel gravity through one term (issue 17 point 2).
   [[nodiscard]] virtual JointVector bias_torque(const JointVector& q_rad, const JointVector& dq_rad_s) const = 0;
-  /// dc/dq (N m/rad).
+  /// g(q) (N m): the joint torques that hold the links at rest against
+  /// gravity, the part of bias_torque at dq = 0. Zero for arms whose axes are vertical.
+  [[nodiscard]] virtual JointVector gravity_torque(const JointVector& q_rad) const {
+    return JointVector::Zero(q_rad.size());
+  }
+  /// The links' potential energy in gravity (J), from an arbitrary level: its
+  /// gradient is gravity_torque.
+  [[nodiscard]] virtual double potential_energy(const JointVector& /*q_rad*/) const { return 0; }
+  /// dc/dq (N m/rad), gravity's dg/dq included.
   [[nodiscard]] virtual JointMatrix bias_torque_position_jacobian(const JointVector& q_rad,
                                                                   const JointVector& dq_rad_s) const = 0;
   /// dc/d(dq) (N m s/rad).
@@ -47,11 +57,16 @@ class ArmModel {
   [[nodiscard]] virtual JointVector link_acceleration(const JointVector& q_rad, const JointVector& dq_rad_s,
                                                       const JointVector& torque_N_m) const;
 
-  /// Tool-tip position (m) and its Jacobian (m/rad).
-  [[nodiscard]] virtual Point2 tip_position(const JointVector& q_rad) const = 0;
+  /// Tool-tip position in the base frame (m) and its Jacobian (m/rad).
+  [[nodiscard]] virtual Point3 tip_position(const JointVector& q_rad) const = 0;
   [[nodiscard]] virtual TipJacobian tip_jacobian(const JointVector& q_rad) const = 0;
-  /// The base, each further joint axis and the tip, in order (m): what a top view draws.
-  [[nodiscard]] virtual std::vector<Point2> joint_positions(const JointVector& q_rad) const = 0;
+  /// A point on each joint's axis, from the first, then the tip, in the base
+  /// frame (m): what the page's top and side views draw.
+  [[nodiscard]] virtual std::vector<Point3> joint_positions(const JointVector& q_rad) const = 0;
+  /// Whether the tip can leave the base's x-y plane: false for arms whose
+  /// joint axes are all vertical (the tip's z is then constant), so that
+  /// their results need no z column.
+  [[nodiscard]] virtual bool spatial() const { return false; }
 
   /// The rigid inverse dynamics G = A(qd) ddqd + c(qd, dqd) along a
   /// reference and its first two time derivatives, exactly: what the
@@ -81,9 +96,9 @@ class TwoLinkPlanarArm final : public ArmModel {
   /// One sincos of q2 and the 2 x 2 Cholesky solve written out (see arm_model.cpp).
   [[nodiscard]] JointVector link_acceleration(const JointVector& q_rad, const JointVector& dq_rad_s,
                                               const JointVector& torque_N_m) const override;
-  [[nodiscard]] Point2 tip_position(const JointVector& q_rad) const override;
+  [[nodiscard]] Point3 tip_position(const JointVector& q_rad) const override;
   [[nodiscard]] TipJacobian tip_jacobian(const JointVector& q_rad) const override;
-  [[nodiscard]] std::vector<Point2> joint_positions(const JointVector& q_rad) const override;
+  [[nodiscard]] std::vector<Point3> joint_positions(const JointVector& q_rad) const override;
   /// rigid_torque_derivatives.hpp's closed forms.
   [[nodiscard]] RigidTorqueDerivatives inverse_dynamics_rates(const JointReference& r) const override;
 
@@ -124,9 +139,9 @@ class PlanarSerialArm final : public ArmModel {
                                                           const JointVector& dq_rad_s) const override;
   [[nodiscard]] JointMatrix bias_torque_velocity_jacobian(const JointVector& q_rad,
                                                           const JointVector& dq_rad_s) const override;
-  [[nodiscard]] Point2 tip_position(const JointVector& q_rad) const override;
+  [[nodiscard]] Point3 tip_position(const JointVector& q_rad) const override;
   [[nodiscard]] TipJacobian tip_jacobian(const JointVector& q_rad) const override;
-  [[nodiscard]] std::vector<Point2> joint_positions(const JointVector& q_rad) const override;
+  [[nodiscard]] std::vector<Point3> joint_positions(const JointVector& q_rad) const override;
   /// By Newton-Euler on Taylor jets (planar_newton_euler.hpp).
   [[nodiscard]] RigidTorqueDerivatives inverse_dynamics_rates(const JointReference& r) const override;
 
@@ -134,9 +149,9 @@ class PlanarSerialArm final : public ArmModel {
   /// Absolute link angles theta_i = q_0 + .. + q_i (rad).
   [[nodiscard]] JointVector absolute_angles(const JointVector& q_rad) const;
   /// Velocity Jacobian of link i's centre of mass (2 x N, m/rad).
-  [[nodiscard]] TipJacobian com_jacobian(const JointVector& theta_rad, int i) const;
+  [[nodiscard]] PlanarJacobian com_jacobian(const JointVector& theta_rad, int i) const;
   /// Its derivative in q_k (2 x N, m/rad^2).
-  [[nodiscard]] TipJacobian com_jacobian_derivative(const JointVector& theta_rad, int i, int k) const;
+  [[nodiscard]] PlanarJacobian com_jacobian_derivative(const JointVector& theta_rad, int i, int k) const;
 
   std::vector<PlanarLink> links_;
 };

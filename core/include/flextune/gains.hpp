@@ -26,4 +26,17 @@ FeedforwardGainInputs feedforward_gain_inputs(const InertialConstants& inertia, 
 /// are joint 1's, as for the paper's two axes).
 Gains feedforward_gains(double tr5_s, const FeedforwardGainInputs& inputs, double zeta = 1.0, int joints = kJoints);
 
+/// eq. 10 on an arm of any joint count (issue 17 point 3): each joint's own
+/// a_ii, the largest A_ii over the move, and c_ii, the largest |d c_i / d dq_i|
+/// (N m s/rad), from the arm model's mass matrix and bias velocity Jacobian.
+/// On the paper's arm a_11 and c_11 are FeedforwardGainInputs' a11 and c11.
+struct JointFeedforwardInputs {
+  JointVector a_kg_m2;   ///< a_ii per joint (kg m^2)
+  JointVector c_N_m_s;   ///< c_ii per joint (N m s/rad)
+};
+JointFeedforwardInputs joint_feedforward_inputs(const ArmModel& arm, const PointToPointMove& move, int samples = 2001);
+
+/// eq. 10 per joint: Kp_i = a_ii wd^2, Kd_i = 2 a_ii zeta wd - c_ii.
+Gains feedforward_gains(double tr5_s, const JointFeedforwardInputs& inputs, double zeta = 1.0);
+
 }  // namespace flextune

@@ -7,10 +7,10 @@
 // KDL does not give, by differences: dA/dq and dc/dq (central, 1e-6 rad),
 // dc/d(dq) (central, exact: c is quadratic in dq), and the inverse dynamics'
 // time derivatives along a reference (a five-point stencil of 1 ms along its
-// Taylor polynomial). The arm's plane is the base frame's x-y plane: the tip
-// and joint positions the page draws are their x and y (a top view).
-// Gravity (KDL's JntToGravity) is not in the plant yet (issue 17 point 2):
-// gravity_torque gives it, and the paper's vertical axes have none.
+// Taylor polynomial). Tip and joint positions are in the base frame, z up.
+// Gravity acts along the base frame's -z (issue 17 point 2): bias_torque
+// holds it, from KDL's recursive Newton-Euler solver at zero acceleration;
+// a base whose joint axes are all along z (the paper's SCARA) feels none.
 #pragma once
 
 #include <memory>
@@ -43,19 +43,24 @@ class KdlChainArm final : public ArmModel {
                                                           const JointVector& dq_rad_s) const override;
   [[nodiscard]] JointMatrix bias_torque_velocity_jacobian(const JointVector& q_rad,
                                                           const JointVector& dq_rad_s) const override;
-  [[nodiscard]] Point2 tip_position(const JointVector& q_rad) const override;
+  [[nodiscard]] Point3 tip_position(const JointVector& q_rad) const override;
   [[nodiscard]] TipJacobian tip_jacobian(const JointVector& q_rad) const override;
-  /// Each moving joint's axis point, then the tip (x and y, m).
-  [[nodiscard]] std::vector<Point2> joint_positions(const JointVector& q_rad) const override;
+  /// Each moving joint's axis point, then the tip (m).
+  [[nodiscard]] std::vector<Point3> joint_positions(const JointVector& q_rad) const override;
   [[nodiscard]] RigidTorqueDerivatives inverse_dynamics_rates(const JointReference& r) const override;
+  /// False when every moving joint's axis is the base's z at q = 0.
+  [[nodiscard]] bool spatial() const override { return spatial_; }
 
-  /// g(q) (N m): the joint torques that hold the links against gravity.
-  [[nodiscard]] JointVector gravity_torque(const JointVector& q_rad) const;
+  /// KDL's JntToGravity.
+  [[nodiscard]] JointVector gravity_torque(const JointVector& q_rad) const override;
+  /// sum of m_i g z_i over the links' centres of mass (J), z up from the base frame's origin.
+  [[nodiscard]] double potential_energy(const JointVector& q_rad) const override;
 
  private:
   struct Kdl;  // the chain and its solvers (KDL's headers stay out of this one)
   std::unique_ptr<Kdl> kdl_;
   int joints_ = 0;
+  bool spatial_ = false;
 };
 
 }  // namespace flextune

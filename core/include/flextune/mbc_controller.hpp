@@ -1,6 +1,6 @@
 // Model-based control (MBC) of the paper, eqs. 7, 8, 11, 12 and Fig. 10:
 //
-//   Gm  = A^(qe^) U + c^(qe^, dqe^) + Fs^ sign(dq) + Fv^ dq
+//   Gm  = A^(qe^) U + c^(qe^, dqe^) + Fs^ sign(dq) + Fv^ dq   (c^ holds gravity g^(qe^))
 //   U   = ddqd + kp (qd - qe^) + kd (dqd - dqe^)
 //   qe^ = q - d^,   dqe^ = dq - dd^/dt
 //   xi^ dd^/dt + k^ d^ = Ge^ = Gm - Fs^ sign(dq) - Fv^ dq   (spring model)

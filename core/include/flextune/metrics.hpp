@@ -9,7 +9,7 @@
 namespace flextune {
 
 /// One recorded instant of a run: joint quantities have one entry per joint
-/// (zeros when built from a joint count), tips are in the arm's plane.
+/// (zeros when built from a joint count), tips are in the robot's base frame.
 struct Sample {
   explicit Sample(int joints)
       : qd(JointVector::Zero(joints)),
@@ -22,8 +22,8 @@ struct Sample {
   JointVector q;                        ///< motor angle (rad)
   JointVector qe;                       ///< link angle (rad)
   JointVector qe_estimate;              ///< link angle the law believes (rad)
-  Point2 tip_desired = Point2::Zero();  ///< FK(qd) (m)
-  Point2 tip = Point2::Zero();          ///< FK(qe) (m)
+  Point3 tip_desired = Point3::Zero();  ///< FK(qd) (m)
+  Point3 tip = Point3::Zero();          ///< FK(qe) (m)
   JointVector torque;                   ///< applied motor torque (N m)
 
   [[nodiscard]] int joint_count() const { return static_cast<int>(qd.size()); }
@@ -33,7 +33,7 @@ struct Sample {
   // error is J(qe) times the joint error.
   [[nodiscard]] JointVector deflection() const { return q - qe; }     ///< q - qe (rad)
   [[nodiscard]] JointVector joint_error() const { return qe - qd; }   ///< qe - qd (rad)
-  [[nodiscard]] Point2 tip_error() const { return tip - tip_desired; }  ///< p - pd (m)
+  [[nodiscard]] Point3 tip_error() const { return tip - tip_desired; }  ///< p - pd (m)
 };
 
 /// A run's figures of merit; the per-joint ones have one entry per joint
@@ -46,6 +46,7 @@ struct LawMetrics {
         peak_deflection_rad(JointVector::Zero(joints)) {}
   double max_abs_ex_m = 0;            ///< max |x - xd| (m)
   double max_abs_ey_m = 0;            ///< max |y - yd| (m)
+  double max_abs_ez_m = 0;            ///< max |z - zd| (m): 0 for an arm in the x-y plane
   double mean_tip_error_m = 0;        ///< mean |p - pd| (m)
   double std_tip_error_m = 0;         ///< standard deviation of |p - pd| (m)
   JointVector mean_abs_joint_error_rad;  ///< mean |qe - qd| per joint (rad)
@@ -67,12 +68,12 @@ class MetricsAccumulator {
  public:
   /// `goal_tip` and `move_length_m` define the 5 % band; `band_m` the
   /// precision band; every sample added has `joints` joints.
-  MetricsAccumulator(const Point2& goal_tip_m, double move_length_m, double band_m, int joints);
+  MetricsAccumulator(const Point3& goal_tip_m, double move_length_m, double band_m, int joints);
   void add(const Sample& s);
   [[nodiscard]] LawMetrics finish() const;
 
  private:
-  Point2 goal_tip_;
+  Point3 goal_tip_;
   double five_percent_band_m_;
   double band_m_;
   LawMetrics m_;

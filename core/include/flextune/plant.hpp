@@ -1,7 +1,7 @@
 // The flexible-joint plant (Spong model, paper eq. 3), with motor inertia Jm,
 // for any arm (ArmModel) of n joints:
 //
-//   link : A(qe) ddqe + c(qe, dqe) = K (q - qe) + Xi (dq - dqe)
+//   link : A(qe) ddqe + c(qe, dqe) + g(qe) = K (q - qe) + Xi (dq - dqe)
 //   motor: Jm ddq = Gm - K (q - qe) - Xi (dq - dqe) - Fv dq - Fs sign(dq)
 //
 // q is the motor angle after reduction (what the encoders see), qe the link
@@ -86,7 +86,9 @@ class FlexibleJointPlant {
   /// Motor speed for Jm = 0 given the state and the motor torque (dead zone).
   [[nodiscard]] JointVector motor_speed(std::span<const double> y, const JointVector& torque_N_m) const;
 
-  /// The full state at rest at q (no deflection).
+  /// The full state at rest with the links at q: each motor ahead of its
+  /// link by the deflection that holds it against gravity, K^-1 g(q) (none
+  /// for an arm whose axes are vertical).
   [[nodiscard]] PlantState at_rest(const JointVector& q_rad) const;
 
   /// dy/dt for motor torque Gm (N m).
@@ -110,7 +112,8 @@ class FlexibleJointPlant {
   /// anchor is its link angle (-1 for the other states).
   [[nodiscard]] std::vector<int> motor_decay_anchors() const;
 
-  /// Total mechanical energy: link kinetic + motor kinetic + spring (J).
+  /// Total mechanical energy: link kinetic + motor kinetic + spring + the
+  /// links' potential energy in gravity (J).
   [[nodiscard]] double energy(const PlantState& s) const;
 
   /// What the sensors read at time t in state s, noise-free: motor angle and

@@ -28,8 +28,9 @@ struct PreparedRun {
   ValidatedScenario scenario;
   RobotModel robot;           ///< the scenario's robot
   PointToPointMove move;      ///< the move as given (a law with an input shaper follows it shaped)
-  Point2 start_tip_m = Point2::Zero();  ///< the tip at the move's start (m)
-  Point2 goal_tip_m = Point2::Zero();   ///< at its goal (m)
+  Point3 start_tip_m = Point3::Zero();  ///< the tip at the move's start (m)
+  Point3 goal_tip_m = Point3::Zero();   ///< at its goal (m)
+  bool spatial = false;                 ///< its tip can leave the base's x-y plane (ArmModel::spatial)
   std::vector<PreparedLawSummary> laws;
 };
 

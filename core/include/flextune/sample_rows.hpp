@@ -1,7 +1,7 @@
 // Samples of one robot kept as flat rows of doubles, for the buffers that
 // hold many of them (a live session holds up to 96,000). A Sample keeps its
 // joint vectors inline up to kMaxJoints, about 400 bytes whatever the robot;
-// a row is 5 n + 5 doubles, 120 bytes for the paper's two joints.
+// a row is 5 n + 7 doubles, 136 bytes for the paper's two joints.
 #pragma once
 
 #include <cstddef>
@@ -17,9 +17,9 @@ class SampleRows {
  public:
   explicit SampleRows(int joints) : joints_(joints), stride_(row_doubles(joints)) {}
 
-  /// The doubles one row takes: t, tip and desired tip, and qd, q, qe, the
+  /// The doubles one row takes: t, tip and desired tip (x, y, z), and qd, q, qe, the
   /// estimate and the torque per joint.
-  static constexpr std::size_t row_doubles(int joints) { return 5 * static_cast<std::size_t>(joints) + 5; }
+  static constexpr std::size_t row_doubles(int joints) { return 5 * static_cast<std::size_t>(joints) + 7; }
 
   /// Throws std::invalid_argument for a sample of another joint count.
   void push_back(const Sample& sample);

@@ -46,6 +46,9 @@ inline constexpr double kMinimumSpeedScale_rad_per_s = 1;
 struct LawResult {
   LawSettings settings;
   std::string label;
+  /// Its arm's tip can leave the base's x-y plane (ArmModel::spatial): its
+  /// tips have a z worth reporting.
+  bool spatial = false;
   Gains gains;                      ///< the gains used
   ModelErrorPercent model_error;    ///< the model errors used
   RunStatus status = RunStatus::ok;
@@ -76,8 +79,9 @@ struct SimulationResult {
   std::string scenario_name;
   double move_duration_s = 0;
   double precision_band_m = 1e-6;  ///< the scenario's band (m)
-  Point2 start_tip_m = Point2::Zero();
-  Point2 goal_tip_m = Point2::Zero();
+  Point3 start_tip_m = Point3::Zero();
+  Point3 goal_tip_m = Point3::Zero();
+  bool spatial = false;              ///< the robot's tip can leave the x-y plane (ArmModel::spatial)
   std::string robot_id;              ///< the scenario's robot
   JointVector link_lengths_m;        ///< its links, from the base (m): one per joint
   std::vector<LawResult> laws;

@@ -47,9 +47,12 @@ class JointVector : public JointVectorStorage {
 
 /// A joint-space matrix, joint count x joint count.
 using JointMatrix = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, 0, kMaxJoints, kMaxJoints>;
-/// A position in the arm's plane (m): a Cartesian quantity, not a joint one.
-using Point2 = Eigen::Vector2d;
-/// d(tip position)/dq: 2 x joint count (m/rad).
-using TipJacobian = Eigen::Matrix<double, 2, Eigen::Dynamic, 0, 2, kMaxJoints>;
+/// A position in the robot's base frame (m), z up: a Cartesian quantity,
+/// not a joint one. A planar arm's points have z = 0 (its plane is x-y).
+using Point3 = Eigen::Vector3d;
+/// d(tip position)/dq: 3 x joint count (m/rad).
+using TipJacobian = Eigen::Matrix<double, 3, Eigen::Dynamic, 0, 3, kMaxJoints>;
+/// d(a point in the x-y plane)/dq: 2 x joint count (m/rad).
+using PlanarJacobian = Eigen::Matrix<double, 2, Eigen::Dynamic, 0, 2, kMaxJoints>;
 
 }  // namespace flextune

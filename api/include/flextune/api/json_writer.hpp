@@ -23,6 +23,8 @@ nlohmann::json numbers(const std::vector<double>& values);
 /// [v0, v1], each finite or null: a point in the arm's plane, or what is
 /// two by nature.
 nlohmann::json pair_json(const Vec2& value);
+/// A point in the base frame: [x, y], and z for a `spatial` arm's (ArmModel::spatial).
+nlohmann::json point_json(const Point3& value, bool spatial);
 nlohmann::json pair_json(const std::array<double, 2>& value);
 /// A per-joint quantity has one entry per joint: joint_json, not pair_json.
 nlohmann::json pair_json(const JointVector& value) = delete;

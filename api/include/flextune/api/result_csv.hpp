@@ -15,6 +15,6 @@ namespace flextune::api {
 void write_series_csv(std::ostream& out, const SimulationResult& result);
 
 /// The header line (without the newline).
-std::string series_csv_header(int joint_count = kJoints);
+std::string series_csv_header(int joint_count = kJoints, bool spatial = false);
 
 }  // namespace flextune::api

@@ -27,7 +27,7 @@ nlohmann::json simulation_result_to_json(const SimulationResult& result, bool in
 /// integrator and one entry per metric, named like the metrics' keys.
 nlohmann::json convergence_to_json(const LawConvergence& convergence);
 
-/// The metrics object of a law result.
-nlohmann::json metrics_to_json(const LawMetrics& metrics);
+/// The metrics object of a law result; a spatial arm's (ArmModel::spatial) adds max_abs_ez_m.
+nlohmann::json metrics_to_json(const LawMetrics& metrics, bool spatial = false);
 
 }  // namespace flextune::api

@@ -39,8 +39,9 @@ inline constexpr const char* kUrdfFileRule =
 nlohmann::json robot_to_json(const RobotParameters& robot);
 
 /// What a page draws and sizes its per-joint controls and charts by:
-/// {"id", "lengths_m" (one per joint)}, in a result and in a live `started`.
-nlohmann::json robot_summary_json(const std::string& id, const JointVector& lengths_m);
+/// {"id", "lengths_m" (one per joint), "spatial" (ArmModel::spatial: its
+/// tips carry z and the page adds a side view)}, in a result and in a live `started`.
+nlohmann::json robot_summary_json(const std::string& id, const JointVector& lengths_m, bool spatial);
 
 /// Ids name files and URLs: [a-z0-9-]{1,64}.
 bool is_valid_robot_id(const std::string& id);

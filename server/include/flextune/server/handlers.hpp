@@ -15,6 +15,11 @@ Response handle_health(const Request& request, Context& context);
 Response handle_robot_list(const Request& request, Context& context);
 Response handle_law_list(const Request& request, Context& context);
 Response handle_robot(const Request& request, Context& context, const std::string& id);
+/// POST /robots/{id}/joint_positions: {"q_rad": [[...], ...]} (1 to 64
+/// poses) -> {"robot", "spatial", "points_m": per pose, each joint's point
+/// then the tip's (ArmModel::joint_positions)}; 404 for another leaf.
+Response handle_robot_joint_positions(const Request& request, Context& context, const std::string& id,
+                                      const std::string& leaf);
 Response handle_simulation(const Request& request, Context& context, const RequestTarget& target,
                            const RunControl& control);
 Response handle_modal(const Request& request, Context& context, const RequestTarget& target);

@@ -27,7 +27,7 @@ struct LiveLimits {
   static constexpr int kDefaultPointsPerFrame = 20;
   /// duration_s / output_period_s of a live scenario (30 s at the default
   /// 1 ms), and that times its laws: a session's sample buffers hold at most
-  /// kMaxSamplesPerSession samples of 120 bytes (11.5 MB), whatever the
+  /// kMaxSamplesPerSession samples of 136 bytes (13.1 MB) for two joints, whatever the
   /// number of laws (32 sessions of 16 laws reached 1.9 GB when only the law
   /// was bounded). Samples are dropped once sent.
   static constexpr double kMaxSamplesPerLaw = 30000;

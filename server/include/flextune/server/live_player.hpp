@@ -13,6 +13,7 @@
 #include <boost/asio/thread_pool.hpp>
 #include <nlohmann/json.hpp>
 
+#include "flextune/arm_model.hpp"
 #include "flextune/server/context.hpp"
 #include "flextune/server/live_messages.hpp"
 #include "flextune/server/live_run.hpp"
@@ -66,6 +67,7 @@ class LivePlayer {
   boost::asio::thread_pool& workers_;
   nlohmann::json document_;           ///< the scenario in force, as the client wrote it (merged)
   std::optional<PreparedRun> prepared_;  ///< the same, parsed, validated and prepared (a restart reuses it)
+  std::shared_ptr<const ArmModel> arm_;  ///< its robot's links, for the poses' joint positions
   LiveRun::ProgressListener on_progress_;
   std::unique_ptr<LiveRun> run_;
   int run_number_ = 0;

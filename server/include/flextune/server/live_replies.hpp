@@ -30,6 +30,10 @@ struct FrameLaw {
   LawProgress progress;  ///< none: running
   std::vector<Sample> samples;  ///< already decimated
   const Sample* pose = nullptr; ///< the law's latest sample; null before the first
+  bool spatial = false;         ///< the robot's tip leaves the x-y plane: frames carry z
+  /// The pose's joint positions (ArmModel::joint_positions, base frame, m) at
+  /// qd, qe and qe_est, which the page's top and side views draw; empty before the first sample.
+  std::vector<Point3> desired_points, link_points, estimate_points;
 };
 
 nlohmann::json frame_message(int run, std::uint64_t seq, double t_s, const PlaybackSpeed& speed,

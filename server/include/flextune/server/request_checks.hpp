@@ -41,7 +41,7 @@ bool query_flag(const RequestTarget& target, const std::string& key, bool fallba
 /// joints (names of api::series_columns(joints), in that table's order, t_s
 /// always first); every column when absent. 400 naming an unknown column
 /// and the allowed names.
-std::vector<api::SeriesColumn> query_series_columns(const RequestTarget& target, int joints);
+std::vector<api::SeriesColumn> query_series_columns(const RequestTarget& target, int joints, bool spatial = false);
 
 /// Output formats a handler offers; `format` from ?format= wins over Accept.
 enum class OutputFormat { json, csv, markdown, bundle };
