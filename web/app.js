@@ -262,7 +262,12 @@ function on_settings_changed(phase, key) {
  * export asks the server again for every column of the same samples.
  */
 function drawn_columns() {
-  return preview_columns(charts.shown(), page_joints());
+  return preview_columns(charts.shown(), page_joints(), page_spatial());
+}
+
+/** Whether the scenario's robot is the spatial one the server last ran (asking a planar robot for z is an error). */
+function page_spatial() {
+  return page.robot?.spatial === true && page.robot.id === page.state?.get("robot");
 }
 
 /**
@@ -291,17 +296,18 @@ function apply_robot(robot) {
   if (same) return false;
   const joints = robot.lengths_m.length;
   const before = page_joints();
+  const spatial_before = page_spatial();
   page.robot = robot;
   page.arm_labels = "";  // the top views are built again with these lengths
   const charts_changed = set_page_joints(joints);
   if (!page.controls_pending) controls.set_lengths(robot.lengths_m);
   page.analysis?.set_joint_count(joints);
-  return joints !== before || charts_changed;
+  return joints !== before || charts_changed || page_spatial() !== spatial_before;
 }
 
 /** The charts (and their picker) and the strip's cursor columns for `joints` joints; true when the charts changed. */
 function set_page_joints(joints) {
-  const charts_changed = charts.set_joint_count(joints);
+  const charts_changed = charts.set_joint_count(joints, page_spatial());
   if (strip.set_joint_count(joints)) page.strip_rows = "";
   if (charts_changed) build_chart_picker();
   return charts_changed;
@@ -510,7 +516,8 @@ function show_run(run, result_laws) {
   tip_path.set_run(run);
   if (page.arm_labels !== JSON.stringify(run.labels())) {
     arms.set_run(page.state.laws().map((law, i) => ({ label: run.labels()[i] ?? law.label, law: law.law })),
-      arm_lengths(), run.labels().map((l, i) => law_color(i)));
+      arm_lengths(), run.labels().map((l, i) => law_color(i)), page.robot?.spatial === true);
+    $("details-title").textContent = page.robot?.spatial ? "Top and side views" : "Top view";
     page.arm_labels = JSON.stringify(run.labels());
   }
   show_poses();
@@ -562,12 +569,50 @@ function on_cursor(t) {
   if (page.mode === "preview") show_poses();
 }
 
-/** The top views at the cursor's time, or at each law's last sample. */
+/** The top (and side) views at the cursor's time, or at each law's last sample. */
 function show_poses() {
   if (!page.run || page.mode !== "preview") return;
+  const poses = [];
   for (let i = 0; i < page.run.law_count(); ++i) {
-    const law = page.run.law(i);
-    arms.set_pose(i, pose_at(law, page.cursor_t), page.result_laws?.[i]?.status);
+    poses.push(pose_at(page.run.law(i), page.cursor_t));
+    if (!page.robot?.spatial) arms.set_pose(i, poses[i], page.result_laws?.[i]?.status);
+  }
+  if (page.robot?.spatial) fetch_pose_points(poses);
+}
+
+/**
+ * A spatial robot's joint positions at the poses come from the server (POST
+ * /robots/{id}/joint_positions, three poses per law): one request at a time;
+ * a cursor that moves meanwhile is served by the next, with its latest poses.
+ */
+async function fetch_pose_points(poses) {
+  page.pending_poses = poses;
+  if (page.poses_in_flight) return;
+  page.poses_in_flight = true;
+  try {
+    while (page.pending_poses) {
+      const asked = page.pending_poses;
+      page.pending_poses = null;
+      const robot = page.robot?.id;
+      const angles = [];  // qd, qe, qe_est of each law with a pose
+      const finite = (q) => Array.isArray(q) && q.every((v) => Number.isFinite(v));
+      for (const pose of asked) if (pose) angles.push(pose.qd_rad, pose.qe_rad, finite(pose.qe_est_rad) ? pose.qe_est_rad : pose.qe_rad);
+      const usable = angles.length > 0 && angles.every(finite);
+      const reply = usable ? await fetch(`/api/v1/robots/${encodeURIComponent(robot)}/joint_positions`, {
+        method: "POST", headers: { "Content-Type": "application/json" }, body: JSON.stringify({ q_rad: angles }),
+      }) : null;
+      const points = reply?.ok ? (await reply.json()).points_m : null;
+      if (page.robot?.id !== robot || page.pending_poses) continue;  // another robot, or newer poses to draw
+      let k = 0;
+      asked.forEach((pose, i) => {
+        if (!pose) return;
+        const at = points ? { desired: points[k], link: points[k + 1], estimate: points[k + 2] } : null;
+        k += 3;
+        arms.set_pose(i, at ? { ...pose, points_m: at } : pose, page.result_laws?.[i]?.status);
+      });
+    }
+  } finally {
+    page.poses_in_flight = false;
   }
 }
 
@@ -868,6 +913,8 @@ window.flextune = {
     return law ? { t: [...law.t], ...Object.fromEntries(names.map((n) => [n, [...(law.columns.get(n) ?? [])]])) } : null;
   },
   draws: () => charts.draws_,
+  /** What each arm view draws: its pose's time and the joint positions it drew ({desired, link, estimate}). */
+  arms: () => arms.drawn(),
   ends: () => charts.ends(),
   early_replies_used: () => early_replies_used(),
   x_range: () => charts.x_range(),

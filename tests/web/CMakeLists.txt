@@ -10,7 +10,7 @@ set_tests_properties(web.unit PROPERTIES TIMEOUT 60)
 # One test per case, each under 60 s; screenshots go to the build folder.
 set(flextune_web_cases first_screen samples_every tuning_preview charts_measure exports preset_roundtrip reconnect load_requests
     analysis_views linear_analysis law_list law_notch shaper_robustness move_profile map_law_parameter convergence_marks
-    any_arm)
+    any_arm gravity_arm)
 foreach(web_case IN LISTS flextune_web_cases)
   add_test(NAME web.e2e_${web_case}
            COMMAND ${FLEXTUNE_NODE} ${CMAKE_CURRENT_SOURCE_DIR}/e2e/${web_case}.mjs

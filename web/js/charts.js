@@ -89,9 +89,9 @@ export class ChartBoard {
    * torques, deflections). Shown charts stay shown; a joint's chart new to
    * the page is shown if its kind is by default. True when it changed.
    */
-  set_joint_count(n) {
-    const kinds = chart_kinds(n);
-    if (kinds.length === this.kinds_.length) return false;
+  set_joint_count(n, spatial = false) {
+    const kinds = chart_kinds(n, spatial);
+    if (kinds.length === this.kinds_.length && kinds.every((k, i) => k.id === this.kinds_[i].id)) return false;
     const known = new Set(this.kinds_.map((k) => k.id));
     this.shown_ = new Set(kinds.filter((k) => this.shown_.has(k.id) || (k.shown && !known.has(k.id))).map((k) => k.id));
     this.kinds_ = kinds;

@@ -37,30 +37,36 @@ function per_joint(n, prefix, unit) {
   return joints(n).map((j) => `${prefix}${j}${unit}`);
 }
 
-/** The REST API's series columns for `n` joints, in its order, without t_s. */
-export function series_column_names(n) {
+/** The REST API's series columns for `n` joints, in its order, without t_s; a spatial robot's tips have a z. */
+export function series_column_names(n, spatial = false) {
+  const point = (x, y, z) => (spatial ? [x, y, z] : [x, y]);
   return [...per_joint(n, "qd", "_rad"), ...per_joint(n, "q", "_rad"), ...per_joint(n, "qe", "_rad"),
-    ...per_joint(n, "qe_est", "_rad"), ...per_joint(n, "deflection", "_rad"), "xd_m", "yd_m", "x_m", "y_m", "ex_m", "ey_m",
-    ...per_joint(n, "e", "_rad"), ...per_joint(n, "torque", "_N_m")];
-}
-
-/** The columns the top views draw a pose from (desired, true and estimated link angles) and the tip path's points. */
-export function pose_column_names(n) {
-  return [...per_joint(n, "qd", "_rad"), ...per_joint(n, "qe", "_rad"), ...per_joint(n, "qe_est", "_rad"),
-    "x_m", "y_m", "xd_m", "yd_m"];
+    ...per_joint(n, "qe_est", "_rad"), ...per_joint(n, "deflection", "_rad"), ...point("xd_m", "yd_m", "zd_m"),
+    ...point("x_m", "y_m", "z_m"), ...point("ex_m", "ey_m", "ez_m"), ...per_joint(n, "e", "_rad"),
+    ...per_joint(n, "torque", "_N_m")];
 }
 
 /**
- * The time charts for `n` joints: each joint's error and the tip's (shown,
+ * The columns the top views draw a pose from (desired, true and estimated link angles) and the tip path's points;
+ * a spatial robot's tips have a z.
+ */
+export function pose_column_names(n, spatial = false) {
+  return [...per_joint(n, "qd", "_rad"), ...per_joint(n, "qe", "_rad"), ...per_joint(n, "qe_est", "_rad"),
+    "x_m", "y_m", "xd_m", "yd_m", ...(spatial ? ["z_m", "zd_m"] : [])];
+}
+
+/**
+ * The time charts for `n` joints (a spatial robot's tip has a z): each joint's error and the tip's (shown,
  * following the log switch; the tip's with the precision band), then each
  * joint's motor torque and deflection (hidden until chosen).
  */
-export function chart_kinds(n) {
+export function chart_kinds(n, spatial = false) {
   const chart = (id, quantity, title, unit, error, band, shown) => ({ id, quantity, title, unit, error, band, shown });
   return [
     ...joints(n).map((j) => chart(`e${j}`, `e${j}_rad`, `Joint error e${j} = qe${j} − qd${j}`, "rad", true, false, true)),
     chart("ex", "ex_m", "Tip error ex = x − xd", "m", true, true, true),
     chart("ey", "ey_m", "Tip error ey = y − yd", "m", true, true, true),
+    ...(spatial ? [chart("ez", "ez_m", "Tip error ez = z − zd", "m", true, true, true)] : []),
     ...joints(n).map((j) => chart(`tau${j}`, `torque${j}_N_m`, `Motor torque τ${j}`, "N m", false, false, false)),
     ...joints(n).map((j) => chart(`d${j}`, `deflection${j}_rad`, `Joint deflection q${j} − qe${j}`, "rad", false, false, false)),
   ];

@@ -21,6 +21,15 @@ export const kMetricColumns = Object.freeze([
   column("final |p − pd|", "µm", "final_tip_error_m", 1e6),
 ]);
 
+/** A spatial robot's (its metrics have max_abs_ez_m): max |ez| after max |ey|. */
+const kSpatialMetricColumns = Object.freeze([...kMetricColumns.slice(0, 2), column("max |ez|", "mm", "max_abs_ez_m", 1e3),
+  ...kMetricColumns.slice(2)]);
+
+/** The columns for these result laws. */
+export function metric_columns(laws) {
+  return laws?.some((l) => typeof l?.metrics?.max_abs_ez_m === "number") ? kSpatialMetricColumns : kMetricColumns;
+}
+
 /** Joint 1 / joint 2 gains; one number when both joints have the same (the paper's tables). */
 export function gains_text(pair) {
   if (Array.isArray(pair) && pair.length === 2 && pair[0] === pair[1]) return format_number(pair[0], 6);
@@ -70,9 +79,11 @@ export class MetricsTable {
    */
   show({ laws, labels, colors, band_m, duration_s, reference }) {
     const band = `${format_number((band_m ?? 1e-6) * 1e6, 3)} µm`;
+    const columns = metric_columns(laws);
+    this.columns_ = columns;
     const head = el("thead", {}, [el("tr", {}, [
       el("th", { scope: "col", text: "Law" }), el("th", { scope: "col", text: "Status" }),
-      ...kMetricColumns.map((c) => el("th", { scope: "col", text: `${c.name.replace("1 µm", band)} (${c.unit})` })),
+      ...columns.map((c) => el("th", { scope: "col", text: `${c.name.replace("1 µm", band)} (${c.unit})` })),
       el("th", { scope: "col", text: "tr5% (s)" }), el("th", { scope: "col", text: "Kp" }), el("th", { scope: "col", text: "Kd" }),
     ])]);
     const body = el("tbody");
@@ -85,7 +96,7 @@ export class MetricsTable {
         if (law) {
           body.append(el("tr", { class: "difference", "data-label": `${label} difference` }, [
             el("th", { scope: "row", text: "difference" }), el("td", {}),
-            ...kMetricColumns.map((c) => el("td", { class: "num", text: metric_difference(law, ref, c) })),
+            ...columns.map((c) => el("td", { class: "num", text: metric_difference(law, ref, c) })),
             el("td", {}), el("td", {}), el("td", {})]));
         }
       }
@@ -103,7 +114,7 @@ export class MetricsTable {
     const swatch = el("span", { class: `swatch${is_reference ? " dashed" : ""}`, style: `--swatch:${color}` });
     const cells = [el("th", { scope: "row" }, [swatch, document.createTextNode(label)]),
       el("td", { class: `status state-${status.state}`, text: status.text, title: status.detail })];
-    for (const c of kMetricColumns) {
+    for (const c of this.columns_ ?? kMetricColumns) {
       const cell = law ? metric_cell(law, c) : { text: "…", title: "", verdict: "unchecked" };
       cells.push(el("td", { class: `num verdict-${cell.verdict}`, text: cell.text, title: cell.title }));
     }

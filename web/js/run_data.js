@@ -246,7 +246,7 @@ export class RunData {
     const quote = (text) => (/[",\n#]/.test(text) ? `"${text.replaceAll('"', '""')}"` : text);
     // In the REST API's series order (api/src/series_columns.cpp) for the laws' joints.
     const joints = Math.max(kPaperJoints, ...this.laws_.map((law) => recorded_joints(law).length));
-    const order = series_column_names(joints);
+    const order = series_column_names(joints, true);  // a planar run has no z columns: filtered out below
     const present = order.filter((name) => this.laws_.some((law) => law.columns.has(name)));
     const extra = [...new Set(this.laws_.flatMap((law) => [...law.columns.keys()]))].filter((n) => !order.includes(n));
     const names = [...present, ...extra];
@@ -293,5 +293,6 @@ export function pose_at(law, t) {
   const joints = recorded_joints(law);
   const angles = (prefix) => values(joints.map((j) => `${prefix}${j}_rad`));
   return { t_s: law.t[k], qd_rad: angles("qd"), qe_rad: angles("qe"), qe_est_rad: angles("qe_est"),
-    tip_m: values(["x_m", "y_m"]), tip_desired_m: values(["xd_m", "yd_m"]) };
+    tip_m: values(law.columns.has("z_m") ? ["x_m", "y_m", "z_m"] : ["x_m", "y_m"]),
+    tip_desired_m: values(law.columns.has("zd_m") ? ["xd_m", "yd_m", "zd_m"] : ["xd_m", "yd_m"]) };
 }

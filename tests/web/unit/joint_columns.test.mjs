@@ -28,7 +28,9 @@ test("the two-joint columns are the server's, in its order", () => {
   assert.equal(joint_count_of({ joints: [{}] }), 1);
   assert.equal(joint_count_of({ lengths_m: [] }), 2);  // unknown: the paper's two
   assert.equal(joint_count_of(null), 2);
-  assert.deepEqual(["t_s", ...series_column_names(2)], schema_series_columns());
+  // The schema names a spatial robot's z columns too, in the server's order (api/src/series_columns.cpp).
+  assert.deepEqual(["t_s", ...series_column_names(2, true)], schema_series_columns());
+  assert.deepEqual(series_column_names(2), series_column_names(2, true).filter((c) => !["zd_m", "z_m", "ez_m"].includes(c)));
 });
 
 test("every per-joint list grows with the joint count", () => {
@@ -51,4 +53,11 @@ test("every chart's quantity is a series column", () => {
     for (const [column] of cursor_columns(n)) assert.ok(columns.has(column));
     for (const column of pose_column_names(n)) assert.ok(columns.has(column));
   }
+});
+
+test("a spatial robot's pose and preview columns have the tip's z, a planar one's none", () => {
+  assert.deepEqual(pose_column_names(1, true), ["qd1_rad", "qe1_rad", "qe_est1_rad", "x_m", "y_m", "xd_m", "yd_m", "z_m", "zd_m"]);
+  assert.ok(!pose_column_names(3).includes("z_m"));
+  assert.ok(series_column_names(3, true).includes("ez_m"));
+  assert.ok(!series_column_names(3).includes("ez_m"));
 });
