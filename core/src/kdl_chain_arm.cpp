@@ -62,7 +62,36 @@ KDL::JntArray to_kdl(const JointVector& v) {
   return a;
 }
 
-/// The chain from `base` to `tip`, each link a segment behind the joint that carries it.
+/// One link of the chain as KDL wants it: the joint that carries it, the
+/// frame from the joint's parent to the link (f_tip) and its inertia in the link's frame.
+struct ChainLink {
+  std::string name;
+  KDL::Joint joint;
+  KDL::Frame to_link;
+  KDL::RigidBodyInertia inertia;
+};
+
+/// Each link behind a fixed joint folded into the link before it (its frame
+/// the new tip, both inertias in that frame): KDL's solvers visit every
+/// segment, and a URDF holds many fixed frames (the PUMA's DH frames and
+/// tool halve its segments), which change no dynamics. A fixed link before
+/// the first moving joint stays a segment of its own.
+std::vector<ChainLink> fold_fixed_links(std::vector<ChainLink> links) {
+  std::vector<ChainLink> folded;
+  for (ChainLink& link : links) {
+    if (link.joint.getType() == KDL::Joint::Fixed && !folded.empty()) {
+      ChainLink& before = folded.back();
+      // `before`'s inertia is in its old tip frame, which sits at to_link^-1 in the new one.
+      before.inertia = link.to_link.Inverse() * before.inertia + link.inertia;
+      before.to_link = before.to_link * link.to_link;
+      continue;
+    }
+    folded.push_back(std::move(link));
+  }
+  return folded;
+}
+
+/// The chain from `base` to `tip`, each moving link a segment behind the joint that carries it.
 KDL::Chain chain_of(const std::string& xml, const std::string& base, const std::string& tip, double mass_scale) {
   const urdf::ModelInterfaceSharedPtr model = urdf::parseURDF(xml);
   if (!model) throw ValidationError("urdf", "(the document)", "must be a URDF that urdfdom parses");
@@ -77,12 +106,16 @@ KDL::Chain chain_of(const std::string& xml, const std::string& base, const std::
     path.push_back(l);
   }
   std::reverse(path.begin(), path.end());
-  KDL::Chain chain;
+  std::vector<ChainLink> links;
   for (const urdf::LinkConstSharedPtr& link : path) {
     const urdf::Joint& joint = *link->parent_joint;
     const KDL::RigidBodyInertia inertia =
         link->inertial ? to_kdl(*link->inertial, mass_scale) : KDL::RigidBodyInertia::Zero();
-    chain.addSegment(KDL::Segment(link->name, to_kdl(joint), to_kdl(joint.parent_to_joint_origin_transform), inertia));
+    links.push_back({link->name, to_kdl(joint), to_kdl(joint.parent_to_joint_origin_transform), inertia});
+  }
+  KDL::Chain chain;
+  for (const ChainLink& link : fold_fixed_links(std::move(links))) {
+    chain.addSegment(KDL::Segment(link.name, link.joint, link.to_link, link.inertia));
   }
   const auto joints = static_cast<int>(chain.getNrOfJoints());
   if (joints < 1 || joints > kMaxJoints) {
@@ -102,7 +135,12 @@ struct KdlChainArm::Kdl {
         dynamics(chain, gravity()),
         inverse_dynamics(chain, gravity()),
         positions(chain),
-        jacobians(chain) {}
+        jacobians(chain),
+        q(chain.getNrOfJoints()),
+        dq(chain.getNrOfJoints()),
+        no_acceleration(chain.getNrOfJoints()),
+        torque(chain.getNrOfJoints()),
+        no_external_wrench(chain.getNrOfSegments(), KDL::Wrench::Zero()) {}
   static KDL::Vector gravity() { return {0, 0, -kGravity_m_per_s2}; }
   KDL::Chain chain;
   std::mutex mutex;
@@ -112,6 +150,9 @@ struct KdlChainArm::Kdl {
   KDL::ChainIdSolver_RNE inverse_dynamics;
   KDL::ChainFkSolverPos_recursive positions;
   KDL::ChainJntToJacSolver jacobians;
+  // Scratch for the solvers' arguments (under the mutex): no allocation per call.
+  KDL::JntArray q, dq, no_acceleration, torque;
+  KDL::Wrenches no_external_wrench;
 };
 
 KdlChainArm::KdlChainArm(const std::string& urdf_xml, const std::string& base_link, const std::string& tip_link,
@@ -147,12 +188,12 @@ JointMatrix KdlChainArm::mass_matrix_derivative(const JointVector& q, int k) con
 }
 
 JointVector KdlChainArm::bias_torque(const JointVector& q, const JointVector& dq) const {
-  const auto n = static_cast<unsigned>(joints_);
-  KDL::JntArray c(n);
-  const KDL::Wrenches no_external_wrench(kdl_->chain.getNrOfSegments(), KDL::Wrench::Zero());
   const std::lock_guard lock(kdl_->mutex);
-  kdl_->inverse_dynamics.CartToJnt(to_kdl(q), to_kdl(dq), KDL::JntArray(n), no_external_wrench, c);
-  return c.data;
+  Kdl& k = *kdl_;
+  k.q.data = q;
+  k.dq.data = dq;
+  k.inverse_dynamics.CartToJnt(k.q, k.dq, k.no_acceleration, k.no_external_wrench, k.torque);
+  return k.torque.data;
 }
 
 JointMatrix KdlChainArm::bias_torque_position_jacobian(const JointVector& q, const JointVector& dq) const {
@@ -185,13 +226,17 @@ std::vector<Point3> KdlChainArm::joint_positions(const JointVector& q) const {
     const std::lock_guard lock(kdl_->mutex);
     kdl_->positions.JntToCart(to_kdl(q), frames);
   }
-  // A URDF link's frame sits on its parent joint's axis: the frame after a moving joint's segment is on its axis.
-  const auto point = [](const KDL::Frame& f) { return Point3(f.p.x(), f.p.y(), f.p.z()); };
+  // A moving joint's origin, in the frame its segment starts from (the
+  // segment before's tip, the base for the first), is on its axis.
+  const auto point = [](const KDL::Vector& p) { return Point3(p.x(), p.y(), p.z()); };
   std::vector<Point3> points;
   for (unsigned s = 0; s < kdl_->chain.getNrOfSegments(); ++s) {
-    if (kdl_->chain.getSegment(s).getJoint().getType() != KDL::Joint::Fixed) points.push_back(point(frames[s]));
+    const KDL::Joint& joint = kdl_->chain.getSegment(s).getJoint();
+    if (joint.getType() == KDL::Joint::Fixed) continue;
+    const KDL::Frame root = s == 0 ? KDL::Frame::Identity() : frames[s - 1];
+    points.push_back(point(root * joint.JointOrigin()));
   }
-  points.push_back(point(frames.back()));  // the tip
+  points.push_back(point(frames.back().p));  // the tip
   return points;
 }
 

@@ -72,10 +72,15 @@ TEST(UrdfRobot, TheShippedOneRunsThePapersComparisonWithTheClosedFormsNumbers) {
     ::testing::Test::RecordProperty(a.laws[i].label + "_max_abs_ex_m", format_number(ma.max_abs_ex_m) + " / " +
                                                                            format_number(mb.max_abs_ex_m));
     // The rigid law and feedforward + PD lag by about 0.25 mm: the same within 1e-5 of it (measured: 2e-9
-    // and 1.9e-6). MBC's error is integration noise (2.6 nm), which the two right-hand sides' round-off
-    // reshuffles: within 1 nm.
-    EXPECT_NEAR(mb.max_abs_ex_m, ma.max_abs_ex_m, 1e-5 * ma.max_abs_ex_m + 1e-9) << a.laws[i].label;
-    EXPECT_NEAR(mb.max_abs_ey_m, ma.max_abs_ey_m, 1e-5 * ma.max_abs_ey_m + 1e-9) << a.laws[i].label;
+    // and 1.7e-6). MBC's error is integration noise (2.6 nm with the closed forms, 1.3 nm through KDL),
+    // which the two right-hand sides' round-off reshuffles: both under 10 nm.
+    if (a.laws[i].settings.kind == LawKind::mbc) {
+      EXPECT_LT(std::max(ma.max_abs_ex_m, ma.max_abs_ey_m), 1e-8);
+      EXPECT_LT(std::max(mb.max_abs_ex_m, mb.max_abs_ey_m), 1e-8);
+      continue;
+    }
+    EXPECT_NEAR(mb.max_abs_ex_m, ma.max_abs_ex_m, 1e-5 * ma.max_abs_ex_m) << a.laws[i].label;
+    EXPECT_NEAR(mb.max_abs_ey_m, ma.max_abs_ey_m, 1e-5 * ma.max_abs_ey_m) << a.laws[i].label;
   }
 }
 

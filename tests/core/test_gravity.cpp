@@ -11,6 +11,7 @@
 //  - a pose held at rest by the torques g(q) through deflected springs.
 #include <gtest/gtest.h>
 
+#include <cstdio>
 #include <fstream>
 #include <random>
 #include <sstream>
@@ -119,7 +120,9 @@ TEST(Gravity, CoriolisTermsAreTheChristoffelSymbolsAndDaDtMinusTwoCIsSkew) {
       // dq' (dA/dt - 2 C) dq = 0 with KDL's own c: its power is half the kinetic energy's change through A.
       worst_power = std::max(worst_power, std::abs(dq.dot(a_dot * dq) - 2 * dq.dot(coriolis)) / (1e-3 + std::abs(dq.dot(a_dot * dq))));
     }
-    RecordProperty("worst_christoffel_" + std::to_string(n), std::to_string(worst_christoffel));
+    char worst[64];
+    std::snprintf(worst, sizeof worst, "%.3g / %.3g / %.3g", worst_christoffel, worst_skew, worst_power);
+    RecordProperty("worst_christoffel_skew_power_" + std::to_string(n) + "_joints", worst);
     EXPECT_LT(worst_christoffel, 1e-7);
     EXPECT_LT(worst_skew, 1e-12);
     EXPECT_LT(worst_power, 1e-7);
