@@ -597,7 +597,9 @@ async function fetch_pose_points(poses) {
       const angles = [];  // qd, qe, qe_est of each law with a pose
       const finite = (q) => Array.isArray(q) && q.every((v) => Number.isFinite(v));
       for (const pose of asked) if (pose) angles.push(pose.qd_rad, pose.qe_rad, finite(pose.qe_est_rad) ? pose.qe_est_rad : pose.qe_rad);
-      const usable = angles.length > 0 && angles.every(finite);
+      // Poses of the robot the server last ran (not a previous robot's, before its first reply).
+      const joints = page.robot?.lengths_m?.length;
+      const usable = angles.length > 0 && angles.every((q) => finite(q) && q.length === joints);
       const reply = usable ? await fetch(`/api/v1/robots/${encodeURIComponent(robot)}/joint_positions`, {
         method: "POST", headers: { "Content-Type": "application/json" }, body: JSON.stringify({ q_rad: angles }),
       }) : null;

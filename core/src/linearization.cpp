@@ -142,7 +142,8 @@ VectorXd rest_state(const FlexibleJointPlant& plant, const Controller& controlle
   const int np = plant.state_size();
   VectorXd x = VectorXd::Zero(np + controller.state_size());
   plant.pack(plant.at_rest(pose), std::span<double>(x.data(), static_cast<size_t>(np)));
-  controller.initial_state(std::span<double>(x.data() + np, static_cast<size_t>(controller.state_size())));
+  controller.start_state(std::span<double>(x.data() + np, static_cast<size_t>(controller.state_size())),
+                         plant.arm().gravity_torque(pose));
   return x;
 }
 
@@ -161,6 +162,9 @@ class LawWithAddedTorque final : public Controller {
   [[nodiscard]] JointVector dry_friction_feedback() const override { return law_.dry_friction_feedback(); }
   [[nodiscard]] int state_size() const override { return law_.state_size(); }
   void initial_state(std::span<double> state) const override { law_.initial_state(state); }
+  void start_state(std::span<double> state, const JointVector& holding_torque) const override {
+    law_.start_state(state, holding_torque);
+  }
   [[nodiscard]] ControlOutput compute(const Measurement& m, std::span<const double> state) const override {
     ControlOutput out = law_.compute(m, state);
     out.torque_N_m += extra_;

@@ -36,6 +36,25 @@ class NotchedController final : public Controller {
     law_->initial_state(state.first(static_cast<size_t>(inner_)));
     for (size_t i = static_cast<size_t>(inner_); i < state.size(); ++i) state[i] = 0;  // at rest with no torque
   }
+  /// Settled on the torque u that held the links before the start
+  /// (gravity's), so the filter goes on passing it without a transient: x1 =
+  /// u / w^2, x2 = 0 continuous; s1 = (1 - b0) u, s2 = (b2 - a2) u sampled
+  /// (the biquad's DC gain is 1). All zero for vertical axes.
+  void start_state(std::span<double> state, const JointVector& holding_torque) const override {
+    initial_state(state);
+    law_->start_state(state.first(static_cast<size_t>(inner_)), holding_torque);
+    for (int j = 0; j < n_; ++j) {
+      if (!active_[j]) continue;
+      const double u = holding_torque(j);
+      if (period_s_ > 0) {
+        filter(state, j, 0) = (1 - biquad_[j].b0) * u;
+        filter(state, j, 1) = (biquad_[j].b2 - biquad_[j].a2) * u;
+      } else {
+        filter(state, j, 0) = u / (w_[j] * w_[j]);
+        filter(state, j, 1) = 0;
+      }
+    }
+  }
 
   [[nodiscard]] ControlOutput compute(const Measurement& m, std::span<const double> state) const override {
     ControlOutput out = law_->compute(m, law_state(state));

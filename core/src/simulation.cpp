@@ -405,7 +405,9 @@ class LawRun {
     const int nc = controller_->state_size();
     std::vector<double> y0(static_cast<size_t>(np + nc), 0.0);
     plant_.pack(plant_.at_rest(move_.start()), std::span<double>(y0).first(static_cast<size_t>(np)));
-    controller_->initial_state(std::span<double>(y0).subspan(static_cast<size_t>(np)));
+    // The torque that held the links before t = 0 (zero for vertical axes), on which a filtering law starts settled.
+    controller_->start_state(std::span<double>(y0).subspan(static_cast<size_t>(np)),
+                             plant_.arm().gravity_torque(move_.start()));
     const auto evaluate = [this](double t, std::span<const double> y) { return evaluate_continuous(t, y); };
 
     OdeSystem system;
@@ -534,9 +536,14 @@ class LawRun {
     std::vector<double> y0(static_cast<size_t>(np), 0.0);
     plant_.pack(plant_.at_rest(move_.start()), y0);
     std::vector<double> xc(static_cast<size_t>(nc), 0.0);
-    controller_->initial_state(xc);
+    const PlantState at_rest = plant_.at_rest(move_.start());
+    // Before t = 0 the motors held the links against gravity (zero for
+    // vertical axes): that torque is what the first sample's measurement
+    // sees applied and what a delay line holds.
+    const JointVector holding = plant_.arm().gravity_torque(move_.start());
+    controller_->start_state(xc, holding);
 
-    JointVector applied = JointVector::Zero(plant_.joint_count());  // torque held over the current sample (N m)
+    JointVector applied = holding;  // torque held over the current sample (N m)
     OdeSystem system;
     system.size = np;
     system.rhs = [&](double, std::span<const double> y, std::span<double> dydt) {
@@ -582,8 +589,8 @@ class LawRun {
     Integrator& ode = *integrator;
     const StatsOnExit final_stats{result_, ode};
 
-    std::deque<JointVector> pending(static_cast<size_t>(s_.timing.delay_samples), JointVector::Zero(plant_.joint_count()));
-    JointVector previous_q = move_.start();
+    std::deque<JointVector> pending(static_cast<size_t>(s_.timing.delay_samples), holding);
+    JointVector previous_q = at_rest.q;
     if (s_.measurement.encoder_resolution_rad > 0) {
       const double res = s_.measurement.encoder_resolution_rad;
       previous_q = (previous_q / res).array().round().matrix() * res;

@@ -78,6 +78,21 @@ TEST(RobotsUnderGravity, MbcHoldsAPoseAndTheRigidLawSagsByTheSpringsShare) {
   EXPECT_LT((settled - predicted).norm(), 0.02 * predicted.norm());
 }
 
+TEST(RobotsUnderGravity, ASampledLawHoldsAPoseFromItsFirstTick) {
+  // Before t = 0 the motors held the links with g(q0): a sampled run's first
+  // measurement sees that torque applied (with zero, the Jm = 0 motors would
+  // read a speed of -g / (xi + Fv)), so MBC with an exact model holds the
+  // pose from the first tick.
+  Scenario s = one_law(preset("articulated-3r-gravity"), 0);
+  s.move.goal = s.move.start;
+  s.duration_s = 0.2;
+  s.timing.mode = TimingMode::sampled;
+  s.timing.rate_Hz = 10000;
+  const LawResult r = simulate(s).laws[0];
+  ASSERT_EQ(r.status, RunStatus::ok) << r.diverged_reason;
+  EXPECT_LT(max_tip_error(r.metrics), 1e-9);
+}
+
 TEST(RobotsUnderGravity, VeryStiffJointsReproduceTheRigidRobotWhereTheRigidLawIsExact) {
   // No motor inertia: the rigid robot is then the links alone, the rigid
   // law's own model. Stiffness times 1, 100 and 10000 with the damping

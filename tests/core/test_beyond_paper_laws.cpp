@@ -369,6 +369,66 @@ class SineTorque final : public Controller {
   double w_;
 };
 
+/// The torque that held the links before the start, issued for ever (N m).
+class ConstantTorque final : public Controller {
+ public:
+  explicit ConstantTorque(Vec2 torque) : torque_(std::move(torque)) {}
+  [[nodiscard]] LawKind kind() const override { return LawKind::rigid; }
+  [[nodiscard]] int joint_count() const override { return 2; }
+  [[nodiscard]] ControlOutput compute(const Measurement&, std::span<const double>) const override {
+    ControlOutput out(2);
+    out.torque_N_m = torque_;
+    return out;
+  }
+
+ private:
+  Vec2 torque_;
+};
+
+TEST(NotchFilter, StartsSettledOnTheTorqueThatHeldTheLinks) {
+  // Gravity's holding torque passes the notch from the first instant, with
+  // no transient: continuous (x1 = u / w^2, x2 = 0) and sampled (the
+  // biquad's steady state); started on zero torque it rang (its state
+  // moved at once).
+  const Vec2 holding(23.9, -4.3);
+  NotchSettings notch;
+  notch.frequency_Hz = {20, 50};
+  for (const double h : {1e-4, 0.0}) {
+    const auto law = with_notch(std::make_unique<ConstantTorque>(holding), notch, h);
+    std::vector<double> state(static_cast<size_t>(law->state_size()));
+    law->start_state(state, holding);
+    const std::vector<double> settled = state;
+    Measurement m(2);
+    double worst = 0;
+    for (int k = 0; k < 100; ++k) {
+      m.t_s = k * 1e-4;
+      const ControlOutput out = law->compute(m, state);
+      worst = std::max(worst, (out.torque_N_m - holding).cwiseAbs().maxCoeff());
+      if (h > 0) {
+        law->advance_state(m, state, out.torque_N_m, h);
+      } else {
+        std::vector<double> rate(state.size());
+        law->state_derivative(m, state, out.torque_N_m, rate);
+        for (const double r : rate) worst = std::max(worst, std::abs(r));  // at rest: no state moves
+      }
+    }
+    EXPECT_LT(worst, 1e-12) << (h > 0 ? "sampled" : "continuous");
+    for (size_t i = 0; i < state.size(); ++i) EXPECT_NEAR(state[i], settled[i], 1e-12);
+    // The old start, on zero torque, is not at rest.
+    std::vector<double> cold(state.size());
+    law->initial_state(cold);
+    const ControlOutput first = law->compute(m, cold);
+    if (h > 0) {
+      // y = b0 u + s1 with s1 = 0: short of u by (1 - b0) u.
+      EXPECT_GT((first.torque_N_m - holding).cwiseAbs().maxCoeff(), 0.1);
+    } else {
+      std::vector<double> rate(cold.size());
+      law->state_derivative(m, cold, first.torque_N_m, rate);
+      EXPECT_GT(std::abs(rate[1]), 1.0);
+    }
+  }
+}
+
 TEST(NotchFilter, GainAtTheCentreIsTheDepthAndOneFarFromIt) {
   for (const double depth : {-6.0, -20.0, -40.0}) {
     EXPECT_NEAR(notch_gain(25, depth, 0.5, 25), std::pow(10.0, depth / 20), 1e-12);

@@ -193,6 +193,13 @@ class Controller {
   [[nodiscard]] virtual int state_size() const { return 0; }
   /// Internal state at rest, consistent with zero deflection.
   virtual void initial_state(std::span<double> /*state*/) const {}
+  /// Internal state at the run's start, at rest, where the motors held the
+  /// links with `holding_torque` until then (N m: gravity's g(q0), zero for
+  /// vertical axes): a law that filters its own torque starts with the
+  /// filter settled on it. By default initial_state.
+  virtual void start_state(std::span<double> state, const JointVector& /*holding_torque*/) const {
+    initial_state(state);
+  }
 
   /// Torque from the measurement and internal state.
   [[nodiscard]] virtual ControlOutput compute(const Measurement& m, std::span<const double> state) const = 0;

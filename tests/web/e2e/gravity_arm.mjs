@@ -86,11 +86,15 @@ run_case("gravity_arm", async ({ server, page, shot }) => {
   const captions = await page.$$eval("#arms figcaption", (cs) => cs.map((c) => c.textContent));
   const finals = await page.$$eval("#metrics tbody tr:not(.reference):not(.difference)", (rows) => rows.map((r) => {
     const heads = [...document.querySelectorAll("#metrics thead th")].map((h) => h.textContent);
-    return Number(r.children[heads.findIndex((h) => h.startsWith("final"))].textContent);
+    const text = r.children[heads.findIndex((h) => h.startsWith("final"))].textContent.trim();
+    return { below: text.startsWith("<"), value: Number(text.replace(/^<\s*/, "").replace(/\*$/, "")) };
   }));
   captions.forEach((caption, i) => {
     const shown = Number(/\|p - pd\| = ([0-9.e+-]+) µm/.exec(caption)?.[1]);
-    check(Math.abs(shown - finals[i]) <= 0.01 * finals[i] + 0.01, `caption "${caption}" against final ${finals[i]} µm`);
+    const final = finals[i];
+    // A number below the integration's resolution reads "< bound" once the convergence check is in.
+    const ok = final.below ? shown <= final.value : Math.abs(shown - final.value) <= 0.01 * final.value + 0.01;
+    check(Number.isFinite(final.value) && ok, `caption "${caption}" against final ${JSON.stringify(final)} µm`);
   });
   await shot("gravity-arm-1440.png", { fullPage: false });
 
