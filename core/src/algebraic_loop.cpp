@@ -120,17 +120,25 @@ LoopSolution solve_loop_of(const FlexibleJointPlant& plant, const Controller& co
       sol.converged = true;
       return sol;
     }
-    typename T::UnknownSquare jac = T::UnknownSquare::Identity(2 * n, 2 * n);
-    jac.template topLeftCorner<N, N>(n, n) = JointSquare::Identity(n, n) - slope.asDiagonal() * dg_ddq;
+    const JointSquare speed_block = JointSquare::Identity(n, n) - slope.asDiagonal() * dg_ddq;
     if (implicit) {
+      typename T::UnknownSquare jac(2 * n, 2 * n);
+      jac.template topLeftCorner<N, N>(n, n) = speed_block;
       jac.template topRightCorner<N, N>(n, n) = -(slope.asDiagonal() * dg_dw);
       jac.template bottomLeftCorner<N, N>(n, n) = dres_ddq;
       jac.template bottomRightCorner<N, N>(n, n) = dres_dw;
+      const Eigen::PartialPivLU<typename T::UnknownSquare> lu(jac);
+      const double det = lu.determinant();
+      if (!std::isfinite(det) || std::abs(det) < 1e-14) return sol;
+      x -= lu.solve(residual);
+    } else {
+      // No unknown of the law's: its rows are the identity and its residual
+      // zero, so the speed block alone (n x n, not 2n x 2n) gives the step.
+      const Eigen::PartialPivLU<JointSquare> lu(speed_block);
+      const double det = lu.determinant();
+      if (!std::isfinite(det) || std::abs(det) < 1e-14) return sol;
+      x.template head<N>(n) -= lu.solve(Joint(residual.template head<N>(n)));
     }
-    const Eigen::PartialPivLU<typename T::UnknownSquare> lu(jac);
-    const double det = lu.determinant();
-    if (!std::isfinite(det) || std::abs(det) < 1e-14) return sol;
-    x -= lu.solve(residual);
     if (!x.allFinite()) return sol;
   }
   return sol;

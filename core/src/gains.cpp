@@ -38,7 +38,16 @@ JointFeedforwardInputs joint_feedforward_inputs(const ArmModel& arm, const Point
     const double t = move.start_time_s() + move.duration_s() * i / (n - 1);
     const JointReference r = move.at(t);
     in.a_kg_m2 = in.a_kg_m2.cwiseMax(arm.mass_matrix(r.q_rad).diagonal());
-    in.c_N_m_s = in.c_N_m_s.cwiseMax(arm.bias_torque_velocity_jacobian(r.q_rad, r.dq_rad_per_s).diagonal().cwiseAbs());
+    // Only the diagonal of dc/d(dq): d c_j / d dq_j by a central difference
+    // along dq_j, exact whatever its step (1 rad/s) because c is quadratic
+    // in dq; 2n bias passes, where the whole Jacobian of a KDL arm takes n (n + 1) / 2.
+    for (int j = 0; j < joints; ++j) {
+      JointVector faster = r.dq_rad_per_s, slower = r.dq_rad_per_s;
+      faster(j) += 1.0;
+      slower(j) -= 1.0;
+      const double c_jj = (arm.bias_torque(r.q_rad, faster)(j) - arm.bias_torque(r.q_rad, slower)(j)) / 2.0;
+      in.c_N_m_s(j) = std::max(in.c_N_m_s(j), std::abs(c_jj));
+    }
   }
   return in;
 }

@@ -1,6 +1,8 @@
 #include "flextune/kdl_chain_arm.hpp"
 
 #include <algorithm>
+#include <array>
+#include <deque>
 #include <cmath>
 #include <mutex>
 #include <utility>
@@ -91,9 +93,28 @@ std::vector<ChainLink> fold_fixed_links(std::vector<ChainLink> links) {
   return folded;
 }
 
+/// urdfdom's model of a document, parsed once per text: one run builds its
+/// arms three times or more (the plant's, each law's model with its own
+/// inertia error), and parsing the PUMA's URDF took as long as 40 of its
+/// right-hand sides. The last four documents are kept (a model is read,
+/// never changed, so threads share it); null for a document urdfdom refuses.
+urdf::ModelInterfaceSharedPtr parsed_urdf(const std::string& xml) {
+  static std::mutex mutex;
+  static std::deque<std::pair<std::string, urdf::ModelInterfaceSharedPtr>> recent;
+  const std::lock_guard lock(mutex);
+  for (const auto& [text, model] : recent) {
+    if (text == xml) return model;
+  }
+  urdf::ModelInterfaceSharedPtr model = urdf::parseURDF(xml);
+  if (!model) return model;  // not kept: a refusal is rare and its message is urdfdom's each time
+  recent.emplace_front(xml, model);
+  if (recent.size() > 4) recent.pop_back();
+  return model;
+}
+
 /// The chain from `base` to `tip`, each moving link a segment behind the joint that carries it.
 KDL::Chain chain_of(const std::string& xml, const std::string& base, const std::string& tip, double mass_scale) {
-  const urdf::ModelInterfaceSharedPtr model = urdf::parseURDF(xml);
+  const urdf::ModelInterfaceSharedPtr model = parsed_urdf(xml);
   if (!model) throw ValidationError("urdf", "(the document)", "must be a URDF that urdfdom parses");
   IssueCollector issues;
   if (!model->getLink(base)) issues.add("urdf.base_link", base, "must be a link of the URDF");
@@ -125,6 +146,46 @@ KDL::Chain chain_of(const std::string& xml, const std::string& base, const std::
   return chain;
 }
 
+/// The last few answers of a pure function of one or two joint vectors, by
+/// exact key. One right-hand side asks for the same pose's terms again and
+/// again (a law's loop iterations all evaluate its model at one pose; the
+/// Jacobian's columns that do not move a pose evaluate it again), and an
+/// answer depends on its key alone, so a hit returns the very bits the call
+/// would: no result depends on what was asked before, or by which thread.
+template <class Value>
+class RecentAnswers {
+ public:
+  template <class Compute>
+  const Value& get(const JointVector& a, const JointVector& b, Compute&& compute) {
+    for (Entry& e : entries_) {
+      if (e.filled && e.a.size() == a.size() && e.b.size() == b.size() && e.a == a && e.b == b) return e.value;
+    }
+    Entry& e = entries_[next_];
+    next_ = (next_ + 1) % entries_.size();
+    e.value = compute();
+    e.a = a;
+    e.b = b;
+    e.filled = true;
+    return e.value;
+  }
+
+ private:
+  struct Entry {
+    bool filled = false;
+    JointVector a, b;
+    Value value;
+  };
+  /// Four: a run's plant and law ask at two or three poses per right-hand side.
+  std::array<Entry, 4> entries_{};
+  size_t next_ = 0;
+};
+
+/// c(q, dq) - g(q) = Gamma_q(dq, dq) at one pose q: the Coriolis and
+/// centrifugal torques are a quadratic form in the speed, one symmetric
+/// matrix per torque (N m s^2/rad^2), so that dc/d(dq) = 2 Gamma_q(dq, .)
+/// costs a few hundred flops instead of 2n recursive Newton-Euler passes.
+using CoriolisForm = std::array<JointMatrix, kMaxJoints>;
+
 }  // namespace
 
 /// KDL's solvers keep scratch space, so they are not reentrant: one mutex
@@ -134,25 +195,65 @@ struct KdlChainArm::Kdl {
       : chain(std::move(c)),
         dynamics(chain, gravity()),
         inverse_dynamics(chain, gravity()),
+        coriolis_only(chain, KDL::Vector::Zero()),
         positions(chain),
         jacobians(chain),
         q(chain.getNrOfJoints()),
         dq(chain.getNrOfJoints()),
         no_acceleration(chain.getNrOfJoints()),
         torque(chain.getNrOfJoints()),
+        mass(chain.getNrOfJoints()),
         no_external_wrench(chain.getNrOfSegments(), KDL::Wrench::Zero()) {}
   static KDL::Vector gravity() { return {0, 0, -kGravity_m_per_s2}; }
+
+  /// One recursive Newton-Euler pass at ddq = 0 with `solver` (under the mutex).
+  JointVector bias_by(KDL::ChainIdSolver_RNE& solver, const JointVector& at_q, const JointVector& at_dq) {
+    q.data = at_q;
+    dq.data = at_dq;
+    solver.CartToJnt(q, dq, no_acceleration, no_external_wrench, torque);
+    return torque.data;
+  }
+  /// Gamma_q by polarisation of gravity-free passes: Gamma(e_j, e_j) = c0(e_j),
+  /// Gamma(e_j, e_k) = (c0(e_j + e_k) - c0(e_j) - c0(e_k)) / 2; n (n + 1) / 2
+  /// passes, each torque of the order of the inertias, so no cancellation
+  /// against gravity.
+  CoriolisForm coriolis_form(const JointVector& at_q) {
+    const auto n = static_cast<int>(at_q.size());
+    CoriolisForm form;
+    for (int i = 0; i < n; ++i) form[static_cast<size_t>(i)] = JointMatrix::Zero(n, n);
+    std::array<JointVector, kMaxJoints> diagonal;
+    for (int j = 0; j < n; ++j) {
+      diagonal[static_cast<size_t>(j)] = bias_by(coriolis_only, at_q, JointVector::Unit(n, j));
+      for (int i = 0; i < n; ++i) form[static_cast<size_t>(i)](j, j) = diagonal[static_cast<size_t>(j)](i);
+    }
+    for (int j = 0; j < n; ++j) {
+      for (int k = j + 1; k < n; ++k) {
+        const JointVector mixed = (bias_by(coriolis_only, at_q, JointVector::Unit(n, j) + JointVector::Unit(n, k)) -
+                                   diagonal[static_cast<size_t>(j)] - diagonal[static_cast<size_t>(k)]) / 2;
+        for (int i = 0; i < n; ++i) form[static_cast<size_t>(i)](j, k) = form[static_cast<size_t>(i)](k, j) = mixed(i);
+      }
+    }
+    return form;
+  }
+
   KDL::Chain chain;
   std::mutex mutex;
   KDL::ChainDynParam dynamics;
   /// c(q, dq) + g(q) in one recursive Newton-Euler pass at ddq = 0 (ChainDynParam's
   /// JntToCoriolis and JntToGravity would take one pass each).
   KDL::ChainIdSolver_RNE inverse_dynamics;
+  /// The same without gravity: Gamma_q's passes.
+  KDL::ChainIdSolver_RNE coriolis_only;
   KDL::ChainFkSolverPos_recursive positions;
   KDL::ChainJntToJacSolver jacobians;
   // Scratch for the solvers' arguments (under the mutex): no allocation per call.
   KDL::JntArray q, dq, no_acceleration, torque;
+  KDL::JntSpaceInertiaMatrix mass;
   KDL::Wrenches no_external_wrench;
+  // Under the mutex too.
+  RecentAnswers<JointMatrix> recent_mass;
+  RecentAnswers<JointVector> recent_bias;
+  RecentAnswers<CoriolisForm> recent_forms;
 };
 
 KdlChainArm::KdlChainArm(const std::string& urdf_xml, const std::string& base_link, const std::string& tip_link,
@@ -175,10 +276,13 @@ KdlChainArm::KdlChainArm(const std::string& urdf_xml, const std::string& base_li
 KdlChainArm::~KdlChainArm() = default;
 
 JointMatrix KdlChainArm::mass_matrix(const JointVector& q) const {
-  KDL::JntSpaceInertiaMatrix a(static_cast<unsigned>(joints_));
   const std::lock_guard lock(kdl_->mutex);
-  kdl_->dynamics.JntToMass(to_kdl(q), a);
-  return a.data;
+  Kdl& k = *kdl_;
+  return k.recent_mass.get(q, {}, [&] {
+    k.q.data = q;
+    k.dynamics.JntToMass(k.q, k.mass);
+    return JointMatrix(k.mass.data);
+  });
 }
 
 JointMatrix KdlChainArm::mass_matrix_derivative(const JointVector& q, int k) const {
@@ -190,10 +294,7 @@ JointMatrix KdlChainArm::mass_matrix_derivative(const JointVector& q, int k) con
 JointVector KdlChainArm::bias_torque(const JointVector& q, const JointVector& dq) const {
   const std::lock_guard lock(kdl_->mutex);
   Kdl& k = *kdl_;
-  k.q.data = q;
-  k.dq.data = dq;
-  k.inverse_dynamics.CartToJnt(k.q, k.dq, k.no_acceleration, k.no_external_wrench, k.torque);
-  return k.torque.data;
+  return k.recent_bias.get(q, dq, [&] { return k.bias_by(k.inverse_dynamics, q, dq); });
 }
 
 JointMatrix KdlChainArm::bias_torque_position_jacobian(const JointVector& q, const JointVector& dq) const {
@@ -201,9 +302,18 @@ JointMatrix KdlChainArm::bias_torque_position_jacobian(const JointVector& q, con
 }
 
 JointMatrix KdlChainArm::bias_torque_velocity_jacobian(const JointVector& q, const JointVector& dq) const {
-  // c is quadratic in dq (g does not depend on it), so a central difference
-  // is exact whatever its step: 1 rad/s.
-  return central_differences(dq, 1.0, [&](const JointVector& at) { return bias_torque(q, at); });
+  // Row i of d(dq' Gamma_i dq)/d(dq) is 2 (Gamma_i dq)'.
+  const std::lock_guard lock(kdl_->mutex);
+  Kdl& k = *kdl_;
+  const CoriolisForm& form = k.recent_forms.get(q, {}, [&] { return k.coriolis_form(q); });
+  JointMatrix jacobian(joints_, joints_);
+  for (int i = 0; i < joints_; ++i) jacobian.row(i) = 2 * (form[static_cast<size_t>(i)] * dq).transpose();
+  return jacobian;
+}
+
+JointMatrix KdlChainArm::newton_bias_torque_velocity_jacobian(const JointVector& q, const JointVector& dq) const {
+  const JointVector on_grid = (q / kNewtonPoseGrid_rad).array().round() * kNewtonPoseGrid_rad;
+  return bias_torque_velocity_jacobian(on_grid, dq);
 }
 
 Point3 KdlChainArm::tip_position(const JointVector& q) const {

@@ -61,7 +61,8 @@ ControlOutput MbcController::compute(const Measurement& m, std::span<const doubl
     const JointMatrix ddqe_ddq = identity + inv_xi.asDiagonal() * friction_jacobian;
     // lazyProduct: a coefficient-wise product, not the general matrix
     // product's run-time blocking, which costs more than the sum for 2 x 2.
-    const JointMatrix speed_gain = -a_hat * gains_.kd_per_s.asDiagonal() + arm.bias_torque_velocity_jacobian(qe_hat, dqe_hat);
+    const JointMatrix speed_gain =
+        -a_hat * gains_.kd_per_s.asDiagonal() + arm.newton_bias_torque_velocity_jacobian(qe_hat, dqe_hat);
     out.torque_speed_jacobian = speed_gain.lazyProduct(ddqe_ddq) + friction_jacobian;
     out.ok = out.torque_N_m.allFinite();
     return out;
@@ -81,7 +82,7 @@ ControlOutput MbcController::compute(const Measurement& m, std::span<const doubl
   out.ok = false;
   for (int iteration = 0; iteration < 30; ++iteration) {
     const JointVector dqe_hat = v0 - ge.cwiseProduct(inv_xi);
-    cv = arm.bias_torque_velocity_jacobian(qe_hat, dqe_hat);
+    cv = arm.newton_bias_torque_velocity_jacobian(qe_hat, dqe_hat);
     const JointVector residual = ge - a_hat * u_static - a_kd_xi * ge - arm.bias_torque(qe_hat, dqe_hat);
     const JointMatrix jac = identity - a_kd_xi + cv * inv_xi.asDiagonal();
     if (!invert_joint_matrix(jac, jac_inverse)) break;
@@ -118,7 +119,7 @@ bool MbcController::implicit_form(const Measurement& m, std::span<const double> 
   const JointVector dqe_hat = m.dq_rad_per_s - (ge - model_.stiffness.cwiseProduct(d_hat)).cwiseProduct(inv_xi);
   const JointVector u = r.ddq_rad_per_s2 + gains_.kp_per_s2.cwiseProduct(r.q_rad - qe_hat) +
                         gains_.kd_per_s.cwiseProduct(r.dq_rad_per_s - dqe_hat);
-  const JointMatrix cv = arm.bias_torque_velocity_jacobian(qe_hat, dqe_hat);
+  const JointMatrix cv = arm.newton_bias_torque_velocity_jacobian(qe_hat, dqe_hat);
   // residual = Ge^ - A^ u - c^(qe^, dqe^); d dqe^/d dq = I, d dqe^/d Ge^ = -1/xi^.
   const JointMatrix du_ddqe = -JointMatrix(gains_.kd_per_s.asDiagonal());
   out.residual = ge - a_hat * u - arm.bias_torque(qe_hat, dqe_hat);

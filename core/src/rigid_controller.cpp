@@ -21,7 +21,7 @@ ControlOutput RigidController::compute(const Measurement& m, std::span<const dou
                    friction_torque(model_.dry_friction, model_.viscous_friction, m.dq_rad_per_s,
                                    model_.sign_velocity_scale);
   out.torque_speed_jacobian =
-      -a_hat * gains_.kd_per_s.asDiagonal() + arm.bias_torque_velocity_jacobian(m.q_rad, m.dq_rad_per_s) +
+      -a_hat * gains_.kd_per_s.asDiagonal() + arm.newton_bias_torque_velocity_jacobian(m.q_rad, m.dq_rad_per_s) +
       friction_torque_velocity_jacobian(model_.dry_friction, model_.viscous_friction, m.dq_rad_per_s,
                                         model_.sign_velocity_scale);
   out.link_estimate_rad = m.q_rad;

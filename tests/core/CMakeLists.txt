@@ -14,6 +14,7 @@ add_executable(flextune_core_tests
   test_gains.cpp
   test_gravity.cpp
   test_kdl_chain_arm.cpp
+  test_kdl_speed_jacobians.cpp
   test_kinematics.cpp
   test_laws_of_any_arm.cpp
   test_linearization.cpp

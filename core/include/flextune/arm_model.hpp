@@ -50,6 +50,16 @@ class ArmModel {
   /// dc/d(dq) (N m s/rad).
   [[nodiscard]] virtual JointMatrix bias_torque_velocity_jacobian(const JointVector& q_rad,
                                                                   const JointVector& dq_rad_s) const = 0;
+  /// dc/d(dq) as the matrix of a Newton iteration needs it (N m s/rad): the
+  /// laws' torque/speed loops, whose answer is their residual's root whatever
+  /// the matrix that steers them there. An arm whose exact Jacobian is costly
+  /// may return a close one, but always a function of (q, dq) alone, so that
+  /// a right-hand side stays a function of its state (simulation.cpp's
+  /// evaluate_continuous). By default the exact one.
+  [[nodiscard]] virtual JointMatrix newton_bias_torque_velocity_jacobian(const JointVector& q_rad,
+                                                                         const JointVector& dq_rad_s) const {
+    return bias_torque_velocity_jacobian(q_rad, dq_rad_s);
+  }
 
   /// The links' acceleration A(q)^-1 (tau - c(q, dq)) (rad/s^2) under joint
   /// torques tau (N m): the hot path of every plant right-hand side. By a

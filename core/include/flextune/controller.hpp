@@ -124,7 +124,9 @@ struct ControlOutput {
   JointVector link_estimate_rad;  ///< the link angle the law believes (rad)
   bool ok = true;  ///< false when an internal algebraic loop has no solution
   /// d torque / d measured speed (N m s/rad), without the jump of a dry-friction
-  /// feedback Fs^ sign(dq): what the Jm = 0 torque/speed loop needs.
+  /// feedback Fs^ sign(dq): what the Jm = 0 torque/speed loop needs, as the
+  /// matrix of its Newton iteration (its Coriolis part may be the arm's close
+  /// newton_bias_torque_velocity_jacobian, arm_model.hpp).
   JointMatrix torque_speed_jacobian;
 };
 
@@ -133,7 +135,9 @@ struct ControlOutput {
 /// and torque(dq, w). Solving w for a given dq can be singular where the
 /// closed loop with the plant is not (MBC: where an eigenvalue of
 /// A^ kd / xi^ equals 1), so the Jm = 0 loop solves (dq, w) together.
-/// Every entry is assigned by the law's implicit_form.
+/// Every entry is assigned by the law's implicit_form; the Jacobians steer
+/// the loop's Newton iteration, so their Coriolis parts may be close rather
+/// than exact, as torque_speed_jacobian's.
 struct ImplicitLawEvaluation {
   JointVector residual;
   JointMatrix residual_speed_jacobian;    ///< d residual / d dq

@@ -4,10 +4,15 @@
 // needs ROS, so the few lines are here), and the mass matrix, Coriolis and
 // centrifugal torques, tip and Jacobian from KDL's solvers
 // (ChainDynParam, ChainFkSolverPos_recursive, ChainJntToJacSolver). What
-// KDL does not give, by differences: dA/dq and dc/dq (central, 1e-6 rad),
-// dc/d(dq) (central, exact: c is quadratic in dq), and the inverse dynamics'
-// time derivatives along a reference (a five-point stencil of 1 ms along its
-// Taylor polynomial). Tip and joint positions are in the base frame, z up.
+// KDL does not give: dA/dq and dc/dq by central differences (1e-6 rad);
+// dc/d(dq) exactly, from the Coriolis torques' quadratic form in dq at the
+// pose (n (n + 1) / 2 gravity-free Newton-Euler passes by polarisation, then
+// a few hundred flops per speed); the inverse dynamics' time derivatives
+// along a reference by a five-point stencil of 1 ms along its Taylor
+// polynomial. The last few answers per pose are kept (by exact key, so a
+// kept answer is the one a call would give): a right-hand side asks for a
+// pose's terms many times, and KDL's passes are most of a run's time.
+// Tip and joint positions are in the base frame, z up.
 // Gravity acts along the base frame's -z (issue 17 point 2): bias_torque
 // holds it, from KDL's recursive Newton-Euler solver at zero acceleration;
 // a base whose joint axes are all along z (the paper's SCARA) feels none.
@@ -43,6 +48,15 @@ class KdlChainArm final : public ArmModel {
                                                           const JointVector& dq_rad_s) const override;
   [[nodiscard]] JointMatrix bias_torque_velocity_jacobian(const JointVector& q_rad,
                                                           const JointVector& dq_rad_s) const override;
+  /// The Coriolis form at q rounded to a grid of kNewtonPoseGrid_rad, kept
+  /// while a run's poses stay in one cell, where the exact form costs
+  /// n (n + 1) / 2 passes at every new pose. Its error on the shipped arms
+  /// (tests/core/test_kdl_speed_jacobians.cpp): 0.3 % of the Jacobian at the
+  /// median pose, under 1 % of the largest Jacobian at the same speed.
+  [[nodiscard]] JointMatrix newton_bias_torque_velocity_jacobian(const JointVector& q_rad,
+                                                                 const JointVector& dq_rad_s) const override;
+  /// The grid of newton_bias_torque_velocity_jacobian's poses (rad).
+  static constexpr double kNewtonPoseGrid_rad = 1e-2;
   [[nodiscard]] Point3 tip_position(const JointVector& q_rad) const override;
   [[nodiscard]] TipJacobian tip_jacobian(const JointVector& q_rad) const override;
   /// Each moving joint's axis point, then the tip (m).
