@@ -1,6 +1,6 @@
 # Google Benchmark programs; results and the commands that give them are
 # recorded in docs/benchmarks.md.
-add_executable(flextune_simulation_benchmark simulation_benchmark.cpp cvode_floor_benchmark.cpp)
+add_executable(flextune_simulation_benchmark simulation_benchmark.cpp cvode_floor_benchmark.cpp kdl_floor_benchmark.cpp)
 target_compile_definitions(flextune_simulation_benchmark PRIVATE FLEXTUNE_PRESETS_DIR="${PROJECT_SOURCE_DIR}/presets")
 target_link_libraries(flextune_simulation_benchmark PRIVATE flextune_api benchmark::benchmark flextune_warnings)
 

@@ -48,6 +48,7 @@ void run(benchmark::State& state, TimingMode mode, double rate_Hz,
     status = flextune::run_status_name(r.status);
     state.counters["steps"] = static_cast<double>(r.integrator_stats.steps);
     state.counters["rhs"] = static_cast<double>(r.integrator_stats.rhs_evaluations);
+    state.counters["jacobians"] = static_cast<double>(r.integrator_stats.jacobian_evaluations);
     state.counters["substeps"] = r.substeps_per_tick;
   }
   state.SetLabel(s.laws[0].label + " " + status);

@@ -58,19 +58,18 @@ LoopSolution solve_loop_of(const FlexibleJointPlant& plant, const Controller& co
   };
   const JointVector zero = JointVector::Zero(n);
   // Unknowns x = [dq; w]: w is the law's internal unknown when it has one.
-  ImplicitLawEvaluation probe;
-  const bool implicit = controller.implicit_form(at_speed(zero), xc, zero, probe);
   typename T::Unknowns x = T::Unknowns::Zero(2 * n);
   if (guess.allFinite()) x.template head<N>(n) = guess;
+  // One evaluation at the guessed speed and w = 0 both asks whether the law
+  // is implicit and, when it is, starts its unknown from one Newton step
+  // there (skipped where that step is singular; the joint iteration is not).
+  ImplicitLawEvaluation start;
+  const bool implicit = controller.implicit_form(at_speed(x.template head<N>(n)), xc, zero, start);
   if (implicit) {
-    // Start the law's unknown from one Newton step at the guessed speed
-    // (skipped where that step is singular; the joint iteration is not).
-    ImplicitLawEvaluation e;
-    controller.implicit_form(at_speed(x.template head<N>(n)), xc, zero, e);
-    const JointSquare dres_dw = e.residual_unknown_jacobian;
+    const JointSquare dres_dw = start.residual_unknown_jacobian;
     const double det = dres_dw.determinant();
     if (std::isfinite(det) && std::abs(det) > 1e-12) {
-      const Joint w = -dres_dw.inverse() * Joint(e.residual);
+      const Joint w = -dres_dw.inverse() * Joint(start.residual);
       if (w.allFinite()) x.template segment<N>(n, n) = w;
     }
   }
@@ -148,7 +147,9 @@ LoopSolution solve_loop_of(const FlexibleJointPlant& plant, const Controller& co
 
 LoopSolution solve_motor_speed_loop(const FlexibleJointPlant& plant, const Controller& controller, double t,
                                     std::span<const double> y, std::span<const double> xc, const JointVector& guess) {
+  // Fixed sizes for two joints (the paper's arm) and six (the common industrial arm).
   if (plant.joint_count() == 2) return solve_loop_of<2>(plant, controller, t, y, xc, guess);
+  if (plant.joint_count() == 6) return solve_loop_of<6>(plant, controller, t, y, xc, guess);
   return solve_loop_of<Eigen::Dynamic>(plant, controller, t, y, xc, guess);
 }
 

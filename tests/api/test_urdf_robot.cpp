@@ -147,15 +147,17 @@ TEST(UrdfRobot, EqTenScansEachJointsOwnAiiAndCiiJointOnesAreThePapersA11AndC11) 
   Scenario urdf = closed;
   urdf.robot = resolve("scara-s600-urdf");
   const Gains paper = resolve_law_gains(closed, 2), from_kdl = resolve_law_gains(urdf, 2);
-  // The per-joint scan takes 201 samples (gains.hpp), the paper's 2001: at
-  // the same 201 the closed forms give KDL's joint 1 to round-off, and the
+  // The per-joint scan takes 101 samples (gains.hpp), the paper's 2001: at
+  // the same 101 the closed forms give KDL's joint 1 to round-off, and the
   // paper's finer scan moves Kd by 1.8e-7 relative.
   const PointToPointMove move = resolve_move(closed, RobotModel(closed.robot));
-  const FeedforwardGainInputs coarse = feedforward_gain_inputs(inertial_constants(closed.robot), move, 201);
-  const Gains paper_at_201 = feedforward_gains(*closed.laws[2].tr5_s, coarse, 1.0, 2);
-  EXPECT_NEAR(from_kdl.kp(0), paper_at_201.kp(0), 1e-12 * paper.kp(0));
-  EXPECT_NEAR(from_kdl.kd(0), paper_at_201.kd(0), 1e-9 * paper.kd(0));
+  const FeedforwardGainInputs coarse = feedforward_gain_inputs(inertial_constants(closed.robot), move, 101);
+  const Gains paper_at_101 = feedforward_gains(*closed.laws[2].tr5_s, coarse, 1.0, 2);
+  EXPECT_NEAR(from_kdl.kp(0), paper_at_101.kp(0), 1e-12 * paper.kp(0));
+  EXPECT_NEAR(from_kdl.kd(0), paper_at_101.kd(0), 1e-9 * paper.kd(0));
   EXPECT_NEAR(from_kdl.kp(0), paper.kp(0), 1e-12 * paper.kp(0));
+  ::testing::Test::RecordProperty("kd_relative_to_the_papers_scan",
+                                  format_number(std::abs(from_kdl.kd(0) - paper.kd(0)) / paper.kd(0)));
   EXPECT_NEAR(from_kdl.kd(0), paper.kd(0), 1e-6 * paper.kd(0));
   // Joint 2: A22 = I2 + m2 Lc2^2 at every pose and c2 = h dq1^2 has no dq2 (Table 2).
   const double a22 = 0.212 + 6.21 * 0.225 * 0.225, wd = 5 / *closed.laws[2].tr5_s;

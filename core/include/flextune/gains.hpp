@@ -30,17 +30,17 @@ Gains feedforward_gains(double tr5_s, const FeedforwardGainInputs& inputs, doubl
 /// a_ii, the largest A_ii over the move, and c_ii, the largest |d c_i / d dq_i|
 /// (N m s/rad), from the arm model's mass matrix and bias velocity Jacobian.
 /// On the paper's arm a_11 and c_11 are FeedforwardGainInputs' a11 and c11.
-/// 201 samples, not the paper scan's 2001: each costs a mass matrix and 2n
-/// bias passes on a KDL arm (about 12 us on six joints), and the maxima of
-/// these smooth profiles barely move: 2001 samples change the PUMA preset's
-/// largest gain difference, Kd_2, by 1.4e-7 relative and the articulated
-/// arm's by 6.6e-8 (`flextune simulate presets/puma560.json --json`, gains,
-/// at either count).
+/// 101 samples, not the paper scan's 2001: each costs a mass matrix and 2n
+/// bias passes on a KDL arm (about 11 us on six joints), and the maxima of
+/// these smooth profiles barely move: 2001 samples change no Kp of the
+/// shipped presets and their Kd by 7.4e-7 relative at most (the PUMA's
+/// joint 4; the articulated arm's 8.2e-8), by `flextune simulate
+/// presets/puma560.json --json` (the gains) at either count.
 struct JointFeedforwardInputs {
   JointVector a_kg_m2;   ///< a_ii per joint (kg m^2)
   JointVector c_N_m_s;   ///< c_ii per joint (N m s/rad)
 };
-JointFeedforwardInputs joint_feedforward_inputs(const ArmModel& arm, const PointToPointMove& move, int samples = 201);
+JointFeedforwardInputs joint_feedforward_inputs(const ArmModel& arm, const PointToPointMove& move, int samples = 101);
 
 /// eq. 10 per joint: Kp_i = a_ii wd^2, Kd_i = 2 a_ii zeta wd - c_ii.
 Gains feedforward_gains(double tr5_s, const JointFeedforwardInputs& inputs, double zeta = 1.0);
