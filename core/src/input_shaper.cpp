@@ -64,7 +64,7 @@ std::vector<ShaperImpulse> convolve(const std::vector<ShaperImpulse>& a, const s
 
 std::vector<ShaperMode> model_modes(const ControllerModel& model, const JointVector& pose) {
   const JointMatrix a = model.arm->mass_matrix(pose);
-  const ArmModes modal = locked_motor_modes(a, model.stiffness);
+  const ArmModes modal = locked_motor_modes(*model.arm, model.stiffness, pose);  // with gravity's stiffness
   std::vector<ShaperMode> modes(static_cast<size_t>(modal.frequencies_Hz.size()));
   for (size_t i = 0; i < modes.size(); ++i) {
     const JointVector phi = modal.mode_shapes.col(static_cast<Eigen::Index>(i));

@@ -5,11 +5,14 @@
 
 namespace flextune {
 
-ArmModes locked_motor_modes(const JointMatrix& a, const JointVector& stiffness) {
+namespace {
+
+/// K v = w^2 A v for any symmetric K (N m/rad); a mode whose w^2 is negative
+/// (a pose that gravity turns over) at 0 Hz.
+ArmModes modes_of(const JointMatrix& a, const JointMatrix& stiffness) {
   // Generalised symmetric eigenproblem K v = w^2 A v.
-  const JointMatrix k = stiffness.asDiagonal();
-  Eigen::GeneralizedSelfAdjointEigenSolver<JointMatrix> solver(k, a);
-  const auto n = stiffness.size();
+  Eigen::GeneralizedSelfAdjointEigenSolver<JointMatrix> solver(stiffness, a);
+  const auto n = stiffness.rows();
   ArmModes modes{JointVector(n), JointMatrix(n, n)};
   for (Eigen::Index i = 0; i < n; ++i) {
     const double w2 = std::max(0.0, solver.eigenvalues()(i));
@@ -19,8 +22,30 @@ ArmModes locked_motor_modes(const JointMatrix& a, const JointVector& stiffness) 
   return modes;
 }
 
+}  // namespace
+
+ArmModes locked_motor_modes(const JointMatrix& a, const JointVector& stiffness) {
+  return modes_of(a, JointMatrix(stiffness.asDiagonal()));
+}
+
+JointMatrix gravity_stiffness(const ArmModel& arm, const JointVector& pose_rad) {
+  // Central differences, 1e-6 rad: g is sums of products of sines and
+  // cosines, so the truncation is about 1e-12 of it and the rounding
+  // 1e-16 / 1e-6 of it. Symmetrised: dg/dq is the Hessian of the potential.
+  constexpr double kStep_rad = 1e-6;
+  const auto n = pose_rad.size();
+  JointMatrix d(n, n);
+  for (Eigen::Index k = 0; k < n; ++k) {
+    JointVector up = pose_rad, down = pose_rad;
+    up(k) += kStep_rad;
+    down(k) -= kStep_rad;
+    d.col(k) = (arm.gravity_torque(up) - arm.gravity_torque(down)) / (2 * kStep_rad);
+  }
+  return (d + d.transpose()) / 2;
+}
+
 ArmModes locked_motor_modes(const ArmModel& arm, const JointVector& stiffness, const JointVector& pose_rad) {
-  return locked_motor_modes(arm.mass_matrix(pose_rad), stiffness);
+  return modes_of(arm.mass_matrix(pose_rad), JointMatrix(stiffness.asDiagonal()) + gravity_stiffness(arm, pose_rad));
 }
 
 ModalResult natural_frequencies(const InertialConstants& inertia, const Vec2& stiffness, double q2) {

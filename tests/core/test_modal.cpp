@@ -2,7 +2,9 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <string>
 
+#include "flextune/kdl_chain_arm.hpp"
 #include "flextune/modal.hpp"
 #include "paper_robot.hpp"
 
@@ -82,6 +84,36 @@ TEST(Modal, DampingFromRatio) {
   // 2 * 0.0951 * sqrt(124743 * 2.3418) = 0.1902 * 540.484 = 102.80 N m s/rad.
   EXPECT_NEAR(damping_from_ratio(0.0951, 124743.0, 2.3418), 0.1902 * std::sqrt(124743.0 * 2.3418), 1e-12);
   EXPECT_NEAR(damping_from_ratio(0.0951, 124743.0, 2.3418), 102.80, 0.01);
+}
+
+TEST(Modal, GravityStiffensAHangingLinkAndSoftensARaisedOne) {
+  // One link about a horizontal axis (y), its centre of mass l along x at
+  // q = 0: z = -l sin q, U = -m g l sin q, g(q) = -m g l cos q and
+  // dg/dq = m g l sin q. Locked motor: w^2 = (k + m g l sin q) / (I + m l^2),
+  // stiffer hanging (q = 90 deg), softer standing (-90 deg), unchanged level.
+  const double m = 2.0, l = 0.3, i_com = 0.01, k = 500, g = KdlChainArm::kGravity_m_per_s2;
+  const std::string urdf = R"(<robot name="pendulum">
+  <link name="base"/>
+  <joint name="axis" type="continuous">
+    <parent link="base"/><child link="link"/><origin xyz="0 0 0" rpy="0 0 0"/><axis xyz="0 1 0"/>
+  </joint>
+  <link name="link">
+    <inertial><origin xyz="0.3 0 0" rpy="0 0 0"/><mass value="2"/>
+      <inertia ixx="0.01" ixy="0" ixz="0" iyy="0.01" iyz="0" izz="0.01"/></inertial>
+  </link>
+</robot>)";
+  const KdlChainArm arm(urdf, "base", "link");
+  for (const double q_deg : {90.0, -90.0, 0.0, 30.0}) {
+    const double q = q_deg * kDegToRad;
+    const JointVector pose = JointVector::Constant(1, q);
+    EXPECT_NEAR(gravity_stiffness(arm, pose)(0, 0), m * g * l * std::sin(q), 1e-7) << q_deg;
+    const ArmModes modes = locked_motor_modes(arm, JointVector::Constant(1, k), pose);
+    const double expected_Hz = std::sqrt((k + m * g * l * std::sin(q)) / (i_com + m * l * l)) / (2 * kPi);
+    EXPECT_NEAR(modes.frequencies_Hz(0), expected_Hz, 1e-9 * expected_Hz) << q_deg;
+  }
+  // Springs too soft to hold it upright: the mode that gravity turns over is at 0 Hz, not NaN.
+  const ArmModes over = locked_motor_modes(arm, JointVector::Constant(1, 1.0), JointVector::Constant(1, -kPi / 2));
+  EXPECT_EQ(over.frequencies_Hz(0), 0.0);
 }
 
 }  // namespace

@@ -25,7 +25,13 @@ struct ArmModes {
   JointMatrix mode_shapes;
 };
 ArmModes locked_motor_modes(const JointMatrix& link_inertia, const JointVector& stiffness);
-/// The same at a pose of `arm` (rad, one angle per joint).
+/// dg/dq at a pose (N m/rad): gravity's own stiffness, which the links feel
+/// beside the joints' about an equilibrium (zero for vertical axes); a
+/// hanging link stiffens, a raised one softens.
+JointMatrix gravity_stiffness(const ArmModel& arm, const JointVector& pose_rad);
+/// The locked-motor modes at a pose of `arm` (rad, one angle per joint),
+/// linearised about the equilibrium there: A(q) dq'' + (K + dg/dq) dq = 0.
+/// A mode whose w^2 is negative (a pose that gravity turns over) is at 0 Hz.
 ArmModes locked_motor_modes(const ArmModel& arm, const JointVector& stiffness, const JointVector& pose_rad);
 
 /// Joint damping from a modal damping ratio: c = 2 zeta sqrt(k a) (N m s/rad),
