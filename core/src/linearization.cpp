@@ -151,6 +151,52 @@ VectorXd rest_state(const FlexibleJointPlant& plant, const Controller& controlle
   throw ValidationError("point", "the pose", "the law's torque/speed loop has no solution near the pose");
 }
 
+/// The closed loop's continuous right-hand side at x = [plant; law] (the
+/// law's reference standing still), and the torque the law issues there.
+VectorXd closed_loop_rhs(const FlexibleJointPlant& plant, const Controller& law, const VectorXd& x,
+                         JointVector* torque = nullptr) {
+  const int np = plant.state_size();
+  const std::span<const double> y(x.data(), static_cast<size_t>(np));
+  const std::span<const double> xc(x.data() + np, static_cast<size_t>(x.size() - np));
+  const LoopSolution sol = evaluate_continuous_law(plant, law, kAnalysisTime_s, y, xc);
+  if (!sol.converged) no_loop_solution();
+  VectorXd out(x.size());
+  plant.derivative(y, sol.output.torque_N_m, std::span<double>(out.data(), static_cast<size_t>(np)));
+  law.state_derivative(sol.measurement, xc, sol.output.torque_N_m,
+                       std::span<double>(out.data() + np, static_cast<size_t>(x.size() - np)));
+  if (torque != nullptr) *torque = sol.output.torque_N_m;
+  return out;
+}
+
+/// Where the loop rests at the pose: the rest state when the law holds the
+/// links there exactly (every law without gravity, MBC on an exact model),
+/// else the state it settles to near it under gravity (the rigid law's
+/// links sag by about K^-1 g below the motors it reads), by Newton's method
+/// on the closed loop's right-hand side from the rest state. The Jacobian of
+/// a stable loop is regular there; where it is not, or Newton does not
+/// improve, the best state found is kept and equilibrium_residual says how
+/// far it is from rest.
+VectorXd equilibrium_state(const FlexibleJointPlant& plant, const Controller& law, const JointVector& pose) {
+  VectorXd x = rest_state(plant, law, pose);
+  VectorXd f = closed_loop_rhs(plant, law, x);
+  const auto rhs = [&](const VectorXd& at) { return closed_loop_rhs(plant, law, at); };
+  for (int iteration = 0; iteration < 8 && f.norm() > 1e-12; ++iteration) {
+    try {
+      const Eigen::ColPivHouseholderQR<MatrixXd> qr(central_differences(rhs, x, kIncrement));
+      if (qr.rank() < x.size()) break;
+      const VectorXd next = x - qr.solve(f);
+      if (!next.allFinite()) break;
+      const VectorXd f_next = rhs(next);
+      if (!(f_next.norm() < f.norm())) break;
+      x = next;
+      f = f_next;
+    } catch (const ValidationError&) {
+      break;  // the loop has no solution at a trial state: keep the best one
+    }
+  }
+  return x;
+}
+
 /// The law with a torque `extra` added to what it issues, as seen by the
 /// plant (for the loop broken at a motor's torque): its own model still
 /// sees the torque it computed.
@@ -221,21 +267,16 @@ MatrixXd linearize_continuous(const AnalysedLaw& a, LinearModel& model, Augmenta
   const int np = plant.state_size();
   const int n = np + a.controller->state_size();
   const auto map = [&](const VectorXd& xa) {
-    const std::span<const double> y(xa.data(), static_cast<size_t>(np));
-    const std::span<const double> xc(xa.data() + np, static_cast<size_t>(n - np));
     const JointVector extra = input.added(xa, n);
     const LawWithAddedTorque law(*a.controller, extra);
-    const LoopSolution sol = evaluate_continuous_law(plant, law, kAnalysisTime_s, y, xc);
-    if (!sol.converged) no_loop_solution();
+    JointVector torque;
     VectorXd out(xa.size());
-    plant.derivative(y, sol.output.torque_N_m, std::span<double>(out.data(), static_cast<size_t>(np)));
-    law.state_derivative(sol.measurement, xc, sol.output.torque_N_m,
-                         std::span<double>(out.data() + np, static_cast<size_t>(n - np)));
-    if (input.on()) out(n) = sol.output.torque_N_m(input.joint) - extra(input.joint);
+    out.head(n) = closed_loop_rhs(plant, law, xa.head(n), &torque);
+    if (input.on()) out(n) = torque(input.joint) - extra(input.joint);
     return out;
   };
   VectorXd x0 = VectorXd::Zero(n + (input.on() ? 1 : 0));
-  x0.head(n) = rest_state(plant, *a.controller, a.pose);
+  x0.head(n) = equilibrium_state(plant, *a.controller, a.pose);
   model.equilibrium_residual = map(x0).head(n).norm();
   return jacobian_with_retries(map, x0);
 }
@@ -261,20 +302,23 @@ MatrixXd linearize_sampled(const Scenario& s, const AnalysedLaw& a, LinearModel&
   const TickLayout at{plant.state_size(), law.state_size(), s.timing.delay_samples,
                       s.measurement.velocity == VelocityMeasurement::backward_difference, nj};
   const int np = at.plant;
-  const VectorXd rest = rest_state(plant, law, a.pose);
+  // At rest a sampled loop holds what the continuous one does (speeds zero,
+  // the torque and the law's state constant), so the same equilibrium.
+  const VectorXd rest = equilibrium_state(plant, law, a.pose);
   const VectorXd y0 = rest.head(np);
   const auto y_span = [np](const VectorXd& y) { return std::span<const double>(y.data(), static_cast<size_t>(np)); };
+  const PlantState resting = plant.unpack(y_span(y0));  // with Jm = 0 the motor speed 0, as at rest
 
   // The torque at rest, then the plant linearised there and held over a tick.
   VectorXd z0 = VectorXd::Zero(at.size());
   z0.head(rest.size()) = rest;
-  const Measurement m0 = plant.measurement(kAnalysisTime_s, plant.at_rest(a.pose));
+  const Measurement m0 = plant.measurement(kAnalysisTime_s, resting);
   const ControlOutput out0 = law.compute(m0, std::span<const double>(rest.data() + np, static_cast<size_t>(at.law)));
   if (!out0.ok) no_loop_solution();
   const JointVector u0 = out0.torque_N_m;
   for (int k = 0; k <= at.delay; ++k) z0.segment(at.held() + nj * k, nj) = u0;
   // The motor angle at rest: ahead of the link pose by what holds it against gravity.
-  if (at.previous_q) z0.segment(at.previous(), nj) = plant.at_rest(a.pose).q;
+  if (at.previous_q) z0.segment(at.previous(), nj) = resting.q;
 
   // [Ap Bp] by central differences of the plant's right-hand side, not
   // plant.jacobian: exactly at rest the Jm = 0 dead zone's slope there is

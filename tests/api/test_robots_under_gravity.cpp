@@ -14,6 +14,7 @@
 #include "flextune/api/robot_directory.hpp"
 #include "flextune/api/scenario_file.hpp"
 #include "flextune/arm_model.hpp"
+#include "flextune/linearization.hpp"
 #include "flextune/simulation.hpp"
 #include "test_support.hpp"
 
@@ -76,6 +77,30 @@ TEST(RobotsUnderGravity, MbcHoldsAPoseAndTheRigidLawSagsByTheSpringsShare) {
   ::testing::Test::RecordProperty("settled_sag_m", format_number(settled.norm()));
   EXPECT_GT(predicted.norm(), 1e-4);  // a sag worth measuring: 0.1 mm or more
   EXPECT_LT((settled - predicted).norm(), 0.02 * predicted.norm());
+}
+
+TEST(RobotsUnderGravity, TheLinearAnalysisRestsWhereEachLawSettles) {
+  // At rest at the pose only MBC holds the links where they are asked; the
+  // rigid law and feedforward + PD settle with the links a little below.
+  // The analysis linearises each about its own equilibrium, continuous and
+  // sampled, so |f(x0)| (or |x1 - x0|) is round-off for all three (4e-11
+  // at most, measured).
+  Scenario s = preset("articulated-3r-gravity");
+  s.model_error = {};
+  for (LawSettings& law : s.laws) law.model_error.reset();
+  for (const TimingMode mode : {TimingMode::continuous, TimingMode::sampled}) {
+    s.timing.mode = mode;
+    for (std::size_t i = 0; i < s.laws.size(); ++i) {
+      const LinearModel model = linearize_law(s, i);
+      ::testing::Test::RecordProperty(s.laws[i].label + (mode == TimingMode::sampled ? "_sampled" : "_continuous"),
+                                      format_number(model.equilibrium_residual));
+      EXPECT_LT(model.equilibrium_residual, 1e-9) << s.laws[i].label << " " << static_cast<int>(mode);
+      // Sampled (the default rate), the rigid law and feedforward + PD are
+      // unstable with Jm = 0 on this arm, as the simulation finds (both
+      // diverge within 1 ms: `flextune simulate` with timing.mode "sampled").
+      EXPECT_EQ(model.stable, mode == TimingMode::continuous || i == 0) << s.laws[i].label << " " << static_cast<int>(mode);
+    }
+  }
 }
 
 TEST(RobotsUnderGravity, ASampledLawHoldsAPoseFromItsFirstTick) {
