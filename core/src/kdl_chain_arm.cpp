@@ -8,6 +8,7 @@
 #include <utility>
 #include <vector>
 
+#include <console_bridge/console.h>
 #include <kdl/chain.hpp>
 #include <kdl/chaindynparam.hpp>
 #include <kdl/chainidsolver_recursive_newton_euler.hpp>
@@ -93,11 +94,27 @@ std::vector<ChainLink> fold_fixed_links(std::vector<ChainLink> links) {
   return folded;
 }
 
+/// What urdfdom says while it parses (through console_bridge, which would
+/// print it to stderr): kept for the refusal's message instead.
+class ParserMessages final : public console_bridge::OutputHandler {
+ public:
+  void log(const std::string& text, console_bridge::LogLevel level, const char* /*file*/, int /*line*/) override {
+    if (level < console_bridge::CONSOLE_BRIDGE_LOG_WARN) return;
+    if (!text_.empty()) text_ += "; ";
+    text_ += text;
+  }
+  [[nodiscard]] const std::string& text() const { return text_; }
+
+ private:
+  std::string text_;
+};
+
 /// urdfdom's model of a document, parsed once per text: one run builds its
 /// arms three times or more (the plant's, each law's model with its own
 /// inertia error), and parsing the PUMA's URDF took as long as 40 of its
 /// right-hand sides. The last four documents are kept (a model is read,
-/// never changed, so threads share it); null for a document urdfdom refuses.
+/// never changed, so threads share it). Throws ValidationError ("urdf") with
+/// urdfdom's own words for a document it refuses.
 urdf::ModelInterfaceSharedPtr parsed_urdf(const std::string& xml) {
   static std::mutex mutex;
   static std::deque<std::pair<std::string, urdf::ModelInterfaceSharedPtr>> recent;
@@ -105,8 +122,15 @@ urdf::ModelInterfaceSharedPtr parsed_urdf(const std::string& xml) {
   for (const auto& [text, model] : recent) {
     if (text == xml) return model;
   }
+  // console_bridge's handler is global: the mutex keeps one parse at a time, and FlexTune logs nothing else through it.
+  ParserMessages messages;
+  console_bridge::useOutputHandler(&messages);
   urdf::ModelInterfaceSharedPtr model = urdf::parseURDF(xml);
-  if (!model) return model;  // not kept: a refusal is rare and its message is urdfdom's each time
+  console_bridge::restorePreviousOutputHandler();
+  if (!model) {
+    const std::string said = messages.text().empty() ? "" : " (urdfdom: " + messages.text() + ")";
+    throw ValidationError("urdf", "(the document)", "must be a URDF that urdfdom parses" + said);
+  }
   recent.emplace_front(xml, model);
   if (recent.size() > 4) recent.pop_back();
   return model;
@@ -115,7 +139,6 @@ urdf::ModelInterfaceSharedPtr parsed_urdf(const std::string& xml) {
 /// The chain from `base` to `tip`, each moving link a segment behind the joint that carries it.
 KDL::Chain chain_of(const std::string& xml, const std::string& base, const std::string& tip, double mass_scale) {
   const urdf::ModelInterfaceSharedPtr model = parsed_urdf(xml);
-  if (!model) throw ValidationError("urdf", "(the document)", "must be a URDF that urdfdom parses");
   IssueCollector issues;
   if (!model->getLink(base)) issues.add("urdf.base_link", base, "must be a link of the URDF");
   const urdf::LinkConstSharedPtr tip_link = model->getLink(tip);

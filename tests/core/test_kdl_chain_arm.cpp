@@ -130,6 +130,12 @@ TEST(KdlChainArm, BadDocumentsAndChainsAreRefusedByField) {
                     R"(<limit effort="1" velocity="1"/>)");
   EXPECT_EQ(field_of(prismatic, "base", "tool"), "urdf.joints.axis2");
   EXPECT_EQ(field_of(scara, "base", "link1"), "no error");  // one joint: the first link alone
+  // urdfdom's own words reach the refusal (instead of stderr), and a refused document is not kept.
+  for (int attempt = 0; attempt < 2; ++attempt) {
+    const auto issues = test::issues_thrown_by([] { KdlChainArm("<robot><link name=\"base\"/></robot>", "base", "base"); });
+    ASSERT_EQ(issues.size(), 1u);
+    EXPECT_NE(issues.front().limit.find("(urdfdom: "), std::string::npos) << issues.front().limit;
+  }
 }
 
 }  // namespace
