@@ -124,9 +124,17 @@ urdf::ModelInterfaceSharedPtr parsed_urdf(const std::string& xml) {
   }
   // console_bridge's handler is global: the mutex keeps one parse at a time, and FlexTune logs nothing else through it.
   ParserMessages messages;
-  console_bridge::useOutputHandler(&messages);
-  urdf::ModelInterfaceSharedPtr model = urdf::parseURDF(xml);
-  console_bridge::restorePreviousOutputHandler();
+  urdf::ModelInterfaceSharedPtr model;
+  {
+    // Restored however the parse ends: console_bridge must not keep a pointer to `messages`.
+    struct Listening {
+      explicit Listening(ParserMessages& m) { console_bridge::useOutputHandler(&m); }
+      ~Listening() { console_bridge::restorePreviousOutputHandler(); }
+      Listening(const Listening&) = delete;
+      Listening& operator=(const Listening&) = delete;
+    } listening(messages);
+    model = urdf::parseURDF(xml);
+  }
   if (!model) {
     const std::string said = messages.text().empty() ? "" : " (urdfdom: " + messages.text() + ")";
     throw ValidationError("urdf", "(the document)", "must be a URDF that urdfdom parses" + said);

@@ -160,7 +160,9 @@ VectorXd closed_loop_rhs(const FlexibleJointPlant& plant, const Controller& law,
   const std::span<const double> xc(x.data() + np, static_cast<size_t>(x.size() - np));
   const LoopSolution sol = evaluate_continuous_law(plant, law, kAnalysisTime_s, y, xc);
   if (!sol.converged) no_loop_solution();
-  VectorXd out(x.size());
+  // Zero first: a law state without continuous dynamics (MBC's previous
+  // torque, a sampled law's) is left alone by state_derivative.
+  VectorXd out = VectorXd::Zero(x.size());
   plant.derivative(y, sol.output.torque_N_m, std::span<double>(out.data(), static_cast<size_t>(np)));
   law.state_derivative(sol.measurement, xc, sol.output.torque_N_m,
                        std::span<double>(out.data() + np, static_cast<size_t>(x.size() - np)));
@@ -173,13 +175,19 @@ VectorXd closed_loop_rhs(const FlexibleJointPlant& plant, const Controller& law,
 /// else the state it settles to near it under gravity (the rigid law's
 /// links sag by about K^-1 g below the motors it reads), by Newton's method
 /// on the closed loop's right-hand side from the rest state. The Jacobian of
-/// a stable loop is regular there; where it is not, or Newton does not
-/// improve, the best state found is kept and equilibrium_residual says how
-/// far it is from rest.
+/// a stable loop is regular there; where it is not (a law state without
+/// continuous dynamics gives a zero row), where the continuous loop has no
+/// solution, or where Newton does not improve, the best state found is kept
+/// and equilibrium_residual says how far it is from rest.
 VectorXd equilibrium_state(const FlexibleJointPlant& plant, const Controller& law, const JointVector& pose) {
   VectorXd x = rest_state(plant, law, pose);
-  VectorXd f = closed_loop_rhs(plant, law, x);
   const auto rhs = [&](const VectorXd& at) { return closed_loop_rhs(plant, law, at); };
+  VectorXd f;
+  try {
+    f = rhs(x);
+  } catch (const ValidationError&) {
+    return x;  // as before the search: the analysis reports what it can at rest
+  }
   for (int iteration = 0; iteration < 8 && f.norm() > 1e-12; ++iteration) {
     try {
       const Eigen::ColPivHouseholderQR<MatrixXd> qr(central_differences(rhs, x, kIncrement));
