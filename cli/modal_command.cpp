@@ -62,9 +62,7 @@ int run(const ModalOptions& o) {
   const std::string angle = "q" + std::to_string(swept);
   std::cout << "Natural frequencies of " << robot.parameters().name
             << " with the motors locked (eq. 4: det(K - A(q) w^2) = 0"
-            << (arm->gravity_torque(pose_rad).isZero() && gravity_stiffness(*arm, pose_rad).isZero()
-                    ? ""
-                    : ", K with gravity's stiffness dg/dq at the pose")
+            << (arm->spatial() ? ", K with gravity's stiffness dg/dq at the pose" : "")
             << "), against " << angle;
   if (joints > 1) std::cout << ", the other joints at " << (o.pose_deg.empty() ? "0" : "--pose");
   std::cout << "\n\n";

@@ -29,18 +29,9 @@ ArmModes locked_motor_modes(const JointMatrix& a, const JointVector& stiffness) 
 }
 
 JointMatrix gravity_stiffness(const ArmModel& arm, const JointVector& pose_rad) {
-  // Central differences, 1e-6 rad: g is sums of products of sines and
-  // cosines, so the truncation is about 1e-12 of it and the rounding
-  // 1e-16 / 1e-6 of it. Symmetrised: dg/dq is the Hessian of the potential.
-  constexpr double kStep_rad = 1e-6;
-  const auto n = pose_rad.size();
-  JointMatrix d(n, n);
-  for (Eigen::Index k = 0; k < n; ++k) {
-    JointVector up = pose_rad, down = pose_rad;
-    up(k) += kStep_rad;
-    down(k) -= kStep_rad;
-    d.col(k) = (arm.gravity_torque(up) - arm.gravity_torque(down)) / (2 * kStep_rad);
-  }
+  // At rest c(q, 0) = g(q), so dc/dq there is dg/dq; symmetrised, since
+  // dg/dq is the Hessian of the potential (the arm's dc/dq may be differences).
+  const JointMatrix d = arm.bias_torque_position_jacobian(pose_rad, JointVector::Zero(pose_rad.size()));
   return (d + d.transpose()) / 2;
 }
 

@@ -533,10 +533,10 @@ class LawRun {
     const int np = plant_.state_size();
     const int nc = controller_->state_size();
     const double h = 1.0 / s_.timing.rate_Hz;
-    std::vector<double> y0(static_cast<size_t>(np), 0.0);
-    plant_.pack(plant_.at_rest(move_.start()), y0);
-    std::vector<double> xc(static_cast<size_t>(nc), 0.0);
     const PlantState at_rest = plant_.at_rest(move_.start());
+    std::vector<double> y0(static_cast<size_t>(np), 0.0);
+    plant_.pack(at_rest, y0);
+    std::vector<double> xc(static_cast<size_t>(nc), 0.0);
     // Before t = 0 the motors held the links against gravity (zero for
     // vertical axes): that torque is what the first sample's measurement
     // sees applied and what a delay line holds.

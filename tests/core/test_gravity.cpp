@@ -12,23 +12,18 @@
 #include <gtest/gtest.h>
 
 #include <cstdio>
-#include <fstream>
 #include <random>
-#include <sstream>
 #include <string>
 
 #include "flextune/kdl_chain_arm.hpp"
 #include "flextune/plant.hpp"
+#include "shipped_robots.hpp"
 
 namespace flextune {
 namespace {
 
-std::string shipped_urdf(const std::string& name) {
-  std::ifstream in(std::string(FLEXTUNE_PRESET_DIR) + "/robots/urdf/" + name);
-  std::stringstream text;
-  text << in.rdbuf();
-  return text.str();
-}
+using test::random_vector;
+using test::shipped_urdf;
 
 const KdlChainArm& puma() {
   static const KdlChainArm arm(shipped_urdf("puma560.urdf"), "base", "tool");
@@ -38,13 +33,6 @@ const KdlChainArm& puma() {
 const KdlChainArm& articulated() {
   static const KdlChainArm arm(shipped_urdf("articulated-3r.urdf"), "base", "tool");
   return arm;
-}
-
-JointVector random_vector(std::mt19937& rng, int n, double scale) {
-  std::uniform_real_distribution<double> u(-scale, scale);
-  JointVector v(n);
-  for (int i = 0; i < n; ++i) v(i) = u(rng);
-  return v;
 }
 
 TEST(Gravity, ThePumasArmHoldsTheToolboxsTorquesAtItsZeroPose) {

@@ -7,25 +7,19 @@
 // Bad documents and chains are refused by field.
 #include <gtest/gtest.h>
 
-#include <fstream>
 #include <random>
-#include <sstream>
 #include <string>
 
 #include "flextune/kdl_chain_arm.hpp"
 #include "flextune/plant.hpp"
 #include "paper_robot.hpp"
+#include "shipped_robots.hpp"
 #include "validation_issues.hpp"
 
 namespace flextune {
 namespace {
 
-std::string scara_urdf() {
-  std::ifstream in(std::string(FLEXTUNE_PRESET_DIR) + "/robots/urdf/scara-s600.urdf");
-  std::stringstream text;
-  text << in.rdbuf();
-  return text.str();
-}
+std::string scara_urdf() { return test::shipped_urdf("scara-s600.urdf"); }
 
 TwoLinkPlanarArm closed_forms(double mass_scale = 1.0) {
   return {inertial_constants(test::paper_robot_parameters(), mass_scale), {test::kL1, test::kL2}};

@@ -12,31 +12,19 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
-#include <fstream>
 #include <random>
-#include <sstream>
 #include <string>
 
 #include "flextune/errors.hpp"
 #include "flextune/gains.hpp"
 #include "flextune/kdl_chain_arm.hpp"
+#include "shipped_robots.hpp"
 
 namespace flextune {
 namespace {
 
-std::string shipped_urdf(const std::string& name) {
-  std::ifstream in(std::string(FLEXTUNE_PRESET_DIR) + "/robots/urdf/" + name);
-  std::stringstream text;
-  text << in.rdbuf();
-  return text.str();
-}
-
-JointVector random_vector(std::mt19937& rng, int n, double scale) {
-  std::uniform_real_distribution<double> u(-scale, scale);
-  JointVector v(n);
-  for (int i = 0; i < n; ++i) v(i) = u(rng);
-  return v;
-}
+using test::random_vector;
+using test::shipped_urdf;
 
 /// dc/d(dq) by central differences of bias_torque, 1 rad/s per joint.
 JointMatrix differenced(const ArmModel& arm, const JointVector& q, const JointVector& dq) {
