@@ -50,6 +50,8 @@ void run(benchmark::State& state, TimingMode mode, double rate_Hz,
     state.counters["rhs"] = static_cast<double>(r.integrator_stats.rhs_evaluations);
     state.counters["jacobians"] = static_cast<double>(r.integrator_stats.jacobian_evaluations);
     state.counters["substeps"] = r.substeps_per_tick;
+    state.counters["error_test_failures"] = static_cast<double>(r.integrator_stats.error_test_failures);
+    state.counters["convergence_failures"] = static_cast<double>(r.integrator_stats.nonlinear_convergence_failures);
   }
   state.SetLabel(s.laws[0].label + " " + status);
   state.counters["realtime_factor"] =

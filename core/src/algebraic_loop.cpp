@@ -1,7 +1,10 @@
 #include "flextune/algebraic_loop.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <utility>
+
+#include "flextune/dynamics.hpp"
 
 namespace flextune {
 namespace {
@@ -17,6 +20,35 @@ std::pair<double, double> net_dead_zone(double r, double f) {
   if (r > 0) return {r - f, 1.0};
   if (r < 0) return {r + f, 1.0};
   return {0.0, 1.0};
+}
+
+/// Whether the Newton step just taken leaves the loop converged without
+/// evaluating the law at its result: the residual over its tolerance
+/// (`scaled_residual`, after `last_scaled_residual` one step before) shows
+/// the contraction rho per step, which predicts the next as rho times this
+/// one; that must be a tenth of the tolerance, and the iteration clearly
+/// contracting. Newton with the law's Jacobians (exact but for the Coriolis
+/// terms' pose, rounded: ArmModel) contracts by about 1e-4 per step, so this
+/// saves the last, confirming evaluation of the law at almost every solve.
+bool is_last_step(double scaled_residual, double last_scaled_residual) {
+  const double rho = scaled_residual / last_scaled_residual;
+  return rho < 0.1 && rho * scaled_residual <= 0.1;
+}
+
+/// Whether the law's dry-friction signs (where it has dry friction feedback
+/// `fs_hat`) and the dead zone's branches are the same after the step as
+/// before, the drive torque moving by `torque_change` (N m): a step across a
+/// kink is not the linear one the acceptance assumes.
+template <class Joint>
+bool same_branches(const Joint& before, const Joint& after, const Joint& fs_hat, const Joint& drive,
+                   const Joint& torque_change, const Joint& net_coulomb) {
+  for (int i = 0; i < before.size(); ++i) {
+    if (fs_hat(i) != 0 && friction_sign(before(i), 0) != friction_sign(after(i), 0)) return false;
+    const double r0 = drive(i), r1 = drive(i) + torque_change(i), f = net_coulomb(i);
+    if (net_dead_zone(r0, f).second != net_dead_zone(r1, f).second) return false;
+    if (f != 0 && ((r0 > 0) != (r1 > 0))) return false;
+  }
+  return true;
 }
 
 /// The loop's types for N joints (N = 2, or Eigen::Dynamic up to kMaxJoints):
@@ -74,6 +106,9 @@ LoopSolution solve_loop_of(const FlexibleJointPlant& plant, const Controller& co
     }
   }
 
+  // The convergence test's two measures, each over its tolerance: the
+  // speed's inconsistency (rad/s) and the law's residual (N m).
+  double last_scaled_residual = 0;
   for (sol.iterations = 1; sol.iterations <= 40; ++sol.iterations) {
     const Measurement m = at_speed(x.template head<N>(n));
     Joint torque, law_residual = Joint::Zero(n);
@@ -111,8 +146,11 @@ LoopSolution solve_loop_of(const FlexibleJointPlant& plant, const Controller& co
     residual << x.template head<N>(n) - phi, law_residual;
     // Converged when the speed is consistent to round-off and the law's
     // residual (N m) is negligible against the torque.
-    if ((x.template head<N>(n) - phi).norm() <= 1e-12 * (1 + x.template head<N>(n).norm()) &&
-        law_residual.norm() <= 1e-11 * (1 + torque.norm())) {
+    const double speed_tolerance = 1e-12 * (1 + x.template head<N>(n).norm());
+    const double law_tolerance = 1e-11 * (1 + torque.norm());
+    const double scaled_residual = std::max(residual.template head<N>(n).norm() / speed_tolerance,
+                                            law_residual.norm() / law_tolerance);
+    if (scaled_residual <= 1) {
       out.ok = true;
       sol.measurement.dq_rad_per_s = x.template head<N>(n);
       sol.output = out;
@@ -120,6 +158,7 @@ LoopSolution solve_loop_of(const FlexibleJointPlant& plant, const Controller& co
       return sol;
     }
     const JointSquare speed_block = JointSquare::Identity(n, n) - slope.asDiagonal() * dg_ddq;
+    typename T::Unknowns step = T::Unknowns::Zero(2 * n);
     if (implicit) {
       typename T::UnknownSquare jac(2 * n, 2 * n);
       jac.template topLeftCorner<N, N>(n, n) = speed_block;
@@ -129,16 +168,34 @@ LoopSolution solve_loop_of(const FlexibleJointPlant& plant, const Controller& co
       const Eigen::PartialPivLU<typename T::UnknownSquare> lu(jac);
       const double det = lu.determinant();
       if (!std::isfinite(det) || std::abs(det) < 1e-14) return sol;
-      x -= lu.solve(residual);
+      step = lu.solve(residual);
     } else {
       // No unknown of the law's: its rows are the identity and its residual
       // zero, so the speed block alone (n x n, not 2n x 2n) gives the step.
       const Eigen::PartialPivLU<JointSquare> lu(speed_block);
       const double det = lu.determinant();
       if (!std::isfinite(det) || std::abs(det) < 1e-14) return sol;
-      x.template head<N>(n) -= lu.solve(Joint(residual.template head<N>(n)));
+      step.template head<N>(n) = lu.solve(Joint(residual.template head<N>(n)));
     }
+    const Joint speed_step = -step.template head<N>(n), unknown_step = -step.template segment<N>(n, n);
+    const Joint torque_change = dg_ddq * speed_step + dg_dw * unknown_step;
+    x -= step;
     if (!x.allFinite()) return sol;
+    if (last_scaled_residual > 0 && is_last_step(scaled_residual, last_scaled_residual) &&
+        same_branches(Joint(x.template head<N>(n) - speed_step), Joint(x.template head<N>(n)), fs_hat,
+                      Joint(g_smooth + r_static), torque_change, net_coulomb)) {
+      // Accepted without evaluating the law once more: the torque moves with
+      // the step along the law's Jacobians; the link estimate stays (a law's
+      // is a function of its angles and state, ImplicitLawEvaluation).
+      out.torque_N_m += torque_change;
+      out.ok = true;
+      sol.measurement.dq_rad_per_s = x.template head<N>(n);
+      sol.output = out;
+      sol.converged = true;
+      sol.predicted = true;
+      return sol;
+    }
+    last_scaled_residual = scaled_residual;
   }
   return sol;
 }

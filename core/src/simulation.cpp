@@ -385,6 +385,17 @@ class LawRun {
     return evaluate_continuous_law(plant_, *controller_, t, y.first(np), y.subspan(np));
   }
 
+  /// The same answer near a state whose motor speed `near` (rad/s) is
+  /// known, the loop started there: a difference Jacobian's columns move
+  /// the state by about 1e-6, so their loops start a step from their root.
+  /// Still a function of the state and `near` alone; its answer differs
+  /// from evaluate_continuous's by the loop's tolerance at most (1e-12).
+  LoopSolution evaluate_continuous_near(double t, std::span<const double> y, const JointVector& near) const {
+    const auto np = static_cast<size_t>(plant_.state_size());
+    if (!plant_.reduced_order()) return evaluate_continuous(t, y);
+    return solve_motor_speed_loop(plant_, *controller_, t, y.first(np), y.subspan(np), near);
+  }
+
   /// Steps between two samples after which a continuous run checks whether
   /// its motion has run away (a settling run takes about one step per 1 ms
   /// sample). An unstable MBC run can approach the fold of its Jm = 0
@@ -408,13 +419,8 @@ class LawRun {
     // The torque that held the links before t = 0 (zero for vertical axes), on which a filtering law starts settled.
     controller_->start_state(std::span<double>(y0).subspan(static_cast<size_t>(np)),
                              plant_.arm().gravity_torque(move_.start()));
-    const auto evaluate = [this](double t, std::span<const double> y) { return evaluate_continuous(t, y); };
-
-    OdeSystem system;
-    system.size = np + nc;
-    system.rhs = [&, np](double t, std::span<const double> y, std::span<double> dydt) {
-      if (out_of_time()) return -1;
-      const LoopSolution sol = evaluate(t, y);
+    // The closed loop's derivative from the law's answer at the state.
+    const auto derivative = [&, np](std::span<const double> y, const LoopSolution& sol, std::span<double> dydt) {
       if (!sol.converged) return 1;  // CVODE retries with a smaller step
       plant_.derivative(y.first(static_cast<size_t>(np)), sol.output.torque_N_m, dydt.first(static_cast<size_t>(np)));
       controller_->state_derivative(sol.measurement, y.subspan(static_cast<size_t>(np)), sol.output.torque_N_m,
@@ -423,6 +429,12 @@ class LawRun {
         if (!std::isfinite(v)) return 1;
       }
       return 0;
+    };
+    OdeSystem system;
+    system.size = np + nc;
+    system.rhs = [&](double t, std::span<const double> y, std::span<double> dydt) {
+      if (out_of_time()) return -1;
+      return derivative(y, evaluate_continuous(t, y), dydt);
     };
     // No analytic Jacobian: the closed loop contains the law and, for Jm = 0,
     // an implicitly solved speed. See difference_jacobian.hpp for why not
@@ -441,7 +453,15 @@ class LawRun {
     DifferenceJacobianSettings jacobian_settings;
     jacobian_settings.one_sided_at_boundary = false;
     system.jacobian = [&](double t, std::span<const double> y, std::span<double> jac) {
-      return difference_jacobian(system.rhs, t, y, magnitude, jac, jacobian_settings);
+      if (out_of_time()) return -1;
+      const LoopSolution at_y = evaluate_continuous(t, y);
+      if (!at_y.converged) return 1;
+      const JointVector near = at_y.measurement.dq_rad_per_s;
+      const RightHandSide rhs_near = [&](double tc, std::span<const double> yc, std::span<double> dydt) {
+        if (out_of_time()) return -1;
+        return derivative(yc, evaluate_continuous_near(tc, yc, near), dydt);
+      };
+      return difference_jacobian(rhs_near, t, y, magnitude, jac, jacobian_settings);
     };
     CvodeIntegrator ode(system, y0, 0.0, cvode_settings());
     const StatsOnExit final_stats{result_, ode};
@@ -506,7 +526,7 @@ class LawRun {
         if (!record(t, ps, unused, ps.q, ode)) return;
         continue;
       }
-      const LoopSolution sol = evaluate(t, y);
+      const LoopSolution sol = evaluate_continuous(t, y);
       if (!sol.converged) {
         keep_reached(t, y, unused, unused);
         stop_with_final_state(t, Stop::algebraic_loop, "the torque/speed loop has no solution (algebraic loop)");

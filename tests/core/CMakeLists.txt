@@ -17,6 +17,7 @@ add_executable(flextune_core_tests
   test_kdl_speed_jacobians.cpp
   test_kinematics.cpp
   test_laws_of_any_arm.cpp
+  test_loop_acceptance.cpp
   test_linearization.cpp
   test_loop_response.cpp
   test_metrics.cpp

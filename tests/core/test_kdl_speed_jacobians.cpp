@@ -4,7 +4,7 @@
 //  - the Coriolis form's Jacobian against central differences of KDL's own
 //    c(q, dq), which are exact up to round-off because c is quadratic in dq;
 //  - the Newton matrix's close Jacobian (the form at the pose rounded to
-//    0.01 rad) within about 1 % and equal to the exact one on the grid;
+//    0.05 rad) within about 5 % and equal to the exact one on the grid;
 //  - the answers kept per pose: interleaved calls at several poses give the
 //    bits of a fresh arm's, so no result depends on what was asked before;
 //  - eq. 10's scan, whose diagonal comes from differences along each dq_j,
@@ -59,9 +59,9 @@ TEST_P(ShippedChain, TheCoriolisFormsJacobianIsTheDifferencedOne) {
 }
 
 TEST_P(ShippedChain, TheNewtonMatrixsJacobianIsCloseAndExactOnItsGrid) {
-  // Off the grid it is the form of a pose up to 0.005 rad away per joint: its
+  // Off the grid it is the form of a pose up to 0.025 rad away per joint: its
   // error, against the size of the Jacobians at that speed (the largest
-  // |dc/d(dq)| / |dq| over the trials), is about 1 % at most.
+  // |dc/d(dq)| / |dq| over the trials), is about 5 % at most.
   const KdlChainArm chain = arm();
   const int n = chain.joint_count();
   std::mt19937 rng(22);
@@ -82,10 +82,12 @@ TEST_P(ShippedChain, TheNewtonMatrixsJacobianIsCloseAndExactOnItsGrid) {
   RecordProperty("worst_error_of_largest", format_number(worst_error / largest));
   RecordProperty("median_relative_error", format_number(relative_errors[relative_errors.size() / 2]));
   RecordProperty("worst_relative_error", format_number(relative_errors.back()));
-  // Measured: 0.75 % (PUMA) and 0.87 % (articulated arm) of the largest;
-  // 0.33 % and 0.34 % of their own size at the median, 6.4 % and 6.8 % at
-  // worst, where a Jacobian nearly vanishes.
-  EXPECT_LT(worst_error, 0.015 * largest);
+  // Measured: 4.4 % (PUMA) and 4.1 % (articulated arm) of the largest;
+  // 1.8 % of their own size at the median, 32 % and 42 % at worst, where a
+  // Jacobian nearly vanishes (ctest -R TheNewtonMatrixs, the test's
+  // properties). The loop's Newton iteration still contracts by about 1e-5
+  // per step on the six-axis runs (algebraic_loop.cpp).
+  EXPECT_LT(worst_error, 0.06 * largest);
   EXPECT_GT(worst_error, 0.0);  // an approximation off the grid
 }
 

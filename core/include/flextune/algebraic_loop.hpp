@@ -20,7 +20,11 @@ struct LoopSolution {
   Measurement measurement;  ///< with the consistent motor speed
   ControlOutput output;     ///< the law's torque at that speed
   bool converged = false;
-  int iterations = 0;
+  int iterations = 0;  ///< evaluations of the law
+  /// Accepted after its last Newton step without evaluating the law there:
+  /// the step's contraction predicted a residual a tenth of the tolerance,
+  /// and the torque moved with the step along the law's Jacobians.
+  bool predicted = false;
 };
 
 /// `guess` is the starting motor speed (rad/s), typically the previous solution.

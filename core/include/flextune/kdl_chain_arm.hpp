@@ -51,12 +51,15 @@ class KdlChainArm final : public ArmModel {
   /// The Coriolis form at q rounded to a grid of kNewtonPoseGrid_rad, kept
   /// while a run's poses stay in one cell, where the exact form costs
   /// n (n + 1) / 2 passes at every new pose. Its error on the shipped arms
-  /// (tests/core/test_kdl_speed_jacobians.cpp): 0.3 % of the Jacobian at the
-  /// median pose, under 1 % of the largest Jacobian at the same speed.
+  /// (tests/core/test_kdl_speed_jacobians.cpp): 1.8 % of the Jacobian at the
+  /// median pose, under 4.5 % of the largest Jacobian at the same speed. A
+  /// grid of 0.05 rad, not 0.01, took 60 % fewer forms on the PUMA's 2 s
+  /// runs (MBC 9.6 -> 9.4 ms, rigid 16.1 -> 15.5 ms) for no more loop
+  /// iterations (docs/benchmarks.md).
   [[nodiscard]] JointMatrix newton_bias_torque_velocity_jacobian(const JointVector& q_rad,
                                                                  const JointVector& dq_rad_s) const override;
   /// The grid of newton_bias_torque_velocity_jacobian's poses (rad).
-  static constexpr double kNewtonPoseGrid_rad = 1e-2;
+  static constexpr double kNewtonPoseGrid_rad = 5e-2;
   [[nodiscard]] Point3 tip_position(const JointVector& q_rad) const override;
   [[nodiscard]] TipJacobian tip_jacobian(const JointVector& q_rad) const override;
   /// Each moving joint's axis point, then the tip (m).
