@@ -327,8 +327,31 @@ class LawRun {
     if (stop == Stop::non_finite) what = "a number became infinite or undefined";
     result_.divergence_summary = std::string("Solver failure: ") + what + " at " + at +
                                  " while the motion was still within its normal range, so this is a numerical "
-                                 "failure, not a sign of instability.";
+                                 "failure, not a sign of instability." +
+                                 over_compensation_note();
     return false;
+  }
+
+  /// Why a continuous run with Jm = 0 whose law compensates more Coulomb
+  /// friction than the plant has cannot go on, in plain words; empty when
+  /// that is not the case. The plant's dead zone then has a negative net
+  /// level: a motor near rest could turn either way or stay, so the model's
+  /// motor speed is not determined (algebraic_loop.hpp), and the loop has no
+  /// answer that varies continuously with the state. With motor inertia the
+  /// speed is a state again; with sampled timing the torque is held.
+  std::string over_compensation_note() const {
+    if (s_.timing.mode != TimingMode::continuous || !plant_.reduced_order()) return "";
+    const JointVector fs_hat = controller_->dry_friction_feedback();
+    const JointVector& fs = plant_.drives().dry_friction_N_m;
+    for (int i = 0; i < plant_.joint_count(); ++i) {
+      if (fs_hat(i) > fs(i)) {
+        return " The law compensates more dry friction than the plant has on joint " + std::to_string(i + 1) +
+               " (Fs^ = " + short_number(fs_hat(i)) + " N m against Fs = " + short_number(fs(i)) +
+               " N m): with no motor inertia a motor near rest could then turn either way, so its speed is not "
+               "determined. Motor inertia (plant.motor_inertia_kg_m2 > 0) or sampled timing determines it.";
+      }
+    }
+    return "";
   }
 
   /// The run's own budget, or its request's deadline or cancellation (RunControl).

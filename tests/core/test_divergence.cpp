@@ -164,6 +164,49 @@ TEST(Divergence, AnIntegratorFailureWithTheMotionInRangeIsASolverFailure) {
   EXPECT_EQ(c.divergence_kind, DivergenceKind::solver);
 }
 
+TEST(Divergence, OverCompensatedDryFrictionWithoutMotorInertiaSaysWhy) {
+  // The paper's robot with its Coulomb friction (the default plant), the
+  // law's friction model +20 %: with Jm = 0 and continuous timing the net
+  // dead zone is negative and a motor at rest could turn either way. The
+  // rigid law and MBC stop at t = 0 (as before this diagnosis); the summary
+  // names the joint and the remedy. With the model exact, or with sampled
+  // timing, no such words.
+  for (const LawKind kind : {LawKind::rigid, LawKind::mbc}) {
+    Scenario s = test::paper_scenario(kind, 0.05);
+    s.timing.mode = TimingMode::continuous;
+    s.duration_s = 0.2;
+    s.model_error.friction = 20;
+    const LawResult r = simulate_law(s, 0);
+    print("friction model +20 %, Jm = 0, continuous", r);
+    ASSERT_EQ(r.status, RunStatus::diverged);
+    EXPECT_EQ(r.divergence_kind, DivergenceKind::solver);
+    EXPECT_NE(r.divergence_summary.find("compensates more dry friction than the plant has on joint 1 (Fs^ = 3.28 N m "
+                                        "against Fs = 2.73 N m)"),
+              std::string::npos)
+        << r.divergence_summary;
+    EXPECT_NE(r.divergence_summary.find("plant.motor_inertia_kg_m2"), std::string::npos);
+
+    s.model_error.friction = 0;
+    const LawResult exact = simulate_law(s, 0);
+    EXPECT_EQ(exact.status, RunStatus::ok) << exact.divergence_summary;
+    // Sampled at 10 kHz the torque is held and sign(0) = 0: the run goes on.
+    s.model_error.friction = 20;
+    s.timing.mode = TimingMode::sampled;
+    s.timing.rate_Hz = 10000;
+    const LawResult sampled = simulate_law(s, 0);
+    EXPECT_EQ(sampled.divergence_summary.find("compensates more dry friction"), std::string::npos)
+        << sampled.divergence_summary;
+  }
+  // A solver failure without over-compensation keeps the plain summary.
+  Scenario capped = test::paper_scenario(LawKind::rigid, 0.3846);
+  capped.timing.mode = TimingMode::continuous;
+  capped.integrator.max_step_s = 1e-7;
+  capped.integrator.max_steps = 500;
+  const LawResult c = simulate_law(capped, 0);
+  ASSERT_EQ(c.divergence_kind, DivergenceKind::solver);
+  EXPECT_EQ(c.divergence_summary.find("compensates more dry friction"), std::string::npos) << c.divergence_summary;
+}
+
 TEST(Divergence, TheStepBudgetWithTheMotionInRangeIsABudget) {
   // 2e-5 s steps at most: 5 per tick, 10000 for the 0.2 s run, against 5000.
   Scenario s = test::paper_scenario(LawKind::rigid, 0.3846);
