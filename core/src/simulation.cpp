@@ -325,10 +325,13 @@ class LawRun {
     const char* what = "the integrator could not go on";
     if (stop == Stop::algebraic_loop) what = "the torque equation had no solution";
     if (stop == Stop::non_finite) what = "a number became infinite or undefined";
-    result_.divergence_summary = std::string("Solver failure: ") + what + " at " + at +
-                                 " while the motion was still within its normal range, so this is a numerical "
-                                 "failure, not a sign of instability." +
-                                 over_compensation_note();
+    const std::string over_compensation = over_compensation_note();
+    result_.divergence_summary =
+        !over_compensation.empty()
+            ? "The solver stopped at " + at + ": " + over_compensation
+            : std::string("Solver failure: ") + what + " at " + at +
+                  " while the motion was still within its normal range, so this is a numerical failure, not a sign "
+                  "of instability.";
     return false;
   }
 
@@ -345,10 +348,10 @@ class LawRun {
     const JointVector& fs = plant_.drives().dry_friction_N_m;
     for (int i = 0; i < plant_.joint_count(); ++i) {
       if (fs_hat(i) > fs(i)) {
-        return " The law compensates more dry friction than the plant has on joint " + std::to_string(i + 1) +
-               " (Fs^ = " + short_number(fs_hat(i)) + " N m against Fs = " + short_number(fs(i)) +
-               " N m): with no motor inertia a motor near rest could then turn either way, so its speed is not "
-               "determined. Motor inertia (plant.motor_inertia_kg_m2 > 0) or sampled timing determines it.";
+        return "the law compensates more dry friction than the plant has (joint " + std::to_string(i + 1) +
+               ": Fs^ = " + short_number(fs_hat(i)) + " N m against Fs = " + short_number(fs(i)) +
+               " N m), and with no motor inertia a motor near rest could then turn either way. Motor inertia "
+               "(plant.motor_inertia_kg_m2) or sampled timing resolves it.";
       }
     }
     return "";

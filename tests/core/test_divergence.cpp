@@ -180,9 +180,10 @@ TEST(Divergence, OverCompensatedDryFrictionWithoutMotorInertiaSaysWhy) {
     print("friction model +20 %, Jm = 0, continuous", r);
     ASSERT_EQ(r.status, RunStatus::diverged);
     EXPECT_EQ(r.divergence_kind, DivergenceKind::solver);
-    EXPECT_NE(r.divergence_summary.find("compensates more dry friction than the plant has on joint 1 (Fs^ = 3.28 N m "
-                                        "against Fs = 2.73 N m)"),
-              std::string::npos)
+    EXPECT_EQ(r.divergence_summary.rfind("The solver stopped at 0 ms: the law compensates more dry friction than the "
+                                         "plant has (joint 1: Fs^ = 3.28 N m against Fs = 2.73 N m)",
+                                         0),
+              0u)
         << r.divergence_summary;
     EXPECT_NE(r.divergence_summary.find("plant.motor_inertia_kg_m2"), std::string::npos);
 
