@@ -177,23 +177,25 @@ LoopSolution solve_loop_of(const FlexibleJointPlant& plant, const Controller& co
       if (!std::isfinite(det) || std::abs(det) < 1e-14) return sol;
       step.template head<N>(n) = lu.solve(Joint(residual.template head<N>(n)));
     }
-    const Joint speed_step = -step.template head<N>(n), unknown_step = -step.template segment<N>(n, n);
-    const Joint torque_change = dg_ddq * speed_step + dg_dw * unknown_step;
+    const Joint before = x.template head<N>(n);
     x -= step;
     if (!x.allFinite()) return sol;
-    if (last_scaled_residual > 0 && is_last_step(scaled_residual, last_scaled_residual) &&
-        same_branches(Joint(x.template head<N>(n) - speed_step), Joint(x.template head<N>(n)), fs_hat,
-                      Joint(g_smooth + r_static), torque_change, net_coulomb)) {
-      // Accepted without evaluating the law once more: the torque moves with
-      // the step along the law's Jacobians; the link estimate stays (a law's
-      // is a function of its angles and state, ImplicitLawEvaluation).
-      out.torque_N_m += torque_change;
-      out.ok = true;
-      sol.measurement.dq_rad_per_s = x.template head<N>(n);
-      sol.output = out;
-      sol.converged = true;
-      sol.predicted = true;
-      return sol;
+    if (last_scaled_residual > 0 && is_last_step(scaled_residual, last_scaled_residual)) {
+      const Joint torque_change =
+          -(dg_ddq * Joint(step.template head<N>(n)) + dg_dw * Joint(step.template segment<N>(n, n)));
+      if (same_branches(before, Joint(x.template head<N>(n)), fs_hat, Joint(g_smooth + r_static), torque_change,
+                        net_coulomb)) {
+        // Accepted without evaluating the law once more: the torque moves with
+        // the step along the law's Jacobians; the link estimate stays (a law's
+        // is a function of its angles and state, ImplicitLawEvaluation).
+        out.torque_N_m += torque_change;
+        out.ok = true;
+        sol.measurement.dq_rad_per_s = x.template head<N>(n);
+        sol.output = out;
+        sol.converged = true;
+        sol.predicted = true;
+        return sol;
+      }
     }
     last_scaled_residual = scaled_residual;
   }

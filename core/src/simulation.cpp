@@ -411,14 +411,13 @@ class LawRun {
     return evaluate_continuous_law(plant_, *controller_, t, y.first(np), y.subspan(np));
   }
 
-  /// The same answer near a state whose motor speed `near` (rad/s) is
-  /// known, the loop started there: a difference Jacobian's columns move
-  /// the state by about 1e-6, so their loops start a step from their root.
-  /// Still a function of the state and `near` alone; its answer differs
-  /// from evaluate_continuous's by the loop's tolerance at most (1e-12).
+  /// Jm = 0 only: the same answer near a state whose motor speed `near`
+  /// (rad/s) is known, the loop started there: a difference Jacobian's
+  /// columns move the state by about 1e-6, so their loops start a step from
+  /// their root. Still a function of the state and `near` alone; its answer
+  /// differs from evaluate_continuous's by the loop's tolerance at most.
   LoopSolution evaluate_continuous_near(double t, std::span<const double> y, const JointVector& near) const {
     const auto np = static_cast<size_t>(plant_.state_size());
-    if (!plant_.reduced_order()) return evaluate_continuous(t, y);
     return solve_motor_speed_loop(plant_, *controller_, t, y.first(np), y.subspan(np), near);
   }
 
@@ -479,6 +478,8 @@ class LawRun {
     DifferenceJacobianSettings jacobian_settings;
     jacobian_settings.one_sided_at_boundary = false;
     system.jacobian = [&](double t, std::span<const double> y, std::span<double> jac) {
+      // With Jm > 0 the motor speed is a state: no loop to start near.
+      if (!plant_.reduced_order()) return difference_jacobian(system.rhs, t, y, magnitude, jac, jacobian_settings);
       if (out_of_time()) return -1;
       const LoopSolution at_y = evaluate_continuous(t, y);
       if (!at_y.converged) return 1;
