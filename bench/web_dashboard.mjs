@@ -9,9 +9,10 @@
 //     thread's busy fraction over the run (CDP Performance.getMetrics TaskDuration) (>= 50, < 0.5)
 // Usage: node bench/web_dashboard.mjs --flextune build/cli/flextune [--web-dir web] [--drags 200]
 //   --loads-only N: instead, N cold loads and reloads, each in a fresh profile, and their medians.
+//   --no-settle: navigate at once after the browser's launch instead of once it has settled (see settle()).
 // Bounded: every wait has a limit, the drag count is fixed, and the server stops at the end.
 import { spawn } from "node:child_process";
-import { mkdtempSync, rmSync } from "node:fs";
+import { mkdtempSync, readFileSync, rmSync } from "node:fs";
 import { createRequire } from "node:module";
 import { tmpdir } from "node:os";
 import path from "node:path";
@@ -23,9 +24,11 @@ const { chromium } = require("playwright-core");
 
 function parse_args(argv) {
   const args = { flextune: path.join(root, "build/cli/flextune"), web_dir: path.join(root, "web"), drags: 200 };
-  for (let i = 0; i < argv.length; i += 2) args[argv[i].replace(/^--/, "").replace(/-/g, "_")] = argv[i + 1];
+  const valued = argv.filter((a) => a !== "--no-settle");
+  for (let i = 0; i < valued.length; i += 2) args[valued[i].replace(/^--/, "").replace(/-/g, "_")] = valued[i + 1];
   args.drags = Number(args.drags);
   args.loads_only = Number(args.loads_only ?? 0);
+  args.settle = !argv.includes("--no-settle");
   return args;
 }
 
@@ -66,8 +69,40 @@ const launch = (profile_dir) => chromium.launchPersistentContext(profile_dir, {
     "--disable-component-update", "--disable-sync"],
 });
 
+/** The machine's busy and total CPU time so far (jiffies, all cores), from /proc/stat. */
+function cpu_times() {
+  const [, ...fields] = readFileSync("/proc/stat", "utf8").split("\n")[0].trim().split(/\s+/).map(Number);
+  const idle = fields[3] + fields[4];  // idle + iowait
+  const total = fields.reduce((a, b) => a + b, 0);
+  return { busy: total - idle, total };
+}
+
+/**
+ * Waits until the machine is idle after the browser's launch, so that a cold load measures the page and not the
+ * browser's own start-up. Right after playwright's launch returns, with nothing but about:blank open, chromium's
+ * renderers and browser process take about 1.1 s of CPU in the next 0.75 s (a trace shows them loading the
+ * omnibox popup's WebUI, chrome://omnibox-popup.top-chrome), on the same two cores the page then needs: a cold
+ * load begun at once was 250 ms slower (docs/benchmarks.md, 2026-12-25). Idle: under 10 % of all cores busy over
+ * 250 ms; at most 10 s. Returns the wait (ms), whether the machine became idle, and each 250 ms window's busy
+ * fraction.
+ */
+async function settle() {
+  const start = Date.now();
+  const busy_fractions = [];
+  for (;;) {
+    const before = cpu_times();
+    await new Promise((r) => setTimeout(r, 250));
+    const after = cpu_times();
+    const busy = (after.busy - before.busy) / Math.max(1, after.total - before.total);
+    busy_fractions.push(Number(busy.toFixed(2)));
+    const settled = busy < 0.1;
+    if (settled || Date.now() - start > 10000) return { settle_ms: Date.now() - start, settled, busy_fractions };
+  }
+}
+
 /** The cold load and the reload of the page into `result`. */
-async function measure_loads(page, url, result) {
+async function measure_loads(page, url, result, settle_first) {
+  if (settle_first) result.settle = await settle();
   // Cold: a fresh profile, nothing cached.
   await page.goto(url, { waitUntil: "load" });
   result.cold_load_ms = await first_draw_ms(page);
@@ -80,13 +115,13 @@ async function measure_loads(page, url, result) {
 }
 
 /** `count` cold loads and reloads, each with a fresh profile: every time and the medians (ms). */
-async function loads_only(url, work, count) {
+async function loads_only(url, work, count, settle_first) {
   const runs = [];
   for (let i = 0; i < count; ++i) {
     const context = await launch(path.join(work, `profile-${i}`));
     try {
       const run = {};
-      await measure_loads(context.pages()[0] ?? await context.newPage(), url, run);
+      await measure_loads(context.pages()[0] ?? await context.newPage(), url, run, settle_first);
       runs.push(run);
     } finally {
       await context.close();
@@ -95,7 +130,8 @@ async function loads_only(url, work, count) {
   const times = (key) => runs.map((r) => Math.round(r[key]));
   return { cold_load_ms: times("cold_load_ms"), warm_reload_ms: times("warm_reload_ms"),
     cold_median_ms: percentile(times("cold_load_ms"), 50), warm_median_ms: percentile(times("warm_reload_ms"), 50),
-    cold_breakdown_ms: runs.map((r) => r.cold_breakdown_ms), warm_breakdown_ms: runs.map((r) => r.warm_breakdown_ms) };
+    cold_breakdown_ms: runs.map((r) => r.cold_breakdown_ms), warm_breakdown_ms: runs.map((r) => r.warm_breakdown_ms),
+    settle: runs.map((r) => r.settle ?? "none") };
 }
 
 async function main() {
@@ -105,7 +141,7 @@ async function main() {
   const guard = setTimeout(() => { server.child.kill("SIGKILL"); process.exit(2); }, 240000);
   if (args.loads_only > 0) {
     try {
-      console.log(JSON.stringify(await loads_only(server.url, work, args.loads_only)));
+      console.log(JSON.stringify(await loads_only(server.url, work, args.loads_only, args.settle)));
     } finally {
       server.child.kill("SIGTERM");
       clearTimeout(guard);
@@ -117,7 +153,7 @@ async function main() {
   const result = {};
   try {
     const page = context.pages()[0] ?? await context.newPage();
-    await measure_loads(page, server.url, result);
+    await measure_loads(page, server.url, result, args.settle);
 
     // The preview: slider steps on the continuous paper preset, one input event every 40 ms (a drag).
     await page.selectOption("#preset", "paper-table4");
