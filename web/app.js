@@ -75,6 +75,9 @@ const page = {
   views_pending: false,
   arms_drawn_at: -Infinity,
   controls_pending: false,     // the first scenario's controls, built after its first drawn preview
+  registry_ready: Promise.resolve(),  // settles when the law list (GET /api/v1/laws) is in the controls
+  registry_known: false,              // it has settled: the law boxes can be built
+  story_description: null,            // the preset description the story line shows
   strip_values_at: -Infinity,  // when the strip's values at the last sample were last written (ms)
   frame_statuses: "",          // the laws' statuses in the last frame drawn, joined
   preview_request: null, // {scenario, points} of the preview shown (the samples export asks again)
@@ -204,6 +207,10 @@ function load_scenario(name, scenario, preset = null, { keep_history = false, co
 /** The controls load_scenario left for after the first draw: built, with the gains drawn and the shapers' reports. */
 function render_deferred_controls() {
   if (!page.controls_pending) return;
+  if (!page.registry_known) {  // the law boxes are built from the law list: once it is in
+    page.registry_ready.then(render_deferred_controls);
+    return;
+  }
   page.controls_pending = false;
   controls.set_lengths(arm_lengths());
   controls.render(page.state, law_colors_of_state());
@@ -212,6 +219,7 @@ function render_deferred_controls() {
 }
 
 function show_story(description) {
+  page.story_description = description;
   const story = $("story");
   story.replaceChildren();
   const strong = document.createElement("strong");
@@ -388,6 +396,7 @@ async function start_linear_analysis() {
   if (page.analysis_loading) return;
   page.analysis_loading = true;
   try {
+    await page.registry_ready;  // the analysis names the laws' parameters from the law list
     const module = await import("./js/linear_analysis_page.js");
     page.analysis_module = module;
     page.analysis = module.start_linear_analysis({
@@ -939,24 +948,37 @@ async function main() {
   restore_view();
   build_chart_picker();
   const saved = restore_settings();
-  // The law list (it names the law boxes), the preset list and the default preset are fetched together,
-  // all sent early by index.html: the law boxes are built once, after all three (building them before
-  // the law list and again after it cost about 45 ms of the first screen, bench/web_dashboard.mjs).
-  const [registry, listed, first] = await Promise.allSettled([fetch_law_registry(fetch_or_early), presets.refresh(kDefaultPreset),
-    saved ? Promise.resolve(null) : get_preset(kDefaultPreset)]);
-  controls.set_registry(registry.value);  // fetch_law_registry never rejects: a fallback when the list cannot be read
-  const list = listed.status === "fulfilled" ? listed.value : [];
-  if (listed.status === "rejected") show_errors(`Cannot read the presets: ${listed.reason.message}`);
+  // The law list (it names the law boxes) and the preset list, both sent early by index.html, are not
+  // waited for before the first preview: its scenario is the saved one or the default preset's, and
+  // the law boxes are built after the first draw, once the law list is in (render_deferred_controls).
+  // Waiting for both lists first cost a reload about 30 ms (docs/benchmarks.md, 2026-12-25).
+  page.registry_ready = fetch_law_registry(fetch_or_early).then((registry) => {  // never rejects: a fallback
+    controls.set_registry(registry);
+    page.registry_known = true;
+  });
+  const listed = presets.refresh(kDefaultPreset);
   if (saved) {
-    $("preset").value = list.some((p) => p.name === saved.name) ? saved.name : $("preset").value;
-    load_scenario(saved.name, saved.scenario, list.find((p) => p.name === saved.name), { controls_after_first_draw: true });
+    load_scenario(saved.name, saved.scenario, null, { controls_after_first_draw: true });
     $("preset-status").textContent = `Your settings from the last visit (started from ${saved.name}); "Load preset" resets them.`;
-  } else if (first.status === "fulfilled") {
-    load_scenario(kDefaultPreset, first.value.scenario, list.find((p) => p.name === kDefaultPreset), { controls_after_first_draw: true });
-    $("preset-status").textContent = `Loaded ${kDefaultPreset}.`;
   } else {
-    await presets.load(kDefaultPreset);
+    const first = await get_preset(kDefaultPreset).catch(() => null);
+    if (first) {
+      load_scenario(kDefaultPreset, first.scenario, null, { controls_after_first_draw: true });
+      $("preset-status").textContent = `Loaded ${kDefaultPreset}.`;
+    }
   }
+  let list = [];
+  try {
+    list = await listed;
+  } catch (error) {
+    show_errors(`Cannot read the presets: ${error.message}`);
+  }
+  if (saved && list.some((p) => p.name === saved.name)) $("preset").value = saved.name;
+  // The story line tells the listed preset's description where it differs from the scenario's own.
+  const listed_preset = list.find((p) => p.name === page.name);
+  if (page.state && listed_preset && listed_preset.description !== page.story_description) show_story(listed_preset.description);
+  await page.registry_ready;
+  if (!page.state) await presets.load(kDefaultPreset);  // the default preset could not be read: presets.load says why
   client.connect();
 }
 
