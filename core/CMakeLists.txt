@@ -1,6 +1,7 @@
 # The simulation engine: no I/O, no JSON.
 add_library(flextune_core
   src/algebraic_loop.cpp
+  src/motor_speed_feedback.cpp
   src/arm_model.cpp
   src/composite_controller.cpp
   src/controller.cpp

@@ -15,6 +15,7 @@
 #include "flextune/errors.hpp"
 #include "flextune/fixed_step_integrator.hpp"
 #include "flextune/kinematics.hpp"
+#include "flextune/motor_speed_feedback.hpp"
 #include "flextune/prepared_law.hpp"
 #include "flextune/sampled_integration.hpp"
 #include "flextune/series_decimation.hpp"
@@ -325,14 +326,87 @@ class LawRun {
     const char* what = "the integrator could not go on";
     if (stop == Stop::algebraic_loop) what = "the torque equation had no solution";
     if (stop == Stop::non_finite) what = "a number became infinite or undefined";
-    const std::string over_compensation = over_compensation_note();
-    result_.divergence_summary =
-        !over_compensation.empty()
-            ? "The solver stopped at " + at + ": " + over_compensation
-            : std::string("Solver failure: ") + what + " at " + at +
-                  " while the motion was still within its normal range, so this is a numerical failure, not a sign "
-                  "of instability.";
+    const MotorSpeedFeedback feedback = feedback_at_last_state();
+    if (const std::string note = over_compensation_note(feedback); !note.empty()) {
+      result_.divergence_summary = "The solver stopped at " + at + ": " + note;
+      return false;
+    }
+    if (const std::string note = under_compensation_note(feedback); !note.empty()) {
+      result_.divergence_summary = "The solver stopped at " + at + ": " + note;
+      return false;
+    }
+    if (const std::string note = motor_runaway_note(feedback); !note.empty()) {
+      result_.divergence_kind = DivergenceKind::unstable;
+      result_.divergence_summary = "Unstable: " + note + " The solver stopped at " + at + ".";
+      return false;
+    }
+    result_.divergence_summary = std::string("Solver failure: ") + what + " at " + at +
+                                 " while the motion was still within its normal range, so this is a numerical "
+                                 "failure, not a sign of instability.";
     return false;
+  }
+
+  /// The law's speed feedback at the last finite state reached, in
+  /// continuous timing (motor_speed_feedback.hpp); not ok otherwise.
+  MotorSpeedFeedback feedback_at_last_state() const {
+    if (s_.timing.mode != TimingMode::continuous || reached_t_ < 0) return {};
+    const std::span<const double> y(reached_y_);
+    const auto np = static_cast<size_t>(plant_.state_size());
+    return motor_speed_feedback(plant_, *controller_, reached_t_, y.first(np), y.subspan(np));
+  }
+
+  /// "joint 2: d Gm/d dq = 30.1 against xi + Fv = 21.9 N m s/rad".
+  static std::string slope_text(const MotorSpeedFeedback& f, int i, const char* damping_name) {
+    return "joint " + std::to_string(i + 1) + ": d Gm/d dq = " + short_number(f.law_slope_N_m_s_per_rad(i, i)) +
+           " against " + damping_name + " = " + short_number(f.drive_damping_N_m_s_per_rad(i)) + " N m s/rad";
+  }
+
+  /// Why a continuous run with Jm = 0 stopped where the plant has more dry
+  /// friction than the law compensates on a joint whose law feeds the motor
+  /// speed back more steeply than the drive damps it: the speed equation
+  /// (xi + Fv - S) dq + (Fs - Fs^) sign(dq) = r then has three consistent
+  /// speeds wherever |r| < Fs - Fs^ (docs/model.md). Empty otherwise.
+  std::string under_compensation_note(const MotorSpeedFeedback& f) const {
+    if (!f.ok || !plant_.reduced_order()) return "";
+    const JointVector fs_hat = controller_->dry_friction_feedback();
+    const JointVector& fs = plant_.drives().dry_friction_N_m;
+    for (int i = 0; i < plant_.joint_count(); ++i) {
+      if (fs(i) > fs_hat(i) && f.excess_N_m_s_per_rad(i) > 0) {
+        return "the law's torque rises with the motor speed faster than the drive's damping resists it (" +
+               slope_text(f, i, "xi + Fv") + "), and the plant has more dry friction than the law compensates (Fs = " +
+               short_number(fs(i)) + " against Fs^ = " + short_number(fs_hat(i)) +
+               " N m). With no motor inertia a motor at the edge of sticking then has three consistent speeds. "
+               "The law runs here with its friction model exact or without dry friction (plant.dry_friction); "
+               "with motor inertia this speed feedback is unstable.";
+      }
+    }
+    return "";
+  }
+
+  /// Why a continuous run with Jm > 0 stopped where the motor speeds' own
+  /// loop, linearised at the last state, grows: the law's speed feedback
+  /// outweighs the drive's damping. Empty otherwise.
+  std::string motor_runaway_note(const MotorSpeedFeedback& f) const {
+    if (!f.ok || plant_.reduced_order() || f.growth_rate_per_s <= 0) return "";
+    const int i = f.joint_of_largest_excess();
+    const bool dry = plant_.drives().dry_friction_N_m.maxCoeff() > 0;
+    return "the law's torque rises with the motor speed faster than the drive's damping resists it (" +
+           slope_text(f, i, dry ? "xi + Fv + d(Fs tanh(dq / v_s))/d dq" : "xi + Fv") +
+           "), so with the motor inertia the motor speeds run away by themselves, growing e-fold every " +
+           duration_text(1.0 / f.growth_rate_per_s) + " (linearised at the last state reached).";
+  }
+
+  /// A short duration for a sentence: "19.7 ns", "3.2 us", "1.5 ms", "2 s".
+  static std::string duration_text(double s) {
+    char buffer[48];
+    if (s < 1e-6) {
+      std::snprintf(buffer, sizeof buffer, "%.3g ns", s * 1e9);
+    } else if (s < 1e-3) {
+      std::snprintf(buffer, sizeof buffer, "%.3g us", s * 1e6);
+    } else {
+      return instant_text(s);
+    }
+    return buffer;
   }
 
   /// Why a continuous run with Jm = 0 whose law compensates more Coulomb
@@ -342,16 +416,23 @@ class LawRun {
   /// motor speed is not determined (algebraic_loop.hpp), and the loop has no
   /// answer that varies continuously with the state. With motor inertia the
   /// speed is a state again; with sampled timing the torque is held.
-  std::string over_compensation_note() const {
+  /// Motor inertia is not offered as the remedy where the law's speed
+  /// feedback outweighs the drive's damping (`f`, MBC): there it makes the
+  /// motor run away.
+  std::string over_compensation_note(const MotorSpeedFeedback& f) const {
     if (s_.timing.mode != TimingMode::continuous || !plant_.reduced_order()) return "";
     const JointVector fs_hat = controller_->dry_friction_feedback();
     const JointVector& fs = plant_.drives().dry_friction_N_m;
     for (int i = 0; i < plant_.joint_count(); ++i) {
       if (fs_hat(i) > fs(i)) {
+        const bool runs_away_with_inertia = f.ok && f.excess_N_m_s_per_rad(i) > 0;
         return "the law compensates more dry friction than the plant has (joint " + std::to_string(i + 1) +
                ": Fs^ = " + short_number(fs_hat(i)) + " N m against Fs = " + short_number(fs(i)) +
-               " N m), and with no motor inertia a motor near rest could then turn either way. Motor inertia "
-               "(plant.motor_inertia_kg_m2) or sampled timing resolves it.";
+               " N m), and with no motor inertia a motor near rest could then turn either way. " +
+               (runs_away_with_inertia
+                    ? "Sampled timing resolves it; with motor inertia this law's speed feedback is unstable (" +
+                          slope_text(f, i, "xi + Fv") + ")."
+                    : std::string("Motor inertia (plant.motor_inertia_kg_m2) or sampled timing resolves it."));
       }
     }
     return "";

@@ -18,6 +18,7 @@ add_executable(flextune_core_tests
   test_kinematics.cpp
   test_laws_of_any_arm.cpp
   test_loop_acceptance.cpp
+  test_motor_speed_feedback.cpp
   test_linearization.cpp
   test_loop_response.cpp
   test_metrics.cpp

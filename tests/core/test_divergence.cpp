@@ -100,15 +100,40 @@ TEST(Divergence, MbcWithMotorInertiaInContinuousTimeIsUnstable) {
   // DESIGN.md 6.3: with Jm > 0 MBC's estimated deflection rate closes a loop
   // of gain about a kd / xi with the wrong sign; the motor runs away within
   // a millisecond and CVODE fails on it (docs/reproduction.md, C4).
-  Scenario s = test::paper_scenario(LawKind::mbc, 0.0143);
-  s.timing.mode = TimingMode::continuous;
-  s.plant.motor_inertia_kg_m2 = {1e-4, 1e-4};
-  s.wall_clock_budget_s = 30;
-  const LawResult r = simulate_law(s, 0);
-  print("MBC continuous, Jm = 1e-4", r);
-  ASSERT_EQ(r.status, RunStatus::diverged);
-  EXPECT_EQ(r.divergence_kind, DivergenceKind::unstable);
-  EXPECT_NE(r.divergence_summary.find("times the move's peak joint speed"), std::string::npos) << r.divergence_summary;
+  // At t_r5% = 0.1 s with Jm = 1e-3 kg m^2 the motor speeds' own loop grows
+  // so fast (e-fold in nanoseconds) that CVODE stops before any speed passes
+  // the runaway bound: the loop linearised at the last state shows it
+  // (motor_speed_feedback.hpp), not the state's size.
+  struct Case {
+    double tr5_s, jm_kg_m2;
+    const char* says;
+  };
+  for (const Case c : {Case{0.0143, 1e-4, "times the move's peak joint speed"},
+                       Case{0.1, 1e-3, "run away by themselves, growing e-fold every "}}) {
+    Scenario s = test::paper_scenario(LawKind::mbc, c.tr5_s);
+    s.timing.mode = TimingMode::continuous;
+    s.plant.motor_inertia_kg_m2 = {c.jm_kg_m2, c.jm_kg_m2};
+    s.wall_clock_budget_s = 30;
+    s.duration_s = 0.05;
+    const LawResult r = simulate_law(s, 0);
+    print("MBC continuous with motor inertia", r);
+    ASSERT_EQ(r.status, RunStatus::diverged);
+    EXPECT_EQ(r.divergence_kind, DivergenceKind::unstable);
+    EXPECT_NE(r.divergence_summary.find(c.says), std::string::npos) << r.divergence_summary;
+    if (c.tr5_s == 0.1) {
+      EXPECT_EQ(r.divergence_summary.rfind("Unstable: the law's torque rises with the motor speed faster than the "
+                                           "drive's damping resists it (joint ",
+                                           0),
+                0u)
+          << r.divergence_summary;
+      // Feedforward + PD's speed feedback damps: at the same inertia no such words.
+      s.laws[0].kind = LawKind::feedforward_pd;
+      s.laws[0].tr5_s = 0.103;
+      const LawResult ff = simulate_law(s, 0);
+      print("feedforward + PD tr5 0.103 s, Jm = 1e-3, continuous", ff);
+      EXPECT_EQ(ff.divergence_summary.find("run away by themselves"), std::string::npos) << ff.divergence_summary;
+    }
+  }
 }
 
 TEST(Divergence, TheClassificationAndMetricsDoNotDependOnRecordingTheSeries) {
@@ -185,7 +210,16 @@ TEST(Divergence, OverCompensatedDryFrictionWithoutMotorInertiaSaysWhy) {
                                          0),
               0u)
         << r.divergence_summary;
-    EXPECT_NE(r.divergence_summary.find("plant.motor_inertia_kg_m2"), std::string::npos);
+    // The rigid law's -A^ kd damps the motor: motor inertia is a remedy. MBC's
+    // speed feedback outweighs the drive's damping: with motor inertia it runs away.
+    if (kind == LawKind::rigid) {
+      EXPECT_NE(r.divergence_summary.find("plant.motor_inertia_kg_m2"), std::string::npos) << r.divergence_summary;
+    } else {
+      EXPECT_NE(r.divergence_summary.find("Sampled timing resolves it; with motor inertia this law's speed feedback "
+                                          "is unstable (joint 1: d Gm/d dq = "),
+                std::string::npos)
+          << r.divergence_summary;
+    }
 
     s.model_error.friction = 0;
     const LawResult exact = simulate_law(s, 0);
@@ -206,6 +240,40 @@ TEST(Divergence, OverCompensatedDryFrictionWithoutMotorInertiaSaysWhy) {
   const LawResult c = simulate_law(capped, 0);
   ASSERT_EQ(c.divergence_kind, DivergenceKind::solver);
   EXPECT_EQ(c.divergence_summary.find("compensates more dry friction"), std::string::npos) << c.divergence_summary;
+}
+
+TEST(Divergence, MbcWithUnderCompensatedDryFrictionWithoutMotorInertiaSaysWhy) {
+  // The plant's Coulomb friction above MBC's model (-20 % and -1 %), Jm = 0,
+  // continuous: MBC's torque rises with the motor speed faster than xi + Fv
+  // (motor_speed_feedback.hpp), so a motor at the edge of sticking has three
+  // consistent speeds and the run stops within milliseconds. The summary says
+  // so instead of "a numerical failure"; the rigid law runs.
+  for (const double error : {-20.0, -1.0}) {
+    Scenario s = test::paper_scenario(LawKind::mbc, 0.0143);
+    s.timing.mode = TimingMode::continuous;
+    s.duration_s = 0.05;
+    s.model_error.friction = error;
+    const LawResult r = simulate_law(s, 0);
+    print("MBC, friction model -20 % / -1 %, Jm = 0, continuous", r);
+    ASSERT_EQ(r.status, RunStatus::diverged);
+    EXPECT_EQ(r.divergence_kind, DivergenceKind::solver);
+    EXPECT_EQ(r.divergence_summary.rfind("The solver stopped at ", 0), 0u) << r.divergence_summary;
+    EXPECT_NE(r.divergence_summary.find("the law's torque rises with the motor speed faster than the drive's damping "
+                                        "resists it (joint 1: d Gm/d dq = "),
+              std::string::npos)
+        << r.divergence_summary;
+    EXPECT_NE(r.divergence_summary.find("against xi + Fv = 80.6 N m s/rad), and the plant has more dry friction than "
+                                        "the law compensates (Fs = 2.73 against Fs^ = "),
+              std::string::npos)
+        << r.divergence_summary;
+    EXPECT_NE(r.divergence_summary.find("three consistent speeds"), std::string::npos);
+    EXPECT_EQ(r.divergence_summary.find("nan"), std::string::npos) << r.divergence_summary;
+
+    s.laws[0].kind = LawKind::rigid;
+    s.laws[0].tr5_s = 0.3846;
+    const LawResult rigid = simulate_law(s, 0);
+    EXPECT_EQ(rigid.status, RunStatus::ok) << rigid.divergence_summary;
+  }
 }
 
 TEST(Divergence, TheStepBudgetWithTheMotionInRangeIsABudget) {
