@@ -372,12 +372,12 @@ class LawRun {
     const JointVector& fs = plant_.drives().dry_friction_N_m;
     for (int i = 0; i < plant_.joint_count(); ++i) {
       if (fs(i) > fs_hat(i) && f.excess_N_m_s_per_rad(i) > 0) {
-        return "the law's torque rises with the motor speed faster than the drive's damping resists it (" +
-               slope_text(f, i, "xi + Fv") + "), and the plant has more dry friction than the law compensates (Fs = " +
-               short_number(fs(i)) + " against Fs^ = " + short_number(fs_hat(i)) +
-               " N m). With no motor inertia a motor at the edge of sticking then has three consistent speeds. "
-               "The law runs here with its friction model exact or without dry friction (plant.dry_friction); "
-               "with motor inertia this speed feedback is unstable.";
+        return "with no motor inertia a motor about to stick has three consistent speeds: the plant has more dry "
+               "friction than the law compensates (joint " +
+               std::to_string(i + 1) + ": Fs = " + short_number(fs(i)) + " against Fs^ = " + short_number(fs_hat(i)) +
+               " N m), and the law's torque rises with the motor speed faster than the drive damps it (d Gm/d dq = " +
+               short_number(f.law_slope_N_m_s_per_rad(i, i)) + " against xi + Fv = " +
+               short_number(f.drive_damping_N_m_s_per_rad(i)) + " N m s/rad). An exact friction model runs.";
       }
     }
     return "";
@@ -390,10 +390,10 @@ class LawRun {
     if (!f.ok || plant_.reduced_order() || f.growth_rate_per_s <= 0) return "";
     const int i = f.joint_of_largest_excess();
     const bool dry = plant_.drives().dry_friction_N_m.maxCoeff() > 0;
-    return "the law's torque rises with the motor speed faster than the drive's damping resists it (" +
+    return "the law's torque rises with the motor speed faster than the drive damps it (" +
            slope_text(f, i, dry ? "xi + Fv + d(Fs tanh(dq / v_s))/d dq" : "xi + Fv") +
-           "), so with the motor inertia the motor speeds run away by themselves, growing e-fold every " +
-           duration_text(1.0 / f.growth_rate_per_s) + " (linearised at the last state reached).";
+           "), so with motor inertia the motor speeds run away, e-fold every " +
+           duration_text(1.0 / f.growth_rate_per_s) + " (linearised at the last state).";
   }
 
   /// A short duration for a sentence: "19.7 ns", "3.2 us", "1.5 ms", "2 s".

@@ -109,7 +109,7 @@ TEST(Divergence, MbcWithMotorInertiaInContinuousTimeIsUnstable) {
     const char* says;
   };
   for (const Case c : {Case{0.0143, 1e-4, "times the move's peak joint speed"},
-                       Case{0.1, 1e-3, "run away by themselves, growing e-fold every "}}) {
+                       Case{0.1, 1e-3, "so with motor inertia the motor speeds run away, e-fold every "}}) {
     Scenario s = test::paper_scenario(LawKind::mbc, c.tr5_s);
     s.timing.mode = TimingMode::continuous;
     s.plant.motor_inertia_kg_m2 = {c.jm_kg_m2, c.jm_kg_m2};
@@ -122,7 +122,7 @@ TEST(Divergence, MbcWithMotorInertiaInContinuousTimeIsUnstable) {
     EXPECT_NE(r.divergence_summary.find(c.says), std::string::npos) << r.divergence_summary;
     if (c.tr5_s == 0.1) {
       EXPECT_EQ(r.divergence_summary.rfind("Unstable: the law's torque rises with the motor speed faster than the "
-                                           "drive's damping resists it (joint ",
+                                           "drive damps it (joint ",
                                            0),
                 0u)
           << r.divergence_summary;
@@ -131,7 +131,7 @@ TEST(Divergence, MbcWithMotorInertiaInContinuousTimeIsUnstable) {
       s.laws[0].tr5_s = 0.103;
       const LawResult ff = simulate_law(s, 0);
       print("feedforward + PD tr5 0.103 s, Jm = 1e-3, continuous", ff);
-      EXPECT_EQ(ff.divergence_summary.find("run away by themselves"), std::string::npos) << ff.divergence_summary;
+      EXPECT_EQ(ff.divergence_summary.find("motor speeds run away"), std::string::npos) << ff.divergence_summary;
     }
   }
 }
@@ -258,15 +258,18 @@ TEST(Divergence, MbcWithUnderCompensatedDryFrictionWithoutMotorInertiaSaysWhy) {
     ASSERT_EQ(r.status, RunStatus::diverged);
     EXPECT_EQ(r.divergence_kind, DivergenceKind::solver);
     EXPECT_EQ(r.divergence_summary.rfind("The solver stopped at ", 0), 0u) << r.divergence_summary;
-    EXPECT_NE(r.divergence_summary.find("the law's torque rises with the motor speed faster than the drive's damping "
-                                        "resists it (joint 1: d Gm/d dq = "),
+    EXPECT_NE(r.divergence_summary.find(": with no motor inertia a motor about to stick has three consistent speeds: "
+                                        "the plant has more dry friction than the law compensates (joint 1: Fs = 2.73 "
+                                        "against Fs^ = "),
               std::string::npos)
         << r.divergence_summary;
-    EXPECT_NE(r.divergence_summary.find("against xi + Fv = 80.6 N m s/rad), and the plant has more dry friction than "
-                                        "the law compensates (Fs = 2.73 against Fs^ = "),
+    EXPECT_NE(r.divergence_summary.find("N m), and the law's torque rises with the motor speed faster than the drive "
+                                        "damps it (d Gm/d dq = "),
               std::string::npos)
         << r.divergence_summary;
-    EXPECT_NE(r.divergence_summary.find("three consistent speeds"), std::string::npos);
+    EXPECT_NE(r.divergence_summary.find(" against xi + Fv = 80.6 N m s/rad). An exact friction model runs."),
+              std::string::npos)
+        << r.divergence_summary;
     EXPECT_EQ(r.divergence_summary.find("nan"), std::string::npos) << r.divergence_summary;
 
     s.laws[0].kind = LawKind::rigid;

@@ -147,6 +147,10 @@ export class LawStrip {
     cells.status.title = status.technical ? `solver: ${status.technical}` : status.detail;
     const m = law.metrics;
     const diverged = law.status === "diverged";
+    // A diverged law has no metrics: its reason takes their three columns, so that a long one
+    // stays a few lines high where the page is narrow (their cells keep their "–" for the tests' text).
+    cells.status.colSpan = diverged ? 4 : 1;
+    for (const cell of [cells.ex, cells.ey, cells.final]) cell.hidden = diverged;
     // Once the server has checked the run, noise reads "< bound" and an unconverged number ends in "*".
     const fill = (cell, name, scale, unit) => {
       const shown = m && !diverged ? checked_metric(law, name, m[name], { scale, unit })
