@@ -98,7 +98,8 @@ JointMatrix torque_speed_differences(const PreparedLaw& p, const PlantState& s, 
 }
 
 TEST(MotorSpeedFeedback, EveryLawsSlopeIsTheDifferenceOfItsTorque) {
-  for (const LawKind kind : {LawKind::mbc, LawKind::rigid, LawKind::feedforward_pd}) {
+  for (const LawKind kind : {LawKind::mbc, LawKind::rigid, LawKind::feedforward_pd, LawKind::composite,
+                             LawKind::torque_feedback, LawKind::flatness}) {
     for (const double jm : {0.0, 1e-3}) {
       const PreparedLaw p = paper_law(kind, 0.1, jm);
       const PlantState s = moving_state(p);
