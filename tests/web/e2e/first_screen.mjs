@@ -27,6 +27,11 @@ run_case("first_screen", async ({ server, page, shot }) => {
     check(!/CV_|mxstep/.test(statuses.Rigid.text) && statuses.Rigid.text.length > 30,
       `the reason is not in plain words: "${statuses.Rigid.text}"`);
     check(statuses["Rigid, tr5 0.3846 s"]?.state === "settled", `slow rigid: ${JSON.stringify(statuses["Rigid, tr5 0.3846 s"])}`);
+    // A diverged law's reason takes the metric columns it has no numbers for; a settled law keeps them.
+    const spans = await page.$$eval("#law-strip tbody tr", (rows) => Object.fromEntries(rows.map((r) =>
+      [r.dataset.label, [r.querySelector("td.status").colSpan, [...r.querySelectorAll("td.num:not(.cursor)")].filter((c) => !c.hidden).length]])));
+    check(spans.Rigid?.[0] === 4 && spans.Rigid?.[1] === 0 && spans.MBC?.[0] === 1 && spans.MBC?.[1] === 3,
+      `${where}: status spans and visible metric cells per law: ${JSON.stringify(spans)}`);
     // In the first screen: the story, Play, the strip and the error charts (at 1024x768 their first row).
     const in_view = ["#story", "#play", "#law-strip", '#charts figure[data-chart="e1"]', '#charts figure[data-chart="e2"]'];
     if (width >= 1440) in_view.push('#charts figure[data-chart="ex"]', '#charts figure[data-chart="ey"]');
