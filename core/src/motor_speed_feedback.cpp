@@ -2,7 +2,6 @@
 
 #include <Eigen/Eigenvalues>
 #include <cmath>
-#include <limits>
 
 #include "flextune/dynamics.hpp"
 
@@ -72,10 +71,9 @@ MotorSpeedFeedback motor_speed_feedback(const FlexibleJointPlant& plant, const C
   f.law_slope_N_m_s_per_rad = slope;
   if (!plant.reduced_order()) {
     // The plant's Fs tanh(dq / v_s) damps too, steeply near dq = 0.
-    f.drive_damping_N_m_s_per_rad += friction_torque_velocity_jacobian(drives.dry_friction_N_m, JointVector::Zero(n),
-                                                                       s.dq,
-                                                                       plant.settings().dry_friction_velocity_scale_rad_per_s)
-                                         .diagonal();
+    const double v_s = plant.settings().dry_friction_velocity_scale_rad_per_s;
+    const JointMatrix dry = friction_torque_velocity_jacobian(drives.dry_friction_N_m, JointVector::Zero(n), s.dq, v_s);
+    f.drive_damping_N_m_s_per_rad += dry.diagonal();
     const JointMatrix loop = plant.settings().motor_inertia_kg_m2.cwiseInverse().asDiagonal() *
                              (slope - JointMatrix(f.drive_damping_N_m_s_per_rad.asDiagonal()));
     const Eigen::EigenSolver<JointMatrix> eigen(loop, false);

@@ -12,9 +12,9 @@
 //   dry friction than the law compensates (Fs > Fs^), a motor at the edge of
 //   sticking has three consistent speeds (docs/model.md, "The torque/speed
 //   loop with Jm = 0").
-// MBC's slope is xi^ M (M - xi^)^-1 + Fv^ with M = A^ kd - dc^/d(dqe^): above
-// xi + Fv at every gain where M > xi^, by xi^2 / (M - xi^) per joint with
-// an exact model. The simulation asks this where a continuous run fails, to
+// MBC's slope is Xi^ (M - Xi^)^-1 M + Fv^ with M = A^ kd - dc^/d(dqe^); for
+// one joint xi^ M / (M - xi^) + Fv^, above xi + Fv at every gain where
+// M > xi^, by xi^2 / (M - xi^) with an exact model. The simulation asks this where a continuous run fails, to
 // say why in plain words.
 #pragma once
 
