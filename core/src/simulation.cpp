@@ -1,10 +1,13 @@
 #include "flextune/simulation.hpp"
 
+#include <Eigen/Eigenvalues>
+
 #include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <deque>
+#include <functional>
 #include <limits>
 #include <memory>
 #include <optional>
@@ -340,6 +343,11 @@ class LawRun {
       result_.divergence_summary = "Unstable: " + note + " The solver stopped at " + at + ".";
       return false;
     }
+    if (const std::string note = closed_loop_pole_note(); !note.empty()) {
+      result_.divergence_kind = DivergenceKind::unstable;
+      result_.divergence_summary = "Unstable: " + note + " The solver stopped at " + at + ".";
+      return false;
+    }
     result_.divergence_summary = std::string("Solver failure: ") + what + " at " + at +
                                  " while the motion was still within its normal range, so this is a numerical "
                                  "failure, not a sign of instability.";
@@ -394,6 +402,44 @@ class LawRun {
            slope_text(f, i, dry ? "xi + Fv + d(Fs tanh(dq / v_s))/d dq" : "xi + Fv") +
            "), so with motor inertia the motor speeds run away, e-fold every " +
            duration_text(1.0 / f.growth_rate_per_s) + " (linearised at the last state).";
+  }
+
+  /// Why a continuous run that stopped with its state in range was growing:
+  /// the closed loop linearised at the last state reached (CVODE's own
+  /// Jacobian) has a pole far enough right that the motion grew by e^3 or
+  /// more since the start at that rate, and not a speck of round-off beside
+  /// the stiff modes (above 1e-3 of the spectral radius). MBC with a -10 %
+  /// damping error and no dry friction: a real pole at about +1440 1/s
+  /// (DESIGN.md 6.5), CVODE stopping at 7.6 ms with every speed in range.
+  /// Empty otherwise, or when the Jacobian cannot be formed there.
+  std::string closed_loop_pole_note() const {
+    if (!closed_loop_jacobian_) return "";
+    const auto n = static_cast<Eigen::Index>(reached_y_.size());
+    Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor> jac(n, n);
+    const std::span<double> entries(jac.data(), static_cast<size_t>(n * n));
+    // The last state reached, or where the loop has no answer there (its fold), the last sample's.
+    double at_t = reached_t_;
+    if (reached_t_ <= 0 || closed_loop_jacobian_(reached_t_, reached_y_, entries) != 0 || !jac.allFinite()) {
+      if (sample_t_ <= 0 || sample_y_.size() != reached_y_.size() ||
+          closed_loop_jacobian_(sample_t_, sample_y_, entries) != 0 || !jac.allFinite()) {
+        return "";
+      }
+      at_t = sample_t_;
+    }
+    const Eigen::EigenSolver<Eigen::MatrixXd> eigen(Eigen::MatrixXd(jac), false);
+    if (eigen.info() != Eigen::Success) return "";
+    const Eigen::VectorXcd poles = eigen.eigenvalues();
+    Eigen::Index right = 0;
+    poles.real().maxCoeff(&right);
+    const double rate = poles(right).real();
+    const double radius = poles.cwiseAbs().maxCoeff();
+    if (!(rate * at_t >= 3) || rate < 1e-3 * radius) return "";
+    const double frequency_Hz = std::abs(poles(right).imag()) / (2 * kPi);
+    const std::string pole = frequency_Hz > 0.01 * rate
+                                 ? "poles at +" + short_number(rate) + " 1/s, " + short_number(frequency_Hz) + " Hz"
+                                 : "a real pole at +" + short_number(rate) + " 1/s";
+    return "the closed loop linearised at " + instant_text(at_t) + " has " + pole +
+           ", so the motion was growing, e-fold every " + duration_text(1.0 / rate) + ".";
   }
 
   /// A short duration for a sentence: "19.7 ns", "3.2 us", "1.5 ms", "2 s".
@@ -573,6 +619,18 @@ class LawRun {
     };
     CvodeIntegrator ode(system, y0, 0.0, cvode_settings());
     const StatsOnExit final_stats{result_, ode};
+    // For a stop's classification, while `system` lives (cleared on every way out). One-sided
+    // columns allowed: an unstable Jm = 0 run often stops at its loop's fold, where they are the only ones.
+    closed_loop_jacobian_ = [&](double t, std::span<const double> y, std::span<double> jac) {
+      jacobian_settings.one_sided_at_boundary = true;
+      const int status = system.jacobian(t, y, jac);
+      jacobian_settings.one_sided_at_boundary = false;
+      return status;
+    };
+    const struct ClearOnExit {
+      LawRun& run;
+      ~ClearOnExit() { run.closed_loop_jacobian_ = nullptr; }
+    } clear_jacobian{*this};
 
     // Dense output: one CVODE step at a time, every sample inside the step
     // interpolated (cheaper than one CVode call per sample).
@@ -628,6 +686,8 @@ class LawRun {
         stop_with_final_state(t, Stop::integrator, "CVODE: no dense output at t = " + format_number(t));
         return;
       }
+      sample_t_ = t;  // where closed_loop_pole_note looks when the last state reached is past the loop's fold
+      sample_y_.assign(y.begin(), y.end());
       PlantState ps = plant_.unpack(std::span<const double>(y).first(static_cast<size_t>(np)));
       if (!full_samples) {
         // Metrics need the link and motor angles only: skip the law.
@@ -794,6 +854,11 @@ class LawRun {
   std::vector<double> reached_y_;    ///< that state: plant, then the controller's in continuous timing
   JointVector reached_torque_ = JointVector::Zero(plant_.joint_count());    ///< the torque held there (sampled timing) (N m)
   JointVector reached_estimate_ = JointVector::Zero(plant_.joint_count());  ///< the law's link estimate there (sampled timing) (rad)
+  /// While a continuous run integrates: the closed loop's Jacobian at (t, y)
+  /// (row-major), as CVODE gets it; empty otherwise (closed_loop_pole_note).
+  std::function<int(double, std::span<const double>, std::span<double>)> closed_loop_jacobian_;
+  double sample_t_ = -1;          ///< continuous timing: the last output sample's time (s); < 0: none yet
+  std::vector<double> sample_y_;  ///< its state, plant then controller
   long evaluations_ = 0;     ///< right-hand-side evaluations, for out_of_time()
   bool out_of_time_ = false; ///< the budget ran out inside an integrator call
   LawResult result_;

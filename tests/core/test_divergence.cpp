@@ -7,6 +7,7 @@
 
 #include <cmath>
 #include <iostream>
+#include <string>
 #include <vector>
 
 #include "flextune/simulation.hpp"
@@ -277,6 +278,33 @@ TEST(Divergence, MbcWithUnderCompensatedDryFrictionWithoutMotorInertiaSaysWhy) {
     const LawResult rigid = simulate_law(s, 0);
     EXPECT_EQ(rigid.status, RunStatus::ok) << rigid.divergence_summary;
   }
+}
+
+TEST(Divergence, AStopWithTheStateInRangeButAPoleFarRightIsUnstable) {
+  // MBC with a -10 % damping error and no dry friction (presets/
+  // composite-damping-error.json's first law): DESIGN.md 6.5's real pole in
+  // the right half plane, +1444 1/s by `flextune analyze` at rest at the
+  // goal. Over the preset's 2 s CVODE stops at 7.63 ms with every speed
+  // still in range (a 0.05 s run is stopped by the creeping check, with
+  // runaway evidence); the closed loop linearised there shows the pole.
+  Scenario s = test::paper_scenario(LawKind::mbc, 0.0143);
+  s.timing.mode = TimingMode::continuous;
+  s.plant.dry_friction = false;
+  s.model_error.damping = -10;
+  const LawResult r = simulate_law(s, 0);
+  print("MBC -10 % damping, no dry friction, continuous", r);
+  ASSERT_EQ(r.status, RunStatus::diverged);
+  EXPECT_EQ(r.divergence_kind, DivergenceKind::unstable);
+  const std::string lead = "Unstable: the closed loop linearised at ";
+  ASSERT_EQ(r.divergence_summary.rfind(lead, 0), 0u) << r.divergence_summary;
+  const auto at = r.divergence_summary.find("a real pole at +");
+  ASSERT_NE(at, std::string::npos) << r.divergence_summary;
+  const double rate = std::stod(r.divergence_summary.substr(at + 16));
+  EXPECT_GT(rate, 1000) << r.divergence_summary;
+  EXPECT_LT(rate, 2500) << r.divergence_summary;
+  // The same law with its model exact runs: no such pole.
+  s.model_error.damping = 0;
+  EXPECT_EQ(simulate_law(s, 0).status, RunStatus::ok);
 }
 
 TEST(Divergence, TheStepBudgetWithTheMotionInRangeIsABudget) {
